@@ -1,0 +1,105 @@
+cmake_minimum_required(VERSION 3.16)
+project(nmr_deliberation VERSION 0.1.0 LANGUAGES CXX)
+
+option(NMR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp
+  roslib
+  std_msgs
+  diagnostic_msgs
+  rosgraph_msgs
+  message_generation
+)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(Boost REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SWIPL REQUIRED IMPORTED_TARGET swipl)
+
+add_message_files(
+  FILES
+  BlockedDefault.msg
+  DataValue.msg
+  DataValues.msg
+  Decision.msg
+  ResourceState.msg
+  ResourceStates.msg
+  SkillStatus.msg
+  SkillTrigger.msg
+)
+add_service_files(
+  FILES
+  Explain.srv
+  GetExtension.srv
+)
+generate_messages(DEPENDENCIES std_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES nmr_reasoning nmr_planning nmr_decision nmr_sim
+  CATKIN_DEPENDS roscpp roslib std_msgs diagnostic_msgs rosgraph_msgs
+                 message_runtime
+)
+
+# Compile options every target of this package gets: C++17, warnings as
+# errors, and the sanitizers when NMR_SANITIZE is on.
+function(nmr_target_defaults target)
+  target_compile_features(${target} PUBLIC cxx_std_17)
+  set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+  if(NMR_SANITIZE)
+    target_compile_options(${target} PRIVATE
+      -fsanitize=address,undefined -fno-omit-frame-pointer
+      -fno-sanitize-recover=undefined)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+# nmr_add_gtest(NAME SOURCES src... [LIBRARIES lib...] [SANITIZE])
+# A GTest unit test. SANITIZE marks a test that runs under ASan/UBSan: the
+# target `sanitize_tests` builds those, and they carry the ctest label
+# `sanitize` (scripts/test runs them in a second, sanitized build).
+if(CATKIN_ENABLE_TESTING)
+  add_custom_target(sanitize_tests)
+endif()
+function(nmr_add_gtest name)
+  cmake_parse_arguments(arg "SANITIZE" "" "SOURCES;LIBRARIES" ${ARGN})
+  catkin_add_gtest(${name} ${arg_SOURCES}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} ${arg_LIBRARIES} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    NMR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  nmr_target_defaults(${name})
+  if(arg_SANITIZE)
+    add_dependencies(sanitize_tests ${name})
+    set_tests_properties(_ctest_${PROJECT_NAME}_gtest_${name}
+      PROPERTIES LABELS sanitize)
+  endif()
+endfunction()
+
+add_library(nmr_common INTERFACE)
+target_include_directories(nmr_common INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(nmr_common INTERFACE cxx_std_17)
+
+# Each layer of DESIGN.md lists its sources, executables and tests in a file
+# of its own.
+include(cmake/reasoning.cmake)
+include(cmake/planning.cmake)
+include(cmake/decision.cmake)
+include(cmake/sim.cmake)
+include(cmake/node.cmake)
+
+if(CATKIN_ENABLE_TESTING)
+  nmr_add_gtest(common_expected_test SANITIZE
+    SOURCES test/unit/common/expected_test.cpp
+    LIBRARIES nmr_common)
+endif()
+
+install(DIRECTORY include/${PROJECT_NAME}/
+  DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY rules pddl config launch
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,0 +1,1 @@
+# Decision layer: the deliberation cycle (ROS-free).

@@ -1,0 +1,1 @@
+# ROS nodes: the only code that includes ros/ros.h.

@@ -1,0 +1,2 @@
+# Planning layer: PDDL parser, grounding, FF search, ffplan, planner client
+# (ROS-free).

@@ -1,0 +1,1 @@
+# Reasoning layer: the embedded SWI-Prolog default-logic engine (ROS-free).

@@ -1,0 +1,1 @@
+# Simulated AUV (ROS-free core).

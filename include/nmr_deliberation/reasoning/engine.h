@@ -1,0 +1,125 @@
+// The default-logic engine: an embedded SWI-Prolog that computes extensions
+// of normal default theories read from rule files (README.md, "The rule
+// language").
+#ifndef NMR_DELIBERATION_REASONING_ENGINE_H_
+#define NMR_DELIBERATION_REASONING_ENGINE_H_
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "nmr_deliberation/common/expected.h"
+
+namespace nmr_deliberation::reasoning {
+
+struct EngineOptions {
+  // Folder holding the engine's own Prolog modules (the package's rules/nmr).
+  std::string nmr_dir;
+  // Bound on each Prolog stack (global, local, trail), in bytes.
+  std::size_t stack_limit_bytes = std::size_t{512} << 20;
+};
+
+// A literal is written as Prolog writes it: "localized", "~usbl_captured",
+// "at(home)", "do_safe(move_to(home,t1_start))".
+using Literal = std::string;
+
+struct AppliedDefault {
+  std::string label;     // the default's label in its rule file
+  Literal consequent;    // the ground consequent this instance added
+};
+
+struct BlockedDefault {
+  std::string label;
+  Literal consequent;        // the consequent it would have added
+  Literal blocking_literal;  // the literal that made it inconsistent
+  std::string blocking_rule; // label of the rule or default that derived it
+};
+
+// How a literal came to be: an observation, a W rule or a default, with the
+// derivations of the premises that rule used.
+struct Derivation {
+  Literal literal;
+  std::string rule;  // rule or default label; "observation" for W_obs
+  bool by_default = false;
+  std::vector<Derivation> premises;
+};
+
+struct Cost {
+  double time_ms = 0.0;        // wall time of the computation
+  std::int64_t inferences = 0; // SWI-Prolog logical inferences it took
+};
+
+struct Extension {
+  std::vector<Literal> literals;        // every literal of the extension
+  std::vector<AppliedDefault> applied;  // in the order they were applied
+  std::vector<BlockedDefault> blocked;
+
+  bool Contains(const Literal& literal) const;
+  std::vector<Literal> SafeActions() const;  // A for every do_safe(A)
+  std::vector<Literal> Goals() const;        // X for every goal(X)
+  std::vector<Literal> State() const;        // S = E - G
+};
+
+// Cl(W_obs) holds P and ~P (or false): the two derivations that clash.
+struct Conflict {
+  Derivation positive;
+  Derivation negative;  // for `false`, the derivation of false and nothing
+};
+
+struct ExtensionResult {
+  // When set, Cl(W_obs) is inconsistent and `extension` is empty.
+  std::optional<Conflict> inconsistency;
+  Extension extension;  // the extension of the priority order
+  Cost cost;
+};
+
+struct AllExtensionsResult {
+  std::optional<Conflict> inconsistency;
+  std::vector<Extension> extensions;  // the first is the priority one
+  bool multiple = false;              // more than one extension exists
+  bool truncated = false;             // the bound stopped the enumeration
+  Cost cost;
+};
+
+struct TheoryInfo {
+  std::vector<std::string> files;
+  std::size_t defaults = 0;
+  std::size_t w_rules = 0;
+  std::string hash;  // of the files' contents, in load order
+};
+
+// Owns the process's embedded SWI-Prolog. At most one Engine exists per
+// process, and it must be used from the thread that created it.
+class Engine {
+ public:
+  static Expected<std::unique_ptr<Engine>> Create(const EngineOptions& options);
+  ~Engine();
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
+  // Reads the rule files, in order, as one theory. On failure the previously
+  // loaded theory stays in force.
+  Expected<TheoryInfo> LoadTheory(const std::vector<std::string>& files);
+
+  // Replaces W_obs with these ground literals.
+  Expected<void> SetObservations(const std::vector<Literal>& literals);
+
+  Expected<ExtensionResult> ComputeExtension();
+  Expected<AllExtensionsResult> ComputeAllExtensions(std::size_t max_count);
+
+  // The derivation of a literal of the priority extension under the current
+  // observations; an error of kind kInvalidArgument if it is not in it.
+  Expected<Derivation> Explain(const Literal& literal);
+
+ private:
+  Engine();
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace nmr_deliberation::reasoning
+
+#endif  // NMR_DELIBERATION_REASONING_ENGINE_H_
