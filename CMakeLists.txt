@@ -88,7 +88,10 @@ target_compile_features(nmr_common INTERFACE cxx_std_17)
 # Each layer of DESIGN.md lists its sources, executables and tests in a file
 # of its own.
 include(cmake/reasoning.cmake)
+include(cmake/reasoning_tests.cmake)
 include(cmake/planning.cmake)
+include(cmake/planning_client.cmake)
+include(cmake/theory.cmake)
 include(cmake/decision.cmake)
 include(cmake/sim.cmake)
 include(cmake/node.cmake)

@@ -1,1 +1,1 @@
-# Simulated AUV (ROS-free core).
+# Simulated AUV: core library (ROS-free) and its skill node.

@@ -1,0 +1,1 @@
+# The planner client: running a planner as a child process, reading FF output.

@@ -1,0 +1,1 @@
+# The AUV theory and domain: checks that every shipped rule and PDDL file loads and behaves.
