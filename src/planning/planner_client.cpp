@@ -1,0 +1,647 @@
+#include "nmr_deliberation/planning/planner_client.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/pidfd.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <system_error>
+#include <utility>
+
+extern char** environ;
+
+namespace nmr_deliberation::planning {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr std::string_view kPlanLine = "ff: found legal plan as follows";
+constexpr std::string_view kTrueLine =
+    "ff: goal can be simplified to TRUE. The empty plan solves it";
+constexpr std::string_view kFalseLine =
+    "ff: goal can be simplified to FALSE. No plan will solve it";
+constexpr std::string_view kEmptyLine =
+    "best first search space empty! problem proven unsolvable.";
+constexpr std::string_view kStatisticsPrefix = "time spent:";
+
+// How much of the planner's stderr an error message keeps.
+constexpr std::size_t kStderrTailBytes = 2000;
+// A planner printing more than this on stdout is misbehaving.
+constexpr std::size_t kMaxStdoutBytes = std::size_t{64} << 20;
+// Without a pidfd, how often the child's exit is checked.
+constexpr auto kExitPollPeriod = std::chrono::milliseconds(5);
+
+std::string_view Trim(std::string_view s) {
+  const auto blank = [](char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' ||
+           c == '\v';
+  };
+  while (!s.empty() && blank(s.front())) s.remove_prefix(1);
+  while (!s.empty() && blank(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+std::vector<std::string_view> SplitLines(std::string_view text) {
+  std::vector<std::string_view> lines;
+  while (!text.empty()) {
+    const std::size_t end = text.find('\n');
+    if (end == std::string_view::npos) {
+      lines.push_back(text);
+      break;
+    }
+    lines.push_back(text.substr(0, end));
+    text.remove_prefix(end + 1);
+  }
+  return lines;
+}
+
+std::vector<std::string> SplitWords(std::string_view s) {
+  std::vector<std::string> words;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
+    const std::size_t start = i;
+    while (i < s.size() && !std::isspace(static_cast<unsigned char>(s[i]))) ++i;
+    if (i > start) words.emplace_back(s.substr(start, i - start));
+  }
+  return words;
+}
+
+std::string Lower(std::string s) {
+  for (char& c : s)
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// "'text'" cut to a readable length, for messages.
+std::string Quote(std::string_view s) {
+  constexpr std::size_t kMax = 80;
+  std::string out = "'";
+  out.append(s.substr(0, kMax));
+  if (s.size() > kMax) out += "...";
+  out += "'";
+  return out;
+}
+
+// Reads "N: ACTION ARG ..." (the text after "step" on the first line).
+// Returns false if `text` does not start with a number and a colon.
+bool ParseNumberedStep(std::string_view text, long* index, PlanStep* step) {
+  text = Trim(text);
+  std::size_t digits = 0;
+  while (digits < text.size() &&
+         std::isdigit(static_cast<unsigned char>(text[digits]))) {
+    ++digits;
+  }
+  if (digits == 0 || digits > 9 || digits >= text.size() ||
+      text[digits] != ':') {
+    return false;
+  }
+  *index =
+      std::strtol(std::string(text.substr(0, digits)).c_str(), nullptr, 10);
+  std::vector<std::string> words = SplitWords(text.substr(digits + 1));
+  step->action.clear();
+  step->args.clear();
+  if (!words.empty()) {
+    step->action = Lower(std::move(words.front()));
+    for (std::size_t i = 1; i < words.size(); ++i) {
+      step->args.push_back(Lower(std::move(words[i])));
+    }
+  }
+  return true;
+}
+
+// Reads the step list that follows the "found legal plan" line at
+// lines[first - 1].
+Expected<Plan> ParsePlanSteps(const std::vector<std::string_view>& lines,
+                              std::size_t first) {
+  std::size_t i = first;
+  while (i < lines.size() && Trim(lines[i]).empty()) ++i;
+  if (i == lines.size()) {
+    return Unexpected(ErrorCode::kPlannerFailed,
+                      "truncated output: 'found legal plan' is not followed "
+                      "by a step list");
+  }
+  std::string_view line = Trim(lines[i]);
+  if (line.substr(0, 4) != "step") {
+    return Unexpected(ErrorCode::kPlannerFailed,
+                      "line " + std::to_string(i + 1) +
+                          ": expected 'step' after 'found legal plan', got " +
+                          Quote(line));
+  }
+  Plan plan;
+  std::string_view rest = Trim(line.substr(4));
+  bool ended = false;
+  if (rest.empty()) {
+    ended = true;  // "step " alone: the goal holds in the initial state.
+    ++i;
+  }
+  for (; !ended && i < lines.size(); ++i) {
+    line = Trim(lines[i]);
+    if (plan.steps.empty()) line = rest;  // the "step" line's remainder
+    if (line.empty()) {
+      ended = true;
+      ++i;
+      break;
+    }
+    long index = -1;
+    PlanStep step;
+    if (!ParseNumberedStep(line, &index, &step)) {
+      return Unexpected(ErrorCode::kPlannerFailed,
+                        "line " + std::to_string(i + 1) +
+                            ": expected plan step " +
+                            std::to_string(plan.steps.size()) +
+                            " ('N: ACTION ARG ...'), got " + Quote(line));
+    }
+    if (index != static_cast<long>(plan.steps.size())) {
+      return Unexpected(ErrorCode::kPlannerFailed,
+                        "line " + std::to_string(i + 1) + ": plan step " +
+                            std::to_string(index) + " where step " +
+                            std::to_string(plan.steps.size()) +
+                            " was expected (steps must be numbered 0, 1, 2, "
+                            "... without a gap)");
+    }
+    if (step.action.empty()) {
+      return Unexpected(ErrorCode::kPlannerFailed,
+                        "line " + std::to_string(i + 1) + ": plan step " +
+                            std::to_string(index) + " has no action name");
+    }
+    plan.steps.push_back(std::move(step));
+  }
+  if (!ended) {
+    return Unexpected(ErrorCode::kPlannerFailed,
+                      "truncated output: the plan list (" +
+                          std::to_string(plan.steps.size()) +
+                          " steps read) does not end with a blank line");
+  }
+  for (; i < lines.size(); ++i) {
+    if (Trim(lines[i]).substr(0, kStatisticsPrefix.size()) ==
+        kStatisticsPrefix) {
+      return plan;
+    }
+  }
+  return Unexpected(ErrorCode::kPlannerFailed,
+                    "truncated output: the plan (" +
+                        std::to_string(plan.steps.size()) +
+                        " steps) is not followed by the 'time spent:' "
+                        "statistics block");
+}
+
+// ---------------------------------------------------------------------------
+// Process plumbing.
+
+std::string ErrnoText(int err) {
+  return std::error_code(err, std::generic_category()).message();
+}
+
+std::string SignalName(int sig) {
+  const char* abbrev = sigabbrev_np(sig);
+  return abbrev != nullptr ? "SIG" + std::string(abbrev)
+                           : "signal " + std::to_string(sig);
+}
+
+class UniqueFd {
+ public:
+  UniqueFd() = default;
+  explicit UniqueFd(int fd) : fd_(fd) {}
+  UniqueFd(UniqueFd&& other) noexcept : fd_(std::exchange(other.fd_, -1)) {}
+  UniqueFd& operator=(UniqueFd&& other) noexcept {
+    Reset(std::exchange(other.fd_, -1));
+    return *this;
+  }
+  UniqueFd(const UniqueFd&) = delete;
+  UniqueFd& operator=(const UniqueFd&) = delete;
+  ~UniqueFd() { Reset(); }
+
+  int get() const { return fd_; }
+  bool valid() const { return fd_ >= 0; }
+  void Reset(int fd = -1) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = fd;
+  }
+
+ private:
+  int fd_ = -1;
+};
+
+// A folder made by mkdtemp, removed with everything in it on destruction.
+class PrivateDir {
+ public:
+  static Expected<PrivateDir> Create() {
+    std::error_code ec;
+    fs::path base = fs::temp_directory_path(ec);
+    if (ec) base = "/tmp";
+    std::string templ = (base / "nmr_planner.XXXXXX").string();
+    if (::mkdtemp(templ.data()) == nullptr) {
+      const int err = errno;
+      return Unexpected(ErrorCode::kIo, "cannot create a private folder " +
+                                            templ + ": " + ErrnoText(err));
+    }
+    return PrivateDir(templ);
+  }
+  PrivateDir(PrivateDir&& other) noexcept
+      : path_(std::exchange(other.path_, fs::path())) {}
+  PrivateDir& operator=(PrivateDir&&) = delete;
+  PrivateDir(const PrivateDir&) = delete;
+  PrivateDir& operator=(const PrivateDir&) = delete;
+  ~PrivateDir() {
+    if (!path_.empty()) {
+      std::error_code ec;
+      fs::remove_all(path_, ec);
+    }
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  explicit PrivateDir(fs::path path) : path_(std::move(path)) {}
+  fs::path path_;
+};
+
+// Owns a spawned child that leads its own process group: unless Reap() ran,
+// the destructor kills the group and reaps the child.
+class Child {
+ public:
+  explicit Child(pid_t pid) : pid_(pid) {}
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+  ~Child() {
+    if (!reaped_) {
+      KillGroup();
+      int status = 0;
+      Reap(&status);
+    }
+  }
+
+  pid_t pid() const { return pid_; }
+  // SIGKILL to the whole group. Safe while the child is unreaped: its pid,
+  // hence the group id, cannot be reused before.
+  void KillGroup() const {
+    if (::kill(-pid_, SIGKILL) != 0) ::kill(pid_, SIGKILL);
+  }
+  // Has the child exited? Does not reap it.
+  bool Exited() const {
+    siginfo_t info;
+    std::memset(&info, 0, sizeof info);
+    if (::waitid(P_PID, static_cast<id_t>(pid_), &info,
+                 WEXITED | WNOHANG | WNOWAIT) != 0) {
+      return errno == ECHILD;  // gone already: Reap() reports it.
+    }
+    return info.si_pid == pid_;
+  }
+  // Blocks until the child is reaped; returns errno on failure.
+  int Reap(int* status) {
+    while (::waitpid(pid_, status, 0) < 0) {
+      if (errno != EINTR) {
+        reaped_ = true;
+        return errno;
+      }
+    }
+    reaped_ = true;
+    return 0;
+  }
+
+ private:
+  pid_t pid_;
+  bool reaped_ = false;
+};
+
+// The planner's output pipes, read without blocking.
+struct Stream {
+  UniqueFd fd;
+  std::string data;
+  bool eof = false;
+};
+
+// Reads what is available on `stream` now. With `keep_tail`, only the last
+// kStderrTailBytes or more are kept; otherwise returns false once the data
+// exceeds kMaxStdoutBytes.
+bool Drain(Stream* stream, bool keep_tail) {
+  std::array<char, 65536> buffer;
+  while (stream->fd.valid()) {
+    const ssize_t n = ::read(stream->fd.get(), buffer.data(), buffer.size());
+    if (n > 0) {
+      stream->data.append(buffer.data(), static_cast<std::size_t>(n));
+      if (keep_tail && stream->data.size() > 2 * kStderrTailBytes) {
+        stream->data.erase(0, stream->data.size() - kStderrTailBytes);
+      }
+      if (!keep_tail && stream->data.size() > kMaxStdoutBytes) return false;
+      continue;
+    }
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return true;
+    stream->eof = true;  // end of file, or an error: nothing more to read
+    stream->fd.Reset();
+  }
+  return true;
+}
+
+// The last kStderrTailBytes of stderr, from a line start where possible.
+std::string StderrTail(const std::string& err) {
+  std::string_view tail = Trim(err);
+  if (tail.empty()) return "stderr empty";
+  std::string prefix;
+  if (tail.size() > kStderrTailBytes) {
+    tail = tail.substr(tail.size() - kStderrTailBytes);
+    const std::size_t nl = tail.find('\n');
+    if (nl != std::string_view::npos && nl + 1 < tail.size()) {
+      tail.remove_prefix(nl + 1);
+    }
+    prefix = "...";
+  }
+  return "stderr: " + prefix + std::string(tail);
+}
+
+std::string ReplaceAll(std::string s, std::string_view from,
+                       const std::string& to) {
+  std::size_t pos = 0;
+  while ((pos = s.find(from, pos)) != std::string::npos) {
+    s.replace(pos, from.size(), to);
+    pos += to.size();
+  }
+  return s;
+}
+
+long long MillisecondsSince(Clock::time_point start) {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() -
+                                                               start)
+      .count();
+}
+
+// posix_spawn attributes and file actions, destroyed on every path.
+struct SpawnSetup {
+  posix_spawnattr_t attr;
+  posix_spawn_file_actions_t actions;
+  bool attr_ok = false;
+  bool actions_ok = false;
+  ~SpawnSetup() {
+    if (attr_ok) posix_spawnattr_destroy(&attr);
+    if (actions_ok) posix_spawn_file_actions_destroy(&actions);
+  }
+};
+
+}  // namespace
+
+Expected<Plan> ParseFfOutput(std::string_view output) {
+  const std::vector<std::string_view> lines = SplitLines(output);
+  std::optional<std::size_t> plan_line;
+  std::optional<std::size_t> true_line;
+  std::optional<std::size_t> unsolvable_line;
+  int answers = 0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string_view line = Trim(lines[i]);
+    if (line == kPlanLine) {
+      if (!plan_line) ++answers;
+      plan_line = plan_line.value_or(i);
+    } else if (line == kTrueLine) {
+      if (!true_line) ++answers;
+      true_line = true_line.value_or(i);
+    } else if (line == kFalseLine || line == kEmptyLine) {
+      if (!unsolvable_line) ++answers;
+      unsolvable_line = unsolvable_line.value_or(i);
+    }
+  }
+  if (answers > 1) {
+    return Unexpected(ErrorCode::kPlannerFailed,
+                      "the output holds contradicting answers (a plan, the "
+                      "empty plan, or unsolvable)");
+  }
+  if (unsolvable_line) {
+    return Unexpected(ErrorCode::kUnsolvable,
+                      "planner: " + std::string(Trim(lines[*unsolvable_line])));
+  }
+  if (true_line) return Plan{};
+  if (plan_line) return ParsePlanSteps(lines, *plan_line + 1);
+
+  std::string message;
+  const std::string_view trimmed = Trim(output);
+  if (trimmed.empty()) {
+    message = "empty output";
+  } else {
+    const std::size_t last_nl = trimmed.rfind('\n');
+    const std::string_view last = last_nl == std::string_view::npos
+                                      ? trimmed
+                                      : trimmed.substr(last_nl + 1);
+    message = "no planner answer in " + std::to_string(output.size()) +
+              " bytes of output (last line " + Quote(Trim(last)) + ")";
+  }
+  return Unexpected(ErrorCode::kPlannerFailed,
+                    message + "; expected '" + std::string(kPlanLine) + "', '" +
+                        std::string(kTrueLine) + "', '" +
+                        std::string(kFalseLine) + "' or '" +
+                        std::string(kEmptyLine) + "'");
+}
+
+Expected<Plan> RunPlanner(const std::vector<std::string>& command,
+                          const std::string& domain_file,
+                          const std::string& problem_pddl,
+                          std::chrono::milliseconds timeout) {
+  if (command.empty() || command.front().empty()) {
+    return Unexpected(ErrorCode::kInvalidArgument, "planner command is empty");
+  }
+  if (timeout.count() <= 0) {
+    return Unexpected(ErrorCode::kInvalidArgument,
+                      "planner timeout must be positive, got " +
+                          std::to_string(timeout.count()) + " ms");
+  }
+  std::error_code ec;
+  const fs::path domain = fs::absolute(domain_file, ec);
+  if (ec || !fs::is_regular_file(domain, ec)) {
+    return Unexpected(ErrorCode::kIo, "domain file '" + domain_file +
+                                          "' does not exist or is not a file");
+  }
+
+  Expected<PrivateDir> dir = PrivateDir::Create();
+  if (!dir) return Unexpected(dir.error());
+  const fs::path problem = dir->path() / "problem.pddl";
+  {
+    std::ofstream out(problem, std::ios::binary);
+    out << problem_pddl;
+    out.close();
+    if (!out) {
+      return Unexpected(ErrorCode::kIo, "cannot write " + problem.string());
+    }
+  }
+
+  std::vector<std::string> argv_strings;
+  argv_strings.reserve(command.size());
+  for (const std::string& arg : command) {
+    argv_strings.push_back(
+        ReplaceAll(ReplaceAll(arg, "{domain}", domain.string()), "{problem}",
+                   problem.string()));
+  }
+  // The child starts in the private folder: a relative path to the program
+  // must not be read from there.
+  std::string program = argv_strings.front();
+  const bool search_path = program.find('/') == std::string::npos;
+  if (!search_path) program = fs::absolute(program, ec).string();
+  std::vector<char*> argv;
+  for (std::string& arg : argv_strings) argv.push_back(arg.data());
+  argv.push_back(nullptr);
+
+  int out_pipe[2];
+  int err_pipe[2];
+  if (::pipe2(out_pipe, O_CLOEXEC) != 0) {
+    return Unexpected(ErrorCode::kIo, "pipe: " + ErrnoText(errno));
+  }
+  Stream out{UniqueFd(out_pipe[0]), {}, false};
+  UniqueFd out_write(out_pipe[1]);
+  if (::pipe2(err_pipe, O_CLOEXEC) != 0) {
+    return Unexpected(ErrorCode::kIo, "pipe: " + ErrnoText(errno));
+  }
+  Stream err{UniqueFd(err_pipe[0]), {}, false};
+  UniqueFd err_write(err_pipe[1]);
+
+  SpawnSetup setup;
+  sigset_t all_signals;
+  sigset_t no_signals;
+  sigfillset(&all_signals);
+  sigemptyset(&no_signals);
+  int rc = posix_spawnattr_init(&setup.attr);
+  setup.attr_ok = rc == 0;
+  if (rc == 0) rc = posix_spawn_file_actions_init(&setup.actions);
+  setup.actions_ok = setup.attr_ok && rc == 0;
+  if (rc == 0) {
+    rc = posix_spawnattr_setflags(&setup.attr, POSIX_SPAWN_SETPGROUP |
+                                                   POSIX_SPAWN_SETSIGMASK |
+                                                   POSIX_SPAWN_SETSIGDEF);
+  }
+  if (rc == 0) rc = posix_spawnattr_setpgroup(&setup.attr, 0);
+  if (rc == 0) rc = posix_spawnattr_setsigmask(&setup.attr, &no_signals);
+  if (rc == 0) rc = posix_spawnattr_setsigdefault(&setup.attr, &all_signals);
+  if (rc == 0) {
+    rc = posix_spawn_file_actions_addopen(&setup.actions, STDIN_FILENO,
+                                          "/dev/null", O_RDONLY, 0);
+  }
+  if (rc == 0) {
+    rc = posix_spawn_file_actions_adddup2(&setup.actions, out_write.get(),
+                                          STDOUT_FILENO);
+  }
+  if (rc == 0) {
+    rc = posix_spawn_file_actions_adddup2(&setup.actions, err_write.get(),
+                                          STDERR_FILENO);
+  }
+  if (rc == 0) {
+    rc = posix_spawn_file_actions_addclosefrom_np(&setup.actions,
+                                                  STDERR_FILENO + 1);
+  }
+  if (rc == 0) {
+    rc = posix_spawn_file_actions_addchdir_np(&setup.actions,
+                                              dir->path().c_str());
+  }
+  if (rc != 0) {
+    return Unexpected(ErrorCode::kInternal,
+                      "posix_spawn setup: " + ErrnoText(rc));
+  }
+
+  const Clock::time_point start = Clock::now();
+  const Clock::time_point deadline = start + timeout;
+  pid_t pid = -1;
+  rc = search_path ? posix_spawnp(&pid, program.c_str(), &setup.actions,
+                                  &setup.attr, argv.data(), environ)
+                   : posix_spawn(&pid, program.c_str(), &setup.actions,
+                                 &setup.attr, argv.data(), environ);
+  if (rc != 0) {
+    const std::string where = search_path ? " (looked up on PATH)" : "";
+    return Unexpected(
+        ErrorCode::kPlannerFailed,
+        "cannot run planner '" + program + "'" + where + ": " + ErrnoText(rc));
+  }
+  Child child(pid);
+  out_write.Reset();
+  err_write.Reset();
+  for (Stream* s : {&out, &err}) {
+    ::fcntl(s->fd.get(), F_SETFL, ::fcntl(s->fd.get(), F_GETFL) | O_NONBLOCK);
+  }
+  // Readable when the child exits (Linux 5.3); otherwise checked
+  // periodically.
+  UniqueFd pidfd(static_cast<int>(::pidfd_open(pid, 0)));
+
+  bool exited = false;
+  while (!(exited && out.eof && err.eof)) {
+    const Clock::time_point now = Clock::now();
+    if (now >= deadline) {
+      if (exited) break;  // leftovers escaped the group still hold a pipe
+      child.KillGroup();
+      const long long after = MillisecondsSince(start);
+      int status = 0;
+      child.Reap(&status);
+      Drain(&err, true);
+      return Unexpected(ErrorCode::kTimeout,
+                        "planner '" + program + "' killed after " +
+                            std::to_string(after) + " ms (timeout " +
+                            std::to_string(timeout.count()) + " ms); " +
+                            StderrTail(err.data));
+    }
+    auto wait = deadline - now;
+    if (!exited && !pidfd.valid() && wait > kExitPollPeriod) {
+      wait = kExitPollPeriod;
+    }
+    const auto ns =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(wait).count();
+    const timespec ts{static_cast<time_t>(ns / 1000000000),
+                      static_cast<long>(ns % 1000000000)};
+    std::array<pollfd, 3> fds{};
+    nfds_t n = 0;
+    for (Stream* s : {&out, &err}) {
+      if (!s->eof) fds[n++] = pollfd{s->fd.get(), POLLIN, 0};
+    }
+    if (!exited && pidfd.valid()) fds[n++] = pollfd{pidfd.get(), POLLIN, 0};
+    if (::ppoll(fds.data(), n, &ts, nullptr) < 0 && errno != EINTR) {
+      return Unexpected(ErrorCode::kInternal, "ppoll: " + ErrnoText(errno));
+    }
+    bool within_limit = Drain(&out, false);
+    Drain(&err, true);
+    if (within_limit && !exited && child.Exited()) {
+      exited = true;
+      // All the child wrote is in the pipes; what else of its group is left
+      // goes now, so that the pipes reach end of file.
+      within_limit = Drain(&out, false);
+      Drain(&err, true);
+      child.KillGroup();
+    }
+    if (!within_limit) {
+      return Unexpected(ErrorCode::kPlannerFailed,
+                        "planner '" + program + "' printed more than " +
+                            std::to_string(kMaxStdoutBytes >> 20) +
+                            " MiB on stdout");
+    }
+  }
+
+  int status = 0;
+  const int reap_error = child.Reap(&status);
+  if (reap_error != 0) {
+    return Unexpected(ErrorCode::kInternal,
+                      "cannot reap planner '" + program +
+                          "': " + ErrnoText(reap_error) +
+                          " (SIGCHLD ignored, or reaped elsewhere?)");
+  }
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    return Unexpected(ErrorCode::kPlannerFailed,
+                      "planner '" + program + "' killed by signal " +
+                          std::to_string(sig) + " (" + SignalName(sig) + ")" +
+                          (WCOREDUMP(status) ? ", core dumped" : "") + "; " +
+                          StderrTail(err.data));
+  }
+  const int exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  Expected<Plan> plan = ParseFfOutput(out.data);
+  if (plan) return plan;
+  const std::string context = "planner '" + program + "' exit status " +
+                              std::to_string(exit_status) + ": ";
+  return Unexpected(plan.error().code, context + plan.error().message + "; " +
+                                           StderrTail(err.data));
+}
+
+}  // namespace nmr_deliberation::planning
