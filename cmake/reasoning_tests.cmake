@@ -1,4 +1,29 @@
-# Tests and benchmark of the reasoning engine.
+# Tests and benchmark of the reasoning engine, and nmr_eval, the theory
+# evaluator for rule designers.
+
+# nmr_eval's command line, observation file and report formats: no Prolog.
+add_library(nmr_eval_support STATIC
+  src/reasoning/eval_options.cpp
+  src/reasoning/eval_report.cpp)
+target_include_directories(nmr_eval_support PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/reasoning)
+target_link_libraries(nmr_eval_support PUBLIC nmr_common)
+nmr_target_defaults(nmr_eval_support)
+
+if(TARGET nmr_reasoning)
+  add_executable(nmr_eval
+    src/reasoning/nmr_eval_main.cpp
+    src/reasoning/eval_run.cpp)
+  target_link_libraries(nmr_eval PRIVATE nmr_eval_support nmr_reasoning)
+  # The source tree's rules/nmr, used when the executable is not installed.
+  target_compile_definitions(nmr_eval PRIVATE
+    NMR_DEFAULT_NMR_DIR="${CMAKE_CURRENT_SOURCE_DIR}/rules/nmr")
+  nmr_target_defaults(nmr_eval)
+  set_target_properties(nmr_eval PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  install(TARGETS nmr_eval
+    RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
 
 if(CATKIN_ENABLE_TESTING)
   # The brute-force reference of the extension semantics, checked on its own.
@@ -6,4 +31,11 @@ if(CATKIN_ENABLE_TESTING)
     SOURCES test/unit/reasoning/brute_force_test.cpp
             test/unit/reasoning/brute_force.cpp
     LIBRARIES nmr_common)
+endif()
+
+if(CATKIN_ENABLE_TESTING)
+  nmr_add_gtest(reasoning_eval_support_test SANITIZE
+    SOURCES test/unit/reasoning/eval_options_test.cpp
+            test/unit/reasoning/eval_report_test.cpp
+    LIBRARIES nmr_eval_support)
 endif()

@@ -1,0 +1,211 @@
+#include "eval_options.h"
+
+#include <cctype>
+#include <exception>
+#include <fstream>
+#include <sstream>
+
+namespace nmr_deliberation::reasoning {
+namespace {
+
+Unexpected UsageError(const std::string& message) {
+  return Unexpected(ErrorCode::kInvalidArgument, message);
+}
+
+std::string Trim(std::string_view text) {
+  std::size_t begin = 0;
+  std::size_t end = text.size();
+  while (begin < end && std::isspace(static_cast<unsigned char>(text[begin])))
+    ++begin;
+  while (end > begin && std::isspace(static_cast<unsigned char>(text[end - 1])))
+    --end;
+  return std::string(text.substr(begin, end - begin));
+}
+
+// Removes a `%` comment, leaving `%` inside quoted atoms and strings alone.
+// Fails (returns nullopt) when a quote is not closed on the line.
+std::optional<std::string> StripComment(std::string_view line) {
+  char quote = 0;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quote != 0) {
+      if (c == '\\') {
+        ++i;
+      } else if (c == quote) {
+        quote = 0;
+      }
+    } else if (c == '\'' || c == '"') {
+      quote = c;
+    } else if (c == '%') {
+      return std::string(line.substr(0, i));
+    }
+  }
+  if (quote != 0) return std::nullopt;
+  return std::string(line);
+}
+
+// Checks the brackets of a literal outside quotes; returns an explanation
+// when they do not balance.
+std::optional<std::string> BracketProblem(std::string_view literal) {
+  std::string open;
+  char quote = 0;
+  for (std::size_t i = 0; i < literal.size(); ++i) {
+    const char c = literal[i];
+    if (quote != 0) {
+      if (c == '\\') {
+        ++i;
+      } else if (c == quote) {
+        quote = 0;
+      }
+      continue;
+    }
+    if (c == '\'' || c == '"') {
+      quote = c;
+    } else if (c == '(' || c == '[') {
+      open.push_back(c);
+    } else if (c == ')' || c == ']') {
+      const char expected = c == ')' ? '(' : '[';
+      if (open.empty() || open.back() != expected) {
+        return std::string("unexpected '") + c + "'";
+      }
+      open.pop_back();
+    }
+  }
+  if (!open.empty()) return std::string("unclosed '") + open.back() + "'";
+  return std::nullopt;
+}
+
+}  // namespace
+
+Expected<EvalOptions> ParseEvalArguments(const std::vector<std::string>& args) {
+  EvalOptions options;
+  bool only_files = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    auto value = [&](const char* option) -> Expected<std::string> {
+      if (i + 1 >= args.size()) {
+        return UsageError(std::string(option) + " needs a value");
+      }
+      return args[++i];
+    };
+    if (only_files || arg.empty() || arg[0] != '-' || arg == "-") {
+      options.rule_files.push_back(arg);
+    } else if (arg == "--") {
+      only_files = true;
+    } else if (arg == "--all") {
+      options.all = true;
+    } else if (arg == "--json") {
+      options.json = true;
+    } else if (arg == "--help" || arg == "-h") {
+      options.help = true;
+    } else if (arg == "--why") {
+      Expected<std::string> v = value("--why");
+      if (!v) return Unexpected(v.error());
+      options.why = *v;
+    } else if (arg == "--obs") {
+      Expected<std::string> v = value("--obs");
+      if (!v) return Unexpected(v.error());
+      if (options.observation_file) {
+        return UsageError("--obs given twice");
+      }
+      options.observation_file = *v;
+    } else if (arg == "--nmr-dir") {
+      Expected<std::string> v = value("--nmr-dir");
+      if (!v) return Unexpected(v.error());
+      options.nmr_dir = *v;
+    } else if (arg == "--max") {
+      Expected<std::string> v = value("--max");
+      if (!v) return Unexpected(v.error());
+      std::size_t used = 0;
+      long long n = 0;
+      try {
+        n = std::stoll(*v, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != v->size() || n < 1) {
+        return UsageError("--max needs a positive integer, not '" + *v + "'");
+      }
+      options.max_extensions = static_cast<std::size_t>(n);
+    } else {
+      return UsageError("unknown option '" + arg + "'");
+    }
+  }
+  if (!options.help && options.rule_files.empty()) {
+    return UsageError("no rule file given");
+  }
+  return options;
+}
+
+std::string EvalUsage(std::string_view program) {
+  std::ostringstream out;
+  out << "usage: " << program
+      << " [--all] [--json] [--why LITERAL] [--obs FILE] [--max N]\n"
+         "       [--nmr-dir DIR] RULEFILE...\n"
+         "Evaluates the rule files as one default theory against the\n"
+         "observations of FILE (one literal per line, '%' comments) and\n"
+         "prints the priority extension (--all: every extension, at most N,\n"
+         "default 64), its applied and blocked defaults and the cost.\n"
+         "  --why LITERAL  print the derivation of LITERAL\n"
+         "  --json         print one JSON object instead of text\n"
+         "  --nmr-dir DIR  the engine's Prolog modules (rules/nmr)\n"
+         "Exit codes: 0 ok, 1 usage, 2 load or parse error, 3 inconsistent\n"
+         "observations, 4 engine error or --why literal not derived.\n";
+  return out.str();
+}
+
+Expected<std::vector<ObservationLine>> ParseObservations(
+    std::string_view text, const std::string& file_name) {
+  std::vector<ObservationLine> lines;
+  int number = 0;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    ++number;
+    const std::string_view raw = text.substr(start, end - start);
+    start = end + 1;
+    auto error = [&](const std::string& why) {
+      return Unexpected(ErrorCode::kSyntax,
+                        file_name + ":" + std::to_string(number) + ": " + why);
+    };
+    const std::optional<std::string> content = StripComment(raw);
+    if (!content) return error("unclosed quote");
+    std::string literal = Trim(*content);
+    if (literal.empty()) {
+      if (end == text.size()) break;
+      continue;
+    }
+    if (literal.back() == '.')
+      literal = Trim(literal.substr(0, literal.size() - 1));
+    if (literal.empty()) return error("a '.' without a literal");
+    if (const auto problem = BracketProblem(literal)) {
+      return error(*problem + " in '" + literal + "'");
+    }
+    const std::size_t body = literal[0] == '~' ? 1 : 0;
+    const std::string atom = Trim(literal.substr(body));
+    if (atom.empty() || !(std::islower(static_cast<unsigned char>(atom[0])) ||
+                          atom[0] == '\'')) {
+      return error("'" + literal +
+                   "' is not a literal (p(a) or ~p(a), starting with a "
+                   "lower-case name)");
+    }
+    lines.push_back({literal, number});
+    if (end == text.size()) break;
+  }
+  return lines;
+}
+
+Expected<std::vector<ObservationLine>> ReadObservationFile(
+    const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    return Unexpected(ErrorCode::kIo,
+                      path + ": cannot read the observation file");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseObservations(text.str(), path);
+}
+
+}  // namespace nmr_deliberation::reasoning

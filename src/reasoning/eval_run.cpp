@@ -1,0 +1,152 @@
+#include "eval_run.h"
+
+#include <filesystem>
+#include <memory>
+#include <system_error>
+#include <vector>
+
+#include "eval_report.h"
+#include "nmr_deliberation/reasoning/engine.h"
+
+namespace nmr_deliberation::reasoning {
+namespace {
+
+int Code(EvalExit exit) { return static_cast<int>(exit); }
+
+// Finds the observation the engine refuses, to name its line: the
+// observations are set one at a time until one fails.
+std::string LocateObservationError(Engine& engine,
+                                   const std::vector<ObservationLine>& lines,
+                                   const std::string& file,
+                                   const Error& error) {
+  for (const ObservationLine& line : lines) {
+    Expected<void> one = engine.SetObservations({line.literal});
+    if (!one) {
+      return file + ":" + std::to_string(line.line) + ": " +
+             one.error().message;
+    }
+  }
+  return file + ": " + error.message;
+}
+
+}  // namespace
+
+std::string ResolveNmrDir(const EvalOptions& options,
+                          const std::string& executable,
+                          const std::string& build_default) {
+  if (options.nmr_dir) return *options.nmr_dir;
+  std::error_code ec;
+  // Installed: <prefix>/lib/nmr_deliberation/nmr_eval and
+  // <prefix>/share/nmr_deliberation/rules/nmr.
+  const std::filesystem::path exe =
+      std::filesystem::weakly_canonical(executable, ec);
+  if (!ec) {
+    const std::filesystem::path installed =
+        exe.parent_path().parent_path().parent_path() / "share" /
+        "nmr_deliberation" / "rules" / "nmr";
+    if (std::filesystem::is_directory(installed, ec)) {
+      return installed.string();
+    }
+  }
+  return build_default;
+}
+
+int RunEval(const EvalOptions& options, const std::string& nmr_dir,
+            std::ostream& out, std::ostream& err) {
+  EvalReport report;
+  report.all = options.all;
+  report.observation_file = options.observation_file;
+  std::vector<ObservationLine> lines;
+  if (options.observation_file) {
+    Expected<std::vector<ObservationLine>> read =
+        ReadObservationFile(*options.observation_file);
+    if (!read) {
+      err << "nmr_eval: " << read.error().message << "\n";
+      return Code(EvalExit::kLoadError);
+    }
+    lines = std::move(read).value();
+  }
+  for (const ObservationLine& line : lines) {
+    report.observations.push_back(line.literal);
+  }
+
+  EngineOptions engine_options;
+  engine_options.nmr_dir = nmr_dir;
+  Expected<std::unique_ptr<Engine>> created = Engine::Create(engine_options);
+  if (!created) {
+    err << "nmr_eval: cannot start the engine (" << nmr_dir
+        << "): " << ToString(created.error()) << "\n";
+    return Code(EvalExit::kEngineError);
+  }
+  Engine& engine = **created;
+
+  Expected<TheoryInfo> theory = engine.LoadTheory(options.rule_files);
+  if (!theory) {
+    err << "nmr_eval: " << theory.error().message << "\n";
+    return Code(theory.error().code == ErrorCode::kResource
+                    ? EvalExit::kEngineError
+                    : EvalExit::kLoadError);
+  }
+  report.theory = *theory;
+
+  Expected<void> observed = engine.SetObservations(report.observations);
+  if (!observed) {
+    err << "nmr_eval: "
+        << LocateObservationError(engine, lines,
+                                  options.observation_file.value_or("-"),
+                                  observed.error())
+        << "\n";
+    return Code(EvalExit::kLoadError);
+  }
+
+  if (options.all) {
+    Expected<AllExtensionsResult> all =
+        engine.ComputeAllExtensions(options.max_extensions);
+    if (!all) {
+      err << "nmr_eval: " << ToString(all.error()) << "\n";
+      return Code(EvalExit::kEngineError);
+    }
+    report.inconsistency = all->inconsistency;
+    report.extensions = all->extensions;
+    report.multiple = all->multiple;
+    report.truncated = all->truncated;
+    report.cost = all->cost;
+  } else {
+    Expected<ExtensionResult> one = engine.ComputeExtension();
+    if (!one) {
+      err << "nmr_eval: " << ToString(one.error()) << "\n";
+      return Code(EvalExit::kEngineError);
+    }
+    report.inconsistency = one->inconsistency;
+    report.cost = one->cost;
+    if (!one->inconsistency) {
+      report.extensions.push_back(one->extension);
+      // Whether another extension exists, for the rule designer's note;
+      // its cost is not part of the figures printed.
+      Expected<AllExtensionsResult> two = engine.ComputeAllExtensions(2);
+      if (!two) {
+        err << "nmr_eval: " << ToString(two.error()) << "\n";
+        return Code(EvalExit::kEngineError);
+      }
+      report.multiple = two->multiple;
+    }
+  }
+
+  int exit =
+      Code(report.inconsistency ? EvalExit::kInconsistent : EvalExit::kOk);
+  if (options.why && !report.inconsistency) {
+    report.why_literal = *options.why;
+    Expected<Derivation> why = engine.Explain(*options.why);
+    if (why) {
+      report.why = *why;
+    } else {
+      err << "nmr_eval: --why " << *options.why << ": " << why.error().message
+          << "\n";
+      exit = Code(EvalExit::kEngineError);
+    }
+  }
+  out << (options.json ? FormatJson(report) : FormatText(report));
+  return exit;
+}
+
+}  // namespace nmr_deliberation::reasoning

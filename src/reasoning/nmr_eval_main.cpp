@@ -1,0 +1,28 @@
+// nmr_eval: evaluates rule files against observations and prints the
+// extension for a rule designer (README.md, "nmr_eval, the theory
+// evaluator").
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "eval_options.h"
+#include "eval_run.h"
+
+int main(int argc, char** argv) {
+  using nmr_deliberation::reasoning::EvalExit;
+  namespace reasoning = nmr_deliberation::reasoning;
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  const auto options = reasoning::ParseEvalArguments(args);
+  if (!options) {
+    std::cerr << "nmr_eval: " << options.error().message << "\n"
+              << reasoning::EvalUsage("nmr_eval");
+    return static_cast<int>(EvalExit::kUsage);
+  }
+  if (options->help) {
+    std::cout << reasoning::EvalUsage("nmr_eval");
+    return static_cast<int>(EvalExit::kOk);
+  }
+  const std::string nmr_dir =
+      reasoning::ResolveNmrDir(*options, "/proc/self/exe", NMR_DEFAULT_NMR_DIR);
+  return reasoning::RunEval(*options, nmr_dir, std::cout, std::cerr);
+}
