@@ -7,3 +7,9 @@ nmr_target_defaults(nmr_planner_client)
 install(TARGETS nmr_planner_client
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  nmr_add_gtest(planner_client_test SANITIZE
+    SOURCES test/unit/planning/planner_client_test.cpp
+    LIBRARIES nmr_planner_client GTest::gmock)
+endif()

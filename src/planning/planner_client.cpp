@@ -4,7 +4,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
-#include <sys/pidfd.h>
+#include <sys/syscall.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -566,7 +566,8 @@ Expected<Plan> RunPlanner(const std::vector<std::string>& command,
   }
   // Readable when the child exits (Linux 5.3); otherwise checked
   // periodically.
-  UniqueFd pidfd(static_cast<int>(::pidfd_open(pid, 0)));
+  // (glibc 2.36's <sys/pidfd.h> cannot be included from C++, hence syscall.)
+  UniqueFd pidfd(static_cast<int>(::syscall(SYS_pidfd_open, pid, 0)));
 
   bool exited = false;
   while (!(exited && out.eof && err.eof)) {

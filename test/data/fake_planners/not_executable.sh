@@ -1,0 +1,3 @@
+#!/bin/sh
+# Not executable (mode 644): running it must fail.
+echo never
