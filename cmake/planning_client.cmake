@@ -7,6 +7,17 @@ nmr_target_defaults(nmr_planner_client)
 install(TARGETS nmr_planner_client
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+# The planning layer's library (cmake/planning.cmake) carries the client, so
+# that linking nmr_planning is enough to run a planner.
+if(TARGET nmr_planning)
+  target_link_libraries(nmr_planning PUBLIC nmr_planner_client)
+endif()
+
+# What spawning a planner costs the caller (a benchmark, not a test):
+# planner_spawn_bench [--runs N] [--ballast-mb M].
+add_executable(planner_spawn_bench scripts/bench/spawn_overhead.cpp)
+target_link_libraries(planner_spawn_bench PRIVATE nmr_planner_client)
+nmr_target_defaults(planner_spawn_bench)
 
 if(CATKIN_ENABLE_TESTING)
   nmr_add_gtest(planner_client_test SANITIZE

@@ -1,0 +1,138 @@
+// Measures what running a planner costs the caller apart from planning:
+// RunPlanner() around /bin/cat (which prints a canned FF answer) and around
+// /bin/true (no answer: an error, but the same work for the client), a bare
+// posix_spawn + waitpid of /bin/true, and fork + exec of /bin/true for
+// comparison, while the caller holds `--ballast-mb` MiB of touched memory
+// (as the decision node does with SWI-Prolog's stacks).
+//   planner_spawn_bench [--runs N] [--ballast-mb M]
+// Prints the median, 90th percentile and maximum of each, in microseconds.
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "nmr_deliberation/planning/planner_client.h"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr const char* kAnswer =
+    "\nff: found legal plan as follows\n\n"
+    "step    0: MOVE_TO HOME T1_START\n"
+    "        1: SURVEY_TRANSECT T1_START T1_END\n"
+    "        2: GO_BOAT T1_END\n     \n\n"
+    "time spent:    0.00 seconds searching, evaluating 4 states, to a max "
+    "depth of 1\n               0.00 seconds total time\n";
+
+void Report(const char* name, std::vector<double> us) {
+  std::sort(us.begin(), us.end());
+  const auto at = [&](double q) {
+    return us[std::min(us.size() - 1, static_cast<std::size_t>(q * us.size()))];
+  };
+  std::printf("%-34s median %8.0f us   p90 %8.0f us   max %8.0f us\n", name,
+              at(0.5), at(0.9), us.back());
+}
+
+std::vector<double> Time(int runs, const std::function<bool()>& once) {
+  std::vector<double> us;
+  for (int i = 0; i < runs; ++i) {
+    const Clock::time_point start = Clock::now();
+    if (!once()) {
+      std::fprintf(stderr, "planner_spawn_bench: run %d failed\n", i);
+      std::exit(1);
+    }
+    us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start)
+                     .count());
+  }
+  return us;
+}
+
+bool WaitOk(pid_t pid) {
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return false;
+  }
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = 200;
+  long ballast_mb = 0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--runs" && i + 1 < argc) {
+      runs = std::atoi(argv[++i]);
+    } else if (arg == "--ballast-mb" && i + 1 < argc) {
+      ballast_mb = std::atol(argv[++i]);
+    } else {
+      std::fprintf(stderr,
+                   "usage: planner_spawn_bench [--runs N] [--ballast-mb M]\n");
+      return 1;
+    }
+  }
+  if (runs <= 0 || ballast_mb < 0) {
+    std::fprintf(stderr, "planner_spawn_bench: bad --runs or --ballast-mb\n");
+    return 1;
+  }
+  std::vector<char> ballast(static_cast<std::size_t>(ballast_mb) << 20);
+  for (std::size_t i = 0; i < ballast.size(); i += 4096) ballast[i] = 1;
+
+  const fs::path domain =
+      fs::temp_directory_path() /
+      ("planner_spawn_bench." + std::to_string(getpid()) + ".pddl");
+  std::ofstream(domain) << "(define (domain bench))\n";
+
+  std::printf("%d runs each, caller holding %ld MiB of touched memory\n", runs,
+              ballast_mb);
+  using nmr_deliberation::planning::RunPlanner;
+  Report("RunPlanner(/bin/cat), whole call", Time(runs, [&] {
+           const auto plan =
+               RunPlanner({"/bin/cat", "{problem}"}, domain.string(), kAnswer,
+                          std::chrono::milliseconds(10000));
+           return plan.ok() && plan->steps.size() == 3;
+         }));
+  // The same program as the bare spawns below: the difference is the
+  // client's own cost (folder, problem file, pipes, polling, cleanup).
+  Report("RunPlanner(/bin/true), no answer", Time(runs, [&] {
+           const auto plan = RunPlanner({"/bin/true"}, domain.string(), kAnswer,
+                                        std::chrono::milliseconds(10000));
+           return !plan.ok() && plan.error().code ==
+                                    nmr_deliberation::ErrorCode::kPlannerFailed;
+         }));
+  char true_path[] = "/bin/true";
+  char* true_argv[] = {true_path, nullptr};
+  Report("posix_spawn + waitpid(/bin/true)", Time(runs, [&] {
+           pid_t pid = -1;
+           if (posix_spawn(&pid, true_path, nullptr, nullptr, true_argv,
+                           environ) != 0) {
+             return false;
+           }
+           return WaitOk(pid);
+         }));
+  Report("fork + exec + waitpid(/bin/true)", Time(runs, [&] {
+           const pid_t pid = fork();
+           if (pid == 0) {
+             execv(true_path, true_argv);
+             _exit(127);
+           }
+           return pid > 0 && WaitOk(pid);
+         }));
+  fs::remove(domain);
+  return 0;
+}
