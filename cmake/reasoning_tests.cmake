@@ -19,8 +19,8 @@ if(TARGET nmr_reasoning)
   target_compile_definitions(nmr_eval PRIVATE
     NMR_DEFAULT_NMR_DIR="${CMAKE_CURRENT_SOURCE_DIR}/rules/nmr")
   nmr_target_defaults(nmr_eval)
-  set_target_properties(nmr_eval PROPERTIES
-    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  set_target_properties(nmr_eval PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+    ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
   install(TARGETS nmr_eval
     RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
@@ -31,11 +31,36 @@ if(CATKIN_ENABLE_TESTING)
     SOURCES test/unit/reasoning/brute_force_test.cpp
             test/unit/reasoning/brute_force.cpp
     LIBRARIES nmr_common)
-endif()
-
-if(CATKIN_ENABLE_TESTING)
   nmr_add_gtest(reasoning_eval_support_test SANITIZE
     SOURCES test/unit/reasoning/eval_options_test.cpp
             test/unit/reasoning/eval_report_test.cpp
     LIBRARIES nmr_eval_support)
+endif()
+
+# Tests that embed SWI-Prolog: one Engine per binary, never sanitized.
+if(CATKIN_ENABLE_TESTING AND TARGET nmr_reasoning)
+  nmr_add_gtest(reasoning_paper_examples_test
+    SOURCES test/unit/reasoning/paper_examples_test.cpp
+    LIBRARIES nmr_reasoning)
+  nmr_add_gtest(reasoning_semantics_test
+    SOURCES test/unit/reasoning/semantics_test.cpp
+    LIBRARIES nmr_reasoning)
+  nmr_add_gtest(reasoning_bad_input_test
+    SOURCES test/unit/reasoning/bad_input_test.cpp
+    LIBRARIES nmr_reasoning)
+  nmr_add_gtest(reasoning_shipped_rules_test
+    SOURCES test/unit/reasoning/shipped_rules_test.cpp
+    LIBRARIES nmr_reasoning)
+  nmr_add_gtest(reasoning_reference_check_test
+    SOURCES test/unit/reasoning/reference_check_test.cpp
+            test/unit/reasoning/brute_force.cpp
+    LIBRARIES nmr_reasoning)
+  # A runaway evaluation must end in a resource error, not hang CI.
+  set_tests_properties(
+    _ctest_${PROJECT_NAME}_gtest_reasoning_bad_input_test
+    PROPERTIES TIMEOUT 300)
+  add_test(NAME reasoning_nmr_eval_cli
+    COMMAND ${PYTHON_EXECUTABLE}
+            ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/reasoning/nmr_eval_cli_test.py
+            $<TARGET_FILE:nmr_eval> ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
