@@ -1,0 +1,81 @@
+// The record of one decision cycle (DESIGN.md, "Decision record"); it
+// mirrors msg/Decision.msg field by field.
+#ifndef NMR_DELIBERATION_DECISION_DECISION_H_
+#define NMR_DELIBERATION_DECISION_DECISION_H_
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "nmr_deliberation/reasoning/engine.h"
+
+namespace nmr_deliberation::decision {
+
+// The values of Decision.msg's OUTCOME_ constants.
+namespace outcome {
+inline constexpr const char* kSafety = "safety";
+inline constexpr const char* kPlan = "plan";
+inline constexpr const char* kOverride = "override";
+inline constexpr const char* kFallback = "fallback";
+inline constexpr const char* kContinue = "continue";
+inline constexpr const char* kMissionComplete = "mission_complete";
+}  // namespace outcome
+
+// Why a cycle could not decide (README.md: decision_failure(Cause)).
+enum class FailureCause {
+  kPlannerFailed,
+  kPlannerTimeout,
+  kUnsolvable,
+  kInconsistentObservations,
+  kNoVerifiedAction,
+  kSkillLayerSilent,
+};
+// "planner_failed", "planner_timeout", ...: the atom Cause.
+const char* FailureCauseName(FailureCause cause);
+
+struct Decision {
+  std::uint64_t cycle = 0;
+  double stamp = 0.0;  // seconds, the node's clock
+  std::vector<std::string> observations;
+  bool inconsistent = false;
+  std::string conflict;  // the clashing pair when inconsistent
+  std::vector<std::string> extension;
+  std::vector<std::string> applied_defaults;  // "label: consequent"
+  std::vector<reasoning::BlockedDefault> blocked_defaults;
+  std::vector<std::string> goals;
+  std::vector<std::string> plan;  // "(action arg ...)"
+  std::string outcome;
+  std::string action;
+  std::vector<std::string> action_args;
+  std::string reason;
+  std::string fallback_cause;  // empty unless outcome is fallback
+  // The extension whose first do_safe is the action: the first one
+  // (safety), the verifying one (plan, override) or the fallback's.
+  std::vector<std::string> action_extension;
+  std::uint64_t trigger_id = 0;
+  double extension_ms = 0.0;
+  double planning_ms = 0.0;
+  double verification_ms = 0.0;
+  double fallback_ms = 0.0;
+  double total_ms = 0.0;
+  std::int64_t inferences = 0;
+  std::string rules_hash;
+
+  // Set on the first mission_complete cycle after one that was not.
+  bool mission_complete_news = false;
+};
+
+// "move_to(home,t1_start)", or "" when there is no action.
+std::string ActionTerm(const Decision& decision);
+
+// The node's one INFO line, e.g.
+// [cycle 12] plan: move_to(t1_end,t2_start) (verified step 0 of 9) |
+// goals: transect_done(t2_start,t2_end), at(home) | ext 0.21 ms, plan 1.8 ms,
+// verify 0.2 ms
+std::string Summary(const Decision& decision);
+
+}  // namespace nmr_deliberation::decision
+
+#endif  // NMR_DELIBERATION_DECISION_DECISION_H_

@@ -1,0 +1,110 @@
+// The decision cycle of DESIGN.md ("Data flow, one decision cycle") and the
+// paper's section IV.C: observations -> extension -> safety action, or
+// goals and state -> planner -> verified first step -> skill trigger; a
+// rule-defined fallback when a step fails. ROS-free: the node feeds the
+// observation store, calls Cycle() at its rate and publishes the result.
+#ifndef NMR_DELIBERATION_DECISION_DELIBERATOR_H_
+#define NMR_DELIBERATION_DECISION_DELIBERATOR_H_
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "nmr_deliberation/common/expected.h"
+#include "nmr_deliberation/decision/clock.h"
+#include "nmr_deliberation/decision/decision.h"
+#include "nmr_deliberation/decision/mission.h"
+#include "nmr_deliberation/decision/observation_store.h"
+#include "nmr_deliberation/decision/planner.h"
+#include "nmr_deliberation/decision/problem_writer.h"
+#include "nmr_deliberation/reasoning/engine.h"
+
+namespace nmr_deliberation::decision {
+
+struct DeliberatorOptions {
+  // Resources and data older than this are absent from W_obs (seconds).
+  Seconds max_observation_age = 3.0;
+  // Hash of the loaded rule files, copied into every Decision.
+  std::string rules_hash;
+};
+
+// The answer to "why is X in / not in the extension?".
+struct Explanation {
+  std::string literal;  // as the engine writes it
+  bool holds = false;
+  std::string text;
+};
+
+// Multi-line text of a derivation, one literal per line, premises indented.
+std::string FormatDerivation(const reasoning::Derivation& derivation);
+
+class Deliberator {
+ public:
+  // `engine` holds the loaded theory; it, `planner` and `clock` must
+  // outlive the Deliberator, which uses the engine from the calling thread.
+  Deliberator(DeliberatorOptions options, Mission mission,
+              ProblemWriter problem_writer, reasoning::Engine& engine,
+              Planner& planner, Clock& clock);
+
+  ObservationStore& observations() { return store_; }
+  const Mission& mission() const { return mission_; }
+
+  // One cycle at time `now` (the node's clock, seconds). When the Decision
+  // has a trigger_id other than 0, the caller sends that trigger (action,
+  // action_args); the store already counts it as the latest skill.
+  //
+  // W_obs = the store's literals + the mission's facts.
+  //  - Cl(W_obs) inconsistent: fallback inconsistent_observations, W_obs
+  //    replaced by the mission's facts.
+  //  - no fresh resource or datum: fallback skill_layer_silent.
+  //  - do_safe(A) in the extension: outcome safety, the first such A.
+  //  - no goal, or every goal holds in the state: mission_complete, no
+  //    trigger (mission_complete_news on the first such cycle in a row).
+  //  - else the problem goes to the planner; a timeout, an unsolvable
+  //    problem or any other failure (an empty plan included) is the
+  //    fallback planner_timeout / unsolvable / planner_failed.
+  //  - next_action(a0) is added to W_obs: the first do_safe(A) of that
+  //    extension is sent (outcome plan if A = a0, override otherwise); none
+  //    is the fallback no_verified_action.
+  //  - fallback(Cause): W_obs + decision_failure(Cause); its first do_safe
+  //    is the action; none leaves the action empty and says so.
+  // An action equal to the latest skill while that one runs (or was
+  // triggered less than max_observation_age ago and has no status yet) is
+  // outcome continue and sends nothing; any other action is a new trigger,
+  // with an id larger than every id seen.
+  Decision Cycle(Seconds now);
+
+  // The latest cycle's record; nullopt before the first.
+  const std::optional<Decision>& last() const { return last_; }
+
+  // Evaluates `literal` against the theory and the latest cycle's W_obs.
+  // kSyntax if it does not parse; kInvalidArgument before the first cycle.
+  Expected<Explanation> Explain(const std::string& literal);
+
+ private:
+  Expected<reasoning::ExtensionResult> Evaluate(
+      const std::vector<std::string>& observations, Decision& decision);
+  void Decide(const reasoning::Extension& extension,
+              const std::vector<std::string>& w_obs, Decision& decision);
+  void Fallback(FailureCause cause, const std::vector<std::string>& base,
+                const std::string& why, Decision& decision);
+  void TrackRunningSkill(Seconds now, Decision& decision);
+
+  DeliberatorOptions options_;
+  Mission mission_;
+  std::vector<std::string> mission_facts_;
+  ProblemWriter problem_writer_;
+  reasoning::Engine& engine_;
+  Planner& planner_;
+  Clock& clock_;
+  ObservationStore store_;
+  std::uint64_t cycle_ = 0;
+  bool mission_complete_ = false;
+  std::vector<std::string> last_observations_;
+  std::optional<Decision> last_;
+};
+
+}  // namespace nmr_deliberation::decision
+
+#endif  // NMR_DELIBERATION_DECISION_DELIBERATOR_H_

@@ -1,0 +1,46 @@
+// A mission file (config/missions/*.yaml; README.md, "Mission files"): the
+// waypoints, which are the PDDL problem's objects, and the transects, in
+// mission order. The decision node adds its static facts to W_obs every
+// cycle.
+#ifndef NMR_DELIBERATION_DECISION_MISSION_H_
+#define NMR_DELIBERATION_DECISION_MISSION_H_
+
+#include <array>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "nmr_deliberation/common/expected.h"
+
+namespace nmr_deliberation::decision {
+
+struct Waypoint {
+  std::string name;
+  std::array<double, 3> position{};  // x east, y north, z depth; metres
+};
+
+struct Mission {
+  std::string name;
+  std::vector<Waypoint> waypoints;  // in file order
+  std::vector<std::pair<std::string, std::string>> transects;
+
+  // The object names, in file order.
+  std::vector<std::string> Objects() const;
+  // waypoint(W) for each waypoint, transect(A,B) for each transect, then
+  // distance(P,Q,M) for every ordered pair of distinct waypoints, M the
+  // Euclidean distance in metres rounded to 0.1 m ("distance(home,boat,25.0)").
+  std::vector<std::string> Facts() const;
+};
+
+// Reads and checks a mission: `name` a string; `waypoints` a non-empty map
+// from a lower-case name ([a-z][a-z0-9_]*) to [x, y, z]; `transects` a list
+// of [start, end] pairs of distinct declared waypoints (may be empty). Any
+// other key is an error. Errors (kIo, kSyntax, kSemantic) start with
+// "FILE:LINE: " and name the field, e.g. "waypoints.home".
+Expected<Mission> LoadMission(const std::string& path);
+Expected<Mission> ParseMission(const std::string& yaml_text,
+                               const std::string& file);
+
+}  // namespace nmr_deliberation::decision
+
+#endif  // NMR_DELIBERATION_DECISION_MISSION_H_

@@ -1,0 +1,64 @@
+#include "nmr_deliberation/decision/decision.h"
+
+#include <cstdio>
+
+#include "nmr_deliberation/decision/term.h"
+
+namespace nmr_deliberation::decision {
+namespace {
+
+std::string Ms(double ms) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g ms", ms);
+  return buffer;
+}
+
+}  // namespace
+
+const char* FailureCauseName(FailureCause cause) {
+  switch (cause) {
+    case FailureCause::kPlannerFailed:
+      return "planner_failed";
+    case FailureCause::kPlannerTimeout:
+      return "planner_timeout";
+    case FailureCause::kUnsolvable:
+      return "unsolvable";
+    case FailureCause::kInconsistentObservations:
+      return "inconsistent_observations";
+    case FailureCause::kNoVerifiedAction:
+      return "no_verified_action";
+    case FailureCause::kSkillLayerSilent:
+      return "skill_layer_silent";
+  }
+  return "unknown";
+}
+
+std::string ActionTerm(const Decision& decision) {
+  if (decision.action.empty()) return "";
+  return FormatCompound(decision.action, decision.action_args);
+}
+
+std::string Summary(const Decision& decision) {
+  std::string line = "[cycle " + std::to_string(decision.cycle) + "] " +
+                     decision.outcome + ": ";
+  const std::string action = ActionTerm(decision);
+  line += action.empty() ? "no action" : action;
+  if (!decision.reason.empty()) line += " (" + decision.reason + ")";
+  line += " | goals: ";
+  if (decision.goals.empty()) {
+    line += "none";
+  } else {
+    for (std::size_t i = 0; i < decision.goals.size(); ++i) {
+      if (i > 0) line += ", ";
+      line += decision.goals[i];
+    }
+  }
+  line += " | ext " + Ms(decision.extension_ms) + ", plan " +
+          Ms(decision.planning_ms) + ", verify " + Ms(decision.verification_ms);
+  if (!decision.fallback_cause.empty()) {
+    line += ", fallback " + Ms(decision.fallback_ms);
+  }
+  return line;
+}
+
+}  // namespace nmr_deliberation::decision

@@ -1,0 +1,360 @@
+#include "nmr_deliberation/decision/deliberator.h"
+
+#include <algorithm>
+#include <set>
+#include <utility>
+
+#include "nmr_deliberation/decision/term.h"
+
+namespace nmr_deliberation::decision {
+namespace {
+
+std::string Join(const std::vector<std::string>& items,
+                 const std::string& separator) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i > 0) out += separator;
+    out += items[i];
+  }
+  return out;
+}
+
+std::string PlanStepText(const planning::PlanStep& step) {
+  std::string out = "(" + step.action;
+  for (const auto& arg : step.args) out += " " + arg;
+  return out + ")";
+}
+
+std::string ConflictText(const reasoning::Conflict& conflict) {
+  std::string text =
+      conflict.positive.literal + " (" + conflict.positive.rule + ")";
+  if (!conflict.negative.literal.empty()) {
+    text += " and " + conflict.negative.literal + " (" +
+            conflict.negative.rule + ")";
+  }
+  return text;
+}
+
+// The rule behind do_safe(action) in `extension`: the default that added
+// it, or a W rule.
+std::string SourceOf(const reasoning::Extension& extension,
+                     const std::string& action) {
+  const std::string literal = "do_safe(" + action + ")";
+  for (const auto& applied : extension.applied) {
+    if (applied.consequent == literal) return "default " + applied.label;
+  }
+  return "a W rule";
+}
+
+bool GoalHolds(const std::string& goal, const std::set<std::string>& state) {
+  auto literal = ParseLiteral(goal);
+  if (!literal.ok()) return false;
+  if (literal->negated) return state.count(ToString(literal->atom)) == 0;
+  return state.count(ToString(literal->atom)) > 0;
+}
+
+void FormatDerivationInto(const reasoning::Derivation& derivation, int depth,
+                          std::string& out) {
+  out += std::string(static_cast<std::size_t>(depth) * 2, ' ');
+  out += derivation.literal + "  <- ";
+  if (derivation.rule == "observation") {
+    out += "observation";
+  } else {
+    out += (derivation.by_default ? "default " : "rule ") + derivation.rule;
+  }
+  out += "\n";
+  for (const auto& premise : derivation.premises) {
+    FormatDerivationInto(premise, depth + 1, out);
+  }
+}
+
+}  // namespace
+
+std::string FormatDerivation(const reasoning::Derivation& derivation) {
+  std::string out;
+  FormatDerivationInto(derivation, 0, out);
+  return out;
+}
+
+Deliberator::Deliberator(DeliberatorOptions options, Mission mission,
+                         ProblemWriter problem_writer,
+                         reasoning::Engine& engine, Planner& planner,
+                         Clock& clock)
+    : options_(std::move(options)),
+      mission_(std::move(mission)),
+      mission_facts_(mission_.Facts()),
+      problem_writer_(std::move(problem_writer)),
+      engine_(engine),
+      planner_(planner),
+      clock_(clock) {}
+
+Expected<reasoning::ExtensionResult> Deliberator::Evaluate(
+    const std::vector<std::string>& observations, Decision& decision) {
+  auto set = engine_.SetObservations(observations);
+  if (!set.ok()) return Unexpected(set.error());
+  auto result = engine_.ComputeExtension();
+  if (result.ok()) decision.inferences += result->cost.inferences;
+  return result;
+}
+
+Decision Deliberator::Cycle(Seconds now) {
+  Decision decision;
+  decision.cycle = ++cycle_;
+  decision.stamp = now;
+  decision.rules_hash = options_.rules_hash;
+  const double start = clock_.NowMs();
+
+  std::vector<std::string> w_obs =
+      store_.Literals(now, options_.max_observation_age);
+  w_obs.insert(w_obs.end(), mission_facts_.begin(), mission_facts_.end());
+  decision.observations = w_obs;
+  last_observations_ = w_obs;
+
+  auto first = Evaluate(w_obs, decision);
+  decision.extension_ms = clock_.NowMs() - start;
+  if (!first.ok()) {
+    decision.outcome = outcome::kFallback;
+    decision.reason = "the reasoning engine failed: " + ToString(first.error());
+  } else if (first->inconsistency) {
+    decision.inconsistent = true;
+    decision.conflict = ConflictText(*first->inconsistency);
+    Fallback(FailureCause::kInconsistentObservations, mission_facts_,
+             "the observations are inconsistent: " + decision.conflict,
+             decision);
+  } else {
+    const reasoning::Extension& extension = first->extension;
+    decision.extension = extension.literals;
+    for (const auto& applied : extension.applied) {
+      decision.applied_defaults.push_back(applied.label + ": " +
+                                          applied.consequent);
+    }
+    decision.blocked_defaults = extension.blocked;
+    if (!store_.HasFresh(now, options_.max_observation_age)) {
+      decision.goals = extension.Goals();
+      Fallback(FailureCause::kSkillLayerSilent, w_obs,
+               "no resource or datum is fresher than " +
+                   FormatNumber(options_.max_observation_age) + " s",
+               decision);
+    } else {
+      Decide(extension, w_obs, decision);
+    }
+  }
+
+  const bool complete = decision.outcome == outcome::kMissionComplete;
+  decision.mission_complete_news = complete && !mission_complete_;
+  mission_complete_ = complete;
+  TrackRunningSkill(now, decision);
+  decision.total_ms = clock_.NowMs() - start;
+  last_ = decision;
+  return decision;
+}
+
+void Deliberator::Decide(const reasoning::Extension& extension,
+                         const std::vector<std::string>& w_obs,
+                         Decision& decision) {
+  const std::vector<std::string> safe = extension.SafeActions();
+  decision.goals = extension.Goals();
+  if (!safe.empty()) {
+    decision.outcome = outcome::kSafety;
+    decision.action = safe.front();
+    decision.reason =
+        "do_safe(" + safe.front() + ") by " + SourceOf(extension, safe.front());
+    decision.action_extension = extension.literals;
+    return;
+  }
+
+  const std::vector<std::string> state = extension.State();
+  const std::set<std::string> state_set(state.begin(), state.end());
+  const bool all_hold = std::all_of(
+      decision.goals.begin(), decision.goals.end(),
+      [&](const std::string& g) { return GoalHolds(g, state_set); });
+  if (decision.goals.empty() || all_hold) {
+    decision.outcome = outcome::kMissionComplete;
+    decision.reason = decision.goals.empty() ? "no goal in the extension"
+                                             : "every goal holds in the state";
+    return;
+  }
+
+  const double planning_start = clock_.NowMs();
+  auto problem = problem_writer_.Write(state, decision.goals);
+  if (!problem.ok()) {
+    decision.planning_ms = clock_.NowMs() - planning_start;
+    Fallback(FailureCause::kPlannerFailed, w_obs,
+             "no PDDL problem: " + problem.error().message, decision);
+    return;
+  }
+  auto plan = planner_.Solve(*problem);
+  decision.planning_ms = clock_.NowMs() - planning_start;
+  if (!plan.ok()) {
+    FailureCause cause = FailureCause::kPlannerFailed;
+    if (plan.error().code == ErrorCode::kTimeout) {
+      cause = FailureCause::kPlannerTimeout;
+    } else if (plan.error().code == ErrorCode::kUnsolvable) {
+      cause = FailureCause::kUnsolvable;
+    }
+    Fallback(cause, w_obs, "planner: " + ToString(plan.error()), decision);
+    return;
+  }
+  for (const auto& step : plan->steps) {
+    decision.plan.push_back(PlanStepText(step));
+  }
+  if (plan->steps.empty()) {
+    Fallback(FailureCause::kPlannerFailed, w_obs,
+             "the planner returned the empty plan, but not every goal holds",
+             decision);
+    return;
+  }
+
+  const planning::PlanStep& step = plan->steps.front();
+  const std::string a0 = FormatCompound(step.action, step.args);
+  std::vector<std::string> verify_obs = w_obs;
+  verify_obs.push_back("next_action(" + a0 + ")");
+  const double verify_start = clock_.NowMs();
+  auto verified = Evaluate(verify_obs, decision);
+  decision.verification_ms = clock_.NowMs() - verify_start;
+  std::string why;
+  if (!verified.ok()) {
+    why = "verifying " + a0 + " failed: " + ToString(verified.error());
+  } else if (verified->inconsistency) {
+    why = "next_action(" + a0 +
+          ") makes W inconsistent: " + ConflictText(*verified->inconsistency);
+  } else if (verified->extension.SafeActions().empty()) {
+    why = "the extension with next_action(" + a0 + ") has no do_safe";
+  }
+  if (!why.empty()) {
+    Fallback(FailureCause::kNoVerifiedAction, w_obs, why, decision);
+    return;
+  }
+  const std::string chosen = verified->extension.SafeActions().front();
+  decision.action = chosen;
+  decision.action_extension = verified->extension.literals;
+  const std::string of_n = " of " + std::to_string(plan->steps.size());
+  if (chosen == a0) {
+    decision.outcome = outcome::kPlan;
+    decision.reason = "verified step 0" + of_n;
+  } else {
+    decision.outcome = outcome::kOverride;
+    decision.reason = "plan step 0" + of_n + " " + a0 +
+                      " replaced by do_safe(" + chosen + ") by " +
+                      SourceOf(verified->extension, chosen);
+  }
+}
+
+void Deliberator::Fallback(FailureCause cause,
+                           const std::vector<std::string>& base,
+                           const std::string& why, Decision& decision) {
+  const std::string cause_name = FailureCauseName(cause);
+  decision.outcome = outcome::kFallback;
+  decision.fallback_cause = cause_name;
+  std::vector<std::string> observations = base;
+  observations.push_back("decision_failure(" + cause_name + ")");
+  const double start = clock_.NowMs();
+  auto result = Evaluate(observations, decision);
+  decision.fallback_ms = clock_.NowMs() - start;
+  std::string none;
+  if (!result.ok()) {
+    none = "the reasoning engine failed: " + ToString(result.error());
+  } else if (result->inconsistency) {
+    none = "decision_failure(" + cause_name +
+           ") is inconsistent: " + ConflictText(*result->inconsistency);
+  } else if (result->extension.SafeActions().empty()) {
+    none =
+        "no rule derives a do_safe from decision_failure(" + cause_name + ")";
+  }
+  if (!none.empty()) {
+    decision.reason = cause_name + ": " + why + "; no fallback action: " + none;
+    return;
+  }
+  decision.action = result->extension.SafeActions().front();
+  decision.action_extension = result->extension.literals;
+  decision.reason = cause_name + ": " + why + "; fallback do_safe(" +
+                    decision.action + ") by " +
+                    SourceOf(result->extension, decision.action);
+}
+
+void Deliberator::TrackRunningSkill(Seconds now, Decision& decision) {
+  if (decision.action.empty()) return;
+  auto term = ParseTerm(decision.action);
+  SkillCall call;
+  bool plain = term.ok();
+  if (plain) {
+    call.skill = term->name;
+    for (const auto& arg : term->args) {
+      if (!arg.is_atom()) plain = false;
+      call.args.push_back(arg.name);
+    }
+  }
+  if (!plain) {
+    decision.reason += "; not sent: " + decision.action +
+                       " is not a skill name with atom arguments";
+    return;
+  }
+  decision.action = call.skill;
+  decision.action_args = call.args;
+  const auto latest = store_.LatestSkill();
+  if (latest && latest->call == call) {
+    const bool running = latest->state == SkillState::kRunning;
+    const bool pending = !latest->state && now - latest->triggered_at <=
+                                               options_.max_observation_age;
+    if (running || pending) {
+      decision.reason = decision.outcome + " (" + decision.reason + "), " +
+                        (running ? "running" : "sent") + " as trigger " +
+                        std::to_string(latest->id);
+      decision.outcome = outcome::kContinue;
+      return;
+    }
+  }
+  decision.trigger_id = store_.NextTriggerId();
+  store_.RecordTrigger(decision.trigger_id, call, now);
+}
+
+Expected<Explanation> Deliberator::Explain(const std::string& text) {
+  auto parsed = ParseLiteral(text);
+  if (!parsed.ok()) return Unexpected(parsed.error());
+  if (!last_) {
+    return Unexpected(ErrorCode::kInvalidArgument,
+                      "no decision cycle has run yet");
+  }
+  Explanation explanation;
+  explanation.literal = ToString(*parsed);
+  auto set = engine_.SetObservations(last_observations_);
+  if (!set.ok()) return Unexpected(set.error());
+  auto derivation = engine_.Explain(explanation.literal);
+  if (derivation.ok()) {
+    explanation.holds = true;
+    explanation.text = FormatDerivation(*derivation);
+    return explanation;
+  }
+  if (derivation.error().code != ErrorCode::kInvalidArgument) {
+    return Unexpected(derivation.error());
+  }
+  if (last_->inconsistent) {
+    explanation.text = "W_obs is inconsistent (" + last_->conflict +
+                       "): there is no extension";
+    return explanation;
+  }
+  std::vector<std::string> reasons;
+  for (const auto& blocked : last_->blocked_defaults) {
+    if (blocked.consequent != explanation.literal) continue;
+    reasons.push_back("default " + blocked.label + " would add it, but " +
+                      blocked.blocking_literal + " (by " +
+                      blocked.blocking_rule + ") blocks it");
+  }
+  TermLiteral complement = *parsed;
+  complement.negated = !complement.negated;
+  const std::string complement_text = ToString(complement);
+  auto against = engine_.Explain(complement_text);
+  if (against.ok()) {
+    reasons.push_back("its complement is in the extension:\n" +
+                      FormatDerivation(*against));
+  }
+  if (reasons.empty()) {
+    reasons.push_back(
+        "nothing derives it: no observation, W rule or applicable default "
+        "concludes it");
+  }
+  explanation.text = Join(reasons, "\n");
+  return explanation;
+}
+
+}  // namespace nmr_deliberation::decision

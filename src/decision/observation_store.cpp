@@ -1,0 +1,121 @@
+#include "nmr_deliberation/decision/observation_store.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "nmr_deliberation/decision/term.h"
+
+namespace nmr_deliberation::decision {
+
+const char* SkillStateName(SkillState state) {
+  switch (state) {
+    case SkillState::kRunning:
+      return "running";
+    case SkillState::kSuccess:
+      return "success";
+    case SkillState::kFailure:
+      return "failure";
+    case SkillState::kInterrupted:
+      return "interrupted";
+  }
+  return "unknown";
+}
+
+std::string SkillCall::ToTerm() const { return FormatCompound(skill, args); }
+
+void ObservationStore::UpdateResource(const std::string& name,
+                                      const std::string& state, Seconds stamp) {
+  Reading& reading = resources_[name];
+  reading.state = state;
+  reading.stamp = stamp;
+  seen_states_.emplace(name, state);
+}
+
+void ObservationStore::UpdateDatum(const std::string& name,
+                                   const std::vector<double>& values,
+                                   Seconds stamp) {
+  const bool finite = std::all_of(values.begin(), values.end(),
+                                  [](double v) { return std::isfinite(v); });
+  if (!finite || values.empty()) {
+    data_.erase(name);
+    return;
+  }
+  Reading& reading = data_[name];
+  reading.values = values;
+  reading.stamp = stamp;
+}
+
+void ObservationStore::UpdateSkillStatus(std::uint64_t id,
+                                         const SkillCall& call,
+                                         SkillState state,
+                                         const std::string& reason) {
+  SkillExecution& execution = executions_[id];
+  execution.id = id;
+  execution.call = call;
+  execution.state = state;
+  execution.reason = reason;
+  max_id_ = std::max(max_id_, id);
+  if (state == SkillState::kSuccess) succeeded_.insert(call.ToTerm());
+  if (state == SkillState::kFailure) failed_.insert(call.ToTerm());
+}
+
+void ObservationStore::RecordTrigger(std::uint64_t id, const SkillCall& call,
+                                     Seconds stamp) {
+  SkillExecution& execution = executions_[id];
+  execution.id = id;
+  execution.call = call;
+  execution.triggered_at = stamp;
+  max_id_ = std::max(max_id_, id);
+}
+
+bool ObservationStore::IsFresh(const Reading& reading, Seconds now,
+                               Seconds max_age) {
+  return now - reading.stamp <= max_age;
+}
+
+std::vector<std::string> ObservationStore::Literals(Seconds now,
+                                                    Seconds max_age) const {
+  std::vector<std::string> literals;
+  for (const auto& [name, reading] : resources_) {
+    if (!IsFresh(reading, now, max_age)) continue;
+    literals.push_back("resource(" + FormatAtom(name) + "," +
+                       FormatAtom(reading.state) + ")");
+  }
+  for (const auto& [name, reading] : data_) {
+    if (!IsFresh(reading, now, max_age)) continue;
+    if (reading.values.size() != 1 && reading.values.size() != 3) continue;
+    std::string literal = "data(" + FormatAtom(name);
+    for (double value : reading.values) literal += "," + FormatNumber(value);
+    literals.push_back(literal + ")");
+  }
+  for (const auto& [name, state] : seen_states_) {
+    literals.push_back("was(" + FormatAtom(name) + "," + FormatAtom(state) +
+                       ")");
+  }
+  if (auto latest = LatestSkill(); latest && latest->state) {
+    literals.push_back("skill(" + latest->call.ToTerm() + "," +
+                       SkillStateName(*latest->state) + ")");
+  }
+  for (const auto& term : succeeded_) {
+    literals.push_back("succeeded(" + term + ")");
+  }
+  for (const auto& term : failed_) literals.push_back("failed(" + term + ")");
+  return literals;
+}
+
+bool ObservationStore::HasFresh(Seconds now, Seconds max_age) const {
+  for (const auto& entry : resources_) {
+    if (IsFresh(entry.second, now, max_age)) return true;
+  }
+  for (const auto& entry : data_) {
+    if (IsFresh(entry.second, now, max_age)) return true;
+  }
+  return false;
+}
+
+std::optional<SkillExecution> ObservationStore::LatestSkill() const {
+  if (executions_.empty()) return std::nullopt;
+  return executions_.rbegin()->second;
+}
+
+}  // namespace nmr_deliberation::decision

@@ -1,0 +1,222 @@
+#include "nmr_deliberation/decision/options.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <system_error>
+
+namespace nmr_deliberation::decision {
+namespace {
+
+namespace fs = std::filesystem;
+
+Unexpected Invalid(const std::string& name, const std::string& what) {
+  return Unexpected(ErrorCode::kInvalidArgument, "~" + name + ": " + what);
+}
+
+std::string TypeName(const ParameterValue& value) {
+  struct Visitor {
+    std::string operator()(bool) const { return "a boolean"; }
+    std::string operator()(int) const { return "an integer"; }
+    std::string operator()(double) const { return "a float"; }
+    std::string operator()(const std::string&) const { return "a string"; }
+    std::string operator()(const OtherValue& other) const { return other.type; }
+  };
+  return std::visit(Visitor{}, value);
+}
+
+Expected<double> AsDouble(const std::string& name,
+                          const ParameterValue& value) {
+  if (const auto* d = std::get_if<double>(&value)) return *d;
+  if (const auto* i = std::get_if<int>(&value)) return static_cast<double>(*i);
+  return Invalid(name, "expected a number, got " + TypeName(value));
+}
+
+Expected<int> AsInt(const std::string& name, const ParameterValue& value) {
+  if (const auto* i = std::get_if<int>(&value)) return *i;
+  return Invalid(name, "expected an integer, got " + TypeName(value));
+}
+
+Expected<std::string> AsString(const std::string& name,
+                               const ParameterValue& value) {
+  if (const auto* s = std::get_if<std::string>(&value)) return *s;
+  return Invalid(name, "expected a string, got " + TypeName(value));
+}
+
+std::string Number(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+Expected<void> Positive(const std::string& name, double value,
+                        const std::string& unit) {
+  if (!std::isfinite(value) || value <= 0.0) {
+    return Invalid(name, "must be a positive number of " + unit + ", got " +
+                             Number(value));
+  }
+  return {};
+}
+
+Expected<void> IsFolder(const std::string& name, const std::string& path) {
+  std::error_code error;
+  if (path.empty()) return Invalid(name, "must name a folder, got \"\"");
+  if (!fs::is_directory(path, error)) {
+    return Invalid(name, "'" + path + "' is not a folder");
+  }
+  return {};
+}
+
+Expected<void> IsFile(const std::string& name, const std::string& path) {
+  std::error_code error;
+  if (path.empty()) return Invalid(name, "must name a file, got \"\"");
+  if (!fs::is_regular_file(path, error)) {
+    return Invalid(name, "'" + path + "' is not a readable file");
+  }
+  return {};
+}
+
+}  // namespace
+
+const std::vector<std::string>& ParameterNames() {
+  static const std::vector<std::string> names = {"rate",
+                                                 "rules_dir",
+                                                 "nmr_dir",
+                                                 "domain",
+                                                 "mission",
+                                                 "planner_command",
+                                                 "planner_timeout",
+                                                 "max_observation_age",
+                                                 "trace_file",
+                                                 "diagnostics_window"};
+  return names;
+}
+
+std::vector<std::string> SplitCommand(const std::string& command,
+                                      const std::string& ffplan_path) {
+  std::vector<std::string> argv;
+  std::istringstream words(command);
+  std::string word;
+  while (words >> word) argv.push_back(word);
+  if (!argv.empty() && argv[0] == "ffplan") argv[0] = ffplan_path;
+  return argv;
+}
+
+Expected<std::vector<std::string>> RuleFiles(const std::string& dir) {
+  std::error_code error;
+  if (!fs::is_directory(dir, error)) {
+    return Unexpected(ErrorCode::kIo, dir + ": not a folder");
+  }
+  std::vector<std::string> files;
+  for (const auto& entry : fs::directory_iterator(dir, error)) {
+    if (entry.path().extension() == ".pl" && entry.is_regular_file(error)) {
+      files.push_back(entry.path().string());
+    }
+  }
+  if (error) {
+    return Unexpected(ErrorCode::kIo,
+                      dir + ": cannot list the folder: " + error.message());
+  }
+  std::sort(files.begin(), files.end(),
+            [](const std::string& a, const std::string& b) {
+              return fs::path(a).filename() < fs::path(b).filename();
+            });
+  return files;
+}
+
+Expected<void> Options::Validate() const {
+  if (auto ok = Positive("rate", rate_hz, "Hz"); !ok) return ok;
+  if (auto ok = IsFolder("rules_dir", rules_dir); !ok) return ok;
+  auto rules = RuleFiles(rules_dir);
+  if (!rules.ok() || rules->empty()) {
+    return Invalid("rules_dir", "'" + rules_dir + "' holds no .pl file");
+  }
+  if (auto ok = IsFolder("nmr_dir", nmr_dir); !ok) return ok;
+  if (auto ok = IsFile("domain", domain); !ok) return ok;
+  if (auto ok = IsFile("mission", mission); !ok) return ok;
+  if (planner_argv.empty()) {
+    return Invalid("planner_command",
+                   "must name a program, got \"" + planner_command + "\"");
+  }
+  const std::string& program = planner_argv.front();
+  if (program.find('/') != std::string::npos &&
+      ::access(program.c_str(), X_OK) != 0) {
+    return Invalid("planner_command",
+                   "'" + program + "' is not an executable file");
+  }
+  if (auto ok = Positive("planner_timeout", planner_timeout_s, "seconds");
+      !ok) {
+    return ok;
+  }
+  if (auto ok =
+          Positive("max_observation_age", max_observation_age_s, "seconds");
+      !ok) {
+    return ok;
+  }
+  if (!trace_file.empty()) {
+    fs::path parent = fs::path(trace_file).parent_path();
+    std::error_code error;
+    if (!parent.empty() && !fs::is_directory(parent, error)) {
+      return Invalid("trace_file",
+                     "the folder of '" + trace_file + "' does not exist");
+    }
+  }
+  if (diagnostics_window < 1) {
+    return Invalid(
+        "diagnostics_window",
+        "must be at least 1 cycle, got " + std::to_string(diagnostics_window));
+  }
+  return {};
+}
+
+Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
+                                        const Options& defaults,
+                                        const std::string& ffplan_path) {
+  const auto& known = ParameterNames();
+  std::string unknown;
+  for (const auto& entry : parameters) {
+    if (std::find(known.begin(), known.end(), entry.first) == known.end()) {
+      unknown += (unknown.empty() ? "~" : ", ~") + entry.first;
+    }
+  }
+  if (!unknown.empty()) {
+    std::string list;
+    for (const auto& name : known) list += (list.empty() ? "~" : ", ~") + name;
+    return Unexpected(
+        ErrorCode::kInvalidArgument,
+        "unknown parameter(s) " + unknown + " (known: " + list + ")");
+  }
+
+  Options options = defaults;
+  for (const auto& [name, value] : parameters) {
+    if (name == "rate" || name == "planner_timeout" ||
+        name == "max_observation_age") {
+      auto number = AsDouble(name, value);
+      if (!number.ok()) return Unexpected(number.error());
+      (name == "rate"              ? options.rate_hz
+       : name == "planner_timeout" ? options.planner_timeout_s
+                                   : options.max_observation_age_s) = *number;
+    } else if (name == "diagnostics_window") {
+      auto number = AsInt(name, value);
+      if (!number.ok()) return Unexpected(number.error());
+      options.diagnostics_window = *number;
+    } else {
+      auto text = AsString(name, value);
+      if (!text.ok()) return Unexpected(text.error());
+      if (name == "rules_dir") options.rules_dir = *text;
+      if (name == "nmr_dir") options.nmr_dir = *text;
+      if (name == "domain") options.domain = *text;
+      if (name == "mission") options.mission = *text;
+      if (name == "planner_command") options.planner_command = *text;
+      if (name == "trace_file") options.trace_file = *text;
+    }
+  }
+  options.planner_argv = SplitCommand(options.planner_command, ffplan_path);
+  if (auto valid = options.Validate(); !valid) return Unexpected(valid.error());
+  return options;
+}
+
+}  // namespace nmr_deliberation::decision

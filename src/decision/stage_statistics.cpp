@@ -1,0 +1,39 @@
+#include "nmr_deliberation/decision/stage_statistics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numeric>
+#include <vector>
+
+namespace nmr_deliberation::decision {
+
+StageStatistics::StageStatistics(std::size_t window) : window_(window) {
+  if (window_ == 0) {
+    std::fprintf(stderr, "StageStatistics: the window must hold a value\n");
+    std::abort();
+  }
+}
+
+void StageStatistics::Add(double value) {
+  values_.push_back(value);
+  while (values_.size() > window_) values_.pop_front();
+}
+
+double StageStatistics::Mean() const {
+  if (values_.empty()) return 0.0;
+  return std::accumulate(values_.begin(), values_.end(), 0.0) /
+         static_cast<double>(values_.size());
+}
+
+double StageStatistics::P99() const {
+  if (values_.empty()) return 0.0;
+  std::vector<double> sorted(values_.begin(), values_.end());
+  std::sort(sorted.begin(), sorted.end());
+  const auto rank = static_cast<std::size_t>(
+      std::ceil(0.99 * static_cast<double>(sorted.size())));
+  return sorted[std::max<std::size_t>(rank, 1) - 1];
+}
+
+}  // namespace nmr_deliberation::decision

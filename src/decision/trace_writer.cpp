@@ -1,0 +1,169 @@
+#include "nmr_deliberation/decision/trace_writer.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <utility>
+#include <vector>
+
+namespace nmr_deliberation::decision {
+namespace {
+
+void AppendString(const std::string& text, std::string& out) {
+  out += '"';
+  for (unsigned char c : text) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        if (c < 0x20) {
+          char buffer[8];
+          std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
+          out += buffer;
+        } else {
+          out += static_cast<char>(c);
+        }
+    }
+  }
+  out += '"';
+}
+
+void AppendNumber(double value, std::string& out) {
+  if (!std::isfinite(value)) {
+    out += "null";
+    return;
+  }
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out.append(buffer, result.ptr);
+}
+
+class JsonObject {
+ public:
+  JsonObject() { out_ = "{"; }
+  void Key(const char* key) {
+    if (!first_) out_ += ',';
+    first_ = false;
+    AppendString(key, out_);
+    out_ += ':';
+  }
+  void String(const char* key, const std::string& value) {
+    Key(key);
+    AppendString(value, out_);
+  }
+  void Number(const char* key, double value) {
+    Key(key);
+    AppendNumber(value, out_);
+  }
+  void Integer(const char* key, long long value) {
+    Key(key);
+    out_ += std::to_string(value);
+  }
+  void Unsigned(const char* key, unsigned long long value) {
+    Key(key);
+    out_ += std::to_string(value);
+  }
+  void Bool(const char* key, bool value) {
+    Key(key);
+    out_ += value ? "true" : "false";
+  }
+  void Strings(const char* key, const std::vector<std::string>& values) {
+    Key(key);
+    out_ += '[';
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (i > 0) out_ += ',';
+      AppendString(values[i], out_);
+    }
+    out_ += ']';
+  }
+  void Raw(const char* key, const std::string& json) {
+    Key(key);
+    out_ += json;
+  }
+  std::string Finish() { return out_ + "}"; }
+
+ private:
+  std::string out_;
+  bool first_ = true;
+};
+
+}  // namespace
+
+std::string ToJson(const Decision& decision) {
+  JsonObject json;
+  json.Unsigned("cycle", decision.cycle);
+  json.Number("stamp", decision.stamp);
+  json.Strings("observations", decision.observations);
+  json.Bool("inconsistent", decision.inconsistent);
+  json.String("conflict", decision.conflict);
+  json.Strings("extension", decision.extension);
+  json.Strings("applied_defaults", decision.applied_defaults);
+  std::string blocked = "[";
+  for (std::size_t i = 0; i < decision.blocked_defaults.size(); ++i) {
+    const auto& b = decision.blocked_defaults[i];
+    JsonObject item;
+    item.String("label", b.label);
+    item.String("consequent", b.consequent);
+    item.String("blocking_literal", b.blocking_literal);
+    item.String("blocking_rule", b.blocking_rule);
+    if (i > 0) blocked += ',';
+    blocked += item.Finish();
+  }
+  json.Raw("blocked_defaults", blocked + "]");
+  json.Strings("goals", decision.goals);
+  json.Strings("plan", decision.plan);
+  json.String("outcome", decision.outcome);
+  json.String("action", decision.action);
+  json.Strings("action_args", decision.action_args);
+  json.String("reason", decision.reason);
+  json.String("fallback_cause", decision.fallback_cause);
+  json.Strings("action_extension", decision.action_extension);
+  json.Unsigned("trigger_id", decision.trigger_id);
+  json.Number("extension_ms", decision.extension_ms);
+  json.Number("planning_ms", decision.planning_ms);
+  json.Number("verification_ms", decision.verification_ms);
+  json.Number("fallback_ms", decision.fallback_ms);
+  json.Number("total_ms", decision.total_ms);
+  json.Integer("inferences", decision.inferences);
+  json.String("rules_hash", decision.rules_hash);
+  return json.Finish();
+}
+
+TraceWriter::TraceWriter(std::string path, std::FILE* file)
+    : path_(std::move(path)), file_(file) {}
+
+Expected<TraceWriter> TraceWriter::Open(const std::string& path) {
+  std::FILE* file = std::fopen(path.c_str(), "a");
+  if (file == nullptr) {
+    return Unexpected(ErrorCode::kIo, path + ": cannot open the trace file: " +
+                                          std::strerror(errno));
+  }
+  return TraceWriter(path, file);
+}
+
+Expected<void> TraceWriter::Write(const Decision& decision) {
+  const std::string line = ToJson(decision) + "\n";
+  if (std::fwrite(line.data(), 1, line.size(), file_.get()) != line.size() ||
+      std::fflush(file_.get()) != 0) {
+    return Unexpected(
+        ErrorCode::kIo,
+        path_ + ": cannot write the trace file: " + std::strerror(errno));
+  }
+  return {};
+}
+
+}  // namespace nmr_deliberation::decision
