@@ -1,17 +1,22 @@
 # One decision cycle of the deliberation node (DESIGN.md, "Decision record").
 # Literals are written as Prolog writes them, e.g. "~usbl_captured", "at(home)".
+# The trace file (~trace_file) holds the same record as one JSON line per
+# cycle, with these field names as keys and the header as "stamp" (seconds).
 
 # Outcomes of a cycle.
 string OUTCOME_SAFETY=safety                  # the extension held do_safe(A)
 string OUTCOME_PLAN=plan                      # a verified plan step was sent
-string OUTCOME_FALLBACK=fallback              # the rule-defined fallback was sent
+string OUTCOME_OVERRIDE=override              # verifying the plan step derived another action (e.g. go_boat)
+string OUTCOME_FALLBACK=fallback              # the rule-defined fallback was sent (or none existed: action empty)
 string OUTCOME_CONTINUE=continue              # the decided skill is already running
-string OUTCOME_MISSION_COMPLETE=mission_complete  # no goal holds
+string OUTCOME_MISSION_COMPLETE=mission_complete  # no goal, or every goal holds
 
 std_msgs/Header header
 uint64 cycle                 # cycle number, from 1
 string[] observations        # W_obs of this cycle
-string[] extension           # the extension acted on (priority order)
+bool inconsistent            # Cl(W_obs) was inconsistent: no extension
+string conflict              # the clashing literals and their rules when inconsistent
+string[] extension           # the extension of W_obs (priority order); empty if inconsistent
 string[] applied_defaults    # applied default instances, "label: consequent", in order
 BlockedDefault[] blocked_defaults
 string[] goals               # G = {X | goal(X) in the extension}
@@ -20,9 +25,13 @@ string outcome               # one of the OUTCOME_ constants
 string action                # the skill triggered, or the running one; empty if none
 string[] action_args
 string reason                # why: the safety rule, the verified step, or the failure behind a fallback
+string fallback_cause        # decision_failure(Cause) of a fallback (e.g. "planner_timeout"); empty otherwise
+string[] action_extension    # the extension whose first do_safe gave the action: the first one, the verifying one or the fallback's
 uint64 trigger_id            # id of the trigger sent this cycle, 0 if none
 float64 extension_ms         # wall time of the first extension
 float64 planning_ms          # wall time of problem writing and the planner process
 float64 verification_ms      # wall time of the verifying extension
-int64 inferences             # SWI-Prolog logical inferences of both extensions
+float64 fallback_ms          # wall time of the fallback extension, 0 if none
+float64 total_ms             # wall time of the whole cycle
+int64 inferences             # SWI-Prolog logical inferences of every extension of the cycle
 string rules_hash            # hash of the loaded rule files
