@@ -1,0 +1,49 @@
+// Reading typed, validated fields from YAML documents, with error messages
+// that name the file, the line and the field. Internal to the sim library.
+#ifndef NMR_DELIBERATION_SRC_SIM_YAML_FIELDS_H_
+#define NMR_DELIBERATION_SRC_SIM_YAML_FIELDS_H_
+
+#include <initializer_list>
+#include <string>
+#include <string_view>
+
+#include <yaml-cpp/yaml.h>
+
+#include "nmr_deliberation/common/expected.h"
+
+namespace nmr_deliberation::sim::yaml_fields {
+
+// "FILE:LINE" for a node (1-based line), or "FILE" when the node has no mark.
+std::string Where(const std::string& source, const YAML::Node& node);
+
+// An error "FILE:LINE: FIELD: WHAT".
+Unexpected FieldError(const std::string& source, const YAML::Node& node,
+                      std::string_view field, std::string_view what);
+
+// Parses a whole document; a syntax error names the file and line.
+Expected<YAML::Node> ParseDocument(const std::string& text,
+                                   const std::string& source);
+
+// Reads a file and parses it; a missing file is a kIo error naming it.
+Expected<YAML::Node> LoadDocument(const std::string& path);
+
+// Fails when `map` holds a key outside `allowed`, naming the first one.
+Expected<void> CheckKeys(const std::string& source, const YAML::Node& map,
+                         std::string_view field,
+                         std::initializer_list<std::string_view> allowed);
+
+// A finite number (integers are accepted).
+Expected<double> ReadNumber(const std::string& source, const YAML::Node& node,
+                            std::string_view field);
+
+// A scalar string.
+Expected<std::string> ReadString(const std::string& source,
+                                 const YAML::Node& node,
+                                 std::string_view field);
+
+// True for a lower-case Prolog atom: [a-z][a-z0-9_]*.
+bool IsAtom(std::string_view text);
+
+}  // namespace nmr_deliberation::sim::yaml_fields
+
+#endif  // NMR_DELIBERATION_SRC_SIM_YAML_FIELDS_H_
