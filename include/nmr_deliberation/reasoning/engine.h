@@ -20,6 +20,9 @@ struct EngineOptions {
   std::string nmr_dir;
   // Bound on each Prolog stack (global, local, trail), in bytes.
   std::size_t stack_limit_bytes = std::size_t{512} << 20;
+  // Bound on the logical inferences of one computation (extension,
+  // enumeration, explanation); exceeding it is a kResource error.
+  std::int64_t inference_limit = 50'000'000;
 };
 
 // A literal is written as Prolog writes it: "localized", "~usbl_captured",
@@ -27,15 +30,15 @@ struct EngineOptions {
 using Literal = std::string;
 
 struct AppliedDefault {
-  std::string label;     // the default's label in its rule file
-  Literal consequent;    // the ground consequent this instance added
+  std::string label;   // the default's label in its rule file
+  Literal consequent;  // the ground consequent this instance added
 };
 
 struct BlockedDefault {
   std::string label;
-  Literal consequent;        // the consequent it would have added
-  Literal blocking_literal;  // the literal that made it inconsistent
-  std::string blocking_rule; // label of the rule or default that derived it
+  Literal consequent;         // the consequent it would have added
+  Literal blocking_literal;   // the literal that made it inconsistent
+  std::string blocking_rule;  // label of the rule or default that derived it
 };
 
 // How a literal came to be: an observation, a W rule or a default, with the
@@ -48,8 +51,8 @@ struct Derivation {
 };
 
 struct Cost {
-  double time_ms = 0.0;        // wall time of the computation
-  std::int64_t inferences = 0; // SWI-Prolog logical inferences it took
+  double time_ms = 0.0;         // wall time of the computation
+  std::int64_t inferences = 0;  // SWI-Prolog logical inferences it took
 };
 
 struct Extension {
@@ -60,7 +63,8 @@ struct Extension {
   bool Contains(const Literal& literal) const;
   std::vector<Literal> SafeActions() const;  // A for every do_safe(A)
   std::vector<Literal> Goals() const;        // X for every goal(X)
-  std::vector<Literal> State() const;        // S = E - G
+  // S = E - G: every literal but goal(X) and ~goal(X), in derivation order.
+  std::vector<Literal> State() const;
 };
 
 // Cl(W_obs) holds P and ~P (or false): the two derivations that clash.

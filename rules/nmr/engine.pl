@@ -1,0 +1,175 @@
+:- module(nmr_engine,
+          [ api_load/2,
+            api_set_observations/2,
+            api_extension/2,
+            api_all_extensions/3,
+            api_explain/3,
+            api_set_stack_limit/1
+          ]).
+
+/** <module> The interface the C++ Engine calls
+
+Every api_* predicate is det, never throws, and answers ok(...) or
+error(Code, Message), Code one of syntax, semantic, io, invalid_argument,
+resource, prolog.  Computations run under call_with_inference_limit/3 and
+report the logical inferences they took.  Literals cross the interface as
+strings written by nmr_syntax:literal_text/2.
+*/
+
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(syntax).
+:- use_module(loader).
+:- use_module(extension).
+
+:- dynamic observation/1.
+
+%!  api_load(+Files:list, -Reply) is det.
+%
+%   Reply is ok(info(Files, Defaults, WRules, Hash)) or error(Code, Msg).
+
+api_load(Files0, Reply) :-
+    maplist([F, A]>>atom_string(A, F), Files0, Files),
+    guarded(load_theory(Files, Info), Info, Reply).
+
+%!  api_set_observations(+Texts:list, -Reply) is det.
+%
+%   Replaces W_obs with the literals written in Texts.  Reply is ok(N) or
+%   error(Code, Msg); on error W_obs is unchanged.
+
+api_set_observations(Texts, Reply) :-
+    guarded(( maplist(parse_literal, Texts, Lits0),
+              list_to_set(Lits0, Lits),
+              retractall(observation(_)),
+              forall(member(L, Lits), assertz(observation(L))),
+              length(Lits, N)
+            ), N, Reply).
+
+%!  api_api_extension(+InferenceLimit, -Reply) is det.
+%
+%   Reply is ok(Result, Inferences) with Result either
+%   extension(Literals, Applied, Blocked) or inconsistent(Pos, Neg), or
+%   error(Code, Msg).
+
+api_extension(Limit, Reply) :-
+    measured(Limit, extension_reply(Result), Result, Reply).
+
+extension_reply(Result) :-
+    observations(Obs),
+    initial_state(Obs, R),
+    (   R = ok(S0)
+    ->  priority_extension(S0, S),
+        extension_term(S, Result)
+    ;   conflict_term(R, Result)
+    ).
+
+%!  api_all_extensions(+Max, +InferenceLimit, -Reply) is det.
+%
+%   Reply is ok(all(Extensions, More), Inferences), ok(Inconsistent,
+%   Inferences) or error(Code, Msg).
+
+api_all_extensions(Max, _, error(invalid_argument, Msg)) :-
+    \+ (integer(Max), Max >= 1),
+    !,
+    format(string(Msg), "the bound on the number of extensions must be at least 1, not ~w", [Max]).
+api_all_extensions(Max, Limit, Reply) :-
+    measured(Limit, all_reply(Max, Result), Result, Reply).
+
+all_reply(Max, Result) :-
+    observations(Obs),
+    initial_state(Obs, R),
+    (   R = ok(S0)
+    ->  all_extensions(S0, Max, found(States, More)),
+        maplist(extension_term, States, Terms),
+        Result = all(Terms, More)
+    ;   conflict_term(R, Result)
+    ).
+
+%!  api_explain(+Text, +InferenceLimit, -Reply) is det.
+%
+%   Reply is ok(Derivation, Inferences) for a literal of the priority
+%   extension, error(invalid_argument, Msg) when it is not in it.
+
+api_explain(Text, Limit, Reply) :-
+    measured(Limit, explain_reply(Text, Result), Result, Reply).
+
+explain_reply(Text, Result) :-
+    parse_literal(Text, L),
+    observations(Obs),
+    initial_state(Obs, R),
+    (   R = ok(S0)
+    ->  priority_extension(S0, S),
+        (   state_derivation(S, L, D)
+        ->  derivation_term(D, Result)
+        ;   format(string(Msg), "~w is not in the extension", [Text]),
+            throw(nmr_error(invalid_argument, Msg))
+        )
+    ;   throw(nmr_error(invalid_argument,
+                        "the observations are inconsistent: there is no extension"))
+    ).
+
+%!  api_set_stack_limit(+Bytes) is det.
+
+api_set_stack_limit(Bytes) :-
+    catch(set_prolog_flag(stack_limit, Bytes), _, true).
+
+observations(Obs) :-
+    findall(L, observation(L), Obs).
+
+extension_term(S, extension(Texts, Applied, Blocked)) :-
+    state_literals(S, Lits),
+    maplist(literal_text, Lits, Texts),
+    state_applied(S, As),
+    maplist([app(Label, C), app(Label, T)]>>literal_text(C, T), As, Applied),
+    state_blocked(S, Bs),
+    maplist([blk(Label, C, BL, BR), blk(Label, T, BT, BR)]>>
+            ( literal_text(C, T), literal_text(BL, BT) ),
+            Bs, Blocked).
+
+conflict_term(conflict(L, ByL, CL, ByCL, Facts), inconsistent(P, N)) :-
+    !,
+    by_derivation(Facts, L, ByL, DL),
+    derivation_term(DL, TL),
+    (   CL == none
+    ->  P = TL, N = none
+    ;   by_derivation(Facts, CL, ByCL, DCL),
+        derivation_term(DCL, TCL),
+        (   L = ~(_)
+        ->  P = TCL, N = TL
+        ;   P = TL, N = TCL
+        )
+    ).
+
+derivation_term(d(L, Label, Kind, Ds), d(T, Label, Kind, Ts)) :-
+    literal_text(L, T),
+    maplist(derivation_term, Ds, Ts).
+
+%   measured(+Limit, +Goal, +Result, -Reply): runs Goal once under the
+%   inference limit, mapping every exception to an error reply.
+
+measured(Limit, Goal, Result, Reply) :-
+    statistics(inferences, I0),
+    catch(call_with_inference_limit(Goal, Limit, LR), E, true),
+    statistics(inferences, I1),
+    Inferences is I1 - I0,
+    (   nonvar(E)
+    ->  error_reply(E, Reply)
+    ;   LR == inference_limit_exceeded
+    ->  format(string(Msg), "the computation exceeded the inference limit (~D inferences): does the theory derive without end?", [Limit]),
+        Reply = error(resource, Msg)
+    ;   Reply = ok(Result, Inferences)
+    ).
+
+guarded(Goal, Value, Reply) :-
+    catch(( once(Goal), Reply = ok(Value) ), E, error_reply(E, Reply)).
+
+error_reply(nmr_error(Code, Msg), error(Code, Msg)) :- !.
+error_reply(error(resource_error(What), _), error(resource, Msg)) :-
+    !,
+    format(string(Msg), "Prolog ran out of a resource (~w): does the theory derive without end?", [What]).
+error_reply(E, error(prolog, Msg)) :-
+    catch(message_text(E, Msg), _, format(string(Msg), "~q", [E])).
+
+message_text(E, Msg) :-
+    '$messages':translate_message(E, Lines, []),
+    with_output_to(string(Msg), print_message_lines(current_output, '', Lines)).

@@ -1,0 +1,474 @@
+:- module(nmr_loader,
+          [ load_theory/2,
+            theory_rule/4
+          ]).
+
+/** <module> Reading, checking and compiling rule files
+
+Rule files are data.  load_theory/2 reads them term by term with the
+operators of nmr_syntax, checks every term, and only when all files are
+free of errors replaces the theory in force by the new one.  Nothing read
+from a rule file is ever called: directives are load errors, and body
+literals are matched against derived literals, never run.
+
+The compiled theory lives in module nmr_theory:
+
+  - w_fact(Head, Label): a W rule whose body holds unconditionally.
+  - w_trigger(Lit, Label, Rest, Head, Premises): for each body literal Lit
+    of a W rule, the rest of its body (lit(L) and cmp(G) goals, each
+    comparison placed once its variables are bound) and its head.
+  - d_start(Index, Label, Consequent): a default whose prerequisite holds
+    unconditionally; Index is its position in the theory (file order).
+  - d_trigger(Lit, Index, Label, Rest, Consequent, Premises): as
+    w_trigger/5, for defaults.
+  - rule_at(Label, Kind, File, Line): where each rule was read.
+
+Clause indexing on the first argument of the triggers makes the rules a
+new literal can fire found without scanning the theory.
+*/
+
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(sha)).
+:- use_module(syntax).
+
+:- dynamic
+    nmr_theory:w_fact/2,
+    nmr_theory:w_trigger/5,
+    nmr_theory:d_start/3,
+    nmr_theory:d_trigger/6,
+    nmr_theory:rule_at/4.
+
+%!  load_theory(+Files:list, -Info) is det.
+%
+%   Reads Files, in order, as one theory and makes it the theory in force.
+%   Info is info(Files, Defaults, WRules, Hash) with Hash the SHA-256 (hex)
+%   of the files' contents concatenated in load order.  Throws
+%   nmr_error(Code, Message) when any file cannot be read or holds an
+%   error; Message then lists every error found, one a line, each as
+%   "FILE:LINE: label LABEL: what is wrong".  The theory in force is left
+%   untouched by a failed load.
+
+load_theory(Files, info(Files, NDefaults, NWRules, Hash)) :-
+    must_be(list, Files),
+    maplist(read_file_terms, Files, Contents, PerFile),
+    append(PerFile, Items),
+    partition([I]>>(I = err(_, _)), Items, Errors0, Rules),
+    duplicate_errors(Rules, DupErrors),
+    append(Errors0, DupErrors, Errors),
+    (   Errors = [err(Code, _)|_]
+    ->  findall(M, member(err(_, M), Errors), Messages),
+        atomic_list_concat(Messages, '\n', Message),
+        throw(nmr_error(Code, Message))
+    ;   true
+    ),
+    atomic_list_concat(Contents, Concat),
+    sha_hash(Concat, HashBytes, [algorithm(sha256), encoding(utf8)]),
+    hash_atom(HashBytes, Hash),
+    install(Rules, NDefaults, NWRules).
+
+%!  theory_rule(?Label, ?Kind, ?File, ?Line) is nondet.
+%
+%   A rule of the theory in force: Kind is `default` or `w`.
+
+theory_rule(Label, Kind, File, Line) :-
+    nmr_theory:rule_at(Label, Kind, File, Line).
+
+%   read_file_terms(+File, -Content, -Items)
+%   Items holds rule(...) for each good term and err(Code, Msg) otherwise.
+
+read_file_terms(File, Content, Items) :-
+    catch(read_file_to_string(File, Content0, [encoding(utf8)]), E, true),
+    (   var(E)
+    ->  Content = Content0,
+        setup_call_cleanup(
+            open_string(Content, Stream),
+            read_terms(Stream, File, Content, Items),
+            close(Stream))
+    ;   io_message(E, Why),
+        format(string(Msg), "~w: cannot read the rule file: ~w", [File, Why]),
+        Content = "",
+        Items = [err(io, Msg)]
+    ).
+
+io_message(error(existence_error(_, _), _), "no such file") :- !.
+io_message(error(permission_error(_, _, _), _), "permission denied") :- !.
+io_message(E, Why) :- format(string(Why), "~q", [E]).
+
+read_terms(Stream, File, Content, Items) :-
+    stream_property(Stream, position(Start)),
+    stream_position_data(char_count, Start, StartChar),
+    nmr_read_options(VarNames, Options0),
+    Options = [term_position(Pos)|Options0],
+    catch(read_term(Stream, Term, Options), E, true),
+    (   nonvar(E)
+    ->  syntax_error_item(E, File, Content, StartChar, Item),
+        Items = [Item|Rest],
+        (   at_end_of_stream(Stream)
+        ->  Rest = []
+        ;   read_terms(Stream, File, Content, Rest)
+        )
+    ;   Term == end_of_file
+    ->  Items = []
+    ;   stream_position_data(line_count, Pos, Line),
+        check_term(Term, VarNames, File, Line, Item),
+        Items = [Item|Rest],
+        read_terms(Stream, File, Content, Rest)
+    ).
+
+syntax_error_item(error(syntax_error(What), Context), File, Content, Start,
+                  err(syntax, Msg)) :-
+    !,
+    (   Context = stream(_, Line, _, CharNo)
+    ->  true
+    ;   Line = '?', CharNo = Start
+    ),
+    (   Len is CharNo - Start, Len > 0,
+        sub_string(Content, Start, Len, _, Raw),
+        raw_label(Raw, Label)
+    ->  format(string(Msg), "~w:~w: label ~w: syntax error: ~w",
+               [File, Line, Label, What])
+    ;   format(string(Msg), "~w:~w: syntax error: ~w", [File, Line, What])
+    ).
+syntax_error_item(E, File, _, _, err(syntax, Msg)) :-
+    format(string(Msg), "~w: cannot read: ~q", [File, E]).
+
+%   raw_label(+Text, -Label) is semidet: the label of a term that did not
+%   parse, when its text starts with "label ::".
+
+raw_label(Text, Label) :-
+    string_codes(Text, Codes),
+    phrase((layout, label_codes(Cs), blanks, "::"), Codes, _),
+    atom_codes(Label, Cs).
+
+layout --> [C], { code_type(C, space) }, !, layout.
+layout --> "%", !, string_without("\n", _), layout.
+layout --> "/*", !, block_end, layout.
+layout --> [].
+
+block_end --> "*/", !.
+block_end --> [_], block_end.
+
+string_without(End, []) --> \+ End, !.
+string_without(End, [C|Cs]) --> [C], { \+ string_codes(End, [C]) }, !,
+    string_without(End, Cs).
+string_without(_, []) --> [].
+
+blanks --> [C], { code_type(C, space) }, !, blanks.
+blanks --> [].
+
+label_codes([C|Cs]) --> [C], { code_type(C, lower) }, label_rest(Cs).
+label_rest([C|Cs]) --> [C], { code_type(C, csym) }, !, label_rest(Cs).
+label_rest([]) --> [].
+
+%   check_term(+Term, +VarNames, +File, +Line, -Item)
+
+check_term(Term, VarNames, File, Line, Item) :-
+    catch(( classify(Term, VarNames, Label, Kind, Body, Head),
+            Item = rule(Kind, Label, File, Line, Body, Head)
+          ),
+          bad(Label0, Code, Why),
+          ( error_message(File, Line, Label0, Why, Msg),
+            Item = err(Code, Msg)
+          )).
+
+error_message(File, Line, Label, Why, Msg) :-
+    (   var(Label)
+    ->  format(string(Msg), "~w:~w: ~w", [File, Line, Why])
+    ;   format(string(Msg), "~w:~w: label ~w: ~w", [File, Line, Label, Why])
+    ).
+
+classify(Term, _, _, _, _, _) :-
+    var(Term),
+    !,
+    throw(bad(_, semantic, "a variable is not a rule")).
+classify((:- Directive), _, _, _, _, _) :-
+    !,
+    functor_text(Directive, F),
+    format(string(Why),
+           "directive ~w is not allowed: rule files are data and are never run",
+           [F]),
+    throw(bad(_, semantic, Why)).
+classify((_ :- _), _, _, _, _, _) :-
+    !,
+    throw(bad(_, semantic,
+              "a Prolog clause (Head :- Body) is not a rule; write Label :: Body -> Head")).
+classify(Label :: Rule, VarNames, Label, Kind, Body, Head) :-
+    !,
+    (   atom(Label)
+    ->  true
+    ;   throw(bad(_, semantic, "a rule's label must be an atom"))
+    ),
+    (   Rule = (Pre :> Cons)
+    ->  Kind = default,
+        body(Pre, Label, Body),
+        head(Cons, default, Label, Head)
+    ;   Rule = (B -> H)
+    ->  Kind = w,
+        body(B, Label, Body),
+        head(H, w, Label, Head)
+    ;   throw(bad(Label, semantic,
+                  "expected Label :: Body -> Head or Label :: Prerequisite :> Consequent"))
+    ),
+    range_restricted(Body, Head, VarNames, Label).
+classify(_ :> _, _, _, _, _, _) :-
+    !,
+    throw(bad(_, semantic, "a default without a label (write Label :: Prerequisite :> Consequent)")).
+classify((_ -> _), _, _, _, _, _) :-
+    !,
+    throw(bad(_, semantic, "a W rule without a label (write Label :: Body -> Head)")).
+classify(Term, _, _, _, _, _) :-
+    functor_text(Term, F),
+    format(string(Why), "~w is not a labelled rule", [F]),
+    throw(bad(_, semantic, Why)).
+
+functor_text(T, Text) :-
+    (   callable(T)
+    ->  functor(T, N, A),
+        format(string(Text), "~q", [N/A])
+    ;   format(string(Text), "~q", [T])
+    ).
+
+comparison_op(<).
+comparison_op(=<).
+comparison_op(>).
+comparison_op(>=).
+comparison_op(=:=).
+comparison_op(=\=).
+comparison_op(is).
+comparison_op(==).
+comparison_op(\==).
+
+comparison(G) :-
+    compound(G),
+    compound_name_arity(G, Op, 2),
+    comparison_op(Op).
+
+%   body(+Term, +Label, -Items): Items is a list of lit(L) and cmp(G).
+
+body(T, Label, Items) :-
+    phrase(body_items(T, Label), Items).
+
+body_items(T, Label) -->
+    { var(T) }, !,
+    { throw(bad(Label, semantic, "a variable is not a body literal")) }.
+body_items((A, B), Label) --> !, body_items(A, Label), body_items(B, Label).
+body_items(true, _) --> !.
+body_items(T, _) --> { comparison(T) }, !, [cmp(T)].
+body_items(T, Label) --> { misuse(T, Why) }, !, { throw(bad(Label, semantic, Why)) }.
+body_items(~ A, Label) --> !, { negated(A, Label) }, [lit(~A)].
+body_items(T, Label) -->
+    { callable(T) }, !,
+    { not_builtin(T, Label) },
+    [lit(T)].
+body_items(T, Label) -->
+    { format(string(Why), "~q is not a literal", [T]),
+      throw(bad(Label, semantic, Why)) }.
+
+negated(A, Label) :-
+    (   var(A)
+    ->  throw(bad(Label, semantic, "~ of a variable is not a literal"))
+    ;   A = ~(_)
+    ->  throw(bad(Label, semantic, "operator misuse: double negation ~~P (write P)"))
+    ;   comparison(A)
+    ->  throw(bad(Label, semantic, "operator misuse: ~ of a comparison"))
+    ;   misuse(A, Why)
+    ->  throw(bad(Label, semantic, Why))
+    ;   callable(A), A \== true, A \== false
+    ->  not_builtin(A, Label)
+    ;   format(string(Why), "~~~q is not a literal", [A]),
+        throw(bad(Label, semantic, Why))
+    ).
+
+misuse((_ ; _), "operator misuse: disjunction (;) is not part of the rule language").
+misuse((_ -> _), "operator misuse: -> inside a body or head").
+misuse((_ :> _), "operator misuse: :> inside a body or head").
+misuse((_ :: _), "operator misuse: :: inside a rule").
+misuse((_ :- _), "operator misuse: :- inside a rule").
+misuse((\+ _), "operator misuse: \\+ is not part of the rule language (write ~P)").
+misuse(false, "false is not a body literal").
+misuse(fail, "fail is not a body literal").
+misuse(!, "! is not a body literal").
+
+not_builtin(T, Label) :-
+    (   predicate_property(system:T, built_in)
+    ->  functor(T, N, A),
+        format(string(Why), "unknown builtin ~q: body literals are matched, never called; only the comparisons <, =<, >, >=, =:=, =\\=, is, ==, \\== are evaluated", [N/A]),
+        throw(bad(Label, semantic, Why))
+    ;   true
+    ).
+
+head(T, _, Label, _) :-
+    var(T),
+    !,
+    throw(bad(Label, semantic, "a variable is not a head")).
+head(false, w, _, false) :- !.
+head(false, default, Label, _) :-
+    !,
+    throw(bad(Label, semantic, "a default's consequent cannot be false")).
+head((_, _), Kind, Label, _) :-
+    !,
+    kind_part(Kind, Part),
+    format(string(Why), "operator misuse: the ~w is a conjunction (write one rule per literal)", [Part]),
+    throw(bad(Label, semantic, Why)).
+head(true, Kind, Label, _) :-
+    !,
+    kind_part(Kind, Part),
+    format(string(Why), "the ~w cannot be true", [Part]),
+    throw(bad(Label, semantic, Why)).
+head(T, Kind, Label, _) :-
+    comparison(T),
+    !,
+    kind_part(Kind, Part),
+    format(string(Why), "the ~w cannot be a comparison", [Part]),
+    throw(bad(Label, semantic, Why)).
+head(T, _, Label, _) :-
+    misuse(T, Why),
+    !,
+    throw(bad(Label, semantic, Why)).
+head(~ A, _, Label, ~A) :-
+    !,
+    negated_head(A, Label).
+head(T, _, _, T) :-
+    callable(T),
+    !.
+head(T, Kind, Label, _) :-
+    kind_part(Kind, Part),
+    format(string(Why), "the ~w ~q is not a literal", [Part, T]),
+    throw(bad(Label, semantic, Why)).
+
+negated_head(A, Label) :-
+    (   var(A)
+    ->  throw(bad(Label, semantic, "~ of a variable is not a literal"))
+    ;   A = ~(_)
+    ->  throw(bad(Label, semantic, "operator misuse: double negation ~~P (write P)"))
+    ;   misuse(A, Why)
+    ->  throw(bad(Label, semantic, Why))
+    ;   callable(A), A \== true, A \== false, \+ comparison(A)
+    ->  true
+    ;   format(string(Why), "~~~q is not a literal", [A]),
+        throw(bad(Label, semantic, Why))
+    ).
+
+kind_part(w, head).
+kind_part(default, consequent).
+
+%   range_restricted(+Body, +Head, +VarNames, +Label)
+%   Every variable of the head and of each comparison occurs in a body
+%   literal.
+
+range_restricted(Body, Head, VarNames, Label) :-
+    body_parts(Body, Lits, _),
+    term_variables(Lits, Bound),
+    term_variables(Head, HeadVars),
+    (   member(V, HeadVars), \+ memberchk_eq(V, Bound)
+    ->  var_name(V, VarNames, Name),
+        format(string(Why), "not range-restricted: variable ~w of the head occurs in no body literal", [Name]),
+        throw(bad(Label, semantic, Why))
+    ;   true
+    ),
+    (   member(cmp(G), Body),
+        term_variables(G, GVars),
+        member(V, GVars), \+ memberchk_eq(V, Bound)
+    ->  var_name(V, VarNames, Name),
+        format(string(Why), "not range-restricted: variable ~w of the comparison ~W occurs in no body literal",
+               [Name, G, [variable_names(VarNames), quoted(true)]]),
+        throw(bad(Label, semantic, Why))
+    ;   true
+    ).
+
+memberchk_eq(X, [Y|Ys]) :- ( X == Y -> true ; memberchk_eq(X, Ys) ).
+
+var_name(V, VarNames, Name) :-
+    (   member(Name = V0, VarNames), V0 == V
+    ->  true
+    ;   Name = '_'
+    ).
+
+%   duplicate_errors(+Rules, -Errors)
+
+duplicate_errors(Rules, Errors) :-
+    findall(Label-(File:Line), member(rule(_, Label, File, Line, _, _), Rules), Pairs),
+    dup_scan(Pairs, [], Errors).
+
+dup_scan([], _, []).
+dup_scan([Label-(File:Line)|T], Seen, Errors) :-
+    (   memberchk(Label-(F0:L0), Seen)
+    ->  format(string(Msg), "~w:~w: label ~w: duplicate label (first defined at ~w:~w)",
+               [File, Line, Label, F0, L0]),
+        Errors = [err(semantic, Msg)|Rest],
+        dup_scan(T, Seen, Rest)
+    ;   dup_scan(T, [Label-(File:Line)|Seen], Errors)
+    ).
+
+%   install(+Rules, -NDefaults, -NWRules): replaces the theory in force.
+
+install(Rules, NDefaults, NWRules) :-
+    retractall(nmr_theory:w_fact(_, _)),
+    retractall(nmr_theory:w_trigger(_, _, _, _, _)),
+    retractall(nmr_theory:d_start(_, _, _)),
+    retractall(nmr_theory:d_trigger(_, _, _, _, _, _)),
+    retractall(nmr_theory:rule_at(_, _, _, _)),
+    foldl(install_rule, Rules, 0-0, NDefaults-NWRules).
+
+install_rule(rule(Kind, Label, File, Line, Body, Head), D0-W0, D-W) :-
+    assertz(nmr_theory:rule_at(Label, Kind, File, Line)),
+    body_parts(Body, Lits, Cmps),
+    (   Kind == w
+    ->  W is W0 + 1, D = D0,
+        (   Lits == []
+        ->  (   maplist(holds_now, Cmps)
+            ->  assertz(nmr_theory:w_fact(Head, Label))
+            ;   true
+            )
+        ;   forall(select(L, Lits, Others),
+                   ( schedule(L, Others, Cmps, Rest),
+                     assertz(nmr_theory:w_trigger(L, Label, Rest, Head, Lits))
+                   ))
+        )
+    ;   D is D0 + 1, W = W0,
+        (   Lits == []
+        ->  (   maplist(holds_now, Cmps)
+            ->  assertz(nmr_theory:d_start(D, Label, Head))
+            ;   true
+            )
+        ;   forall(select(L, Lits, Others),
+                   ( schedule(L, Others, Cmps, Rest),
+                     assertz(nmr_theory:d_trigger(L, D, Label, Rest, Head, Lits))
+                   ))
+        )
+    ).
+
+%   body_parts(+Items, -Literals, -Comparisons), sharing their variables.
+
+body_parts([], [], []).
+body_parts([lit(L)|T], [L|Ls], Cs) :- body_parts(T, Ls, Cs).
+body_parts([cmp(G)|T], Ls, [G|Cs]) :- body_parts(T, Ls, Cs).
+
+holds_now(G) :- catch(G, error(_, _), fail), !.
+
+%   schedule(+Trigger, +Others, +Cmps, -Goals): the goals left once Trigger
+%   matched, each comparison placed as soon as its variables are bound.
+
+schedule(Trigger, Others, Cmps, Goals) :-
+    term_variables(Trigger, Bound0),
+    ready(Cmps, Bound0, Now, Later),
+    append(Now, Tail, Goals),
+    schedule_(Others, Bound0, Later, Tail).
+
+schedule_([], _, Cmps, Goals) :-
+    maplist([G, cmp(G)]>>true, Cmps, Goals).
+schedule_([L|Ls], Bound0, Cmps, [lit(L)|Goals]) :-
+    term_variables(L-Bound0, Bound),
+    ready(Cmps, Bound, Now, Later),
+    append(Now, Tail, Goals),
+    schedule_(Ls, Bound, Later, Tail).
+
+ready([], _, [], []).
+ready([G|Gs], Bound, Now, Later) :-
+    term_variables(G, Vs),
+    (   forall(member(V, Vs), memberchk_eq(V, Bound))
+    ->  Now = [cmp(G)|Now1], Later = Later1
+    ;   Now = Now1, Later = [G|Later1]
+    ),
+    ready(Gs, Bound, Now1, Later1).

@@ -1,0 +1,129 @@
+:- module(nmr_syntax,
+          [ op(1150, xfx, ::),
+            op(1050, xfx, :>),
+            op(900, fy, ~),
+            nmr_read_options/2,
+            parse_literal/2,
+            literal_text/2,
+            literal/1,
+            complement/2,
+            literal_key/2
+          ]).
+
+/** <module> Operators and literals of the rule language
+
+The rule language is read with the operator table of this module only:
+`Label :: Prerequisite :> Consequent` (a default), `Label :: Body -> Head`
+(a W rule) and `~P` (classical negation).  Rule files and literals are data:
+nothing read with these operators is ever called.
+
+Literals are written back with the same operators and quoting, so a literal
+written by literal_text/2 reads back as the same term with parse_literal/2.
+*/
+
+:- op(1150, xfx, ::).
+:- op(1050, xfx, :>).
+:- op(900, fy, ~).
+
+%!  nmr_read_options(-VarNames, -Options) is det.
+%
+%   Options for read_term/3 that read with the rule language's operators,
+%   giving the variable names in VarNames.
+
+nmr_read_options(VarNames,
+                 [ module(nmr_syntax),
+                   variable_names(VarNames),
+                   double_quotes(string),
+                   back_quotes(codes)
+                 ]).
+
+%!  parse_literal(+Text, -Literal) is det.
+%
+%   Parses Text as one ground literal.  Throws nmr_error(syntax, Message)
+%   when Text does not parse and nmr_error(invalid_argument, Message) when
+%   it parses to something that is not a ground literal.
+
+parse_literal(Text, Literal) :-
+    nmr_read_options(_, Options),
+    catch(term_string(Term, Text, Options), E, true),
+    (   var(E)
+    ->  true
+    ;   syntax_message(E, Why),
+        format(string(Msg), "literal \"~w\": syntax error: ~w", [Text, Why]),
+        throw(nmr_error(syntax, Msg))
+    ),
+    (   var(Term)
+    ->  format(string(Msg), "literal \"~w\" is empty or a variable", [Text]),
+        throw(nmr_error(invalid_argument, Msg))
+    ;   \+ ground(Term)
+    ->  format(string(Msg), "literal \"~w\" is not ground", [Text]),
+        throw(nmr_error(invalid_argument, Msg))
+    ;   literal(Term)
+    ->  Literal = Term
+    ;   format(string(Msg), "\"~w\" is not a literal (P or ~~P)", [Text]),
+        throw(nmr_error(invalid_argument, Msg))
+    ).
+
+syntax_message(error(syntax_error(What), _), Why) :-
+    !,
+    format(string(Why), "~w", [What]).
+syntax_message(E, Why) :-
+    message_to_codes(E, Why).
+
+message_to_codes(E, Text) :-
+    catch(( message_to_codes_(E, Text) ), _, format(string(Text), "~q", [E])).
+
+message_to_codes_(E, Text) :-
+    '$messages':translate_message(E, Lines, []),
+    with_output_to(string(Text), print_message_lines(current_output, '', Lines)).
+
+%!  literal(@Term) is semidet.
+%
+%   True when Term is a literal: an atom or compound that is not one of the
+%   language's connectives, or ~ of one.  `false` and `true` are not
+%   literals.
+
+literal(Term) :-
+    nonvar(Term),
+    (   Term = ~(A)
+    ->  atom_literal(A)
+    ;   atom_literal(Term)
+    ).
+
+atom_literal(A) :-
+    callable(A),
+    \+ connective(A),
+    A \== true,
+    A \== false.
+
+connective(_ :: _).
+connective(_ :> _).
+connective((_ -> _)).
+connective((_ , _)).
+connective((_ ; _)).
+connective(~ _).
+connective((_ :- _)).
+connective((:- _)).
+
+%!  literal_text(+Literal, -Text:string) is det.
+%
+%   Text is Literal written with quoting and the language's operators.
+
+literal_text(Literal, Text) :-
+    format(string(Text), "~W",
+           [Literal, [quoted(true), module(nmr_syntax), spacing(standard)]]).
+
+%!  complement(+Literal, -Complement) is det.
+%
+%   The complement of P is ~P and that of ~P is P.
+
+complement(~(A), A) :- !.
+complement(A, ~(A)).
+
+%!  literal_key(+Literal, -Key) is det.
+%
+%   Key names Literal's sign, predicate name and arity: literals that can
+%   unify have the same key.
+
+literal_key(~(A), n(N, Ar)) :- !, functor(A, N, Ar).
+literal_key(A, p(N, Ar)) :- functor(A, N, Ar).

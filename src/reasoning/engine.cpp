@@ -1,0 +1,512 @@
+// The embedded SWI-Prolog behind Engine (engine.h). Every PL_* call of the
+// package is in this file. The Prolog side (rules/nmr/engine.pl) answers
+// each request with ok(...) or error(Code, Message) and never throws; the
+// query is still opened with PL_Q_CATCH_EXCEPTION so that an exception
+// raised outside its guard (a resource error while unwinding, say) becomes
+// an error value too.
+#include "nmr_deliberation/reasoning/engine.h"
+
+#include <SWI-Prolog.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <climits>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+namespace nmr_deliberation::reasoning {
+namespace {
+
+// One Engine at a time; Prolog itself is initialised once per process, on
+// the thread that created the first Engine.
+bool g_engine_alive = false;
+bool g_prolog_initialised = false;
+std::thread::id g_prolog_thread;
+
+// Discards the terms and bindings a request created.
+class ForeignFrame {
+ public:
+  ForeignFrame() : frame_(PL_open_foreign_frame()) {}
+  ~ForeignFrame() { PL_discard_foreign_frame(frame_); }
+  ForeignFrame(const ForeignFrame&) = delete;
+  ForeignFrame& operator=(const ForeignFrame&) = delete;
+
+ private:
+  fid_t frame_;
+};
+
+std::string ExecutablePath() {
+  std::array<char, PATH_MAX> buffer{};
+  const ssize_t n =
+      readlink("/proc/self/exe", buffer.data(), buffer.size() - 1);
+  if (n <= 0) return "nmr_deliberation";
+  return std::string(buffer.data(), static_cast<std::size_t>(n));
+}
+
+// The text of an atom, string or number term.
+bool GetText(term_t t, std::string* out) {
+  char* s = nullptr;
+  std::size_t len = 0;
+  if (!PL_get_nchars(t, &len, &s,
+                     CVT_ATOM | CVT_STRING | CVT_INTEGER | CVT_FLOAT |
+                         REP_UTF8 | BUF_DISCARDABLE)) {
+    return false;
+  }
+  out->assign(s, len);
+  return true;
+}
+
+std::string TermText(term_t t) {
+  char* s = nullptr;
+  std::size_t len = 0;
+  if (PL_get_nchars(t, &len, &s,
+                    CVT_WRITEQ | CVT_ALL | REP_UTF8 | BUF_DISCARDABLE)) {
+    return std::string(s, len);
+  }
+  return "<unprintable term>";
+}
+
+std::string Arg(term_t t, int index) {
+  term_t a = PL_new_term_ref();
+  std::string text;
+  if (!PL_get_arg(index, t, a) || !GetText(a, &text)) return std::string();
+  return text;
+}
+
+bool IsFunctor(term_t t, const char* name, int arity) {
+  atom_t atom = 0;
+  std::size_t got = 0;
+  return PL_get_name_arity(t, &atom, &got) &&
+         got == static_cast<std::size_t>(arity) &&
+         std::string(PL_atom_chars(atom)) == name;
+}
+
+// Calls each element of a Prolog list.
+template <typename F>
+bool ForEach(term_t list, F&& f) {
+  term_t tail = PL_copy_term_ref(list);
+  term_t head = PL_new_term_ref();
+  while (PL_get_list(tail, head, tail)) {
+    if (!f(head)) return false;
+  }
+  return PL_get_nil(tail);
+}
+
+bool PutStringList(term_t list, const std::vector<std::string>& items) {
+  term_t head = PL_new_term_ref();
+  if (!PL_put_nil(list)) return false;
+  for (auto it = items.rbegin(); it != items.rend(); ++it) {
+    if (!PL_put_chars(head, PL_STRING | REP_UTF8, it->size(), it->data()) ||
+        !PL_cons_list(list, head, list)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+ErrorCode CodeOf(const std::string& name) {
+  if (name == "syntax") return ErrorCode::kSyntax;
+  if (name == "semantic") return ErrorCode::kSemantic;
+  if (name == "io") return ErrorCode::kIo;
+  if (name == "invalid_argument") return ErrorCode::kInvalidArgument;
+  if (name == "resource") return ErrorCode::kResource;
+  if (name == "prolog") return ErrorCode::kProlog;
+  return ErrorCode::kInternal;
+}
+
+Unexpected Malformed(const char* what) {
+  return Unexpected(
+      ErrorCode::kInternal,
+      std::string("unexpected reply from the Prolog side to ") + what);
+}
+
+bool ReadDerivation(term_t t, Derivation* out) {
+  // d(Literal, Label, Kind, Premises)
+  if (!IsFunctor(t, "d", 4)) return false;
+  out->literal = Arg(t, 1);
+  out->rule = Arg(t, 2);
+  out->by_default = Arg(t, 3) == "default";
+  term_t premises = PL_new_term_ref();
+  if (!PL_get_arg(4, t, premises)) return false;
+  return ForEach(premises, [out](term_t p) {
+    Derivation d;
+    if (!ReadDerivation(p, &d)) return false;
+    out->premises.push_back(std::move(d));
+    return true;
+  });
+}
+
+bool ReadExtension(term_t t, Extension* out) {
+  // extension(Literals, [app(Label, C)], [blk(Label, C, BL, BR)])
+  if (!IsFunctor(t, "extension", 3)) return false;
+  term_t a = PL_new_term_ref();
+  if (!PL_get_arg(1, t, a) || !ForEach(a, [out](term_t l) {
+        std::string text;
+        if (!GetText(l, &text)) return false;
+        out->literals.push_back(std::move(text));
+        return true;
+      })) {
+    return false;
+  }
+  if (!PL_get_arg(2, t, a) || !ForEach(a, [out](term_t x) {
+        out->applied.push_back(AppliedDefault{Arg(x, 1), Arg(x, 2)});
+        return true;
+      })) {
+    return false;
+  }
+  return PL_get_arg(3, t, a) && ForEach(a, [out](term_t x) {
+           out->blocked.push_back(
+               BlockedDefault{Arg(x, 1), Arg(x, 2), Arg(x, 3), Arg(x, 4)});
+           return true;
+         });
+}
+
+// inconsistent(Positive, Negative), Negative `none` for `false`.
+bool ReadConflict(term_t t, std::optional<Conflict>* out) {
+  if (!IsFunctor(t, "inconsistent", 2)) return false;
+  Conflict conflict;
+  term_t a = PL_new_term_ref();
+  if (!PL_get_arg(1, t, a) || !ReadDerivation(a, &conflict.positive)) {
+    return false;
+  }
+  if (!PL_get_arg(2, t, a)) return false;
+  if (!IsFunctor(a, "none", 0) && !ReadDerivation(a, &conflict.negative)) {
+    return false;
+  }
+  *out = std::move(conflict);
+  return true;
+}
+
+}  // namespace
+
+class Engine::Impl {
+ public:
+  explicit Impl(EngineOptions options) : options_(std::move(options)) {}
+
+  ~Impl() { g_engine_alive = false; }
+
+  Expected<void> Start() {
+    if (!g_prolog_initialised) {
+      const std::string stack = "--stack-limit=" +
+                                std::to_string(std::max<std::size_t>(
+                                    options_.stack_limit_bytes >> 10, 1024)) +
+                                "k";
+      std::vector<std::string> args = {
+          ExecutablePath(), "-q", "--no-signals", "--no-tty", "-f",
+          "none",           stack};
+      std::vector<char*> argv;
+      for (std::string& arg : args) argv.push_back(arg.data());
+      argv.push_back(nullptr);
+      if (!PL_initialise(static_cast<int>(args.size()), argv.data())) {
+        return Unexpected(ErrorCode::kProlog,
+                          "SWI-Prolog could not be initialised");
+      }
+      g_prolog_initialised = true;
+      g_prolog_thread = std::this_thread::get_id();
+    }
+    const std::string file = options_.nmr_dir + "/engine.pl";
+    if (access(file.c_str(), R_OK) != 0) {
+      return Unexpected(ErrorCode::kIo,
+                        file +
+                            ": cannot read the engine's Prolog module "
+                            "(EngineOptions::nmr_dir)");
+    }
+    {
+      ForeignFrame frame;
+      term_t arg = PL_new_term_ref();
+      if (!PL_put_chars(arg, PL_ATOM | REP_UTF8, file.size(), file.data())) {
+        return Unexpected(ErrorCode::kInternal, "cannot build a term");
+      }
+      term_t ignored = 0;
+      Expected<void> loaded = Call("user", "use_module", 1, arg, &ignored);
+      if (!loaded) {
+        return Unexpected(loaded.error().code,
+                          file + ": " + loaded.error().message);
+      }
+    }
+    ForeignFrame frame;
+    term_t args = PL_new_term_refs(1);
+    if (!PL_put_int64(args, static_cast<int64_t>(options_.stack_limit_bytes))) {
+      return Unexpected(ErrorCode::kInternal, "cannot build a term");
+    }
+    term_t ignored = 0;
+    Expected<void> set =
+        Call("nmr_engine", "api_set_stack_limit", 1, args, &ignored);
+    if (!set) return set;
+    // A new Engine starts from an empty theory and no observations.
+    if (Expected<TheoryInfo> reset = LoadTheory({}); !reset) {
+      return Unexpected(reset.error());
+    }
+    if (Expected<void> cleared = SetObservations({}); !cleared) {
+      return cleared;
+    }
+    return {};
+  }
+
+  Expected<void> CheckThread() const {
+    if (std::this_thread::get_id() != g_prolog_thread) {
+      return Unexpected(ErrorCode::kInvalidArgument,
+                        "the Engine was used from a thread other than the "
+                        "one that created it");
+    }
+    return {};
+  }
+
+  Expected<TheoryInfo> LoadTheory(const std::vector<std::string>& files) {
+    if (Expected<void> ok = CheckThread(); !ok) return Unexpected(ok.error());
+    ForeignFrame frame;
+    term_t args = PL_new_term_refs(2);
+    if (!PutStringList(args, files)) return Malformed("load");
+    term_t reply = 0;
+    if (Expected<void> ok = Call("nmr_engine", "api_load", 2, args, &reply);
+        !ok) {
+      return Unexpected(ok.error());
+    }
+    term_t value = PL_new_term_ref();
+    if (Expected<void> ok = Reply(reply, value, nullptr); !ok) {
+      return Unexpected(ok.error());
+    }
+    // info(Files, Defaults, WRules, Hash)
+    TheoryInfo info;
+    info.files = files;
+    int64_t defaults = 0;
+    int64_t w_rules = 0;
+    term_t a = PL_new_term_ref();
+    if (!IsFunctor(value, "info", 4) || !PL_get_arg(2, value, a) ||
+        !PL_get_int64(a, &defaults) || !PL_get_arg(3, value, a) ||
+        !PL_get_int64(a, &w_rules)) {
+      return Malformed("load");
+    }
+    info.defaults = static_cast<std::size_t>(defaults);
+    info.w_rules = static_cast<std::size_t>(w_rules);
+    info.hash = Arg(value, 4);
+    return info;
+  }
+
+  Expected<void> SetObservations(const std::vector<Literal>& literals) {
+    if (Expected<void> ok = CheckThread(); !ok) return ok;
+    ForeignFrame frame;
+    term_t args = PL_new_term_refs(2);
+    if (!PutStringList(args, literals)) return Malformed("observations");
+    term_t reply = 0;
+    if (Expected<void> ok =
+            Call("nmr_engine", "api_set_observations", 2, args, &reply);
+        !ok) {
+      return ok;
+    }
+    term_t value = PL_new_term_ref();
+    return Reply(reply, value, nullptr);
+  }
+
+  Expected<ExtensionResult> ComputeExtension() {
+    if (Expected<void> ok = CheckThread(); !ok) return Unexpected(ok.error());
+    const auto start = std::chrono::steady_clock::now();
+    ForeignFrame frame;
+    term_t args = PL_new_term_refs(2);
+    if (!PL_put_int64(args, options_.inference_limit)) {
+      return Malformed("extension");
+    }
+    term_t reply = 0;
+    if (Expected<void> ok =
+            Call("nmr_engine", "api_extension", 2, args, &reply);
+        !ok) {
+      return Unexpected(ok.error());
+    }
+    term_t value = PL_new_term_ref();
+    ExtensionResult result;
+    if (Expected<void> ok = Reply(reply, value, &result.cost.inferences); !ok) {
+      return Unexpected(ok.error());
+    }
+    if (!ReadConflict(value, &result.inconsistency) &&
+        !ReadExtension(value, &result.extension)) {
+      return Malformed("extension");
+    }
+    result.cost.time_ms = MillisecondsSince(start);
+    return result;
+  }
+
+  Expected<AllExtensionsResult> ComputeAllExtensions(std::size_t max_count) {
+    if (Expected<void> ok = CheckThread(); !ok) return Unexpected(ok.error());
+    if (max_count == 0) {
+      return Unexpected(ErrorCode::kInvalidArgument,
+                        "the bound on the number of extensions must be at "
+                        "least 1");
+    }
+    const auto start = std::chrono::steady_clock::now();
+    ForeignFrame frame;
+    term_t args = PL_new_term_refs(3);
+    if (!PL_put_int64(args, static_cast<int64_t>(max_count)) ||
+        !PL_put_int64(args + 1, options_.inference_limit)) {
+      return Malformed("all extensions");
+    }
+    term_t reply = 0;
+    if (Expected<void> ok =
+            Call("nmr_engine", "api_all_extensions", 3, args, &reply);
+        !ok) {
+      return Unexpected(ok.error());
+    }
+    term_t value = PL_new_term_ref();
+    AllExtensionsResult result;
+    if (Expected<void> ok = Reply(reply, value, &result.cost.inferences); !ok) {
+      return Unexpected(ok.error());
+    }
+    if (!ReadConflict(value, &result.inconsistency)) {
+      // all(Extensions, More)
+      term_t a = PL_new_term_ref();
+      if (!IsFunctor(value, "all", 2) || !PL_get_arg(1, value, a) ||
+          !ForEach(a, [&result](term_t e) {
+            Extension extension;
+            if (!ReadExtension(e, &extension)) return false;
+            result.extensions.push_back(std::move(extension));
+            return true;
+          })) {
+        return Malformed("all extensions");
+      }
+      result.truncated = Arg(value, 2) == "true";
+      result.multiple = result.extensions.size() > 1 || result.truncated;
+    }
+    result.cost.time_ms = MillisecondsSince(start);
+    return result;
+  }
+
+  Expected<Derivation> Explain(const Literal& literal) {
+    if (Expected<void> ok = CheckThread(); !ok) return Unexpected(ok.error());
+    ForeignFrame frame;
+    term_t args = PL_new_term_refs(3);
+    if (!PL_put_chars(args, PL_STRING | REP_UTF8, literal.size(),
+                      literal.data()) ||
+        !PL_put_int64(args + 1, options_.inference_limit)) {
+      return Malformed("explain");
+    }
+    term_t reply = 0;
+    if (Expected<void> ok = Call("nmr_engine", "api_explain", 3, args, &reply);
+        !ok) {
+      return Unexpected(ok.error());
+    }
+    term_t value = PL_new_term_ref();
+    int64_t inferences = 0;
+    if (Expected<void> ok = Reply(reply, value, &inferences); !ok) {
+      return Unexpected(ok.error());
+    }
+    Derivation derivation;
+    if (!ReadDerivation(value, &derivation)) return Malformed("explain");
+    return derivation;
+  }
+
+ private:
+  static double MillisecondsSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(
+               std::chrono::steady_clock::now() - t0)
+        .count();
+  }
+
+  // Calls Module:Name(Args..., Reply) where the last of the `arity`
+  // consecutive terms from `args` receives the reply; *reply is that term.
+  // Every exception becomes an error.
+  Expected<void> Call(const char* module, const char* name, int arity,
+                      term_t args, term_t* reply) {
+    predicate_t predicate = PL_predicate(name, arity, module);
+    qid_t query = PL_open_query(nullptr, PL_Q_CATCH_EXCEPTION | PL_Q_NODEBUG,
+                                predicate, args);
+    if (query == 0) {
+      return Unexpected(ErrorCode::kProlog, "cannot open a Prolog query");
+    }
+    const int ok = PL_next_solution(query);
+    Expected<void> result;
+    if (!ok) {
+      if (term_t exception = PL_exception(query); exception != 0) {
+        term_t copy = PL_copy_term_ref(exception);
+        std::string text = TermText(copy);
+        const bool resource = text.find("resource_error") != std::string::npos;
+        PL_clear_exception();
+        result =
+            Unexpected(resource ? ErrorCode::kResource : ErrorCode::kProlog,
+                       std::string(module) + ":" + name + " raised " + text);
+      } else {
+        result = Unexpected(ErrorCode::kProlog,
+                            std::string(module) + ":" + name + " failed");
+      }
+    }
+    PL_cut_query(query);
+    *reply = args + arity - 1;
+    return result;
+  }
+
+  // Splits ok(Value) / ok(Value, Inferences) / error(Code, Message).
+  static Expected<void> Reply(term_t reply, term_t value,
+                              std::int64_t* inferences) {
+    term_t a = PL_new_term_ref();
+    if (IsFunctor(reply, "error", 2)) {
+      return Unexpected(CodeOf(Arg(reply, 1)), Arg(reply, 2));
+    }
+    if (IsFunctor(reply, "ok", 1) && PL_get_arg(1, reply, value)) return {};
+    if (IsFunctor(reply, "ok", 2) && PL_get_arg(1, reply, value) &&
+        PL_get_arg(2, reply, a)) {
+      int64_t n = 0;
+      if (!PL_get_int64(a, &n)) return Malformed("a request");
+      if (inferences != nullptr) *inferences = n;
+      return {};
+    }
+    return Unexpected(
+        ErrorCode::kInternal,
+        "unexpected reply from the Prolog side: " + TermText(reply));
+  }
+
+  EngineOptions options_;
+};
+
+Engine::Engine() = default;
+Engine::~Engine() = default;
+
+Expected<std::unique_ptr<Engine>> Engine::Create(const EngineOptions& options) {
+  if (g_engine_alive) {
+    return Unexpected(ErrorCode::kInvalidArgument,
+                      "an Engine already exists in this process (SWI-Prolog "
+                      "is embedded once)");
+  }
+  if (g_prolog_initialised && std::this_thread::get_id() != g_prolog_thread) {
+    return Unexpected(ErrorCode::kInvalidArgument,
+                      "SWI-Prolog was initialised on another thread");
+  }
+  if (options.nmr_dir.empty()) {
+    return Unexpected(ErrorCode::kInvalidArgument,
+                      "EngineOptions::nmr_dir is empty");
+  }
+  if (options.inference_limit <= 0) {
+    return Unexpected(ErrorCode::kInvalidArgument,
+                      "EngineOptions::inference_limit must be positive");
+  }
+  std::unique_ptr<Engine> engine(new Engine());
+  engine->impl_ = std::make_unique<Impl>(options);
+  g_engine_alive = true;
+  if (Expected<void> started = engine->impl_->Start(); !started) {
+    return Unexpected(started.error());
+  }
+  return engine;
+}
+
+Expected<TheoryInfo> Engine::LoadTheory(const std::vector<std::string>& files) {
+  return impl_->LoadTheory(files);
+}
+
+Expected<void> Engine::SetObservations(const std::vector<Literal>& literals) {
+  return impl_->SetObservations(literals);
+}
+
+Expected<ExtensionResult> Engine::ComputeExtension() {
+  return impl_->ComputeExtension();
+}
+
+Expected<AllExtensionsResult> Engine::ComputeAllExtensions(
+    std::size_t max_count) {
+  return impl_->ComputeAllExtensions(max_count);
+}
+
+Expected<Derivation> Engine::Explain(const Literal& literal) {
+  return impl_->Explain(literal);
+}
+
+}  // namespace nmr_deliberation::reasoning
