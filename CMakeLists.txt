@@ -95,6 +95,7 @@ include(cmake/theory.cmake)
 include(cmake/decision.cmake)
 include(cmake/sim.cmake)
 include(cmake/node.cmake)
+include(cmake/mission.cmake)
 
 if(CATKIN_ENABLE_TESTING)
   nmr_add_gtest(common_expected_test SANITIZE

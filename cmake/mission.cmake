@@ -1,0 +1,35 @@
+# The mission end to end: rostest scenarios that launch the simulated AUV
+# with the decision node (launch/mission.launch) and check the Decision
+# records and skill statuses with one GTest checker (test/rostest/).
+# Registered only once both nodes are targets of this build.
+if(CATKIN_ENABLE_TESTING AND TARGET decision_node AND TARGET auv_sim_node)
+  find_package(rostest REQUIRED)
+
+  # One checker binary; each .test file gives it its expectations as
+  # <param>s. add_rostest_gtest registers the first scenario, add_rostest
+  # the others (same binary).
+  set(nmr_mission_scenarios
+    test/rostest/paper_run.test
+    test/rostest/nominal.test
+    test/rostest/water_ingress.test
+    test/rostest/temperature_sensor_failure.test
+    test/rostest/battery_low.test
+    test/rostest/never_georeferenced.test
+    test/rostest/skill_layer_silent.test
+    test/rostest/planner_timeout.test
+    test/rostest/planner_missing.test
+  )
+  list(GET nmr_mission_scenarios 0 nmr_first_scenario)
+  add_rostest_gtest(mission_checker ${nmr_first_scenario}
+    test/rostest/mission_checker.cpp)
+  target_include_directories(mission_checker PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(mission_checker ${catkin_LIBRARIES})
+  add_dependencies(mission_checker ${PROJECT_NAME}_generate_messages_cpp)
+  nmr_target_defaults(mission_checker)
+  add_dependencies(mission_checker decision_node auv_sim_node)
+
+  list(REMOVE_AT nmr_mission_scenarios 0)
+  foreach(scenario ${nmr_mission_scenarios})
+    add_rostest(${scenario} DEPENDENCIES mission_checker)
+  endforeach()
+endif()

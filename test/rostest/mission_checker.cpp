@@ -1,0 +1,366 @@
+// The rostest checker of the mission scenarios (test/rostest/*.test).
+//
+// It listens to the decision node's Decision records and to the skill
+// layer's statuses while the simulated AUV runs a scenario, and asserts,
+// from the <param>s of its <test> element:
+//   ~expected_skills    the ordered subsequence of executed skills and the
+//                       final status of each, e.g.
+//                       "move_to(home,t1_start):success, dive:success,
+//                        do_transect(t2_start,t2_end):interrupted"
+//                       (an item without arguments matches the skill name
+//                       with any arguments; statuses: running, success,
+//                       failure, interrupted)
+//   ~forbidden_skills   skills that must never be triggered, names or terms,
+//                       comma separated (optional)
+//   ~expected_outcome   the outcome of the decision that ends the scenario:
+//                       mission_complete, safety, fallback or plan (optional)
+//   ~expected_action    the action of that decision, a name or a term
+//                       (optional)
+//   ~expected_reason    a text its reason must contain, e.g. the cause of a
+//                       fallback (optional)
+//   ~react_to           an observation literal; the first decision whose
+//                       W_obs holds it must be the ending decision, i.e. the
+//                       node reacts in that very cycle (optional)
+//   ~sim_time_limit     seconds of simulated time from the first clock tick
+//                       within which all of the above must be seen
+//   ~decision_topic     default /decision_node/decision
+//   ~status_topic       default /skill_layer/status
+// The scenario passes as soon as an ending decision has been seen and the
+// expected skills have reached their statuses; it fails when a forbidden
+// skill is triggered, when the reaction to ~react_to is not immediate, or
+// when the simulated time limit passes first.
+#include <gtest/gtest.h>
+#include <nmr_deliberation/Decision.h>
+#include <nmr_deliberation/SkillStatus.h>
+#include <ros/ros.h>
+
+#include <algorithm>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct ExpectedSkill {
+  std::string term;    // "dive", "move_to(home,t1_start)" or "move_to"
+  std::string status;  // "success", "failure", "interrupted", "running"
+};
+
+struct Execution {
+  uint64_t id = 0;
+  std::string term;
+  std::string status;
+};
+
+std::string Trim(const std::string& text) {
+  const auto begin = text.find_first_not_of(" \t\r\n");
+  if (begin == std::string::npos) return "";
+  const auto end = text.find_last_not_of(" \t\r\n");
+  return text.substr(begin, end - begin + 1);
+}
+
+std::string WithoutSpaces(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c != ' ' && c != '\t' && c != '\n' && c != '\r') out += c;
+  }
+  return out;
+}
+
+// Splits at the commas that are outside parentheses.
+std::vector<std::string> SplitTopLevel(const std::string& text) {
+  std::vector<std::string> items;
+  std::string current;
+  int depth = 0;
+  for (char c : text) {
+    if (c == '(') ++depth;
+    if (c == ')') --depth;
+    if (c == ',' && depth == 0) {
+      if (!Trim(current).empty()) items.push_back(Trim(current));
+      current.clear();
+    } else {
+      current += c;
+    }
+  }
+  if (!Trim(current).empty()) items.push_back(Trim(current));
+  return items;
+}
+
+bool IsStatusName(const std::string& status) {
+  return status == "running" || status == "success" || status == "failure" ||
+         status == "interrupted";
+}
+
+// "move_to(home,t1_start):success" -> {move_to(home,t1_start), success}.
+std::vector<ExpectedSkill> ParseExpectedSkills(const std::string& text) {
+  std::vector<ExpectedSkill> skills;
+  for (const std::string& item : SplitTopLevel(text)) {
+    const auto colon = item.rfind(':');
+    if (colon == std::string::npos) {
+      ADD_FAILURE() << "~expected_skills: '" << item
+                    << "' has no ':status' suffix";
+      continue;
+    }
+    ExpectedSkill skill{WithoutSpaces(item.substr(0, colon)),
+                        Trim(item.substr(colon + 1))};
+    if (!IsStatusName(skill.status)) {
+      ADD_FAILURE() << "~expected_skills: unknown status '" << skill.status
+                    << "' in '" << item << "'";
+      continue;
+    }
+    skills.push_back(skill);
+  }
+  return skills;
+}
+
+std::string SkillTerm(const std::string& name,
+                      const std::vector<std::string>& args) {
+  if (args.empty()) return name;
+  std::string term = name + "(";
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (i > 0) term += ",";
+    term += args[i];
+  }
+  return term + ")";
+}
+
+std::string SkillName(const std::string& term) {
+  return term.substr(0, term.find('('));
+}
+
+// A pattern without arguments names the skill whatever its arguments.
+bool TermMatches(const std::string& pattern, const std::string& term) {
+  if (pattern.find('(') == std::string::npos) {
+    return SkillName(term) == pattern;
+  }
+  return pattern == term;
+}
+
+std::string StatusName(uint8_t status) {
+  switch (status) {
+    case nmr_deliberation::SkillStatus::RUNNING:
+      return "running";
+    case nmr_deliberation::SkillStatus::SUCCESS:
+      return "success";
+    case nmr_deliberation::SkillStatus::FAILURE:
+      return "failure";
+    case nmr_deliberation::SkillStatus::INTERRUPTED:
+      return "interrupted";
+  }
+  return "unknown(" + std::to_string(status) + ")";
+}
+
+// Length of the longest prefix of `expected` that is a subsequence of
+// `executions` (in trigger order); greedy matching finds it.
+size_t MatchedPrefix(const std::vector<ExpectedSkill>& expected,
+                     const std::vector<Execution>& executions) {
+  size_t matched = 0;
+  for (const Execution& execution : executions) {
+    if (matched == expected.size()) break;
+    if (TermMatches(expected[matched].term, execution.term) &&
+        expected[matched].status == execution.status) {
+      ++matched;
+    }
+  }
+  return matched;
+}
+
+class MissionChecker {
+ public:
+  MissionChecker() : private_("~") {
+    private_.param<std::string>("decision_topic", decision_topic_,
+                                "/decision_node/decision");
+    private_.param<std::string>("status_topic", status_topic_,
+                                "/skill_layer/status");
+    std::string expected_skills;
+    std::string forbidden_skills;
+    private_.param<std::string>("expected_skills", expected_skills, "");
+    private_.param<std::string>("forbidden_skills", forbidden_skills, "");
+    private_.param<std::string>("expected_outcome", expected_outcome_, "");
+    private_.param<std::string>("expected_action", expected_action_, "");
+    private_.param<std::string>("expected_reason", expected_reason_, "");
+    private_.param<std::string>("react_to", react_to_, "");
+    private_.param<double>("sim_time_limit", sim_time_limit_, 0.0);
+    expected_action_ = WithoutSpaces(expected_action_);
+    react_to_ = WithoutSpaces(react_to_);
+    expected_ = ParseExpectedSkills(expected_skills);
+    for (const std::string& item : SplitTopLevel(forbidden_skills)) {
+      forbidden_.push_back(WithoutSpaces(item));
+    }
+    decisions_ = node_.subscribe(decision_topic_, 1000,
+                                 &MissionChecker::OnDecision, this);
+    statuses_ =
+        node_.subscribe(status_topic_, 1000, &MissionChecker::OnStatus, this);
+  }
+
+  bool Configured() const {
+    return sim_time_limit_ > 0.0 &&
+           (!expected_.empty() || !expected_outcome_.empty() ||
+            !expected_action_.empty());
+  }
+
+  // Spins until the scenario's end has been seen or the simulated time
+  // limit has passed. Returns true when the end was seen in time.
+  bool Run() {
+    ros::Time start;
+    while (ros::ok()) {
+      ros::spinOnce();
+      if (!violations_.empty()) return false;
+      const ros::Time now = ros::Time::now();
+      if (start.isZero() && !now.isZero()) start = now;
+      if (ended_ && MatchedPrefix(expected_, executions_) == expected_.size()) {
+        return true;
+      }
+      if (!start.isZero() && (now - start).toSec() > sim_time_limit_) {
+        elapsed_ = (now - start).toSec();
+        return false;
+      }
+      ros::WallDuration(0.005).sleep();
+    }
+    return false;
+  }
+
+  std::string Report() const {
+    std::ostringstream out;
+    out << "expected skills (in order):";
+    for (const ExpectedSkill& skill : expected_) {
+      out << " " << skill.term << ":" << skill.status;
+    }
+    out << "\nmatched the first " << MatchedPrefix(expected_, executions_)
+        << " of " << expected_.size() << "\nexecuted skills:";
+    for (const Execution& execution : executions_) {
+      out << " [" << execution.id << "] " << execution.term << ":"
+          << execution.status;
+    }
+    out << "\nending decision (outcome '" << expected_outcome_ << "', action '"
+        << expected_action_ << "', reason containing '" << expected_reason_
+        << "'): " << (ended_ ? "seen" : "not seen");
+    if (elapsed_ > 0.0) {
+      out << "\nsimulated time limit of " << sim_time_limit_ << " s passed ("
+          << elapsed_ << " s)";
+    }
+    out << "\ndecisions received: " << decision_count_ << "\nlast decisions:";
+    for (const std::string& line : last_decisions_) out << "\n  " << line;
+    for (const std::string& violation : violations_) {
+      out << "\nVIOLATION: " << violation;
+    }
+    return out.str();
+  }
+
+ private:
+  bool IsEnd(const nmr_deliberation::Decision& decision) const {
+    if (expected_outcome_.empty() && expected_action_.empty() &&
+        expected_reason_.empty()) {
+      return true;  // only the skill sequence is asserted
+    }
+    if (!expected_outcome_.empty() && decision.outcome != expected_outcome_) {
+      return false;
+    }
+    if (!expected_action_.empty() &&
+        !TermMatches(expected_action_,
+                     SkillTerm(decision.action, decision.action_args))) {
+      return false;
+    }
+    return expected_reason_.empty() ||
+           decision.reason.find(expected_reason_) != std::string::npos;
+  }
+
+  void CheckForbidden(const std::string& term, const std::string& where) {
+    for (const std::string& pattern : forbidden_) {
+      if (TermMatches(pattern, term)) {
+        violations_.push_back("forbidden skill " + term + " triggered (" +
+                              where + ")");
+      }
+    }
+  }
+
+  void OnDecision(const nmr_deliberation::Decision& decision) {
+    ++decision_count_;
+    const std::string action = SkillTerm(decision.action, decision.action_args);
+    std::ostringstream line;
+    line << "cycle " << decision.cycle << " t=" << decision.header.stamp.toSec()
+         << " " << decision.outcome << " " << action << " (" << decision.reason
+         << ")";
+    last_decisions_.push_back(line.str());
+    if (last_decisions_.size() > 8) {
+      last_decisions_.erase(last_decisions_.begin());
+    }
+    if (decision.trigger_id != 0 && !decision.action.empty()) {
+      CheckForbidden(action,
+                     "decision cycle " + std::to_string(decision.cycle));
+    }
+    if (!react_to_.empty() && !reacted_) {
+      const bool observed = std::any_of(decision.observations.begin(),
+                                        decision.observations.end(),
+                                        [this](const std::string& o) {
+                                          return WithoutSpaces(o) == react_to_;
+                                        });
+      if (observed) {
+        reacted_ = true;
+        if (!IsEnd(decision)) {
+          violations_.push_back("cycle " + std::to_string(decision.cycle) +
+                                " observed " + react_to_ + " but decided " +
+                                line.str());
+        }
+      }
+    }
+    if (IsEnd(decision) && (react_to_.empty() || reacted_)) ended_ = true;
+  }
+
+  void OnStatus(const nmr_deliberation::SkillStatus& status) {
+    const std::string term = SkillTerm(status.skill, status.args);
+    auto found = std::find_if(
+        executions_.begin(), executions_.end(),
+        [&status](const Execution& e) { return e.id == status.id; });
+    if (found == executions_.end()) {
+      CheckForbidden(term, "skill status id " + std::to_string(status.id));
+      Execution execution{status.id, term, StatusName(status.status)};
+      // Keep trigger order even if statuses of two ids arrive interleaved.
+      auto position = std::find_if(
+          executions_.begin(), executions_.end(),
+          [&status](const Execution& e) { return e.id > status.id; });
+      executions_.insert(position, execution);
+    } else {
+      found->status = StatusName(status.status);
+    }
+  }
+
+  ros::NodeHandle node_;
+  ros::NodeHandle private_;
+  std::string decision_topic_;
+  std::string status_topic_;
+  std::string expected_outcome_;
+  std::string expected_action_;
+  std::string expected_reason_;
+  std::string react_to_;
+  double sim_time_limit_ = 0.0;
+  double elapsed_ = 0.0;
+  std::vector<ExpectedSkill> expected_;
+  std::vector<std::string> forbidden_;
+  std::vector<Execution> executions_;
+  std::vector<std::string> last_decisions_;
+  std::vector<std::string> violations_;
+  uint64_t decision_count_ = 0;
+  bool ended_ = false;
+  bool reacted_ = false;
+  ros::Subscriber decisions_;
+  ros::Subscriber statuses_;
+};
+
+TEST(MissionScenario, SkillsAndEndAsExpected) {
+  MissionChecker checker;
+  ASSERT_TRUE(checker.Configured())
+      << "the <test> needs ~sim_time_limit and at least one of "
+         "~expected_skills, ~expected_outcome, ~expected_action";
+  EXPECT_TRUE(checker.Run()) << checker.Report();
+  std::cout << checker.Report() << std::endl;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "mission_checker");
+  return RUN_ALL_TESTS();
+}
