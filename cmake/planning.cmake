@@ -1,14 +1,46 @@
 # Planning layer: PDDL parser, grounding, FF search, ffplan, planner client
 # (ROS-free).
-add_library(nmr_planning
+#
+# The sources are compiled once, into an object library that both the shared
+# library nmr_planning and the ffplan executable use: ffplan then needs no
+# shared library of its own and links libstdc++ statically, which keeps its
+# start-up short (most planning problems take milliseconds).
+add_library(nmr_planning_objects OBJECT
   src/planning/pddl_parser.cpp
+  src/planning/grounding.cpp
+  src/planning/heuristic.cpp
+  src/planning/search.cpp
+  src/planning/validator.cpp
+  src/planning/ffplan.cpp
 )
+target_include_directories(nmr_planning_objects PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(nmr_planning_objects PUBLIC nmr_common)
+set_target_properties(nmr_planning_objects PROPERTIES
+  POSITION_INDEPENDENT_CODE ON)
+nmr_target_defaults(nmr_planning_objects)
+
+add_library(nmr_planning $<TARGET_OBJECTS:nmr_planning_objects>)
 target_include_directories(nmr_planning PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(nmr_planning PUBLIC nmr_common)
 nmr_target_defaults(nmr_planning)
-set_target_properties(nmr_planning PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(ffplan src/planning/ffplan_main.cpp
+  $<TARGET_OBJECTS:nmr_planning_objects>)
+target_include_directories(ffplan PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ffplan PRIVATE nmr_common)
+nmr_target_defaults(ffplan)
+if(NOT NMR_SANITIZE)
+  target_link_options(ffplan PRIVATE -static-libstdc++ -static-libgcc)
+endif()
+set_target_properties(ffplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+  ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+
 install(TARGETS nmr_planning
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS ffplan
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

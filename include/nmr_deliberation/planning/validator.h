@@ -1,0 +1,44 @@
+// A plan validator on the lifted semantics of the domain and problem,
+// independent of the grounding and search code: each step's action is looked
+// up by name, its arguments checked against the parameter types, its
+// precondition evaluated on the current state (quantifiers over the
+// objects, closed world, equality by name), its effects applied (conditions
+// on the state before the step, deletes before adds), and the goal checked
+// at the end.
+#ifndef NMR_DELIBERATION_PLANNING_VALIDATOR_H_
+#define NMR_DELIBERATION_PLANNING_VALIDATOR_H_
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "nmr_deliberation/common/expected.h"
+#include "nmr_deliberation/planning/pddl.h"
+
+namespace nmr_deliberation::planning {
+
+struct PlanAction {
+  std::string name;               // lower case
+  std::vector<std::string> args;  // lower case
+  int line = 0;                   // in the plan file, 0 if none
+};
+
+// Reads a plan: either FF's output ("step    0: PICK BALL1 ROOMA LEFT",
+// "        1: ..."; every other line is ignored) or one "(action arg ...)"
+// per line (";" starts a comment). kSyntax naming file and line for a
+// malformed step line.
+Expected<std::vector<PlanAction>> ParsePlan(std::string_view text,
+                                            const std::string& file);
+
+struct PlanCheck {
+  bool valid = false;
+  int failed_step = -1;  // 0-based; plan.size() when the goal fails
+  std::string message;   // why, naming the step and what does not hold
+};
+
+PlanCheck ValidatePlan(const Domain& domain, const Problem& problem,
+                       const std::vector<PlanAction>& plan);
+
+}  // namespace nmr_deliberation::planning
+
+#endif  // NMR_DELIBERATION_PLANNING_VALIDATOR_H_

@@ -1,0 +1,266 @@
+// The ffplan command line: parse, ground, search, print as FF prints.
+#include "nmr_deliberation/planning/ffplan.h"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstdlib>
+#include <exception>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "nmr_deliberation/planning/grounding.h"
+#include "nmr_deliberation/planning/pddl.h"
+#include "nmr_deliberation/planning/search.h"
+#include "nmr_deliberation/planning/validator.h"
+
+namespace nmr_deliberation::planning {
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: ffplan -o DOMAIN -f PROBLEM [-E] [-t SECONDS] [-B greedy|wastar]\n"
+    "       ffplan --validate DOMAIN PROBLEM PLANFILE\n"
+    "  -E          skip enforced hill-climbing, best-first search only\n"
+    "  -t SECONDS  give up (exit 4) after this much search time\n"
+    "  -B KIND     the complete search used when hill-climbing fails:\n"
+    "              greedy (default; greedy best-first, helpful actions\n"
+    "              preferred) or wastar (FF 2.3's, f = g + 5h)\n";
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration<double>(to - from).count();
+}
+
+std::string Upper(std::string s) {
+  for (char& c : s) {
+    c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  }
+  return s;
+}
+
+int Validate(const char* domain_file, const char* problem_file,
+             const char* plan_file, std::FILE* out, std::FILE* err) {
+  auto domain = ParseDomainFile(domain_file);
+  if (!domain) {
+    std::fprintf(err, "%s\n", domain.error().message.c_str());
+    return kExitInputError;
+  }
+  auto problem = ParseProblemFile(problem_file, *domain);
+  if (!problem) {
+    std::fprintf(err, "%s\n", problem.error().message.c_str());
+    return kExitInputError;
+  }
+  auto text = ReadTextFile(plan_file);
+  if (!text) {
+    std::fprintf(err, "%s\n", text.error().message.c_str());
+    return kExitInputError;
+  }
+  auto plan = ParsePlan(*text, plan_file);
+  if (!plan) {
+    std::fprintf(err, "%s\n", plan.error().message.c_str());
+    return kExitInputError;
+  }
+  const PlanCheck check = ValidatePlan(*domain, *problem, *plan);
+  if (!check.valid) {
+    std::fprintf(out, "plan invalid: %s\n", check.message.c_str());
+    return kExitPlanInvalid;
+  }
+  std::fprintf(out, "plan valid: %zu steps\n", plan->size());
+  return kExitPlan;
+}
+
+int Plan(const char* domain_file, const char* problem_file,
+         const SearchOptions& base_options, std::FILE* out, std::FILE* err) {
+  const Clock::time_point start = Clock::now();
+  std::fprintf(out, "\nff: parsing domain file\n");
+  auto domain = ParseDomainFile(domain_file);
+  if (!domain) {
+    std::fflush(out);
+    std::fprintf(err, "%s\n", domain.error().message.c_str());
+    return kExitInputError;
+  }
+  std::fprintf(out, "domain '%s' defined\n ... done.\n",
+               Upper(domain->name).c_str());
+  std::fprintf(out, "ff: parsing problem file\n");
+  auto problem = ParseProblemFile(problem_file, *domain);
+  if (!problem) {
+    std::fflush(out);
+    std::fprintf(err, "%s\n", problem.error().message.c_str());
+    return kExitInputError;
+  }
+  std::fprintf(out, "problem '%s' defined\n ... done.\n\n\n",
+               Upper(problem->name).c_str());
+  const Clock::time_point parsed = Clock::now();
+  auto grounded = Ground(*domain, *problem);
+  if (!grounded) {
+    std::fflush(out);
+    std::fprintf(err, "%s\n", grounded.error().message.c_str());
+    return grounded.error().code == ErrorCode::kResource ? kExitInternal
+                                                         : kExitInputError;
+  }
+  const Clock::time_point ground_done = Clock::now();
+  if (grounded->outcome == GroundingOutcome::kGoalTrue) {
+    std::fprintf(out,
+                 "ff: goal can be simplified to TRUE. The empty plan solves "
+                 "it\n\n");
+    return kExitPlan;
+  }
+  if (grounded->outcome == GroundingOutcome::kGoalFalse) {
+    std::fprintf(out,
+                 "ff: goal can be simplified to FALSE. No plan will solve "
+                 "it\n\n");
+    return kExitUnsolvable;
+  }
+  const Task& task = grounded->task;
+  SearchOptions options = base_options;
+  options.trace = out;
+  if (options.time_limit_seconds > 0) {
+    options.time_limit_seconds -= Seconds(start, ground_done);
+    if (options.time_limit_seconds <= 0) options.time_limit_seconds = 1e-9;
+  }
+  const SearchResult result = Search(task, options);
+  const Clock::time_point searched = Clock::now();
+  int code = kExitPlan;
+  if (result.outcome == SearchOutcome::kPlan) {
+    // The plan must hold on the grounded task; anything else is a bug.
+    std::vector<int> state = task.init;
+    for (int a : result.plan) {
+      if (!ApplyAction(task, a, &state)) {
+        std::fprintf(err, "ff: internal error: step %s is not applicable\n",
+                     task.ActionName(a).c_str());
+        return kExitInternal;
+      }
+    }
+    for (int g : task.goal) {
+      if (!std::binary_search(state.begin(), state.end(), g)) {
+        std::fprintf(err, "ff: internal error: plan misses the goal\n");
+        return kExitInternal;
+      }
+    }
+    std::fprintf(out, "\n\nff: found legal plan as follows\n\nstep ");
+    int step = 0;
+    for (int a : result.plan) {
+      if (task.IsArtificial(a)) continue;
+      std::fprintf(out, "%4d: %s\n     ", step++, task.ActionName(a).c_str());
+    }
+    std::fprintf(out, "\n\n");
+  } else if (result.outcome == SearchOutcome::kUnsolvable) {
+    std::fprintf(out,
+                 "\n\nbest first search space empty! problem proven "
+                 "unsolvable.\n\n\n\n");
+    code = kExitUnsolvable;
+  } else {
+    std::fprintf(out,
+                 "\n\nff: time limit of %g seconds reached, no plan "
+                 "found.\n\n\n\n",
+                 base_options.time_limit_seconds);
+    code = kExitTimeout;
+  }
+  const GroundingStats& s = grounded->stats;
+  std::fprintf(out,
+               "time spent: %7.2f seconds instantiating %lld easy, 0 hard "
+               "action templates\n",
+               Seconds(parsed, ground_done), s.candidates);
+  std::fprintf(out,
+               "            %7.2f seconds reachability analysis, yielding %d "
+               "facts and %d actions\n",
+               0.0, s.reachable_facts, s.reachable_actions);
+  std::fprintf(out,
+               "            %7.2f seconds creating final representation with "
+               "%d relevant facts\n",
+               0.0, s.relevant_facts);
+  std::fprintf(out, "            %7.2f seconds building connectivity graph\n",
+               0.0);
+  std::fprintf(out,
+               "            %7.2f seconds searching, evaluating %lld states, "
+               "to a max depth of %d\n",
+               Seconds(ground_done, searched), result.evaluated_states,
+               result.max_depth);
+  std::fprintf(out, "            %7.2f seconds total time\n\n",
+               Seconds(start, searched));
+  return code;
+}
+
+int Usage(std::FILE* err, const std::string& why) {
+  std::fprintf(err, "ffplan: %s\n%s", why.c_str(), kUsage);
+  return kExitUsage;
+}
+
+}  // namespace
+
+int RunFfplan(int argc, const char* const* argv, std::FILE* out,
+              std::FILE* err) {
+  try {
+    const char* domain = nullptr;
+    const char* problem = nullptr;
+    SearchOptions options;
+    for (int i = 1; i < argc; ++i) {
+      const std::string arg = argv[i];
+      auto value = [&](const char* what) -> const char* {
+        if (i + 1 >= argc) return nullptr;
+        (void)what;
+        return argv[++i];
+      };
+      if (arg == "--validate") {
+        if (argc - i - 1 != 3 || i != 1) {
+          return Usage(err, "--validate takes DOMAIN PROBLEM PLANFILE");
+        }
+        const int code =
+            Validate(argv[i + 1], argv[i + 2], argv[i + 3], out, err);
+        std::fflush(out);
+        return code;
+      } else if (arg == "-o") {
+        if ((domain = value("domain")) == nullptr) {
+          return Usage(err, "-o needs a file");
+        }
+      } else if (arg == "-f") {
+        if ((problem = value("problem")) == nullptr) {
+          return Usage(err, "-f needs a file");
+        }
+      } else if (arg == "-E") {
+        options.hill_climbing = false;
+      } else if (arg == "-t") {
+        const char* v = value("seconds");
+        char* end = nullptr;
+        const double t = v == nullptr ? 0 : std::strtod(v, &end);
+        if (v == nullptr || end == v || *end != '\0' || !(t > 0)) {
+          return Usage(err, "-t needs a positive number of seconds");
+        }
+        options.time_limit_seconds = t;
+      } else if (arg == "-B") {
+        const char* v = value("kind");
+        if (v != nullptr && std::string(v) == "greedy") {
+          options.best_first = BestFirstKind::kGreedyHelpful;
+        } else if (v != nullptr && std::string(v) == "wastar") {
+          options.best_first = BestFirstKind::kWeightedAStar;
+        } else {
+          return Usage(err, "-B needs 'greedy' or 'wastar'");
+        }
+      } else if (arg == "-h" || arg == "--help") {
+        std::fprintf(out, "%s", kUsage);
+        return kExitPlan;
+      } else {
+        return Usage(err, "unknown argument '" + arg + "'");
+      }
+    }
+    if (domain == nullptr || problem == nullptr) {
+      return Usage(err, "both -o DOMAIN and -f PROBLEM are needed");
+    }
+    const int code = Plan(domain, problem, options, out, err);
+    std::fflush(out);
+    return code;
+  } catch (const std::bad_alloc&) {
+    std::fflush(out);
+    std::fprintf(err, "ff: internal error: out of memory\n");
+    return kExitInternal;
+  } catch (const std::exception& e) {
+    std::fflush(out);
+    std::fprintf(err, "ff: internal error: %s\n", e.what());
+    return kExitInternal;
+  }
+}
+
+}  // namespace nmr_deliberation::planning

@@ -1,0 +1,8 @@
+// ffplan: the FF planning system's command line (see planning/ffplan.h).
+#include <cstdio>
+
+#include "nmr_deliberation/planning/ffplan.h"
+
+int main(int argc, char** argv) {
+  return nmr_deliberation::planning::RunFfplan(argc, argv, stdout, stderr);
+}

@@ -1,0 +1,192 @@
+// FF's relaxed planning graph, relaxed plan extraction and helpful actions.
+#include "nmr_deliberation/planning/heuristic.h"
+
+#include <algorithm>
+
+namespace nmr_deliberation::planning {
+
+FfHeuristic::FfHeuristic(const Task& task) : task_(task) {
+  const size_t nf = task.facts.size();
+  fact_users_.resize(nf);
+  fact_achievers_.resize(nf);
+  std::vector<int> pre;
+  for (size_t a = 0; a < task.actions.size(); ++a) {
+    const GroundAction& action = task.actions[a];
+    for (const GroundEffect& e : action.effects) {
+      if (e.add.empty()) continue;  // adds nothing in the relaxation
+      const int u = static_cast<int>(unit_action_.size());
+      unit_action_.push_back(static_cast<int>(a));
+      pre.clear();
+      std::set_union(action.pre.begin(), action.pre.end(), e.condition.begin(),
+                     e.condition.end(), std::back_inserter(pre));
+      unit_pre_begin_.push_back(static_cast<int>(unit_pre_.size()));
+      unit_pre_count_.push_back(static_cast<int>(pre.size()));
+      unit_pre_.insert(unit_pre_.end(), pre.begin(), pre.end());
+      unit_add_.push_back(&e.add);
+      for (int f : pre) fact_users_[f].push_back(u);
+      for (int f : e.add) fact_achievers_[f].push_back(u);
+      if (pre.empty()) zero_pre_units_.push_back(u);
+    }
+  }
+  is_goal_.assign(nf, 0);
+  SetGoal(task.goal);
+  fact_level_.assign(nf, kInfinity);
+  unit_level_.assign(unit_action_.size(), kInfinity);
+  counter_.resize(unit_action_.size());
+  goal_mark_.assign(nf, 0);
+  true_low_.assign(nf, -2);
+  true_stamp_.assign(nf, 0);
+  action_mark_.assign(task.actions.size(), 0);
+}
+
+void FfHeuristic::SetGoal(const std::vector<int>& goal) {
+  for (int g : goal_) is_goal_[g] = 0;
+  goal_ = goal;
+  for (int g : goal_) is_goal_[g] = 1;
+}
+
+int FfHeuristic::Evaluate(const std::vector<int>& facts,
+                          std::vector<int>* helpful) {
+  std::fill(fact_level_.begin(), fact_level_.end(), kInfinity);
+  frontier_.clear();
+  for (int f : facts) {
+    if (fact_level_[f] != 0) {
+      fact_level_[f] = 0;
+      frontier_.push_back(f);
+    }
+  }
+  return Run(helpful);
+}
+
+int FfHeuristic::EvaluateBits(const uint64_t* bits, std::vector<int>* helpful) {
+  std::fill(fact_level_.begin(), fact_level_.end(), kInfinity);
+  frontier_.clear();
+  const size_t nf = fact_level_.size();
+  const size_t words = (nf + 63) / 64;
+  for (size_t w = 0; w < words; ++w) {
+    uint64_t x = bits[w];
+    while (x != 0) {
+      const int f = static_cast<int>(w * 64 + __builtin_ctzll(x));
+      x &= x - 1;
+      fact_level_[f] = 0;
+      frontier_.push_back(f);
+    }
+  }
+  return Run(helpful);
+}
+
+int FfHeuristic::Run(std::vector<int>* helpful) {
+  relaxed_plan_.clear();
+  if (helpful != nullptr) helpful->clear();
+  std::fill(unit_level_.begin(), unit_level_.end(), kInfinity);
+  std::copy(unit_pre_count_.begin(), unit_pre_count_.end(), counter_.begin());
+  int open_goals = 0;
+  for (int g : goal_) open_goals += fact_level_[g] != 0;
+  if (open_goals == 0) return 0;
+  int level = 0;
+  applicable_ = zero_pre_units_;
+  for (int u : applicable_) unit_level_[u] = 0;
+  while (true) {
+    for (int f : frontier_) {
+      for (int u : fact_users_[f]) {
+        if (--counter_[u] == 0) {
+          unit_level_[u] = level;
+          applicable_.push_back(u);
+        }
+      }
+    }
+    next_.clear();
+    for (int u : applicable_) {
+      for (int f : *unit_add_[u]) {
+        if (fact_level_[f] == kInfinity) {
+          fact_level_[f] = level + 1;
+          next_.push_back(f);
+          open_goals -= is_goal_[f];
+        }
+      }
+    }
+    applicable_.clear();
+    ++level;
+    if (open_goals == 0) break;
+    if (next_.empty()) return kInfinity;
+    frontier_.swap(next_);
+  }
+  return Extract(level, helpful);
+}
+
+int FfHeuristic::Extract(int max_level, std::vector<int>* helpful) {
+  ++stamp_;
+  if (buckets_.size() < static_cast<size_t>(max_level) + 1) {
+    buckets_.resize(max_level + 1);
+  }
+  for (int i = 0; i <= max_level; ++i) buckets_[i].clear();
+  for (int g : goal_) {
+    const int l = fact_level_[g];
+    if (l > 0 && goal_mark_[g] != stamp_) {
+      goal_mark_[g] = stamp_;
+      buckets_[l].push_back(g);
+    }
+  }
+  // true_low_[f] = i: f counts as achieved at layers i and i + 1 (FF marks
+  // the adds of an effect selected at layer i-1 true at i-1 and i).
+  int h = 0;
+  std::vector<int>& plan = relaxed_plan_;
+  std::vector<int> reversed;
+  for (int i = max_level; i > 0; --i) {
+    for (size_t k = 0; k < buckets_[i].size(); ++k) {
+      const int g = buckets_[i][k];
+      if (true_stamp_[g] == stamp_ &&
+          (true_low_[g] == i || true_low_[g] == i - 1)) {
+        continue;  // added by an effect already selected
+      }
+      int best = -1;
+      long best_difficulty = 0;
+      for (int u : fact_achievers_[g]) {
+        if (unit_level_[u] != i - 1) continue;
+        long difficulty = 0;
+        const int* pre = &unit_pre_[unit_pre_begin_[u]];
+        for (int j = 0; j < unit_pre_count_[u]; ++j) {
+          difficulty += fact_level_[pre[j]];
+        }
+        if (best < 0 || difficulty < best_difficulty) {
+          best = u;
+          best_difficulty = difficulty;
+        }
+      }
+      ++h;
+      reversed.push_back(unit_action_[best]);
+      const int* pre = &unit_pre_[unit_pre_begin_[best]];
+      for (int j = 0; j < unit_pre_count_[best]; ++j) {
+        const int p = pre[j];
+        const int l = fact_level_[p];
+        const bool true_before =
+            true_stamp_[p] == stamp_ &&
+            (true_low_[p] == i - 1 || true_low_[p] == i - 2);
+        if (l != 0 && goal_mark_[p] != stamp_ && !true_before) {
+          goal_mark_[p] = stamp_;
+          buckets_[l].push_back(p);
+        }
+      }
+      for (int f : *unit_add_[best]) {
+        true_stamp_[f] = stamp_;
+        true_low_[f] = i - 1;
+      }
+    }
+  }
+  plan.assign(reversed.rbegin(), reversed.rend());
+  if (helpful != nullptr && max_level >= 1) {
+    for (int g : buckets_[1]) {
+      for (int u : fact_achievers_[g]) {
+        if (unit_level_[u] != 0) continue;
+        const int a = unit_action_[u];
+        if (action_mark_[a] != stamp_) {
+          action_mark_[a] = stamp_;
+          helpful->push_back(a);
+        }
+      }
+    }
+  }
+  return h;
+}
+
+}  // namespace nmr_deliberation::planning
