@@ -13,9 +13,9 @@ import time
 # Functors of the extension's literals that the timeline always shows: the
 # theory's situation assessment, safety orders and failures of the cycle.
 KEY_FUNCTORS = (
-    "localized", "georeferenced", "geo_referenced", "enough_energy",
-    "safety_sensor_failure", "do_safe", "decision_failure", "mission_complete",
-    "next_action",
+    "localized", "enough_energy", "battery_critical", "safety_sensor_failure",
+    "water_ingress", "motors_failed", "camera_failed", "stopped", "do_safe",
+    "decision_failure",
 )
 # Static facts the mission file adds every cycle: never news.
 MISSION_FUNCTORS = ("waypoint", "transect", "distance")
@@ -145,9 +145,15 @@ class TimelinePrinter:
             self.quiet.append(record)
             return
         self._flush_quiet()
+        why = record.get("reason", "")
+        if record.get("fallback_cause"):
+            why += " [decision_failure(%s)]" % record["fallback_cause"]
         self.write("%5d  %8.1f  %-16s  %-30s  %s" % (
             record.get("cycle", 0), float(record.get("stamp", 0.0)),
-            record.get("outcome", ""), action or "-", record.get("reason", "")))
+            record.get("outcome", ""), action or "-", why))
+        if record.get("inconsistent"):
+            self.write("        INCONSISTENT observations: " +
+                       record.get("conflict", ""))
         if observed_change:
             self.write("        observed: " + _short(observed_change, 8))
         if data:

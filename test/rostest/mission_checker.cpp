@@ -13,11 +13,12 @@
 //   ~forbidden_skills   skills that must never be triggered, names or terms,
 //                       comma separated (optional)
 //   ~expected_outcome   the outcome of the decision that ends the scenario:
-//                       mission_complete, safety, fallback or plan (optional)
+//                       mission_complete, safety, override, fallback, plan
+//                       (optional)
 //   ~expected_action    the action of that decision, a name or a term
 //                       (optional)
-//   ~expected_reason    a text its reason must contain, e.g. the cause of a
-//                       fallback (optional)
+//   ~expected_reason    a text its reason must contain (optional)
+//   ~expected_cause     its fallback_cause, e.g. planner_timeout (optional)
 //   ~react_to           an observation literal; the first decision whose
 //                       W_obs holds it must be the ending decision, i.e. the
 //                       node reacts in that very cycle (optional)
@@ -180,6 +181,7 @@ class MissionChecker {
     private_.param<std::string>("expected_outcome", expected_outcome_, "");
     private_.param<std::string>("expected_action", expected_action_, "");
     private_.param<std::string>("expected_reason", expected_reason_, "");
+    private_.param<std::string>("expected_cause", expected_cause_, "");
     private_.param<std::string>("react_to", react_to_, "");
     private_.param<double>("sim_time_limit", sim_time_limit_, 0.0);
     expected_action_ = WithoutSpaces(expected_action_);
@@ -235,6 +237,7 @@ class MissionChecker {
     }
     out << "\nending decision (outcome '" << expected_outcome_ << "', action '"
         << expected_action_ << "', reason containing '" << expected_reason_
+        << "', fallback cause '" << expected_cause_
         << "'): " << (ended_ ? "seen" : "not seen");
     if (elapsed_ > 0.0) {
       out << "\nsimulated time limit of " << sim_time_limit_ << " s passed ("
@@ -251,7 +254,7 @@ class MissionChecker {
  private:
   bool IsEnd(const nmr_deliberation::Decision& decision) const {
     if (expected_outcome_.empty() && expected_action_.empty() &&
-        expected_reason_.empty()) {
+        expected_reason_.empty() && expected_cause_.empty()) {
       return true;  // only the skill sequence is asserted
     }
     if (!expected_outcome_.empty() && decision.outcome != expected_outcome_) {
@@ -260,6 +263,10 @@ class MissionChecker {
     if (!expected_action_.empty() &&
         !TermMatches(expected_action_,
                      SkillTerm(decision.action, decision.action_args))) {
+      return false;
+    }
+    if (!expected_cause_.empty() &&
+        decision.fallback_cause != expected_cause_) {
       return false;
     }
     return expected_reason_.empty() ||
@@ -282,6 +289,9 @@ class MissionChecker {
     line << "cycle " << decision.cycle << " t=" << decision.header.stamp.toSec()
          << " " << decision.outcome << " " << action << " (" << decision.reason
          << ")";
+    if (!decision.fallback_cause.empty()) {
+      line << " cause " << decision.fallback_cause;
+    }
     last_decisions_.push_back(line.str());
     if (last_decisions_.size() > 8) {
       last_decisions_.erase(last_decisions_.begin());
@@ -333,6 +343,7 @@ class MissionChecker {
   std::string expected_outcome_;
   std::string expected_action_;
   std::string expected_reason_;
+  std::string expected_cause_;
   std::string react_to_;
   double sim_time_limit_ = 0.0;
   double elapsed_ = 0.0;
