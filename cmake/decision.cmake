@@ -2,7 +2,6 @@
 add_library(nmr_decision
   src/decision/clock.cpp
   src/decision/decision.cpp
-  src/decision/deliberator.cpp
   src/decision/mission.cpp
   src/decision/observation_store.cpp
   src/decision/options.cpp
@@ -18,7 +17,9 @@ target_include_directories(nmr_decision PUBLIC
 target_link_libraries(nmr_decision
   PUBLIC nmr_common nmr_planning nmr_planner_client
   PRIVATE yaml-cpp)
+# The cycle needs the engine's library, which lands on its own.
 if(TARGET nmr_reasoning)
+  target_sources(nmr_decision PRIVATE src/decision/deliberator.cpp)
   target_link_libraries(nmr_decision PUBLIC nmr_reasoning)
 endif()
 nmr_target_defaults(nmr_decision)
@@ -26,3 +27,24 @@ set_target_properties(nmr_decision PROPERTIES POSITION_INDEPENDENT_CODE ON)
 install(TARGETS nmr_decision
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  nmr_add_gtest(decision_term_test SANITIZE
+    SOURCES test/unit/decision/term_test.cpp
+    LIBRARIES nmr_decision)
+  nmr_add_gtest(decision_observation_store_test SANITIZE
+    SOURCES test/unit/decision/observation_store_test.cpp
+    LIBRARIES nmr_decision)
+  nmr_add_gtest(decision_mission_test SANITIZE
+    SOURCES test/unit/decision/mission_test.cpp
+    LIBRARIES nmr_decision)
+  nmr_add_gtest(decision_problem_writer_test SANITIZE
+    SOURCES test/unit/decision/problem_writer_test.cpp
+    LIBRARIES nmr_decision)
+  nmr_add_gtest(decision_options_test SANITIZE
+    SOURCES test/unit/decision/options_test.cpp
+    LIBRARIES nmr_decision)
+  nmr_add_gtest(decision_trace_writer_test SANITIZE
+    SOURCES test/unit/decision/trace_writer_test.cpp
+    LIBRARIES nmr_decision)
+endif()

@@ -1,0 +1,96 @@
+#include "nmr_deliberation/decision/observation_store.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace nmr_deliberation::decision {
+namespace {
+
+bool Has(const std::vector<std::string>& literals, const std::string& l) {
+  return std::find(literals.begin(), literals.end(), l) != literals.end();
+}
+
+TEST(ObservationStoreTest, LatestValuesInAFixedOrder) {
+  ObservationStore store;
+  store.UpdateResource("usbl", "not_captured", 10.0);
+  store.UpdateResource("gps", "captured", 10.0);
+  store.UpdateDatum("battery", {87.5}, 10.0);
+  store.UpdateDatum("position", {1.0, -2.0, 0.5}, 10.0);
+  store.UpdateResource("gps", "not_captured", 11.0);
+  EXPECT_EQ(store.Literals(11.0, 3.0),
+            (std::vector<std::string>{
+                "resource(gps,not_captured)", "resource(usbl,not_captured)",
+                "data(battery,87.5)", "data(position,1.0,-2.0,0.5)",
+                "was(gps,captured)", "was(gps,not_captured)",
+                "was(usbl,not_captured)"}));
+}
+
+TEST(ObservationStoreTest, StaleValuesAreAbsentButHistoryStays) {
+  ObservationStore store;
+  store.UpdateResource("gps", "captured", 10.0);
+  store.UpdateDatum("battery", {50.0}, 12.0);
+  EXPECT_TRUE(store.HasFresh(13.0, 3.0));
+  auto literals = store.Literals(13.5, 3.0);
+  EXPECT_FALSE(Has(literals, "resource(gps,captured)"));
+  EXPECT_TRUE(Has(literals, "was(gps,captured)"));
+  EXPECT_TRUE(Has(literals, "data(battery,50.0)"));
+  // Exactly max_age old is still fresh.
+  EXPECT_TRUE(Has(store.Literals(13.0, 3.0), "resource(gps,captured)"));
+  EXPECT_FALSE(store.HasFresh(15.5, 3.0));
+  EXPECT_FALSE(Has(store.Literals(15.5, 3.0), "data(battery,50.0)"));
+}
+
+TEST(ObservationStoreTest, NotFiniteOrOddSizedDataWriteNothing) {
+  ObservationStore store;
+  store.UpdateDatum("battery", {50.0}, 1.0);
+  store.UpdateDatum("battery", {std::numeric_limits<double>::quiet_NaN()}, 2.0);
+  store.UpdateDatum("pair", {1.0, 2.0}, 2.0);
+  EXPECT_EQ(store.Literals(2.0, 3.0), std::vector<std::string>{});
+  EXPECT_TRUE(store.HasFresh(2.0, 3.0));  // the pair is fresh, if unused
+}
+
+TEST(ObservationStoreTest, SkillTermsStatusesAndHistory) {
+  ObservationStore store;
+  EXPECT_FALSE(store.LatestSkill().has_value());
+  EXPECT_EQ(store.NextTriggerId(), 1u);
+  const SkillCall move{"move_to", {"home", "t1_start"}};
+  const SkillCall dive{"dive", {}};
+  EXPECT_EQ(move.ToTerm(), "move_to(home,t1_start)");
+  EXPECT_EQ(dive.ToTerm(), "dive");
+
+  store.RecordTrigger(1, move, 5.0);
+  ASSERT_TRUE(store.LatestSkill().has_value());
+  EXPECT_FALSE(store.LatestSkill()->state.has_value());
+  EXPECT_EQ(store.LatestSkill()->triggered_at, 5.0);
+  // No status yet: no skill literal.
+  EXPECT_EQ(store.Literals(5.0, 3.0), std::vector<std::string>{});
+
+  store.UpdateSkillStatus(1, move, SkillState::kRunning, "");
+  EXPECT_EQ(store.Literals(5.0, 3.0),
+            std::vector<std::string>{"skill(move_to(home,t1_start),running)"});
+  store.UpdateSkillStatus(1, move, SkillState::kSuccess, "");
+  store.RecordTrigger(2, dive, 6.0);
+  store.UpdateSkillStatus(2, dive, SkillState::kFailure, "not at the surface");
+  EXPECT_EQ(store.LatestSkill()->reason, "not at the surface");
+  EXPECT_EQ(store.Literals(6.0, 3.0),
+            (std::vector<std::string>{"skill(dive,failure)",
+                                      "succeeded(move_to(home,t1_start))",
+                                      "failed(dive)"}));
+  // A late status of an older trigger does not make it the latest.
+  store.UpdateSkillStatus(1, move, SkillState::kInterrupted, "");
+  EXPECT_EQ(store.LatestSkill()->call, dive);
+  EXPECT_EQ(store.NextTriggerId(), 3u);
+}
+
+TEST(ObservationStoreTest, IdsSeenFromTheSkillLayerRaiseTheNextId) {
+  ObservationStore store;
+  store.UpdateSkillStatus(41, SkillCall{"hold", {}}, SkillState::kRunning, "");
+  EXPECT_EQ(store.NextTriggerId(), 42u);
+  EXPECT_EQ(store.LatestSkill()->id, 41u);
+}
+
+}  // namespace
+}  // namespace nmr_deliberation::decision

@@ -1,0 +1,121 @@
+#include "nmr_deliberation/decision/problem_writer.h"
+
+#include <gtest/gtest.h>
+
+#include "nmr_deliberation/decision/mission.h"
+
+namespace nmr_deliberation::decision {
+namespace {
+
+const char* kDomain = R"((define (domain small)
+  (:requirements :strips :typing :negative-preconditions)
+  (:types waypoint)
+  (:constants home - waypoint)
+  (:predicates (at ?w - waypoint) (on_surface) (transect_done ?a ?b - waypoint))
+  (:action go
+    :parameters (?from ?to - waypoint)
+    :precondition (at ?from)
+    :effect (and (not (at ?from)) (at ?to))))
+)";
+
+ProblemWriter SmallWriter() {
+  auto domain = planning::ParseDomain(kDomain, "small.pddl");
+  EXPECT_TRUE(domain.ok()) << domain.error().message;
+  return ProblemWriter(SignatureOf(*domain), {"home", "a", "b"});
+}
+
+TEST(ProblemWriterTest, SignatureOfAParsedDomain) {
+  auto domain = planning::ParseDomain(kDomain, "small.pddl");
+  ASSERT_TRUE(domain.ok()) << domain.error().message;
+  const DomainSignature signature = SignatureOf(*domain);
+  EXPECT_EQ(signature.name, "small");
+  EXPECT_EQ(signature.object_type, "waypoint");
+  EXPECT_EQ(signature.predicates,
+            (std::map<std::string, std::size_t>{
+                {"at", 1}, {"on_surface", 0}, {"transect_done", 2}}));
+  EXPECT_EQ(signature.constants, std::set<std::string>{"home"});
+}
+
+TEST(ProblemWriterTest, ExactProblemText) {
+  const ProblemWriter writer = SmallWriter();
+  auto text =
+      writer.Write({"at(a)", "~on_surface", "localized", "on_surface", "at(a)",
+                    "at(nowhere)", "at(a,b)", "resource(gps,captured)",
+                    "transect_done(home,a)", "distance(a,b,3.0)"},
+                   {"transect_done(a,b)", "~at(a)", "at(home)"});
+  ASSERT_TRUE(text.ok()) << text.error().message;
+  EXPECT_EQ(*text,
+            "(define (problem nmr_cycle)\n"
+            "  (:domain small)\n"
+            "  (:objects a b - waypoint)\n"
+            "  (:init\n"
+            "    (at a)\n"
+            "    (on_surface)\n"
+            "    (transect_done home a))\n"
+            "  (:goal (and\n"
+            "    (transect_done a b)\n"
+            "    (not (at a))\n"
+            "    (at home))))\n");
+  // What it wrote is a problem of the domain.
+  auto domain = planning::ParseDomain(kDomain, "small.pddl");
+  ASSERT_TRUE(domain.ok());
+  auto problem = planning::ParseProblem(*text, "problem.pddl", *domain);
+  EXPECT_TRUE(problem.ok()) << problem.error().message;
+}
+
+TEST(ProblemWriterTest, UntypedDomainsGetUntypedObjects) {
+  DomainSignature signature;
+  signature.name = "plain";
+  signature.predicates = {{"done", 0}};
+  const ProblemWriter writer(signature, {"p"});
+  auto text = writer.Write({}, {"done"});
+  ASSERT_TRUE(text.ok()) << text.error().message;
+  EXPECT_EQ(*text,
+            "(define (problem nmr_cycle)\n  (:domain plain)\n"
+            "  (:objects p)\n  (:init)\n  (:goal (and\n    (done))))\n");
+}
+
+TEST(ProblemWriterTest, GoalsOutsideTheDomainAreErrorsNamingThem) {
+  const ProblemWriter writer = SmallWriter();
+  auto unknown = writer.Write({}, {"at(home)", "filmed(fish)"});
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.error().code, ErrorCode::kSemantic);
+  EXPECT_EQ(unknown.error().message,
+            "goal filmed(fish): 'filmed' is not a predicate of domain small");
+  auto arity = writer.Write({}, {"at(home,a)"});
+  ASSERT_FALSE(arity.ok());
+  EXPECT_EQ(arity.error().message,
+            "goal at(home,a): 'at' has arity 1 in domain small, not 2");
+  auto object = writer.Write({}, {"at(moon)"});
+  ASSERT_FALSE(object.ok());
+  EXPECT_NE(object.error().message.find("goal at(moon): 'moon' is not an "
+                                        "object"),
+            std::string::npos)
+      << object.error().message;
+  EXPECT_FALSE(writer.Write({}, {"at(X)"}).ok());
+}
+
+TEST(ProblemWriterTest, TheShippedDomainAndMission) {
+  auto mission = LoadMission(std::string(NMR_SOURCE_DIR) +
+                             "/config/missions/two_transects.yaml");
+  ASSERT_TRUE(mission.ok()) << mission.error().message;
+  const std::string domain_file =
+      std::string(NMR_SOURCE_DIR) + "/pddl/auv_domain.pddl";
+  auto writer = ProblemWriter::FromDomainFile(domain_file, mission->Objects());
+  ASSERT_TRUE(writer.ok()) << writer.error().message;
+  auto text =
+      writer->Write({"at(home)", "on_surface", "transect(t1_start,t1_end)"},
+                    {"transect_done(t1_start,t1_end)", "at(home)"});
+  ASSERT_TRUE(text.ok()) << text.error().message;
+  auto domain = planning::ParseDomainFile(domain_file);
+  ASSERT_TRUE(domain.ok());
+  auto problem = planning::ParseProblem(*text, "problem.pddl", *domain);
+  EXPECT_TRUE(problem.ok()) << problem.error().message << "\n" << *text;
+
+  auto missing = ProblemWriter::FromDomainFile("/nonexistent.pddl", {});
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.error().code, ErrorCode::kIo);
+}
+
+}  // namespace
+}  // namespace nmr_deliberation::decision
