@@ -1,7 +1,14 @@
 # The mission end to end: rostest scenarios that launch the simulated AUV
 # with the decision node (launch/mission.launch) and check the Decision
 # records and skill statuses with one GTest checker (test/rostest/).
-# Registered only once both nodes are targets of this build.
+# The scenarios are registered only once both nodes are targets of this
+# build; the test of the report scripts needs no node.
+if(CATKIN_ENABLE_TESTING)
+  add_test(NAME mission_report_test
+    COMMAND /usr/bin/python3 -B
+            ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/mission_report_test.py)
+endif()
+
 if(CATKIN_ENABLE_TESTING AND TARGET decision_node AND TARGET auv_sim_node)
   find_package(rostest REQUIRED)
 
