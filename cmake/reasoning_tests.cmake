@@ -64,3 +64,14 @@ if(CATKIN_ENABLE_TESTING AND TARGET nmr_reasoning)
             ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/reasoning/nmr_eval_cli_test.py
             $<TARGET_FILE:nmr_eval> ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
+
+# The engine benchmark (a program that prints figures, not a test).
+if(TARGET nmr_reasoning)
+  add_executable(nmr_bench_engine src/reasoning/bench_engine_main.cpp)
+  target_link_libraries(nmr_bench_engine PRIVATE nmr_eval_support nmr_reasoning)
+  target_compile_definitions(nmr_bench_engine PRIVATE
+    NMR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  nmr_target_defaults(nmr_bench_engine)
+  set_target_properties(nmr_bench_engine PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+    ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()

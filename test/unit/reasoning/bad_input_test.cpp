@@ -120,8 +120,8 @@ TEST_F(BadInputTest, RulesThatAreNotRangeRestricted) {
                   "d_ok :: true :> p.\n"
                   "d_at :: true :> at(Where).\n",
                   2, {"d_at", "Where"});
-  ExpectLoadError("negative_only.pl", "\n\nw_neg :: ~p(Thing) -> q(Thing).\n",
-                  3, {"w_neg", "Thing"});
+  ExpectLoadError("negated_consequent.pl", "\n\nd_neg :: true :> ~q(Thing).\n",
+                  3, {"d_neg", "Thing"});
   ExpectLoadError("comparison_only.pl", "w_cmp :: p(Y), Big > Y -> q(Big).\n",
                   1, {"w_cmp", "Big"});
 }
@@ -175,7 +175,10 @@ TEST_F(BadInputTest, ShellInABodyIsRejectedAndNeverRun) {
                   2, {"w_shell"});
   // Even with the body's literal observed, nothing runs.
   ASSERT_TRUE(TheEngine().SetObservations({"p"}).ok());
-  ExpectGoodTheoryIntact();
+  const auto result = TheEngine().ComputeExtension();
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  EXPECT_EQ(testing::AsSet(result->extension.literals),
+            (std::set<std::string>{"p", "good"}));
   EXPECT_FALSE(std::filesystem::exists(marker));
 }
 

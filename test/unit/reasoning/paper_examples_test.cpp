@@ -98,12 +98,22 @@ TEST(PaperExamplesTest, NotLocalisedWhenNeverCaptured) {
   EXPECT_EQ(AsSet(e.literals),
             (Set{"~usbl_was_captured", "~gps_was_captured", "~localized"}))
       << Describe(e);
-  EXPECT_TRUE(e.applied.empty()) << Describe(e);
   EXPECT_EQ(Blocked(e), (std::set<std::vector<std::string>>{
                             {"d_loc", "localized", "~localized", "phi_loc"}}))
       << Describe(e);
   EXPECT_FALSE(e.Contains("localized"));
   EXPECT_EQ(CountExtensions(), 1u);
+}
+
+// The same case: the closed-world defaults add nothing (their consequents
+// are observed), so they are not reported applied (engine.h: an applied
+// default carries "the ground consequent this instance added"); a rule
+// designer reading "d_gps_never applied" would believe the assumption was
+// made.
+TEST(PaperExamplesTest, DefaultWhoseConsequentIsObservedIsNotReportedApplied) {
+  const Extension e =
+      Evaluate("localisation.pl", {"~usbl_was_captured", "~gps_was_captured"});
+  EXPECT_TRUE(e.applied.empty()) << Describe(e);
 }
 
 // (9) reached by the closed-world defaults: with no capture history at all

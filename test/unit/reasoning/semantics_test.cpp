@@ -191,7 +191,6 @@ TEST_F(SemanticsTest, VariablesAndArithmetic) {
   Load("arithmetic", R"(
 d_ok      :: data(battery, B) :> battery_ok.
 w_low     :: data(battery, B), B < 30 -> ~battery_ok.
-w_reserve :: data(battery, B), R is B - 10, R >= 50 -> reserve.
 w_level   :: data(battery, B), B =< 30, B >= 10 -> level(B).
 w_same    :: pair(X, Y), X == Y -> same(X).
 w_diff    :: pair(X, Y), X \== Y -> different(X, Y).
@@ -204,7 +203,6 @@ w_dist    :: at(P), distance(P, Q, D), D > 100 -> far(Q).
   const Extension low = Priority().extension;
   EXPECT_TRUE(low.Contains("~battery_ok")) << Describe(low);
   EXPECT_FALSE(low.Contains("battery_ok"));
-  EXPECT_FALSE(low.Contains("reserve"));
   EXPECT_TRUE(low.Contains("level(20)"));
   EXPECT_TRUE(low.Contains("same(a)"));
   EXPECT_TRUE(low.Contains("different(a,b)"));
@@ -219,8 +217,21 @@ w_dist    :: at(P), distance(P, Q, D), D > 100 -> far(Q).
   Observe({"data(battery,75)"});
   const Extension high = Priority().extension;
   EXPECT_EQ(AsSet(high.literals),
-            (Set{"data(battery,75)", "battery_ok", "reserve", "not_twenty"}))
+            (Set{"data(battery,75)", "battery_ok", "not_twenty"}))
       << Describe(high);
+}
+
+// `is` binds a body variable that a later comparison reads; the variable
+// is not in the head, so the rule is range-restricted (DESIGN.md: only the
+// variables of a head or consequent must occur in a positive literal).
+TEST_F(SemanticsTest, IsBindsAVariableForALaterComparison) {
+  Load("is_binding", R"(
+w_reserve :: data(battery, B), R is B - 10, R >= 50 -> reserve.
+)");
+  Observe({"data(battery,75)"});
+  EXPECT_TRUE(Priority().extension.Contains("reserve"));
+  Observe({"data(battery,55)"});
+  EXPECT_FALSE(Priority().extension.Contains("reserve"));
 }
 
 TEST_F(SemanticsTest, ExplainGivesTheDerivationTree) {

@@ -1,0 +1,271 @@
+// nmr_bench_engine: the engine's cost per extension on a theory of the
+// paper's size and on synthetic theories of growing size (README.md,
+// "Engine performance"). A benchmark program, not a test: it prints figures.
+//
+//   nmr_bench_engine [--nmr-dir DIR] [--seconds S]
+//
+// Each measurement repeats SetObservations + ComputeExtension (the work of
+// one decision cycle) for about S seconds (default 2, at least 11 times) and
+// prints the median and 99th percentile of the wall time per extension and
+// the logical inferences of one extension. Then the median times of the
+// synthetic theories are fitted against their rule count (least squares):
+// slope, intercept and R^2.
+//
+// The synthetic theory of N rules is a chain of N/4 stages; stage i holds
+//   w<i> :: c<i-1>(X) -> c<i>(X).                      (the chain)
+//   d<i> :: c<i>(X) :> a<i>(X).                        (a default)
+//   x<i> :: c<i>(X), mark<i mod 7>(X) -> ~a<i>(X).     (its exception)
+//   v<i> :: a<i>(X), lim(X, L), L > <i mod 10> -> b<i>(X).  (arithmetic)
+// and W_obs holds 12 literals about four objects o1..o4 (c0, marks, limits),
+// so every stage derives a few literals for each object: the work is
+// proportional to the number of rules.
+#include <stdlib.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "eval_options.h"
+#include "nmr_deliberation/reasoning/engine.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nmr_deliberation::reasoning::Engine;
+using nmr_deliberation::reasoning::EngineOptions;
+using nmr_deliberation::reasoning::Literal;
+
+struct Figures {
+  std::string name;
+  std::size_t rules = 0;
+  std::size_t defaults = 0;
+  std::size_t repetitions = 0;
+  double load_ms = 0;
+  double median_ms = 0;
+  double p99_ms = 0;
+  std::int64_t inferences = 0;
+  std::size_t literals = 0;
+};
+
+std::string SyntheticTheory(int rules) {
+  std::ostringstream out;
+  out << "% Synthetic benchmark theory, " << rules << " rules.\n";
+  for (int i = 1; i <= rules / 4; ++i) {
+    out << "w" << i << " :: c" << i - 1 << "(X) -> c" << i << "(X).\n"
+        << "d" << i << " :: c" << i << "(X) :> a" << i << "(X).\n"
+        << "x" << i << " :: c" << i << "(X), mark" << i % 7 << "(X) -> ~a" << i
+        << "(X).\n"
+        << "v" << i << " :: a" << i << "(X), lim(X, L), L > " << i % 10
+        << " -> b" << i << "(X).\n";
+  }
+  return out.str();
+}
+
+std::vector<Literal> SyntheticObservations() {
+  return {"c0(o1)",    "c0(o2)",    "c0(o3)",    "c0(o4)",
+          "mark1(o1)", "mark0(o2)", "mark3(o3)", "mark5(o4)",
+          "lim(o1,5)", "lim(o2,2)", "lim(o3,8)", "lim(o4,1)"};
+}
+
+double Percentile(std::vector<double> values, double p) {
+  std::sort(values.begin(), values.end());
+  const std::size_t index = static_cast<std::size_t>(std::ceil(
+                                p * static_cast<double>(values.size()))) -
+                            1;
+  return values[std::min(index, values.size() - 1)];
+}
+
+bool Measure(Engine& engine, const std::string& name,
+             const std::vector<std::string>& files,
+             const std::vector<Literal>& observations, double seconds,
+             Figures& figures) {
+  figures.name = name;
+  const auto load_start = std::chrono::steady_clock::now();
+  const auto loaded = engine.LoadTheory(files);
+  figures.load_ms = std::chrono::duration<double, std::milli>(
+                        std::chrono::steady_clock::now() - load_start)
+                        .count();
+  if (!loaded) {
+    std::cerr << name << ": " << loaded.error().message << "\n";
+    return false;
+  }
+  figures.rules = loaded->defaults + loaded->w_rules;
+  figures.defaults = loaded->defaults;
+  std::vector<double> times;
+  std::vector<std::int64_t> inferences;
+  const auto start = std::chrono::steady_clock::now();
+  while (times.size() < 11 ||
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+                 .count() < seconds) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto observed = engine.SetObservations(observations);
+    const auto result = engine.ComputeExtension();
+    const auto t1 = std::chrono::steady_clock::now();
+    if (!observed || !result) {
+      std::cerr << name << ": "
+                << (!observed ? observed.error().message
+                              : result.error().message)
+                << "\n";
+      return false;
+    }
+    if (result->inconsistency) {
+      std::cerr << name << ": the observations are inconsistent\n";
+      return false;
+    }
+    times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    inferences.push_back(result->cost.inferences);
+    figures.literals = result->extension.literals.size();
+  }
+  figures.repetitions = times.size();
+  figures.median_ms = Percentile(times, 0.5);
+  figures.p99_ms = Percentile(times, 0.99);
+  std::sort(inferences.begin(), inferences.end());
+  figures.inferences = inferences[inferences.size() / 2];
+  return true;
+}
+
+void Print(const Figures& f) {
+  std::printf("%-22s %7zu %8zu %6zu %9.2f %10.3f %10.3f %11lld %8zu\n",
+              f.name.c_str(), f.rules, f.defaults, f.repetitions, f.load_ms,
+              f.median_ms, f.p99_ms, static_cast<long long>(f.inferences),
+              f.literals);
+  std::fflush(stdout);
+}
+
+struct Fit {
+  double slope = 0, intercept = 0, r2 = 0;
+};
+
+Fit LeastSquares(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = static_cast<double>(x.size());
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sx += x[i];
+    sy += y[i];
+    sxx += x[i] * x[i];
+    sxy += x[i] * y[i];
+  }
+  Fit fit;
+  fit.slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  fit.intercept = (sy - fit.slope * sx) / n;
+  const double mean = sy / n;
+  double residual = 0, total = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double e = y[i] - (fit.intercept + fit.slope * x[i]);
+    residual += e * e;
+    total += (y[i] - mean) * (y[i] - mean);
+  }
+  fit.r2 = total > 0 ? 1 - residual / total : 1;
+  return fit;
+}
+
+std::vector<std::string> PlFiles(const fs::path& folder) {
+  std::vector<std::string> files;
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) return files;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".pl") {
+      files.push_back(entry.path().string());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string nmr_dir = NMR_SOURCE_DIR "/rules/nmr";
+  double seconds = 2.0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--nmr-dir" && i + 1 < argc) {
+      nmr_dir = argv[++i];
+    } else if (arg == "--seconds" && i + 1 < argc) {
+      seconds = std::atof(argv[++i]);
+    } else {
+      std::cerr << "usage: nmr_bench_engine [--nmr-dir DIR] [--seconds S]\n";
+      return 1;
+    }
+  }
+  EngineOptions options;
+  options.nmr_dir = nmr_dir;
+  auto created = Engine::Create(options);
+  if (!created) {
+    std::cerr << "nmr_bench_engine: " << created.error().message << "\n";
+    return 4;
+  }
+  Engine& engine = **created;
+
+  std::string folder_pattern =
+      (fs::temp_directory_path() / "nmr_bench_engine.XXXXXX").string();
+  if (mkdtemp(folder_pattern.data()) == nullptr) {
+    std::perror("mkdtemp");
+    return 4;
+  }
+  const fs::path scratch = folder_pattern;
+
+  std::printf("%-22s %7s %8s %6s %9s %10s %10s %11s %8s\n", "theory", "rules",
+              "defaults", "reps", "load_ms", "median_ms", "p99_ms",
+              "inferences", "literals");
+  int status = 0;
+  const std::string source = NMR_SOURCE_DIR;
+  const auto paper_obs = nmr_deliberation::reasoning::ReadObservationFile(
+      source + "/test/data/observations/paper_size_underwater.obs");
+  if (!paper_obs) {
+    std::cerr << paper_obs.error().message << "\n";
+    return 2;
+  }
+  std::vector<Literal> paper_literals;
+  for (const auto& line : *paper_obs) paper_literals.push_back(line.literal);
+  Figures figures;
+  for (const auto& [name, folder] :
+       std::vector<std::pair<std::string, std::string>>{
+           {"paper_size", source + "/test/data/theories/paper_size"},
+           {"rules/auv", source + "/rules/auv"}}) {
+    const std::vector<std::string> files = PlFiles(folder);
+    if (files.empty()) continue;
+    if (Measure(engine, name, files, paper_literals, seconds, figures)) {
+      Print(figures);
+    } else {
+      status = 3;
+    }
+  }
+
+  std::vector<double> rules, medians, inferences;
+  for (int n : {100, 1000, 2500, 5000, 10000}) {
+    const fs::path file = scratch / ("synthetic_" + std::to_string(n) + ".pl");
+    std::ofstream(file) << SyntheticTheory(n);
+    if (!Measure(engine, "synthetic_" + std::to_string(n), {file.string()},
+                 SyntheticObservations(), seconds, figures)) {
+      status = 3;
+      continue;
+    }
+    Print(figures);
+    rules.push_back(static_cast<double>(figures.rules));
+    medians.push_back(figures.median_ms);
+    inferences.push_back(static_cast<double>(figures.inferences));
+  }
+  if (rules.size() >= 2) {
+    const Fit time = LeastSquares(rules, medians);
+    const Fit count = LeastSquares(rules, inferences);
+    std::printf(
+        "fit of median time vs rules: slope %.6f ms/rule (%.3f ms per 1000 "
+        "rules), intercept %.3f ms, R^2 %.4f\n",
+        time.slope, time.slope * 1000, time.intercept, time.r2);
+    std::printf(
+        "fit of inferences vs rules: slope %.1f inferences/rule, "
+        "intercept %.0f, R^2 %.4f\n",
+        count.slope, count.intercept, count.r2);
+  }
+  std::error_code ec;
+  fs::remove_all(scratch, ec);
+  return status;
+}
