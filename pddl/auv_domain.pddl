@@ -1,0 +1,90 @@
+;; The AUV's skills as PDDL actions (README.md, "Skill layer contract").
+;; One action per skill, with the skill's name, so that a plan step maps to a
+;; skill trigger by name: move_to(From,To), dive, surface, camera_on,
+;; camera_off, do_transect(A,B), go_home, go_boat, shut_down, hold.
+;;
+;; Predicates carry the names of the AUV theory's literals (rules/auv/): the
+;; decision cycle writes :init from the extension's positive literals whose
+;; predicate is declared here, and :goal from its goal(X) literals.
+;;
+;; Preconditions and effects follow the skill table, with one deliberate
+;; difference: dive requires "not underwater" rather than "on_surface", so
+;; that while a dive is in progress (vertical mode diving: neither literal)
+;; the plan still starts with dive and the cycle lets the running dive go on.
+;;
+;; go_home and go_boat take no parameter (their names are the skills'), so in
+;; plain STRIPS they cannot delete the vehicle's previous (at ?w): a plan
+;; could go home early and then carry on from the stale waypoint, with home
+;; still "reached". So they apply only to a vehicle at no known waypoint
+;; (not placed: in transit, e.g. after an interrupted move); from a waypoint
+;; the planner goes home with move_to. The skill layer accepts them anywhere,
+;; so every plan of this domain is one it can run.
+(define (domain auv)
+  (:requirements :strips :typing :negative-preconditions)
+  (:types waypoint)
+  (:constants home boat - waypoint)
+  (:predicates
+    (at ?w - waypoint)
+    (on_surface)
+    (underwater)
+    (camera_on)
+    (camera_failed)
+    (motors_failed)
+    (stopped)
+    (placed)
+    (transect ?a ?b - waypoint)
+    (transect_done ?a ?b - waypoint))
+
+  (:action move_to
+    :parameters (?from ?to - waypoint)
+    :precondition (and (at ?from) (not (motors_failed)) (not (stopped)))
+    :effect (and (not (at ?from)) (at ?to)))
+
+  ;; A dive starts at a waypoint (placed), never halfway between two.
+  (:action dive
+    :parameters ()
+    :precondition (and (placed) (not (underwater)) (not (stopped)))
+    :effect (and (not (on_surface)) (underwater)))
+
+  (:action surface
+    :parameters ()
+    :precondition (and (underwater) (not (stopped)))
+    :effect (and (not (underwater)) (on_surface)))
+
+  (:action camera_on
+    :parameters ()
+    :precondition (and (not (camera_on)) (not (camera_failed)) (not (stopped)))
+    :effect (camera_on))
+
+  (:action camera_off
+    :parameters ()
+    :precondition (and (camera_on) (not (stopped)))
+    :effect (not (camera_on)))
+
+  (:action do_transect
+    :parameters (?a ?b - waypoint)
+    :precondition (and (at ?a) (underwater) (camera_on) (transect ?a ?b)
+                       (not (stopped)))
+    :effect (and (not (at ?a)) (at ?b) (transect_done ?a ?b)))
+
+  ;; Surfaces if needed, then travels at the surface.
+  (:action go_home
+    :parameters ()
+    :precondition (and (not (placed)) (not (motors_failed)) (not (stopped)))
+    :effect (and (at home) (placed) (on_surface) (not (underwater))))
+
+  (:action go_boat
+    :parameters ()
+    :precondition (and (not (placed)) (not (motors_failed)) (not (stopped)))
+    :effect (and (at boat) (placed) (on_surface) (not (underwater))))
+
+  ;; Stops motors and camera; the vehicle floats up; every later skill fails.
+  (:action shut_down
+    :parameters ()
+    :effect (and (stopped) (not (camera_on)) (not (underwater)) (on_surface)))
+
+  ;; Keeps station until interrupted: no effect the planner could use.
+  (:action hold
+    :parameters ()
+    :precondition (not (stopped))
+    :effect (and)))

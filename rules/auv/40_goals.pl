@@ -1,0 +1,49 @@
+% Delta_goal: the mission objective, goal(X) with X a literal the planner
+% knows (a predicate of pddl/auv_domain.pddl).
+%
+% Priority: after safety. The only place where a goal and a safety default
+% meet is g_boat_not_home: because d_critical_boat / d_abort_continue are
+% tried first, their do_safe(go_boat) removes the goal of coming home, and
+% never the other way round.
+
+% --- transects: eqs. (15) and (16) -------------------------------------------
+% (15) Every transect of the mission is to be filmed, unless ...
+g_transect        :: transect(A, B) :> goal(transect_done(A, B)).
+% (16) ... the localisation is too poor to film a transect,
+g_not_localized   :: transect(A, B), ~localized -> ~goal(transect_done(A, B)).
+% ... it is filmed already,
+g_done            :: transect_done(A, B) -> ~goal(transect_done(A, B)).
+% ... the camera has failed,
+g_camera          :: camera_failed, transect(A, B) -> ~goal(transect_done(A, B)).
+% ... it has failed once already (the store remembers that a skill failed,
+% not how often, so a second attempt is not made),
+g_transect_failed :: transect_failed(A, B) -> ~goal(transect_done(A, B)).
+% ... the vehicle is going (or came) home after losing its localisation:
+% what made it lose it is still there, so the mission is not resumed on its
+% own when the GPS at the surface makes the localisation precise again,
+g_lost_then_home  :: homebound, localization_was_lost, transect(A, B)
+                  -> ~goal(transect_done(A, B)).
+% ... or the mission was aborted at the boat.
+g_boat_transects  :: reached_boat, transect(A, B) -> ~goal(transect_done(A, B)).
+
+% --- the end of the mission: back home, at the surface -------------------
+% Once no transect is left to film (done or dropped), the vehicle is to be
+% home at the surface. While one is left, coming home is not yet a goal:
+% the planner would otherwise take the vehicle home between two transects.
+g_home            :: true :> goal(at(home)).
+g_surface         :: true :> goal(on_surface).
+g_home_later      :: goal(transect_done(A, B)) -> ~goal(at(home)).
+g_surface_later   :: goal(transect_done(A, B)) -> ~goal(on_surface).
+% An abort goes to the boat, not home.
+g_boat_not_home   :: do_safe(go_boat) -> ~goal(at(home)).
+g_boat_home       :: reached_boat -> ~goal(at(home)).
+
+% --- the planner's view of a running transect -------------------------------
+% While a transect that is still a goal is filmed (`place` in_transit), the
+% vehicle counts as at its start for planning, so that the plan starts with
+% the same transect and it goes on. A transect no longer a goal (e.g. after
+% ~localized) gets no such help: the vehicle is between waypoints and the
+% plan starts with go_home, which interrupts it.
+e_filming_from    :: in_transit, skill(do_transect(A, B), running),
+                     goal(transect_done(A, B))
+                  -> at(A).

@@ -1,0 +1,17 @@
+% Verification of the plan's first step: the cycle adds next_action(A) and
+% the extension must hold the do_safe that is really executed.
+%
+% Priority: after safety and goals (a reactive order or a goal change is
+% settled before a planned step is accepted), before the fallback.
+
+% (17) The planned step is executed, unless ...
+v_next          :: next_action(A) :> do_safe(A).
+% (18) ... it is not affordable: abort to the boat instead.
+v_energy        :: next_action(A), ~enough_energy(A) -> do_safe(go_boat).
+v_energy_not_a  :: next_action(A), ~enough_energy(A) -> ~do_safe(A).
+% ... or it is a dive without a GPS fix at the surface: the dead reckoning
+% underwater would start from a stale position. Hold at the surface until
+% the fix is back (if it never comes, the position error grows, ~localized
+% drops the transects and the vehicle goes home).
+v_no_fix_dive   :: next_action(dive), on_surface, ~gps_captured -> ~do_safe(dive).
+d_wait_fix      :: next_action(dive), on_surface, ~gps_captured :> do_safe(hold).

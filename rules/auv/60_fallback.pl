@@ -1,0 +1,19 @@
+% Fallback: the cycle could not decide and adds decision_failure(Cause),
+% Cause one of planner_failed, planner_timeout, unsolvable,
+% inconsistent_observations (then W_obs is the mission facts only),
+% no_verified_action, skill_layer_silent. Every cause yields exactly one
+% do_safe.
+%
+% Priority: last, so that any safety order in force (e.g. a shut-down
+% vehicle, an abort to the boat) outranks the fallback.
+%
+% Without a decision the vehicle goes where it is safest to wait: the
+% surface (GPS fix, radio, in sight of the boat, no energy spent on
+% navigation). When the vertical mode is unknown (inconsistent or silent
+% observations) it surfaces too: at the surface the skill is refused and
+% nothing happens. Already at the surface it holds station, which is undone
+% by the next cycle that can decide.
+
+f_surface        :: decision_failure(C) :> do_safe(surface).
+f_not_at_surface :: decision_failure(C), on_surface -> ~do_safe(surface).
+f_hold           :: decision_failure(C), on_surface :> do_safe(hold).
