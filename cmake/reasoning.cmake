@@ -18,3 +18,12 @@ if(CATKIN_ENABLE_TESTING)
     SOURCES test/unit/reasoning/engine_test.cpp
     LIBRARIES nmr_reasoning)
 endif()
+
+if(CATKIN_ENABLE_TESTING)
+  # The plunit tests of the engine's Prolog modules (rules/nmr/*.plt).
+  find_program(NMR_SWIPL_EXECUTABLE swipl REQUIRED)
+  add_test(NAME reasoning_plunit
+    COMMAND ${NMR_SWIPL_EXECUTABLE} -q
+            -g "load_test_files([]),run_tests" -t halt
+            ${CMAKE_CURRENT_SOURCE_DIR}/rules/nmr/engine.pl)
+endif()

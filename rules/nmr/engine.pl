@@ -120,11 +120,16 @@ extension_term(S, extension(Texts, Applied, Blocked)) :-
     state_literals(S, Lits),
     maplist(literal_text, Lits, Texts),
     state_applied(S, As),
-    maplist([app(Label, C), app(Label, T)]>>literal_text(C, T), As, Applied),
+    maplist(applied_text, As, Applied),
     state_blocked(S, Bs),
-    maplist([blk(Label, C, BL, BR), blk(Label, T, BT, BR)]>>
-            ( literal_text(C, T), literal_text(BL, BT) ),
-            Bs, Blocked).
+    maplist(blocked_text, Bs, Blocked).
+
+applied_text(app(Label, C), app(Label, T)) :-
+    literal_text(C, T).
+
+blocked_text(blk(Label, C, BL, BR), blk(Label, T, BT, BR)) :-
+    literal_text(C, T),
+    literal_text(BL, BT).
 
 conflict_term(conflict(L, ByL, CL, ByCL, Facts), inconsistent(P, N)) :-
     !,

@@ -20,9 +20,8 @@ the instances already applied or blocked:
 
   - Facts: red-black tree Literal -> by(Label, Kind, Premises), Kind one of
     observation, rule, default.
-  - Index: red-black tree Key -> literals, for matching non-ground body
-    literals (Key: sign, name, arity; and the same with the first argument
-    when it is atomic).
+  - Index: red-black tree Key -> literals (Key: sign, name, arity), for
+    the keys some body literal scans (nmr_theory:index_key/1).
   - Order: the literals, most recent first.
   - Cands: red-black tree DefaultIndex-Seq -> cand(Label, Consequent,
     Premises): instances whose prerequisite holds.
@@ -94,15 +93,15 @@ outcome_state(open(_, SApply, _), SApply).
 %   next_candidate(+S0, -Key, -Cand, -S): pops the lowest waiting instance
 %   that was not decided yet.
 
-next_candidate(S0, Idx-C, Cand, S) :-
+next_candidate(S0, Key, Cand, S) :-
     S0 = st(F, I, O, Cands0, Seq, D, A, B),
     rb_del_min(Cands0, Idx-_, Cand0, Cands1),
     Cand0 = cand(_, C0, _),
     (   rb_lookup(Idx-C0, _, D)
-    ->  next_candidate(st(F, I, O, Cands1, Seq, D, A, B), Idx-C, Cand, S)
-    ;   C = C0,
+    ->  next_candidate(st(F, I, O, Cands1, Seq, D, A, B), Key, Cand, S)
+    ;   Key = Idx-C0,
         Cand = Cand0,
-        rb_insert_new(D, Idx-C, true, D1),
+        rb_insert_new(D, Key, true, D1),
         S = st(F, I, O, Cands1, Seq, D1, A, B)
     ).
 
@@ -267,46 +266,37 @@ close_queue(Q, QT, S0, Result) :-
     ).
 
 fire(L, S, News, DCands) :-
-    findall(H-by(Label, rule, Prems),
-            ( nmr_theory:w_trigger(L, Label, Rest, H, Prems),
-              match(Rest, S)
-            ),
-            News),
-    findall(c(I, Label, C, Prems),
-            ( nmr_theory:d_trigger(L, I, Label, Rest, C, Prems),
-              match(Rest, S)
-            ),
-            DCands).
+    findall(X, fired(L, S, X), Xs),
+    split_fired(Xs, News, DCands).
+
+fired(L, S, H-by(Label, rule, Prems)) :-
+    nmr_theory:w_trigger(L, Label, Rest, H, Prems),
+    match(Rest, S).
+fired(L, S, c(I, Label, C, Prems)) :-
+    nmr_theory:d_trigger(L, I, Label, Rest, C, Prems),
+    match(Rest, S).
+
+split_fired([], [], []).
+split_fired([X|Xs], News, DCands) :-
+    (   X = c(_, _, _, _)
+    ->  DCands = [X|DCands1],
+        split_fired(Xs, News, DCands1)
+    ;   News = [X|News1],
+        split_fired(Xs, News1, DCands)
+    ).
 
 match([], _).
 match([G|Gs], S) :-
     match_goal(G, S),
     match(Gs, S).
 
-match_goal(lit(L), S) :- holds(L, S).
-match_goal(cmp(G), _) :- catch(G, error(_, _), fail).
-
-holds(L, st(F, I, _, _, _, _, _, _)) :-
-    (   ground(L)
-    ->  rb_lookup(L, _, F)
-    ;   lookup_key(L, K),
-        rb_lookup(K, Ls, I),
-        member(L, Ls)
-    ).
-
-lookup_key(L, K) :-
-    literal_key(L, K0),
-    (   first_atomic(L, A)
-    ->  K = K0-A
-    ;   K = K0
-    ).
-
-first_atomic(L, X) :-
-    (   L = ~(A)
-    ->  compound(A), arg(1, A, X)
-    ;   compound(L), arg(1, L, X)
-    ),
-    atomic(X).
+match_goal(gnd(L), st(F, _, _, _, _, _, _, _)) :-
+    rb_lookup(L, _, F).
+match_goal(idx(K, L), st(_, I, _, _, _, _, _, _)) :-
+    rb_lookup(K, Ls, I),
+    member(L, Ls).
+match_goal(cmp(G), _) :-
+    catch(G, error(_, _), fail).
 
 %   add_news(+Items, +S0, ?QT0, -QT, -Result): adds each L-By; appends the
 %   new literals to the agenda QT0.
@@ -335,12 +325,11 @@ add_lit(L, By, S0, R) :-
     ->  R = conflict(L, By, CL, CBy, F0)
     ;   rb_insert_new(F0, L, By, F1),
         literal_key(L, K),
-        index_add(K, L, I0, I1),
-        (   first_atomic(L, X)
-        ->  index_add(K-X, L, I1, I2)
-        ;   I2 = I1
+        (   nmr_theory:index_key(K)
+        ->  index_add(K, L, I0, I1)
+        ;   I1 = I0
         ),
-        R = new(st(F1, I2, [L|O], Cs, Seq, D, A, B))
+        R = new(st(F1, I1, [L|O], Cs, Seq, D, A, B))
     ).
 
 %   small_literal(+L): L has at most max_literal_size/1 nodes, counted as
@@ -375,10 +364,12 @@ args_within(I, Arity, T, B0, B) :-
 
 too_large(L, by(Label, _, _)) :-
     max_literal_size(Max),
-    functor(L, N, A),
+    literal_key(L, Key),
+    arg(1, Key, N),
+    arg(2, Key, A),
     format(string(Msg),
-           "rule ~w derived a literal of ~q with more than ~D nodes: does the theory derive without end?",
-           [Label, N/A, Max]),
+           "rule ~w derived a literal of ~w/~w with more than ~D nodes: does the theory derive without end?",
+           [Label, N, A, Max]),
     throw(nmr_error(resource, Msg)).
 
 index_add(K, L, I0, I) :-

@@ -22,6 +22,12 @@ The compiled theory lives in module nmr_theory:
   - d_trigger(Lit, Index, Label, Rest, Consequent, Premises): as
     w_trigger/5, for defaults.
   - rule_at(Label, Kind, File, Line): where each rule was read.
+  - index_key(Key): literals of this key (literal_key/2) are matched by a
+    body literal that is not ground when it is reached, so the derived
+    literals of that key are kept in an index.
+
+The rest of a body is a list of goals: gnd(L) (L is ground when reached: a
+lookup), idx(Key, L) (a scan of the derived literals of Key) and cmp(G).
 
 Clause indexing on the first argument of the triggers makes the rules a
 new literal can fire found without scanning the theory.
@@ -37,7 +43,8 @@ new literal can fire found without scanning the theory.
     nmr_theory:w_trigger/5,
     nmr_theory:d_start/3,
     nmr_theory:d_trigger/6,
-    nmr_theory:rule_at/4.
+    nmr_theory:rule_at/4,
+    nmr_theory:index_key/1.
 
 %!  load_theory(+Files:list, -Info) is det.
 %
@@ -225,7 +232,7 @@ classify(Term, _, _, _, _, _) :-
 functor_text(T, Text) :-
     (   callable(T)
     ->  functor(T, N, A),
-        format(string(Text), "~q", [N/A])
+        format(string(Text), "~w/~w", [N, A])
     ;   format(string(Text), "~q", [T])
     ).
 
@@ -293,7 +300,7 @@ misuse(!, "! is not a body literal").
 not_builtin(T, Label) :-
     (   predicate_property(system:T, built_in)
     ->  functor(T, N, A),
-        format(string(Why), "unknown builtin ~q: body literals are matched, never called; only the comparisons <, =<, >, >=, =:=, =\\=, is, ==, \\== are evaluated", [N/A]),
+        format(string(Why), "unknown builtin ~w/~w: body literals are matched, never called; only the comparisons <, =<, >, >=, =:=, =\\=, is, ==, \\== are evaluated", [N, A]),
         throw(bad(Label, semantic, Why))
     ;   true
     ).
@@ -409,6 +416,7 @@ install(Rules, NDefaults, NWRules) :-
     retractall(nmr_theory:d_start(_, _, _)),
     retractall(nmr_theory:d_trigger(_, _, _, _, _, _)),
     retractall(nmr_theory:rule_at(_, _, _, _)),
+    retractall(nmr_theory:index_key(_)),
     foldl(install_rule, Rules, 0-0, NDefaults-NWRules).
 
 install_rule(rule(Kind, Label, File, Line, Body, Head), D0-W0, D-W) :-
@@ -453,8 +461,30 @@ holds_now(G) :- catch(G, error(_, _), fail), !.
 schedule(Trigger, Others, Cmps, Goals) :-
     term_variables(Trigger, Bound0),
     ready(Cmps, Bound0, Now, Later),
-    append(Now, Tail, Goals),
-    schedule_(Others, Bound0, Later, Tail).
+    append(Now, Tail, Goals0),
+    schedule_(Others, Bound0, Later, Tail),
+    lookups(Goals0, Bound0, Goals).
+
+%   lookups(+Goals0, +Bound, -Goals): each lit(L) becomes gnd(L) when L is
+%   ground once the goals before it matched, else idx(Key, L): a scan of
+%   the derived literals of L's predicate, which are then indexed.
+
+lookups([], _, []).
+lookups([cmp(G)|Gs0], Bound, [cmp(G)|Gs]) :-
+    lookups(Gs0, Bound, Gs).
+lookups([lit(L)|Gs0], Bound0, [G|Gs]) :-
+    term_variables(L, Vs),
+    (   forall(member(V, Vs), memberchk_eq(V, Bound0))
+    ->  G = gnd(L)
+    ;   literal_key(L, Key),
+        G = idx(Key, L),
+        (   nmr_theory:index_key(Key)
+        ->  true
+        ;   assertz(nmr_theory:index_key(Key))
+        )
+    ),
+    term_variables(Vs-Bound0, Bound),
+    lookups(Gs0, Bound, Gs).
 
 schedule_([], _, Cmps, Goals) :-
     maplist([G, cmp(G)]>>true, Cmps, Goals).

@@ -110,8 +110,36 @@ connective((:- _)).
 %   Text is Literal written with quoting and the language's operators.
 
 literal_text(Literal, Text) :-
-    format(string(Text), "~W",
-           [Literal, [quoted(true), module(nmr_syntax), spacing(standard)]]).
+    term_hash(Literal, Hash),
+    (   nonvar(Hash),
+        text_cache(Hash, Cached, Text0),
+        Cached == Literal
+    ->  Text = Text0
+    ;   format(string(Text), "~W",
+               [Literal, [quoted(true), module(nmr_syntax), spacing(standard)]]),
+        remember_text(Hash, Literal, Text)
+    ).
+
+%   The texts of the literals written lately: the same literals come back
+%   every decision cycle, and writing a term costs far more than finding
+%   it here.  The cache is emptied when it holds max_cached_texts/1.
+
+:- dynamic text_cache/3.
+
+max_cached_texts(200000).
+
+remember_text(Hash, Literal, Text) :-
+    (   var(Hash)
+    ->  true
+    ;   flag(nmr_cached_texts, N, N + 1),
+        max_cached_texts(Max),
+        (   N >= Max
+        ->  retractall(text_cache(_, _, _)),
+            flag(nmr_cached_texts, _, 1)
+        ;   true
+        ),
+        assertz(text_cache(Hash, Literal, Text))
+    ).
 
 %!  complement(+Literal, -Complement) is det.
 %

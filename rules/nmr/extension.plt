@@ -1,0 +1,97 @@
+:- begin_tests(nmr_extension, [cleanup(nmr_loader:load_theory([], _))]).
+
+:- use_module(loader).
+:- use_module(extension).
+:- use_module(syntax).
+
+theory(Text) :-
+    tmp_file_stream(text, File, S),
+    write(S, Text),
+    close(S),
+    load_theory([File], _),
+    delete_file(File).
+
+priority(Obs, Lits, Applied, Blocked) :-
+    initial_state(Obs, ok(S0)),
+    priority_extension(S0, S),
+    state_literals(S, Lits),
+    state_applied(S, Applied),
+    state_blocked(S, Blocked).
+
+test(blocked_by_w_rule) :-
+    theory("d :: true :> p.\nw :: q -> ~p.\n"),
+    priority([q], Lits, Applied, Blocked),
+    Lits == [q, ~(p)],
+    Applied == [],
+    Blocked == [blk(d, p, ~(p), w)].
+
+test(priority_is_file_order) :-
+    theory("d1 :: a :> p.\nd2 :: true :> a.\nd3 :: true :> ~p.\n"),
+    priority([], _, Applied, _),
+    Applied == [app(d2, a), app(d1, p)].
+
+test(instance_queued_twice) :-
+    theory("d1 :: p(X), q(X) :> r(X).\nd2 :: true :> s.\n"),
+    priority([p(a), q(a)], Lits, Applied, _),
+    memberchk(r(a), Lits),
+    Applied == [app(d1, r(a)), app(d2, s)].
+
+test(later_prerequisite_reconsidered) :-
+    theory("d1 :: b :> c.\nd2 :: true :> b.\n"),
+    priority([], Lits, _, _),
+    memberchk(c, Lits).
+
+test(comparison) :-
+    theory("w :: v(X), X >= 10 -> big(X).\n"),
+    priority([v(5), v(12)], Lits, _, _),
+    Lits == [v(5), v(12), big(12)].
+
+test(comparison_type_error_is_false) :-
+    theory("w :: v(X), X > 3 -> big(X).\n"),
+    priority([v(abc)], Lits, _, _),
+    Lits == [v(abc)].
+
+test(inconsistent_observations) :-
+    theory("w :: a -> ~b.\n"),
+    initial_state([a, b], R),
+    R = conflict(~(b), by(w, rule, [a]), b, by(observation, observation, []), _).
+
+test(constraint) :-
+    theory("c :: a, b -> false.\n"),
+    initial_state([a, b], conflict(false, by(c, rule, _), none, none, _)).
+
+test(constraint_blocks_default) :-
+    theory("d :: true :> b.\nc :: a, b -> false.\n"),
+    priority([a], _, [], Blocked),
+    Blocked == [blk(d, b, false, c)].
+
+test(nixon_diamond, N == 2) :-
+    theory("q :: quaker :> pacifist.\nr :: republican :> ~pacifist.\n"),
+    initial_state([quaker, republican], ok(S0)),
+    all_extensions(S0, 10, found(States, More)),
+    More == false,
+    length(States, N),
+    States = [First|_],
+    state_literals(First, Lits),
+    memberchk(pacifist, Lits).
+
+test(bound_reports_more) :-
+    theory("q :: quaker :> pacifist.\nr :: republican :> ~pacifist.\n"),
+    initial_state([quaker, republican], ok(S0)),
+    all_extensions(S0, 1, found(States, More)),
+    length(States, 1),
+    More == true.
+
+test(derivation) :-
+    theory("d :: a :> p.\nw :: p, b -> q.\n"),
+    initial_state([a, b], ok(S0)),
+    priority_extension(S0, S),
+    state_derivation(S, q, D),
+    D = d(q, w, rule, [d(p, d, default, [d(a, observation, observation, [])]),
+                       d(b, observation, observation, [])]).
+
+test(runaway_is_resource_error, throws(nmr_error(resource, _))) :-
+    theory("r :: p(X) -> p(s(X)).\n"),
+    initial_state([p(a)], _).
+
+:- end_tests(nmr_extension).
