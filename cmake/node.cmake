@@ -1,1 +1,36 @@
 # ROS nodes: the only code that includes ros/ros.h.
+
+# The decision node's bridge: message conversion, parameters, the node.
+add_library(nmr_decision_node
+  src/node/decision_node.cpp
+  src/node/msg_conversion.cpp
+  src/node/parameters.cpp
+)
+target_include_directories(nmr_decision_node PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_include_directories(nmr_decision_node SYSTEM PUBLIC
+  ${catkin_INCLUDE_DIRS})
+target_link_libraries(nmr_decision_node PUBLIC nmr_decision ${catkin_LIBRARIES})
+add_dependencies(nmr_decision_node
+  ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+if(TARGET ffplan)
+  # Where the node finds ffplan when it is not next to its own executable.
+  target_compile_definitions(nmr_decision_node PRIVATE
+    NMR_FFPLAN_PATH="$<TARGET_FILE:ffplan>")
+endif()
+nmr_target_defaults(nmr_decision_node)
+set_target_properties(nmr_decision_node PROPERTIES
+  POSITION_INDEPENDENT_CODE ON)
+
+add_executable(decision_node src/node/decision_node_main.cpp)
+target_link_libraries(decision_node PRIVATE nmr_decision_node)
+if(TARGET ffplan)
+  add_dependencies(decision_node ffplan)
+endif()
+nmr_target_defaults(decision_node)
+
+install(TARGETS nmr_decision_node decision_node
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -1,0 +1,50 @@
+# Private parameters of decision_node (README.md, "The decision node").
+# Every one is optional; any other private parameter stops the node at
+# start. launch/decision.launch and launch/mission.launch load this file.
+# Paths: absolute; "the package's" means ros::package::getPath("nmr_deliberation").
+
+# Decision cycles per second, in ROS time (simulated time under
+# /use_sim_time). Unit: Hz. Default: 1.0. Must be > 0.
+rate: 1.0
+
+# Folder of the theory's rule files: every .pl in it, loaded in file-name
+# order (the order is the defaults' priority). Default: the package's
+# rules/auv.
+# rules_dir: /path/to/rules/auv
+
+# Folder of the default-logic engine's own Prolog modules. Default: the
+# package's rules/nmr.
+# nmr_dir: /path/to/rules/nmr
+
+# PDDL domain: its predicates decide which state literals enter the
+# problem's :init; the planner reads it as {domain}. Default: the package's
+# pddl/auv_domain.pddl.
+# domain: /path/to/auv_domain.pddl
+
+# Mission file (waypoints = the problem's objects, transects). Default: the
+# package's config/missions/two_transects.yaml.
+# mission: /path/to/mission.yaml
+
+# The planner, as an argv split on blanks (no shell): {domain} and
+# {problem} are replaced by the domain's and the cycle's problem file's
+# absolute paths; a first word "ffplan" is the package's built ffplan; a
+# first word without '/' is looked up on PATH. Default:
+# "ffplan -o {domain} -f {problem}".
+planner_command: "ffplan -o {domain} -f {problem}"
+
+# Wall time the planner may run before it is killed (the cycle then falls
+# back with cause planner_timeout). Unit: s. Default: 1.0. Must be > 0.
+planner_timeout: 1.0
+
+# Resources and data older than this are absent from W_obs (unknown), so
+# that the defaults speak for them; none fresh at all is the fallback
+# skill_layer_silent. Unit: s (ROS time). Default: 3.0. Must be > 0.
+max_observation_age: 3.0
+
+# File the Decision records are appended to, one JSON line per cycle; its
+# folder must exist. Empty: no trace. Default: "".
+trace_file: ""
+
+# Number of latest cycles over which /diagnostics reports each stage's
+# mean and 99th percentile. Unit: cycles. Default: 60. Must be >= 1.
+diagnostics_window: 60

@@ -1,0 +1,35 @@
+<!--
+  The decision node alone, for a skill layer started elsewhere (a real
+  robot's, or auv_sim_node). Parameters: config/decision_node.yaml, then
+  the arguments below; an empty argument keeps the file's value.
+
+    roslaunch nmr_deliberation decision.launch trace_file:=/tmp/trace.jsonl
+-->
+<launch>
+  <arg name="rate" default=""/>
+  <arg name="rules_dir" default=""/>
+  <arg name="nmr_dir" default=""/>
+  <arg name="domain" default=""/>
+  <arg name="mission" default=""/>
+  <arg name="planner_command" default=""/>
+  <arg name="planner_timeout" default=""/>
+  <arg name="max_observation_age" default=""/>
+  <arg name="trace_file" default=""/>
+  <arg name="diagnostics_window" default=""/>
+  <arg name="output" default="screen"/>
+
+  <node pkg="nmr_deliberation" type="decision_node" name="decision_node"
+        required="true" output="$(arg output)">
+    <rosparam command="load" file="$(find nmr_deliberation)/config/decision_node.yaml"/>
+    <param if="$(eval rate != '')" name="rate" value="$(arg rate)" type="double"/>
+    <param if="$(eval rules_dir != '')" name="rules_dir" value="$(arg rules_dir)" type="str"/>
+    <param if="$(eval nmr_dir != '')" name="nmr_dir" value="$(arg nmr_dir)" type="str"/>
+    <param if="$(eval domain != '')" name="domain" value="$(arg domain)" type="str"/>
+    <param if="$(eval mission != '')" name="mission" value="$(arg mission)" type="str"/>
+    <param if="$(eval planner_command != '')" name="planner_command" value="$(arg planner_command)" type="str"/>
+    <param if="$(eval planner_timeout != '')" name="planner_timeout" value="$(arg planner_timeout)" type="double"/>
+    <param if="$(eval max_observation_age != '')" name="max_observation_age" value="$(arg max_observation_age)" type="double"/>
+    <param if="$(eval trace_file != '')" name="trace_file" value="$(arg trace_file)" type="str"/>
+    <param if="$(eval diagnostics_window != '')" name="diagnostics_window" value="$(arg diagnostics_window)" type="int"/>
+  </node>
+</launch>

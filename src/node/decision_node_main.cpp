@@ -1,0 +1,9 @@
+// The decision node (README.md, "The decision node").
+#include <ros/ros.h>
+
+#include "nmr_deliberation/node/decision_node.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "decision_node");
+  return nmr_deliberation::node::RunDecisionNode();
+}

@@ -1,0 +1,87 @@
+#include "nmr_deliberation/node/parameters.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <set>
+#include <system_error>
+
+#include <ros/package.h>
+#include <xmlrpcpp/XmlRpcValue.h>
+
+namespace nmr_deliberation::node {
+namespace {
+
+decision::ParameterValue FromXmlRpc(XmlRpc::XmlRpcValue& value) {
+  switch (value.getType()) {
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      return static_cast<bool>(value);
+    case XmlRpc::XmlRpcValue::TypeInt:
+      return static_cast<int>(value);
+    case XmlRpc::XmlRpcValue::TypeDouble:
+      return static_cast<double>(value);
+    case XmlRpc::XmlRpcValue::TypeString:
+      return static_cast<std::string>(value);
+    case XmlRpc::XmlRpcValue::TypeArray:
+      return decision::OtherValue{"a list"};
+    case XmlRpc::XmlRpcValue::TypeStruct:
+      return decision::OtherValue{"a dictionary"};
+    default:
+      return decision::OtherValue{"a value of another type"};
+  }
+}
+
+}  // namespace
+
+std::string FfplanPath() {
+  std::error_code error;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    const auto next_to_us = self.parent_path() / "ffplan";
+    if (::access(next_to_us.c_str(), X_OK) == 0) return next_to_us.string();
+  }
+#ifdef NMR_FFPLAN_PATH
+  if (::access(NMR_FFPLAN_PATH, X_OK) == 0) return NMR_FFPLAN_PATH;
+#endif
+  return "ffplan";
+}
+
+decision::Options DefaultOptions(const std::string& package_dir) {
+  decision::Options options;
+  if (!package_dir.empty()) {
+    options.rules_dir = package_dir + "/rules/auv";
+    options.nmr_dir = package_dir + "/rules/nmr";
+    options.domain = package_dir + "/pddl/auv_domain.pddl";
+    options.mission = package_dir + "/config/missions/two_transects.yaml";
+  }
+  options.planner_command = "ffplan -o {domain} -f {problem}";
+  return options;
+}
+
+Expected<decision::Options> LoadOptions(const ros::NodeHandle& private_node) {
+  std::vector<std::string> all_names;
+  if (!private_node.getParamNames(all_names)) {
+    return Unexpected(ErrorCode::kIo,
+                      "cannot list the parameters of the parameter server");
+  }
+  const std::string prefix = private_node.getNamespace() + "/";
+  std::set<std::string> names;
+  for (const auto& full : all_names) {
+    if (full.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string relative = full.substr(prefix.size());
+    names.insert(relative.substr(0, relative.find('/')));
+  }
+  decision::ParameterMap parameters;
+  for (const auto& name : names) {
+    XmlRpc::XmlRpcValue value;
+    if (!private_node.getParam(name, value)) {
+      return Unexpected(ErrorCode::kIo, "~" + name + ": cannot be read");
+    }
+    parameters[name] = FromXmlRpc(value);
+  }
+  const std::string package_dir = ros::package::getPath("nmr_deliberation");
+  return decision::OptionsFromParameters(
+      parameters, DefaultOptions(package_dir), FfplanPath());
+}
+
+}  // namespace nmr_deliberation::node
