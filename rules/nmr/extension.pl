@@ -86,7 +86,7 @@ priority_extension(S0, S) :-
     ;   S = S0
     ).
 
-outcome_state(applied(S), S).
+outcome_state(redundant(S), S).
 outcome_state(blocked(S), S).
 outcome_state(open(_, SApply, _), SApply).
 
@@ -106,15 +106,15 @@ next_candidate(S0, Key, Cand, S) :-
     ).
 
 %   decide(+S0, +Key, +Cand, -Outcome)
-%   Outcome: applied(S) when the consequent was already derived, blocked(S)
-%   when adding it is inconsistent, open(Info, SApply, SBlock) otherwise
+%   Outcome: redundant(S) when the consequent was already derived (the
+%   instance adds nothing and is reported neither applied nor blocked),
+%   blocked(S) when adding it is inconsistent, open(Info, SApply, SBlock) otherwise
 %   (the instance may be applied, or left out by another extension).
 
 decide(S0, _-C, cand(Label, C, Prems), Outcome) :-
     S0 = st(F, _, _, _, _, _, _, _),
     (   rb_lookup(C, _, F)
-    ->  add_applied(Label, C, S0, S),
-        Outcome = applied(S)
+    ->  Outcome = redundant(S0)
     ;   add_and_close([C-by(Label, default, Prems)], S0, R),
         (   R = ok(S1)
         ->  add_applied(Label, C, S1, SApply),

@@ -46,6 +46,19 @@ test(comparison) :-
     priority([v(5), v(12)], Lits, _, _),
     Lits == [v(5), v(12), big(12)].
 
+test(is_binding) :-
+    theory("r :: v(B), R is B - 10, R >= 50 -> reserve.\n"),
+    priority([v(75)], Lits, _, _),
+    memberchk(reserve, Lits),
+    priority([v(55)], Lits2, _, _),
+    \+ memberchk(reserve, Lits2).
+
+test(redundant_default_is_not_applied) :-
+    theory("d1 :: true :> p.\nd2 :: true :> q.\n"),
+    priority([p], _, Applied, Blocked),
+    Applied == [app(d2, q)],
+    Blocked == [].
+
 test(comparison_type_error_is_false) :-
     theory("w :: v(X), X > 3 -> big(X).\n"),
     priority([v(abc)], Lits, _, _),

@@ -374,15 +374,36 @@ range_restricted(Body, Head, VarNames, Label) :-
         throw(bad(Label, semantic, Why))
     ;   true
     ),
-    (   member(cmp(G), Body),
-        term_variables(G, GVars),
-        member(V, GVars), \+ memberchk_eq(V, Bound)
+    body_parts(Body, _, Cmps),
+    (   unbound_comparison_var(Cmps, Bound, G, V)
     ->  var_name(V, VarNames, Name),
         format(string(Why), "not range-restricted: variable ~w of the comparison ~W occurs in no body literal",
                [Name, G, [variable_names(VarNames), quoted(true)]]),
         throw(bad(Label, semantic, Why))
     ;   true
     ).
+
+%   unbound_comparison_var(+Cmps, +Bound, -G, -V): V is a variable of
+%   comparison G bound neither by a body literal nor by an earlier
+%   `V is Expr` (whose Expr is bound).
+
+unbound_comparison_var([G|Gs], Bound, BadG, BadV) :-
+    (   binds(G, Bound, V)
+    ->  unbound_comparison_var(Gs, [V|Bound], BadG, BadV)
+    ;   term_variables(G, GVars),
+        member(V, GVars), \+ memberchk_eq(V, Bound)
+    ->  BadG = G, BadV = V
+    ;   unbound_comparison_var(Gs, Bound, BadG, BadV)
+    ).
+
+%   binds(+Cmp, +Bound, -V): Cmp is `V is Expr` with V a fresh variable and
+%   Expr's variables all bound.
+
+binds(V is Expr, Bound, V) :-
+    var(V),
+    \+ memberchk_eq(V, Bound),
+    term_variables(Expr, EVars),
+    forall(member(X, EVars), memberchk_eq(X, Bound)).
 
 memberchk_eq(X, [Y|Ys]) :- ( X == Y -> true ; memberchk_eq(X, Ys) ).
 
@@ -470,7 +491,8 @@ schedule(Trigger, Others, Cmps, Goals) :-
 %   the derived literals of L's predicate, which are then indexed.
 
 lookups([], _, []).
-lookups([cmp(G)|Gs0], Bound, [cmp(G)|Gs]) :-
+lookups([cmp(G)|Gs0], Bound0, [cmp(G)|Gs]) :-
+    term_variables(G-Bound0, Bound),
     lookups(Gs0, Bound, Gs).
 lookups([lit(L)|Gs0], Bound0, [G|Gs]) :-
     term_variables(L, Vs),
@@ -494,11 +516,23 @@ schedule_([L|Ls], Bound0, Cmps, [lit(L)|Goals]) :-
     append(Now, Tail, Goals),
     schedule_(Ls, Bound, Later, Tail).
 
-ready([], _, [], []).
-ready([G|Gs], Bound, Now, Later) :-
-    term_variables(G, Vs),
-    (   forall(member(V, Vs), memberchk_eq(V, Bound))
-    ->  Now = [cmp(G)|Now1], Later = Later1
-    ;   Now = Now1, Later = [G|Later1]
-    ),
-    ready(Gs, Bound, Now1, Later1).
+%   ready(+Cmps, +Bound, -Now, -Later): the comparisons that can run once
+%   the variables Bound are bound, in body order (an `is` that binds a
+%   variable lets the comparisons after it that read it run too), and the
+%   others.
+
+ready(Cmps, Bound, Now, Later) :-
+    ready_(Cmps, Bound, Now, Later).
+
+ready_([], _, [], []).
+ready_([G|Gs], Bound, Now, Later) :-
+    (   binds(G, Bound, V)
+    ->  Now = [cmp(G)|Now1], Later = Later1,
+        ready_(Gs, [V|Bound], Now1, Later1)
+    ;   term_variables(G, Vs),
+        forall(member(V, Vs), memberchk_eq(V, Bound))
+    ->  Now = [cmp(G)|Now1], Later = Later1,
+        ready_(Gs, Bound, Now1, Later1)
+    ;   Now = Now1, Later = [G|Later1],
+        ready_(Gs, Bound, Now1, Later1)
+    ).

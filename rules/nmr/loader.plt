@@ -40,6 +40,13 @@ test(range_restriction_comparison) :-
     error_mentions("r :: p(X), Y > 3 -> q(X).\n", semantic,
                    ["label r: ", "variable Y", "Y>3"]).
 
+test(is_binds_comparison_variable) :-
+    load_text("r :: v(B), R is B - 10, R >= 50 -> reserve.\n", ok(_)).
+
+test(is_cannot_bind_head_variable) :-
+    error_mentions("r :: v(B), R is B - 10 -> w(R).\n", semantic,
+                   ["label r: ", "variable R of the head"]).
+
 test(duplicate_label) :-
     error_mentions("a :: p -> q.\na :: q -> r.\n", semantic,
                    [":2: label a: duplicate label", ":1"]).
