@@ -23,4 +23,11 @@ if(CATKIN_ENABLE_TESTING)
   nmr_add_gtest(planner_client_test SANITIZE
     SOURCES test/unit/planning/planner_client_test.cpp
     LIBRARIES nmr_planner_client GTest::gmock)
+  # With the package's planner in the build, the client is also tested
+  # against it.
+  if(TARGET ffplan)
+    add_dependencies(planner_client_test ffplan)
+    target_compile_definitions(planner_client_test PRIVATE
+      NMR_FFPLAN="$<TARGET_FILE:ffplan>")
+  endif()
 endif()

@@ -322,6 +322,7 @@ struct Stream {
   UniqueFd fd;
   std::string data;
   bool eof = false;
+  bool dropped = false;  // the front of `data` was dropped (stderr only)
 };
 
 // Reads what is available on `stream` now. With `keep_tail`, only the last
@@ -335,6 +336,7 @@ bool Drain(Stream* stream, bool keep_tail) {
       stream->data.append(buffer.data(), static_cast<std::size_t>(n));
       if (keep_tail && stream->data.size() > 2 * kStderrTailBytes) {
         stream->data.erase(0, stream->data.size() - kStderrTailBytes);
+        stream->dropped = true;
       }
       if (!keep_tail && stream->data.size() > kMaxStdoutBytes) return false;
       continue;
@@ -348,12 +350,14 @@ bool Drain(Stream* stream, bool keep_tail) {
 }
 
 // The last kStderrTailBytes of stderr, from a line start where possible.
-std::string StderrTail(const std::string& err) {
-  std::string_view tail = Trim(err);
+std::string StderrTail(const Stream& err) {
+  std::string_view tail = Trim(err.data);
   if (tail.empty()) return "stderr empty";
   std::string prefix;
-  if (tail.size() > kStderrTailBytes) {
-    tail = tail.substr(tail.size() - kStderrTailBytes);
+  if (err.dropped || tail.size() > kStderrTailBytes) {
+    if (tail.size() > kStderrTailBytes) {
+      tail.remove_prefix(tail.size() - kStderrTailBytes);
+    }
     const std::size_t nl = tail.find('\n');
     if (nl != std::string_view::npos && nl + 1 < tail.size()) {
       tail.remove_prefix(nl + 1);
@@ -583,7 +587,7 @@ Expected<Plan> RunPlanner(const std::vector<std::string>& command,
                         "planner '" + program + "' killed after " +
                             std::to_string(after) + " ms (timeout " +
                             std::to_string(timeout.count()) + " ms); " +
-                            StderrTail(err.data));
+                            StderrTail(err));
     }
     auto wait = deadline - now;
     if (!exited && !pidfd.valid() && wait > kExitPollPeriod) {
@@ -634,15 +638,15 @@ Expected<Plan> RunPlanner(const std::vector<std::string>& command,
                       "planner '" + program + "' killed by signal " +
                           std::to_string(sig) + " (" + SignalName(sig) + ")" +
                           (WCOREDUMP(status) ? ", core dumped" : "") + "; " +
-                          StderrTail(err.data));
+                          StderrTail(err));
   }
   const int exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   Expected<Plan> plan = ParseFfOutput(out.data);
   if (plan) return plan;
   const std::string context = "planner '" + program + "' exit status " +
                               std::to_string(exit_status) + ": ";
-  return Unexpected(plan.error().code, context + plan.error().message + "; " +
-                                           StderrTail(err.data));
+  return Unexpected(plan.error().code,
+                    context + plan.error().message + "; " + StderrTail(err));
 }
 
 }  // namespace nmr_deliberation::planning

@@ -489,5 +489,89 @@ TEST_F(RunPlannerTest, RejectsAnEmptyCommandOrTimeout) {
   EXPECT_EQ(no_time.error().code, ErrorCode::kInvalidArgument);
 }
 
+#ifdef NMR_FFPLAN
+// ---------------------------------------------------------------------------
+// RunPlanner with the package's own planner (the ffplan target, built
+// before this test).
+
+constexpr const char* kGripperDomain = R"((define (domain gripper)
+  (:requirements :strips :typing)
+  (:types room ball gripper)
+  (:predicates (at-robby ?r - room) (at ?b - ball ?r - room)
+               (free ?g - gripper) (carry ?b - ball ?g - gripper))
+  (:action move
+    :parameters (?from ?to - room)
+    :precondition (at-robby ?from)
+    :effect (and (at-robby ?to) (not (at-robby ?from))))
+  (:action pick
+    :parameters (?b - ball ?r - room ?g - gripper)
+    :precondition (and (at ?b ?r) (at-robby ?r) (free ?g))
+    :effect (and (carry ?b ?g) (not (at ?b ?r)) (not (free ?g))))
+  (:action drop
+    :parameters (?b - ball ?r - room ?g - gripper)
+    :precondition (and (carry ?b ?g) (at-robby ?r))
+    :effect (and (at ?b ?r) (free ?g) (not (carry ?b ?g)))))
+)";
+
+std::string GripperProblem(const std::string& goal) {
+  return "(define (problem one-ball) (:domain gripper)\n"
+         "  (:objects rooma roomb - room ball1 - ball left - gripper)\n"
+         "  (:init (at-robby rooma) (at ball1 rooma) (free left))\n"
+         "  (:goal " +
+         goal + "))\n";
+}
+
+class RunFfplanTest : public RunPlannerTest {
+ protected:
+  void SetUp() override {
+    RunPlannerTest::SetUp();
+    WriteFile(domain_, kGripperDomain);
+  }
+  Expected<Plan> Solve(const std::string& problem) {
+    return RunPlanner({NMR_FFPLAN, "-o", "{domain}", "-f", "{problem}"},
+                      domain_.string(), problem, milliseconds(30000));
+  }
+};
+
+TEST_F(RunFfplanTest, ReturnsFfplansPlan) {
+  const Expected<Plan> plan = Solve(GripperProblem("(at ball1 roomb)"));
+  ASSERT_TRUE(plan) << Describe(plan);
+  ASSERT_EQ(plan->steps.size(), 3u);
+  EXPECT_EQ(plan->steps[0].action, "pick");
+  EXPECT_EQ(plan->steps[0].args,
+            (std::vector<std::string>{"ball1", "rooma", "left"}));
+  EXPECT_EQ(plan->steps[1].action, "move");
+  EXPECT_EQ(plan->steps[1].args, (std::vector<std::string>{"rooma", "roomb"}));
+  EXPECT_EQ(plan->steps[2].action, "drop");
+  EXPECT_EQ(plan->steps[2].args,
+            (std::vector<std::string>{"ball1", "roomb", "left"}));
+}
+
+TEST_F(RunFfplanTest, AGoalThatHoldsIsTheEmptyPlan) {
+  const Expected<Plan> plan =
+      Solve(GripperProblem("(and (at ball1 rooma) (free left))"));
+  ASSERT_TRUE(plan) << Describe(plan);
+  EXPECT_TRUE(plan->steps.empty());
+}
+
+TEST_F(RunFfplanTest, AnUnsolvableProblemIsUnsolvable) {
+  // Both facts are reachable, never together.
+  const Expected<Plan> plan =
+      Solve(GripperProblem("(and (carry ball1 left) (free left))"));
+  ASSERT_FALSE(plan) << Describe(plan);
+  EXPECT_EQ(plan.error().code, ErrorCode::kUnsolvable) << plan.error().message;
+  EXPECT_THAT(plan.error().message, HasSubstr("exit status 3"));
+}
+
+TEST_F(RunFfplanTest, AParseErrorKeepsFfplansLocatedMessage) {
+  const Expected<Plan> plan =
+      Solve("(define (problem broken) (:domain gripper)\n  (:init (at-robby");
+  ASSERT_FALSE(plan) << Describe(plan);
+  EXPECT_EQ(plan.error().code, ErrorCode::kPlannerFailed);
+  EXPECT_THAT(plan.error().message, HasSubstr("exit status 2"));
+  EXPECT_THAT(plan.error().message, HasSubstr("problem.pddl:"));
+}
+#endif  // NMR_FFPLAN
+
 }  // namespace
 }  // namespace nmr_deliberation::planning
