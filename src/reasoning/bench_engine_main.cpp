@@ -2,7 +2,7 @@
 // paper's size and on synthetic theories of growing size (README.md,
 // "Engine performance"). A benchmark program, not a test: it prints figures.
 //
-//   nmr_bench_engine [--nmr-dir DIR] [--seconds S]
+//   nmr_bench_engine [--nmr-dir DIR] [--seconds S] [--sizes N,N,...]
 //
 // Each measurement repeats SetObservations + ComputeExtension (the work of
 // one decision cycle) for about S seconds (default 2, at least 11 times) and
@@ -10,6 +10,8 @@
 // the logical inferences of one extension. Then the median times of the
 // synthetic theories are fitted against their rule count (least squares):
 // slope, intercept and R^2.
+//
+// Every theory is measured in a child process of its own.
 //
 // The synthetic theory of N rules is a chain of N/4 stages; stage i holds
 //   w<i> :: c<i-1>(X) -> c<i>(X).                      (the chain)
@@ -20,6 +22,8 @@
 // so every stage derives a few literals for each object: the work is
 // proportional to the number of rules.
 #include <stdlib.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -179,31 +183,104 @@ std::vector<std::string> PlFiles(const fs::path& folder) {
   return files;
 }
 
+struct Job {
+  std::string name;
+  std::vector<std::string> files;
+  std::vector<Literal> observations;
+  bool synthetic = false;
+};
+
+// Measures one theory in a child process with an engine of its own, so
+// that no measurement inherits what an earlier one left in the engine
+// (SWI-Prolog is initialised once per process). The child sends its
+// figures back through a pipe.
+bool MeasureInChild(const Job& job, const std::string& nmr_dir, double seconds,
+                    Figures& figures) {
+  int channel[2];
+  if (pipe(channel) != 0) {
+    std::perror("pipe");
+    return false;
+  }
+  std::fflush(stdout);
+  const pid_t child = fork();
+  if (child < 0) {
+    std::perror("fork");
+    return false;
+  }
+  if (child == 0) {
+    close(channel[0]);
+    EngineOptions options;
+    options.nmr_dir = nmr_dir;
+    auto created = Engine::Create(options);
+    if (!created) {
+      std::cerr << job.name << ": " << created.error().message << "\n";
+      _exit(4);
+    }
+    Figures f;
+    if (!Measure(**created, job.name, job.files, job.observations, seconds,
+                 f)) {
+      _exit(3);
+    }
+    char line[512];
+    const int n = std::snprintf(
+        line, sizeof line, "%zu %zu %zu %.6f %.6f %.6f %lld %zu\n", f.rules,
+        f.defaults, f.repetitions, f.load_ms, f.median_ms, f.p99_ms,
+        static_cast<long long>(f.inferences), f.literals);
+    const bool written = write(channel[1], line, n) == n;
+    _exit(written ? 0 : 4);
+  }
+  close(channel[1]);
+  std::string text;
+  char buffer[512];
+  for (ssize_t n; (n = read(channel[0], buffer, sizeof buffer)) > 0;) {
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
+  close(channel[0]);
+  int wait_status = 0;
+  waitpid(child, &wait_status, 0);
+  if (WIFSIGNALED(wait_status)) {
+    std::cerr << job.name << ": the measuring process died of signal "
+              << WTERMSIG(wait_status) << "\n";
+    return false;
+  }
+  if (!WIFEXITED(wait_status) || WEXITSTATUS(wait_status) != 0) return false;
+  long long inferences = 0;
+  figures.name = job.name;
+  if (std::sscanf(text.c_str(), "%zu %zu %zu %lf %lf %lf %lld %zu",
+                  &figures.rules, &figures.defaults, &figures.repetitions,
+                  &figures.load_ms, &figures.median_ms, &figures.p99_ms,
+                  &inferences, &figures.literals) != 8) {
+    std::cerr << job.name << ": unreadable figures '" << text << "'\n";
+    return false;
+  }
+  figures.inferences = inferences;
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string nmr_dir = NMR_SOURCE_DIR "/rules/nmr";
   double seconds = 2.0;
+  std::vector<int> sizes = {100, 1000, 2500, 5000, 10000};
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--nmr-dir" && i + 1 < argc) {
       nmr_dir = argv[++i];
     } else if (arg == "--seconds" && i + 1 < argc) {
       seconds = std::atof(argv[++i]);
+    } else if (arg == "--sizes" && i + 1 < argc) {
+      sizes.clear();
+      std::stringstream list(argv[++i]);
+      for (std::string item; std::getline(list, item, ',');) {
+        sizes.push_back(std::atoi(item.c_str()));
+      }
     } else {
-      std::cerr << "usage: nmr_bench_engine [--nmr-dir DIR] [--seconds S]\n";
+      std::cerr << "usage: nmr_bench_engine [--nmr-dir DIR] [--seconds S] "
+                   "[--sizes N,N,...]\n";
       return 1;
     }
   }
-  EngineOptions options;
-  options.nmr_dir = nmr_dir;
-  auto created = Engine::Create(options);
-  if (!created) {
-    std::cerr << "nmr_bench_engine: " << created.error().message << "\n";
-    return 4;
-  }
-  Engine& engine = **created;
-
   std::string folder_pattern =
       (fs::temp_directory_path() / "nmr_bench_engine.XXXXXX").string();
   if (mkdtemp(folder_pattern.data()) == nullptr) {
@@ -212,10 +289,6 @@ int main(int argc, char** argv) {
   }
   const fs::path scratch = folder_pattern;
 
-  std::printf("%-22s %7s %8s %6s %9s %10s %10s %11s %8s\n", "theory", "rules",
-              "defaults", "reps", "load_ms", "median_ms", "p99_ms",
-              "inferences", "literals");
-  int status = 0;
   const std::string source = NMR_SOURCE_DIR;
   const auto paper_obs = nmr_deliberation::reasoning::ReadObservationFile(
       source + "/test/data/observations/paper_size_underwater.obs");
@@ -225,33 +298,41 @@ int main(int argc, char** argv) {
   }
   std::vector<Literal> paper_literals;
   for (const auto& line : *paper_obs) paper_literals.push_back(line.literal);
-  Figures figures;
+
+  std::vector<Job> jobs;
   for (const auto& [name, folder] :
        std::vector<std::pair<std::string, std::string>>{
            {"paper_size", source + "/test/data/theories/paper_size"},
            {"rules/auv", source + "/rules/auv"}}) {
     const std::vector<std::string> files = PlFiles(folder);
-    if (files.empty()) continue;
-    if (Measure(engine, name, files, paper_literals, seconds, figures)) {
-      Print(figures);
-    } else {
-      status = 3;
-    }
+    if (!files.empty()) jobs.push_back({name, files, paper_literals, false});
   }
-
-  std::vector<double> rules, medians, inferences;
-  for (int n : {100, 1000, 2500, 5000, 10000}) {
+  for (int n : sizes) {
     const fs::path file = scratch / ("synthetic_" + std::to_string(n) + ".pl");
     std::ofstream(file) << SyntheticTheory(n);
-    if (!Measure(engine, "synthetic_" + std::to_string(n), {file.string()},
-                 SyntheticObservations(), seconds, figures)) {
+    jobs.push_back({"synthetic_" + std::to_string(n),
+                    {file.string()},
+                    SyntheticObservations(),
+                    true});
+  }
+
+  std::printf("%-22s %7s %8s %6s %9s %10s %10s %11s %8s\n", "theory", "rules",
+              "defaults", "reps", "load_ms", "median_ms", "p99_ms",
+              "inferences", "literals");
+  int status = 0;
+  std::vector<double> rules, medians, inferences;
+  for (const Job& job : jobs) {
+    Figures figures;
+    if (!MeasureInChild(job, nmr_dir, seconds, figures)) {
       status = 3;
       continue;
     }
     Print(figures);
-    rules.push_back(static_cast<double>(figures.rules));
-    medians.push_back(figures.median_ms);
-    inferences.push_back(static_cast<double>(figures.inferences));
+    if (job.synthetic) {
+      rules.push_back(static_cast<double>(figures.rules));
+      medians.push_back(figures.median_ms);
+      inferences.push_back(static_cast<double>(figures.inferences));
+    }
   }
   if (rules.size() >= 2) {
     const Fit time = LeastSquares(rules, medians);
