@@ -29,3 +29,24 @@ install(TARGETS nmr_sim
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  nmr_add_gtest(sim_vehicle_test SANITIZE
+    SOURCES test/unit/sim/vehicle_test.cpp
+    LIBRARIES nmr_sim)
+  nmr_add_gtest(sim_resources_test SANITIZE
+    SOURCES test/unit/sim/resources_test.cpp
+    LIBRARIES nmr_sim)
+  nmr_add_gtest(sim_config_test SANITIZE
+    SOURCES test/unit/sim/config_test.cpp
+    LIBRARIES nmr_sim)
+  nmr_add_gtest(sim_skills_test SANITIZE
+    SOURCES test/unit/sim/skills_test.cpp
+    LIBRARIES nmr_sim)
+  nmr_add_gtest(sim_faults_test SANITIZE
+    SOURCES test/unit/sim/faults_test.cpp
+    LIBRARIES nmr_sim)
+  nmr_add_gtest(sim_mission_run_test SANITIZE
+    SOURCES test/unit/sim/mission_run_test.cpp
+    LIBRARIES nmr_sim)
+endif()

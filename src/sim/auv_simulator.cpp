@@ -227,6 +227,8 @@ void AuvSimulator::Step(double dt) {
   Vehicle& vehicle = state_.vehicle;
   vehicle.BeginStep();
   const Eigen::Vector3d before = vehicle.position();
+  // The camera drains the battery for the steps it starts switched on.
+  const bool camera_on = state_.resources.camera().state() == CameraState::kOn;
 
   std::vector<SkillStatusEvent> events;
   SkillContext context{mission_, config_, state_, now, events};
@@ -240,7 +242,7 @@ void AuvSimulator::Step(double dt) {
   const double distance = (vehicle.position() - before).norm();
   double drain = vehicle.moved() ? distance * config_.drain_per_metre
                                  : dt * config_.drain_per_second;
-  if (state_.resources.camera().state() == CameraState::kOn) {
+  if (camera_on) {
     drain += dt * config_.camera_drain_per_second;
   }
   state_.battery = std::max(0.0, state_.battery - drain);

@@ -20,7 +20,7 @@ Expected<Mission> MissionFromYaml(const YAML::Node& root,
     return Unexpected(keys.error());
   }
   Mission mission;
-  auto name = ReadString(source, root["name"], "name");
+  auto name = yaml_fields::RequiredString(source, root, "name", "name");
   if (!name) {
     return Unexpected(name.error());
   }

@@ -15,6 +15,8 @@ using yaml_fields::CheckKeys;
 using yaml_fields::FieldError;
 using yaml_fields::ReadNumber;
 using yaml_fields::ReadString;
+using yaml_fields::RequiredNumber;
+using yaml_fields::RequiredString;
 
 constexpr std::array<std::pair<FaultKind, std::string_view>, 10> kFaultNames = {
     {
@@ -48,7 +50,7 @@ Expected<Fault> FaultFromYaml(const YAML::Node& node, const std::string& source,
   }
   Fault fault;
   fault.line = static_cast<int>(node.Mark().line) + 1;
-  auto name = ReadString(source, node["fault"], field + ".fault");
+  auto name = RequiredString(source, node, "fault", field + ".fault");
   if (!name) {
     return Unexpected(name.error());
   }
@@ -106,7 +108,7 @@ Expected<Fault> FaultFromYaml(const YAML::Node& node, const std::string& source,
                       "'when_skill_starts' (a skill term)");
   }
   if (timed) {
-    auto at = ReadNumber(source, node["at"], field + ".at");
+    auto at = RequiredNumber(source, node, "at", field + ".at");
     if (!at) {
       return Unexpected(at.error());
     }
@@ -131,7 +133,7 @@ Expected<Fault> FaultFromYaml(const YAML::Node& node, const std::string& source,
                         field + ".when_skill_starts", "empty skill term");
     }
     if (node["after"].IsDefined()) {
-      auto after = ReadNumber(source, node["after"], field + ".after");
+      auto after = RequiredNumber(source, node, "after", field + ".after");
       if (!after) {
         return Unexpected(after.error());
       }
@@ -144,7 +146,8 @@ Expected<Fault> FaultFromYaml(const YAML::Node& node, const std::string& source,
   }
 
   if (node["duration"].IsDefined()) {
-    auto duration = ReadNumber(source, node["duration"], field + ".duration");
+    auto duration =
+        RequiredNumber(source, node, "duration", field + ".duration");
     if (!duration) {
       return Unexpected(duration.error());
     }
@@ -164,7 +167,7 @@ Expected<Fault> FaultFromYaml(const YAML::Node& node, const std::string& source,
 
   switch (fault.kind) {
     case FaultKind::kLocalizationDrift: {
-      auto rate = ReadNumber(source, node["rate"], field + ".rate");
+      auto rate = RequiredNumber(source, node, "rate", field + ".rate");
       if (!rate) {
         return Unexpected(rate.error());
       }
@@ -176,7 +179,7 @@ Expected<Fault> FaultFromYaml(const YAML::Node& node, const std::string& source,
       break;
     }
     case FaultKind::kSensorFailure: {
-      auto sensor = ReadString(source, node["sensor"], field + ".sensor");
+      auto sensor = RequiredString(source, node, "sensor", field + ".sensor");
       if (!sensor) {
         return Unexpected(sensor.error());
       }
@@ -193,7 +196,7 @@ Expected<Fault> FaultFromYaml(const YAML::Node& node, const std::string& source,
       break;
     }
     case FaultKind::kBatteryDrop: {
-      auto to = ReadNumber(source, node["to"], field + ".to");
+      auto to = RequiredNumber(source, node, "to", field + ".to");
       if (!to) {
         return Unexpected(to.error());
       }
@@ -205,7 +208,7 @@ Expected<Fault> FaultFromYaml(const YAML::Node& node, const std::string& source,
       break;
     }
     case FaultKind::kSkillFailure: {
-      auto skill = ReadString(source, node["skill"], field + ".skill");
+      auto skill = RequiredString(source, node, "skill", field + ".skill");
       if (!skill) {
         return Unexpected(skill.error());
       }

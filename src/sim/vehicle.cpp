@@ -5,6 +5,14 @@
 
 namespace nmr_deliberation::sim {
 
+namespace {
+
+// Distances below this count as arrived, so that rounding in repeated
+// steps never costs an extra step.
+constexpr double kArrivalEpsilon = 1e-9;  // m
+
+}  // namespace
+
 Vehicle::Vehicle(const Eigen::Vector3d& position) : position_(position) {}
 
 void Vehicle::BeginStep() {
@@ -18,7 +26,7 @@ bool Vehicle::MoveHorizontallyTo(const Eigen::Vector2d& target, double speed,
   const Eigen::Vector2d offset = target - here;
   const double remaining = offset.norm();
   const double reach = speed * dt;
-  if (remaining <= reach) {
+  if (remaining <= reach + kArrivalEpsilon) {
     moved_ = moved_ || remaining > 0.0;
     position_.head<2>() = target;
     return true;
@@ -32,7 +40,7 @@ bool Vehicle::MoveVerticallyTo(double target_depth, double rate, double dt) {
   target_depth = std::max(0.0, target_depth);
   const double remaining = target_depth - position_.z();
   const double reach = rate * dt;
-  if (std::abs(remaining) <= reach) {
+  if (std::abs(remaining) <= reach + kArrivalEpsilon) {
     moved_ = moved_ || remaining != 0.0;
     position_.z() = target_depth;
     return true;

@@ -106,6 +106,27 @@ Expected<std::string> ReadString(const std::string& source,
   return node.Scalar();
 }
 
+Expected<double> RequiredNumber(const std::string& source,
+                                const YAML::Node& map, const std::string& key,
+                                std::string_view field) {
+  const YAML::Node node = map[key];
+  if (!node.IsDefined()) {
+    return FieldError(source, map, field, "missing number");
+  }
+  return ReadNumber(source, node, field);
+}
+
+Expected<std::string> RequiredString(const std::string& source,
+                                     const YAML::Node& map,
+                                     const std::string& key,
+                                     std::string_view field) {
+  const YAML::Node node = map[key];
+  if (!node.IsDefined()) {
+    return FieldError(source, map, field, "missing string");
+  }
+  return ReadString(source, node, field);
+}
+
 bool IsAtom(std::string_view text) {
   if (text.empty() || text[0] < 'a' || text[0] > 'z') {
     return false;

@@ -41,6 +41,16 @@ Expected<std::string> ReadString(const std::string& source,
                                  const YAML::Node& node,
                                  std::string_view field);
 
+// The number or string under `key` of `map`; a missing key is reported at
+// the line of `map`.
+Expected<double> RequiredNumber(const std::string& source,
+                                const YAML::Node& map, const std::string& key,
+                                std::string_view field);
+Expected<std::string> RequiredString(const std::string& source,
+                                     const YAML::Node& map,
+                                     const std::string& key,
+                                     std::string_view field);
+
 // True for a lower-case Prolog atom: [a-z][a-z0-9_]*.
 bool IsAtom(std::string_view text);
 
