@@ -12,6 +12,10 @@ std::string Milliseconds(double ms) {
   return buffer;
 }
 
+std::string Count(std::size_t n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 std::string Origin(const Derivation& d) {
   if (d.rule == "observation") return "observation";
   return std::string(d.by_default ? "default " : "W rule ") + d.rule;
@@ -112,8 +116,8 @@ std::string FormatText(const EvalReport& report) {
   std::ostringstream out;
   out << "Theory:";
   for (const std::string& file : report.theory.files) out << " " << file;
-  out << " (" << report.theory.defaults << " defaults, "
-      << report.theory.w_rules << " W rules)\n";
+  out << " (" << Count(report.theory.defaults, "default") << ", "
+      << Count(report.theory.w_rules, "W rule") << ")\n";
   out << "Observations: " << report.observations.size() << " literal"
       << (report.observations.size() == 1 ? "" : "s");
   if (report.observation_file) out << " from " << *report.observation_file;
@@ -134,7 +138,9 @@ std::string FormatText(const EvalReport& report) {
     }
   } else if (!report.extensions.empty()) {
     std::string title = "Extension (the priority extension";
-    if (report.multiple) {
+    if (!report.multiple_checked) {
+      title += "; whether there are others was not checked";
+    } else if (report.multiple) {
       title += "; the theory has more than one, see --all";
     }
     AppendExtension(report.extensions.front(), title + "):", out);
@@ -180,6 +186,8 @@ std::string FormatJson(const EvalReport& report) {
     JsonExtension(report.extensions[i], out);
   }
   out << "], \"multiple\": " << (report.multiple ? "true" : "false")
+      << ", \"multiple_checked\": "
+      << (report.multiple_checked ? "true" : "false")
       << ", \"truncated\": " << (report.truncated ? "true" : "false");
   if (report.why_literal) {
     out << ", \"why\": {\"literal\": " << JsonString(*report.why_literal)

@@ -22,6 +22,9 @@ struct EvalReport {
   std::vector<Extension> extensions;
   bool all = false;
   bool multiple = false;
+  // False when looking for a second extension failed (a large theory can
+  // exhaust the engine's bounds there): `multiple` is then unknown.
+  bool multiple_checked = true;
   bool truncated = false;
   std::optional<Literal> why_literal;
   std::optional<Derivation> why;  // set when why_literal was derived

@@ -124,11 +124,13 @@ int RunEval(const EvalOptions& options, const std::string& nmr_dir,
       // Whether another extension exists, for the rule designer's note;
       // its cost is not part of the figures printed.
       Expected<AllExtensionsResult> two = engine.ComputeAllExtensions(2);
-      if (!two) {
-        err << "nmr_eval: " << ToString(two.error()) << "\n";
-        return Code(EvalExit::kEngineError);
+      if (two) {
+        report.multiple = two->multiple;
+      } else {
+        report.multiple_checked = false;
+        err << "nmr_eval: warning: could not look for a second extension: "
+            << ToString(two.error()) << "\n";
       }
-      report.multiple = two->multiple;
     }
   }
 

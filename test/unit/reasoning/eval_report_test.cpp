@@ -27,7 +27,7 @@ EvalReport SafetyReport() {
 TEST(EvalReportTest, TextHasTheDesignersSections) {
   const std::string text = FormatText(SafetyReport());
   EXPECT_EQ(text,
-            "Theory: safety.pl (1 defaults, 2 W rules)\n"
+            "Theory: safety.pl (1 default, 2 W rules)\n"
             "Observations: 1 literal from temp.obs\n"
             "\n"
             "Extension (the priority extension):\n"
@@ -105,7 +105,8 @@ TEST(EvalReportTest, JsonHasTheAgreedKeys) {
       "\"blocked\": [{\"label\": \"d_shut\", \"consequent\": "
       "\"do_safe(shut_down)\", \"blocking_literal\": \"~do_safe(shut_down)\", "
       "\"blocking_rule\": \"w_temp_no_shut\"}]}], \"multiple\": false, "
-      "\"truncated\": false, \"inferences\": 1234, \"time_ms\": 0.250}\n");
+      "\"multiple_checked\": true, \"truncated\": false, \"inferences\": 1234, "
+      "\"time_ms\": 0.250}\n");
 }
 
 TEST(EvalReportTest, JsonStringEscapes) {
