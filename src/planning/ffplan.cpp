@@ -20,9 +20,11 @@ namespace nmr_deliberation::planning {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: ffplan -o DOMAIN -f PROBLEM [-E] [-t SECONDS] [-B greedy|wastar]\n"
+    "usage: ffplan -o DOMAIN -f PROBLEM [-E] [-A] [-t SECONDS] [-B "
+    "greedy|wastar]\n"
     "       ffplan --validate DOMAIN PROBLEM PLANFILE\n"
     "  -E          skip enforced hill-climbing, best-first search only\n"
+    "  -A          hill-climb to all goals at once (no goal agenda)\n"
     "  -t SECONDS  give up (exit 4) after this much search time\n"
     "  -B KIND     the complete search used when hill-climbing fails:\n"
     "              greedy (default; greedy best-first, helpful actions\n"
@@ -222,6 +224,8 @@ int RunFfplan(int argc, const char* const* argv, std::FILE* out,
         }
       } else if (arg == "-E") {
         options.hill_climbing = false;
+      } else if (arg == "-A") {
+        options.goal_agenda = false;
       } else if (arg == "-t") {
         const char* v = value("seconds");
         char* end = nullptr;

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -42,6 +44,68 @@ struct CEffect {
   std::vector<CEffect> children;
 };
 
+// An atom (predicate, then arguments) or a binding, 16 bits per number.
+struct Key {
+  uint64_t w[4] = {0, 0, 0, 0};
+  bool operator==(const Key& o) const {
+    return w[0] == o.w[0] && w[1] == o.w[1] && w[2] == o.w[2] && w[3] == o.w[3];
+  }
+};
+constexpr size_t kMaxKeyNumbers = 16;
+
+uint64_t HashKey(const Key& k) {
+  uint64_t h = 0x9E3779B97F4A7C15ULL;
+  for (uint64_t x : k.w) {
+    h ^= x;
+    h *= 0xBF58476D1CE4E5B9ULL;
+    h ^= h >> 29;
+  }
+  return h;
+}
+
+// Open-addressing map from keys to ints.
+class KeyMap {
+ public:
+  KeyMap() : slots_(64), used_(64, 0) {}
+  size_t size() const { return size_; }
+  const int* Find(const Key& k) const {
+    const size_t mask = slots_.size() - 1;
+    for (size_t i = HashKey(k) & mask;; i = (i + 1) & mask) {
+      if (!used_[i]) return nullptr;
+      if (slots_[i].first == k) return &slots_[i].second;
+    }
+  }
+  bool Contains(const Key& k) const { return Find(k) != nullptr; }
+  // False if already present (the value is kept).
+  bool Insert(const Key& k, int value) {
+    if ((size_ + 1) * 2 > slots_.size()) Grow();
+    const size_t mask = slots_.size() - 1;
+    size_t i = HashKey(k) & mask;
+    for (; used_[i]; i = (i + 1) & mask) {
+      if (slots_[i].first == k) return false;
+    }
+    used_[i] = 1;
+    slots_[i] = {k, value};
+    ++size_;
+    return true;
+  }
+
+ private:
+  void Grow() {
+    std::vector<std::pair<Key, int>> old;
+    for (size_t i = 0; i < slots_.size(); ++i) {
+      if (used_[i]) old.push_back(slots_[i]);
+    }
+    slots_.assign(slots_.size() * 2, {});
+    used_.assign(slots_.size(), 0);
+    size_ = 0;
+    for (const auto& [k, v] : old) Insert(k, v);
+  }
+  std::vector<std::pair<Key, int>> slots_;
+  std::vector<char> used_;
+  size_t size_ = 0;
+};
+
 struct Constraint {  // checked once all its variables are bound
   const CFormula* formula;
   bool negated;
@@ -63,17 +127,53 @@ class Grounder {
   Expected<GroundingResult> Run() {
     if (auto r = SetUpObjects(); !r) return Unexpected(r.error());
     SetUpPredicates();
+    if (objects_.size() >= 65535 || predicate_names_.size() >= 65535) {
+      return Unexpected(ErrorCode::kResource,
+                        problem_.file +
+                            ": more than 65534 objects or "
+                            "predicates");
+    }
+    for (const Predicate& p : domain_.predicates) {
+      if (p.parameters.size() + 1 > kMaxKeyNumbers) {
+        return Unexpected(ErrorCode::kResource,
+                          ToString(p.location) + ": predicate '" + p.name +
+                              "' has more than 15 parameters");
+      }
+    }
+    for (const Action& a : domain_.actions) {
+      if (a.parameters.size() > kMaxKeyNumbers) {
+        return Unexpected(ErrorCode::kResource,
+                          ToString(a.location) + ": action '" + a.name +
+                              "' has more than 16 parameters");
+      }
+    }
     for (const GroundAtom& atom : problem_.init) {
       std::vector<int> args;
       for (const std::string& a : atom.args) args.push_back(object_index_[a]);
       const int p = predicate_index_[atom.predicate];
-      init_atoms_.insert(Key(p, args));
+      init_atoms_.Insert(MakeKey(p, args), 1);
     }
+    reached_ = init_atoms_;
+    std::vector<std::unique_ptr<Schema>> schemas;
     for (size_t s = 0; s < domain_.actions.size(); ++s) {
-      if (auto r = InstantiateSchema(static_cast<int>(s)); !r) {
+      schemas.push_back(std::make_unique<Schema>());
+      if (auto r = PrepareSchema(static_cast<int>(s), schemas.back().get());
+          !r) {
         return Unexpected(r.error());
       }
     }
+    // Ground to a fixpoint: a binding is grounded once its top-level
+    // preconditions are among the atoms its predecessors can add.
+    size_t reached_before;
+    do {
+      reached_before = reached_.size();
+      for (size_t s = 0; s < schemas.size(); ++s) {
+        if (auto r = InstantiateSchema(static_cast<int>(s), schemas[s].get());
+            !r) {
+          return Unexpected(r.error());
+        }
+      }
+    } while (reached_.size() != reached_before);
     result_.stats.schemas = static_cast<int>(domain_.actions.size());
     result_.stats.candidates = static_cast<long long>(actions_.size());
     // The goal.
@@ -124,7 +224,7 @@ class Grounder {
     }
     for (size_t f = 0; f < fact_positive_.size(); ++f) {
       const int pos = fact_positive_[f];
-      if (pos >= 0 && init_atoms_.count(fact_key_[pos]) == 0) {
+      if (pos >= 0 && !init_atoms_.Contains(fact_key_[pos])) {
         init.push_back(static_cast<int>(f));
       }
     }
@@ -288,18 +388,21 @@ class Grounder {
     return {};
   }
 
-  const std::string& Key(int predicate, const std::vector<int>& args) {
-    key_.clear();
-    key_.append(reinterpret_cast<const char*>(&predicate), sizeof(int));
-    for (int a : args)
-      key_.append(reinterpret_cast<const char*>(&a), sizeof(int));
+  static void Put(Key* k, size_t i, int value) {
+    k->w[i >> 2] |= static_cast<uint64_t>(value) << ((i & 3) * 16);
+  }
+
+  const Key& MakeKey(int predicate, const std::vector<int>& args) {
+    key_ = Key{};
+    Put(&key_, 0, predicate + 1);
+    for (size_t i = 0; i < args.size(); ++i) Put(&key_, i + 1, args[i] + 1);
     return key_;
   }
 
-  const std::string& KeyOf(const CFormula& f) {
+  const Key& KeyOf(const CFormula& f) {
     args_.clear();
     for (int t : f.terms) args_.push_back(t >= 0 ? t : slots_[-t - 1]);
-    return Key(f.predicate, args_);
+    return MakeKey(f.predicate, args_);
   }
 
   int NewFact(std::string name, int positive) {
@@ -317,25 +420,23 @@ class Grounder {
   }
 
   int PositiveFact(int predicate, const std::vector<int>& args) {
-    const std::string& key = Key(predicate, args);
-    auto it = positive_.find(key);
-    if (it != positive_.end()) return it->second;
+    const Key key = MakeKey(predicate, args);
+    if (const int* id = positive_.Find(key)) return *id;
     const int id = NewFact(AtomName(predicate, args), -1);
     fact_key_[id] = key;
-    positive_.emplace(key, id);
+    positive_.Insert(key, id);
     return id;
   }
 
   int NegativeFact(int predicate, const std::vector<int>& args) {
     const int pos = PositiveFact(predicate, args);
-    auto it = negative_.find(fact_key_[pos]);
-    if (it != negative_.end()) return it->second;
+    if (const int* id = negative_.Find(fact_key_[pos])) return *id;
     const int id = NewFact("(not " + fact_names_[pos] + ")", pos);
-    negative_.emplace(fact_key_[pos], id);
+    negative_.Insert(fact_key_[pos], id);
     return id;
   }
 
-  bool StaticTrue(const CFormula& f) { return init_atoms_.count(KeyOf(f)) > 0; }
+  bool StaticTrue(const CFormula& f) { return init_atoms_.Contains(KeyOf(f)); }
 
   // Literal truth for pruning: std::nullopt-like -1 when unknown.
   int KnownValue(const CFormula& f) {
@@ -531,32 +632,40 @@ class Grounder {
       CollectConstraints(f.children[0], !neg, out);
     } else if (f.kind == FormulaKind::kEquals ||
                (f.kind == FormulaKind::kAtom &&
-                (static_[f.predicate] || (!added_[f.predicate] && !neg)))) {
+                (static_[f.predicate] || !neg))) {
       out->push_back(Constraint{&f, neg});
     }
   }
 
-  Expected<void> InstantiateSchema(int schema) {
-    const Action& action = domain_.actions[schema];
-    std::vector<std::pair<std::string, int>> scope;
-    std::vector<std::vector<int>> domains;
-    for (const TypedName& p : action.parameters) {
-      Slot(&scope, p.name);
-      domains.push_back(ObjectsOf(p.types));
-    }
+  // What enumerating a schema's bindings needs, computed once.
+  struct Schema {
     CFormula pre;
     CEffect eff;
-    max_slots_ = scope.size();
-    if (auto r = Compile(action.precondition, &scope, &pre); !r) return r;
-    if (auto r = CompileEffect(action.effect, &scope, &eff); !r) return r;
-    slots_.assign(max_slots_ + 1, -1);
-    const size_t n = action.parameters.size();
-    for (const auto& d : domains) {
-      if (d.empty()) return {};
-    }
-    // Order parameters so that constraints are checked early.
+    std::vector<std::vector<int>> domains;
     std::vector<Constraint> constraints;
-    CollectConstraints(pre, false, &constraints);
+    std::vector<int> order;  // parameters in binding order
+    std::vector<std::vector<const Constraint*>> at_depth;
+    KeyMap built;  // bindings already grounded
+    size_t slots = 0;
+    bool empty = false;  // a parameter type without objects
+  };
+
+  Expected<void> PrepareSchema(int schema, Schema* out) {
+    const Action& action = domain_.actions[schema];
+    std::vector<std::pair<std::string, int>> scope;
+    for (const TypedName& p : action.parameters) {
+      Slot(&scope, p.name);
+      out->domains.push_back(ObjectsOf(p.types));
+      if (out->domains.back().empty()) out->empty = true;
+    }
+    max_slots_ = scope.size();
+    if (auto r = Compile(action.precondition, &scope, &out->pre); !r) return r;
+    if (auto r = CompileEffect(action.effect, &scope, &out->eff); !r) return r;
+    out->slots = max_slots_ + 1;
+    const size_t n = action.parameters.size();
+    // Order parameters so that constraints are checked early.
+    CollectConstraints(out->pre, false, &out->constraints);
+    const std::vector<Constraint>& constraints = out->constraints;
     std::vector<std::vector<int>> vars_of(constraints.size());
     for (size_t c = 0; c < constraints.size(); ++c) {
       for (int t : constraints[c].formula->terms) {
@@ -565,7 +674,7 @@ class Grounder {
         }
       }
     }
-    std::vector<int> order;
+    std::vector<int>& order = out->order;
     std::vector<bool> placed(n, false);
     for (size_t k = 0; k < n; ++k) {
       int best = -1, best_score = -1;
@@ -592,7 +701,7 @@ class Grounder {
       order.push_back(best);
     }
     // Constraints checked at each depth.
-    std::vector<std::vector<const Constraint*>> at_depth(n + 1);
+    out->at_depth.resize(n + 1);
     for (size_t c = 0; c < constraints.size(); ++c) {
       size_t depth = 0;
       for (int u : vars_of[c]) {
@@ -600,42 +709,57 @@ class Grounder {
             std::find(order.begin(), order.end(), u) - order.begin();
         depth = std::max(depth, pos + 1);
       }
-      at_depth[depth].push_back(&constraints[c]);
+      out->at_depth[depth].push_back(&constraints[c]);
     }
-    for (const Constraint* c : at_depth[0]) {
+    return {};
+  }
+
+  // Grounds every binding of the schema whose top-level preconditions hold
+  // on the atoms reached so far and that was not grounded before.
+  Expected<void> InstantiateSchema(int schema, Schema* data) {
+    if (data->empty) return {};
+    slots_.assign(data->slots, -1);
+    for (const Constraint* c : data->at_depth[0]) {
       if (!Holds(*c)) return {};
     }
     schema_ = schema;
-    return Enumerate(0, order, domains, at_depth, pre, eff);
+    schema_data_ = data;
+    return Enumerate(0);
   }
 
   bool Holds(const Constraint& c) {
-    const int v = KnownValue(*c.formula);
+    const CFormula& f = *c.formula;
+    if (f.kind == FormulaKind::kAtom && added_[f.predicate]) {
+      // A fluent that can be added: it must have been reached.
+      return c.negated || reached_.Contains(KeyOf(f));
+    }
+    const int v = KnownValue(f);
     if (v < 0) return true;
     return (v == 1) != c.negated;
   }
 
-  Expected<void> Enumerate(
-      size_t depth, const std::vector<int>& order,
-      const std::vector<std::vector<int>>& domains,
-      const std::vector<std::vector<const Constraint*>>& at_depth,
-      const CFormula& pre, const CEffect& eff) {
-    if (depth == order.size()) return Build(order.size(), pre, eff);
-    const int var = order[depth];
-    for (int o : domains[var]) {
+  Expected<void> Enumerate(size_t depth) {
+    Schema& data = *schema_data_;
+    if (depth == data.order.size()) {
+      key_ = Key{};
+      for (size_t k = 0; k < data.order.size(); ++k) {
+        Put(&key_, k, slots_[k] + 1);
+      }
+      if (!data.built.Insert(key_, 1)) return {};
+      return Build(data.order.size(), data.pre, data.eff);
+    }
+    const int var = data.order[depth];
+    for (int o : data.domains[var]) {
       slots_[var] = o;
       bool ok = true;
-      for (const Constraint* c : at_depth[depth + 1]) {
+      for (const Constraint* c : data.at_depth[depth + 1]) {
         if (!Holds(*c)) {
           ok = false;
           break;
         }
       }
       if (!ok) continue;
-      if (auto r = Enumerate(depth + 1, order, domains, at_depth, pre, eff);
-          !r) {
-        return r;
-      }
+      if (auto r = Enumerate(depth + 1); !r) return r;
     }
     return {};
   }
@@ -686,7 +810,10 @@ class Grounder {
         }
       }
       a.effects.insert(a.effects.begin(), std::move(unconditional));
-      for (GroundEffect& e : a.effects) Normalize(&e);
+      for (GroundEffect& e : a.effects) {
+        Normalize(&e);
+        for (int f : e.add) reached_.Insert(fact_key_[f], 1);
+      }
       actions_.push_back(std::move(a));
     }
     return {};
@@ -867,18 +994,20 @@ class Grounder {
   std::vector<std::string> predicate_names_;
   std::unordered_map<std::string, int> predicate_index_;
   std::vector<bool> static_, added_;
-  std::unordered_set<std::string> init_atoms_;
-  std::unordered_map<std::string, int> positive_, negative_;
+  KeyMap init_atoms_;
+  KeyMap reached_;  // atoms possibly reachable
+  KeyMap positive_, negative_;
   std::vector<std::string> fact_names_;
   std::vector<int> fact_positive_;  // for (not p): the fact p; else -1
-  std::vector<std::string> fact_key_;
+  std::vector<Key> fact_key_;
   std::vector<GroundAction> actions_;
   std::vector<int> goal_;
   std::vector<int> slots_;
   std::vector<int> args_;
-  std::string key_;
+  Key key_;
   size_t max_slots_ = 0;
   int schema_ = -1;
+  Schema* schema_data_ = nullptr;
 };
 
 std::string Upper(const std::string& s) {

@@ -7,7 +7,7 @@ namespace nmr_deliberation::planning {
 
 FfHeuristic::FfHeuristic(const Task& task) : task_(task) {
   const size_t nf = task.facts.size();
-  fact_users_.resize(nf);
+  std::vector<std::vector<int>> users(nf);
   fact_achievers_.resize(nf);
   std::vector<int> pre;
   for (size_t a = 0; a < task.actions.size(); ++a) {
@@ -22,12 +22,19 @@ FfHeuristic::FfHeuristic(const Task& task) : task_(task) {
       unit_pre_begin_.push_back(static_cast<int>(unit_pre_.size()));
       unit_pre_count_.push_back(static_cast<int>(pre.size()));
       unit_pre_.insert(unit_pre_.end(), pre.begin(), pre.end());
-      unit_add_.push_back(&e.add);
-      for (int f : pre) fact_users_[f].push_back(u);
+      unit_add_begin_.push_back(static_cast<int>(unit_add_.size()));
+      unit_add_.insert(unit_add_.end(), e.add.begin(), e.add.end());
+      for (int f : pre) users[f].push_back(u);
       for (int f : e.add) fact_achievers_[f].push_back(u);
       if (pre.empty()) zero_pre_units_.push_back(u);
     }
   }
+  unit_add_begin_.push_back(static_cast<int>(unit_add_.size()));
+  for (size_t f = 0; f < nf; ++f) {
+    users_begin_.push_back(static_cast<int>(users_.size()));
+    users_.insert(users_.end(), users[f].begin(), users[f].end());
+  }
+  users_begin_.push_back(static_cast<int>(users_.size()));
   is_goal_.assign(nf, 0);
   SetGoal(task.goal);
   fact_level_.assign(nf, kInfinity);
@@ -87,21 +94,31 @@ int FfHeuristic::Run(std::vector<int>* helpful) {
   applicable_ = zero_pre_units_;
   for (int u : applicable_) unit_level_[u] = 0;
   while (true) {
+    int* counter = counter_.data();
+    int* unit_level = unit_level_.data();
+    int* fact_level = fact_level_.data();
+    const int* users = users_.data();
+    const int* users_begin = users_begin_.data();
+    const int* adds = unit_add_.data();
+    const int* add_begin = unit_add_begin_.data();
+    const char* is_goal = is_goal_.data();
     for (int f : frontier_) {
-      for (int u : fact_users_[f]) {
-        if (--counter_[u] == 0) {
-          unit_level_[u] = level;
+      for (int k = users_begin[f]; k < users_begin[f + 1]; ++k) {
+        const int u = users[k];
+        if (--counter[u] == 0) {
+          unit_level[u] = level;
           applicable_.push_back(u);
         }
       }
     }
     next_.clear();
     for (int u : applicable_) {
-      for (int f : *unit_add_[u]) {
-        if (fact_level_[f] == kInfinity) {
-          fact_level_[f] = level + 1;
+      for (int k = add_begin[u]; k < add_begin[u + 1]; ++k) {
+        const int f = adds[k];
+        if (fact_level[f] == kInfinity) {
+          fact_level[f] = level + 1;
           next_.push_back(f);
-          open_goals -= is_goal_[f];
+          open_goals -= is_goal[f];
         }
       }
     }
@@ -167,7 +184,8 @@ int FfHeuristic::Extract(int max_level, std::vector<int>* helpful) {
           buckets_[l].push_back(p);
         }
       }
-      for (int f : *unit_add_[best]) {
+      for (int k = unit_add_begin_[best]; k < unit_add_begin_[best + 1]; ++k) {
+        const int f = unit_add_[k];
         true_stamp_[f] = stamp_;
         true_low_[f] = i - 1;
       }
@@ -175,7 +193,10 @@ int FfHeuristic::Extract(int max_level, std::vector<int>* helpful) {
   }
   plan.assign(reversed.rbegin(), reversed.rend());
   if (helpful != nullptr && max_level >= 1) {
-    for (int g : buckets_[1]) {
+    // The first layer's subgoals latest-found first, which is the order FF
+    // tries its helpful actions in (and gives FF's plans on the benchmarks).
+    for (auto it = buckets_[1].rbegin(); it != buckets_[1].rend(); ++it) {
+      const int g = *it;
       for (int u : fact_achievers_[g]) {
         if (unit_level_[u] != 0) continue;
         const int a = unit_action_[u];

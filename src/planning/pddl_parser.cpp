@@ -168,8 +168,10 @@ class Tokenizer {
       }
       while (pos_ < text_.size()) {
         const char d = text_[pos_];
+        // As in FF's lexer, '?' starts a new name: "(aircraft?a)".
         if (d == '(' || d == ')' || d == ';' ||
-            std::isspace(static_cast<unsigned char>(d))) {
+            std::isspace(static_cast<unsigned char>(d)) ||
+            (d == '?' && !item.atom.empty())) {
           break;
         }
         item.atom.push_back(

@@ -53,8 +53,8 @@ class FfHeuristic {
   std::vector<int> unit_action_;
   std::vector<int> unit_pre_begin_, unit_pre_count_;  // into unit_pre_
   std::vector<int> unit_pre_;
-  std::vector<const std::vector<int>*> unit_add_;
-  std::vector<std::vector<int>> fact_users_;      // units needing the fact
+  std::vector<int> unit_add_begin_, unit_add_;    // CSR: adds of each unit
+  std::vector<int> users_begin_, users_;          // CSR: units needing a fact
   std::vector<std::vector<int>> fact_achievers_;  // units adding the fact
   std::vector<int> zero_pre_units_;
   std::vector<int> goal_;
