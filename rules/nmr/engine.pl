@@ -22,7 +22,9 @@ strings written by nmr_syntax:literal_text/2.
 :- use_module(loader).
 :- use_module(extension).
 
-:- dynamic observation/1.
+:- dynamic observations/1.
+
+observations([]).
 
 %!  api_load(+Files:list, -Reply) is det.
 %
@@ -38,12 +40,31 @@ api_load(Files0, Reply) :-
 %   error(Code, Msg); on error W_obs is unchanged.
 
 api_set_observations(Texts, Reply) :-
-    guarded(( maplist(parse_literal, Texts, Lits0),
-              list_to_set(Lits0, Lits),
-              retractall(observation(_)),
-              forall(member(L, Lits), assertz(observation(L))),
+    guarded(( maplist(observation_literal, Texts, Lits),
+              retractall(observations(_)),
+              assertz(observations(Lits)),
               length(Lits, N)
             ), N, Reply).
+
+%   observation_literal(+Text, -Literal): parse_literal/2, remembering the
+%   texts seen lately (observations change little from one cycle to the
+%   next).
+
+:- dynamic parsed/2.
+
+observation_literal(Text, Literal) :-
+    atom_string(Key, Text),
+    (   parsed(Key, Literal0)
+    ->  Literal = Literal0
+    ;   parse_literal(Text, Literal),
+        flag(nmr_parsed, N, N + 1),
+        (   N >= 20000
+        ->  retractall(parsed(_, _)),
+            flag(nmr_parsed, _, 1)
+        ;   true
+        ),
+        assertz(parsed(Key, Literal))
+    ).
 
 %!  api_api_extension(+InferenceLimit, -Reply) is det.
 %
@@ -112,9 +133,6 @@ explain_reply(Text, Result) :-
 
 api_set_stack_limit(Bytes) :-
     catch(set_prolog_flag(stack_limit, Bytes), _, true).
-
-observations(Obs) :-
-    findall(L, observation(L), Obs).
 
 extension_term(S, extension(Texts, Applied, Blocked)) :-
     state_literals(S, Lits),

@@ -16,16 +16,20 @@ A state holds the literals derived so far, each with the first derivation
 found for it, the default instances waiting to be tried, and the record of
 the instances already applied or blocked:
 
-    st(Facts, Index, Order, Cands, Seq, Decided, Applied, Blocked)
+    st(Facts, Index, Order, Cands, Seq, Refused, Applied, Blocked)
 
   - Facts: red-black tree Literal -> by(Label, Kind, Premises), Kind one of
     observation, rule, default.
   - Index: red-black tree Key -> literals (Key: sign, name, arity), for
     the keys some body literal scans (nmr_theory:index_key/1).
   - Order: the literals, most recent first.
-  - Cands: red-black tree DefaultIndex-Seq -> cand(Label, Consequent,
-    Premises): instances whose prerequisite holds.
-  - Decided: red-black tree DefaultIndex-Consequent -> true.
+  - Cands: pairing heap (library(heaps)) of cand(Label, Consequent,
+    Premises) by priority DefaultIndex-Seq: instances whose prerequisite
+    holds, waiting to be tried.
+  - Refused: red-black tree DefaultIndex-Consequent -> true for the
+    instances found blocked (or, in the search for all extensions, left
+    out).  An instance whose consequent is derived, or that is refused, is
+    never tried again.
   - Applied, Blocked: most recent first.
 
 States are terms and never change: trying a consequent that turns out to
@@ -38,6 +42,7 @@ of that body is matched against the literals already derived.
 */
 
 :- use_module(library(rbtrees)).
+:- use_module(library(heaps)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(syntax).
@@ -67,7 +72,7 @@ initial_state(Observations, Result) :-
 empty_state(st(F, I, [], C, 0, D, [], [])) :-
     rb_empty(F),
     rb_empty(I),
-    rb_empty(C),
+    empty_heap(C),
     rb_empty(D).
 
 %!  priority_extension(+State0, -State) is det.
@@ -86,7 +91,6 @@ priority_extension(S0, S) :-
     ;   S = S0
     ).
 
-outcome_state(redundant(S), S).
 outcome_state(blocked(S), S).
 outcome_state(open(_, SApply, _), SApply).
 
@@ -95,35 +99,40 @@ outcome_state(open(_, SApply, _), SApply).
 
 next_candidate(S0, Key, Cand, S) :-
     S0 = st(F, I, O, Cands0, Seq, D, A, B),
-    rb_del_min(Cands0, Idx-_, Cand0, Cands1),
+    get_from_heap(Cands0, Idx-_, Cand0, Cands1),
     Cand0 = cand(_, C0, _),
-    (   rb_lookup(Idx-C0, _, D)
+    (   (   rb_lookup(C0, _, F)
+        ;   rb_lookup(Idx-C0, _, D)
+        )
     ->  next_candidate(st(F, I, O, Cands1, Seq, D, A, B), Key, Cand, S)
     ;   Key = Idx-C0,
         Cand = Cand0,
-        rb_insert_new(D, Key, true, D1),
-        S = st(F, I, O, Cands1, Seq, D1, A, B)
+        S = st(F, I, O, Cands1, Seq, D, A, B)
     ).
 
 %   decide(+S0, +Key, +Cand, -Outcome)
-%   Outcome: redundant(S) when the consequent was already derived (the
-%   instance adds nothing and is reported neither applied nor blocked),
-%   blocked(S) when adding it is inconsistent, open(Info, SApply, SBlock) otherwise
-%   (the instance may be applied, or left out by another extension).
+%   Tries an instance whose consequent is not derived yet.  Outcome:
+%   blocked(S) when adding it is inconsistent, open(Info, SApply, SLeft)
+%   otherwise: it may be applied (SApply), or left out by another
+%   extension (SLeft, where it is refused).  An instance whose consequent
+%   is derived already adds nothing and is reported neither applied nor
+%   blocked.
 
-decide(S0, _-C, cand(Label, C, Prems), Outcome) :-
+decide(S0, Key, cand(Label, C, Prems), Outcome) :-
     S0 = st(F, _, _, _, _, _, _, _),
-    (   rb_lookup(C, _, F)
-    ->  Outcome = redundant(S0)
-    ;   add_and_close([C-by(Label, default, Prems)], S0, R),
-        (   R = ok(S1)
-        ->  add_applied(Label, C, S1, SApply),
-            Outcome = open(cand(Label, C, Prems), SApply, S0)
-        ;   blocker(R, F, BLit, BRule),
-            add_blocked(blk(Label, C, BLit, BRule), S0, S),
-            Outcome = blocked(S)
-        )
+    add_and_close([C-by(Label, default, Prems)], S0, R),
+    (   R = ok(S1)
+    ->  add_applied(Label, C, S1, SApply),
+        refuse(Key, S0, SLeft),
+        Outcome = open(cand(Label, C, Prems), SApply, SLeft)
+    ;   blocker(R, F, BLit, BRule),
+        add_blocked(blk(Label, C, BLit, BRule), S0, S2),
+        refuse(Key, S2, S),
+        Outcome = blocked(S)
     ).
+
+refuse(Key, st(F, I, O, Cs, Seq, D0, A, B), st(F, I, O, Cs, Seq, D, A, B)) :-
+    rb_insert_new(D0, Key, true, D).
 
 add_applied(Label, C, st(F, I, O, Cs, Seq, D, A, B),
             st(F, I, O, Cs, Seq, D, [app(Label, C)|A], B)).
@@ -381,10 +390,12 @@ index_add(K, L, I0, I) :-
 push_cands([], S, S).
 push_cands([c(Idx, Label, C, Prems)|T], S0, S) :-
     S0 = st(F, I, O, Cs0, Seq0, D, A, B),
-    (   rb_lookup(Idx-C, _, D)
+    (   (   rb_lookup(C, _, F)
+        ;   rb_lookup(Idx-C, _, D)
+        )
     ->  S1 = S0
     ;   Seq is Seq0 + 1,
-        rb_insert_new(Cs0, Idx-Seq, cand(Label, C, Prems), Cs1),
+        add_to_heap(Cs0, Idx-Seq, cand(Label, C, Prems), Cs1),
         S1 = st(F, I, O, Cs1, Seq, D, A, B)
     ),
     push_cands(T, S1, S).
