@@ -36,6 +36,7 @@ new literal can fire found without scanning the theory.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(sha)).
+:- use_module(library(rbtrees)).
 :- use_module(syntax).
 
 :- dynamic
@@ -417,16 +418,18 @@ var_name(V, VarNames, Name) :-
 
 duplicate_errors(Rules, Errors) :-
     findall(Label-(File:Line), member(rule(_, Label, File, Line, _, _), Rules), Pairs),
-    dup_scan(Pairs, [], Errors).
+    rb_empty(Seen),
+    dup_scan(Pairs, Seen, Errors).
 
 dup_scan([], _, []).
 dup_scan([Label-(File:Line)|T], Seen, Errors) :-
-    (   memberchk(Label-(F0:L0), Seen)
+    (   rb_lookup(Label, F0:L0, Seen)
     ->  format(string(Msg), "~w:~w: label ~w: duplicate label (first defined at ~w:~w)",
                [File, Line, Label, F0, L0]),
         Errors = [err(semantic, Msg)|Rest],
         dup_scan(T, Seen, Rest)
-    ;   dup_scan(T, [Label-(File:Line)|Seen], Errors)
+    ;   rb_insert_new(Seen, Label, File:Line, Seen1),
+        dup_scan(T, Seen1, Errors)
     ).
 
 %   install(+Rules, -NDefaults, -NWRules): replaces the theory in force.
