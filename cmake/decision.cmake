@@ -2,6 +2,7 @@
 add_library(nmr_decision
   src/decision/clock.cpp
   src/decision/decision.cpp
+  src/decision/deliberator.cpp
   src/decision/mission.cpp
   src/decision/observation_store.cpp
   src/decision/options.cpp
@@ -15,13 +16,8 @@ target_include_directories(nmr_decision PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(nmr_decision
-  PUBLIC nmr_common nmr_planning nmr_planner_client
+  PUBLIC nmr_common nmr_reasoning nmr_planning nmr_planner_client
   PRIVATE yaml-cpp)
-# The cycle needs the engine's library, which lands on its own.
-if(TARGET nmr_reasoning)
-  target_sources(nmr_decision PRIVATE src/decision/deliberator.cpp)
-  target_link_libraries(nmr_decision PUBLIC nmr_reasoning)
-endif()
 nmr_target_defaults(nmr_decision)
 set_target_properties(nmr_decision PROPERTIES POSITION_INDEPENDENT_CODE ON)
 install(TARGETS nmr_decision
@@ -46,5 +42,12 @@ if(CATKIN_ENABLE_TESTING)
     LIBRARIES nmr_decision)
   nmr_add_gtest(decision_trace_writer_test SANITIZE
     SOURCES test/unit/decision/trace_writer_test.cpp
+    LIBRARIES nmr_decision)
+endif()
+
+# The cycle against the embedded engine (no sanitizers: SWI-Prolog inside).
+if(CATKIN_ENABLE_TESTING)
+  nmr_add_gtest(decision_deliberator_test
+    SOURCES test/unit/decision/deliberator_test.cpp
     LIBRARIES nmr_decision)
 endif()

@@ -25,7 +25,7 @@ string outcome               # one of the OUTCOME_ constants
 string action                # the skill triggered, or the running one; empty if none
 string[] action_args
 string reason                # why: the safety rule, the verified step, or the failure behind a fallback
-string fallback_cause        # decision_failure(Cause) of a fallback (e.g. "planner_timeout"); empty otherwise
+string fallback_cause        # decision_failure(Cause) behind a fallback (e.g. "planner_timeout"), also when outcome is continue; empty otherwise
 string[] action_extension    # the extension whose first do_safe gave the action: the first one, the verifying one or the fallback's
 uint64 trigger_id            # id of the trigger sent this cycle, 0 if none
 float64 extension_ms         # wall time of the first extension

@@ -50,7 +50,9 @@ struct Decision {
   std::string action;
   std::vector<std::string> action_args;
   std::string reason;
-  std::string fallback_cause;  // empty unless outcome is fallback
+  // Set when the action comes from a fallback (outcome fallback, or
+  // continue of a fallback action); empty otherwise.
+  std::string fallback_cause;
   // The extension whose first do_safe is the action: the first one
   // (safety), the verifying one (plan, override) or the fallback's.
   std::vector<std::string> action_extension;

@@ -1,0 +1,442 @@
+// The decision cycle against the real engine, with small inline theories,
+// a fake planner and a fake clock.
+#include "nmr_deliberation/decision/deliberator.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "nmr_deliberation/decision/options.h"
+
+namespace nmr_deliberation::decision {
+namespace {
+
+namespace fs = std::filesystem;
+
+// One engine per process (SWI-Prolog is embedded once).
+reasoning::Engine& SharedEngine() {
+  static std::unique_ptr<reasoning::Engine> engine = [] {
+    reasoning::EngineOptions options;
+    options.nmr_dir = NMR_SOURCE_DIR "/rules/nmr";
+    auto created = reasoning::Engine::Create(options);
+    if (!created.ok()) {
+      ADD_FAILURE() << created.error().message;
+      std::abort();
+    }
+    return std::move(created).value();
+  }();
+  return *engine;
+}
+
+// Advances by 1 ms at every reading; Advance() adds time spent "inside" a
+// stage.
+class FakeClock : public Clock {
+ public:
+  double NowMs() override { return now_ += 1.0; }
+  void Advance(double ms) { now_ += ms; }
+
+ private:
+  double now_ = 0.0;
+};
+
+// Answers with a queued plan or error; records the problems it was given.
+class FakePlanner : public Planner {
+ public:
+  explicit FakePlanner(FakeClock& clock) : clock_(clock) {}
+  Expected<planning::Plan> Solve(const std::string& problem) override {
+    problems.push_back(problem);
+    clock_.Advance(250.0);
+    if (!errors.empty()) {
+      Error error = errors.front();
+      errors.erase(errors.begin());
+      return Unexpected(error);
+    }
+    return plan;
+  }
+  planning::Plan plan;
+  std::vector<Error> errors;
+  std::vector<std::string> problems;
+
+ private:
+  FakeClock& clock_;
+};
+
+planning::Plan PlanOf(std::vector<planning::PlanStep> steps) {
+  return planning::Plan{std::move(steps)};
+}
+
+// The observation mapping, a safety default, goals, verification with an
+// energy exception, and a fallback; every test starts from it.
+const char* kTheory = R"(
+o_at      :: resource(place, W), waypoint(W) -> at(W).
+o_fail    :: resource(S, failure), sensor(S) -> sensor_failure(S).
+f_sensor  :: true -> sensor(temperature_sensor).
+o_low     :: data(battery, B), B < 20 -> low_battery.
+o_x       :: resource(x, on) -> p.
+o_y       :: resource(y, on) -> ~p.
+o_done    :: succeeded(go(boat, home)) -> came_back.
+d_shut    :: sensor_failure(S) :> do_safe(shut_down).
+g_home    :: true :> goal(at(home)).
+g_back    :: came_back -> ~goal(at(home)).
+v_next    :: next_action(A) :> do_safe(A).
+v_energy  :: next_action(A), low_battery -> do_safe(go_boat).
+v_not_a   :: next_action(A), low_battery -> ~do_safe(A).
+v_motors  :: next_action(A), resource(motors, failure) -> ~do_safe(A).
+)";
+const char* kFallback = R"(
+f_hold    :: decision_failure(C) :> do_safe(hold).
+f_surface :: decision_failure(inconsistent_observations) :> do_safe(surface).
+)";
+
+class DeliberatorTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("nmr_deliberator_test_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    LoadTheory(std::string(kTheory) + kFallback);
+    auto mission = ParseMission(
+        "name: t\nwaypoints:\n  home: [0, 0, 0]\n  boat: [30, 40, 0]\n",
+        "t.yaml");
+    ASSERT_TRUE(mission.ok()) << mission.error().message;
+    DomainSignature domain;
+    domain.name = "test";
+    domain.predicates = {{"at", 1}};
+    domain.object_type = "waypoint";
+    DeliberatorOptions options;
+    options.max_observation_age = 3.0;
+    options.rules_hash = "h";
+    deliberator_ = std::make_unique<Deliberator>(
+        options, *mission, ProblemWriter(domain, mission->Objects()),
+        SharedEngine(), planner_, clock_);
+    planner_.plan = PlanOf({{"go", {"boat", "home"}}, {"rest", {}}});
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  void LoadTheory(const std::string& text) {
+    const fs::path file = dir_ / "theory.pl";
+    std::ofstream(file) << text;
+    auto info = SharedEngine().LoadTheory({file.string()});
+    ASSERT_TRUE(info.ok()) << info.error().message;
+  }
+
+  // The vehicle at `place`, battery at `battery` percent, read at `t`.
+  void Observe(double t, const std::string& place, double battery = 90.0) {
+    store().UpdateResource("place", place, t);
+    store().UpdateDatum("battery", {battery}, t);
+  }
+  ObservationStore& store() { return deliberator_->observations(); }
+
+  fs::path dir_;
+  FakeClock clock_;
+  FakePlanner planner_{clock_};
+  std::unique_ptr<Deliberator> deliberator_;
+};
+
+bool Has(const std::vector<std::string>& items, const std::string& item) {
+  return std::find(items.begin(), items.end(), item) != items.end();
+}
+
+TEST_F(DeliberatorTest, PlanStepVerifiedAndTriggered) {
+  Observe(10.0, "boat");
+  const Decision d = deliberator_->Cycle(10.5);
+  EXPECT_EQ(d.cycle, 1u);
+  EXPECT_EQ(d.stamp, 10.5);
+  EXPECT_EQ(d.outcome, outcome::kPlan);
+  EXPECT_EQ(d.action, "go");
+  EXPECT_EQ(d.action_args, (std::vector<std::string>{"boat", "home"}));
+  EXPECT_EQ(d.reason, "verified step 0 of 2");
+  EXPECT_EQ(d.trigger_id, 1u);
+  EXPECT_EQ(d.goals, std::vector<std::string>{"at(home)"});
+  EXPECT_EQ(d.plan, (std::vector<std::string>{"(go boat home)", "(rest)"}));
+  EXPECT_TRUE(Has(d.observations, "resource(place,boat)"));
+  EXPECT_TRUE(Has(d.observations, "distance(home,boat,50.0)"));
+  EXPECT_TRUE(Has(d.extension, "at(boat)"));
+  EXPECT_TRUE(Has(d.applied_defaults, "g_home: goal(at(home))"));
+  EXPECT_TRUE(Has(d.action_extension, "do_safe(go(boat,home))"));
+  EXPECT_TRUE(d.fallback_cause.empty());
+  EXPECT_EQ(d.rules_hash, "h");
+  EXPECT_GT(d.inferences, 0);
+  // Fake clock: 1 ms per reading, 250 ms inside the planner.
+  EXPECT_EQ(d.extension_ms, 1.0);
+  EXPECT_EQ(d.planning_ms, 251.0);
+  EXPECT_EQ(d.verification_ms, 1.0);
+  EXPECT_EQ(d.fallback_ms, 0.0);
+  EXPECT_EQ(d.total_ms, 256.0);
+  ASSERT_EQ(planner_.problems.size(), 1u);
+  EXPECT_EQ(planner_.problems[0],
+            "(define (problem nmr_cycle)\n  (:domain test)\n"
+            "  (:objects home boat - waypoint)\n  (:init\n    (at boat))\n"
+            "  (:goal (and\n    (at home))))\n");
+  EXPECT_EQ(Summary(d),
+            "[cycle 1] plan: go(boat,home) (verified step 0 of 2) | goals: "
+            "at(home) | ext 1 ms, plan 251 ms, verify 1 ms");
+  // The store counts the trigger as the latest skill.
+  ASSERT_TRUE(store().LatestSkill().has_value());
+  EXPECT_EQ(store().LatestSkill()->id, 1u);
+}
+
+TEST_F(DeliberatorTest, SafetyActionSkipsThePlanner) {
+  Observe(10.0, "boat");
+  store().UpdateResource("temperature_sensor", "failure", 10.0);
+  const Decision d = deliberator_->Cycle(10.0);
+  EXPECT_EQ(d.outcome, outcome::kSafety);
+  EXPECT_EQ(d.action, "shut_down");
+  EXPECT_TRUE(d.action_args.empty());
+  EXPECT_EQ(d.reason, "do_safe(shut_down) by default d_shut");
+  EXPECT_EQ(d.trigger_id, 1u);
+  EXPECT_TRUE(planner_.problems.empty());
+  EXPECT_EQ(d.planning_ms, 0.0);
+  EXPECT_EQ(d.action_extension, d.extension);
+}
+
+TEST_F(DeliberatorTest, VerificationCanOverrideThePlannedStep) {
+  Observe(10.0, "boat", 12.0);
+  const Decision d = deliberator_->Cycle(10.0);
+  EXPECT_EQ(d.outcome, outcome::kOverride);
+  EXPECT_EQ(d.action, "go_boat");
+  EXPECT_EQ(d.reason,
+            "plan step 0 of 2 go(boat,home) replaced by do_safe(go_boat) by a "
+            "W rule");
+  EXPECT_EQ(d.trigger_id, 1u);
+  EXPECT_FALSE(Has(d.action_extension, "do_safe(go(boat,home))"));
+}
+
+TEST_F(DeliberatorTest, MissionCompleteIsNewsOnceAndResumes) {
+  Observe(10.0, "home");
+  Decision d = deliberator_->Cycle(10.0);
+  EXPECT_EQ(d.outcome, outcome::kMissionComplete);
+  EXPECT_EQ(d.reason, "every goal holds in the state");
+  EXPECT_TRUE(d.mission_complete_news);
+  EXPECT_EQ(d.trigger_id, 0u);
+  EXPECT_TRUE(d.action.empty());
+  EXPECT_TRUE(planner_.problems.empty());
+  d = deliberator_->Cycle(11.0);
+  EXPECT_EQ(d.outcome, outcome::kMissionComplete);
+  EXPECT_FALSE(d.mission_complete_news);
+  // Away from home again: planning resumes, and a later completion is news.
+  Observe(12.0, "boat");
+  d = deliberator_->Cycle(12.0);
+  EXPECT_EQ(d.outcome, outcome::kPlan);
+  Observe(13.0, "home");
+  d = deliberator_->Cycle(13.0);
+  EXPECT_TRUE(d.mission_complete_news);
+}
+
+TEST_F(DeliberatorTest, NoGoalIsMissionComplete) {
+  Observe(10.0, "boat");
+  store().UpdateSkillStatus(4, SkillCall{"go", {"boat", "home"}},
+                            SkillState::kSuccess, "");
+  const Decision d = deliberator_->Cycle(10.0);
+  EXPECT_EQ(d.outcome, outcome::kMissionComplete);
+  EXPECT_EQ(d.reason, "no goal in the extension");
+  EXPECT_TRUE(d.goals.empty());
+}
+
+TEST_F(DeliberatorTest, RunningSkillContinuesAndAnotherDecisionInterrupts) {
+  Observe(10.0, "boat");
+  Decision d = deliberator_->Cycle(10.0);
+  ASSERT_EQ(d.trigger_id, 1u);
+  // No status yet, within max_observation_age: not sent again.
+  Observe(11.0, "boat");
+  d = deliberator_->Cycle(11.0);
+  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.trigger_id, 0u);
+  EXPECT_EQ(d.reason, "plan (verified step 0 of 2), sent as trigger 1");
+  store().UpdateSkillStatus(1, SkillCall{"go", {"boat", "home"}},
+                            SkillState::kRunning, "");
+  Observe(20.0, "boat");
+  d = deliberator_->Cycle(20.0);
+  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.action, "go");
+  EXPECT_EQ(d.trigger_id, 0u);
+  EXPECT_EQ(d.reason, "plan (verified step 0 of 2), running as trigger 1");
+  EXPECT_TRUE(Has(d.observations, "skill(go(boat,home),running)"));
+  // A safety action differs from the running skill: a new trigger.
+  store().UpdateResource("temperature_sensor", "failure", 21.0);
+  Observe(21.0, "boat");
+  d = deliberator_->Cycle(21.0);
+  EXPECT_EQ(d.outcome, outcome::kSafety);
+  EXPECT_EQ(d.trigger_id, 2u);
+  EXPECT_EQ(d.action, "shut_down");
+}
+
+TEST_F(DeliberatorTest, FinishedOrUnansweredSkillsAreSentAgain) {
+  Observe(10.0, "boat");
+  ASSERT_EQ(deliberator_->Cycle(10.0).trigger_id, 1u);
+  // The trigger got no status for longer than max_observation_age.
+  Observe(14.0, "boat");
+  Decision d = deliberator_->Cycle(14.0);
+  EXPECT_EQ(d.outcome, outcome::kPlan);
+  EXPECT_EQ(d.trigger_id, 2u);
+  store().UpdateSkillStatus(2, SkillCall{"go", {"boat", "home"}},
+                            SkillState::kFailure, "motors");
+  Observe(15.0, "boat");
+  d = deliberator_->Cycle(15.0);
+  EXPECT_EQ(d.trigger_id, 3u);
+  EXPECT_TRUE(Has(d.observations, "failed(go(boat,home))"));
+}
+
+TEST_F(DeliberatorTest, PlannerErrorsMapToTheirCauses) {
+  const std::vector<std::pair<ErrorCode, std::string>> cases = {
+      {ErrorCode::kTimeout, "planner_timeout"},
+      {ErrorCode::kUnsolvable, "unsolvable"},
+      {ErrorCode::kPlannerFailed, "planner_failed"},
+      {ErrorCode::kIo, "planner_failed"}};
+  double t = 10.0;
+  for (const auto& [code, cause] : cases) {
+    planner_.errors = {Error{code, "what the planner said"}};
+    Observe(t, "boat");
+    const Decision d = deliberator_->Cycle(t);
+    t += 1.0;
+    // The same fallback action as the cycle before: it goes on.
+    EXPECT_EQ(d.outcome, d.cycle == 1 ? outcome::kFallback : outcome::kContinue)
+        << cause;
+    EXPECT_EQ(d.fallback_cause, cause);
+    EXPECT_EQ(d.action, "hold") << cause;
+    EXPECT_NE(d.reason.find("what the planner said"), std::string::npos)
+        << d.reason;
+    EXPECT_NE(d.reason.find("fallback do_safe(hold) by default f_hold"),
+              std::string::npos)
+        << d.reason;
+    EXPECT_TRUE(Has(d.action_extension, "decision_failure(" + cause + ")"));
+    EXPECT_EQ(d.fallback_ms, 1.0);
+    EXPECT_TRUE(d.plan.empty());
+  }
+}
+
+TEST_F(DeliberatorTest, AnEmptyPlanWhileGoalsDoNotHoldIsAFailure) {
+  planner_.plan = PlanOf({});
+  Observe(10.0, "boat");
+  const Decision d = deliberator_->Cycle(10.0);
+  EXPECT_EQ(d.outcome, outcome::kFallback);
+  EXPECT_EQ(d.fallback_cause, "planner_failed");
+  EXPECT_NE(d.reason.find("empty plan"), std::string::npos) << d.reason;
+}
+
+TEST_F(DeliberatorTest, AGoalOutsideTheDomainIsAPlannerFailure) {
+  LoadTheory(std::string(kTheory) + kFallback +
+             "g_film :: true :> goal(filmed(fish)).\n");
+  Observe(10.0, "boat");
+  const Decision d = deliberator_->Cycle(10.0);
+  EXPECT_EQ(d.outcome, outcome::kFallback);
+  EXPECT_EQ(d.fallback_cause, "planner_failed");
+  EXPECT_NE(d.reason.find("'filmed' is not a predicate of domain test"),
+            std::string::npos)
+      << d.reason;
+  EXPECT_TRUE(planner_.problems.empty());
+}
+
+TEST_F(DeliberatorTest, NoVerifiedActionFallsBack) {
+  Observe(10.0, "boat");
+  store().UpdateResource("motors", "failure", 10.0);
+  const Decision d = deliberator_->Cycle(10.0);
+  EXPECT_EQ(d.outcome, outcome::kFallback);
+  EXPECT_EQ(d.fallback_cause, "no_verified_action");
+  EXPECT_EQ(d.action, "hold");
+  EXPECT_EQ(d.plan.size(), 2u);
+  EXPECT_NE(d.reason.find("next_action(go(boat,home)) has no do_safe"),
+            std::string::npos)
+      << d.reason;
+}
+
+TEST_F(DeliberatorTest, InconsistentObservationsFallBackOnMissionFacts) {
+  Observe(10.0, "boat");
+  store().UpdateResource("x", "on", 10.0);
+  store().UpdateResource("y", "on", 10.0);
+  const Decision d = deliberator_->Cycle(10.0);
+  EXPECT_TRUE(d.inconsistent);
+  EXPECT_TRUE(d.extension.empty());
+  EXPECT_NE(d.conflict.find("p (o_x)"), std::string::npos) << d.conflict;
+  EXPECT_EQ(d.outcome, outcome::kFallback);
+  EXPECT_EQ(d.fallback_cause, "inconsistent_observations");
+  // f_hold comes before f_surface in file order: the first do_safe.
+  EXPECT_EQ(d.action, "hold");
+  EXPECT_TRUE(
+      Has(d.action_extension, "decision_failure(inconsistent_observations)"));
+  EXPECT_TRUE(Has(d.action_extension, "waypoint(home)"));
+  EXPECT_FALSE(Has(d.action_extension, "resource(place,boat)"));
+  EXPECT_TRUE(planner_.problems.empty());
+}
+
+TEST_F(DeliberatorTest, SilentSkillLayerFallsBack) {
+  Observe(10.0, "boat");
+  const Decision d = deliberator_->Cycle(13.5);  // 3.5 s old: stale
+  EXPECT_EQ(d.outcome, outcome::kFallback);
+  EXPECT_EQ(d.fallback_cause, "skill_layer_silent");
+  EXPECT_EQ(d.action, "hold");
+  EXPECT_FALSE(Has(d.observations, "resource(place,boat)"));
+  EXPECT_TRUE(Has(d.observations, "was(place,boat)"));
+  EXPECT_TRUE(planner_.problems.empty());
+  // Nothing at all was ever received: the same.
+  ObservationStore empty;
+  EXPECT_FALSE(empty.HasFresh(0.0, 3.0));
+}
+
+TEST_F(DeliberatorTest, NoFallbackRuleLeavesTheActionEmpty) {
+  LoadTheory(kTheory);
+  planner_.errors = {Error{ErrorCode::kTimeout, "after 1000 ms"}};
+  Observe(10.0, "boat");
+  const Decision d = deliberator_->Cycle(10.0);
+  EXPECT_EQ(d.outcome, outcome::kFallback);
+  EXPECT_EQ(d.fallback_cause, "planner_timeout");
+  EXPECT_TRUE(d.action.empty());
+  EXPECT_EQ(d.trigger_id, 0u);
+  EXPECT_NE(d.reason.find("no fallback action: no rule derives a do_safe from "
+                          "decision_failure(planner_timeout)"),
+            std::string::npos)
+      << d.reason;
+}
+
+TEST_F(DeliberatorTest, ExplainsWhatIsAndIsNotInTheExtension) {
+  auto early = deliberator_->Explain("at(boat)");
+  ASSERT_FALSE(early.ok());
+  EXPECT_EQ(early.error().code, ErrorCode::kInvalidArgument);
+
+  Observe(10.0, "boat");
+  (void)deliberator_->Cycle(10.0);
+  auto holds = deliberator_->Explain(" at( boat ) ");
+  ASSERT_TRUE(holds.ok()) << holds.error().message;
+  EXPECT_TRUE(holds->holds);
+  EXPECT_EQ(holds->literal, "at(boat)");
+  EXPECT_NE(holds->text.find("at(boat)  <- rule o_at"), std::string::npos)
+      << holds->text;
+  EXPECT_NE(holds->text.find("resource(place,boat)  <- observation"),
+            std::string::npos)
+      << holds->text;
+
+  auto absent = deliberator_->Explain("at(home)");
+  ASSERT_TRUE(absent.ok()) << absent.error().message;
+  EXPECT_FALSE(absent->holds);
+  EXPECT_NE(absent->text.find("nothing derives it"), std::string::npos)
+      << absent->text;
+
+  auto bad = deliberator_->Explain("at(");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().code, ErrorCode::kSyntax);
+}
+
+TEST_F(DeliberatorTest, ExplainsABlockedDefault) {
+  Observe(10.0, "boat");
+  store().UpdateSkillStatus(3, SkillCall{"go", {"boat", "home"}},
+                            SkillState::kSuccess, "");
+  const Decision d = deliberator_->Cycle(10.0);
+  ASSERT_EQ(d.outcome, outcome::kMissionComplete);
+  auto blocked = deliberator_->Explain("goal(at(home))");
+  ASSERT_TRUE(blocked.ok()) << blocked.error().message;
+  EXPECT_FALSE(blocked->holds);
+  EXPECT_NE(blocked->text.find("default g_home would add it, but "
+                               "~goal(at(home)) (by g_back) blocks it"),
+            std::string::npos)
+      << blocked->text;
+  EXPECT_NE(blocked->text.find("its complement is in the extension"),
+            std::string::npos)
+      << blocked->text;
+}
+
+}  // namespace
+}  // namespace nmr_deliberation::decision
