@@ -51,3 +51,11 @@ if(CATKIN_ENABLE_TESTING)
     SOURCES test/unit/decision/deliberator_test.cpp
     LIBRARIES nmr_decision)
 endif()
+if(CATKIN_ENABLE_TESTING AND TARGET ffplan)
+  nmr_add_gtest(decision_auv_cycle_test
+    SOURCES test/unit/decision/deliberator_auv_test.cpp
+    LIBRARIES nmr_decision)
+  target_compile_definitions(decision_auv_cycle_test PRIVATE
+    NMR_FFPLAN="$<TARGET_FILE:ffplan>")
+  add_dependencies(decision_auv_cycle_test ffplan)
+endif()
