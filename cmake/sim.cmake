@@ -77,3 +77,10 @@ install(TARGETS nmr_auv_sim_node auv_sim_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # Links roscpp, so not under the sanitizers.
+  nmr_add_gtest(sim_node_test
+    SOURCES test/unit/sim/auv_sim_node_test.cpp
+    LIBRARIES nmr_auv_sim_node)
+endif()

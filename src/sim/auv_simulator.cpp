@@ -222,7 +222,9 @@ void AuvSimulator::Step(double dt) {
                  dt);
     std::abort();
   }
-  const double now = time_ + dt;
+  // Whole nanoseconds, as ROS stamps count them: repeated additions of dt
+  // then give the times one expects (1250.5, not 1250.499999999).
+  const double now = std::round((time_ + dt) * 1e9) / 1e9;
   ApplyDueFaults(now);
   Vehicle& vehicle = state_.vehicle;
   vehicle.BeginStep();

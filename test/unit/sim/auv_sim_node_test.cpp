@@ -1,0 +1,125 @@
+// The skill node's pure parts: parameter validation and message conversion
+// (no roscore needed).
+#include "nmr_deliberation/node/auv_sim_node.h"
+
+#include <gtest/gtest.h>
+
+namespace nmr_deliberation::node {
+namespace {
+
+using Parameters = std::map<std::string, XmlRpc::XmlRpcValue>;
+
+TEST(AuvSimOptionsTest, DefaultsComeFromThePackage) {
+  auto options = AuvSimOptionsFromParameters({}, "/pkg");
+  ASSERT_TRUE(options.ok()) << options.error().message;
+  EXPECT_EQ(options->mission, "/pkg/config/missions/two_transects.yaml");
+  EXPECT_EQ(options->vehicle, "/pkg/config/auv_sim.yaml");
+  EXPECT_EQ(options->scenario, "");
+  EXPECT_DOUBLE_EQ(options->time_scale, 1.0);
+  EXPECT_DOUBLE_EQ(options->step, 0.05);
+  EXPECT_DOUBLE_EQ(options->publish_period, 0.2);
+}
+
+TEST(AuvSimOptionsTest, ReadsEveryParameter) {
+  Parameters parameters;
+  parameters["mission"] = std::string("m.yaml");
+  parameters["scenario"] = std::string("s.yaml");
+  parameters["vehicle"] = std::string("v.yaml");
+  parameters["time_scale"] = 20;  // an integer is a number too
+  parameters["step"] = 0.1;
+  parameters["publish_period"] = 0.5;
+  auto options = AuvSimOptionsFromParameters(parameters, "");
+  ASSERT_TRUE(options.ok()) << options.error().message;
+  EXPECT_EQ(options->mission, "m.yaml");
+  EXPECT_EQ(options->scenario, "s.yaml");
+  EXPECT_EQ(options->vehicle, "v.yaml");
+  EXPECT_DOUBLE_EQ(options->time_scale, 20.0);
+  EXPECT_DOUBLE_EQ(options->step, 0.1);
+  EXPECT_DOUBLE_EQ(options->publish_period, 0.5);
+}
+
+TEST(AuvSimOptionsTest, RefusesUnknownWrongTypedAndOutOfRange) {
+  auto error_of = [](const std::string& name, XmlRpc::XmlRpcValue value) {
+    Parameters parameters;
+    parameters[name] = value;
+    auto options = AuvSimOptionsFromParameters(parameters, "/pkg");
+    return options.ok() ? std::string() : options.error().message;
+  };
+  EXPECT_EQ(error_of("speed", 2.0),
+            "~speed: unknown parameter (expected mission, scenario, vehicle, "
+            "time_scale, step, publish_period)");
+  EXPECT_EQ(error_of("time_scale", std::string("fast")),
+            "~time_scale: expected a number, got a string");
+  EXPECT_EQ(error_of("mission", 3),
+            "~mission: expected a path (string), got "
+            "an integer");
+  EXPECT_EQ(error_of("step", 0.0).rfind("~step: must be a positive", 0), 0u);
+  EXPECT_EQ(error_of("step", 2.0).rfind("~step: must not exceed", 0), 0u);
+  EXPECT_EQ(error_of("time_scale", -1.0).rfind("~time_scale: must be", 0), 0u);
+  auto no_package = AuvSimOptionsFromParameters({}, "");
+  ASSERT_FALSE(no_package.ok());
+  EXPECT_EQ(no_package.error().message,
+            "~mission: required (path of a mission file)");
+}
+
+TEST(AuvSimConversionTest, MessagesCarryTheSimulatorsValues) {
+  const auto resources =
+      ToResourceStatesMsg({{"gps", "captured"}, {"place", "home"}}, 12.5);
+  EXPECT_EQ(resources.header.stamp, ros::Time(12, 500000000));
+  ASSERT_EQ(resources.resources.size(), 2u);
+  EXPECT_EQ(resources.resources[1].name, "place");
+  EXPECT_EQ(resources.resources[1].state, "home");
+
+  const auto data = ToDataValuesMsg(
+      {{"position", {1.0, 2.0, 3.0}}, {"battery", {80.0}}}, 3.0);
+  ASSERT_EQ(data.data.size(), 2u);
+  EXPECT_EQ(data.data[0].values, (std::vector<double>{1.0, 2.0, 3.0}));
+  EXPECT_EQ(data.header.stamp, ros::Time(3, 0));
+
+  sim::SkillStatusEvent event{sim::SkillCall{7, "move_to", {"home", "boat"}},
+                              sim::SkillStatus::kFailure,
+                              "move_to(home,boat): motors are in failure",
+                              4.25};
+  const auto status = ToSkillStatusMsg(event);
+  EXPECT_EQ(status.id, 7u);
+  EXPECT_EQ(status.skill, "move_to");
+  EXPECT_EQ(status.args, (std::vector<std::string>{"home", "boat"}));
+  EXPECT_EQ(status.status, SkillStatus::FAILURE);
+  EXPECT_EQ(status.reason, event.reason);
+  EXPECT_EQ(status.header.stamp, ros::Time(4, 250000000));
+  event.status = sim::SkillStatus::kInterrupted;
+  EXPECT_EQ(ToSkillStatusMsg(event).status, SkillStatus::INTERRUPTED);
+  event.status = sim::SkillStatus::kRunning;
+  EXPECT_EQ(ToSkillStatusMsg(event).status, SkillStatus::RUNNING);
+  event.status = sim::SkillStatus::kSuccess;
+  EXPECT_EQ(ToSkillStatusMsg(event).status, SkillStatus::SUCCESS);
+
+  SkillTrigger trigger;
+  trigger.id = 9;
+  trigger.skill = "do_transect";
+  trigger.args = {"t1_start", "t1_end"};
+  const sim::SkillCall call = FromSkillTriggerMsg(trigger);
+  EXPECT_EQ(call.id, 9u);
+  EXPECT_EQ(sim::SkillTerm(call), "do_transect(t1_start,t1_end)");
+
+  EXPECT_EQ(ToClockMsg(1250.5).clock, ros::Time(1250, 500000000));
+}
+
+TEST(AuvSimBuildTest, BuildsFromTheShippedFilesAndNamesABadOne) {
+  AuvSimNodeOptions options;
+  const std::string config = std::string(NMR_SOURCE_DIR) + "/config";
+  options.mission = config + "/missions/two_transects.yaml";
+  options.vehicle = config + "/auv_sim.yaml";
+  options.scenario = config + "/scenarios/paper_run.yaml";
+  auto simulator = BuildSimulator(options);
+  ASSERT_TRUE(simulator.ok()) << simulator.error().message;
+  EXPECT_EQ(simulator->mission().name, "two_transects");
+  options.scenario = config + "/scenarios/no_such_scenario.yaml";
+  auto missing = BuildSimulator(options);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().message.find("no_such_scenario.yaml"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace nmr_deliberation::node
