@@ -68,12 +68,12 @@ TEST_F(BadInputTest, SyntaxError) {
   const Error e = ExpectLoadError("syntax.pl",
                                   "d_ok :: true :> p.\n"
                                   "w_bad :: p -> q(.\n",
-                                  2, {});
+                                  2, {"w_bad"});
   EXPECT_EQ(e.code, ErrorCode::kSyntax);
   ExpectLoadError("unterminated.pl",
                   "d_ok :: true :> p.\n\n"
                   "w_end :: p -> q\n",
-                  3, {});
+                  3, {"w_end"});
 }
 
 TEST_F(BadInputTest, UnknownBuiltins) {

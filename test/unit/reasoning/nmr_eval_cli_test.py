@@ -131,6 +131,7 @@ class NmrEvalTest(unittest.TestCase):
         self.assertEqual(code, 2)
         self.assertEqual(out, "")
         self.assertIn(path + ":4", err)
+        self.assertIn("w_broken", err)
         path = theory(os.path.join("malformed", "not_range_restricted.pl"))
         code, out, err = run(path)
         self.assertEqual(code, 2)
