@@ -6,10 +6,11 @@
 //
 // Each measurement repeats SetObservations + ComputeExtension (the work of
 // one decision cycle) for about S seconds (default 2, at least 11 times) and
-// prints the median and 99th percentile of the wall time per extension and
-// the logical inferences of one extension. Then the median times of the
-// synthetic theories are fitted against their rule count (least squares):
-// slope, intercept and R^2.
+// prints the median and 99th percentile of the wall time per extension, the
+// median CPU time of the engine's thread (which the load of a shared machine
+// does not inflate) and the logical inferences of one extension. Then the
+// median times of the synthetic theories are fitted against their rule count
+// (least squares): slope, intercept and R^2.
 //
 // Every theory is measured in a child process of its own.
 //
@@ -23,6 +24,7 @@
 // proportional to the number of rules.
 #include <stdlib.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -54,6 +56,7 @@ struct Figures {
   double load_ms = 0;
   double median_ms = 0;
   double p99_ms = 0;
+  double cpu_median_ms = 0;  // CPU time of this thread: load-independent
   std::int64_t inferences = 0;
   std::size_t literals = 0;
 };
@@ -76,6 +79,13 @@ std::vector<Literal> SyntheticObservations() {
   return {"c0(o1)",    "c0(o2)",    "c0(o3)",    "c0(o4)",
           "mark1(o1)", "mark0(o2)", "mark3(o3)", "mark5(o4)",
           "lim(o1,5)", "lim(o2,2)", "lim(o3,8)", "lim(o4,1)"};
+}
+
+double ThreadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 +
+         static_cast<double>(t.tv_nsec) / 1e6;
 }
 
 double Percentile(std::vector<double> values, double p) {
@@ -103,15 +113,18 @@ bool Measure(Engine& engine, const std::string& name,
   figures.rules = loaded->defaults + loaded->w_rules;
   figures.defaults = loaded->defaults;
   std::vector<double> times;
+  std::vector<double> cpu;
   std::vector<std::int64_t> inferences;
   const auto start = std::chrono::steady_clock::now();
   while (times.size() < 11 ||
          std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
                  .count() < seconds) {
+    const double c0 = ThreadCpuMs();
     const auto t0 = std::chrono::steady_clock::now();
     const auto observed = engine.SetObservations(observations);
     const auto result = engine.ComputeExtension();
     const auto t1 = std::chrono::steady_clock::now();
+    cpu.push_back(ThreadCpuMs() - c0);
     if (!observed || !result) {
       std::cerr << name << ": "
                 << (!observed ? observed.error().message
@@ -130,16 +143,17 @@ bool Measure(Engine& engine, const std::string& name,
   figures.repetitions = times.size();
   figures.median_ms = Percentile(times, 0.5);
   figures.p99_ms = Percentile(times, 0.99);
+  figures.cpu_median_ms = Percentile(cpu, 0.5);
   std::sort(inferences.begin(), inferences.end());
   figures.inferences = inferences[inferences.size() / 2];
   return true;
 }
 
 void Print(const Figures& f) {
-  std::printf("%-22s %7zu %8zu %6zu %9.2f %10.3f %10.3f %11lld %8zu\n",
+  std::printf("%-22s %7zu %8zu %6zu %9.2f %10.3f %10.3f %10.3f %11lld %8zu\n",
               f.name.c_str(), f.rules, f.defaults, f.repetitions, f.load_ms,
-              f.median_ms, f.p99_ms, static_cast<long long>(f.inferences),
-              f.literals);
+              f.median_ms, f.p99_ms, f.cpu_median_ms,
+              static_cast<long long>(f.inferences), f.literals);
   std::fflush(stdout);
 }
 
@@ -223,9 +237,9 @@ bool MeasureInChild(const Job& job, const std::string& nmr_dir, double seconds,
     }
     char line[512];
     const int n = std::snprintf(
-        line, sizeof line, "%zu %zu %zu %.6f %.6f %.6f %lld %zu\n", f.rules,
-        f.defaults, f.repetitions, f.load_ms, f.median_ms, f.p99_ms,
-        static_cast<long long>(f.inferences), f.literals);
+        line, sizeof line, "%zu %zu %zu %.6f %.6f %.6f %.6f %lld %zu\n",
+        f.rules, f.defaults, f.repetitions, f.load_ms, f.median_ms, f.p99_ms,
+        f.cpu_median_ms, static_cast<long long>(f.inferences), f.literals);
     const bool written = write(channel[1], line, n) == n;
     _exit(written ? 0 : 4);
   }
@@ -246,10 +260,11 @@ bool MeasureInChild(const Job& job, const std::string& nmr_dir, double seconds,
   if (!WIFEXITED(wait_status) || WEXITSTATUS(wait_status) != 0) return false;
   long long inferences = 0;
   figures.name = job.name;
-  if (std::sscanf(text.c_str(), "%zu %zu %zu %lf %lf %lf %lld %zu",
+  if (std::sscanf(text.c_str(), "%zu %zu %zu %lf %lf %lf %lf %lld %zu",
                   &figures.rules, &figures.defaults, &figures.repetitions,
                   &figures.load_ms, &figures.median_ms, &figures.p99_ms,
-                  &inferences, &figures.literals) != 8) {
+                  &figures.cpu_median_ms, &inferences,
+                  &figures.literals) != 9) {
     std::cerr << job.name << ": unreadable figures '" << text << "'\n";
     return false;
   }
@@ -316,11 +331,11 @@ int main(int argc, char** argv) {
                     true});
   }
 
-  std::printf("%-22s %7s %8s %6s %9s %10s %10s %11s %8s\n", "theory", "rules",
-              "defaults", "reps", "load_ms", "median_ms", "p99_ms",
-              "inferences", "literals");
+  std::printf("%-22s %7s %8s %6s %9s %10s %10s %10s %11s %8s\n", "theory",
+              "rules", "defaults", "reps", "load_ms", "median_ms", "p99_ms",
+              "cpu_ms", "inferences", "literals");
   int status = 0;
-  std::vector<double> rules, medians, inferences;
+  std::vector<double> rules, medians, cpu_medians, inferences;
   for (const Job& job : jobs) {
     Figures figures;
     if (!MeasureInChild(job, nmr_dir, seconds, figures)) {
@@ -331,16 +346,22 @@ int main(int argc, char** argv) {
     if (job.synthetic) {
       rules.push_back(static_cast<double>(figures.rules));
       medians.push_back(figures.median_ms);
+      cpu_medians.push_back(figures.cpu_median_ms);
       inferences.push_back(static_cast<double>(figures.inferences));
     }
   }
   if (rules.size() >= 2) {
     const Fit time = LeastSquares(rules, medians);
+    const Fit cpu = LeastSquares(rules, cpu_medians);
     const Fit count = LeastSquares(rules, inferences);
     std::printf(
         "fit of median time vs rules: slope %.6f ms/rule (%.3f ms per 1000 "
         "rules), intercept %.3f ms, R^2 %.4f\n",
         time.slope, time.slope * 1000, time.intercept, time.r2);
+    std::printf(
+        "fit of median CPU time vs rules: slope %.6f ms/rule, intercept "
+        "%.3f ms, R^2 %.4f\n",
+        cpu.slope, cpu.intercept, cpu.r2);
     std::printf(
         "fit of inferences vs rules: slope %.1f inferences/rule, "
         "intercept %.0f, R^2 %.4f\n",
