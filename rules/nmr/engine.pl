@@ -119,8 +119,8 @@ explain_reply(Text, Result) :-
     observations(Obs),
     initial_state(Obs, R),
     (   R = ok(S0)
-    ->  priority_extension(S0, S),
-        (   state_derivation(S, L, D)
+    ->  priority_extension(S0, _),
+        (   derivation(L, D)
         ->  derivation_term(D, Result)
         ;   format(string(Msg), "~w is not in the extension", [Text]),
             throw(nmr_error(invalid_argument, Msg))
@@ -149,13 +149,13 @@ blocked_text(blk(Label, C, BL, BR), blk(Label, T, BT, BR)) :-
     literal_text(C, T),
     literal_text(BL, BT).
 
-conflict_term(conflict(L, ByL, CL, ByCL, Facts), inconsistent(P, N)) :-
+conflict_term(conflict(L, ByL, CL, ByCL, _), inconsistent(P, N)) :-
     !,
-    by_derivation(Facts, L, ByL, DL),
+    by_derivation(L, ByL, DL),
     derivation_term(DL, TL),
     (   CL == none
     ->  P = TL, N = none
-    ;   by_derivation(Facts, CL, ByCL, DCL),
+    ;   by_derivation(CL, ByCL, DCL),
         derivation_term(DCL, TCL),
         (   L = ~(_)
         ->  P = TCL, N = TL

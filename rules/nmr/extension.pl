@@ -5,35 +5,43 @@
             state_literals/2,
             state_applied/2,
             state_blocked/2,
-            state_derivation/3,
-            by_derivation/4
+            derivation/2,
+            by_derivation/3
           ]).
 
 /** <module> Closure under the W rules and extensions of the theory
 
 The theory in force is the one nmr_loader compiled into module nmr_theory.
-A state holds the literals derived so far, each with the first derivation
-found for it, the default instances waiting to be tried, and the record of
-the instances already applied or blocked:
 
-    st(Facts, Index, Order, Cands, Seq, Refused, Applied, Blocked)
+The literals derived so far are clauses of this module, each with the first
+derivation found for it:
 
-  - Facts: red-black tree Literal -> by(Label, Kind, Premises), Kind one of
-    observation, rule, default.
-  - Index: red-black tree Key -> literals (Key: sign, name, arity), for
-    the keys some body literal scans (nmr_theory:index_key/1).
+  - fact(Hash, Literal, by(Label, Kind, Premises)), Hash = term_hash of
+    Literal (a hashed lookup), Kind one of observation, rule, default;
+  - ix(Name, Arity, Sign, Literal) for the predicates some body literal
+    scans (nmr_theory:index_key/1).
+
+The state keeps the references of the clauses it asserted, most recent
+first: a consequent that proves inconsistent, or a branch of the search
+for all extensions, is undone by erasing the clauses asserted since the
+state it started from.  initial_state/2 empties the store first, so a
+computation cut short by an exception leaves nothing behind that matters.
+
+The state is a term threaded through the computation:
+
+    st(Order, Cands, Seq, Refused, Applied, Blocked, Log)
+
   - Order: the literals, most recent first.
   - Cands: pairing heap (library(heaps)) of cand(Label, Consequent,
-    Premises) by priority DefaultIndex-Seq: instances whose prerequisite
-    holds, waiting to be tried.
+    Premises) by priority DefaultIndex << 32 + Seq (the default's position,
+    then the order of queueing): instances whose prerequisite holds,
+    waiting to be tried.
   - Refused: red-black tree DefaultIndex-Consequent -> true for the
     instances found blocked (or, in the search for all extensions, left
     out).  An instance whose consequent is derived, or that is refused, is
     never tried again.
   - Applied, Blocked: most recent first.
-
-States are terms and never change: trying a consequent that turns out to
-be inconsistent costs nothing to undo.
+  - Log: references of the clauses asserted, most recent first.
 
 The closure is semi-naive and agenda driven: each new literal fires only
 the W rules and defaults that have a body literal unifying with it (first
@@ -47,31 +55,31 @@ of that body is matched against the literals already derived.
 :- use_module(library(apply)).
 :- use_module(syntax).
 
+:- dynamic
+    fact/3,
+    ix/4.
+
 %!  initial_state(+Observations:list, -Result) is det.
 %
 %   Result is ok(State) with State = Cl(W_obs) (observations, static facts
 %   and the closure under the W rules) and the defaults whose prerequisite
-%   holds in it queued, or conflict(L, ByL, CL, ByCL, Facts) when the closure is
-%   inconsistent: L (or `false`) was derived by ByL while its complement CL
-%   was already derived by ByCL (CL = none for `false`); Facts are the
-%   literals derived until then, with their derivations.
+%   holds in it queued, or conflict(L, ByL, CL, ByCL, Log) when the closure
+%   is inconsistent: L (or `false`) was derived by ByL while its complement
+%   CL was already derived by ByCL (CL = none for `false`).  The literals
+%   derived until the conflict stay in the store (for derivation/2).
 
 initial_state(Observations, Result) :-
+    retractall(fact(_, _, _)),
+    retractall(ix(_, _, _, _)),
     empty_state(S0),
     findall(c(I, Label, C, []), nmr_theory:d_start(I, Label, C), Starts),
     push_cands(Starts, S0, S1),
     findall(L-by(observation, observation, []), member(L, Observations), Obs),
     findall(H-by(Label, rule, []), nmr_theory:w_fact(H, Label), Facts),
     append(Obs, Facts, Seeds),
-    add_and_close(Seeds, S1, R),
-    (   R = ok(S)
-    ->  Result = ok(S)
-    ;   Result = R
-    ).
+    add_and_close(Seeds, S1, Result).
 
-empty_state(st(F, I, [], C, 0, D, [], [])) :-
-    rb_empty(F),
-    rb_empty(I),
+empty_state(st([], C, 0, D, [], [], [])) :-
     empty_heap(C),
     rb_empty(D).
 
@@ -85,68 +93,89 @@ empty_state(st(F, I, [], C, 0, D, [], [])) :-
 
 priority_extension(S0, S) :-
     (   next_candidate(S0, Key, Cand, S1)
-    ->  decide(S1, Key, Cand, Outcome),
-        outcome_state(Outcome, S2),
-        priority_extension(S2, S)
+    ->  try_consequent(Cand, S1, R),
+        (   R = ok(SApply)
+        ->  priority_extension(SApply, S)
+        ;   blocked_state(Key, Cand, R, S1, S2),
+            priority_extension(S2, S)
+        )
     ;   S = S0
     ).
 
-outcome_state(blocked(S), S).
-outcome_state(open(_, SApply, _), SApply).
-
 %   next_candidate(+S0, -Key, -Cand, -S): pops the lowest waiting instance
-%   that was not decided yet.
+%   whose consequent is not derived and that is not refused.
 
 next_candidate(S0, Key, Cand, S) :-
-    S0 = st(F, I, O, Cands0, Seq, D, A, B),
-    get_from_heap(Cands0, Idx-_, Cand0, Cands1),
+    S0 = st(O, Cands0, Seq, D, A, B, G),
+    get_from_heap(Cands0, Priority, Cand0, Cands1),
+    Idx is Priority >> 32,
     Cand0 = cand(_, C0, _),
-    (   (   rb_lookup(C0, _, F)
+    (   (   holds(C0)
         ;   rb_lookup(Idx-C0, _, D)
         )
-    ->  next_candidate(st(F, I, O, Cands1, Seq, D, A, B), Key, Cand, S)
+    ->  next_candidate(st(O, Cands1, Seq, D, A, B, G), Key, Cand, S)
     ;   Key = Idx-C0,
         Cand = Cand0,
-        S = st(F, I, O, Cands1, Seq, D, A, B)
+        S = st(O, Cands1, Seq, D, A, B, G)
     ).
 
-%   decide(+S0, +Key, +Cand, -Outcome)
-%   Tries an instance whose consequent is not derived yet.  Outcome:
-%   blocked(S) when adding it is inconsistent, open(Info, SApply, SLeft)
-%   otherwise: it may be applied (SApply), or left out by another
-%   extension (SLeft, where it is refused).  An instance whose consequent
-%   is derived already adds nothing and is reported neither applied nor
-%   blocked.
+%   try_consequent(+Cand, +S0, -Result) is det.
+%   Adds the instance's consequent and closes.  Result is ok(S), S
+%   recording it applied, or the conflict, the store then being back to
+%   that of S0.
 
-decide(S0, Key, cand(Label, C, Prems), Outcome) :-
-    S0 = st(F, _, _, _, _, _, _, _),
+try_consequent(cand(Label, C, Prems), S0, Result) :-
     add_and_close([C-by(Label, default, Prems)], S0, R),
     (   R = ok(S1)
-    ->  add_applied(Label, C, S1, SApply),
-        refuse(Key, S0, SLeft),
-        Outcome = open(cand(Label, C, Prems), SApply, SLeft)
-    ;   blocker(R, F, BLit, BRule),
-        add_blocked(blk(Label, C, BLit, BRule), S0, S2),
-        refuse(Key, S2, S),
-        Outcome = blocked(S)
+    ->  add_applied(Label, C, S1, S),
+        Result = ok(S)
+    ;   arg(5, R, Log),
+        state_log(S0, Log0),
+        undo_to(Log, Log0),
+        Result = R
     ).
 
-refuse(Key, st(F, I, O, Cs, Seq, D0, A, B), st(F, I, O, Cs, Seq, D, A, B)) :-
+%   blocked_state(+Key, +Cand, +Conflict, +S0, -S): S0 with the instance
+%   blocked (and refused) after try_consequent/3 found Conflict.
+
+blocked_state(Key, Cand, Conflict, S0, S) :-
+    record_blocked(Cand, Conflict, S0, S1),
+    refuse(Key, S1, S).
+
+record_blocked(cand(Label, C, _), Conflict, S0, S) :-
+    blocker(Conflict, BLit, BRule),
+    add_blocked(blk(Label, C, BLit, BRule), S0, S).
+
+add_applied(Label, C, st(O, Cs, Seq, D, A, B, G),
+            st(O, Cs, Seq, D, [app(Label, C)|A], B, G)).
+
+add_blocked(Blk, st(O, Cs, Seq, D, A, B, G),
+            st(O, Cs, Seq, D, A, [Blk|B], G)).
+
+refuse(Key, st(O, Cs, Seq, D0, A, B, G), st(O, Cs, Seq, D, A, B, G)) :-
     rb_insert_new(D0, Key, true, D).
 
-add_applied(Label, C, st(F, I, O, Cs, Seq, D, A, B),
-            st(F, I, O, Cs, Seq, D, [app(Label, C)|A], B)).
+state_log(st(_, _, _, _, _, _, G), G).
 
-add_blocked(Blk, st(F, I, O, Cs, Seq, D, A, B),
-            st(F, I, O, Cs, Seq, D, A, [Blk|B])).
+%   undo_to(+Log, +Log0): erases the clauses of Log asserted after Log0
+%   (Log0 is a tail of Log).
 
-%   blocker(+Conflict, +FactsBefore, -Literal, -RuleLabel): the literal that
-%   blocks a consequent: the derived literal it contradicts when that one
-%   was derived before the attempt, else the literal the attempt derived.
+undo_to(Log, Log0) :-
+    (   Log == Log0
+    ->  true
+    ;   Log = [Ref|Log1],
+        erase(Ref),
+        undo_to(Log1, Log0)
+    ).
 
-blocker(conflict(false, by(Label, _, _), none, none, _), _, false, Label) :- !.
-blocker(conflict(L, by(LLabel, _, _), CL, by(CLabel, _, _), _), F0, BLit, BRule) :-
-    (   rb_lookup(CL, _, F0)
+%   blocker(+Conflict, -Literal, -RuleLabel): the literal that blocks a
+%   consequent, called once the attempt is undone: the derived literal it
+%   contradicts when that one is still derived (it was there before the
+%   attempt), else the literal the attempt derived.
+
+blocker(conflict(false, by(Label, _, _), none, none, _), false, Label) :- !.
+blocker(conflict(L, by(LLabel, _, _), CL, by(CLabel, _, _), _), BLit, BRule) :-
+    (   holds(CL)
     ->  BLit = CL, BRule = CLabel
     ;   BLit = L, BRule = LLabel
     ).
@@ -156,7 +185,8 @@ blocker(conflict(L, by(LLabel, _, _), CL, by(CLabel, _, _), _), F0, BLit, BRule)
 %   Enumerates the extensions reachable from State0 = Cl(W_obs), the
 %   priority one first, stopping after Max + 1.  Result is
 %   found(States, More) with at most Max final states and More = true when
-%   another extension exists beyond them.
+%   another extension exists beyond them.  The final states hold their
+%   literals in Order (the store is back to State0's afterwards).
 %
 %   The search branches on the lowest waiting instance that may be
 %   applied: either it is applied, or it must end up blocked.  A final
@@ -177,16 +207,24 @@ all_extensions(S0, Max, found(States, More)) :-
         More = false
     ).
 
+%   search(+S0, +Excluded, +Limit, +Acc0, -Acc): depth-first; Acc is
+%   Count-FinalStates (most recent first).  Each branch leaves the store as
+%   it found it.
+
 search(_, _, Limit, N-Acc, N-Acc) :-
     N >= Limit,
     !.
 search(S0, Excluded, Limit, Acc0, Acc) :-
     (   next_candidate(S0, Key, Cand, S1)
-    ->  decide(S1, Key, Cand, Outcome),
-        (   Outcome = open(Info, SApply, SBlock)
+    ->  try_consequent(Cand, S1, R),
+        (   R = ok(SApply)
         ->  search(SApply, Excluded, Limit, Acc0, Acc1),
-            search(SBlock, [Info|Excluded], Limit, Acc1, Acc)
-        ;   outcome_state(Outcome, S2),
+            state_log(SApply, LogApply),
+            state_log(S1, Log1),
+            undo_to(LogApply, Log1),
+            refuse(Key, S1, SLeft),
+            search(SLeft, [Cand|Excluded], Limit, Acc1, Acc)
+        ;   blocked_state(Key, Cand, R, S1, S2),
             search(S2, Excluded, Limit, Acc0, Acc)
         )
     ;   (   all_blocked(Excluded, S0, S)
@@ -201,58 +239,86 @@ search(S0, Excluded, Limit, Acc0, Acc) :-
 %   the final state S0; S records them as blocked.
 
 all_blocked([], S, S).
-all_blocked([cand(Label, C, Prems)|T], S0, S) :-
-    S0 = st(F, _, _, _, _, _, _, _),
-    \+ rb_lookup(C, _, F),
-    add_and_close([C-by(Label, default, Prems)], S0, R),
-    R \= ok(_),
-    blocker(R, F, BLit, BRule),
-    add_blocked(blk(Label, C, BLit, BRule), S0, S1),
-    all_blocked(T, S1, S).
+all_blocked([Cand|T], S0, S) :-
+    Cand = cand(_, C, _),
+    \+ holds(C),
+    try_consequent(Cand, S0, R),
+    (   R = ok(S1)
+    ->  state_log(S1, Log1),
+        state_log(S0, Log0),
+        undo_to(Log1, Log0),
+        fail
+    ;   record_blocked(Cand, R, S0, S2),
+        all_blocked(T, S2, S)
+    ).
 
 %!  state_literals(+State, -Literals) is det.
 %
 %   The literals of State in the order they were derived.
 
-state_literals(st(_, _, O, _, _, _, _, _), Ls) :- reverse(O, Ls).
+state_literals(st(O, _, _, _, _, _, _), Ls) :- reverse(O, Ls).
 
 %!  state_applied(+State, -Applied) is det.
 %
 %   app(Label, Consequent) for each applied instance, in order.
 
-state_applied(st(_, _, _, _, _, _, A, _), As) :- reverse(A, As).
+state_applied(st(_, _, _, _, A, _, _), As) :- reverse(A, As).
 
 %!  state_blocked(+State, -Blocked) is det.
 %
 %   blk(Label, Consequent, BlockingLiteral, BlockingRule) for each blocked
 %   instance, in the order they were tried.
 
-state_blocked(st(_, _, _, _, _, _, _, B), Bs) :- reverse(B, Bs).
+state_blocked(st(_, _, _, _, _, B, _), Bs) :- reverse(B, Bs).
 
-%!  state_derivation(+State, +Literal, -Derivation) is semidet.
+%!  derivation(+Literal, -Derivation) is semidet.
 %
-%   Derivation is d(Literal, Label, Kind, Premises) for a literal of
-%   State, Premises holding the derivations of the body literals the rule
-%   used, recursively.  Fails when Literal is not in State.
+%   Derivation is d(Literal, Label, Kind, Premises) for a literal of the
+%   store, Premises holding the derivations of the body literals the rule
+%   used, recursively.  Fails when Literal is not derived.
 
-state_derivation(st(F, _, _, _, _, _, _, _), L, D) :-
-    rb_lookup(L, By, F),
-    by_derivation(F, L, By, D).
+derivation(L, D) :-
+    fact_by(L, By),
+    by_derivation(L, By, D).
 
-%!  by_derivation(+Facts, +Literal, +By, -Derivation) is det.
+%!  by_derivation(+Literal, +By, -Derivation) is det.
 
-by_derivation(F, L, by(Label, Kind, Prems), d(L, Label, Kind, Ds)) :-
-    maplist(premise_derivation(F), Prems, Ds).
+by_derivation(L, by(Label, Kind, Prems), d(L, Label, Kind, Ds)) :-
+    maplist(premise_derivation, Prems, Ds).
 
-premise_derivation(F, L, D) :-
-    (   rb_lookup(L, By, F)
-    ->  by_derivation(F, L, By, D)
+premise_derivation(L, D) :-
+    (   fact_by(L, By)
+    ->  by_derivation(L, By, D)
     ;   D = d(L, unknown, rule, [])
+    ).
+
+%   The store.
+
+holds(L) :-
+    term_hash(L, H),
+    fact(H, L, _),
+    !.
+
+fact_by(L, By) :-
+    term_hash(L, H),
+    fact(H, L, By),
+    !.
+
+store(L, By, Log0, Log) :-
+    term_hash(L, H),
+    assertz(fact(H, L, By), Ref),
+    literal_key(L, K),
+    (   nmr_theory:index_key(K)
+    ->  K =.. [Sign, N, A],
+        assertz(ix(N, A, Sign, L), IRef),
+        Log = [IRef, Ref|Log0]
+    ;   Log = [Ref|Log0]
     ).
 
 %   add_and_close(+Pending, +S0, -Result): adds the literals L-By of
 %   Pending and closes under the W rules, queueing the defaults they make
-%   applicable.  Result is ok(S) or conflict(L, ByL, CL, ByCL, Facts).
+%   applicable.  Result is ok(S) or conflict(L, ByL, CL, ByCL, Log), Log
+%   the references of the clauses asserted until then.
 
 add_and_close(Pending, S0, Result) :-
     add_news(Pending, S0, Q, QT, R0),
@@ -265,7 +331,7 @@ close_queue(Q, QT, S0, Result) :-
     (   Q == QT
     ->  Result = ok(S0)
     ;   Q = [L|Q1],
-        fire(L, S0, News, DCands),
+        fire(L, News, DCands),
         push_cands(DCands, S0, S1),
         add_news(News, S1, QT, QT1, R0),
         (   R0 = ok(S2)
@@ -274,16 +340,16 @@ close_queue(Q, QT, S0, Result) :-
         )
     ).
 
-fire(L, S, News, DCands) :-
-    findall(X, fired(L, S, X), Xs),
+fire(L, News, DCands) :-
+    findall(X, fired(L, X), Xs),
     split_fired(Xs, News, DCands).
 
-fired(L, S, H-by(Label, rule, Prems)) :-
+fired(L, H-by(Label, rule, Prems)) :-
     nmr_theory:w_trigger(L, Label, Rest, H, Prems),
-    match(Rest, S).
-fired(L, S, c(I, Label, C, Prems)) :-
+    match(Rest).
+fired(L, c(I, Label, C, Prems)) :-
     nmr_theory:d_trigger(L, I, Label, Rest, C, Prems),
-    match(Rest, S).
+    match(Rest).
 
 split_fired([], [], []).
 split_fired([X|Xs], News, DCands) :-
@@ -294,17 +360,18 @@ split_fired([X|Xs], News, DCands) :-
         split_fired(Xs, News1, DCands)
     ).
 
-match([], _).
-match([G|Gs], S) :-
-    match_goal(G, S),
-    match(Gs, S).
+match([]).
+match([G|Gs]) :-
+    match_goal(G),
+    match(Gs).
 
-match_goal(gnd(L), st(F, _, _, _, _, _, _, _)) :-
-    rb_lookup(L, _, F).
-match_goal(idx(K, L), st(_, I, _, _, _, _, _, _)) :-
-    rb_lookup(K, Ls, I),
-    member(L, Ls).
-match_goal(cmp(G), _) :-
+match_goal(gnd(L)) :-
+    term_hash(L, H),
+    fact(H, L, _),
+    !.
+match_goal(idx(N, A, Sign, L)) :-
+    ix(N, A, Sign, L).
+match_goal(cmp(G)) :-
     catch(G, error(_, _), fail).
 
 %   add_news(+Items, +S0, ?QT0, -QT, -Result): adds each L-By; appends the
@@ -322,23 +389,18 @@ add_news([L-By|T], S0, QT0, QT, Result) :-
     ).
 
 add_lit(L, By, S0, R) :-
-    S0 = st(F0, I0, O, Cs, Seq, D, A, B),
+    S0 = st(O, Cs, Seq, D, A, B, G),
     (   \+ small_literal(L)
     ->  too_large(L, By)
     ;   L == false
-    ->  R = conflict(false, By, none, none, F0)
-    ;   rb_lookup(L, _, F0)
+    ->  R = conflict(false, By, none, none, G)
+    ;   holds(L)
     ->  R = old
     ;   complement(L, CL),
-        rb_lookup(CL, CBy, F0)
-    ->  R = conflict(L, By, CL, CBy, F0)
-    ;   rb_insert_new(F0, L, By, F1),
-        literal_key(L, K),
-        (   nmr_theory:index_key(K)
-        ->  index_add(K, L, I0, I1)
-        ;   I1 = I0
-        ),
-        R = new(st(F1, I1, [L|O], Cs, Seq, D, A, B))
+        fact_by(CL, CBy)
+    ->  R = conflict(L, By, CL, CBy, G)
+    ;   store(L, By, G, G1),
+        R = new(st([L|O], Cs, Seq, D, A, B, G1))
     ).
 
 %   small_literal(+L): L has at most max_literal_size/1 nodes, counted as
@@ -381,21 +443,16 @@ too_large(L, by(Label, _, _)) :-
            [Label, N, A, Max]),
     throw(nmr_error(resource, Msg)).
 
-index_add(K, L, I0, I) :-
-    (   rb_update(I0, K, Ls, [L|Ls], I)
-    ->  true
-    ;   rb_insert_new(I0, K, [L], I)
-    ).
-
 push_cands([], S, S).
 push_cands([c(Idx, Label, C, Prems)|T], S0, S) :-
-    S0 = st(F, I, O, Cs0, Seq0, D, A, B),
-    (   (   rb_lookup(C, _, F)
+    S0 = st(O, Cs0, Seq0, D, A, B, G),
+    (   (   holds(C)
         ;   rb_lookup(Idx-C, _, D)
         )
     ->  S1 = S0
     ;   Seq is Seq0 + 1,
-        add_to_heap(Cs0, Idx-Seq, cand(Label, C, Prems), Cs1),
-        S1 = st(F, I, O, Cs1, Seq, D, A, B)
+        Priority is Idx << 32 \/ Seq,
+        add_to_heap(Cs0, Priority, cand(Label, C, Prems), Cs1),
+        S1 = st(O, Cs1, Seq, D, A, B, G)
     ),
     push_cands(T, S1, S).

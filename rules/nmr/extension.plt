@@ -12,11 +12,14 @@ theory(Text) :-
     delete_file(File).
 
 priority(Obs, Lits, Applied, Blocked) :-
-    initial_state(Obs, ok(S0)),
-    priority_extension(S0, S),
-    state_literals(S, Lits),
-    state_applied(S, Applied),
-    state_blocked(S, Blocked).
+    findall(Lits0-Applied0-Blocked0,
+            ( initial_state(Obs, ok(S0)),
+              priority_extension(S0, S),
+              state_literals(S, Lits0),
+              state_applied(S, Applied0),
+              state_blocked(S, Blocked0)
+            ),
+            [Lits-Applied-Blocked]).
 
 test(blocked_by_w_rule) :-
     theory("d :: true :> p.\nw :: q -> ~p.\n"),
@@ -98,8 +101,8 @@ test(bound_reports_more) :-
 test(derivation) :-
     theory("d :: a :> p.\nw :: p, b -> q.\n"),
     initial_state([a, b], ok(S0)),
-    priority_extension(S0, S),
-    state_derivation(S, q, D),
+    priority_extension(S0, _),
+    derivation(q, D),
     D = d(q, w, rule, [d(p, d, default, [d(a, observation, observation, [])]),
                        d(b, observation, observation, [])]).
 

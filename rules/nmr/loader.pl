@@ -27,7 +27,8 @@ The compiled theory lives in module nmr_theory:
     literals of that key are kept in an index.
 
 The rest of a body is a list of goals: gnd(L) (L is ground when reached: a
-lookup), idx(Key, L) (a scan of the derived literals of Key) and cmp(G).
+lookup), idx(Name, Arity, Sign, L) (a scan of the derived literals of that
+predicate and sign) and cmp(G).
 
 Clause indexing on the first argument of the triggers makes the rules a
 new literal can fire found without scanning the theory.
@@ -490,8 +491,9 @@ schedule(Trigger, Others, Cmps, Goals) :-
     lookups(Goals0, Bound0, Goals).
 
 %   lookups(+Goals0, +Bound, -Goals): each lit(L) becomes gnd(L) when L is
-%   ground once the goals before it matched, else idx(Key, L): a scan of
-%   the derived literals of L's predicate, which are then indexed.
+%   ground once the goals before it matched, else idx(Name, Arity, Sign, L):
+%   a scan of the derived literals of L's predicate, which are then
+%   indexed.
 
 lookups([], _, []).
 lookups([cmp(G)|Gs0], Bound0, [cmp(G)|Gs]) :-
@@ -502,7 +504,8 @@ lookups([lit(L)|Gs0], Bound0, [G|Gs]) :-
     (   forall(member(V, Vs), memberchk_eq(V, Bound0))
     ->  G = gnd(L)
     ;   literal_key(L, Key),
-        G = idx(Key, L),
+        Key =.. [Sign, Name, Arity],
+        G = idx(Name, Arity, Sign, L),
         (   nmr_theory:index_key(Key)
         ->  true
         ;   assertz(nmr_theory:index_key(Key))
