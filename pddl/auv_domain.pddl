@@ -7,10 +7,16 @@
 ;; decision cycle writes :init from the extension's positive literals whose
 ;; predicate is declared here, and :goal from its goal(X) literals.
 ;;
-;; Preconditions and effects follow the skill table, with one deliberate
-;; difference: dive requires "not underwater" rather than "on_surface", so
-;; that while a dive is in progress (vertical mode diving: neither literal)
-;; the plan still starts with dive and the cycle lets the running dive go on.
+;; Preconditions and effects follow the skill table, with deliberate
+;; differences, each making the domain stricter than the skill layer (so that
+;; every plan is one the simulated AUV runs) but one:
+;;  - dive requires "not underwater" rather than "on_surface", so that while
+;;    a dive is in progress (vertical mode diving: neither literal) the plan
+;;    still starts with dive and the cycle lets the running dive go on; and
+;;    it requires a known waypoint (placed);
+;;  - camera_on requires the vehicle underwater: the camera films the sea
+;;    floor, and is not left running (0.01 %/s) on the way to a transect;
+;;  - go_home and go_boat require no known waypoint (below).
 ;;
 ;; go_home and go_boat take no parameter (their names are the skills'), so in
 ;; plain STRIPS they cannot delete the vehicle's previous (at ?w): a plan
@@ -40,7 +46,6 @@
     :precondition (and (at ?from) (not (motors_failed)) (not (stopped)))
     :effect (and (not (at ?from)) (at ?to)))
 
-  ;; A dive starts at a waypoint (placed), never halfway between two.
   (:action dive
     :parameters ()
     :precondition (and (placed) (not (underwater)) (not (stopped)))
@@ -53,7 +58,8 @@
 
   (:action camera_on
     :parameters ()
-    :precondition (and (not (camera_on)) (not (camera_failed)) (not (stopped)))
+    :precondition (and (underwater) (not (camera_on)) (not (camera_failed))
+                       (not (stopped)))
     :effect (camera_on))
 
   (:action camera_off

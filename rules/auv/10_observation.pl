@@ -60,5 +60,6 @@ o_transect_failed :: failed(do_transect(A, B)) -> transect_failed(A, B).
 o_going_home      :: skill(go_home, running) -> homebound.
 o_home_reached    :: succeeded(go_home) -> homebound.
 o_boat_reached    :: succeeded(go_boat) -> reached_boat.
+d_not_at_boat     :: true :> ~reached_boat.
 o_stopped         :: succeeded(shut_down) -> stopped.
 d_not_stopped     :: true :> ~stopped.

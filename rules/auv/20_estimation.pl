@@ -39,6 +39,10 @@ f_critical :: true -> critical_battery(5).
 e_travel_move     :: next_action(move_to(F, T)) -> travel(move_to(F, T), F, T).
 e_travel_transect :: next_action(do_transect(A, B)) -> travel(do_transect(A, B), A, B).
 e_travel_home     :: next_action(go_home), at(W) -> travel(go_home, W, home).
+% A dive away from the transect to film is replaced by the move there
+% (50_verification.pl): its travel is that move.
+e_travel_dive     :: next_action(dive), at(W), goal(transect_done(S, _)), W \== S
+                  -> travel(dive, W, S).
 
 e_energy_ok  :: travel(X, F, T), distance(F, T, D), distance(T, boat, R),
                 battery(B), drain_per_metre(K), energy_reserve(M),

@@ -51,10 +51,9 @@ d_motors_surface   :: motors_failed, submerged :> do_safe(surface).
 d_critical_surface :: battery_critical, submerged :> do_safe(surface).
 
 % --- go to the boat -----------------------------------------------------------
-% Battery critical at the surface: to the support boat, the nearest recovery.
-d_critical_boat  :: battery_critical, on_surface :> do_safe(go_boat).
+% Battery critical at the surface: to the support boat, the nearest
+% recovery (not again once there).
+d_critical_boat  :: battery_critical, on_surface, ~reached_boat :> do_safe(go_boat).
 % An abort to the boat (eq. (18)) is carried on until the boat is reached,
 % not undone by the next cycle's plan.
 d_abort_continue :: skill(go_boat, running) :> do_safe(go_boat).
-% At the boat the abort is over: no more go_boat.
-s_boat_reached   :: reached_boat -> ~do_safe(go_boat).

@@ -1,10 +1,11 @@
 % Delta_goal: the mission objective, goal(X) with X a literal the planner
 % knows (a predicate of pddl/auv_domain.pddl).
 %
-% Priority: after safety. The only place where a goal and a safety default
-% meet is g_boat_not_home: because d_critical_boat / d_abort_continue are
-% tried first, their do_safe(go_boat) removes the goal of coming home, and
-% never the other way round.
+% Priority: after estimation (the goal exceptions read ~localized) and after
+% safety: no goal default may ever block a safety default. No rule here reads
+% or writes do_safe, so the two never meet; a goal rule reading do_safe(A)
+% would be a mistake, since it would also meet v_next's do_safe(A) (tried
+% later) and could block a verified step.
 
 % --- transects: eqs. (15) and (16) -------------------------------------------
 % (15) Every transect of the mission is to be filmed, unless ...
@@ -25,6 +26,14 @@ g_lost_then_home  :: homebound, localization_was_lost, transect(A, B)
                   -> ~goal(transect_done(A, B)).
 % ... or the mission was aborted at the boat.
 g_boat_transects  :: reached_boat, transect(A, B) -> ~goal(transect_done(A, B)).
+% One transect at a time, in mission order: while one is a goal, no other
+% is. The instances of g_transect are tried in the order of the transect/2
+% facts, which the mission gives in mission order, so the priority extension
+% takes the first transect left. (Without this, the planner may film them
+% in any order.)
+g_one_at_a_time   :: goal(transect_done(A, B)), transect(C, D),
+                     transect_done(C, D) \== transect_done(A, B)
+                  -> ~goal(transect_done(C, D)).
 
 % --- the end of the mission: back home, at the surface -------------------
 % Once no transect is left to film (done or dropped), the vehicle is to be
@@ -34,8 +43,7 @@ g_home            :: true :> goal(at(home)).
 g_surface         :: true :> goal(on_surface).
 g_home_later      :: goal(transect_done(A, B)) -> ~goal(at(home)).
 g_surface_later   :: goal(transect_done(A, B)) -> ~goal(on_surface).
-% An abort goes to the boat, not home.
-g_boat_not_home   :: do_safe(go_boat) -> ~goal(at(home)).
+% After an abort at the boat, not home: the battery is low.
 g_boat_home       :: reached_boat -> ~goal(at(home)).
 
 % --- the planner's view of a running transect -------------------------------

@@ -9,9 +9,24 @@ v_next          :: next_action(A) :> do_safe(A).
 % (18) ... it is not affordable: abort to the boat instead.
 v_energy        :: next_action(A), ~enough_energy(A) -> do_safe(go_boat).
 v_energy_not_a  :: next_action(A), ~enough_energy(A) -> ~do_safe(A).
-% ... or it is a dive without a GPS fix at the surface: the dead reckoning
-% underwater would start from a stale position. Hold at the surface until
-% the fix is back (if it never comes, the position error grows, ~localized
-% drops the transects and the vehicle goes home).
-v_no_fix_dive   :: next_action(dive), on_surface, ~gps_captured -> ~do_safe(dive).
-d_wait_fix      :: next_action(dive), on_surface, ~gps_captured :> do_safe(hold).
+% ... or it is a dive away from the start of the transect to film: travel
+% there first, at the surface, where the GPS keeps the position precise
+% (underwater out of the USBL's range the error would grow on the way).
+% The move is checked for energy as the dive's travel (20_estimation.pl).
+v_dive_there    :: next_action(dive), at(W), goal(transect_done(S, _)), W \== S
+                -> ~do_safe(dive).
+d_go_there      :: next_action(dive), at(W), goal(transect_done(S, _)), W \== S
+                :> do_safe(move_to(W, S)).
+v_go_there_low  :: next_action(dive), ~enough_energy(dive), at(W),
+                   goal(transect_done(S, _))
+                -> ~do_safe(move_to(W, S)).
+% ... or it is a dive at the transect's start without a GPS fix: the dead
+% reckoning underwater would start from a stale position. Hold at the
+% surface until the fix is back (if it never comes, the position error
+% grows, ~localized drops the transects and the vehicle goes home).
+v_no_fix_dive   :: next_action(dive), on_surface, ~gps_captured, at(S),
+                   goal(transect_done(S, _))
+                -> ~do_safe(dive).
+d_wait_fix      :: next_action(dive), on_surface, ~gps_captured, at(S),
+                   goal(transect_done(S, _))
+                :> do_safe(hold).
