@@ -17,6 +17,9 @@ if(CATKIN_ENABLE_TESTING)
   nmr_add_gtest(reasoning_engine_test
     SOURCES test/unit/reasoning/engine_test.cpp
     LIBRARIES nmr_reasoning)
+  nmr_add_gtest(reasoning_engine_lifecycle_test
+    SOURCES test/unit/reasoning/engine_lifecycle_test.cpp
+    LIBRARIES nmr_reasoning)
 endif()
 
 if(CATKIN_ENABLE_TESTING)

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace nmr_deliberation::reasoning {
@@ -63,6 +64,16 @@ TEST(EngineTest, SecondEngineIsRefused) {
   Expected<std::unique_ptr<Engine>> second = Engine::Create(options);
   ASSERT_FALSE(second.ok());
   EXPECT_EQ(second.error().code, ErrorCode::kInvalidArgument);
+}
+
+TEST(EngineTest, UseFromAnotherThreadIsRefused) {
+  Engine& engine = TheEngine();
+  Expected<ExtensionResult> result = Unexpected(ErrorCode::kInternal, "");
+  std::thread other([&engine, &result] { result = engine.ComputeExtension(); });
+  other.join();
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error().code, ErrorCode::kInvalidArgument);
+  EXPECT_TRUE(engine.ComputeExtension().ok());
 }
 
 TEST(EngineTest, DefaultAppliesUnlessBlocked) {
