@@ -2,8 +2,10 @@
 
 #include <cctype>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 
 namespace nmr_deliberation::reasoning {
 namespace {
@@ -152,6 +154,26 @@ std::string EvalUsage(std::string_view program) {
          "Exit codes: 0 ok, 1 usage, 2 load or parse error, 3 inconsistent\n"
          "observations, 4 engine error or --why literal not derived.\n";
   return out.str();
+}
+
+std::string ResolveNmrDir(const EvalOptions& options,
+                          const std::string& executable,
+                          const std::string& build_default) {
+  if (options.nmr_dir) return *options.nmr_dir;
+  std::error_code ec;
+  // Installed: <prefix>/lib/nmr_deliberation/nmr_eval and
+  // <prefix>/share/nmr_deliberation/rules/nmr.
+  const std::filesystem::path exe =
+      std::filesystem::weakly_canonical(executable, ec);
+  if (!ec) {
+    const std::filesystem::path installed =
+        exe.parent_path().parent_path().parent_path() / "share" /
+        "nmr_deliberation" / "rules" / "nmr";
+    if (std::filesystem::is_directory(installed, ec)) {
+      return installed.string();
+    }
+  }
+  return build_default;
 }
 
 Expected<std::vector<ObservationLine>> ParseObservations(

@@ -38,6 +38,13 @@ Expected<EvalOptions> ParseEvalArguments(const std::vector<std::string>& args);
 
 std::string EvalUsage(std::string_view program);
 
+// Where the engine's Prolog modules are: --nmr-dir, else rules/nmr in the
+// share folder of the package the executable is installed in, else
+// `build_default` (the source tree's rules/nmr).
+std::string ResolveNmrDir(const EvalOptions& options,
+                          const std::string& executable,
+                          const std::string& build_default);
+
 // One literal of an observation file and the line it came from.
 struct ObservationLine {
   std::string literal;

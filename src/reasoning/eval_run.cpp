@@ -1,8 +1,6 @@
 #include "eval_run.h"
 
-#include <filesystem>
 #include <memory>
-#include <system_error>
 #include <vector>
 
 #include "eval_report.h"
@@ -30,26 +28,6 @@ std::string LocateObservationError(Engine& engine,
 }
 
 }  // namespace
-
-std::string ResolveNmrDir(const EvalOptions& options,
-                          const std::string& executable,
-                          const std::string& build_default) {
-  if (options.nmr_dir) return *options.nmr_dir;
-  std::error_code ec;
-  // Installed: <prefix>/lib/nmr_deliberation/nmr_eval and
-  // <prefix>/share/nmr_deliberation/rules/nmr.
-  const std::filesystem::path exe =
-      std::filesystem::weakly_canonical(executable, ec);
-  if (!ec) {
-    const std::filesystem::path installed =
-        exe.parent_path().parent_path().parent_path() / "share" /
-        "nmr_deliberation" / "rules" / "nmr";
-    if (std::filesystem::is_directory(installed, ec)) {
-      return installed.string();
-    }
-  }
-  return build_default;
-}
 
 int RunEval(const EvalOptions& options, const std::string& nmr_dir,
             std::ostream& out, std::ostream& err) {

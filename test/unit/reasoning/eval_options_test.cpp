@@ -2,6 +2,10 @@
 #include "eval_options.h"
 
 #include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <filesystem>
+#include <fstream>
 
 namespace nmr_deliberation::reasoning {
 namespace {
@@ -117,6 +121,28 @@ TEST(ObservationFileTest, MissingFileIsAnIoError) {
   EXPECT_EQ(lines.error().code, ErrorCode::kIo);
   EXPECT_NE(lines.error().message.find("/nonexistent/obs.txt"),
             std::string::npos);
+}
+
+TEST(ResolveNmrDirTest, OptionThenInstalledPackageThenSourceTree) {
+  namespace fs = std::filesystem;
+  std::string pattern =
+      (fs::temp_directory_path() / "nmr_eval_prefix.XXXXXX").string();
+  ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+  const fs::path prefix = pattern;
+  const fs::path bin = prefix / "lib" / "nmr_deliberation";
+  fs::create_directories(bin);
+  std::ofstream(bin / "nmr_eval") << "";
+  const std::string exe = (bin / "nmr_eval").string();
+
+  EvalOptions options;
+  EXPECT_EQ(ResolveNmrDir(options, exe, "/src/rules/nmr"), "/src/rules/nmr");
+  const fs::path installed =
+      prefix / "share" / "nmr_deliberation" / "rules" / "nmr";
+  fs::create_directories(installed);
+  EXPECT_EQ(ResolveNmrDir(options, exe, "/src/rules/nmr"), installed.string());
+  options.nmr_dir = "/elsewhere/nmr";
+  EXPECT_EQ(ResolveNmrDir(options, exe, "/src/rules/nmr"), "/elsewhere/nmr");
+  fs::remove_all(prefix);
 }
 
 }  // namespace
