@@ -1,5 +1,12 @@
 // The decision node computes an extension every second for hours: repeated
 // computations must not make the process grow.
+//
+// A known way to fail: with SWI-Prolog 9.0.4, PL_get_nchars(..., CVT_WRITEQ
+// | BUF_DISCARDABLE) called from C++ outside a foreign predicate keeps a
+// buffer on Prolog's string stack (about 0.5 KB per call for a small term)
+// until PL_STRINGS_RELEASE(); without PL_STRINGS_MARK()/PL_STRINGS_RELEASE()
+// around the conversions the process grows by every literal converted and
+// finally aborts with "Too many stacked strings".
 #include <unistd.h>
 
 #include <gtest/gtest.h>
