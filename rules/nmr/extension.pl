@@ -45,7 +45,7 @@ The state is a term threaded through the computation:
 
 The closure is semi-naive and agenda driven: each new literal fires only
 the W rules and defaults that have a body literal unifying with it (first
-argument indexing of nmr_theory:w_trigger/5 and d_trigger/6), and the rest
+argument indexing of nmr_theory:w_trigger/6 and d_trigger/7), and the rest
 of that body is matched against the literals already derived.
 */
 
@@ -345,11 +345,27 @@ fire(L, News, DCands) :-
     split_fired(Xs, News, DCands).
 
 fired(L, H-by(Label, rule, Prems)) :-
-    nmr_theory:w_trigger(L, Label, Rest, H, Prems),
-    match(Rest).
+    nmr_theory:w_trigger(L, Label, Rest, H, Prems, Grows),
+    match(Rest),
+    size_guard(Grows, H, Label).
 fired(L, c(I, Label, C, Prems)) :-
-    nmr_theory:d_trigger(L, I, Label, Rest, C, Prems),
-    match(Rest).
+    nmr_theory:d_trigger(L, I, Label, Rest, C, Prems, Grows),
+    match(Rest),
+    size_guard(Grows, C, Label).
+
+%   size_guard(+Grows, +Literal, +Label): a rule whose head builds compound
+%   arguments may derive ever larger literals (p(X) -> p(s(X))); comparing
+%   and hashing them would cost time out of proportion with the inference
+%   count, so a literal of more than max_literal_size/1 nodes (counted as
+%   a tree) is a resource error.  Other rules only pass on terms that
+%   already occur (nmr_loader).
+
+size_guard(no, _, _).
+size_guard(yes, L, Label) :-
+    (   small_literal(L)
+    ->  true
+    ;   too_large(L, Label)
+    ).
 
 split_fired([], [], []).
 split_fired([X|Xs], News, DCands) :-
@@ -390,9 +406,7 @@ add_news([L-By|T], S0, QT0, QT, Result) :-
 
 add_lit(L, By, S0, R) :-
     S0 = st(O, Cs, Seq, D, A, B, G),
-    (   \+ small_literal(L)
-    ->  too_large(L, By)
-    ;   L == false
+    (   L == false
     ->  R = conflict(false, By, none, none, G)
     ;   holds(L)
     ->  R = old
@@ -402,12 +416,6 @@ add_lit(L, By, S0, R) :-
     ;   store(L, By, G, G1),
         R = new(st([L|O], Cs, Seq, D, A, B, G1))
     ).
-
-%   small_literal(+L): L has at most max_literal_size/1 nodes, counted as
-%   a tree (shared subterms count each time they occur).  A rule such as
-%   p(X) -> p(s(X)) derives ever larger literals; comparing them would cost
-%   time out of proportion with the inference count, so they are stopped
-%   here.
 
 max_literal_size(1000).
 
@@ -433,7 +441,7 @@ args_within(I, Arity, T, B0, B) :-
         args_within(I2, Arity, T, B1, B)
     ).
 
-too_large(L, by(Label, _, _)) :-
+too_large(L, Label) :-
     max_literal_size(Max),
     literal_key(L, Key),
     arg(1, Key, N),

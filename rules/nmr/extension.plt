@@ -110,4 +110,13 @@ test(runaway_is_resource_error, throws(nmr_error(resource, _))) :-
     theory("r :: p(X) -> p(s(X)).\n"),
     initial_state([p(a)], _).
 
+test(runaway_doubling_is_resource_error, throws(nmr_error(resource, _))) :-
+    theory("r :: p(X) -> p(f(X, X)).\n"),
+    initial_state([p(a)], _).
+
+test(runaway_through_default_is_resource_error, throws(nmr_error(resource, _))) :-
+    theory("d :: p(X) :> p(s(X)).\n"),
+    initial_state([p(a)], ok(S0)),
+    priority_extension(S0, _).
+
 :- end_tests(nmr_extension).

@@ -14,13 +14,16 @@ literals are matched against derived literals, never run.
 The compiled theory lives in module nmr_theory:
 
   - w_fact(Head, Label): a W rule whose body holds unconditionally.
-  - w_trigger(Lit, Label, Rest, Head, Premises): for each body literal Lit
-    of a W rule, the rest of its body (lit(L) and cmp(G) goals, each
-    comparison placed once its variables are bound) and its head.
+  - w_trigger(Lit, Label, Rest, Head, Premises, Grows): for each body
+    literal Lit of a W rule, the rest of its body (goals, see below) and
+    its head.  Grows is `yes` when the head builds a compound argument
+    (p(s(X))), whose size the closure must then bound, else `no`: a head
+    whose arguments are variables and constants only passes on terms
+    that already occur, so it cannot derive ever larger literals.
   - d_start(Index, Label, Consequent): a default whose prerequisite holds
     unconditionally; Index is its position in the theory (file order).
-  - d_trigger(Lit, Index, Label, Rest, Consequent, Premises): as
-    w_trigger/5, for defaults.
+  - d_trigger(Lit, Index, Label, Rest, Consequent, Premises, Grows): as
+    w_trigger/6, for defaults.
   - rule_at(Label, Kind, File, Line): where each rule was read.
   - index_key(Key): literals of this key (literal_key/2) are matched by a
     body literal that is not ground when it is reached, so the derived
@@ -42,9 +45,9 @@ new literal can fire found without scanning the theory.
 
 :- dynamic
     nmr_theory:w_fact/2,
-    nmr_theory:w_trigger/5,
+    nmr_theory:w_trigger/6,
     nmr_theory:d_start/3,
-    nmr_theory:d_trigger/6,
+    nmr_theory:d_trigger/7,
     nmr_theory:rule_at/4,
     nmr_theory:index_key/1.
 
@@ -437,9 +440,9 @@ dup_scan([Label-(File:Line)|T], Seen, Errors) :-
 
 install(Rules, NDefaults, NWRules) :-
     retractall(nmr_theory:w_fact(_, _)),
-    retractall(nmr_theory:w_trigger(_, _, _, _, _)),
+    retractall(nmr_theory:w_trigger(_, _, _, _, _, _)),
     retractall(nmr_theory:d_start(_, _, _)),
-    retractall(nmr_theory:d_trigger(_, _, _, _, _, _)),
+    retractall(nmr_theory:d_trigger(_, _, _, _, _, _, _)),
     retractall(nmr_theory:rule_at(_, _, _, _)),
     retractall(nmr_theory:index_key(_)),
     foldl(install_rule, Rules, 0-0, NDefaults-NWRules).
@@ -447,6 +450,7 @@ install(Rules, NDefaults, NWRules) :-
 install_rule(rule(Kind, Label, File, Line, Body, Head), D0-W0, D-W) :-
     assertz(nmr_theory:rule_at(Label, Kind, File, Line)),
     body_parts(Body, Lits, Cmps),
+    grows(Head, Grows),
     (   Kind == w
     ->  W is W0 + 1, D = D0,
         (   Lits == []
@@ -456,7 +460,7 @@ install_rule(rule(Kind, Label, File, Line, Body, Head), D0-W0, D-W) :-
             )
         ;   forall(select(L, Lits, Others),
                    ( schedule(L, Others, Cmps, Rest),
-                     assertz(nmr_theory:w_trigger(L, Label, Rest, Head, Lits))
+                     assertz(nmr_theory:w_trigger(L, Label, Rest, Head, Lits, Grows))
                    ))
         )
     ;   D is D0 + 1, W = W0,
@@ -467,9 +471,23 @@ install_rule(rule(Kind, Label, File, Line, Body, Head), D0-W0, D-W) :-
             )
         ;   forall(select(L, Lits, Others),
                    ( schedule(L, Others, Cmps, Rest),
-                     assertz(nmr_theory:d_trigger(L, D, Label, Rest, Head, Lits))
+                     assertz(nmr_theory:d_trigger(L, D, Label, Rest, Head, Lits, Grows))
                    ))
         )
+    ).
+
+%   grows(+Head, -Grows): yes when an argument of Head is compound.
+
+grows(Head, Grows) :-
+    (   Head = ~(A)
+    ->  true
+    ;   A = Head
+    ),
+    (   compound(A),
+        arg(_, A, X),
+        compound(X)
+    ->  Grows = yes
+    ;   Grows = no
     ).
 
 %   body_parts(+Items, -Literals, -Comparisons), sharing their variables.
