@@ -81,6 +81,15 @@ class NmrEvalTest(unittest.TestCase):
         code, out, err = run(theory("localisation.pl"))
         self.assertEqual(code, 0, err)
         self.assertIn("more than one, see --all", out)
+        code, out, err = run("--all", "--max", "2", theory("localisation.pl"))
+        self.assertEqual(code, 0, err)
+        self.assertIn("Extension 2 of 2:", out)
+        self.assertIn("The enumeration stopped at 2 extensions (--max)", out)
+        code, out, err = run("--all", "--max", "2", "--json",
+                             theory("localisation.pl"))
+        report = json.loads(out)
+        self.assertTrue(report["truncated"])
+        self.assertEqual(len(report["extensions"]), 2)
 
     def test_why_prints_the_derivation(self):
         code, out, err = run("--why", "~goal(transect_done(t1_start,t1_end))",
