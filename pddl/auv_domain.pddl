@@ -41,11 +41,9 @@
     (transect ?a ?b - waypoint)
     (transect_done ?a ?b - waypoint))
 
-  (:action move_to
-    :parameters (?from ?to - waypoint)
-    :precondition (and (at ?from) (not (motors_failed)) (not (stopped)))
-    :effect (and (not (at ?from)) (at ?to)))
-
+  ;; The vertical skills come first: among equally good steps, ffplan takes
+  ;; the one declared last, so a plan moves before it dives. The theory does
+  ;; not rely on it (v_dive_there in rules/auv/50_verification.pl).
   (:action dive
     :parameters ()
     :precondition (and (placed) (not (underwater)) (not (stopped)))
@@ -55,6 +53,11 @@
     :parameters ()
     :precondition (and (underwater) (not (stopped)))
     :effect (and (not (underwater)) (on_surface)))
+
+  (:action move_to
+    :parameters (?from ?to - waypoint)
+    :precondition (and (at ?from) (not (motors_failed)) (not (stopped)))
+    :effect (and (not (at ?from)) (at ?to)))
 
   (:action camera_on
     :parameters ()

@@ -319,8 +319,7 @@ struct Sample {
 
 std::vector<Sample> Samples() {
   return {
-      // ffplan puts the dive first; verification makes it the move there.
-      {"start.pddl", Obs(), "dive"},
+      {"start.pddl", Obs(), "move_to(home,t1_start)"},
       {"diving.pddl",
        Obs()
            .At("t1_start")
