@@ -294,12 +294,15 @@ void Deliberator::TrackRunningSkill(Seconds now, Decision& decision) {
   const auto latest = store_.LatestSkill();
   if (latest && latest->call == call) {
     const bool running = latest->state == SkillState::kRunning;
+    // Its effect holds: sending it again would only repeat it (e.g. a
+    // shut_down that the theory keeps ordering once stopped).
+    const bool succeeded = latest->state == SkillState::kSuccess;
     const bool pending = !latest->state && now - latest->triggered_at <=
                                                options_.max_observation_age;
-    if (running || pending) {
+    if (running || succeeded || pending) {
+      const char* how = running ? "running" : succeeded ? "succeeded" : "sent";
       decision.reason = decision.outcome + " (" + decision.reason + "), " +
-                        (running ? "running" : "sent") + " as trigger " +
-                        std::to_string(latest->id);
+                        how + " as trigger " + std::to_string(latest->id);
       decision.outcome = outcome::kContinue;
       return;
     }

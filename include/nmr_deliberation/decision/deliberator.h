@@ -69,10 +69,11 @@ class Deliberator {
   //    is the fallback no_verified_action.
   //  - fallback(Cause): W_obs + decision_failure(Cause); its first do_safe
   //    is the action; none leaves the action empty and says so.
-  // An action equal to the latest skill while that one runs (or was
-  // triggered less than max_observation_age ago and has no status yet) is
-  // outcome continue and sends nothing; any other action is a new trigger,
-  // with an id larger than every id seen.
+  // An action equal to the latest skill while that one runs, after it
+  // succeeded, or while it has no status yet but was triggered at most
+  // max_observation_age ago, is outcome continue and sends nothing. Any
+  // other action (a different one, or the same after a failure or an
+  // interruption) is a new trigger, with an id larger than every id seen.
   Decision Cycle(Seconds now);
 
   // The latest cycle's record; nullopt before the first.

@@ -279,6 +279,26 @@ TEST_F(DeliberatorTest, FinishedOrUnansweredSkillsAreSentAgain) {
   d = deliberator_->Cycle(15.0);
   EXPECT_EQ(d.trigger_id, 3u);
   EXPECT_TRUE(Has(d.observations, "failed(go(boat,home))"));
+  store().UpdateSkillStatus(3, SkillCall{"go", {"boat", "home"}},
+                            SkillState::kInterrupted, "");
+  Observe(16.0, "boat");
+  EXPECT_EQ(deliberator_->Cycle(16.0).trigger_id, 4u);
+}
+
+TEST_F(DeliberatorTest, ASucceededSkillDecidedAgainIsNotRepeated) {
+  Observe(10.0, "boat");
+  store().UpdateResource("temperature_sensor", "failure", 10.0);
+  ASSERT_EQ(deliberator_->Cycle(10.0).trigger_id, 1u);
+  store().UpdateSkillStatus(1, SkillCall{"shut_down", {}}, SkillState::kSuccess,
+                            "");
+  store().UpdateResource("temperature_sensor", "failure", 11.0);
+  Observe(11.0, "boat");
+  const Decision d = deliberator_->Cycle(11.0);
+  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.trigger_id, 0u);
+  EXPECT_EQ(d.reason,
+            "safety (do_safe(shut_down) by default d_shut), succeeded as "
+            "trigger 1");
 }
 
 TEST_F(DeliberatorTest, PlannerErrorsMapToTheirCauses) {
