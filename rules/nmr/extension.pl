@@ -32,10 +32,13 @@ The state is a term threaded through the computation:
     st(Order, Cands, Seq, Refused, Applied, Blocked, Log)
 
   - Order: the literals, most recent first.
-  - Cands: pairing heap (library(heaps)) of cand(Label, Consequent,
-    Premises) by priority DefaultIndex << 32 + Seq (the default's position,
-    then the order of queueing): instances whose prerequisite holds,
-    waiting to be tried.
+  - Cands: q(Sorted, Heap, Pending), the instances whose prerequisite
+    holds, waiting to be tried, as Priority-cand(Label, Consequent,
+    Premises) with Priority = DefaultIndex << 32 + Seq (the default's
+    position, then the order of queueing).  New instances are consed on
+    Pending; before each pop a large batch becomes the sorted list Sorted
+    (when that is empty; msort/2 is cheap), others go to the pairing heap
+    Heap (library(heaps)); the next instance is the smaller head.
   - Refused: red-black tree DefaultIndex-Consequent -> true for the
     instances found blocked (or, in the search for all extensions, left
     out).  An instance whose consequent is derived, or that is refused, is
@@ -80,7 +83,8 @@ initial_state(Observations, Result) :-
     add_and_close(Seeds, S1, Result).
 
 empty_state(st([], C, 0, D, [], [], [])) :-
-    empty_heap(C),
+    empty_heap(H),
+    C = q([], H, []),
     rb_empty(D).
 
 %!  priority_extension(+State0, -State) is det.
@@ -106,8 +110,9 @@ priority_extension(S0, S) :-
 %   whose consequent is not derived and that is not refused.
 
 next_candidate(S0, Key, Cand, S) :-
-    S0 = st(O, Cands0, Seq, D, A, B, G),
-    get_from_heap(Cands0, Priority, Cand0, Cands1),
+    S0 = st(O, Cands00, Seq, D, A, B, G),
+    flush_pending(Cands00, Cands0),
+    pop_candidate(Cands0, Priority, Cand0, Cands1),
     Idx is Priority >> 32,
     Cand0 = cand(_, C0, _),
     (   (   holds(C0)
@@ -117,6 +122,30 @@ next_candidate(S0, Key, Cand, S) :-
     ;   Key = Idx-C0,
         Cand = Cand0,
         S = st(O, Cands1, Seq, D, A, B, G)
+    ).
+
+flush_pending(q(Sorted, Heap, []), q(Sorted, Heap, [])) :- !.
+flush_pending(q([], Heap, Pending), q(Sorted, Heap, [])) :-
+    Pending = [_, _, _, _, _, _, _, _|_],
+    !,
+    msort(Pending, Sorted).
+flush_pending(q(Sorted, Heap0, Pending), q(Sorted, Heap, [])) :-
+    foldl(heap_add, Pending, Heap0, Heap).
+
+heap_add(P-Cand, Heap0, Heap) :-
+    add_to_heap(Heap0, P, Cand, Heap).
+
+pop_candidate(q(Sorted, Heap, []), P, Cand, q(Sorted1, Heap1, [])) :-
+    (   Sorted = [P0-Cand0|Rest]
+    ->  (   min_of_heap(Heap, HP, _),
+            HP < P0
+        ->  get_from_heap(Heap, P, Cand, Heap1),
+            Sorted1 = Sorted
+        ;   P = P0, Cand = Cand0,
+            Sorted1 = Rest, Heap1 = Heap
+        )
+    ;   get_from_heap(Heap, P, Cand, Heap1),
+        Sorted1 = []
     ).
 
 %   try_consequent(+Cand, +S0, -Result) is det.
@@ -460,7 +489,8 @@ push_cands([c(Idx, Label, C, Prems)|T], S0, S) :-
     ->  S1 = S0
     ;   Seq is Seq0 + 1,
         Priority is Idx << 32 \/ Seq,
-        add_to_heap(Cs0, Priority, cand(Label, C, Prems), Cs1),
+        Cs0 = q(Sorted, Heap, Pending),
+        Cs1 = q(Sorted, Heap, [Priority-cand(Label, C, Prems)|Pending]),
         S1 = st(O, Cs1, Seq, D, A, B, G)
     ),
     push_cands(T, S1, S).

@@ -126,7 +126,7 @@ literal_text(Literal, Text) :-
 
 :- dynamic text_cache/3.
 
-max_cached_texts(200000).
+max_cached_texts(100000).
 
 remember_text(Hash, Literal, Text) :-
     (   var(Hash)
