@@ -34,3 +34,9 @@ install(TARGETS nmr_decision_node decision_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  nmr_add_gtest(node_msg_conversion_test
+    SOURCES test/unit/node/msg_conversion_test.cpp
+    LIBRARIES nmr_decision_node)
+endif()

@@ -3,13 +3,20 @@
 # The trace file (~trace_file) holds the same record as one JSON line per
 # cycle, with these field names as keys and the header as "stamp" (seconds).
 
-# Outcomes of a cycle.
-string OUTCOME_SAFETY=safety                  # the extension held do_safe(A)
-string OUTCOME_PLAN=plan                      # a verified plan step was sent
-string OUTCOME_OVERRIDE=override              # verifying the plan step derived another action (e.g. go_boat)
-string OUTCOME_FALLBACK=fallback              # the rule-defined fallback was sent (or none existed: action empty)
-string OUTCOME_CONTINUE=continue              # the decided skill is already running
-string OUTCOME_MISSION_COMPLETE=mission_complete  # no goal, or every goal holds
+# Outcomes of a cycle. (A string constant takes the rest of its line as its
+# value, so each comment sits on the line above.)
+# the extension held do_safe(A)
+string OUTCOME_SAFETY=safety
+# a verified plan step was sent
+string OUTCOME_PLAN=plan
+# verifying the plan step derived another action (e.g. go_boat)
+string OUTCOME_OVERRIDE=override
+# the rule-defined fallback was sent (or none existed: action empty)
+string OUTCOME_FALLBACK=fallback
+# the decided skill is already running, has succeeded, or was just sent
+string OUTCOME_CONTINUE=continue
+# no goal, or every goal holds
+string OUTCOME_MISSION_COMPLETE=mission_complete
 
 std_msgs/Header header
 uint64 cycle                 # cycle number, from 1

@@ -1,0 +1,125 @@
+// Message conversion of the decision node: no master, no node handle.
+#include "nmr_deliberation/node/msg_conversion.h"
+
+#include <gtest/gtest.h>
+
+#include "nmr_deliberation/node/parameters.h"
+
+namespace nmr_deliberation::node {
+namespace {
+
+TEST(MsgConversionTest, ResourcesAndDataUseTheHeaderStampOrTheReceiptTime) {
+  decision::ObservationStore store;
+  ResourceStates resources;
+  resources.header.stamp = ros::Time(10.0);
+  ResourceState gps;
+  gps.name = "gps";
+  gps.state = "captured";
+  resources.resources.push_back(gps);
+  AddToStore(resources, ros::Time(50.0), store);
+  DataValues data;  // stamp left zero: the receipt time counts
+  DataValue battery;
+  battery.name = "battery";
+  battery.values = {75.0};
+  data.data.push_back(battery);
+  AddToStore(data, ros::Time(12.0), store);
+  EXPECT_EQ(
+      store.Literals(12.5, 3.0),
+      (std::vector<std::string>{"resource(gps,captured)", "data(battery,75.0)",
+                                "was(gps,captured)"}));
+  EXPECT_EQ(
+      store.Literals(13.5, 3.0),
+      (std::vector<std::string>{"data(battery,75.0)", "was(gps,captured)"}));
+}
+
+TEST(MsgConversionTest, SkillStatuses) {
+  decision::ObservationStore store;
+  SkillStatus status;
+  status.id = 3;
+  status.skill = "move_to";
+  status.args = {"home", "t1_start"};
+  status.status = SkillStatus::FAILURE;
+  status.reason = "motors failed";
+  EXPECT_TRUE(AddToStore(status, store));
+  ASSERT_TRUE(store.LatestSkill().has_value());
+  EXPECT_EQ(store.LatestSkill()->reason, "motors failed");
+  EXPECT_EQ(store.LatestSkill()->state, decision::SkillState::kFailure);
+  status.id = 4;
+  status.status = 0;  // not a SkillStatus constant
+  EXPECT_FALSE(AddToStore(status, store));
+  EXPECT_EQ(store.LatestSkill()->id, 3u);
+  EXPECT_EQ(ToSkillState(SkillStatus::RUNNING), decision::SkillState::kRunning);
+  EXPECT_EQ(ToSkillState(SkillStatus::SUCCESS), decision::SkillState::kSuccess);
+  EXPECT_EQ(ToSkillState(SkillStatus::INTERRUPTED),
+            decision::SkillState::kInterrupted);
+}
+
+TEST(MsgConversionTest, DecisionAndTrigger) {
+  decision::Decision d;
+  d.cycle = 9;
+  d.stamp = 42.25;
+  d.observations = {"resource(place,home)"};
+  d.blocked_defaults = {{"d", "c", "~c", "w"}};
+  d.outcome = decision::outcome::kPlan;
+  d.action = "move_to";
+  d.action_args = {"home", "t1_start"};
+  d.fallback_cause = "";
+  d.trigger_id = 5;
+  d.planning_ms = 3.5;
+  d.total_ms = 4.0;
+  d.inferences = 77;
+  d.rules_hash = "abc";
+  const nmr_deliberation::Decision msg = ToMsg(d);
+  EXPECT_EQ(msg.header.stamp.toSec(), 42.25);
+  EXPECT_EQ(msg.cycle, 9u);
+  EXPECT_EQ(msg.observations, d.observations);
+  ASSERT_EQ(msg.blocked_defaults.size(), 1u);
+  EXPECT_EQ(msg.blocked_defaults[0].blocking_literal, "~c");
+  EXPECT_EQ(msg.blocked_defaults[0].blocking_rule, "w");
+  EXPECT_EQ(msg.outcome, nmr_deliberation::Decision::OUTCOME_PLAN);
+  EXPECT_EQ(msg.action_args, d.action_args);
+  EXPECT_EQ(msg.trigger_id, 5u);
+  EXPECT_EQ(msg.planning_ms, 3.5);
+  EXPECT_EQ(msg.total_ms, 4.0);
+  EXPECT_EQ(msg.inferences, 77);
+  EXPECT_EQ(msg.rules_hash, "abc");
+  const SkillTrigger trigger = ToTrigger(d, ros::Time(42.25));
+  EXPECT_EQ(trigger.id, 5u);
+  EXPECT_EQ(trigger.skill, "move_to");
+  EXPECT_EQ(trigger.args, d.action_args);
+  EXPECT_EQ(trigger.header.stamp.toSec(), 42.25);
+}
+
+TEST(MsgConversionTest, TheCoreOutcomesAreTheMessageConstants) {
+  EXPECT_EQ(nmr_deliberation::Decision::OUTCOME_SAFETY,
+            decision::outcome::kSafety);
+  EXPECT_EQ(nmr_deliberation::Decision::OUTCOME_OVERRIDE,
+            decision::outcome::kOverride);
+  EXPECT_EQ(nmr_deliberation::Decision::OUTCOME_FALLBACK,
+            decision::outcome::kFallback);
+  EXPECT_EQ(nmr_deliberation::Decision::OUTCOME_CONTINUE,
+            decision::outcome::kContinue);
+  EXPECT_EQ(nmr_deliberation::Decision::OUTCOME_MISSION_COMPLETE,
+            decision::outcome::kMissionComplete);
+}
+
+TEST(ParametersTest, ThePackageDefaultsAndTheShippedConfigAreValid) {
+  const decision::Options defaults = DefaultOptions(NMR_SOURCE_DIR);
+  EXPECT_EQ(defaults.rules_dir, NMR_SOURCE_DIR "/rules/auv");
+  EXPECT_EQ(defaults.planner_command, "ffplan -o {domain} -f {problem}");
+  // config/decision_node.yaml's values, as rosparam loads them.
+  const decision::ParameterMap shipped = {
+      {"rate", 1.0},
+      {"planner_command", std::string("ffplan -o {domain} -f {problem}")},
+      {"planner_timeout", 1.0},
+      {"max_observation_age", 3.0},
+      {"trace_file", std::string("")},
+      {"diagnostics_window", 60}};
+  auto options =
+      decision::OptionsFromParameters(shipped, defaults, "/bin/true");
+  ASSERT_TRUE(options.ok()) << options.error().message;
+  EXPECT_EQ(options->planner_argv.front(), "/bin/true");
+}
+
+}  // namespace
+}  // namespace nmr_deliberation::node
