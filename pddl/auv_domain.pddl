@@ -9,22 +9,20 @@
 ;;
 ;; Preconditions and effects follow the skill table, with deliberate
 ;; differences, each making the domain stricter than the skill layer (so that
-;; every plan is one the simulated AUV runs) but one:
+;; every plan is one the simulated AUV runs), but for a dive under way:
 ;;  - dive requires "not underwater" rather than "on_surface", so that while
 ;;    a dive is in progress (vertical mode diving: neither literal) the plan
 ;;    still starts with dive and the cycle lets the running dive go on; and
 ;;    it requires a known waypoint (placed);
 ;;  - camera_on requires the vehicle underwater: the camera films the sea
 ;;    floor, and is not left running (0.01 %/s) on the way to a transect;
-;;  - go_home and go_boat require no known waypoint (below).
 ;;
 ;; go_home and go_boat take no parameter (their names are the skills'), so in
-;; plain STRIPS they cannot delete the vehicle's previous (at ?w): a plan
-;; could go home early and then carry on from the stale waypoint, with home
-;; still "reached". So they apply only to a vehicle at no known waypoint
-;; (not placed: in transit, e.g. after an interrupted move); from a waypoint
-;; the planner goes home with move_to. The skill layer accepts them anywhere,
-;; so every plan of this domain is one it can run.
+;; plain STRIPS they cannot delete the vehicle's previous (at ?w): after them a
+;; plan could carry on from the stale waypoint. The theory makes that useless:
+;; being home is a goal only once no transect is left (rules/auv/40_goals.pl),
+;; so going home ends a plan, or starts one from between two waypoints, where
+;; there is no stale (at ?w).
 (define (domain auv)
   (:requirements :strips :typing :negative-preconditions)
   (:types waypoint)
@@ -41,9 +39,11 @@
     (transect ?a ?b - waypoint)
     (transect_done ?a ?b - waypoint))
 
-  ;; The vertical skills come first: among equally good steps, ffplan takes
-  ;; the one declared last, so a plan moves before it dives. The theory does
-  ;; not rely on it (v_dive_there in rules/auv/50_verification.pl).
+  ;; Declaration order matters to ffplan's choice among equally good steps:
+  ;; with the vertical skills and go_home/go_boat declared before move_to, a
+  ;; plan moves before it dives and ends with go_home rather than move_to and
+  ;; surface. The theory does not rely on it (v_dive_there in
+  ;; rules/auv/50_verification.pl replaces a dive away from the transect).
   (:action dive
     :parameters ()
     :precondition (and (placed) (not (underwater)) (not (stopped)))
@@ -53,6 +53,17 @@
     :parameters ()
     :precondition (and (underwater) (not (stopped)))
     :effect (and (not (underwater)) (on_surface)))
+
+  ;; Surfaces if needed, then travels at the surface.
+  (:action go_home
+    :parameters ()
+    :precondition (and (not (motors_failed)) (not (stopped)))
+    :effect (and (at home) (placed) (on_surface) (not (underwater))))
+
+  (:action go_boat
+    :parameters ()
+    :precondition (and (not (motors_failed)) (not (stopped)))
+    :effect (and (at boat) (placed) (on_surface) (not (underwater))))
 
   (:action move_to
     :parameters (?from ?to - waypoint)
@@ -76,21 +87,12 @@
                        (not (stopped)))
     :effect (and (not (at ?a)) (at ?b) (transect_done ?a ?b)))
 
-  ;; Surfaces if needed, then travels at the surface.
-  (:action go_home
-    :parameters ()
-    :precondition (and (not (placed)) (not (motors_failed)) (not (stopped)))
-    :effect (and (at home) (placed) (on_surface) (not (underwater))))
-
-  (:action go_boat
-    :parameters ()
-    :precondition (and (not (placed)) (not (motors_failed)) (not (stopped)))
-    :effect (and (at boat) (placed) (on_surface) (not (underwater))))
-
-  ;; Stops motors and camera; the vehicle floats up; every later skill fails.
+  ;; Stops motors and camera; every later skill fails. The vehicle then floats
+  ;; up, slowly and uncontrolled: not modelled, so that no plan ever uses a
+  ;; shutdown as a way to the surface.
   (:action shut_down
     :parameters ()
-    :effect (and (stopped) (not (camera_on)) (not (underwater)) (on_surface)))
+    :effect (and (stopped) (not (camera_on))))
 
   ;; Keeps station until interrupted: no effect the planner could use.
   (:action hold

@@ -45,6 +45,7 @@ o_submerged  :: resource(vertical_mode, M), M \== surface -> submerged.
 o_camera_on     :: resource(camera, on) -> camera_on.
 o_camera_failed :: resource(camera, failure) -> camera_failed.
 o_motors_failed :: resource(motors, failure) -> motors_failed.
+d_motors_ok     :: true :> ~motors_failed.
 o_sensor_failed :: resource(S, failure), safety_sensor(S) -> safety_sensor_failure(S).
 % A safety sensor not reported in failure is taken as working.
 d_sensor_ok     :: safety_sensor(S) :> ~safety_sensor_failure(S).

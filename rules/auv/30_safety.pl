@@ -27,18 +27,18 @@ s_water   :: water_ingress -> do_safe(shut_down).
 % (12) A failed safety sensor: shut down, unless an exception says otherwise.
 d_shut    :: safety_sensor_failure(S) :> do_safe(shut_down).
 % Exception pair to (12): with only the temperature sensor lost (no other
-% sensor failed, no water, not already shut down), a shutdown underwater
-% would let the vehicle rise uncontrolled; surface under control instead.
-% Once at the surface, (12) applies and the vehicle shuts down there.
-s_temp_no_shut :: safety_sensor_failure(temperature_sensor), submerged,
+% sensor failed, no water, motors working, not already shut down) the
+% vehicle is not shut down (a shutdown underwater lets it rise uncontrolled,
+% and it could no longer be brought back): it surfaces under control, ...
+s_temp_no_shut :: safety_sensor_failure(temperature_sensor),
                   ~safety_sensor_failure(pressure_sensor),
                   ~safety_sensor_failure(leak_sensor),
-                  ~water_ingress, ~stopped
+                  ~water_ingress, ~motors_failed, ~stopped
                -> ~do_safe(shut_down).
 s_temp_surface :: safety_sensor_failure(temperature_sensor), submerged,
                   ~safety_sensor_failure(pressure_sensor),
                   ~safety_sensor_failure(leak_sensor),
-                  ~water_ingress, ~stopped
+                  ~water_ingress, ~motors_failed, ~stopped
                -> do_safe(surface).
 % Motors failed at the surface: nothing can move; shut down and wait for
 % recovery.
@@ -51,6 +51,11 @@ d_motors_surface   :: motors_failed, submerged :> do_safe(surface).
 d_critical_surface :: battery_critical, submerged :> do_safe(surface).
 
 % --- go to the boat -----------------------------------------------------------
+% ... then, at the surface, ends the mission at the support boat, where the
+% sensor can be replaced (not again once there).
+d_temp_boat      :: safety_sensor_failure(temperature_sensor), on_surface,
+                    ~reached_boat
+                 :> do_safe(go_boat).
 % Battery critical at the surface: to the support boat, the nearest
 % recovery (not again once there).
 d_critical_boat  :: battery_critical, on_surface, ~reached_boat :> do_safe(go_boat).

@@ -24,7 +24,7 @@ g_transect_failed :: transect_failed(A, B) -> ~goal(transect_done(A, B)).
 % own when the GPS at the surface makes the localisation precise again,
 g_lost_then_home  :: homebound, localization_was_lost, transect(A, B)
                   -> ~goal(transect_done(A, B)).
-% ... or the mission was aborted at the boat.
+% ... or the mission ended at the boat (an abort, a failed sensor).
 g_boat_transects  :: reached_boat, transect(A, B) -> ~goal(transect_done(A, B)).
 % One transect at a time, in mission order: while one is a goal, no other
 % is. The instances of g_transect are tried in the order of the transect/2
@@ -43,7 +43,7 @@ g_home            :: true :> goal(at(home)).
 g_surface         :: true :> goal(on_surface).
 g_home_later      :: goal(transect_done(A, B)) -> ~goal(at(home)).
 g_surface_later   :: goal(transect_done(A, B)) -> ~goal(on_surface).
-% After an abort at the boat, not home: the battery is low.
+% After the mission ended at the boat, not home (low battery, failed sensor).
 g_boat_home       :: reached_boat -> ~goal(at(home)).
 
 % --- the planner's view of a running transect -------------------------------

@@ -1,5 +1,5 @@
 ; Camera failed at the start of the first transect, underwater: the transects
-; are dropped and the vehicle goes home.
+; are dropped and the vehicle goes home (go_home).
 (define (problem nmr_cycle)
   (:domain auv)
   (:objects t1_start t1_end t2_start t2_end - waypoint)

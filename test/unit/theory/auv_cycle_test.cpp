@@ -213,7 +213,7 @@ TEST(AuvCycle, EndsHomeAtTheSurfaceAfterTheLastTransect) {
                 .At("t2_end")
                 .Add("succeeded(do_transect(t1_start,t1_end))")
                 .Add("succeeded(do_transect(t2_start,t2_end))"));
-  EXPECT_THAT(outcome.plan, ElementsAre("move_to(t2_end,home)", "surface"));
+  EXPECT_THAT(outcome.plan, ElementsAre("go_home"));
 }
 
 // --- faults end to end
@@ -222,7 +222,7 @@ TEST(AuvCycle, EndsHomeAtTheSurfaceAfterTheLastTransect) {
 TEST(AuvCycle, CameraFailureGoesHome) {
   EXPECT_EQ(
       Cycle(Obs().Underwater().At("t1_start").Set("camera", "failure")).action,
-      "move_to(t1_start,home)");
+      "go_home");
 }
 
 TEST(AuvCycle, LowBatteryGoesToTheBoatInsteadOfTheTransect) {
@@ -339,8 +339,7 @@ std::vector<Sample> Samples() {
            .Add("skill(do_transect(t2_start,t2_end),running)"),
        "go_home"},
       {"camera_failed.pddl",
-       Obs().Underwater().At("t1_start").Set("camera", "failure"),
-       "move_to(t1_start,home)"},
+       Obs().Underwater().At("t1_start").Set("camera", "failure"), "go_home"},
   };
 }
 

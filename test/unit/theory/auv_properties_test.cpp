@@ -49,6 +49,9 @@ const std::vector<const char*> kSkills = {"move_to(home,t1_start)",
                                           "go_boat",
                                           "shut_down",
                                           "hold"};
+// The steps a plan can start with: shut_down and hold achieve no goal of
+// the domain, so the planner never puts them in a plan.
+const std::vector<const char*> kPlannable(kSkills.begin(), kSkills.end() - 2);
 const std::vector<const char*> kStatuses = {"running", "success", "failure",
                                             "interrupted"};
 const std::vector<const char*> kCauses = {
@@ -150,7 +153,8 @@ TEST(AuvProperties, VerificationYieldsExactlyOneAction) {
     const auto first = ExtensionOf(literals);
     if (!first.SafeActions().empty() || first.Goals().empty()) continue;
     ++verified;
-    literals.push_back(std::string("next_action(") + cases.Pick(kSkills) + ")");
+    literals.push_back(std::string("next_action(") + cases.Pick(kPlannable) +
+                       ")");
     const auto e = ExtensionOf(literals);
     EXPECT_EQ(e.SafeActions().size(), 1u)
         << Joined(e.SafeActions()) << "\n for " << Joined(literals);

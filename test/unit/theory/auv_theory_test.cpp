@@ -29,9 +29,9 @@ TEST(AuvTheory, LoadsEveryFileInNameOrder) {
   EXPECT_THAT(names, ElementsAre("10_observation.pl", "20_estimation.pl",
                                  "30_safety.pl", "40_goals.pl",
                                  "50_verification.pl", "60_fallback.pl"));
-  // The counts of rules/auv/README.md: 21 defaults; 70 W rules, of which
+  // The counts of rules/auv/README.md: 23 defaults; 70 W rules, of which
   // 12 are static facts.
-  EXPECT_EQ(info.defaults, 21u);
+  EXPECT_EQ(info.defaults, 23u);
   EXPECT_EQ(info.w_rules, 70u);
 }
 
@@ -114,13 +114,26 @@ TEST(AuvTheory, TemperatureSensorUnderwaterSurfacesInstead) {
       Obs().Underwater().At("t1_start").Set("temperature_sensor", "failure"));
   EXPECT_THAT(e.SafeActions(), ElementsAre("surface"));
   EXPECT_TRUE(e.Contains("~do_safe(shut_down)"));
-  // Once at the surface, (12) shuts the vehicle down.
+  // Once at the surface, it is not shut down either: it goes to the boat,
+  // and there the mission is over.
   const auto surfaced =
       ExtensionOf(Obs().At("t1_start").Set("temperature_sensor", "failure"));
-  EXPECT_THAT(surfaced.SafeActions(), ElementsAre("shut_down"));
+  EXPECT_THAT(surfaced.SafeActions(), ElementsAre("go_boat"));
+  EXPECT_TRUE(surfaced.Contains("~do_safe(shut_down)"));
+  const auto at_boat = ExtensionOf(Obs()
+                                       .At("boat")
+                                       .Set("temperature_sensor", "failure")
+                                       .Add("succeeded(go_boat)"));
+  EXPECT_THAT(at_boat.SafeActions(), IsEmpty());
+  EXPECT_THAT(at_boat.Goals(), ElementsAre("on_surface"));
 }
 
 TEST(AuvTheory, TemperatureExceptionYieldsToAnotherSafetyFault) {
+  const auto motors = ExtensionOf(Obs()
+                                      .At("t1_start")
+                                      .Set("temperature_sensor", "failure")
+                                      .Set("motors", "failure"));
+  EXPECT_THAT(motors.SafeActions(), ElementsAre("shut_down"));
   const auto two_sensors = ExtensionOf(Obs()
                                            .Underwater()
                                            .At("t1_start")
