@@ -38,8 +38,14 @@
 
   <param name="/use_sim_time" value="true"/>
 
+  <!-- The simulated AUV starts once these nodes (comma separated) subscribe
+       to the statuses and the decisions, so that they see the whole run.
+       Empty: at once. -->
+  <arg name="sim_waits_for" default="$(eval '/mission_monitor' if str(monitor).lower() == 'true' else '')"/>
+  <arg name="sim_prefix" value="$(eval '' if sim_waits_for == '' else find('nmr_deliberation') + '/scripts/start_after_subscribers ' + sim_waits_for)"/>
+
   <node pkg="nmr_deliberation" type="auv_sim_node" name="auv_sim"
-        required="true" output="$(arg output)">
+        required="true" output="$(arg output)" launch-prefix="$(arg sim_prefix)">
     <param name="mission" value="$(arg mission_file)"/>
     <param name="scenario" value="$(arg scenario_file)"/>
     <param name="vehicle" value="$(arg vehicle_file)"/>

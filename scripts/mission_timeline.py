@@ -8,6 +8,7 @@ statuses, one JSON object per status: stamp, id, skill, args, status, reason.
 
 import json
 import os
+import re
 import time
 
 # Functors of the extension's literals that the timeline always shows: the
@@ -50,6 +51,17 @@ def is_datum(literal):
     return functor(literal) == "data"
 
 
+def _round(values):
+    """'99.48799,0.0' -> '99.5,0.0': one decimal for display."""
+    out = []
+    for value in values.split(","):
+        try:
+            out.append("%.1f" % float(value))
+        except ValueError:
+            out.append(value.strip())
+    return ",".join(out)
+
+
 def split_observations(observations):
     """(literals without data, {datum: value text}) of one cycle's W_obs."""
     facts, data = set(), {}
@@ -57,19 +69,25 @@ def split_observations(observations):
         if is_datum(literal):
             inner = literal[literal.index("(") + 1:literal.rindex(")")]
             name, _, value = inner.partition(",")
-            data[name.strip()] = value.strip()
+            data[name.strip()] = _round(value.strip())
         elif functor(literal) not in MISSION_FUNCTORS:
             facts.add(literal)
     return facts, data
 
 
+_DECIMAL = re.compile(r"[(,]\s*-?[0-9]+\.[0-9]")
+
+
 def derived_literals(record):
-    """The extension's literals that are neither W_obs nor mission facts."""
+    """The extension's literals that are neither W_obs, nor mission facts,
+    nor copies of data values (a literal with a decimal argument, such as
+    battery(87.25), changes every cycle: the data line shows it)."""
     observed = set(record.get("observations", []))
     return [literal for literal in record.get("extension", [])
             if literal not in observed
             and functor(literal) not in MISSION_FUNCTORS
-            and functor(literal) != "goal"]
+            and functor(literal) != "goal"
+            and not _DECIMAL.search(literal)]
 
 
 def key_literals(record):
@@ -122,7 +140,7 @@ class TimelinePrinter:
         action = term(record.get("action", ""), record.get("action_args", []))
         if self.previous is None:
             observed_change = sorted(facts)
-            derived_change = derived
+            derived_change = []  # the theory's static facts: no news
             goals_changed = True
             decision_changed = True
         else:
@@ -201,15 +219,24 @@ def follow_jsonl(path, alive, poll=0.1):
             time.sleep(poll)
 
 
-def skill_executions(statuses, end_time=None):
+def skill_executions(statuses, end_time=None, records=()):
     """One entry per trigger id: skill term, start, end, final status.
-    Statuses are mission_monitor's records (in arrival order)."""
+    Statuses are mission_monitor's records (in arrival order). A skill whose
+    RUNNING status was not received (it can be lost while the connections
+    are made) starts at the stamp of the decision that sent its trigger,
+    when `records` (the trace) holds it."""
+    sent = {}
+    for record in records:
+        if record.get("trigger_id", 0) and record["trigger_id"] not in sent:
+            sent[record["trigger_id"]] = float(record.get("stamp", 0.0))
     executions = {}
     for status in statuses:
+        started = (float(status["stamp"]) if status["status"] == "running"
+                   else sent.get(status["id"], float(status["stamp"])))
         entry = executions.setdefault(status["id"], {
             "id": status["id"], "skill": status["skill"],
             "term": term(status["skill"], status.get("args", [])),
-            "start": float(status["stamp"]), "end": None,
+            "start": started, "end": None,
             "status": "running", "reason": ""})
         entry["status"] = status["status"]
         entry["reason"] = status.get("reason", "")

@@ -37,6 +37,7 @@ def plot_skill_timeline(executions, path, title):
     rows = {skill: index for index, skill in enumerate(reversed(skills))}
     span = max([e["end"] for e in executions] + [1.0]) - \
         min([e["start"] for e in executions] + [0.0])
+    last_label = {}  # row -> x of its latest label, to keep labels apart
     for execution in executions:
         row = rows[execution["skill"]]
         width = max(execution["end"] - execution["start"], span * 0.004)
@@ -45,8 +46,15 @@ def plot_skill_timeline(executions, path, title):
                          facecolors=colour, edgecolor="black", linewidth=0.5)
         if execution["term"] != execution["skill"]:
             arguments = execution["term"][len(execution["skill"]):]
-            axes.text(execution["start"], row + 0.34, arguments,
-                      fontsize=7, va="bottom", ha="left")
+            crowded = (row in last_label and
+                       execution["start"] - last_label[row] < span * 0.08)
+            if crowded:  # below the bar, not over the previous label
+                axes.text(execution["start"], row - 0.34, arguments,
+                          fontsize=7, va="top", ha="left")
+            else:
+                axes.text(execution["start"], row + 0.34, arguments,
+                          fontsize=7, va="bottom", ha="left")
+                last_label[row] = execution["start"]
     axes.set_yticks(range(len(skills)))
     axes.set_yticklabels(list(reversed(skills)))
     axes.set_ylim(-0.7, len(skills) - 0.2)
@@ -92,7 +100,7 @@ def plot_computation_time(records, path, title):
                      linewidth=1)
     axes.set_xlabel("decision cycle")
     axes.set_ylabel("computation time (ms)")
-    axes.set_ylim(bottom=0.0)
+    axes.set_ylim(0.0, 1.25 * max(reasoning + planned + [1.0]))
     axes.set_title(title)
     axes.grid(linestyle=":", linewidth=0.5)
     axes.legend(loc="upper right", fontsize=8)

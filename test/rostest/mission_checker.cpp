@@ -22,6 +22,9 @@
 //   ~react_to           an observation literal; the first decision whose
 //                       W_obs holds it must be the ending decision, i.e. the
 //                       node reacts in that very cycle (optional)
+//   ~end_after          a skill (name or term): decisions before its first
+//                       status do not count as the ending one, e.g. a
+//                       fallback while the nodes start (optional)
 //   ~sim_time_limit     seconds of simulated time from the first clock tick
 //                       within which all of the above must be seen
 //   ~decision_topic     default /decision_node/decision
@@ -183,9 +186,12 @@ class MissionChecker {
     private_.param<std::string>("expected_reason", expected_reason_, "");
     private_.param<std::string>("expected_cause", expected_cause_, "");
     private_.param<std::string>("react_to", react_to_, "");
+    private_.param<std::string>("end_after", end_after_, "");
     private_.param<double>("sim_time_limit", sim_time_limit_, 0.0);
     expected_action_ = WithoutSpaces(expected_action_);
     react_to_ = WithoutSpaces(react_to_);
+    end_after_ = WithoutSpaces(end_after_);
+    end_after_seen_ = end_after_.empty();
     expected_ = ParseExpectedSkills(expected_skills);
     for (const std::string& item : SplitTopLevel(forbidden_skills)) {
       forbidden_.push_back(WithoutSpaces(item));
@@ -315,11 +321,16 @@ class MissionChecker {
         }
       }
     }
-    if (IsEnd(decision) && (react_to_.empty() || reacted_)) ended_ = true;
+    if (IsEnd(decision) && (react_to_.empty() || reacted_) && end_after_seen_) {
+      ended_ = true;
+    }
   }
 
   void OnStatus(const nmr_deliberation::SkillStatus& status) {
     const std::string term = SkillTerm(status.skill, status.args);
+    if (!end_after_seen_ && TermMatches(end_after_, term)) {
+      end_after_seen_ = true;
+    }
     auto found = std::find_if(
         executions_.begin(), executions_.end(),
         [&status](const Execution& e) { return e.id == status.id; });
@@ -345,6 +356,8 @@ class MissionChecker {
   std::string expected_reason_;
   std::string expected_cause_;
   std::string react_to_;
+  std::string end_after_;
+  bool end_after_seen_ = true;
   double sim_time_limit_ = 0.0;
   double elapsed_ = 0.0;
   std::vector<ExpectedSkill> expected_;

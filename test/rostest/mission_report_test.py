@@ -109,6 +109,13 @@ class TimelineTest(unittest.TestCase):
              ("go_home", "interrupted", 50.0, 60.0),
              ("hold", "running", 60.0, 70.0)])
 
+    def test_a_lost_running_status_starts_at_the_trigger(self):
+        statuses = [s for s in STATUSES
+                    if not (s["id"] == 8 and s["status"] == "running")]
+        executions = mission_timeline.skill_executions(statuses, 70.0, RUN)
+        self.assertEqual((executions[1]["term"], executions[1]["start"]),
+                         ("go_home", 50.0))
+
     def test_executions_from_a_trace_alone(self):
         executions = mission_timeline.executions_from_trace(RUN)
         self.assertEqual([(e["term"], e["start"], e["end"])
