@@ -26,16 +26,24 @@ bool g_engine_alive = false;
 bool g_prolog_initialised = false;
 std::thread::id g_prolog_thread;
 
-// Discards the terms and bindings a request created.
+// Discards the terms and bindings a request created, and the text buffers
+// of its PL_get_nchars() calls: outside a foreign predicate nothing else
+// releases those, and the process would grow with every literal read.
 class ForeignFrame {
  public:
-  ForeignFrame() : frame_(PL_open_foreign_frame()) {}
-  ~ForeignFrame() { PL_discard_foreign_frame(frame_); }
+  ForeignFrame() : frame_(PL_open_foreign_frame()) {
+    PL_mark_string_buffers(&strings_);
+  }
+  ~ForeignFrame() {
+    PL_release_string_buffers_from_mark(strings_);
+    PL_discard_foreign_frame(frame_);
+  }
   ForeignFrame(const ForeignFrame&) = delete;
   ForeignFrame& operator=(const ForeignFrame&) = delete;
 
  private:
   fid_t frame_;
+  buf_mark_t strings_;
 };
 
 std::string ExecutablePath() {
@@ -458,7 +466,7 @@ class Engine::Impl {
   EngineOptions options_;
 };
 
-Engine::Engine() = default;
+Engine::Engine(Passkey) {}
 Engine::~Engine() = default;
 
 Expected<std::unique_ptr<Engine>> Engine::Create(const EngineOptions& options) {
@@ -479,7 +487,7 @@ Expected<std::unique_ptr<Engine>> Engine::Create(const EngineOptions& options) {
     return Unexpected(ErrorCode::kInvalidArgument,
                       "EngineOptions::inference_limit must be positive");
   }
-  std::unique_ptr<Engine> engine(new Engine());
+  auto engine = std::make_unique<Engine>(Passkey{});
   engine->impl_ = std::make_unique<Impl>(options);
   g_engine_alive = true;
   if (Expected<void> started = engine->impl_->Start(); !started) {

@@ -98,8 +98,11 @@ struct TheoryInfo {
 // Owns the process's embedded SWI-Prolog. At most one Engine exists per
 // process, and it must be used from the thread that created it.
 class Engine {
+  struct Passkey {};  // only Create can make one
+
  public:
   static Expected<std::unique_ptr<Engine>> Create(const EngineOptions& options);
+  explicit Engine(Passkey);  // use Create
   ~Engine();
   Engine(const Engine&) = delete;
   Engine& operator=(const Engine&) = delete;
@@ -119,7 +122,6 @@ class Engine {
   Expected<Derivation> Explain(const Literal& literal);
 
  private:
-  Engine();
   class Impl;
   std::unique_ptr<Impl> impl_;
 };
