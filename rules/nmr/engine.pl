@@ -80,8 +80,10 @@ extension_reply(Result) :-
     initial_state(Obs, R),
     (   R = ok(S0)
     ->  priority_extension(S0, S),
-        extension_term(S, Result)
-    ;   conflict_term(R, Result)
+        extension_term(S, Result),
+        release(S)
+    ;   conflict_term(R, Result),
+        release(R)
     ).
 
 %!  api_all_extensions(+Max, +InferenceLimit, -Reply) is det.
@@ -102,8 +104,10 @@ all_reply(Max, Result) :-
     (   R = ok(S0)
     ->  all_extensions(S0, Max, found(States, More)),
         maplist(extension_term, States, Terms),
-        Result = all(Terms, More)
-    ;   conflict_term(R, Result)
+        Result = all(Terms, More),
+        release(S0)
+    ;   conflict_term(R, Result),
+        release(R)
     ).
 
 %!  api_explain(+Text, +InferenceLimit, -Reply) is det.
@@ -119,13 +123,16 @@ explain_reply(Text, Result) :-
     observations(Obs),
     initial_state(Obs, R),
     (   R = ok(S0)
-    ->  priority_extension(S0, _),
+    ->  priority_extension(S0, S),
         (   derivation(L, D)
-        ->  derivation_term(D, Result)
-        ;   format(string(Msg), "~w is not in the extension", [Text]),
+        ->  release(S),
+            derivation_term(D, Result)
+        ;   release(S),
+            format(string(Msg), "~w is not in the extension", [Text]),
             throw(nmr_error(invalid_argument, Msg))
         )
-    ;   throw(nmr_error(invalid_argument,
+    ;   release(R),
+        throw(nmr_error(invalid_argument,
                         "the observations are inconsistent: there is no extension"))
     ).
 

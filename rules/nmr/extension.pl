@@ -1,5 +1,6 @@
 :- module(nmr_extension,
           [ initial_state/2,
+            release/1,
             priority_extension/2,
             all_extensions/3,
             state_literals/2,
@@ -27,7 +28,8 @@ for all extensions, is undone by erasing the clauses asserted since the
 state it started from.  initial_state/2 empties the store first, so a
 computation cut short by an exception leaves nothing behind that matters.
 
-The state is a term threaded through the computation:
+The state is a term threaded through the computation (and handed to release/1
+at its end):
 
     st(Order, Cands, Seq, Refused, Applied, Blocked, Log)
 
@@ -72,8 +74,11 @@ of that body is matched against the literals already derived.
 %   derived until the conflict stay in the store (for derivation/2).
 
 initial_state(Observations, Result) :-
-    retractall(fact(_, _, _)),
-    retractall(ix(_, _, _, _)),
+    (   flag(nmr_store_in_use, 0, 1)
+    ->  true
+    ;   retractall(fact(_, _, _)),
+        retractall(ix(_, _, _, _))
+    ),
     empty_state(S0),
     findall(c(I, Label, C, []), nmr_theory:d_start(I, Label, C), Starts),
     push_cands(Starts, S0, S1),
@@ -81,6 +86,26 @@ initial_state(Observations, Result) :-
     findall(H-by(Label, rule, []), nmr_theory:w_fact(H, Label), Facts),
     append(Obs, Facts, Seeds),
     add_and_close(Seeds, S1, Result).
+
+%!  release(+StateOrConflict) is det.
+%
+%   Empties the store of the literals that StateOrConflict (a state, or the
+%   conflict initial_state/2 found) asserted.  A computation that does not
+%   end with release/1 (an exception) leaves them to the next
+%   initial_state/2, which then retracts everything.
+
+release(State) :-
+    (   State = st(_, _, _, _, _, _, Log)
+    ->  true
+    ;   arg(5, State, Log)
+    ),
+    erase_all(Log),
+    flag(nmr_store_in_use, _, 0).
+
+erase_all([]).
+erase_all([Ref|Refs]) :-
+    erase(Ref),
+    erase_all(Refs).
 
 empty_state(st([], C, 0, D, [], [], [])) :-
     empty_heap(H),
