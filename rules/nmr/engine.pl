@@ -66,7 +66,7 @@ observation_literal(Text, Literal) :-
         assertz(parsed(Key, Literal))
     ).
 
-%!  api_api_extension(+InferenceLimit, -Reply) is det.
+%!  api_extension(+InferenceLimit, -Reply) is det.
 %
 %   Reply is ok(Result, Inferences) with Result either
 %   extension(Literals, Applied, Blocked) or inconsistent(Pos, Neg), or

@@ -114,6 +114,21 @@ test(runaway_doubling_is_resource_error, throws(nmr_error(resource, _))) :-
     theory("r :: p(X) -> p(f(X, X)).\n"),
     initial_state([p(a)], _).
 
+test(store_clean_after_exception) :-
+    theory("r :: p(X) -> p(s(X)).\n"),
+    catch(initial_state([p(a)], _), nmr_error(resource, _), true),
+    theory("w :: q -> r.\n"),
+    priority([q], Lits, _, _),
+    Lits == [q, r],
+    \+ nmr_extension:fact(_, p(_), _).
+
+test(store_empty_after_release) :-
+    theory("d :: a :> b.\n"),
+    initial_state([a], ok(S0)),
+    priority_extension(S0, S),
+    release(S),
+    \+ nmr_extension:fact(_, _, _).
+
 test(runaway_through_default_is_resource_error, throws(nmr_error(resource, _))) :-
     theory("d :: p(X) :> p(s(X)).\n"),
     initial_state([p(a)], ok(S0)),
