@@ -202,9 +202,10 @@ class Engine::Impl {
                                 std::to_string(std::max<std::size_t>(
                                     options_.stack_limit_bytes >> 10, 1024)) +
                                 "k";
+      // No init file and no packs: nothing but the engine's own modules runs.
       std::vector<std::string> args = {
-          ExecutablePath(), "-q", "--no-signals", "--no-tty", "-f",
-          "none",           stack};
+          ExecutablePath(), "-q", "--no-signals", "--no-tty",
+          "--no-packs",     "-f", "none",         stack};
       std::vector<char*> argv;
       for (std::string& arg : args) argv.push_back(arg.data());
       argv.push_back(nullptr);
