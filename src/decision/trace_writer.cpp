@@ -105,8 +105,8 @@ class JsonObject {
 
 std::string ToJson(const Decision& decision) {
   JsonObject json;
-  json.Unsigned("cycle", decision.cycle);
   json.Number("stamp", decision.stamp);
+  json.Unsigned("cycle", decision.cycle);
   json.Strings("observations", decision.observations);
   json.Bool("inconsistent", decision.inconsistent);
   json.String("conflict", decision.conflict);

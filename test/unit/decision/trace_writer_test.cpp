@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <vector>
 
 #include "nmr_deliberation/decision/stage_statistics.h"
 
@@ -39,7 +41,7 @@ Decision Sample() {
 TEST(TraceWriterTest, OneJsonObjectWithTheMessageFieldNames) {
   EXPECT_EQ(
       ToJson(Sample()),
-      "{\"cycle\":3,\"stamp\":12.5,"
+      "{\"stamp\":12.5,\"cycle\":3,"
       "\"observations\":[\"resource(gps,captured)\",\"name(\\\"q\\\\\\\")\"],"
       "\"inconsistent\":false,\"conflict\":\"\","
       "\"extension\":[\"localized\"],"
@@ -55,6 +57,55 @@ TEST(TraceWriterTest, OneJsonObjectWithTheMessageFieldNames) {
       "\"trigger_id\":7,\"extension_ms\":0.25,\"planning_ms\":2,"
       "\"verification_ms\":0.5,\"fallback_ms\":0,\"total_ms\":3,"
       "\"inferences\":1234,\"rules_hash\":\"abc\"}");
+}
+
+// The keys, in order, are the field names of msg/Decision.msg, with
+// "stamp" for the header.
+TEST(TraceWriterTest, KeysAreTheFieldsOfDecisionMsg) {
+  std::ifstream msg(NMR_SOURCE_DIR "/msg/Decision.msg");
+  ASSERT_TRUE(msg.good());
+  std::vector<std::string> fields;
+  std::string line;
+  while (std::getline(msg, line)) {
+    line = line.substr(0, line.find('#'));
+    std::istringstream words(line);
+    std::string type, name;
+    if (!(words >> type >> name) || name.find('=') != std::string::npos) {
+      continue;
+    }
+    fields.push_back(name == "header" ? "stamp" : name);
+  }
+  std::vector<std::string> keys;
+  const std::string json = ToJson(Sample());
+  // Top-level keys: a quoted string followed by ':' at depth 1.
+  int depth = 0;
+  bool in_string = false;
+  std::string current;
+  for (std::size_t i = 0; i < json.size(); ++i) {
+    const char c = json[i];
+    if (in_string) {
+      if (c == '\\') {
+        current += json[++i];
+      } else if (c == '"') {
+        in_string = false;
+        if (depth == 1 && i + 1 < json.size() && json[i + 1] == ':') {
+          keys.push_back(current);
+        }
+      } else {
+        current += c;
+      }
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+      current.clear();
+    } else if (c == '{' || c == '[') {
+      ++depth;
+    } else if (c == '}' || c == ']') {
+      --depth;
+    }
+  }
+  EXPECT_EQ(keys, fields);
 }
 
 TEST(TraceWriterTest, AppendsOneFlushedLinePerDecision) {
@@ -78,7 +129,7 @@ TEST(TraceWriterTest, AppendsOneFlushedLinePerDecision) {
     ASSERT_TRUE(std::getline(in, second));
     EXPECT_FALSE(std::getline(in, third));
     EXPECT_EQ(first, ToJson(Sample()));
-    EXPECT_NE(second.find("\"cycle\":4,"), std::string::npos);
+    EXPECT_NE(second.find(",\"cycle\":4,"), std::string::npos);
     EXPECT_NE(second.find("line\\nbreak"), std::string::npos);
   }
   std::filesystem::remove(path);
