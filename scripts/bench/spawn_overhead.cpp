@@ -3,8 +3,10 @@
 // /bin/true (no answer: an error, but the same work for the client), a bare
 // posix_spawn + waitpid of /bin/true, and fork + exec of /bin/true for
 // comparison, while the caller holds `--ballast-mb` MiB of touched memory
-// (as the decision node does with SWI-Prolog's stacks).
+// (as the decision node does with SWI-Prolog's stacks). With --planner, also
+// RunPlanner() around a real planner on DOMAIN and PROBLEM.
 //   planner_spawn_bench [--runs N] [--ballast-mb M]
+//                       [--planner PATH --domain DOMAIN --problem PROBLEM]
 // Prints the median, 90th percentile and maximum of each, in microseconds.
 #include <spawn.h>
 #include <sys/wait.h>
@@ -18,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -43,7 +46,7 @@ void Report(const char* name, std::vector<double> us) {
   const auto at = [&](double q) {
     return us[std::min(us.size() - 1, static_cast<std::size_t>(q * us.size()))];
   };
-  std::printf("%-34s median %8.0f us   p90 %8.0f us   max %8.0f us\n", name,
+  std::printf("%-44s median %8.0f us   p90 %8.0f us   max %8.0f us\n", name,
               at(0.5), at(0.9), us.back());
 }
 
@@ -74,15 +77,38 @@ bool WaitOk(pid_t pid) {
 int main(int argc, char** argv) {
   int runs = 200;
   long ballast_mb = 0;
+  std::string planner;
+  std::string planner_domain;
+  std::string planner_problem;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--runs" && i + 1 < argc) {
       runs = std::atoi(argv[++i]);
     } else if (arg == "--ballast-mb" && i + 1 < argc) {
       ballast_mb = std::atol(argv[++i]);
+    } else if (arg == "--planner" && i + 1 < argc) {
+      planner = argv[++i];
+    } else if (arg == "--domain" && i + 1 < argc) {
+      planner_domain = argv[++i];
+    } else if (arg == "--problem" && i + 1 < argc) {
+      planner_problem = argv[++i];
     } else {
       std::fprintf(stderr,
-                   "usage: planner_spawn_bench [--runs N] [--ballast-mb M]\n");
+                   "usage: planner_spawn_bench [--runs N] [--ballast-mb M] "
+                   "[--planner PATH --domain DOMAIN --problem PROBLEM]\n");
+      return 1;
+    }
+  }
+  std::string problem_text;
+  if (!planner.empty()) {
+    std::ifstream in(planner_problem);
+    std::ostringstream text;
+    text << in.rdbuf();
+    problem_text = text.str();
+    if (!in || problem_text.empty() || planner_domain.empty()) {
+      std::fprintf(stderr,
+                   "planner_spawn_bench: --planner needs a readable --domain "
+                   "and --problem\n");
       return 1;
     }
   }
@@ -133,6 +159,21 @@ int main(int argc, char** argv) {
            }
            return pid > 0 && WaitOk(pid);
          }));
+  if (!planner.empty()) {
+    const std::string name =
+        "RunPlanner(" + fs::path(planner).filename().string() + " on " +
+        fs::path(planner_problem).filename().string() + ")";
+    Report(name.c_str(), Time(runs, [&] {
+             const auto plan = RunPlanner(
+                 {planner, "-o", "{domain}", "-f", "{problem}"}, planner_domain,
+                 problem_text, std::chrono::milliseconds(60000));
+             if (!plan) {
+               std::fprintf(stderr, "%s\n",
+                            nmr_deliberation::ToString(plan.error()).c_str());
+             }
+             return plan.ok();
+           }));
+  }
   fs::remove(domain);
   return 0;
 }
