@@ -325,10 +325,14 @@ void AuvSimulator::UpdateResources(double dt, double now) {
           ? LocalizationState::kPrecise
           : LocalizationState::kImprecise));
 
+  // A skill travelling to a waypoint reaches it on arrival, when it
+  // succeeds: the last metre does not announce it early.
+  const std::string destination = executor_.destination();
   std::string place(PlaceMachine::kInTransit);
   for (const Waypoint& waypoint : mission_.waypoints) {
-    if (vehicle.HorizontalDistanceTo(waypoint.position.head<2>()) <=
-        config_.place_tolerance) {
+    if (waypoint.name != destination &&
+        vehicle.HorizontalDistanceTo(waypoint.position.head<2>()) <=
+            config_.place_tolerance) {
       place = waypoint.name;
       break;
     }

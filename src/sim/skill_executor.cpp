@@ -72,6 +72,10 @@ const SkillCall& SkillExecutor::current() const {
   return running_->call;
 }
 
+std::string SkillExecutor::destination() const {
+  return running_ ? running_->destination : std::string();
+}
+
 std::string SkillExecutor::PreconditionFailure(const SkillCall& call,
                                                const SkillContext& context) {
   const auto kind = KindOf(call.name);
@@ -200,13 +204,17 @@ bool SkillExecutor::Trigger(const SkillCall& call, SkillContext& context) {
     Emit(context, call, SkillStatus::kSuccess);
     return true;
   }
-  Running running{call, *kind};
+  Running running{call, *kind, "", Eigen::Vector2d::Zero(), 0.0};
   if (*kind == Kind::kMoveTo || *kind == Kind::kDoTransect) {
-    running.target = Horizontal(*context.mission.FindWaypoint(call.args[1]));
+    running.destination = call.args[1];
   } else if (*kind == Kind::kGoHome) {
-    running.target = Horizontal(*context.mission.FindWaypoint("home"));
+    running.destination = "home";
   } else if (*kind == Kind::kGoBoat) {
-    running.target = Horizontal(*context.mission.FindWaypoint("boat"));
+    running.destination = "boat";
+  }
+  if (!running.destination.empty()) {
+    running.target =
+        Horizontal(*context.mission.FindWaypoint(running.destination));
   }
   running_ = running;
   return true;

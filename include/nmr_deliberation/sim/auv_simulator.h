@@ -14,7 +14,8 @@
 //                  localization_drift fault adds its rate and voids USBL fixes
 //   localization   precise while precision < localization_threshold
 //   place          the waypoint within place_tolerance (horizontally), or
-//                  in_transit
+//                  in_transit; the destination of a running move_to,
+//                  do_transect, go_home or go_boat only once it succeeds
 //   motors         running while a skill propels the vehicle, else idle;
 //                  failure once the battery is empty or on a motor fault
 //   battery        -drain_per_metre per metre travelled, or

@@ -62,6 +62,9 @@ class SkillExecutor {
   const SkillCall& current() const;
   // Whether the running skill drove the motors during the last Step().
   bool propelled() const { return propelled_; }
+  // The waypoint the running skill travels to (move_to, do_transect,
+  // go_home, go_boat), or "" when none.
+  std::string destination() const;
 
   // The reason `call` cannot start in `context`, or "" when it can. Does not
   // include the shut-down check.
@@ -84,7 +87,8 @@ class SkillExecutor {
   struct Running {
     SkillCall call;
     Kind kind;
-    Eigen::Vector2d target = Eigen::Vector2d::Zero();  // horizontal goal
+    std::string destination;  // waypoint travelled to, or ""
+    Eigen::Vector2d target = Eigen::Vector2d::Zero();  // its x, y
     double elapsed = 0.0;                              // seconds
   };
 

@@ -51,6 +51,11 @@ TEST(SkillsTest, MoveToTravelsAtCruiseSpeedInTransit) {
   EXPECT_NEAR((sim.position().head<2>()).norm(), 15.0, 1e-9);
   EXPECT_EQ(State(sim, ResourceId::kPlace), "in_transit");
   EXPECT_EQ(State(sim, ResourceId::kMotors), "running");
+  // Within a metre of t1_start, but not there yet: still in transit.
+  driver.Advance(32.0 - 0.1);
+  EXPECT_LT((sim.position().head<2>() - Eigen::Vector2d(60.0, 20.0)).norm(),
+            1.0);
+  EXPECT_EQ(State(sim, ResourceId::kPlace), "in_transit");
   const auto done = driver.RunUntilDone(id);
   EXPECT_EQ(done.status, kSuccess);
   EXPECT_EQ(done.call.name, "move_to");
