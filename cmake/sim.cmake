@@ -84,3 +84,9 @@ if(CATKIN_ENABLE_TESTING)
     SOURCES test/unit/sim/auv_sim_node_test.cpp
     LIBRARIES nmr_auv_sim_node)
 endif()
+
+if(CATKIN_ENABLE_TESTING)
+  nmr_add_gtest(sim_random_run_test SANITIZE
+    SOURCES test/unit/sim/random_run_test.cpp
+    LIBRARIES nmr_sim)
+endif()
