@@ -16,6 +16,8 @@
 ;;    it requires a known waypoint (placed);
 ;;  - camera_on requires the vehicle underwater: the camera films the sea
 ;;    floor, and is not left running (0.01 %/s) on the way to a transect;
+;;  - shut_down does not bring the vehicle to the surface (it floats up
+;;    slowly, uncontrolled): no plan uses a shutdown as a way up.
 ;;
 ;; go_home and go_boat take no parameter (their names are the skills'), so in
 ;; plain STRIPS they cannot delete the vehicle's previous (at ?w): after them a

@@ -20,7 +20,7 @@ e_loc_imprecise :: localization_imprecise -> ~localized.
 % and the cycle lets it run instead of interrupting it. (A running transect
 % gets the same treatment in 40_goals.pl, as long as it is still a goal.)
 e_moving_from :: in_transit, skill(move_to(F, _), running) -> at(F).
-% placed: the vehicle is at a known waypoint (see go_home in the domain).
+% placed: the vehicle is at a known waypoint (a dive starts at one).
 e_placed      :: at(W) -> placed.
 
 % --- energy -----------------------------------------------------------------

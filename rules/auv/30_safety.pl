@@ -1,9 +1,9 @@
 % Delta_safety: do_safe(A) orders action A at once, without planning.
 %
 % Priority: after estimation (the rules read submerged, battery_critical,
-% ...), before goals (a goal rule reads do_safe(go_boat); a safety default
-% must never be blocked by a goal default), verification and fallback (a
-% reactive order outranks any planned or fallback action).
+% ...), before goals (a safety default must never be blocked by a goal
+% default), verification and fallback (a reactive order outranks any planned
+% or fallback action).
 %
 % At most one do_safe per extension: a more severe action excludes the less
 % severe ones (s_precedence), and the defaults below come in decreasing

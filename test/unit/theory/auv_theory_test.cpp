@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -396,6 +397,70 @@ TEST(AuvFallback, SafetyOrdersInForceOutrankTheFallback) {
                       .Add("skill(go_boat,running)")
                       .Add("decision_failure(skill_layer_silent)"));
   EXPECT_THAT(abort.SafeActions(), ElementsAre("go_boat"));
+}
+
+// --- the observation cases of test/data/auv/*.obs
+// ------------------------------
+
+// One literal a line, `%` comments; "% expect: L" and "% expect-not: L"
+// lines state what the extension holds (L ending in "(_)": any argument).
+struct ObsFile {
+  std::vector<std::string> literals;
+  std::vector<std::string> expected;
+  std::vector<std::string> excluded;
+};
+
+ObsFile ReadObsFile(const std::string& path) {
+  ObsFile file;
+  std::ifstream in(path);
+  std::string line;
+  const std::string expect = "% expect: ", expect_not = "% expect-not: ";
+  while (std::getline(in, line)) {
+    if (line.rfind(expect, 0) == 0) {
+      file.expected.push_back(line.substr(expect.size()));
+    } else if (line.rfind(expect_not, 0) == 0) {
+      file.excluded.push_back(line.substr(expect_not.size()));
+    } else if (!line.empty() && line[0] != '%') {
+      file.literals.push_back(line);
+    }
+  }
+  return file;
+}
+
+bool Holds(const reasoning::Extension& e, const std::string& pattern) {
+  const auto wildcard =
+      pattern.size() >= 3 && pattern.compare(pattern.size() - 3, 3, "(_)") == 0;
+  if (!wildcard) return e.Contains(pattern);
+  const std::string prefix = pattern.substr(0, pattern.size() - 2);
+  for (const auto& literal : e.literals) {
+    if (literal.rfind(prefix, 0) == 0) return true;
+  }
+  return false;
+}
+
+TEST(AuvObservationFiles, HoldWhatTheyExpect) {
+  int files = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(NMR_SOURCE_DIR "/test/data/auv")) {
+    if (entry.path().extension() != ".obs") continue;
+    ++files;
+    const ObsFile file = ReadObsFile(entry.path());
+    EXPECT_FALSE(file.expected.empty()) << entry.path();
+    auto literals = file.literals;
+    const auto facts = TwoTransects().Facts();
+    literals.insert(literals.end(), facts.begin(), facts.end());
+    const auto e = ExtensionOf(literals);
+    for (const auto& literal : file.expected) {
+      EXPECT_TRUE(Holds(e, literal))
+          << entry.path().filename() << ": " << literal;
+    }
+    for (const auto& literal : file.excluded) {
+      EXPECT_FALSE(Holds(e, literal))
+          << entry.path().filename() << ": " << literal;
+    }
+    EXPECT_LE(e.SafeActions().size(), 1u) << entry.path().filename();
+  }
+  EXPECT_GE(files, 5);
 }
 
 }  // namespace
