@@ -39,4 +39,11 @@ if(CATKIN_ENABLE_TESTING AND TARGET decision_node AND TARGET auv_sim_node)
   foreach(scenario ${nmr_mission_scenarios})
     add_rostest(${scenario} DEPENDENCIES mission_checker)
   endforeach()
+
+  # ctest -L rostest runs the scenarios alone.
+  foreach(scenario ${nmr_first_scenario} ${nmr_mission_scenarios})
+    string(REPLACE "/" "_" nmr_test_name ${scenario})
+    set_tests_properties(_ctest_${PROJECT_NAME}_rostest_${nmr_test_name}
+      PROPERTIES LABELS rostest)
+  endforeach()
 endif()

@@ -39,7 +39,6 @@
 #include <ros/ros.h>
 
 #include <algorithm>
-#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
