@@ -249,6 +249,9 @@ void AuvSimNode::PublishStatus(const sim::SkillStatusEvent& event) {
 void AuvSimNode::StepOnce() {
   sim_.Step(options_.step);
   clock_pub_.publish(ToClockMsg(sim_.time()));
+  for (const sim::FaultEvent& fault : sim_.TakeFaultEvents()) {
+    ROS_WARN("t=%.2f fault: %s", fault.time, fault.description.c_str());
+  }
   const bool silent = sim_.silent();
   if (silent != was_silent_) {
     ROS_WARN("t=%.2f the skill layer %s", sim_.time(),

@@ -22,11 +22,35 @@ void Require(const Expected<void>& transition) {
   }
 }
 
-std::string Metres(double value) {
+std::string ShortNumber(double value) {
   std::ostringstream text;
   text.precision(3);
   text << value;
   return text.str();
+}
+
+std::string Describe(const Fault& fault) {
+  std::string text(FaultName(fault.kind));
+  switch (fault.kind) {
+    case FaultKind::kSensorFailure:
+      text += " " + std::string(ResourceName(fault.sensor));
+      break;
+    case FaultKind::kBatteryDrop:
+      text += " to " + ShortNumber(fault.to) + " %";
+      break;
+    case FaultKind::kSkillFailure:
+      text += " " + fault.skill;
+      break;
+    case FaultKind::kLocalizationDrift:
+      text += " at " + ShortNumber(fault.rate) + " m/s";
+      break;
+    default:
+      break;
+  }
+  if (fault.duration) {
+    text += " for " + ShortNumber(*fault.duration) + " s";
+  }
+  return text;
 }
 
 // The skill name of a term: "move_to" for "move_to(a,b)".
@@ -77,9 +101,9 @@ Expected<AuvSimulator> AuvSimulator::Create(Mission mission,
         return Unexpected(
             ErrorCode::kSemantic,
             "mission " + mission.name + ": waypoints " + a.name + " and " +
-                b.name + " are " + Metres(gap) +
+                b.name + " are " + ShortNumber(gap) +
                 " m apart, not more than twice place_tolerance (" +
-                Metres(config.place_tolerance) + " m)");
+                ShortNumber(config.place_tolerance) + " m)");
       }
     }
   }
@@ -166,6 +190,7 @@ void AuvSimulator::ApplyDueFaults(double now) {
     }
     scheduled.applied = true;
     const Fault& fault = scheduled.fault;
+    pending_faults_.push_back(FaultEvent{now, Describe(fault)});
     switch (fault.kind) {
       case FaultKind::kSensorFailure:
         Require(resources.sensor(fault.sensor)
@@ -360,6 +385,12 @@ std::vector<SkillStatusEvent> AuvSimulator::TakeStatusEvents() {
   std::vector<SkillStatusEvent> events;
   events.swap(pending_events_);
   return events;
+}
+
+std::vector<FaultEvent> AuvSimulator::TakeFaultEvents() {
+  std::vector<FaultEvent> faults;
+  faults.swap(pending_faults_);
+  return faults;
 }
 
 std::vector<std::pair<std::string, std::string>> AuvSimulator::ResourceStates()

@@ -50,6 +50,12 @@ struct DataReading {
   std::vector<double> values;
 };
 
+// A scenario fault taking effect, for logs: "usbl_loss for 40 s".
+struct FaultEvent {
+  double time = 0.0;  // s
+  std::string description;
+};
+
 class AuvSimulator {
  public:
   // Checks that the three fit together (initial place is a waypoint,
@@ -87,6 +93,9 @@ class AuvSimulator {
     return latest_status_;
   }
 
+  // The faults that took effect since the last call, oldest first.
+  std::vector<FaultEvent> TakeFaultEvents();
+
   // (name, state) of the eleven resources.
   std::vector<std::pair<std::string, std::string>> ResourceStates() const;
   // position, battery, localization_precision.
@@ -119,6 +128,7 @@ class AuvSimulator {
   bool water_present_ = false;  // water came in (detected or not)
   double time_ = 0.0;
   std::vector<SkillStatusEvent> pending_events_;
+  std::vector<FaultEvent> pending_faults_;
   std::optional<SkillStatusEvent> latest_status_;
 };
 

@@ -34,6 +34,11 @@ TEST(FaultsTest, UsblLossForADuration) {
   driver.Advance(0.1);
   EXPECT_EQ(State(sim, ResourceId::kUsbl), "captured");
   EXPECT_DOUBLE_EQ(sim.localization_precision(), 3.0);
+  const auto faults = sim.TakeFaultEvents();
+  ASSERT_EQ(faults.size(), 1u);
+  EXPECT_DOUBLE_EQ(faults[0].time, 10.0);
+  EXPECT_EQ(faults[0].description, "usbl_loss for 5 s");
+  EXPECT_TRUE(sim.TakeFaultEvents().empty());
 }
 
 TEST(FaultsTest, GpsFailureKeepsTheGpsUncaptured) {
@@ -81,6 +86,9 @@ TEST(FaultsTest, EachSafetySensorFailsByName) {
     EXPECT_EQ(State(sim, sensor), "ok") << name;
     driver.Advance(0.1);
     EXPECT_EQ(State(sim, sensor), "failure") << name;
+    const auto faults = sim.TakeFaultEvents();
+    ASSERT_EQ(faults.size(), 1u);
+    EXPECT_EQ(faults[0].description, "sensor_failure " + name);
     for (ResourceId other :
          {ResourceId::kTemperatureSensor, ResourceId::kPressureSensor,
           ResourceId::kLeakSensor}) {
