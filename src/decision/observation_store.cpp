@@ -92,9 +92,16 @@ std::vector<std::string> ObservationStore::Literals(Seconds now,
     literals.push_back("was(" + FormatAtom(name) + "," + FormatAtom(state) +
                        ")");
   }
-  if (auto latest = LatestSkill(); latest && latest->state) {
-    literals.push_back("skill(" + latest->call.ToTerm() + "," +
-                       SkillStateName(*latest->state) + ")");
+  if (auto latest = LatestSkill()) {
+    // A trigger without a status yet counts as running while it is fresh:
+    // the status may trail the resources that already show its effect.
+    const bool pending =
+        !latest->state && now - latest->triggered_at <= max_age;
+    if (latest->state || pending) {
+      literals.push_back(
+          "skill(" + latest->call.ToTerm() + "," +
+          SkillStateName(latest->state.value_or(SkillState::kRunning)) + ")");
+    }
   }
   for (const auto& term : succeeded_) {
     literals.push_back("succeeded(" + term + ")");

@@ -62,7 +62,9 @@ class ObservationStore {
   // The W_obs literals at time `now`, in a fixed order: resource(R,S) and
   // data(D,V...) for what is at most `max_age` old (sorted by name), was(R,S)
   // for every state ever seen (sorted), skill(A,Status) for the latest
-  // execution with a status, then succeeded(A) and failed(A) (sorted).
+  // execution (a trigger the node sent at most `max_age` ago without a
+  // status yet counts as running; an older one writes nothing), then
+  // succeeded(A) and failed(A) (sorted).
   // A datum of one number is data(D,V), of three data(D,X,Y,Z); the
   // contract has no other length, and such a datum writes no literal.
   std::vector<std::string> Literals(Seconds now, Seconds max_age) const;

@@ -65,8 +65,10 @@ TEST(ObservationStoreTest, SkillTermsStatusesAndHistory) {
   ASSERT_TRUE(store.LatestSkill().has_value());
   EXPECT_FALSE(store.LatestSkill()->state.has_value());
   EXPECT_EQ(store.LatestSkill()->triggered_at, 5.0);
-  // No status yet: no skill literal.
-  EXPECT_EQ(store.Literals(5.0, 3.0), std::vector<std::string>{});
+  // No status yet: running while the trigger is fresh, then nothing.
+  EXPECT_EQ(store.Literals(8.0, 3.0),
+            std::vector<std::string>{"skill(move_to(home,t1_start),running)"});
+  EXPECT_EQ(store.Literals(8.5, 3.0), std::vector<std::string>{});
 
   store.UpdateSkillStatus(1, move, SkillState::kRunning, "");
   EXPECT_EQ(store.Literals(5.0, 3.0),
