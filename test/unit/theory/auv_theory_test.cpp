@@ -463,5 +463,11 @@ TEST(AuvObservationFiles, HoldWhatTheyExpect) {
   EXPECT_GE(files, 5);
 }
 
+TEST(AuvObservationFiles, MissionFactsFileIsTheMissions) {
+  const ObsFile file =
+      ReadObsFile(NMR_SOURCE_DIR "/test/data/auv/two_transects.facts");
+  EXPECT_EQ(file.literals, TwoTransects().Facts());
+}
+
 }  // namespace
 }  // namespace nmr_deliberation::theory_testing
