@@ -316,6 +316,28 @@ TEST(AuvFaults, ReturnHomeAfterLosingLocalizationEndsTheMission) {
   EXPECT_THAT(resume.Goals(), ElementsAre(kT1));
 }
 
+TEST(AuvFaults, StaleObservationsAreReadByTheDefaults) {
+  // Sensors, motors and the water detector silent: taken as working; the
+  // battery silent: no energy judgement, the planned step goes ahead.
+  const auto e = ExtensionOf(Obs()
+                                 .Stale("temperature_sensor")
+                                 .Stale("pressure_sensor")
+                                 .Stale("leak_sensor")
+                                 .Stale("water_ingress")
+                                 .Stale("motors")
+                                 .NoData()
+                                 .Add("next_action(move_to(home,t1_start))"));
+  for (const char* literal : {"~safety_sensor_failure(temperature_sensor)",
+                              "~safety_sensor_failure(pressure_sensor)",
+                              "~safety_sensor_failure(leak_sensor)",
+                              "~water_ingress", "~motors_failed", "~stopped"}) {
+    EXPECT_TRUE(e.Contains(literal)) << literal;
+  }
+  EXPECT_FALSE(e.Contains("enough_energy(move_to(home,t1_start))"));
+  EXPECT_FALSE(e.Contains("~enough_energy(move_to(home,t1_start))"));
+  EXPECT_THAT(e.SafeActions(), ElementsAre("move_to(home,t1_start)"));
+}
+
 // --- the planner's view of running skills ----------------------------------
 
 TEST(AuvTheory, RunningMoveCountsAsAtItsOrigin) {
