@@ -96,6 +96,7 @@ include(cmake/decision.cmake)
 include(cmake/sim.cmake)
 include(cmake/node.cmake)
 include(cmake/mission.cmake)
+include(cmake/bench.cmake)
 
 if(CATKIN_ENABLE_TESTING)
   nmr_add_gtest(common_expected_test SANITIZE
