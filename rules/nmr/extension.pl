@@ -14,19 +14,27 @@
 
 The theory in force is the one nmr_loader compiled into module nmr_theory.
 
-The literals derived so far are clauses of this module, each with the first
-derivation found for it:
+The literals derived so far are kept in the store:
 
-  - fact(Hash, Literal, by(Label, Kind, Premises)), Hash = term_hash of
-    Literal (a hashed lookup), Kind one of observation, rule, default;
-  - ix(Name, Arity, Sign, Literal) for the predicates some body literal
-    scans (nmr_theory:index_key/1).
+  - a trie (the global variable nmr_facts) mapping each derived Literal to
+    by(Label, Kind, Premises), its first derivation, Kind one of
+    observation, rule, default: trie_lookup/3, trie_insert/3 and
+    trie_delete/3 are C, and cost far less than asserting and erasing a
+    clause;
+  - the index, for the predicates some body literal scans
+    (nmr_theory:index_key/2): a term ix(List1, ..., ListN), the global
+    variable nmr_ix (b_setval/2), whose argument Slot lists the derived
+    literals of that key, most recent first.  It is updated in place with
+    setarg/3, as cheap as a clause is costly to assert and erase.
 
-The state keeps the references of the clauses it asserted, most recent
-first: a consequent that proves inconsistent, or a branch of the search
-for all extensions, is undone by erasing the clauses asserted since the
-state it started from.  initial_state/2 empties the store first, so a
-computation cut short by an exception leaves nothing behind that matters.
+The state keeps a log of what it added, most recent first: the literal
+(its trie entry) or the index slot (an integer) it was added to.  A
+consequent that proves inconsistent, or a branch of the search for all
+extensions, is undone by removing what was added since the state it
+started from; the additions are undone in the reverse order they were
+made, so undoing an index slot drops the head of its list.
+initial_state/2 empties the store first, so a computation cut short by an
+exception leaves nothing behind that matters.
 
 The state is a term threaded through the computation (and handed to release/1
 at its end):
@@ -46,7 +54,7 @@ at its end):
     out).  An instance whose consequent is derived, or that is refused, is
     never tried again.
   - Applied, Blocked: most recent first.
-  - Log: references of the clauses asserted, most recent first.
+  - Log: the literals and index slots added to, most recent first.
 
 The closure is semi-naive and agenda driven: each new literal fires only
 the W rules and defaults that have a body literal unifying with it (first
@@ -60,9 +68,16 @@ of that body is matched against the literals already derived.
 :- use_module(library(apply)).
 :- use_module(syntax).
 
-:- dynamic
-    fact/3,
-    ix/4.
+%   The trie of the store (the global variable nmr_facts, of the thread that
+%   computes): created at the first computation, replaced by a new one when
+%   a computation was cut short.
+
+facts_trie(T) :-
+    nb_getval(nmr_facts, T).
+
+new_facts_trie :-
+    trie_new(T),
+    nb_setval(nmr_facts, T).
 
 %!  initial_state(+Observations:list, -Result) is det.
 %
@@ -74,11 +89,13 @@ of that body is matched against the literals already derived.
 %   derived until the conflict stay in the store (for derivation/2).
 
 initial_state(Observations, Result) :-
-    (   flag(nmr_store_in_use, 0, 1)
+    (   nb_current(nmr_facts, _),
+        flag(nmr_store_in_use, 0, 1)
     ->  true
-    ;   retractall(fact(_, _, _)),
-        retractall(ix(_, _, _, _))
+    ;   flag(nmr_store_in_use, _, 1),
+        new_facts_trie
     ),
+    empty_index,
     empty_state(S0),
     findall(c(I, Label, C, []), nmr_theory:d_start(I, Label, C), Starts),
     push_cands(Starts, S0, S1),
@@ -90,22 +107,41 @@ initial_state(Observations, Result) :-
 %!  release(+StateOrConflict) is det.
 %
 %   Empties the store of the literals that StateOrConflict (a state, or the
-%   conflict initial_state/2 found) asserted.  A computation that does not
-%   end with release/1 (an exception) leaves them to the next
-%   initial_state/2, which then retracts everything.
+%   conflict initial_state/2 found) added: all of them, since a computation
+%   owns the store from initial_state/2 on.  The trie is destroyed at once
+%   (its nodes freed in C) rather than emptied entry by entry, and replaced
+%   by a new one; the index is discarded with the request's bindings.  A
+%   computation that does not end with release/1 (an exception) leaves its
+%   literals to the next initial_state/2, which then starts a new trie.
 
-release(State) :-
-    (   State = st(_, _, _, _, _, _, Log)
-    ->  true
-    ;   arg(5, State, Log)
-    ),
-    erase_all(Log),
+release(_) :-
+    facts_trie(T),
+    trie_destroy(T),
+    new_facts_trie,
     flag(nmr_store_in_use, _, 0).
 
-erase_all([]).
-erase_all([Ref|Refs]) :-
-    erase(Ref),
-    erase_all(Refs).
+%   undo_entry(+LogEntry, +Trie): removes one addition to the store.
+
+undo_entry(E, T) :-
+    (   integer(E)
+    ->  b_getval(nmr_ix, Ix),
+        arg(E, Ix, [_|Tail]),
+        setarg(E, Ix, Tail)
+    ;   trie_delete(T, E, _)
+    ).
+
+%   empty_index: the index of an empty store, one empty list per slot.
+%   Backtracking before empty_index/0 (the end of a request) discards it.
+
+empty_index :-
+    (   nmr_theory:index_slots(N)
+    ->  true
+    ;   N = 0
+    ),
+    length(Empties, N),
+    maplist(=([]), Empties),
+    Ix =.. [ix|Empties],
+    b_setval(nmr_ix, Ix).
 
 empty_state(st([], C, 0, D, [], [], [])) :-
     empty_heap(H),
@@ -215,11 +251,15 @@ state_log(st(_, _, _, _, _, _, G), G).
 %   (Log0 is a tail of Log).
 
 undo_to(Log, Log0) :-
+    facts_trie(T),
+    undo_to(Log, Log0, T).
+
+undo_to(Log, Log0, T) :-
     (   Log == Log0
     ->  true
-    ;   Log = [Ref|Log1],
-        erase(Ref),
-        undo_to(Log1, Log0)
+    ;   Log = [E|Log1],
+        undo_entry(E, T),
+        undo_to(Log1, Log0, T)
     ).
 
 %   blocker(+Conflict, -Literal, -RuleLabel): the literal that blocks a
@@ -348,26 +388,38 @@ premise_derivation(L, D) :-
 
 %   The store.
 
+%   Literals are ground, so a trie lookup (of a variant) is the test of
+%   identity that the clause store did by unification.
+
 holds(L) :-
-    term_hash(L, H),
-    fact(H, L, _),
-    !.
+    nb_getval(nmr_facts, T),
+    trie_lookup(T, L, _).
 
 fact_by(L, By) :-
-    term_hash(L, H),
-    fact(H, L, By),
-    !.
+    nb_getval(nmr_facts, T),
+    trie_lookup(T, L, By).
 
 store(L, By, Log0, Log) :-
-    term_hash(L, H),
-    assertz(fact(H, L, By), Ref),
+    nb_getval(nmr_facts, T),
+    trie_insert(T, L, By),
     literal_key(L, K),
-    (   nmr_theory:index_key(K)
-    ->  K =.. [Sign, N, A],
-        assertz(ix(N, A, Sign, L), IRef),
-        Log = [IRef, Ref|Log0]
-    ;   Log = [Ref|Log0]
+    (   nmr_theory:index_key(K, Slot)
+    ->  b_getval(nmr_ix, Ix),
+        arg(Slot, Ix, Ls),
+        setarg(Slot, Ix, [L|Ls]),
+        Log = [Slot, L|Log0]
+    ;   Log = [L|Log0]
     ).
+
+%!  store_size(-Count) is det.
+%
+%   The number of literals in the store (for tests).  (Not trie_gen/3:
+%   SWI-Prolog 9.0.4 crashes enumerating a trie whose entries were all
+%   deleted.)
+
+store_size(N) :-
+    facts_trie(T),
+    trie_property(T, value_count(N)).
 
 %   add_and_close(+Pending, +S0, -Result): adds the literals L-By of
 %   Pending and closes under the W rules, queueing the defaults they make
@@ -436,11 +488,13 @@ match([G|Gs]) :-
     match(Gs).
 
 match_goal(gnd(L)) :-
-    term_hash(L, H),
-    fact(H, L, _),
-    !.
-match_goal(idx(N, A, Sign, L)) :-
-    ix(N, A, Sign, L).
+    nb_getval(nmr_facts, T),
+    trie_lookup(T, L, _).
+match_goal(idx(Slot, L)) :-
+    b_getval(nmr_ix, Ix),
+    arg(Slot, Ix, Ls),
+    reverse(Ls, InOrder),
+    member(L, InOrder).
 match_goal(cmp(G)) :-
     catch(G, error(_, _), fail).
 

@@ -120,14 +120,15 @@ test(store_clean_after_exception) :-
     theory("w :: q -> r.\n"),
     priority([q], Lits, _, _),
     Lits == [q, r],
-    \+ nmr_extension:fact(_, p(_), _).
+    \+ nmr_extension:holds(p(a)),
+    nmr_extension:store_size(2),
 
 test(store_empty_after_release) :-
     theory("d :: a :> b.\n"),
     initial_state([a], ok(S0)),
     priority_extension(S0, S),
     release(S),
-    \+ nmr_extension:fact(_, _, _).
+    nmr_extension:store_size(0),
 
 test(runaway_through_default_is_resource_error, throws(nmr_error(resource, _))) :-
     theory("d :: p(X) :> p(s(X)).\n"),

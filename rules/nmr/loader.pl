@@ -25,13 +25,15 @@ The compiled theory lives in module nmr_theory:
   - d_trigger(Lit, Index, Label, Rest, Consequent, Premises, Grows): as
     w_trigger/6, for defaults.
   - rule_at(Label, Kind, File, Line): where each rule was read.
-  - index_key(Key): literals of this key (literal_key/2) are matched by a
-    body literal that is not ground when it is reached, so the derived
-    literals of that key are kept in an index.
+  - index_key(Key, Slot): literals of this key (literal_key/2) are
+    matched by a body literal that is not ground when it is reached, so
+    the derived literals of that key are kept in an index, slot Slot
+    (1, 2, ...) of the store's index term (nmr_extension).
+  - index_slots(N): the number of index_key/2 slots.
 
 The rest of a body is a list of goals: gnd(L) (L is ground when reached: a
-lookup), idx(Name, Arity, Sign, L) (a scan of the derived literals of that
-predicate and sign) and cmp(G).
+lookup), idx(Slot, L) (a scan of the derived literals of L's predicate and
+sign, kept in index slot Slot) and cmp(G).
 
 Clause indexing on the first argument of the triggers makes the rules a
 new literal can fire found without scanning the theory.
@@ -40,6 +42,7 @@ new literal can fire found without scanning the theory.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(sha)).
+:- use_module(library(aggregate)).
 :- use_module(library(rbtrees)).
 :- use_module(syntax).
 
@@ -49,7 +52,8 @@ new literal can fire found without scanning the theory.
     nmr_theory:d_start/3,
     nmr_theory:d_trigger/7,
     nmr_theory:rule_at/4,
-    nmr_theory:index_key/1.
+    nmr_theory:index_key/2,
+    nmr_theory:index_slots/1.
 
 %!  load_theory(+Files:list, -Info) is det.
 %
@@ -444,8 +448,11 @@ install(Rules, NDefaults, NWRules) :-
     retractall(nmr_theory:d_start(_, _, _)),
     retractall(nmr_theory:d_trigger(_, _, _, _, _, _, _)),
     retractall(nmr_theory:rule_at(_, _, _, _)),
-    retractall(nmr_theory:index_key(_)),
-    foldl(install_rule, Rules, 0-0, NDefaults-NWRules).
+    retractall(nmr_theory:index_key(_, _)),
+    retractall(nmr_theory:index_slots(_)),
+    foldl(install_rule, Rules, 0-0, NDefaults-NWRules),
+    aggregate_all(count, nmr_theory:index_key(_, _), NSlots),
+    assertz(nmr_theory:index_slots(NSlots)).
 
 install_rule(rule(Kind, Label, File, Line, Body, Head), D0-W0, D-W) :-
     assertz(nmr_theory:rule_at(Label, Kind, File, Line)),
@@ -509,9 +516,9 @@ schedule(Trigger, Others, Cmps, Goals) :-
     lookups(Goals0, Bound0, Goals).
 
 %   lookups(+Goals0, +Bound, -Goals): each lit(L) becomes gnd(L) when L is
-%   ground once the goals before it matched, else idx(Name, Arity, Sign, L):
-%   a scan of the derived literals of L's predicate, which are then
-%   indexed.
+%   ground once the goals before it matched, else idx(Slot, L): a scan of
+%   the derived literals of L's predicate and sign, which are then indexed
+%   in slot Slot.
 
 lookups([], _, []).
 lookups([cmp(G)|Gs0], Bound0, [cmp(G)|Gs]) :-
@@ -522,11 +529,12 @@ lookups([lit(L)|Gs0], Bound0, [G|Gs]) :-
     (   forall(member(V, Vs), memberchk_eq(V, Bound0))
     ->  G = gnd(L)
     ;   literal_key(L, Key),
-        Key =.. [Sign, Name, Arity],
-        G = idx(Name, Arity, Sign, L),
-        (   nmr_theory:index_key(Key)
+        G = idx(Slot, L),
+        (   nmr_theory:index_key(Key, Slot)
         ->  true
-        ;   assertz(nmr_theory:index_key(Key))
+        ;   aggregate_all(count, nmr_theory:index_key(_, _), N),
+            Slot is N + 1,
+            assertz(nmr_theory:index_key(Key, Slot))
         )
     ),
     term_variables(Vs-Bound0, Bound),
