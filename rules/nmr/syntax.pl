@@ -110,35 +110,45 @@ connective((:- _)).
 %   Text is Literal written with quoting and the language's operators.
 
 literal_text(Literal, Text) :-
-    term_hash(Literal, Hash),
-    (   nonvar(Hash),
-        text_cache(Hash, Cached, Text0),
-        Cached == Literal
+    text_cache(Cache),
+    (   trie_lookup(Cache, Literal, Text0)
     ->  Text = Text0
     ;   format(string(Text), "~W",
                [Literal, [quoted(true), module(nmr_syntax), spacing(standard)]]),
-        remember_text(Hash, Literal, Text)
+        remember_text(Cache, Literal, Text)
     ).
 
-%   The texts of the literals written lately: the same literals come back
-%   every decision cycle, and writing a term costs far more than finding
-%   it here.  The cache is emptied when it holds max_cached_texts/1.
+%   The texts of the literals written lately, in a trie (the global
+%   variable nmr_texts, of the thread that writes): the same literals come
+%   back every decision cycle, and writing a term costs far more than
+%   finding it here.  The cache is replaced by an empty one when it holds
+%   max_cached_texts/1.  Only ground literals are cached (a trie holds
+%   variants, not instances).
 
-:- dynamic text_cache/3.
+text_cache(Cache) :-
+    (   nb_current(nmr_texts, Cache0)
+    ->  Cache = Cache0
+    ;   new_text_cache,
+        nb_getval(nmr_texts, Cache)
+    ).
+
+new_text_cache :-
+    trie_new(Cache),
+    nb_setval(nmr_texts, Cache).
 
 max_cached_texts(100000).
 
-remember_text(Hash, Literal, Text) :-
-    (   var(Hash)
-    ->  true
-    ;   flag(nmr_cached_texts, N, N + 1),
+remember_text(Cache, Literal, Text) :-
+    (   ground(Literal)
+    ->  trie_property(Cache, value_count(N)),
         max_cached_texts(Max),
         (   N >= Max
-        ->  retractall(text_cache(_, _, _)),
-            flag(nmr_cached_texts, _, 1)
-        ;   true
+        ->  new_text_cache,
+            nb_getval(nmr_texts, Cache1)
+        ;   Cache1 = Cache
         ),
-        assertz(text_cache(Hash, Literal, Text))
+        trie_insert(Cache1, Literal, Text)
+    ;   true
     ).
 
 %!  complement(+Literal, -Complement) is det.
