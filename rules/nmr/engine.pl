@@ -22,9 +22,10 @@ strings written by nmr_syntax:literal_text/2.
 :- use_module(loader).
 :- use_module(extension).
 
-:- dynamic observations/1.
+:- dynamic observations/1, observed_texts/1.
 
 observations([]).
+observed_texts([]).
 
 %!  api_load(+Files:list, -Reply) is det.
 %
@@ -37,14 +38,23 @@ api_load(Files0, Reply) :-
 %!  api_set_observations(+Texts:list, -Reply) is det.
 %
 %   Replaces W_obs with the literals written in Texts.  Reply is ok(N) or
-%   error(Code, Msg); on error W_obs is unchanged.
+%   error(Code, Msg); on error W_obs is unchanged.  The same texts as last
+%   time (the usual case from one decision cycle to the next) change
+%   nothing and are not parsed again.
 
 api_set_observations(Texts, Reply) :-
-    guarded(( maplist(observation_literal, Texts, Lits),
-              retractall(observations(_)),
-              assertz(observations(Lits)),
-              length(Lits, N)
-            ), N, Reply).
+    (   observed_texts(Texts0),
+        Texts0 == Texts
+    ->  length(Texts, N),
+        Reply = ok(N)
+    ;   guarded(( maplist(observation_literal, Texts, Lits),
+                  retractall(observations(_)),
+                  retractall(observed_texts(_)),
+                  assertz(observations(Lits)),
+                  assertz(observed_texts(Texts)),
+                  length(Lits, N)
+                ), N, Reply)
+    ).
 
 %   observation_literal(+Text, -Literal): parse_literal/2, remembering the
 %   texts seen lately (observations change little from one cycle to the
