@@ -44,3 +44,21 @@ install(TARGETS nmr_planning
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS ffplan
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  foreach(test pddl_parser grounding search ffplan)
+    nmr_add_gtest(planning_${test}_test SANITIZE
+      SOURCES test/unit/planning/${test}_test.cpp
+      LIBRARIES nmr_planning)
+  endforeach()
+  # The installed executable itself, on a plan and on an unsolvable problem.
+  add_test(NAME ffplan_executable_plan
+    COMMAND ffplan -o ${CMAKE_CURRENT_SOURCE_DIR}/test/data/pddl/ipc/gripper/domain.pddl
+                   -f ${CMAKE_CURRENT_SOURCE_DIR}/test/data/pddl/ipc/gripper/p01.pddl)
+  set_tests_properties(ffplan_executable_plan PROPERTIES
+    PASS_REGULAR_EXPRESSION "ff: found legal plan as follows")
+  add_test(NAME ffplan_executable_unsolvable
+    COMMAND ffplan -o ${CMAKE_CURRENT_SOURCE_DIR}/test/data/pddl/fork/domain.pddl
+                   -f ${CMAKE_CURRENT_SOURCE_DIR}/test/data/pddl/fork/unsolvable.pddl)
+  set_tests_properties(ffplan_executable_unsolvable PROPERTIES WILL_FAIL TRUE)
+endif()

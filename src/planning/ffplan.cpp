@@ -20,12 +20,15 @@ namespace nmr_deliberation::planning {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: ffplan -o DOMAIN -f PROBLEM [-E] [-A] [-t SECONDS] [-B "
-    "greedy|wastar]\n"
+    "usage: ffplan -o DOMAIN -f PROBLEM [-E] [-A] [-t SECONDS] [-P STATES]\n"
+    "              [-B greedy|wastar]\n"
     "       ffplan --validate DOMAIN PROBLEM PLANFILE\n"
     "  -E          skip enforced hill-climbing, best-first search only\n"
     "  -A          hill-climb to all goals at once (no goal agenda)\n"
-    "  -t SECONDS  give up (exit 4) after this much search time\n"
+    "  -t SECONDS  give up (exit 4) after this much time\n"
+    "  -P STATES   leave hill-climbing for best-first search when one\n"
+    "              plateau takes more evaluations (default 10000; 0: never,\n"
+    "              as FF 2.3)\n"
     "  -B KIND     the complete search used when hill-climbing fails:\n"
     "              greedy (default; greedy best-first, helpful actions\n"
     "              preferred) or wastar (FF 2.3's, f = g + 5h)\n";
@@ -234,6 +237,14 @@ int RunFfplan(int argc, const char* const* argv, std::FILE* out,
           return Usage(err, "-t needs a positive number of seconds");
         }
         options.time_limit_seconds = t;
+      } else if (arg == "-P") {
+        const char* v = value("states");
+        char* end = nullptr;
+        const long long n = v == nullptr ? -1 : std::strtoll(v, &end, 10);
+        if (v == nullptr || end == v || *end != '\0' || n < 0) {
+          return Usage(err, "-P needs a number of states (0: no limit)");
+        }
+        options.plateau_limit = n;
       } else if (arg == "-B") {
         const char* v = value("kind");
         if (v != nullptr && std::string(v) == "greedy") {

@@ -195,8 +195,9 @@ int FfHeuristic::Extract(int max_level, std::vector<int>* helpful) {
   if (helpful != nullptr && max_level >= 1) {
     // The first layer's subgoals latest-found first, which is the order FF
     // tries its helpful actions in (and gives FF's plans on the benchmarks).
-    for (auto it = buckets_[1].rbegin(); it != buckets_[1].rend(); ++it) {
-      const int g = *it;
+    const std::vector<int>& g1 = buckets_[1];
+    for (size_t k = 0; k < g1.size(); ++k) {
+      const int g = latest_first_ ? g1[g1.size() - 1 - k] : g1[k];
       for (int u : fact_achievers_[g]) {
         if (unit_level_[u] != 0) continue;
         const int a = unit_action_[u];

@@ -273,7 +273,12 @@ class Searcher {
       }
       visited[current] = epoch;
       int found = -1, found_h = kInf, printed_depth = 0;
+      const long long plateau_start = result_.evaluated_states;
       for (size_t q = 0; q < nodes.size() && found < 0; ++q) {
+        if (options_.plateau_limit > 0 &&
+            result_.evaluated_states - plateau_start > options_.plateau_limit) {
+          return 0;  // a plateau this wide: leave it to best-first search
+        }
         const Node node = nodes[q];
         if (node.depth + 1 > printed_depth) {
           printed_depth = node.depth + 1;
@@ -378,7 +383,9 @@ class Searcher {
   }
 
   // Greedy best-first search, deferred evaluation, helpful-action queue.
+  // Helpful actions in the order the relaxed plan found their subgoals.
   int GreedyHelpful() {
+    heuristic_.set_latest_subgoals_first(false);
     StatePool pool(words_);
     std::vector<Parent> parents;
     struct Entry {

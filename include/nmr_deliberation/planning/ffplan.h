@@ -1,6 +1,7 @@
 // The `ffplan` command line, FF-compatible:
 //
-//   ffplan -o DOMAIN -f PROBLEM [-E] [-A] [-t SECONDS] [-B greedy|wastar]
+//   ffplan -o DOMAIN -f PROBLEM [-E] [-A] [-t SECONDS] [-P STATES]
+//          [-B greedy|wastar]
 //   ffplan --validate DOMAIN PROBLEM PLANFILE
 //
 // prints what FF 2.3 prints ("ff: found legal plan as follows", "step    0:

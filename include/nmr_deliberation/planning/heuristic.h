@@ -36,6 +36,10 @@ class FfHeuristic {
   // The same for a state given as a bitset over the task's facts.
   int EvaluateBits(const uint64_t* bits, std::vector<int>* helpful);
 
+  // Helpful actions are listed by the layer-1 subgoals they achieve, the
+  // latest-found subgoal first (FF's order, the default) or the earliest.
+  void set_latest_subgoals_first(bool latest) { latest_first_ = latest; }
+
   // The actions of the last relaxed plan, one per selected effect, ordered
   // by layer (earliest first).
   const std::vector<int>& relaxed_plan() const { return relaxed_plan_; }
@@ -68,6 +72,7 @@ class FfHeuristic {
   std::vector<std::vector<int>> buckets_;
   std::vector<int> goal_mark_, true_low_, true_stamp_, action_mark_;
   int stamp_ = 0;
+  bool latest_first_ = true;
   std::vector<int> relaxed_plan_;
 };
 

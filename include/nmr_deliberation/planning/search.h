@@ -28,6 +28,11 @@ struct SearchOptions {
   // Hoffmann 2000): each entry's goals added to those reached before.
   bool goal_agenda = true;
   BestFirstKind best_first = BestFirstKind::kGreedyHelpful;
+  // Hill-climbing gives up when one breadth-first plateau search evaluates
+  // more states than this (0: never, as FF 2.3), and best-first search
+  // takes over: FF's weak spot, huge plateaus (blocks, depot), costs it
+  // minutes where best-first search needs a fraction of a second.
+  long long plateau_limit = 10000;
   double time_limit_seconds = 0;  // 0: none
   std::FILE* trace = nullptr;     // FF-style progress lines, if not null
 };

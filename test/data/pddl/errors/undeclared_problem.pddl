@@ -1,0 +1,6 @@
+(define (problem bad-object)
+  (:domain line)
+  (:objects p0 - place)
+  (:init (at p0)
+         (at p9))
+  (:goal (at p0)))

@@ -1,0 +1,4 @@
+(define (problem fork-already-left)
+  (:domain fork)
+  (:init (start) (left))
+  (:goal (left)))

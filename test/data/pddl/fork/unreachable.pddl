@@ -1,0 +1,4 @@
+(define (problem fork-nowhere)
+  (:domain fork)
+  (:init (start))
+  (:goal (and (left) (nowhere))))

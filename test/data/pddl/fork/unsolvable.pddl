@@ -1,0 +1,4 @@
+(define (problem fork-both)
+  (:domain fork)
+  (:init (start))
+  (:goal (and (left) (right))))

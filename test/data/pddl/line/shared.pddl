@@ -1,0 +1,5 @@
+(define (problem shared)
+  (:domain line)
+  (:objects p0 - place)
+  (:init (at p0))
+  (:goal (and (a) (b))))

@@ -1,0 +1,5 @@
+(define (problem static-true)
+  (:domain line)
+  (:objects p0 p1 - place)
+  (:init (at p0) (link p0 p1))
+  (:goal (link p0 p1)))

@@ -1,0 +1,5 @@
+(define (problem walk)
+  (:domain line)
+  (:objects p0 p1 p2 p3 island - place)
+  (:init (at p0) (link p0 p1) (link p1 p2) (link p2 p3) (link p1 p0))
+  (:goal (and (at p3))))

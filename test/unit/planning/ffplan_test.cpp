@@ -1,0 +1,241 @@
+// The plan validator and the ffplan command line: output texts and exit
+// codes of every case.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "nmr_deliberation/planning/ffplan.h"
+#include "nmr_deliberation/planning/pddl.h"
+#include "nmr_deliberation/planning/validator.h"
+
+namespace nmr_deliberation::planning {
+namespace {
+
+const std::string kData = std::string(NMR_SOURCE_DIR) + "/test/data/pddl/";
+
+struct Outcome {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string ReadAll(std::FILE* f) {
+  std::rewind(f);
+  std::string s;
+  char buffer[4096];
+  size_t n;
+  while ((n = std::fread(buffer, 1, sizeof(buffer), f)) > 0)
+    s.append(buffer, n);
+  std::fclose(f);
+  return s;
+}
+
+Outcome Ffplan(const std::vector<std::string>& args) {
+  std::vector<const char*> argv{"ffplan"};
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  std::FILE* out = std::tmpfile();
+  std::FILE* err = std::tmpfile();
+  Outcome r;
+  r.code = RunFfplan(static_cast<int>(argv.size()), argv.data(), out, err);
+  r.out = ReadAll(out);
+  r.err = ReadAll(err);
+  return r;
+}
+
+bool Has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(ValidatorTest, ReadsFfOutputAndChecksIt) {
+  // FF 2.3's own output on gripper p01 (test/data/pddl/ff-output).
+  auto text = ReadTextFile(kData + "ff-output/found_plan.txt");
+  ASSERT_TRUE(text.ok());
+  auto plan = ParsePlan(*text, "found_plan.txt");
+  ASSERT_TRUE(plan.ok());
+  ASSERT_EQ(plan->size(), 11u);
+  EXPECT_EQ((*plan)[0].name, "pick");
+  EXPECT_EQ((*plan)[0].args,
+            (std::vector<std::string>{"ball4", "rooma", "left"}));
+  EXPECT_EQ((*plan)[10].line, 34);
+  auto d = ParseDomainFile(kData + "ipc/gripper/domain.pddl");
+  auto p = ParseProblemFile(kData + "ipc/gripper/p01.pddl", *d);
+  ASSERT_TRUE(d.ok() && p.ok());
+  EXPECT_TRUE(ValidatePlan(*d, *p, *plan).valid);
+  plan->pop_back();
+  const PlanCheck short_plan = ValidatePlan(*d, *p, *plan);
+  EXPECT_FALSE(short_plan.valid);
+  EXPECT_EQ(short_plan.failed_step, 10);
+  EXPECT_EQ(short_plan.message,
+            "after the last step (10 steps): goal not satisfied: (at ball1 "
+            "roomb)");
+  // FF's empty plan ("step " and nothing else).
+  auto empty = ParsePlan(*ReadTextFile(kData + "ff-output/true.txt"), "t");
+  ASSERT_TRUE(empty.ok());
+  EXPECT_TRUE(empty->empty());
+}
+
+TEST(ValidatorTest, NamesTheFailingStepAndPrecondition) {
+  auto d = ParseDomainFile(kData + "line/domain.pddl");
+  auto p = ParseProblemFile(kData + "line/walk.pddl", *d);
+  ASSERT_TRUE(d.ok() && p.ok());
+  auto plan = ParsePlan("(move p0 p1)\n(move p2 p3)\n", "plan");
+  ASSERT_TRUE(plan.ok());
+  PlanCheck c = ValidatePlan(*d, *p, *plan);
+  EXPECT_FALSE(c.valid);
+  EXPECT_EQ(c.failed_step, 1);
+  EXPECT_EQ(c.message,
+            "step 1 (move p2 p3) (line 2): precondition not satisfied: (at "
+            "p2)");
+  c = ValidatePlan(*d, *p, *ParsePlan("(fly p0 p3)", "plan"));
+  EXPECT_EQ(c.message,
+            "step 0 (fly p0 p3) (line 1): no action 'fly' in the "
+            "domain");
+  c = ValidatePlan(*d, *p, *ParsePlan("(move p0)", "plan"));
+  EXPECT_EQ(c.message,
+            "step 0 (move p0) (line 1): action 'move' takes 2 "
+            "argument(s), found 1");
+  c = ValidatePlan(*d, *p, *ParsePlan("0: (MOVE P0 P7)", "plan"));
+  EXPECT_EQ(c.message, "step 0 (move p0 p7) (line 1): no object 'p7'");
+  auto bad = ParsePlan("(move p0 p1\n", "plan");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message, "plan:1: expected ')' closing the plan step");
+}
+
+TEST(ValidatorTest, EvaluatesAdlSemantics) {
+  auto d = ParseDomainFile(kData + "adl/domain.pddl");
+  auto p = ParseProblemFile(kData + "adl/problem.pddl", *d);
+  ASSERT_TRUE(d.ok() && p.ok());
+  auto plan = ParsePlan("(go r1 r2)\n(flip s2 r2)\n(toggle-all r2)\n", "p");
+  EXPECT_TRUE(ValidatePlan(*d, *p, *plan).valid);
+  // Without the switch on, neither (on main) nor (exists ...) holds.
+  plan = ParsePlan("(go r1 r2)\n(toggle-all r2)\n", "p");
+  const PlanCheck c = ValidatePlan(*d, *p, *plan);
+  EXPECT_EQ(c.message,
+            "step 1 (toggle-all r2) (line 2): precondition not satisfied: (or "
+            "(on main) (exists (?s - switch) (and (in ?s r2) (on ?s))))");
+  // (imply (not (connected r1 r3)) (connected r3 r1)) is false.
+  plan = ParsePlan("(go r1 r3)\n", "p");
+  EXPECT_EQ(ValidatePlan(*d, *p, *plan).failed_step, 0);
+}
+
+TEST(FfplanTest, PrintsAPlanAsFfDoes) {
+  const Outcome r = Ffplan({"-o", kData + "ipc/gripper/domain.pddl", "-f",
+                            kData + "ipc/gripper/p01.pddl"});
+  EXPECT_EQ(r.code, kExitPlan);
+  // Eleven steps as FF finds them (FF moves the balls in another order).
+  EXPECT_TRUE(Has(r.out,
+                  "\n\nCueing down from goal distance:    9 into "
+                  "depth [1]\n                                   8 "));
+  EXPECT_TRUE(Has(r.out,
+                  "\nff: found legal plan as follows\n\nstep    0: "
+                  "PICK BALL1 ROOMA LEFT\n        1: PICK BALL2 ROOMA "
+                  "RIGHT\n        2: MOVE ROOMA ROOMB\n"));
+  EXPECT_TRUE(Has(r.out,
+                  "\n       10: DROP BALL4 ROOMB RIGHT\n     \n\n"
+                  "time spent: "));
+  EXPECT_TRUE(Has(r.out, "yielding 20 facts and 36 actions"));
+  EXPECT_TRUE(Has(r.out, "seconds searching, evaluating "));
+  EXPECT_TRUE(Has(r.out, "seconds total time"));
+  EXPECT_TRUE(r.err.empty());
+}
+
+TEST(FfplanTest, TrivialGoals) {
+  Outcome r = Ffplan({"-o", kData + "line/domain.pddl", "-f",
+                      kData + "line/static_true.pddl"});
+  EXPECT_EQ(r.code, kExitPlan);
+  EXPECT_TRUE(Has(r.out,
+                  "ff: goal can be simplified to TRUE. The empty plan "
+                  "solves it\n"));
+  r = Ffplan({"-o", kData + "fork/domain.pddl", "-f",
+              kData + "fork/initially_true.pddl"});
+  EXPECT_EQ(r.code, kExitPlan);
+  EXPECT_TRUE(Has(r.out, "ff: found legal plan as follows\n\nstep \n\ntime"));
+}
+
+TEST(FfplanTest, UnsolvableProblems) {
+  Outcome r = Ffplan({"-o", kData + "fork/domain.pddl", "-f",
+                      kData + "fork/unreachable.pddl"});
+  EXPECT_EQ(r.code, kExitUnsolvable);
+  EXPECT_TRUE(Has(r.out,
+                  "ff: goal can be simplified to FALSE. No plan will "
+                  "solve it\n"));
+  r = Ffplan(
+      {"-o", kData + "fork/domain.pddl", "-f", kData + "fork/unsolvable.pddl"});
+  EXPECT_EQ(r.code, kExitUnsolvable);
+  EXPECT_TRUE(Has(r.out, "Enforced Hill-climbing failed !"));
+  EXPECT_TRUE(Has(r.out,
+                  "best first search space empty! problem proven "
+                  "unsolvable.\n"));
+  EXPECT_FALSE(Has(r.out, "found legal plan"));
+  r = Ffplan({"-P", "0", "-o", kData + "fork/domain.pddl", "-f",
+              kData + "fork/unsolvable.pddl", "-B", "wastar"});
+  EXPECT_EQ(r.code, kExitUnsolvable);
+  r = Ffplan({"-E", "-o", kData + "fork/domain.pddl", "-f",
+              kData + "fork/unsolvable.pddl"});
+  EXPECT_EQ(r.code, kExitUnsolvable);
+  EXPECT_FALSE(Has(r.out, "Hill-climbing"));
+}
+
+TEST(FfplanTest, TimeLimit) {
+  const Outcome r =
+      Ffplan({"-o", kData + "ipc/childsnack-sat14-strips/domain.pddl", "-f",
+              kData + "ipc/childsnack-sat14-strips/p01.pddl", "-t", "1e-6"});
+  EXPECT_EQ(r.code, kExitTimeout);
+  EXPECT_TRUE(Has(r.out, "ff: time limit of 1e-06 seconds reached"));
+}
+
+TEST(FfplanTest, ParseErrorsGoToStderrWithTheirLocation) {
+  Outcome r = Ffplan({"-o", kData + "errors/syntax_domain.pddl", "-f",
+                      kData + "line/walk.pddl"});
+  EXPECT_EQ(r.code, kExitInputError);
+  EXPECT_EQ(r.err, kData +
+                       "errors/syntax_domain.pddl:6:1: syntax error: "
+                       "expected ')' closing the list opened at line 3, "
+                       "column 3, found end of file\n");
+  r = Ffplan({"-o", kData + "line/domain.pddl", "-f",
+              kData + "errors/undeclared_problem.pddl"});
+  EXPECT_EQ(r.code, kExitInputError);
+  EXPECT_TRUE(Has(r.err,
+                  "undeclared_problem.pddl:5:14: undeclared object "
+                  "'p9'"));
+  r = Ffplan({"-o", kData + "missing.pddl", "-f", kData + "line/walk.pddl"});
+  EXPECT_EQ(r.code, kExitInputError);
+  EXPECT_TRUE(Has(r.err, "cannot open file"));
+}
+
+TEST(FfplanTest, UsageErrors) {
+  EXPECT_EQ(Ffplan({}).code, kExitUsage);
+  EXPECT_EQ(Ffplan({"-o", "d.pddl"}).code, kExitUsage);
+  EXPECT_EQ(Ffplan({"-o", "d", "-f", "p", "-t", "soon"}).code, kExitUsage);
+  EXPECT_EQ(Ffplan({"-o", "d", "-f", "p", "-x"}).code, kExitUsage);
+  EXPECT_EQ(Ffplan({"--validate", "d", "p"}).code, kExitUsage);
+  EXPECT_EQ(Ffplan({"-o", "d", "-f", "p", "-P", "-1"}).code, kExitUsage);
+  const Outcome r = Ffplan({"-B", "dfs"});
+  EXPECT_EQ(r.code, kExitUsage);
+  EXPECT_TRUE(Has(r.err, "usage: ffplan -o DOMAIN -f PROBLEM"));
+}
+
+TEST(FfplanTest, ValidateExitCodes) {
+  Outcome r = Ffplan({"--validate", kData + "ipc/gripper/domain.pddl",
+                      kData + "ipc/gripper/p01.pddl",
+                      kData + "ff-output/found_plan.txt"});
+  EXPECT_EQ(r.code, kExitPlan);
+  EXPECT_EQ(r.out, "plan valid: 11 steps\n");
+  r = Ffplan({"--validate", kData + "line/domain.pddl",
+              kData + "line/walk.pddl", kData + "errors/walk_bad_plan.txt"});
+  EXPECT_EQ(r.code, kExitPlanInvalid);
+  EXPECT_EQ(r.out,
+            "plan invalid: step 1 (move p2 p3) (line 3): precondition "
+            "not satisfied: (at p2)\n");
+  r = Ffplan({"--validate", kData + "line/domain.pddl",
+              kData + "line/walk.pddl", kData + "errors/walk_short_plan.txt"});
+  EXPECT_EQ(r.code, kExitPlanInvalid);
+  EXPECT_TRUE(Has(r.out, "goal not satisfied: (at p3)"));
+  r = Ffplan({"--validate", kData + "line/domain.pddl",
+              kData + "line/walk.pddl", kData + "no_plan.txt"});
+  EXPECT_EQ(r.code, kExitInputError);
+}
+
+}  // namespace
+}  // namespace nmr_deliberation::planning

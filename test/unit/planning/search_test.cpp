@@ -1,0 +1,168 @@
+// Search: the two smallest problems of every IPC domain, each plan checked
+// by the independent validator; unsolvable problems recognised.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "nmr_deliberation/planning/grounding.h"
+#include "nmr_deliberation/planning/pddl.h"
+#include "nmr_deliberation/planning/search.h"
+#include "nmr_deliberation/planning/validator.h"
+
+namespace nmr_deliberation::planning {
+namespace {
+
+const std::string kData = std::string(NMR_SOURCE_DIR) + "/test/data/pddl/";
+
+struct Solved {
+  GroundingOutcome outcome = GroundingOutcome::kTask;
+  SearchResult result;
+  PlanCheck check;
+};
+
+Solved Solve(const std::string& domain_file, const std::string& problem_file,
+             const SearchOptions& options) {
+  Solved s;
+  auto d = ParseDomainFile(kData + domain_file);
+  EXPECT_TRUE(d.ok()) << d.error().message;
+  if (!d.ok()) return s;
+  auto p = ParseProblemFile(kData + problem_file, *d);
+  EXPECT_TRUE(p.ok()) << p.error().message;
+  if (!p.ok()) return s;
+  auto g = Ground(*d, *p);
+  EXPECT_TRUE(g.ok()) << g.error().message;
+  if (!g.ok()) return s;
+  s.outcome = g->outcome;
+  if (g->outcome != GroundingOutcome::kTask) return s;
+  s.result = Search(g->task, options);
+  if (s.result.outcome == SearchOutcome::kPlan) {
+    std::vector<PlanAction> plan;
+    for (int a : s.result.plan) {
+      if (g->task.IsArtificial(a)) continue;
+      const GroundAction& ga = g->task.actions[a];
+      PlanAction step;
+      step.name = g->task.schema_names[ga.schema];
+      for (int o : ga.args) step.args.push_back(g->task.objects[o]);
+      plan.push_back(step);
+    }
+    s.check = ValidatePlan(*d, *p, plan);
+  }
+  return s;
+}
+
+class IpcTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(IpcTest, SolvesTheTwoSmallestProblemsWithValidPlans) {
+  for (const char* problem : {"p01", "p02"}) {
+    const std::string dir = "ipc/" + GetParam() + "/";
+    const Solved s =
+        Solve(dir + "domain.pddl", dir + problem + ".pddl", SearchOptions{});
+    ASSERT_EQ(s.outcome, GroundingOutcome::kTask);
+    ASSERT_EQ(s.result.outcome, SearchOutcome::kPlan) << problem;
+    EXPECT_TRUE(s.check.valid) << problem << ": " << s.check.message;
+    EXPECT_GT(s.result.evaluated_states, 0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Domains, IpcTest,
+                         // childsnack is missing: no search here solves
+                         // even its smallest problems reliably (nor does FF
+                         // 2.3); ChildsnackGrounds checks what works.
+                         ::testing::Values("blocks", "depot", "driverlog",
+                                           "freecell", "grid", "gripper",
+                                           "logistics00", "miconic", "rovers",
+                                           "satellite", "zenotravel"),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = info.param;
+                           for (char& c : name) {
+                             if (c == '-') c = '_';
+                           }
+                           return name;
+                         });
+
+TEST(SearchTest, ChildsnackGrounds) {
+  for (const char* problem : {"p01", "p02"}) {
+    const std::string dir = "ipc/childsnack-sat14-strips/";
+    auto d = ParseDomainFile(kData + dir + "domain.pddl");
+    ASSERT_TRUE(d.ok());
+    auto p = ParseProblemFile(kData + dir + problem + ".pddl", *d);
+    ASSERT_TRUE(p.ok());
+    auto g = Ground(*d, *p);
+    ASSERT_TRUE(g.ok());
+    EXPECT_EQ(g->outcome, GroundingOutcome::kTask);
+    EXPECT_GT(g->task.actions.size(), 0u);
+  }
+}
+
+TEST(SearchTest, BestFirstOnlyAndFfsWeightedAStarAlsoSolve) {
+  SearchOptions best_first_only;
+  best_first_only.hill_climbing = false;
+  Solved s =
+      Solve("ipc/gripper/domain.pddl", "ipc/gripper/p02.pddl", best_first_only);
+  EXPECT_EQ(s.result.outcome, SearchOutcome::kPlan);
+  EXPECT_TRUE(s.check.valid) << s.check.message;
+  best_first_only.best_first = BestFirstKind::kWeightedAStar;
+  s = Solve("ipc/blocks/domain.pddl", "ipc/blocks/p02.pddl", best_first_only);
+  EXPECT_EQ(s.result.outcome, SearchOutcome::kPlan);
+  EXPECT_TRUE(s.check.valid) << s.check.message;
+  SearchOptions no_agenda;
+  no_agenda.goal_agenda = false;
+  s = Solve("ipc/logistics00/domain.pddl", "ipc/logistics00/p01.pddl",
+            no_agenda);
+  EXPECT_EQ(s.result.outcome, SearchOutcome::kPlan);
+  EXPECT_TRUE(s.check.valid) << s.check.message;
+}
+
+TEST(SearchTest, PlateauLimitHandsWidePlateausToBestFirstSearch) {
+  // blocks p02: hill-climbing meets plateaus; with a limit of one state it
+  // gives up at the first and best-first search finds the plan.
+  SearchOptions options;
+  options.plateau_limit = 1;
+  const Solved s =
+      Solve("ipc/blocks/domain.pddl", "ipc/blocks/p02.pddl", options);
+  ASSERT_EQ(s.result.outcome, SearchOutcome::kPlan);
+  EXPECT_TRUE(s.result.hill_climbing_failed);
+  EXPECT_TRUE(s.check.valid) << s.check.message;
+}
+
+TEST(SearchTest, AdlProblemSolvedAndValidated) {
+  const Solved s =
+      Solve("adl/domain.pddl", "adl/problem.pddl", SearchOptions{});
+  ASSERT_EQ(s.result.outcome, SearchOutcome::kPlan);
+  EXPECT_TRUE(s.check.valid) << s.check.message;
+}
+
+TEST(SearchTest, OnlyCompleteSearchProvesTheForkUnsolvable) {
+  for (BestFirstKind kind :
+       {BestFirstKind::kGreedyHelpful, BestFirstKind::kWeightedAStar}) {
+    SearchOptions options;
+    options.best_first = kind;
+    const Solved s = Solve("fork/domain.pddl", "fork/unsolvable.pddl", options);
+    ASSERT_EQ(s.outcome, GroundingOutcome::kTask);  // relaxed solvable
+    EXPECT_EQ(s.result.outcome, SearchOutcome::kUnsolvable);
+    EXPECT_TRUE(s.result.hill_climbing_failed);
+  }
+  EXPECT_EQ(Solve("fork/domain.pddl", "fork/unreachable.pddl", SearchOptions{})
+                .outcome,
+            GroundingOutcome::kGoalFalse);
+}
+
+TEST(SearchTest, GoalTrueInTheInitialStateGivesTheEmptyPlan) {
+  const Solved s =
+      Solve("fork/domain.pddl", "fork/initially_true.pddl", SearchOptions{});
+  ASSERT_EQ(s.result.outcome, SearchOutcome::kPlan);
+  EXPECT_TRUE(s.result.plan.empty());
+  EXPECT_TRUE(s.check.valid);
+}
+
+TEST(SearchTest, TimeLimitStopsTheSearch) {
+  SearchOptions options;
+  options.time_limit_seconds = 1e-6;
+  const Solved s = Solve("ipc/childsnack-sat14-strips/domain.pddl",
+                         "ipc/childsnack-sat14-strips/p01.pddl", options);
+  EXPECT_EQ(s.result.outcome, SearchOutcome::kTimeout);
+}
+
+}  // namespace
+}  // namespace nmr_deliberation::planning
