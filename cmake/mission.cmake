@@ -20,6 +20,7 @@ if(CATKIN_ENABLE_TESTING AND TARGET decision_node AND TARGET auv_sim_node)
     test/rostest/nominal.test
     test/rostest/water_ingress.test
     test/rostest/temperature_sensor_failure.test
+    test/rostest/pressure_sensor_failure.test
     test/rostest/battery_low.test
     test/rostest/never_georeferenced.test
     test/rostest/skill_layer_silent.test
