@@ -107,18 +107,24 @@ initial_state(Observations, Result) :-
 %!  release(+StateOrConflict) is det.
 %
 %   Empties the store of the literals that StateOrConflict (a state, or the
-%   conflict initial_state/2 found) added: all of them, since a computation
-%   owns the store from initial_state/2 on.  The trie is destroyed at once
-%   (its nodes freed in C) rather than emptied entry by entry, and replaced
-%   by a new one; the index is discarded with the request's bindings.  A
-%   computation that does not end with release/1 (an exception) leaves its
-%   literals to the next initial_state/2, which then starts a new trie.
+%   conflict initial_state/2 found) added, entry by entry (trie_destroy/1
+%   of the whole trie costs more).  A computation that does not end with
+%   release/1 (an exception) leaves its literals to the next
+%   initial_state/2, which then starts a new trie.
 
-release(_) :-
+release(State) :-
+    (   State = st(_, _, _, _, _, _, Log)
+    ->  true
+    ;   arg(5, State, Log)
+    ),
     facts_trie(T),
-    trie_destroy(T),
-    new_facts_trie,
+    undo_all(Log, T),
     flag(nmr_store_in_use, _, 0).
+
+undo_all([], _).
+undo_all([E|Es], T) :-
+    undo_entry(E, T),
+    undo_all(Es, T).
 
 %   undo_entry(+LogEntry, +Trie): removes one addition to the store.
 
