@@ -1,5 +1,6 @@
 # The planner client: running a planner as a child process, reading FF output.
-add_library(nmr_planner_client src/planning/planner_client.cpp)
+add_library(nmr_planner_client src/planning/planner_client.cpp
+  src/planning/child_process.cpp)
 target_link_libraries(nmr_planner_client PUBLIC nmr_common)
 set_target_properties(nmr_planner_client PROPERTIES
   POSITION_INDEPENDENT_CODE ON)

@@ -2,10 +2,6 @@
 
 #include <fcntl.h>
 #include <poll.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/syscall.h>
-#include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,13 +16,24 @@
 #include <system_error>
 #include <utility>
 
-extern char** environ;
+#include "child_process.h"
 
 namespace nmr_deliberation::planning {
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+using internal::Child;
+using internal::Drain;
+using internal::ErrnoText;
+using internal::kMaxStdoutBytes;
+using internal::MillisecondsSince;
+using internal::PrivateDir;
+using internal::SignalName;
+using internal::StderrTail;
+using internal::Stream;
+using internal::Trim;
+using internal::UniqueFd;
 
 constexpr std::string_view kPlanLine = "ff: found legal plan as follows";
 constexpr std::string_view kTrueLine =
@@ -37,22 +44,8 @@ constexpr std::string_view kEmptyLine =
     "best first search space empty! problem proven unsolvable.";
 constexpr std::string_view kStatisticsPrefix = "time spent:";
 
-// How much of the planner's stderr an error message keeps.
-constexpr std::size_t kStderrTailBytes = 2000;
-// A planner printing more than this on stdout is misbehaving.
-constexpr std::size_t kMaxStdoutBytes = std::size_t{64} << 20;
 // Without a pidfd, how often the child's exit is checked.
 constexpr auto kExitPollPeriod = std::chrono::milliseconds(5);
-
-std::string_view Trim(std::string_view s) {
-  const auto blank = [](char c) {
-    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' ||
-           c == '\v';
-  };
-  while (!s.empty() && blank(s.front())) s.remove_prefix(1);
-  while (!s.empty() && blank(s.back())) s.remove_suffix(1);
-  return s;
-}
 
 std::vector<std::string_view> SplitLines(std::string_view text) {
   std::vector<std::string_view> lines;
@@ -199,174 +192,6 @@ Expected<Plan> ParsePlanSteps(const std::vector<std::string_view>& lines,
                         "statistics block");
 }
 
-// ---------------------------------------------------------------------------
-// Process plumbing.
-
-std::string ErrnoText(int err) {
-  return std::error_code(err, std::generic_category()).message();
-}
-
-std::string SignalName(int sig) {
-  const char* abbrev = sigabbrev_np(sig);
-  return abbrev != nullptr ? "SIG" + std::string(abbrev)
-                           : "signal " + std::to_string(sig);
-}
-
-class UniqueFd {
- public:
-  UniqueFd() = default;
-  explicit UniqueFd(int fd) : fd_(fd) {}
-  UniqueFd(UniqueFd&& other) noexcept : fd_(std::exchange(other.fd_, -1)) {}
-  UniqueFd& operator=(UniqueFd&& other) noexcept {
-    Reset(std::exchange(other.fd_, -1));
-    return *this;
-  }
-  UniqueFd(const UniqueFd&) = delete;
-  UniqueFd& operator=(const UniqueFd&) = delete;
-  ~UniqueFd() { Reset(); }
-
-  int get() const { return fd_; }
-  bool valid() const { return fd_ >= 0; }
-  void Reset(int fd = -1) {
-    if (fd_ >= 0) ::close(fd_);
-    fd_ = fd;
-  }
-
- private:
-  int fd_ = -1;
-};
-
-// A folder made by mkdtemp, removed with everything in it on destruction.
-class PrivateDir {
- public:
-  static Expected<PrivateDir> Create() {
-    std::error_code ec;
-    fs::path base = fs::temp_directory_path(ec);
-    if (ec) base = "/tmp";
-    std::string templ = (base / "nmr_planner.XXXXXX").string();
-    if (::mkdtemp(templ.data()) == nullptr) {
-      const int err = errno;
-      return Unexpected(ErrorCode::kIo, "cannot create a private folder " +
-                                            templ + ": " + ErrnoText(err));
-    }
-    return PrivateDir(templ);
-  }
-  PrivateDir(PrivateDir&& other) noexcept
-      : path_(std::exchange(other.path_, fs::path())) {}
-  PrivateDir& operator=(PrivateDir&&) = delete;
-  PrivateDir(const PrivateDir&) = delete;
-  PrivateDir& operator=(const PrivateDir&) = delete;
-  ~PrivateDir() {
-    if (!path_.empty()) {
-      std::error_code ec;
-      fs::remove_all(path_, ec);
-    }
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  explicit PrivateDir(fs::path path) : path_(std::move(path)) {}
-  fs::path path_;
-};
-
-// Owns a spawned child that leads its own process group: unless Reap() ran,
-// the destructor kills the group and reaps the child.
-class Child {
- public:
-  explicit Child(pid_t pid) : pid_(pid) {}
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-  ~Child() {
-    if (!reaped_) {
-      KillGroup();
-      int status = 0;
-      Reap(&status);
-    }
-  }
-
-  pid_t pid() const { return pid_; }
-  // SIGKILL to the whole group. Safe while the child is unreaped: its pid,
-  // hence the group id, cannot be reused before.
-  void KillGroup() const {
-    if (::kill(-pid_, SIGKILL) != 0) ::kill(pid_, SIGKILL);
-  }
-  // Has the child exited? Does not reap it.
-  bool Exited() const {
-    siginfo_t info;
-    std::memset(&info, 0, sizeof info);
-    if (::waitid(P_PID, static_cast<id_t>(pid_), &info,
-                 WEXITED | WNOHANG | WNOWAIT) != 0) {
-      return errno == ECHILD;  // gone already: Reap() reports it.
-    }
-    return info.si_pid == pid_;
-  }
-  // Blocks until the child is reaped; returns errno on failure.
-  int Reap(int* status) {
-    while (::waitpid(pid_, status, 0) < 0) {
-      if (errno != EINTR) {
-        reaped_ = true;
-        return errno;
-      }
-    }
-    reaped_ = true;
-    return 0;
-  }
-
- private:
-  pid_t pid_;
-  bool reaped_ = false;
-};
-
-// The planner's output pipes, read without blocking.
-struct Stream {
-  UniqueFd fd;
-  std::string data;
-  bool eof = false;
-  bool dropped = false;  // the front of `data` was dropped (stderr only)
-};
-
-// Reads what is available on `stream` now. With `keep_tail`, only the last
-// kStderrTailBytes or more are kept; otherwise returns false once the data
-// exceeds kMaxStdoutBytes.
-bool Drain(Stream* stream, bool keep_tail) {
-  std::array<char, 65536> buffer;
-  while (stream->fd.valid()) {
-    const ssize_t n = ::read(stream->fd.get(), buffer.data(), buffer.size());
-    if (n > 0) {
-      stream->data.append(buffer.data(), static_cast<std::size_t>(n));
-      if (keep_tail && stream->data.size() > 2 * kStderrTailBytes) {
-        stream->data.erase(0, stream->data.size() - kStderrTailBytes);
-        stream->dropped = true;
-      }
-      if (!keep_tail && stream->data.size() > kMaxStdoutBytes) return false;
-      continue;
-    }
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return true;
-    stream->eof = true;  // end of file, or an error: nothing more to read
-    stream->fd.Reset();
-  }
-  return true;
-}
-
-// The last kStderrTailBytes of stderr, from a line start where possible.
-std::string StderrTail(const Stream& err) {
-  std::string_view tail = Trim(err.data);
-  if (tail.empty()) return "stderr empty";
-  std::string prefix;
-  if (err.dropped || tail.size() > kStderrTailBytes) {
-    if (tail.size() > kStderrTailBytes) {
-      tail.remove_prefix(tail.size() - kStderrTailBytes);
-    }
-    const std::size_t nl = tail.find('\n');
-    if (nl != std::string_view::npos && nl + 1 < tail.size()) {
-      tail.remove_prefix(nl + 1);
-    }
-    prefix = "...";
-  }
-  return "stderr: " + prefix + std::string(tail);
-}
-
 std::string ReplaceAll(std::string s, std::string_view from,
                        const std::string& to) {
   std::size_t pos = 0;
@@ -376,24 +201,6 @@ std::string ReplaceAll(std::string s, std::string_view from,
   }
   return s;
 }
-
-long long MillisecondsSince(Clock::time_point start) {
-  return std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() -
-                                                               start)
-      .count();
-}
-
-// posix_spawn attributes and file actions, destroyed on every path.
-struct SpawnSetup {
-  posix_spawnattr_t attr;
-  posix_spawn_file_actions_t actions;
-  bool attr_ok = false;
-  bool actions_ok = false;
-  ~SpawnSetup() {
-    if (attr_ok) posix_spawnattr_destroy(&attr);
-    if (actions_ok) posix_spawn_file_actions_destroy(&actions);
-  }
-};
 
 }  // namespace
 
@@ -485,14 +292,12 @@ Expected<Plan> RunPlanner(const std::vector<std::string>& command,
         ReplaceAll(ReplaceAll(arg, "{domain}", domain.string()), "{problem}",
                    problem.string()));
   }
-  // The child starts in the private folder: a relative path to the program
-  // must not be read from there.
+  // For messages: the program as the child is started (a relative path is
+  // resolved against the caller's working directory).
   std::string program = argv_strings.front();
-  const bool search_path = program.find('/') == std::string::npos;
-  if (!search_path) program = fs::absolute(program, ec).string();
-  std::vector<char*> argv;
-  for (std::string& arg : argv_strings) argv.push_back(arg.data());
-  argv.push_back(nullptr);
+  if (program.find('/') != std::string::npos) {
+    program = fs::absolute(program, ec).string();
+  }
 
   int out_pipe[2];
   int err_pipe[2];
@@ -507,71 +312,19 @@ Expected<Plan> RunPlanner(const std::vector<std::string>& command,
   Stream err{UniqueFd(err_pipe[0]), {}, false};
   UniqueFd err_write(err_pipe[1]);
 
-  SpawnSetup setup;
-  sigset_t all_signals;
-  sigset_t no_signals;
-  sigfillset(&all_signals);
-  sigemptyset(&no_signals);
-  int rc = posix_spawnattr_init(&setup.attr);
-  setup.attr_ok = rc == 0;
-  if (rc == 0) rc = posix_spawn_file_actions_init(&setup.actions);
-  setup.actions_ok = setup.attr_ok && rc == 0;
-  if (rc == 0) {
-    rc = posix_spawnattr_setflags(&setup.attr, POSIX_SPAWN_SETPGROUP |
-                                                   POSIX_SPAWN_SETSIGMASK |
-                                                   POSIX_SPAWN_SETSIGDEF);
-  }
-  if (rc == 0) rc = posix_spawnattr_setpgroup(&setup.attr, 0);
-  if (rc == 0) rc = posix_spawnattr_setsigmask(&setup.attr, &no_signals);
-  if (rc == 0) rc = posix_spawnattr_setsigdefault(&setup.attr, &all_signals);
-  if (rc == 0) {
-    rc = posix_spawn_file_actions_addopen(&setup.actions, STDIN_FILENO,
-                                          "/dev/null", O_RDONLY, 0);
-  }
-  if (rc == 0) {
-    rc = posix_spawn_file_actions_adddup2(&setup.actions, out_write.get(),
-                                          STDOUT_FILENO);
-  }
-  if (rc == 0) {
-    rc = posix_spawn_file_actions_adddup2(&setup.actions, err_write.get(),
-                                          STDERR_FILENO);
-  }
-  if (rc == 0) {
-    rc = posix_spawn_file_actions_addclosefrom_np(&setup.actions,
-                                                  STDERR_FILENO + 1);
-  }
-  if (rc == 0) {
-    rc = posix_spawn_file_actions_addchdir_np(&setup.actions,
-                                              dir->path().c_str());
-  }
-  if (rc != 0) {
-    return Unexpected(ErrorCode::kInternal,
-                      "posix_spawn setup: " + ErrnoText(rc));
-  }
-
   const Clock::time_point start = Clock::now();
   const Clock::time_point deadline = start + timeout;
-  pid_t pid = -1;
-  rc = search_path ? posix_spawnp(&pid, program.c_str(), &setup.actions,
-                                  &setup.attr, argv.data(), environ)
-                   : posix_spawn(&pid, program.c_str(), &setup.actions,
-                                 &setup.attr, argv.data(), environ);
-  if (rc != 0) {
-    const std::string where = search_path ? " (looked up on PATH)" : "";
-    return Unexpected(
-        ErrorCode::kPlannerFailed,
-        "cannot run planner '" + program + "'" + where + ": " + ErrnoText(rc));
-  }
+  Expected<pid_t> spawned = internal::SpawnInOwnGroup(
+      argv_strings, -1, out_write.get(), err_write.get(), dir->path());
+  if (!spawned) return Unexpected(spawned.error());
+  const pid_t pid = *spawned;
   Child child(pid);
   out_write.Reset();
   err_write.Reset();
-  for (Stream* s : {&out, &err}) {
-    ::fcntl(s->fd.get(), F_SETFL, ::fcntl(s->fd.get(), F_GETFL) | O_NONBLOCK);
-  }
+  for (Stream* s : {&out, &err}) internal::SetNonBlocking(s->fd.get());
   // Readable when the child exits (Linux 5.3); otherwise checked
   // periodically.
-  // (glibc 2.36's <sys/pidfd.h> cannot be included from C++, hence syscall.)
-  UniqueFd pidfd(static_cast<int>(::syscall(SYS_pidfd_open, pid, 0)));
+  UniqueFd pidfd = internal::OpenPidFd(pid);
 
   bool exited = false;
   while (!(exited && out.eof && err.eof)) {
