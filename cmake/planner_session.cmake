@@ -1,0 +1,24 @@
+# The planner kept running between problems: ffplan_serve (ffplan, one
+# problem per request on stdin/stdout), PlannerSession (its client) and the
+# decision layer's SessionPlanner.
+add_executable(ffplan_serve src/planning/ffplan_serve_main.cpp)
+target_link_libraries(ffplan_serve PRIVATE nmr_planning)
+nmr_target_defaults(ffplan_serve)
+set_target_properties(ffplan_serve PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+  ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS ffplan_serve
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# The process plumbing (child_process.cpp) comes with nmr_planner_client.
+add_library(nmr_planner_session src/planning/planner_session.cpp)
+target_link_libraries(nmr_planner_session PUBLIC nmr_common nmr_planner_client)
+set_target_properties(nmr_planner_session PROPERTIES
+  POSITION_INDEPENDENT_CODE ON)
+nmr_target_defaults(nmr_planner_session)
+install(TARGETS nmr_planner_session
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+# The cycle's planner through a session (nmr_decision is cmake/decision.cmake's).
+target_sources(nmr_decision PRIVATE src/decision/session_planner.cpp)
+target_link_libraries(nmr_decision PUBLIC nmr_planner_session)
