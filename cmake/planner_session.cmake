@@ -22,3 +22,16 @@ install(TARGETS nmr_planner_session
 # The cycle's planner through a session (nmr_decision is cmake/decision.cmake's).
 target_sources(nmr_decision PRIVATE src/decision/session_planner.cpp)
 target_link_libraries(nmr_decision PUBLIC nmr_planner_session)
+
+if(CATKIN_ENABLE_TESTING)
+  nmr_add_gtest(planner_session_test SANITIZE
+    SOURCES test/unit/planning/planner_session_test.cpp
+    LIBRARIES nmr_planner_session GTest::gmock)
+  # The server and, for comparison, ffplan run fresh.
+  if(TARGET ffplan)
+    add_dependencies(planner_session_test ffplan ffplan_serve)
+    target_compile_definitions(planner_session_test PRIVATE
+      NMR_FFPLAN="$<TARGET_FILE:ffplan>"
+      NMR_FFPLAN_SERVE="$<TARGET_FILE:ffplan_serve>")
+  endif()
+endif()

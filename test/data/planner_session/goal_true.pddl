@@ -1,0 +1,5 @@
+(define (problem already_there)
+  (:domain roads)
+  (:objects a b - place)
+  (:init (at a) (road a b))
+  (:goal (at a)))

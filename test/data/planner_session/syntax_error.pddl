@@ -1,0 +1,5 @@
+(define (problem broken)
+  (:domain roads)
+  (:objects a b - place)
+  (:init (at a) (road a b)
+  (:goal (at b)))

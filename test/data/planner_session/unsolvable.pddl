@@ -1,0 +1,5 @@
+(define (problem no_way_back)
+  (:domain roads)
+  (:objects a b c - place)
+  (:init (at a) (road a b) (road c a))
+  (:goal (and (at b) (at c))))
