@@ -35,3 +35,14 @@ if(CATKIN_ENABLE_TESTING)
       NMR_FFPLAN_SERVE="$<TARGET_FILE:ffplan_serve>")
   endif()
 endif()
+
+if(CATKIN_ENABLE_TESTING)
+  nmr_add_gtest(decision_session_planner_test SANITIZE
+    SOURCES test/unit/decision/session_planner_test.cpp
+    LIBRARIES nmr_decision GTest::gmock)
+  if(TARGET ffplan_serve)
+    add_dependencies(decision_session_planner_test ffplan_serve)
+    target_compile_definitions(decision_session_planner_test PRIVATE
+      NMR_FFPLAN_SERVE="$<TARGET_FILE:ffplan_serve>")
+  endif()
+endif()
