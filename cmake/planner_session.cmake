@@ -41,8 +41,12 @@ if(CATKIN_ENABLE_TESTING)
     SOURCES test/unit/decision/session_planner_test.cpp
     LIBRARIES nmr_decision GTest::gmock)
   if(TARGET ffplan_serve)
-    add_dependencies(decision_session_planner_test ffplan_serve)
+    add_dependencies(decision_session_planner_test ffplan ffplan_serve)
     target_compile_definitions(decision_session_planner_test PRIVATE
       NMR_FFPLAN_SERVE="$<TARGET_FILE:ffplan_serve>")
   endif()
 endif()
+
+# planner_spawn_bench --session SERVER (cmake/planning_client.cmake) compares
+# RunPlanner with PlannerSession.
+target_link_libraries(planner_spawn_bench PRIVATE nmr_planner_session)

@@ -15,7 +15,8 @@ if(TARGET nmr_planning)
 endif()
 
 # What spawning a planner costs the caller (a benchmark, not a test):
-# planner_spawn_bench [--runs N] [--ballast-mb M].
+# planner_spawn_bench [--runs N] [--ballast-mb M]; its --session mode
+# (cmake/planner_session.cmake links the session into it).
 add_executable(planner_spawn_bench scripts/bench/spawn_overhead.cpp)
 target_link_libraries(planner_spawn_bench PRIVATE nmr_planner_client)
 nmr_target_defaults(planner_spawn_bench)

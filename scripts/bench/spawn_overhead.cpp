@@ -4,10 +4,16 @@
 // posix_spawn + waitpid of /bin/true, and fork + exec of /bin/true for
 // comparison, while the caller holds `--ballast-mb` MiB of touched memory
 // (as the decision node does with SWI-Prolog's stacks). With --planner, also
-// RunPlanner() around a real planner on DOMAIN and PROBLEM.
+// RunPlanner() around a real planner on DOMAIN and each PROBLEM (--problem
+// may be repeated); with --session SERVER too, a PlannerSession around
+// SERVER (ffplan_serve, started once, one problem per request) on the same
+// problems, in the same order, each problem's runs interleaved with
+// RunPlanner's.
 //   planner_spawn_bench [--runs N] [--ballast-mb M]
-//                       [--planner PATH --domain DOMAIN --problem PROBLEM]
-// Prints the median, 90th percentile and maximum of each, in microseconds.
+//                       [--planner PATH --domain DOMAIN --problem PROBLEM...
+//                        [--session SERVER]]
+// Prints the median, 90th and 99th percentiles and maximum of each, in
+// microseconds.
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -20,11 +26,13 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "nmr_deliberation/planning/planner_client.h"
+#include "nmr_deliberation/planning/planner_session.h"
 
 extern char** environ;
 
@@ -46,8 +54,9 @@ void Report(const char* name, std::vector<double> us) {
   const auto at = [&](double q) {
     return us[std::min(us.size() - 1, static_cast<std::size_t>(q * us.size()))];
   };
-  std::printf("%-44s median %8.0f us   p90 %8.0f us   max %8.0f us\n", name,
-              at(0.5), at(0.9), us.back());
+  std::printf(
+      "%-52s median %8.0f us   p90 %8.0f us   p99 %8.0f us   max %8.0f us\n",
+      name, at(0.5), at(0.9), at(0.99), us.back());
 }
 
 std::vector<double> Time(int runs, const std::function<bool()>& once) {
@@ -79,7 +88,8 @@ int main(int argc, char** argv) {
   long ballast_mb = 0;
   std::string planner;
   std::string planner_domain;
-  std::string planner_problem;
+  std::vector<std::string> planner_problems;
+  std::string session_server;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--runs" && i + 1 < argc) {
@@ -91,26 +101,39 @@ int main(int argc, char** argv) {
     } else if (arg == "--domain" && i + 1 < argc) {
       planner_domain = argv[++i];
     } else if (arg == "--problem" && i + 1 < argc) {
-      planner_problem = argv[++i];
+      planner_problems.push_back(argv[++i]);
+    } else if (arg == "--session" && i + 1 < argc) {
+      session_server = argv[++i];
     } else {
       std::fprintf(stderr,
                    "usage: planner_spawn_bench [--runs N] [--ballast-mb M] "
-                   "[--planner PATH --domain DOMAIN --problem PROBLEM]\n");
+                   "[--planner PATH --domain DOMAIN --problem PROBLEM... "
+                   "[--session SERVER]]\n");
       return 1;
     }
   }
-  std::string problem_text;
-  if (!planner.empty()) {
-    std::ifstream in(planner_problem);
+  std::vector<std::string> problem_texts;
+  for (const std::string& path : planner_problems) {
+    std::ifstream in(path);
     std::ostringstream text;
     text << in.rdbuf();
-    problem_text = text.str();
-    if (!in || problem_text.empty() || planner_domain.empty()) {
-      std::fprintf(stderr,
-                   "planner_spawn_bench: --planner needs a readable --domain "
-                   "and --problem\n");
+    problem_texts.push_back(text.str());
+    if (!in || problem_texts.back().empty()) {
+      std::fprintf(stderr, "planner_spawn_bench: cannot read %s\n",
+                   path.c_str());
       return 1;
     }
+  }
+  if (!planner.empty() &&
+      (planner_problems.empty() || planner_domain.empty())) {
+    std::fprintf(stderr,
+                 "planner_spawn_bench: --planner needs a readable --domain "
+                 "and --problem\n");
+    return 1;
+  }
+  if (!session_server.empty() && planner.empty()) {
+    std::fprintf(stderr, "planner_spawn_bench: --session needs --planner\n");
+    return 1;
   }
   if (runs <= 0 || ballast_mb < 0) {
     std::fprintf(stderr, "planner_spawn_bench: bad --runs or --ballast-mb\n");
@@ -159,20 +182,72 @@ int main(int argc, char** argv) {
            }
            return pid > 0 && WaitOk(pid);
          }));
-  if (!planner.empty()) {
-    const std::string name =
-        "RunPlanner(" + fs::path(planner).filename().string() + " on " +
-        fs::path(planner_problem).filename().string() + ")";
-    Report(name.c_str(), Time(runs, [&] {
-             const auto plan = RunPlanner(
-                 {planner, "-o", "{domain}", "-f", "{problem}"}, planner_domain,
-                 problem_text, std::chrono::milliseconds(60000));
-             if (!plan) {
-               std::fprintf(stderr, "%s\n",
-                            nmr_deliberation::ToString(plan.error()).c_str());
-             }
-             return plan.ok();
-           }));
+  using nmr_deliberation::planning::PlannerSession;
+  std::unique_ptr<PlannerSession> session;
+  if (!session_server.empty()) {
+    session = std::make_unique<PlannerSession>(
+        std::vector<std::string>{session_server});
+  }
+  std::vector<double> all_process;
+  std::vector<double> all_session;
+  for (std::size_t p = 0; p < planner_problems.size(); ++p) {
+    const std::string& problem_text = problem_texts[p];
+    const std::string problem_name =
+        fs::path(planner_problems[p]).filename().string();
+    const auto run_process = [&] {
+      const auto plan = RunPlanner(
+          {planner, "-o", "{domain}", "-f", "{problem}"}, planner_domain,
+          problem_text, std::chrono::milliseconds(60000));
+      if (!plan) {
+        std::fprintf(stderr, "%s\n",
+                     nmr_deliberation::ToString(plan.error()).c_str());
+      }
+      return plan.ok();
+    };
+    const auto run_session = [&] {
+      const auto plan = session->Solve(planner_domain, problem_text,
+                                       std::chrono::milliseconds(60000));
+      if (!plan) {
+        std::fprintf(stderr, "%s\n",
+                     nmr_deliberation::ToString(plan.error()).c_str());
+      }
+      return plan.ok();
+    };
+    std::vector<double> process_us;
+    std::vector<double> session_us;
+    if (session) {
+      // The server starts on the first call: not counted.
+      if (p == 0 && !run_session()) return 1;
+      // One run of each in turn, so that both see the same machine load.
+      for (int i = 0; i < runs; ++i) {
+        std::vector<double> one = Time(1, run_process);
+        process_us.push_back(one.front());
+        one = Time(1, run_session);
+        session_us.push_back(one.front());
+      }
+    } else {
+      process_us = Time(runs, run_process);
+    }
+    const std::string name = "RunPlanner(" +
+                             fs::path(planner).filename().string() + " on " +
+                             problem_name + ")";
+    all_process.insert(all_process.end(), process_us.begin(), process_us.end());
+    Report(name.c_str(), process_us);
+    if (session) {
+      const std::string session_name =
+          "PlannerSession(" + fs::path(session_server).filename().string() +
+          " on " + problem_name + ")";
+      all_session.insert(all_session.end(), session_us.begin(),
+                         session_us.end());
+      Report(session_name.c_str(), session_us);
+    }
+  }
+  if (planner_problems.size() > 1) {
+    Report("RunPlanner, all problems", all_process);
+    if (session) Report("PlannerSession, all problems", all_session);
+  }
+  if (session) {
+    std::printf("PlannerSession: %d server start(s)\n", session->starts());
   }
   fs::remove(domain);
   return 0;

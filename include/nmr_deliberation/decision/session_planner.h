@@ -5,6 +5,7 @@
 #define NMR_DELIBERATION_DECISION_SESSION_PLANNER_H_
 
 #include <chrono>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,29 @@ class SessionPlanner : public Planner {
   std::string domain_file_;
   std::chrono::milliseconds timeout_;
 };
+
+// How the cycle runs its planner (the node's ~planner_mode).
+//   "session"  ffplan_serve, next to the package's ffplan, kept running
+//              (SessionPlanner); only for the package's ffplan.
+//   "process"  a fresh process per cycle (ProcessPlanner); any planner.
+//   ""         the default: "session" when `planner_argv[0]` is
+//              `ffplan_path` (the package's ffplan) and ffplan_serve is an
+//              executable next to it, "process" otherwise.
+// Returns "session" or "process"; kInvalidArgument naming ~planner_mode for
+// another word, or for "session" with another planner or no ffplan_serve.
+Expected<std::string> ResolvePlannerMode(
+    const std::string& mode, const std::vector<std::string>& planner_argv,
+    const std::string& ffplan_path);
+
+// The ffplan_serve next to `ffplan_path` ("ffplan_serve", looked up on PATH,
+// when `ffplan_path` has no folder).
+std::string FfplanServePath(const std::string& ffplan_path);
+
+// The planner of a resolved `mode`: with "session", ffplan_serve next to
+// planner_argv[0], sent planner_argv[1..] with every request.
+std::unique_ptr<Planner> MakePlanner(
+    const std::string& mode, const std::vector<std::string>& planner_argv,
+    const std::string& domain_file, std::chrono::milliseconds timeout);
 
 }  // namespace nmr_deliberation::decision
 

@@ -84,5 +84,74 @@ TEST(SessionPlannerTest, TimeoutThroughThePlannerInterface) {
   fs::remove(marker.string() + ".pid");
 }
 
+TEST(PlannerModeTest, DefaultIsSessionForThePackagesFfplanOnly) {
+  // A folder with an executable ffplan_serve in it.
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("session_planner_test." + std::to_string(::getpid()) + ".bin");
+  fs::create_directories(dir);
+  const std::string ffplan = (dir / "ffplan").string();
+  { std::ofstream(dir / "ffplan_serve") << "#!/bin/sh\n"; }
+  fs::permissions(dir / "ffplan_serve", fs::perms::owner_all);
+  const std::vector<std::string> package = {ffplan, "-o", "{domain}", "-f",
+                                            "{problem}"};
+  const std::vector<std::string> other = {"/usr/bin/ff", "-o", "{domain}", "-f",
+                                          "{problem}"};
+  EXPECT_EQ(*ResolvePlannerMode("", package, ffplan), "session");
+  EXPECT_EQ(*ResolvePlannerMode("session", package, ffplan), "session");
+  EXPECT_EQ(*ResolvePlannerMode("process", package, ffplan), "process");
+  EXPECT_EQ(*ResolvePlannerMode("", other, ffplan), "process");
+  EXPECT_EQ(*ResolvePlannerMode("process", other, ffplan), "process");
+  const Expected<std::string> wrong =
+      ResolvePlannerMode("session", other, ffplan);
+  ASSERT_FALSE(wrong);
+  EXPECT_EQ(wrong.error().code, ErrorCode::kInvalidArgument);
+  EXPECT_THAT(wrong.error().message, HasSubstr("~planner_mode"));
+  EXPECT_THAT(wrong.error().message, HasSubstr("/usr/bin/ff"));
+  const Expected<std::string> word =
+      ResolvePlannerMode("fast", package, ffplan);
+  ASSERT_FALSE(word);
+  EXPECT_THAT(word.error().message, HasSubstr("\"fast\""));
+  EXPECT_EQ(FfplanServePath(ffplan), (dir / "ffplan_serve").string());
+  EXPECT_EQ(FfplanServePath("ffplan"), "ffplan_serve");
+
+  fs::remove(dir / "ffplan_serve");
+  // No server next to ffplan: the default is a process per cycle, and
+  // "session" is refused.
+  EXPECT_EQ(*ResolvePlannerMode("", package, ffplan), "process");
+  const Expected<std::string> missing =
+      ResolvePlannerMode("session", package, ffplan);
+  ASSERT_FALSE(missing);
+  EXPECT_THAT(missing.error().message, HasSubstr("ffplan_serve"));
+  fs::remove_all(dir);
+}
+
+TEST(PlannerModeTest, MakePlannerBuildsTheResolvedKind) {
+  const std::vector<std::string> argv = {"/opt/x/ffplan", "-o", "{domain}",
+                                         "-f", "{problem}"};
+  const std::unique_ptr<Planner> session =
+      MakePlanner("session", argv, "d.pddl", milliseconds(1000));
+  const auto* as_session = dynamic_cast<const SessionPlanner*>(session.get());
+  ASSERT_NE(as_session, nullptr);
+  EXPECT_EQ(as_session->session().starts(), 0);  // started at the first Solve
+  const std::unique_ptr<Planner> process =
+      MakePlanner("process", argv, "d.pddl", milliseconds(1000));
+  EXPECT_NE(dynamic_cast<const ProcessPlanner*>(process.get()), nullptr);
+}
+
+#ifdef NMR_FFPLAN_SERVE
+TEST(PlannerModeTest, SessionFromTheNodesCommandPlans) {
+  // The node's default command, with ffplan resolved to the built one.
+  const fs::path ffplan = fs::path(NMR_FFPLAN_SERVE).parent_path() / "ffplan";
+  const std::unique_ptr<Planner> planner = MakePlanner(
+      "session", {ffplan.string(), "-o", "{domain}", "-f", "{problem}"},
+      (kData / "domain.pddl").string(), milliseconds(20000));
+  const Expected<planning::Plan> plan =
+      planner->Solve(ReadFile(kData / "plan.pddl"));
+  ASSERT_TRUE(plan) << ToString(plan.error());
+  EXPECT_EQ(plan->steps.size(), 3u);
+}
+#endif
+
 }  // namespace
 }  // namespace nmr_deliberation::decision
