@@ -80,6 +80,15 @@ void DecisionNode::OnTimer(const ros::TimerEvent&) {
 }
 
 void DecisionNode::RunCycle() {
+  // Until the skill layer has spoken once, there is nothing to decide on: a
+  // node started before the skill layer would otherwise act on the
+  // silent-skill-layer fallback for a vehicle it knows nothing about.
+  if (!deliberator_.observations().HasReceived()) {
+    ROS_INFO_THROTTLE(5.0,
+                      "waiting for the skill layer: nothing received yet on "
+                      "/skill_layer/resources or /skill_layer/data");
+    return;
+  }
   const ros::Time now = ros::Time::now();
   const decision::Decision decision = deliberator_.Cycle(now.toSec());
   if (decision.trigger_id != 0) {

@@ -71,6 +71,8 @@ class ObservationStore {
 
   // True when at least one resource or datum is at most `max_age` old.
   bool HasFresh(Seconds now, Seconds max_age) const;
+  // True once any resource or datum has been received.
+  bool HasReceived() const { return !resources_.empty() || !data_.empty(); }
 
   std::optional<SkillExecution> LatestSkill() const;
   // Ids the node sends must be larger than every id seen: this one is.
