@@ -49,10 +49,13 @@ at its end):
     Pending; before each pop a large batch becomes the sorted list Sorted
     (when that is empty; msort/2 is cheap), others go to the pairing heap
     Heap (library(heaps)); the next instance is the smaller head.
-  - Refused: red-black tree DefaultIndex-Consequent -> true for the
-    instances found blocked (or, in the search for all extensions, left
-    out).  An instance whose consequent is derived, or that is refused, is
-    never tried again.
+  - Refused: the keys DefaultIndex-Consequent of the instances found
+    blocked (or, in the search for all extensions, left out), most recent
+    first; they are entries of a second trie (the global variable
+    nmr_refused), a lookup there being far cheaper than in a red-black
+    tree, and removed as literals are (release/1; each branch of the
+    search removes its own).  An instance whose consequent is derived, or
+    that is refused, is never tried again.
   - Applied, Blocked: most recent first.
   - Log: the literals and index slots added to, most recent first.
 
@@ -77,7 +80,9 @@ facts_trie(T) :-
 
 new_facts_trie :-
     trie_new(T),
-    nb_setval(nmr_facts, T).
+    nb_setval(nmr_facts, T),
+    trie_new(R),
+    nb_setval(nmr_refused, R).
 
 %!  initial_state(+Observations:list, -Result) is det.
 %
@@ -113,8 +118,8 @@ initial_state(Observations, Result) :-
 %   initial_state/2, which then starts a new trie.
 
 release(State) :-
-    (   State = st(_, _, _, _, _, _, Log)
-    ->  true
+    (   State = st(_, _, _, Refusals, _, _, Log)
+    ->  unrefuse_to(Refusals, [])
     ;   arg(5, State, Log)
     ),
     facts_trie(T),
@@ -149,10 +154,9 @@ empty_index :-
     Ix =.. [ix|Empties],
     b_setval(nmr_ix, Ix).
 
-empty_state(st([], C, 0, D, [], [], [])) :-
+empty_state(st([], C, 0, [], [], [], [])) :-
     empty_heap(H),
-    C = q([], H, []),
-    rb_empty(D).
+    C = q([], H, []).
 
 %!  priority_extension(+State0, -State) is det.
 %
@@ -183,7 +187,7 @@ next_candidate(S0, Key, Cand, S) :-
     Idx is Priority >> 32,
     Cand0 = cand(_, C0, _),
     (   (   holds(C0)
-        ;   rb_lookup(Idx-C0, _, D)
+        ;   refused(Idx, C0)
         )
     ->  next_candidate(st(O, Cands1, Seq, D, A, B, G), Key, Cand, S)
     ;   Key = Idx-C0,
@@ -248,8 +252,33 @@ add_applied(Label, C, st(O, Cs, Seq, D, A, B, G),
 add_blocked(Blk, st(O, Cs, Seq, D, A, B, G),
             st(O, Cs, Seq, D, A, [Blk|B], G)).
 
-refuse(Key, st(O, Cs, Seq, D0, A, B, G), st(O, Cs, Seq, D, A, B, G)) :-
-    rb_insert_new(D0, Key, true, D).
+refuse(Key, st(O, Cs, Seq, D, A, B, G), st(O, Cs, Seq, [Key|D], A, B, G)) :-
+    nb_getval(nmr_refused, R),
+    trie_insert(R, Key, true).
+
+refused(Idx, C) :-
+    nb_getval(nmr_refused, R),
+    trie_lookup(R, Idx-C, _).
+
+state_refusals(st(_, _, _, D, _, _, _), D).
+
+%   unrefuse_to(+Refusals, +Refusals0): removes the refusals of Refusals
+%   made after Refusals0 (a tail of it).
+
+unrefuse_to(D, D0) :-
+    (   D == D0
+    ->  true
+    ;   nb_getval(nmr_refused, R),
+        unrefuse_to(D, D0, R)
+    ).
+
+unrefuse_to(D, D0, R) :-
+    (   D == D0
+    ->  true
+    ;   D = [Key|D1],
+        trie_delete(R, Key, _),
+        unrefuse_to(D1, D0, R)
+    ).
 
 state_log(st(_, _, _, _, _, _, G), G).
 
@@ -323,9 +352,11 @@ search(S0, Excluded, Limit, Acc0, Acc) :-
             state_log(S1, Log1),
             undo_to(LogApply, Log1),
             refuse(Key, S1, SLeft),
-            search(SLeft, [Cand|Excluded], Limit, Acc1, Acc)
+            search(SLeft, [Cand|Excluded], Limit, Acc1, Acc),
+            undo_refusals(SLeft, S1)
         ;   blocked_state(Key, Cand, R, S1, S2),
-            search(S2, Excluded, Limit, Acc0, Acc)
+            search(S2, Excluded, Limit, Acc0, Acc),
+            undo_refusals(S2, S1)
         )
     ;   (   all_blocked(Excluded, S0, S)
         ->  Acc0 = N0-L0,
@@ -334,6 +365,11 @@ search(S0, Excluded, Limit, Acc0, Acc) :-
         ;   Acc = Acc0
         )
     ).
+
+undo_refusals(S, S0) :-
+    state_refusals(S, D),
+    state_refusals(S0, D0),
+    unrefuse_to(D, D0).
 
 %   all_blocked(+Excluded, +S0, -S): every left-out instance is blocked in
 %   the final state S0; S records them as blocked.
@@ -569,7 +605,7 @@ push_cands([], S, S).
 push_cands([c(Idx, Label, C, Prems)|T], S0, S) :-
     S0 = st(O, Cs0, Seq0, D, A, B, G),
     (   (   holds(C)
-        ;   rb_lookup(Idx-C, _, D)
+        ;   refused(Idx, C)
         )
     ->  S1 = S0
     ;   Seq is Seq0 + 1,
