@@ -32,6 +32,15 @@ rate: 1.0
 # "ffplan -o {domain} -f {problem}".
 planner_command: "ffplan -o {domain} -f {problem}"
 
+# How the planner runs: "session" starts ffplan_serve (built next to the
+# package's ffplan) once and sends it one problem per cycle, parsed afresh
+# each time, saving a program start per cycle; "process" starts the planner
+# command anew every cycle. "session" needs planner_command to start with
+# the package's ffplan; any other planner runs as "process". Default: ""
+# (session for the package's ffplan when ffplan_serve is next to it,
+# process otherwise). Must be "", "session" or "process".
+planner_mode: ""
+
 # Wall time the planner may run before it is killed (the cycle then falls
 # back with cause planner_timeout). Unit: s. Default: 1.0. Must be > 0.
 planner_timeout: 1.0

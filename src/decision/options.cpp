@@ -8,6 +8,8 @@
 #include <sstream>
 #include <system_error>
 
+#include "nmr_deliberation/decision/session_planner.h"
+
 namespace nmr_deliberation::decision {
 namespace {
 
@@ -89,6 +91,7 @@ const std::vector<std::string>& ParameterNames() {
                                                  "mission",
                                                  "planner_command",
                                                  "planner_timeout",
+                                                 "planner_mode",
                                                  "max_observation_age",
                                                  "trace_file",
                                                  "diagnostics_window"};
@@ -211,11 +214,16 @@ Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
       if (name == "domain") options.domain = *text;
       if (name == "mission") options.mission = *text;
       if (name == "planner_command") options.planner_command = *text;
+      if (name == "planner_mode") options.planner_mode = *text;
       if (name == "trace_file") options.trace_file = *text;
     }
   }
   options.planner_argv = SplitCommand(options.planner_command, ffplan_path);
   if (auto valid = options.Validate(); !valid) return Unexpected(valid.error());
+  auto mode = ResolvePlannerMode(options.planner_mode, options.planner_argv,
+                                 ffplan_path);
+  if (!mode.ok()) return Unexpected(mode.error());
+  options.planner_mode = *mode;
   return options;
 }
 

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <memory>
 #include <sstream>
 #include <utility>
 
@@ -12,6 +13,7 @@
 #include "nmr_deliberation/decision/mission.h"
 #include "nmr_deliberation/decision/planner.h"
 #include "nmr_deliberation/decision/problem_writer.h"
+#include "nmr_deliberation/decision/session_planner.h"
 #include "nmr_deliberation/node/msg_conversion.h"
 #include "nmr_deliberation/node/parameters.h"
 #include "nmr_deliberation/reasoning/engine.h"
@@ -290,8 +292,10 @@ int RunDecisionNode() {
     }
     trace = std::move(opened).value();
   }
-  decision::ProcessPlanner planner(
-      options->planner_argv, options->domain,
+  // "session": ffplan_serve kept running, one problem per cycle; "process":
+  // a process per cycle (options->planner_mode, resolved and checked).
+  const std::unique_ptr<decision::Planner> planner = decision::MakePlanner(
+      options->planner_mode, options->planner_argv, options->domain,
       std::chrono::milliseconds(
           static_cast<long>(std::llround(options->planner_timeout_s * 1000))));
   decision::SteadyClock clock;
@@ -299,7 +303,7 @@ int RunDecisionNode() {
   cycle_options.max_observation_age = options->max_observation_age_s;
   cycle_options.rules_hash = theory->hash;
   decision::Deliberator deliberator(cycle_options, *mission, *writer, **engine,
-                                    planner, clock);
+                                    *planner, clock);
 
   std::string command;
   for (const auto& word : options->planner_argv) {
@@ -312,9 +316,9 @@ int RunDecisionNode() {
   ROS_INFO_STREAM("mission " << mission->name << ": "
                              << mission->waypoints.size() << " waypoints, "
                              << mission->transects.size() << " transects");
-  ROS_INFO_STREAM("planner: " << command << " (timeout "
-                              << options->planner_timeout_s << " s); cycle at "
-                              << options->rate_hz << " Hz");
+  ROS_INFO_STREAM("planner: " << command << " (" << options->planner_mode
+                              << " mode, timeout " << options->planner_timeout_s
+                              << " s); cycle at " << options->rate_hz << " Hz");
   DecisionNode decision_node(node, private_node, *options, deliberator,
                              std::move(trace));
   ros::spin();

@@ -25,6 +25,8 @@ struct Options {
   double max_observation_age_s = 3.0;     // ~max_observation_age
   std::string trace_file;                 // ~trace_file; empty: none
   int diagnostics_window = 60;            // ~diagnostics_window: cycles
+  // ~planner_mode, resolved: "session" or "process" (ResolvePlannerMode).
+  std::string planner_mode;
 
   // kInvalidArgument naming the parameter (e.g. "~rate: must be > 0, got
   // -1") for a value out of range, a missing file or folder, a rules_dir
