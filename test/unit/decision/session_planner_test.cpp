@@ -13,6 +13,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "nmr_deliberation/decision/options.h"
+
 namespace nmr_deliberation::decision {
 namespace {
 
@@ -152,6 +154,52 @@ TEST(PlannerModeTest, SessionFromTheNodesCommandPlans) {
   EXPECT_EQ(plan->steps.size(), 3u);
 }
 #endif
+
+TEST(PlannerModeTest, NodeParameterIsResolvedAndChecked) {
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("session_planner_test." + std::to_string(::getpid()) + ".options");
+  fs::create_directories(dir / "rules");
+  fs::create_directories(dir / "nmr");
+  std::ofstream(dir / "rules" / "a.pl") << "a :: true -> a.\n";
+  std::ofstream(dir / "domain.pddl") << "(define (domain d))\n";
+  std::ofstream(dir / "mission.yaml") << "name: m\n";
+  for (const char* name : {"ffplan", "ffplan_serve"}) {
+    std::ofstream(dir / name) << "#!/bin/sh\n";
+    fs::permissions(dir / name, fs::perms::owner_all);
+  }
+  Options defaults;
+  defaults.rules_dir = (dir / "rules").string();
+  defaults.nmr_dir = (dir / "nmr").string();
+  defaults.domain = (dir / "domain.pddl").string();
+  defaults.mission = (dir / "mission.yaml").string();
+  defaults.planner_command = "ffplan -o {domain} -f {problem}";
+  const std::string ffplan = (dir / "ffplan").string();
+
+  auto by_default = OptionsFromParameters({}, defaults, ffplan);
+  ASSERT_TRUE(by_default.ok()) << by_default.error().message;
+  EXPECT_EQ(by_default->planner_mode, "session");
+  auto process = OptionsFromParameters(
+      {{"planner_mode", std::string("process")}}, defaults, ffplan);
+  ASSERT_TRUE(process.ok()) << process.error().message;
+  EXPECT_EQ(process->planner_mode, "process");
+  auto other = OptionsFromParameters(
+      {{"planner_command", std::string("/bin/true {problem}")}}, defaults,
+      ffplan);
+  ASSERT_TRUE(other.ok()) << other.error().message;
+  EXPECT_EQ(other->planner_mode, "process");
+  auto refused = OptionsFromParameters(
+      {{"planner_command", std::string("/bin/true {problem}")},
+       {"planner_mode", std::string("session")}},
+      defaults, ffplan);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_THAT(refused.error().message, HasSubstr("~planner_mode"));
+  auto wrong_type =
+      OptionsFromParameters({{"planner_mode", 1}}, defaults, ffplan);
+  ASSERT_FALSE(wrong_type.ok());
+  EXPECT_THAT(wrong_type.error().message, HasSubstr("~planner_mode"));
+  fs::remove_all(dir);
+}
 
 }  // namespace
 }  // namespace nmr_deliberation::decision
