@@ -71,6 +71,14 @@ of that body is matched against the literals already derived.
 :- use_module(library(apply)).
 :- use_module(syntax).
 
+%   The lookups of the agenda loop are expanded in line (holds/1, fact_by/2
+%   and refused/2 below are the same goals): one call fewer each, and they
+%   run tens of thousands of times per extension of a large theory.
+
+goal_expansion(holds(L), (nb_getval(nmr_facts, T), trie_lookup(T, L, _))).
+goal_expansion(fact_by(L, By), (nb_getval(nmr_facts, T), trie_lookup(T, L, By))).
+goal_expansion(refused(Idx, C), (nb_getval(nmr_refused, R), trie_lookup(R, Idx-C, _))).
+
 %   The trie of the store (the global variable nmr_facts, of the thread that
 %   computes): created at the first computation, replaced by a new one when
 %   a computation was cut short.
