@@ -93,11 +93,11 @@ include(cmake/planning.cmake)
 include(cmake/planning_client.cmake)
 include(cmake/theory.cmake)
 include(cmake/decision.cmake)
+include(cmake/planner_session.cmake)
 include(cmake/sim.cmake)
 include(cmake/node.cmake)
 include(cmake/mission.cmake)
 include(cmake/bench.cmake)
-include(cmake/planner_session.cmake)
 
 if(CATKIN_ENABLE_TESTING)
   nmr_add_gtest(common_expected_test SANITIZE

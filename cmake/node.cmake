@@ -26,7 +26,7 @@ set_target_properties(nmr_decision_node PROPERTIES
 add_executable(decision_node src/node/decision_node_main.cpp)
 target_link_libraries(decision_node PRIVATE nmr_decision_node)
 if(TARGET ffplan)
-  add_dependencies(decision_node ffplan)
+  add_dependencies(decision_node ffplan ffplan_serve)
 endif()
 nmr_target_defaults(decision_node)
 

@@ -4,22 +4,26 @@
 //   nmr_bench_mission --mission FILE [--scenario FILE] [--vehicle FILE]
 //       [--rules-dir DIR] [--nmr-dir DIR] [--domain FILE] --ffplan PATH
 //       [--point NAME] [--max-cycles N] [--after-complete N]
-//       [--planner-timeout S] [--out FILE]
+//       [--planner-timeout S] [--planner-mode session|process] [--out FILE]
 //
 // Wiring as src/node/decision_node.cpp: engine, theory, mission, problem
-// writer, ProcessPlanner around `ffplan -o {domain} -f {problem}`, the
-// Deliberator. The simulated AUV (nmr_sim, in-process) advances by 0.05 s
-// steps as auv_sim_node does; its statuses go to the store at every step,
-// its resources and data every 0.2 s, both stamped with simulated time; the
-// Deliberator cycles every 1 s of simulated time and its triggers go back to
-// the simulator. The run stops `--after-complete` cycles after the first
-// mission_complete cycle, or at --max-cycles.
+// writer, the planner `ffplan -o {domain} -f {problem}` chosen as the node
+// chooses it (~planner_mode: by default ffplan_serve kept running, with
+// `process` a fresh ffplan per cycle), the Deliberator. The simulated AUV
+// (nmr_sim, in-process) advances by 0.05 s steps as auv_sim_node does; its
+// statuses go to the store at every step, its resources and data every 0.2 s,
+// both stamped with simulated time; the Deliberator cycles every 1 s of
+// simulated time and its triggers go back to the simulator. The run stops
+// `--after-complete` cycles after the first mission_complete cycle, or at
+// --max-cycles.
 //
 // Columns: point, cycle, sim_time, outcome, action, extension_ms,
 // planning_ms, verification_ms, fallback_ms, total_ms (the Decision's wall
 // times), extension_cpu_ms, planning_cpu_ms (this process plus the reaped
 // planner), verification_cpu_ms, total_cpu_ms, planner_child_cpu_ms,
-// inferences. A CPU column is empty when the cycle has no such stage.
+// inferences. A CPU column is empty when the cycle has no such stage. A
+// planner kept running is not reaped per cycle: in session mode
+// planner_child_cpu_ms is 0 and planning_cpu_ms counts this process only.
 #include <sys/resource.h>
 #include <time.h>
 
@@ -42,6 +46,7 @@
 #include "nmr_deliberation/decision/options.h"
 #include "nmr_deliberation/decision/planner.h"
 #include "nmr_deliberation/decision/problem_writer.h"
+#include "nmr_deliberation/decision/session_planner.h"
 #include "nmr_deliberation/reasoning/engine.h"
 #include "nmr_deliberation/sim/auv_simulator.h"
 #include "nmr_deliberation/sim/mission.h"
@@ -99,11 +104,11 @@ class SamplingClock : public decision::Clock {
   std::vector<Sample> samples_;
 };
 
-// The node's ProcessPlanner, with the CPU time of the call (this process)
-// and of the planner process it reaped.
+// The node's planner, with the CPU time of the call (this process) and of
+// the planner processes it reaped.
 class MeasuredPlanner : public decision::Planner {
  public:
-  explicit MeasuredPlanner(decision::ProcessPlanner& inner) : inner_(inner) {}
+  explicit MeasuredPlanner(decision::Planner& inner) : inner_(inner) {}
   Expected<planning::Plan> Solve(const std::string& problem_pddl) override {
     const double children = ChildrenCpuMs();
     auto plan = inner_.Solve(problem_pddl);
@@ -120,7 +125,7 @@ class MeasuredPlanner : public decision::Planner {
   }
 
  private:
-  decision::ProcessPlanner& inner_;
+  decision::Planner& inner_;
   double child_cpu_ms_ = 0.0;
   int calls_ = 0;
 };
@@ -138,13 +143,15 @@ struct Args {
   int max_cycles = 2000;
   int after_complete = 1;
   double planner_timeout_s = 1.0;
+  std::string planner_mode;  // "" = the node's default
 };
 
 void Usage(std::ostream& out) {
   out << "usage: nmr_bench_mission --mission FILE --ffplan PATH "
          "[--scenario FILE] [--vehicle FILE] [--rules-dir DIR] [--nmr-dir "
          "DIR] [--domain FILE] [--point NAME] [--max-cycles N] "
-         "[--after-complete N] [--planner-timeout S] [--out FILE]\n";
+         "[--after-complete N] [--planner-timeout S] [--planner-mode "
+         "session|process] [--out FILE]\n";
 }
 
 std::optional<Args> ParseArgs(int argc, char** argv) {
@@ -191,6 +198,8 @@ std::optional<Args> ParseArgs(int argc, char** argv) {
       args.after_complete = std::atoi(value.c_str());
     } else if (flag == "--planner-timeout") {
       args.planner_timeout_s = std::atof(value.c_str());
+    } else if (flag == "--planner-mode") {
+      args.planner_mode = value;
     } else {
       std::cerr << "nmr_bench_mission: unknown option " << flag << "\n";
       return std::nullopt;
@@ -302,11 +311,17 @@ int Run(const Args& args) {
                                              *vehicle, std::move(scenario));
   if (!simulator) return Fail(ToString(simulator.error()));
 
-  decision::ProcessPlanner process_planner(
-      {args.ffplan, "-o", "{domain}", "-f", "{problem}"}, args.domain,
+  const std::vector<std::string> planner_argv = {args.ffplan, "-o", "{domain}",
+                                                 "-f", "{problem}"};
+  auto mode = decision::ResolvePlannerMode(args.planner_mode, planner_argv,
+                                           args.ffplan);
+  if (!mode.ok()) return Fail(mode.error().message);
+  std::cerr << "nmr_bench_mission: planner mode " << *mode << "\n";
+  const std::unique_ptr<decision::Planner> node_planner = decision::MakePlanner(
+      *mode, planner_argv, args.domain,
       std::chrono::milliseconds(
           static_cast<long>(std::llround(args.planner_timeout_s * 1000))));
-  MeasuredPlanner planner(process_planner);
+  MeasuredPlanner planner(*node_planner);
   SamplingClock clock;
   decision::DeliberatorOptions cycle_options;
   cycle_options.max_observation_age = 3.0;
