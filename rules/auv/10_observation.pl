@@ -3,7 +3,7 @@
 % The observation store knows nothing of the vehicle: it gives resource(R,S),
 % was(R,S), data(D,V), data(position,X,Y,Z), skill(A,Status), succeeded(A)
 % and failed(A), and the mission adds waypoint(W), transect(A,B) and
-% distance(P,Q,M). The W formulas below translate them into the literals the
+% waypoint_at(W,X,Y,Z). The W formulas below translate them into the literals the
 % other files reason on; the defaults say what an absent observation means.
 % A stale observation is absent, so a default speaks for it.
 %

@@ -44,13 +44,19 @@ e_travel_home     :: next_action(go_home), at(W) -> travel(go_home, W, home).
 e_travel_dive     :: next_action(dive), at(W), goal(transect_done(S, _)), W \== S
                   -> travel(dive, W, S).
 
-e_energy_ok  :: travel(X, F, T), distance(F, T, D), distance(T, boat, R),
+% The way is the straight line F -> T plus T -> boat, from the waypoints'
+% coordinates (waypoint_at/4, one mission fact per waypoint).
+e_energy_ok  :: travel(X, F, T), waypoint_at(F, Fx, Fy, Fz),
+                waypoint_at(T, Tx, Ty, Tz), waypoint_at(boat, Bx, By, Bz),
                 battery(B), drain_per_metre(K), energy_reserve(M),
-                B >= (D + R) * K + M
+                B >= (sqrt((Tx-Fx)**2 + (Ty-Fy)**2 + (Tz-Fz)**2)
+                      + sqrt((Bx-Tx)**2 + (By-Ty)**2 + (Bz-Tz)**2)) * K + M
              -> enough_energy(X).
-e_energy_low :: travel(X, F, T), distance(F, T, D), distance(T, boat, R),
+e_energy_low :: travel(X, F, T), waypoint_at(F, Fx, Fy, Fz),
+                waypoint_at(T, Tx, Ty, Tz), waypoint_at(boat, Bx, By, Bz),
                 battery(B), drain_per_metre(K), energy_reserve(M),
-                B < (D + R) * K + M
+                B < (sqrt((Tx-Fx)**2 + (Ty-Fy)**2 + (Tz-Fz)**2)
+                     + sqrt((Bx-Tx)**2 + (By-Ty)**2 + (Bz-Tz)**2)) * K + M
              -> ~enough_energy(X).
 
 % Below the critical level the vehicle must get to the surface now.

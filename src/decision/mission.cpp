@@ -80,16 +80,11 @@ std::vector<std::string> Mission::Facts() const {
     facts.push_back("transect(" + FormatAtom(from) + "," + FormatAtom(to) +
                     ")");
   }
-  for (const auto& p : waypoints) {
-    for (const auto& q : waypoints) {
-      if (p.name == q.name) continue;
-      const double dx = p.position[0] - q.position[0];
-      const double dy = p.position[1] - q.position[1];
-      const double dz = p.position[2] - q.position[2];
-      facts.push_back("distance(" + FormatAtom(p.name) + "," +
-                      FormatAtom(q.name) + "," +
-                      Round01(std::sqrt(dx * dx + dy * dy + dz * dz)) + ")");
-    }
+  for (const auto& waypoint : waypoints) {
+    facts.push_back("waypoint_at(" + FormatAtom(waypoint.name) + "," +
+                    Round01(waypoint.position[0]) + "," +
+                    Round01(waypoint.position[1]) + "," +
+                    Round01(waypoint.position[2]) + ")");
   }
   return facts;
 }

@@ -27,8 +27,9 @@ struct Mission {
   // The object names, in file order.
   std::vector<std::string> Objects() const;
   // waypoint(W) for each waypoint, transect(A,B) for each transect, then
-  // distance(P,Q,M) for every ordered pair of distinct waypoints, M the
-  // Euclidean distance in metres rounded to 0.1 m ("distance(home,boat,25.0)").
+  // waypoint_at(W,X,Y,Z) for each waypoint, its coordinates in metres
+  // rounded to 0.1 m ("waypoint_at(boat,20.0,-15.0,0.0)"). One fact per
+  // waypoint, not per pair: the rules compute the distances they need.
   std::vector<std::string> Facts() const;
 };
 

@@ -154,7 +154,7 @@ TEST_F(DeliberatorTest, PlanStepVerifiedAndTriggered) {
   EXPECT_EQ(d.goals, std::vector<std::string>{"at(home)"});
   EXPECT_EQ(d.plan, (std::vector<std::string>{"(go boat home)", "(rest)"}));
   EXPECT_TRUE(Has(d.observations, "resource(place,boat)"));
-  EXPECT_TRUE(Has(d.observations, "distance(home,boat,50.0)"));
+  EXPECT_TRUE(Has(d.observations, "waypoint_at(boat,30.0,40.0,0.0)"));
   EXPECT_TRUE(Has(d.extension, "at(boat)"));
   EXPECT_TRUE(Has(d.applied_defaults, "g_home: goal(at(home))"));
   EXPECT_TRUE(Has(d.action_extension, "do_safe(go(boat,home))"));

@@ -31,19 +31,20 @@ TEST(MissionTest, ObjectsAndFacts) {
   EXPECT_EQ(mission->Facts(),
             (std::vector<std::string>{
                 "waypoint(home)", "waypoint(a)", "waypoint(b)", "transect(a,b)",
-                "distance(home,a,5.0)", "distance(home,b,13.0)",
-                "distance(a,home,5.0)", "distance(a,b,12.0)",
-                "distance(b,home,13.0)", "distance(b,a,12.0)"}));
+                "waypoint_at(home,0.0,0.0,0.0)", "waypoint_at(a,3.0,4.0,0.0)",
+                "waypoint_at(b,3.0,4.0,12.0)"}));
 }
 
-TEST(MissionTest, DistancesRoundToOneDecimal) {
+TEST(MissionTest, CoordinatesRoundToOneDecimal) {
   auto mission = ParseMission(
-      "name: r\nwaypoints:\n  p: [0, 0, 0]\n  q: [1, 1, 0]\n", "r.yaml");
+      "name: r\nwaypoints:\n  p: [0, 0, 0]\n  q: [1.44, -2.06, 0.5]\n",
+      "r.yaml");
   ASSERT_TRUE(mission.ok()) << mission.error().message;
   EXPECT_TRUE(mission->transects.empty());
   const auto facts = mission->Facts();
-  EXPECT_NE(std::find(facts.begin(), facts.end(), "distance(p,q,1.4)"),
-            facts.end());
+  EXPECT_NE(
+      std::find(facts.begin(), facts.end(), "waypoint_at(q,1.4,-2.1,0.5)"),
+      facts.end());
 }
 
 TEST(MissionTest, EveryShippedMissionLoads) {
