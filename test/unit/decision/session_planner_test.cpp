@@ -13,6 +13,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../common/test_files.h"
+
 #include "nmr_deliberation/decision/options.h"
 
 namespace nmr_deliberation::decision {
@@ -21,20 +23,13 @@ namespace {
 namespace fs = std::filesystem;
 using std::chrono::milliseconds;
 using ::testing::HasSubstr;
+using testing_files::ReadFile;
 
 const fs::path kSourceDir = NMR_SOURCE_DIR;
 const fs::path kData = kSourceDir / "test/data/planner_session";
 const fs::path kFake = kSourceDir / "test/data/fake_planners/serve_fake.sh";
 const std::vector<std::string> kArguments = {"-o", "{domain}", "-f",
                                              "{problem}"};
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  EXPECT_TRUE(in.good()) << "cannot read " << path;
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 #ifdef NMR_FFPLAN_SERVE
 TEST(SessionPlannerTest, PlansThroughThePlannerInterface) {

@@ -16,30 +16,20 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../common/test_files.h"
+
 namespace nmr_deliberation::planning {
 namespace {
 
 namespace fs = std::filesystem;
 using std::chrono::milliseconds;
 using ::testing::HasSubstr;
+using testing_files::ReadFile;
+using testing_files::WriteFile;
 
 const fs::path kSourceDir = NMR_SOURCE_DIR;
 const fs::path kOutputs = kSourceDir / "test/data/ff_outputs";
 const fs::path kFakes = kSourceDir / "test/data/fake_planners";
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  EXPECT_TRUE(in.good()) << "cannot read " << path;
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void WriteFile(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  ASSERT_TRUE(out.good()) << "cannot write " << path;
-}
 
 Expected<Plan> ParseSample(const std::string& name) {
   return ParseFfOutput(ReadFile(kOutputs / name));

@@ -18,6 +18,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../common/test_files.h"
+
 #include "nmr_deliberation/planning/planner_client.h"
 
 namespace nmr_deliberation::planning {
@@ -26,25 +28,13 @@ namespace {
 namespace fs = std::filesystem;
 using std::chrono::milliseconds;
 using ::testing::HasSubstr;
+using testing_files::ReadFile;
+using testing_files::WriteFile;
 
 const fs::path kSourceDir = NMR_SOURCE_DIR;
 const fs::path kData = kSourceDir / "test/data/planner_session";
 const fs::path kFake = kSourceDir / "test/data/fake_planners/serve_fake.sh";
 const fs::path kDomain = kData / "domain.pddl";
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  EXPECT_TRUE(in.good()) << "cannot read " << path;
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void WriteFile(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  ASSERT_TRUE(out.good()) << "cannot write " << path;
-}
 
 std::string Describe(const Expected<Plan>& result) {
   return result ? "a plan of " + std::to_string(result->steps.size()) + " steps"
