@@ -7,17 +7,11 @@ namespace nmr_deliberation::sim {
 namespace {
 
 using testing::Driver;
+using testing::kFailure;
+using testing::kSuccess;
 using testing::MakeSim;
+using testing::ReachFirstTransect;
 using testing::State;
-
-constexpr SkillStatus kSuccess = SkillStatus::kSuccess;
-constexpr SkillStatus kFailure = SkillStatus::kFailure;
-
-void ReachFirstTransect(Driver& driver) {
-  ASSERT_EQ(driver.Run("move_to", {"home", "t1_start"}).status, kSuccess);
-  ASSERT_EQ(driver.Run("dive").status, kSuccess);
-  ASSERT_EQ(driver.Run("camera_on").status, kSuccess);
-}
 
 TEST(FaultsTest, UsblLossForADuration) {
   AuvSimulator sim = MakeSim(

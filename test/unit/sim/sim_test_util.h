@@ -130,6 +130,16 @@ inline std::string State(const AuvSimulator& sim, ResourceId id) {
   return sim.resources().StateOf(id);
 }
 
+inline constexpr SkillStatus kSuccess = SkillStatus::kSuccess;
+inline constexpr SkillStatus kFailure = SkillStatus::kFailure;
+
+// Brings the vehicle to t1_start, underwater, camera on.
+inline void ReachFirstTransect(Driver& driver) {
+  ASSERT_EQ(driver.Run("move_to", {"home", "t1_start"}).status, kSuccess);
+  ASSERT_EQ(driver.Run("dive").status, kSuccess);
+  ASSERT_EQ(driver.Run("camera_on").status, kSuccess);
+}
+
 }  // namespace nmr_deliberation::sim::testing
 
 #endif  // NMR_DELIBERATION_TEST_UNIT_SIM_SIM_TEST_UTIL_H_

@@ -11,18 +11,11 @@ namespace nmr_deliberation::sim {
 namespace {
 
 using testing::Driver;
+using testing::kFailure;
+using testing::kSuccess;
 using testing::MakeSim;
+using testing::ReachFirstTransect;
 using testing::State;
-
-constexpr SkillStatus kSuccess = SkillStatus::kSuccess;
-constexpr SkillStatus kFailure = SkillStatus::kFailure;
-
-// Brings the vehicle to t1_start, underwater, camera on.
-void ReachFirstTransect(Driver& driver) {
-  ASSERT_EQ(driver.Run("move_to", {"home", "t1_start"}).status, kSuccess);
-  ASSERT_EQ(driver.Run("dive").status, kSuccess);
-  ASSERT_EQ(driver.Run("camera_on").status, kSuccess);
-}
 
 TEST(SkillsTest, InitialStateAtHomeOnTheSurface) {
   AuvSimulator sim = MakeSim();
