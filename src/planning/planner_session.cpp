@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sched.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -115,6 +116,22 @@ Expected<std::optional<Response>> FindResponse(const std::string& data) {
   return std::optional<Response>(response);
 }
 
+// Moves the server to the CPU the caller runs on, when that changed since
+// the last request (`*server_cpu`). A request and its answer then pass
+// between two processes of one CPU: neither hand-over has to wake an idle
+// CPU, which on a virtual machine can take milliseconds (measured with
+// planner_spawn_bench: p90 of a session answer 4.7 ms across two CPUs,
+// 0.8 ms on one). Only a hint: where affinity cannot be set (a CPU set that
+// forbids it, a seccomp filter), the request is served all the same.
+void RunOnCallersCpu(pid_t server, int* server_cpu) {
+  const int cpu = ::sched_getcpu();
+  if (cpu < 0 || cpu == *server_cpu || cpu >= CPU_SETSIZE) return;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  if (::sched_setaffinity(server, sizeof(set), &set) == 0) *server_cpu = cpu;
+}
+
 }  // namespace
 
 struct PlannerSession::Folder {
@@ -128,6 +145,7 @@ struct PlannerSession::Server {
   Stream out;
   Stream err;  // the server's own stderr (not ffplan's), its tail
   UniqueFd pidfd;
+  int cpu = -1;  // the one CPU it may run on, -1 while any
 };
 
 PlannerSession::PlannerSession(std::vector<std::string> server,
@@ -313,6 +331,7 @@ Expected<Plan> PlannerSession::SolveOnce(
   };
 
   Server& s = *server_;
+  RunOnCallersCpu(s.child.pid(), &s.cpu);
   s.out.data.clear();
   std::size_t sent = 0;
   bool exited = false;

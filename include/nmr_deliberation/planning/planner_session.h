@@ -64,6 +64,10 @@ class PlannerSession {
   //                     new one); or ffplan's answer is not a plan (the
   //                     message keeps ffplan's exit code and stderr tail).
   //
+  // The server runs on the CPU the calling thread runs on (its affinity is
+  // set to that one CPU before each request where it changed), so that the
+  // answer comes without waking another CPU.
+  //
   // Blocks the calling thread. Not thread-safe. The caller must own the
   // reaping of its children (no SIGCHLD set to SIG_IGN, no waitpid(-1)
   // elsewhere), as for RunPlanner(). Writing to a server that died raises

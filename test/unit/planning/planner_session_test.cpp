@@ -2,6 +2,7 @@
 // servers (test/data/fake_planners/serve_fake.sh).
 #include "nmr_deliberation/planning/planner_session.h"
 
+#include <sched.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -225,6 +226,41 @@ TEST(PlannerSessionTest, SolvesSeveralProblemsWithOneServer) {
     if (pid == -1) pid = session.server_pid();
     EXPECT_EQ(session.server_pid(), pid);
   }
+  EXPECT_EQ(session.starts(), 1);
+}
+
+// The CPU of `pid`'s affinity when it holds exactly one, else -1.
+int OnlyCpu(pid_t pid) {
+  cpu_set_t set;
+  if (::sched_getaffinity(pid, sizeof(set), &set) != 0) return -1;
+  if (CPU_COUNT(&set) != 1) return -1;
+  int cpu = 0;
+  while (!CPU_ISSET(cpu, &set)) ++cpu;
+  return cpu;
+}
+
+TEST(PlannerSessionTest, ServerFollowsTheCallerToItsCpu) {
+  cpu_set_t ours;
+  ASSERT_EQ(::sched_getaffinity(0, sizeof(ours), &ours), 0);
+  if (CPU_COUNT(&ours) < 2) GTEST_SKIP() << "one CPU: nowhere to follow";
+  const std::string problem = ReadFile(kData / (kProblems[0] + ".pddl"));
+  PlannerSession session({NMR_FFPLAN_SERVE});
+  ASSERT_TRUE(session.Solve(kDomain.string(), problem, milliseconds(20000)));
+  const int before = OnlyCpu(session.server_pid());
+  ASSERT_GE(before, 0) << "the server is not on one CPU";
+  // The caller moves to another CPU of its own: so does the server.
+  int other = 0;
+  while (other == before || !CPU_ISSET(other, &ours)) ++other;
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(other, &one);
+  ASSERT_EQ(::sched_setaffinity(0, sizeof(one), &one), 0);
+  const Expected<Plan> plan =
+      session.Solve(kDomain.string(), problem, milliseconds(20000));
+  const int after = OnlyCpu(session.server_pid());
+  ASSERT_EQ(::sched_setaffinity(0, sizeof(ours), &ours), 0);
+  ASSERT_TRUE(plan) << Describe(plan);
+  EXPECT_EQ(after, other);
   EXPECT_EQ(session.starts(), 1);
 }
 
