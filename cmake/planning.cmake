@@ -10,6 +10,7 @@ add_library(nmr_planning_objects OBJECT
   src/planning/grounding.cpp
   src/planning/heuristic.cpp
   src/planning/search.cpp
+  src/planning/symmetry.cpp
   src/planning/validator.cpp
   src/planning/ffplan.cpp
 )

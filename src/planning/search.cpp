@@ -6,10 +6,12 @@
 #include <cstdint>
 #include <cstring>
 #include <deque>
+#include <memory>
 #include <utility>
 #include <vector>
 
 #include "nmr_deliberation/planning/heuristic.h"
+#include "nmr_deliberation/planning/symmetry.h"
 
 namespace nmr_deliberation::planning {
 
@@ -225,6 +227,32 @@ class Searcher {
     }
   }
 
+  // The pool of canonical states for symmetry pruning, or null when it is
+  // off or the task has no interchangeable objects. The classes are found
+  // on the first call, so a task hill-climbing solves never pays for them.
+  std::unique_ptr<StatePool> CanonicalPool() {
+    if (!options_.symmetry_pruning) return nullptr;
+    if (symmetry_ == nullptr) {
+      symmetry_ = std::make_unique<ObjectSymmetry>(task_);
+      canonical_.resize(words_);
+      Trace("\npruning symmetric states: %zu classes of objects",
+            symmetry_->classes().size());
+    }
+    if (symmetry_->classes().empty()) return nullptr;
+    return std::make_unique<StatePool>(words_);
+  }
+
+  // Adds the state in buffer_ to `pool`: its index, and whether it is new.
+  // With a `canonical` pool, a state symmetric to one added before is not
+  // new either (and not added: the index is then -1).
+  std::pair<int, bool> Register(StatePool* pool, StatePool* canonical) {
+    if (canonical != nullptr) {
+      symmetry_->Canonical(buffer_.data(), canonical_.data());
+      if (!canonical->Insert(canonical_.data()).second) return {-1, false};
+    }
+    return pool->Insert(buffer_.data());
+  }
+
   // 1 plan, 0 failed, 2 time up.
   int HillClimbing() {
     StatePool pool(words_);
@@ -343,8 +371,10 @@ class Searcher {
   // FF 2.3's best-first search: f = g + 5 h, eager evaluation.
   int WeightedAStar() {
     StatePool pool(words_);
+    const std::unique_ptr<StatePool> canonical = CanonicalPool();
     std::vector<Parent> parents;
-    const int root = pool.Insert(init_.data()).first;
+    buffer_ = init_;
+    const int root = Register(&pool, canonical.get()).first;
     parents.resize(1);
     int h = Evaluate(pool.Get(root), nullptr);
     if (h == kInf) return 0;
@@ -360,7 +390,7 @@ class Searcher {
       for (int a : applicable) {
         if (TimeUp()) return 2;
         Apply(pool.Get(s), a);
-        const auto [id, fresh] = pool.Insert(buffer_.data());
+        const auto [id, fresh] = Register(&pool, canonical.get());
         if (!fresh) continue;
         parents.push_back(Parent{s, a, parents[s].depth + 1});
         result_.max_depth = std::max(result_.max_depth, parents[id].depth);
@@ -387,13 +417,15 @@ class Searcher {
   int GreedyHelpful() {
     heuristic_.set_latest_subgoals_first(false);
     StatePool pool(words_);
+    const std::unique_ptr<StatePool> canonical = CanonicalPool();
     std::vector<Parent> parents;
     struct Entry {
       int parent, action;
     };
     BucketQueue<Entry> regular, preferred;
     int regular_priority = 0, preferred_priority = 0;
-    const int root = pool.Insert(init_.data()).first;
+    buffer_ = init_;
+    const int root = Register(&pool, canonical.get()).first;
     parents.resize(1);
     std::vector<int> helpful, applicable;
     int h = Evaluate(pool.Get(root), &helpful);
@@ -415,7 +447,7 @@ class Searcher {
       const Entry e = use_preferred ? preferred.Pop() : regular.Pop();
       ++(use_preferred ? preferred_priority : regular_priority);
       Apply(pool.Get(e.parent), e.action);
-      const auto [id, fresh] = pool.Insert(buffer_.data());
+      const auto [id, fresh] = Register(&pool, canonical.get());
       if (!fresh) continue;
       parents.push_back(
           Parent{e.parent, e.action, parents[e.parent].depth + 1});
@@ -446,6 +478,8 @@ class Searcher {
   std::vector<std::vector<int>> watch_;
   std::vector<int> no_pre_;
   std::vector<uint64_t> buffer_, init_;
+  std::unique_ptr<ObjectSymmetry> symmetry_;
+  std::vector<uint64_t> canonical_;  // Register()'s canonical key
   std::vector<int> firing_;
   unsigned clock_checks_ = 0;
   std::vector<int> visited_;

@@ -1,7 +1,8 @@
 // FF's search (Hoffmann & Nebel 2001, sections 4.3-4.5): enforced
 // hill-climbing on h_FF, each step a breadth-first search over the helpful
 // actions' successors until a strictly better state appears; if it fails, a
-// complete best-first search with the same heuristic from the initial state.
+// complete best-first search with the same heuristic from the initial state,
+// which by default also prunes states symmetric to states seen before.
 // States are bitsets over the task's facts, kept once in a hashed pool.
 #ifndef NMR_DELIBERATION_PLANNING_SEARCH_H_
 #define NMR_DELIBERATION_PLANNING_SEARCH_H_
@@ -33,6 +34,10 @@ struct SearchOptions {
   // takes over: FF's weak spot, huge plateaus (blocks, depot), costs it
   // minutes where best-first search needs a fraction of a second.
   long long plateau_limit = 10000;
+  // Prune, in the best-first search, every state symmetric to one seen
+  // before under a permutation of interchangeable objects (symmetry.h).
+  // false: FF's duplicate check on identical states only.
+  bool symmetry_pruning = true;
   double time_limit_seconds = 0;  // 0: none
   std::FILE* trace = nullptr;     // FF-style progress lines, if not null
 };

@@ -1,0 +1,93 @@
+// Object symmetries of a grounded task, for pruning states that are
+// symmetric to states already seen (in the spirit of Pochter, Zohar &
+// Rosenschein, "Exploiting problem symmetries in state-based planners",
+// AAAI 2011, restricted to permutations of objects).
+//
+// Two objects are interchangeable when swapping their names everywhere maps
+// the initial state to itself, the goal to itself and the set of ground
+// actions to itself. Such swaps generate, for each class of mutually
+// interchangeable objects, every permutation of the class; the search keeps
+// real states and actions and uses a canonical representative of each
+// state's orbit only to recognise duplicates. Two states with the same
+// representative are images of each other under a symmetry, so one reaches
+// the goal exactly when the other does, with plans of the same length: it is
+// sound to prune the second.
+//
+// Detection works on the ground task alone: a fact's objects are read from
+// its name, "(pred a b)" or "(not (pred a b))", and each candidate swap is
+// checked against every fact and action that mentions one of its objects, so
+// objects the domain treats differently (constants of a schema, objects named
+// differently in the goal or in the initial state) are never swapped.
+#ifndef NMR_DELIBERATION_PLANNING_SYMMETRY_H_
+#define NMR_DELIBERATION_PLANNING_SYMMETRY_H_
+
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "nmr_deliberation/planning/grounding.h"
+
+namespace nmr_deliberation::planning {
+
+class ObjectSymmetry {
+ public:
+  // Finds the classes of interchangeable objects of `task`.
+  explicit ObjectSymmetry(const Task& task);
+
+  // Classes of at least two objects (indices into Task::objects, sorted),
+  // ordered by their smallest object. Objects that appear in no fact are
+  // left out: they cannot tell states apart.
+  const std::vector<std::vector<int>>& classes() const { return classes_; }
+
+  // The classes' object names, "{a b} {c d e}": for traces and tests.
+  std::string Describe() const;
+
+  // Writes into `key` (a bitset of the same size) the canonical
+  // representative of the state `bits`: the state with each class's objects
+  // renamed in the order of their role in the state (colour refinement over
+  // the facts that hold). Symmetric states usually get the same key; states
+  // with the same key are always symmetric.
+  void Canonical(const uint64_t* bits, uint64_t* key);
+
+ private:
+  struct Atom {
+    int predicate = -1;     // index of the name with its non-object tokens
+    std::vector<int> args;  // objects, in order
+  };
+
+  struct VectorHash {
+    size_t operator()(const std::vector<int>& v) const;
+  };
+
+  void ParseFacts();
+  std::vector<std::vector<int>> CandidateGroups() const;
+  void IndexActions(const std::vector<std::vector<int>>& groups);
+  int MapFact(int fact, const std::vector<int>& renaming) const;
+  bool ActionSignature(int action, const std::vector<int>& renaming,
+                       std::vector<int>* signature) const;
+  bool IsTranspositionSymmetry(int a, int b);
+  void FindClasses(const std::vector<std::vector<int>>& groups);
+  void RefineColours();
+
+  const Task& task_;
+  std::vector<Atom> atoms_;  // per fact
+  std::unordered_map<std::vector<int>, int, VectorHash> fact_index_;
+  std::vector<std::vector<int>> facts_of_object_;
+  std::vector<std::vector<int>> actions_of_object_;
+  std::unordered_map<std::vector<int>, int, VectorHash> action_index_;
+  std::vector<char> in_init_, in_goal_;
+  std::vector<std::vector<int>> classes_;
+  std::vector<int> class_of_;         // per object, -1 outside every class
+  std::vector<char> mentions_class_;  // per fact
+
+  // Scratch space of Canonical().
+  std::vector<int> renaming_;  // identity between calls
+  std::vector<int> true_facts_, order_;
+  std::vector<uint64_t> colour_;
+  std::vector<std::vector<uint64_t>> incidences_;
+};
+
+}  // namespace nmr_deliberation::planning
+
+#endif  // NMR_DELIBERATION_PLANNING_SYMMETRY_H_

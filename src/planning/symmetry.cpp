@@ -1,0 +1,416 @@
+// Classes of interchangeable objects, and canonical states under them.
+#include "nmr_deliberation/planning/symmetry.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace nmr_deliberation::planning {
+
+namespace {
+
+// splitmix64's finaliser: a well-mixed 64-bit value of a combination.
+uint64_t Mix(uint64_t h, uint64_t v) {
+  h ^= v + 0x9E3779B97F4A7C15ULL + (h << 6) + (h >> 2);
+  h ^= h >> 30;
+  h *= 0xBF58476D1CE4E5B9ULL;
+  h ^= h >> 27;
+  h *= 0x94D049BB133111EBULL;
+  return h ^ (h >> 31);
+}
+
+// The names inside a fact's parentheses: "(not (at t1 kitchen))" gives
+// "not", "at", "t1", "kitchen".
+std::vector<std::string> Tokens(const std::string& fact) {
+  std::vector<std::string> tokens;
+  std::string token;
+  for (char c : fact) {
+    if (c == '(' || c == ')' || c == ' ') {
+      if (!token.empty()) tokens.push_back(std::move(token));
+      token.clear();
+    } else {
+      token += c;
+    }
+  }
+  if (!token.empty()) tokens.push_back(std::move(token));
+  return tokens;
+}
+
+// Appends `facts` renamed to `out`, sorted, preceded by their number; false
+// if one has no image.
+template <typename MapFn>
+bool AppendRenamed(const std::vector<int>& facts, MapFn map,
+                   std::vector<int>* out) {
+  const size_t begin = out->size();
+  out->push_back(static_cast<int>(facts.size()));
+  for (int f : facts) {
+    const int g = map(f);
+    if (g < 0) return false;
+    out->push_back(g);
+  }
+  std::sort(out->begin() + begin + 1, out->end());
+  return true;
+}
+
+}  // namespace
+
+size_t ObjectSymmetry::VectorHash::operator()(const std::vector<int>& v) const {
+  uint64_t h = v.size();
+  for (int x : v) h = Mix(h, static_cast<uint64_t>(x));
+  return static_cast<size_t>(h);
+}
+
+ObjectSymmetry::ObjectSymmetry(const Task& task)
+    : task_(task),
+      facts_of_object_(task.objects.size()),
+      actions_of_object_(task.objects.size()),
+      in_init_(task.facts.size(), 0),
+      in_goal_(task.facts.size(), 0),
+      class_of_(task.objects.size(), -1),
+      mentions_class_(task.facts.size(), 0),
+      renaming_(task.objects.size()),
+      colour_(task.objects.size(), 0),
+      incidences_(task.objects.size()) {
+  for (int f : task.init) in_init_[f] = 1;
+  for (int f : task.goal) in_goal_[f] = 1;
+  for (size_t o = 0; o < renaming_.size(); ++o) {
+    renaming_[o] = static_cast<int>(o);
+  }
+  ParseFacts();
+  const std::vector<std::vector<int>> groups = CandidateGroups();
+  if (groups.empty()) return;
+  IndexActions(groups);
+  FindClasses(groups);
+  for (size_t c = 0; c < classes_.size(); ++c) {
+    for (int o : classes_[c]) class_of_[o] = static_cast<int>(c);
+  }
+  for (size_t f = 0; f < atoms_.size(); ++f) {
+    for (int o : atoms_[f].args) mentions_class_[f] |= class_of_[o] >= 0;
+  }
+}
+
+std::string ObjectSymmetry::Describe() const {
+  std::string text;
+  for (const std::vector<int>& c : classes_) {
+    if (!text.empty()) text += ' ';
+    text += '{';
+    for (size_t k = 0; k < c.size(); ++k) {
+      if (k > 0) text += ' ';
+      text += task_.objects[c[k]];
+    }
+    text += '}';
+  }
+  return text;
+}
+
+// Each fact's predicate and objects, read from its name. Tokens that are no
+// object (none in the grounding's names) stay part of the predicate, with
+// their position, so that renaming objects never changes them.
+void ObjectSymmetry::ParseFacts() {
+  std::unordered_map<std::string, int> object_index, predicate_index;
+  for (size_t o = 0; o < task_.objects.size(); ++o) {
+    object_index.emplace(task_.objects[o], static_cast<int>(o));
+  }
+  atoms_.resize(task_.facts.size());
+  std::vector<int> key;
+  for (size_t f = 0; f < task_.facts.size(); ++f) {
+    const std::vector<std::string> tokens = Tokens(task_.facts[f]);
+    Atom& atom = atoms_[f];
+    std::string predicate;
+    size_t first = 0;
+    if (tokens.size() > 1 && tokens[0] == "not") {
+      predicate = "not ";
+      first = 1;
+    }
+    for (size_t i = first; i < tokens.size(); ++i) {
+      const auto it = object_index.find(tokens[i]);
+      if (i == first || it == object_index.end()) {
+        predicate += tokens[i] + " ";
+      } else {
+        predicate += "_ ";
+        atom.args.push_back(it->second);
+      }
+    }
+    atom.predicate =
+        predicate_index
+            .emplace(predicate, static_cast<int>(predicate_index.size()))
+            .first->second;
+    key.assign(1, atom.predicate);
+    key.insert(key.end(), atom.args.begin(), atom.args.end());
+    fact_index_.emplace(key, static_cast<int>(f));
+    for (size_t i = 0; i < atom.args.size(); ++i) {
+      const int o = atom.args[i];
+      if (std::find(atom.args.begin(), atom.args.begin() + i, o) ==
+          atom.args.begin() + i) {
+        facts_of_object_[o].push_back(static_cast<int>(f));
+      }
+    }
+  }
+}
+
+// Objects that might be interchangeable: those with the same occurrences
+// (predicate and position, in the initial state or not, in the goal or
+// not; schema and position among action arguments). A necessary condition,
+// cheap to compute; the groups of two or more objects are then checked.
+std::vector<std::vector<int>> ObjectSymmetry::CandidateGroups() const {
+  const size_t n = task_.objects.size();
+  std::vector<std::vector<uint64_t>> occurrences(n);
+  for (size_t f = 0; f < atoms_.size(); ++f) {
+    const Atom& atom = atoms_[f];
+    for (size_t i = 0; i < atom.args.size(); ++i) {
+      occurrences[atom.args[i]].push_back(
+          Mix(Mix(Mix(1, atom.predicate), i), in_init_[f] * 2 + in_goal_[f]));
+    }
+  }
+  for (const GroundAction& a : task_.actions) {
+    for (size_t i = 0; i < a.args.size(); ++i) {
+      occurrences[a.args[i]].push_back(Mix(Mix(2, a.schema), i));
+    }
+  }
+  std::vector<std::pair<uint64_t, int>> keyed;
+  for (size_t o = 0; o < n; ++o) {
+    if (facts_of_object_[o].empty()) continue;
+    std::sort(occurrences[o].begin(), occurrences[o].end());
+    uint64_t h = 0;
+    for (uint64_t v : occurrences[o]) h = Mix(h, v);
+    keyed.emplace_back(h, static_cast<int>(o));
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::vector<int>> groups;
+  for (size_t k = 0; k < keyed.size();) {
+    size_t end = k;
+    while (end < keyed.size() && keyed[end].first == keyed[k].first) ++end;
+    if (end - k >= 2) {
+      groups.emplace_back();
+      for (size_t i = k; i < end; ++i) groups.back().push_back(keyed[i].second);
+      std::sort(groups.back().begin(), groups.back().end());
+    }
+    k = end;
+  }
+  return groups;
+}
+
+// For every candidate object, the actions that mention it (as an argument
+// or in a fact), and the signatures of all those actions.
+void ObjectSymmetry::IndexActions(const std::vector<std::vector<int>>& groups) {
+  std::vector<char> candidate(task_.objects.size(), 0);
+  for (const std::vector<int>& g : groups) {
+    for (int o : g) candidate[o] = 1;
+  }
+  std::vector<int> mentioned, signature;
+  for (size_t a = 0; a < task_.actions.size(); ++a) {
+    const GroundAction& action = task_.actions[a];
+    mentioned.assign(action.args.begin(), action.args.end());
+    auto add_facts = [&](const std::vector<int>& facts) {
+      for (int f : facts) {
+        mentioned.insert(mentioned.end(), atoms_[f].args.begin(),
+                         atoms_[f].args.end());
+      }
+    };
+    add_facts(action.pre);
+    for (const GroundEffect& e : action.effects) {
+      add_facts(e.condition);
+      add_facts(e.add);
+      add_facts(e.del);
+    }
+    std::sort(mentioned.begin(), mentioned.end());
+    mentioned.erase(std::unique(mentioned.begin(), mentioned.end()),
+                    mentioned.end());
+    bool relevant = false;
+    for (int o : mentioned) {
+      if (!candidate[o]) continue;
+      actions_of_object_[o].push_back(static_cast<int>(a));
+      relevant = true;
+    }
+    if (!relevant) continue;
+    ActionSignature(static_cast<int>(a), renaming_, &signature);
+    action_index_.emplace(signature, static_cast<int>(a));
+  }
+}
+
+// The fact whose objects are those of `fact` renamed, or -1.
+int ObjectSymmetry::MapFact(int fact, const std::vector<int>& renaming) const {
+  const Atom& atom = atoms_[fact];
+  bool moved = false;
+  for (int o : atom.args) moved |= renaming[o] != o;
+  if (!moved) return fact;
+  std::vector<int> key(1, atom.predicate);
+  for (int o : atom.args) key.push_back(renaming[o]);
+  const auto it = fact_index_.find(key);
+  return it == fact_index_.end() ? -1 : it->second;
+}
+
+// What identifies an action up to the order of its facts and effects: its
+// schema, arguments, precondition and effects, all renamed. False if a fact
+// has no image.
+bool ObjectSymmetry::ActionSignature(int action,
+                                     const std::vector<int>& renaming,
+                                     std::vector<int>* signature) const {
+  const GroundAction& a = task_.actions[action];
+  auto map = [&](int f) { return MapFact(f, renaming); };
+  signature->assign(1, a.schema);
+  for (int o : a.args) signature->push_back(renaming[o]);
+  if (!AppendRenamed(a.pre, map, signature)) return false;
+  std::vector<std::vector<int>> effects(a.effects.size());
+  for (size_t e = 0; e < a.effects.size(); ++e) {
+    if (!AppendRenamed(a.effects[e].condition, map, &effects[e]) ||
+        !AppendRenamed(a.effects[e].add, map, &effects[e]) ||
+        !AppendRenamed(a.effects[e].del, map, &effects[e])) {
+      return false;
+    }
+  }
+  std::sort(effects.begin(), effects.end());
+  for (const std::vector<int>& e : effects) {
+    signature->insert(signature->end(), e.begin(), e.end());
+  }
+  return true;
+}
+
+// Whether swapping objects a and b maps the initial state, the goal and the
+// actions to themselves. Only facts and actions mentioning a or b can
+// change; a swap is its own inverse, so each must map onto one of the task.
+bool ObjectSymmetry::IsTranspositionSymmetry(int a, int b) {
+  renaming_[a] = b;
+  renaming_[b] = a;
+  bool symmetric = true;
+  std::vector<int> signature;
+  for (int o : {a, b}) {
+    for (int f : facts_of_object_[o]) {
+      const int g = MapFact(f, renaming_);
+      if (g < 0 || in_init_[f] != in_init_[g] || in_goal_[f] != in_goal_[g]) {
+        symmetric = false;
+        break;
+      }
+    }
+    for (size_t k = 0; symmetric && k < actions_of_object_[o].size(); ++k) {
+      if (!ActionSignature(actions_of_object_[o][k], renaming_, &signature) ||
+          action_index_.count(signature) == 0) {
+        symmetric = false;
+      }
+    }
+    if (!symmetric) break;
+  }
+  renaming_[a] = a;
+  renaming_[b] = b;
+  return symmetric;
+}
+
+// Splits each candidate group into classes: the objects that can be swapped
+// with the group's first one form a class (swaps with a common object
+// generate every permutation of them), and the rest is split again.
+void ObjectSymmetry::FindClasses(const std::vector<std::vector<int>>& groups) {
+  for (const std::vector<int>& group : groups) {
+    std::vector<int> remaining = group;
+    while (remaining.size() >= 2) {
+      std::vector<int> found(1, remaining[0]), rest;
+      for (size_t k = 1; k < remaining.size(); ++k) {
+        if (IsTranspositionSymmetry(remaining[0], remaining[k])) {
+          found.push_back(remaining[k]);
+        } else {
+          rest.push_back(remaining[k]);
+        }
+      }
+      if (found.size() >= 2) classes_.push_back(std::move(found));
+      remaining.swap(rest);
+    }
+  }
+  std::sort(classes_.begin(), classes_.end());
+}
+
+// Colours of the class objects that the state's facts (true_facts_) tell
+// apart, by colour refinement: an object's colour is refined by the
+// predicates and positions it occurs at and the colours of the other
+// objects of those facts, until no class splits further. Objects outside
+// the classes keep their identity (every symmetry fixes them).
+void ObjectSymmetry::RefineColours() {
+  int distinct = 0;
+  for (size_t c = 0; c < classes_.size(); ++c) {
+    for (int o : classes_[c]) colour_[o] = Mix(3, c);
+    ++distinct;
+  }
+  std::vector<uint64_t> next(colour_.size(), 0), sorted;
+  for (;;) {
+    for (const std::vector<int>& c : classes_) {
+      for (int o : c) incidences_[o].clear();
+    }
+    for (int f : true_facts_) {
+      const Atom& atom = atoms_[f];
+      for (size_t i = 0; i < atom.args.size(); ++i) {
+        if (class_of_[atom.args[i]] < 0) continue;
+        uint64_t h = Mix(Mix(4, atom.predicate), i);
+        for (size_t j = 0; j < atom.args.size(); ++j) {
+          const int other = atom.args[j];
+          if (j == i) continue;
+          h = Mix(h, class_of_[other] >= 0 ? colour_[other]
+                                           : static_cast<uint64_t>(other));
+        }
+        incidences_[atom.args[i]].push_back(h);
+      }
+    }
+    sorted.clear();
+    for (const std::vector<int>& c : classes_) {
+      for (int o : c) {
+        std::sort(incidences_[o].begin(), incidences_[o].end());
+        uint64_t h = colour_[o];
+        for (uint64_t v : incidences_[o]) h = Mix(h, v);
+        next[o] = h;
+        sorted.push_back(h);
+      }
+    }
+    std::sort(sorted.begin(), sorted.end());
+    const int now = static_cast<int>(std::unique(sorted.begin(), sorted.end()) -
+                                     sorted.begin());
+    for (const std::vector<int>& c : classes_) {
+      for (int o : c) colour_[o] = next[o];
+    }
+    if (now <= distinct) return;
+    distinct = now;
+  }
+}
+
+// Renames each class's objects so that the k-th smallest by colour (ties by
+// index) becomes the class's k-th object. The renaming is a symmetry, so
+// the key is a state symmetric to `bits`; states of one orbit get the same
+// colours, hence usually the same key.
+void ObjectSymmetry::Canonical(const uint64_t* bits, uint64_t* key) {
+  const size_t words = (task_.facts.size() + 63) / 64;
+  true_facts_.clear();
+  for (size_t w = 0; w < words; ++w) {
+    key[w] = bits[w];
+    uint64_t x = bits[w];
+    while (x != 0) {
+      const int f = static_cast<int>(w * 64 + __builtin_ctzll(x));
+      x &= x - 1;
+      if (!mentions_class_[f]) continue;
+      true_facts_.push_back(f);
+      key[w] &= ~(uint64_t{1} << (f & 63));
+    }
+  }
+  if (true_facts_.empty()) return;
+  RefineColours();
+  for (const std::vector<int>& c : classes_) {
+    order_ = c;
+    std::sort(order_.begin(), order_.end(), [&](int x, int y) {
+      return colour_[x] != colour_[y] ? colour_[x] < colour_[y] : x < y;
+    });
+    for (size_t k = 0; k < c.size(); ++k) renaming_[order_[k]] = c[k];
+  }
+  for (int f : true_facts_) {
+    const int g = MapFact(f, renaming_);
+    if (g < 0) {
+      std::fprintf(stderr, "ObjectSymmetry: %s has no image\n",
+                   task_.facts[f].c_str());
+      std::abort();  // a class that is no symmetry: a bug
+    }
+    key[g >> 6] |= uint64_t{1} << (g & 63);
+  }
+  for (const std::vector<int>& c : classes_) {
+    for (int o : c) renaming_[o] = o;
+  }
+}
+
+}  // namespace nmr_deliberation::planning
