@@ -10,7 +10,6 @@
 #include <array>
 #include <cerrno>
 #include <cstdlib>
-#include <fstream>
 #include <optional>
 #include <string_view>
 #include <system_error>
@@ -130,6 +129,33 @@ void RunOnCallersCpu(pid_t server, int* server_cpu) {
   CPU_ZERO(&set);
   CPU_SET(cpu, &set);
   if (::sched_setaffinity(server, sizeof(set), &set) == 0) *server_cpu = cpu;
+}
+
+// Writes `text` over the file at `path` (made if missing) and cuts it to
+// that length. Not opened with O_TRUNC: truncating a file to nothing and
+// writing it again makes ext4 write it to disk when it is closed
+// (auto_da_alloc), in every cycle; rewritten in place, it stays in the page
+// cache.
+Expected<void> Overwrite(const fs::path& path, const std::string& text) {
+  const auto failed = [&](const char* what) -> Expected<void> {
+    const int err = errno;
+    return Unexpected(ErrorCode::kIo, "cannot write " + path.string() + ": " +
+                                          what + ": " + ErrnoText(err));
+  };
+  UniqueFd fd(::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0600));
+  if (!fd.valid()) return failed("open");
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd.get(), text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return failed("write");
+    done += static_cast<std::size_t>(n);
+  }
+  if (::ftruncate(fd.get(), static_cast<off_t>(text.size())) != 0) {
+    return failed("ftruncate");
+  }
+  if (::close(fd.Release()) != 0) return failed("close");
+  return {};
 }
 
 }  // namespace
@@ -281,13 +307,8 @@ Expected<Plan> PlannerSession::Solve(const std::string& domain_file,
     folder_ = std::make_unique<Folder>(Folder{std::move(*dir)});
   }
   const fs::path problem = folder_->dir.path() / "problem.pddl";
-  {
-    std::ofstream out(problem, std::ios::binary | std::ios::trunc);
-    out << problem_pddl;
-    out.close();
-    if (!out) {
-      return Unexpected(ErrorCode::kIo, "cannot write " + problem.string());
-    }
+  if (Expected<void> written = Overwrite(problem, problem_pddl); !written) {
+    return Unexpected(written.error());
   }
   std::vector<std::string> request_args;
   request_args.reserve(arguments_.size());
