@@ -47,7 +47,7 @@ install(TARGETS ffplan
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(test pddl_parser grounding search ffplan)
+  foreach(test pddl_parser grounding search symmetry ffplan)
     nmr_add_gtest(planning_${test}_test SANITIZE
       SOURCES test/unit/planning/${test}_test.cpp
       LIBRARIES nmr_planning)

@@ -74,7 +74,9 @@ ObjectSymmetry::ObjectSymmetry(const Task& task)
       mentions_class_(task.facts.size(), 0),
       renaming_(task.objects.size()),
       colour_(task.objects.size(), 0),
-      incidences_(task.objects.size()) {
+      next_colour_(task.objects.size(), 0),
+      incidences_(task.objects.size()),
+      tied_(task.objects.size(), 0) {
   for (int f : task.init) in_init_[f] = 1;
   for (int f : task.goal) in_goal_[f] = 1;
   for (size_t o = 0; o < renaming_.size(); ++o) {
@@ -321,18 +323,33 @@ void ObjectSymmetry::FindClasses(const std::vector<std::vector<int>>& groups) {
   std::sort(classes_.begin(), classes_.end());
 }
 
-// Colours of the class objects that the state's facts (true_facts_) tell
-// apart, by colour refinement: an object's colour is refined by the
-// predicates and positions it occurs at and the colours of the other
-// objects of those facts, until no class splits further. Objects outside
-// the classes keep their identity (every symmetry fixes them).
-void ObjectSymmetry::RefineColours() {
-  int distinct = 0;
-  for (size_t c = 0; c < classes_.size(); ++c) {
-    for (int o : classes_[c]) colour_[o] = Mix(3, c);
-    ++distinct;
+// Number of distinct colours among the class objects; marks in tied_ the
+// objects whose colour another one shares.
+int ObjectSymmetry::MarkTies() {
+  sorted_.clear();
+  for (const std::vector<int>& c : classes_) {
+    for (int o : c) sorted_.emplace_back(colour_[o], o);
   }
-  std::vector<uint64_t> next(colour_.size(), 0), sorted;
+  std::sort(sorted_.begin(), sorted_.end());
+  int distinct = 0;
+  for (size_t k = 0; k < sorted_.size(); ++k) {
+    const bool same_as_previous =
+        k > 0 && sorted_[k].first == sorted_[k - 1].first;
+    const bool same_as_next =
+        k + 1 < sorted_.size() && sorted_[k].first == sorted_[k + 1].first;
+    tied_[sorted_[k].second] = same_as_previous || same_as_next;
+    distinct += !same_as_previous;
+  }
+  return distinct;
+}
+
+// Colour refinement over the state's facts (true_facts_): an object's
+// colour is refined by the predicates and positions it occurs at and the
+// colours of the other objects of those facts, until no colour splits
+// further. Objects outside the classes keep their identity (every symmetry
+// fixes them).
+void ObjectSymmetry::Refine() {
+  int distinct = MarkTies();
   for (;;) {
     for (const std::vector<int>& c : classes_) {
       for (int o : c) incidences_[o].clear();
@@ -351,24 +368,52 @@ void ObjectSymmetry::RefineColours() {
         incidences_[atom.args[i]].push_back(h);
       }
     }
-    sorted.clear();
     for (const std::vector<int>& c : classes_) {
       for (int o : c) {
         std::sort(incidences_[o].begin(), incidences_[o].end());
         uint64_t h = colour_[o];
         for (uint64_t v : incidences_[o]) h = Mix(h, v);
-        next[o] = h;
-        sorted.push_back(h);
+        next_colour_[o] = h;
       }
     }
-    std::sort(sorted.begin(), sorted.end());
-    const int now = static_cast<int>(std::unique(sorted.begin(), sorted.end()) -
-                                     sorted.begin());
     for (const std::vector<int>& c : classes_) {
-      for (int o : c) colour_[o] = next[o];
+      for (int o : c) colour_[o] = next_colour_[o];
     }
+    const int now = MarkTies();
     if (now <= distinct) return;
     distinct = now;
+  }
+}
+
+// Colours that order each class's objects by their part in the state. After
+// refinement, objects of one colour are interchangeable in the state unless
+// a fact joins two tied objects (a sandwich on a tray, both alike): then
+// one of the tied objects of the smallest colour gets a colour of its own
+// and refinement runs again, until no fact joins tied objects.
+void ObjectSymmetry::ColourState() {
+  size_t objects = 0;
+  for (size_t c = 0; c < classes_.size(); ++c) {
+    for (int o : classes_[c]) colour_[o] = Mix(3, c);
+    objects += classes_[c].size();
+  }
+  // Each round gives one more object a colour of its own.
+  for (size_t round = 0; round < objects; ++round) {
+    Refine();
+    int pick = -1;
+    for (int f : true_facts_) {
+      int tied_args = 0;
+      for (int o : atoms_[f].args) tied_args += class_of_[o] >= 0 && tied_[o];
+      if (tied_args < 2) continue;
+      for (int o : atoms_[f].args) {
+        if (class_of_[o] < 0 || !tied_[o]) continue;
+        if (pick < 0 || colour_[o] < colour_[pick] ||
+            (colour_[o] == colour_[pick] && o < pick)) {
+          pick = o;
+        }
+      }
+    }
+    if (pick < 0) return;
+    colour_[pick] = Mix(colour_[pick], 5);
   }
 }
 
@@ -391,7 +436,7 @@ void ObjectSymmetry::Canonical(const uint64_t* bits, uint64_t* key) {
     }
   }
   if (true_facts_.empty()) return;
-  RefineColours();
+  ColourState();
   for (const std::vector<int>& c : classes_) {
     order_ = c;
     std::sort(order_.begin(), order_.end(), [&](int x, int y) {

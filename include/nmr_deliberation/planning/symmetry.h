@@ -16,14 +16,17 @@
 // Detection works on the ground task alone: a fact's objects are read from
 // its name, "(pred a b)" or "(not (pred a b))", and each candidate swap is
 // checked against every fact and action that mentions one of its objects, so
-// objects the domain treats differently (constants of a schema, objects named
-// differently in the goal or in the initial state) are never swapped.
+// objects the task treats differently (a constant that an action names,
+// objects named differently in the goal or in the initial state) are never
+// swapped. Symmetries that must move several classes at once (swap u1 with
+// u2 only together with v1 and v2) are not found; only the classes' own.
 #ifndef NMR_DELIBERATION_PLANNING_SYMMETRY_H_
 #define NMR_DELIBERATION_PLANNING_SYMMETRY_H_
 
 #include <cstdint>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "nmr_deliberation/planning/grounding.h"
@@ -68,7 +71,9 @@ class ObjectSymmetry {
                        std::vector<int>* signature) const;
   bool IsTranspositionSymmetry(int a, int b);
   void FindClasses(const std::vector<std::vector<int>>& groups);
-  void RefineColours();
+  int MarkTies();
+  void Refine();
+  void ColourState();
 
   const Task& task_;
   std::vector<Atom> atoms_;  // per fact
@@ -84,8 +89,10 @@ class ObjectSymmetry {
   // Scratch space of Canonical().
   std::vector<int> renaming_;  // identity between calls
   std::vector<int> true_facts_, order_;
-  std::vector<uint64_t> colour_;
+  std::vector<uint64_t> colour_, next_colour_;
   std::vector<std::vector<uint64_t>> incidences_;
+  std::vector<char> tied_;
+  std::vector<std::pair<uint64_t, int>> sorted_;
 };
 
 }  // namespace nmr_deliberation::planning

@@ -1,5 +1,6 @@
 // Search: the two smallest problems of every IPC domain, each plan checked
-// by the independent validator; unsolvable problems recognised.
+// by the independent validator; unsolvable problems recognised; symmetry
+// pruning.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -66,13 +67,14 @@ TEST_P(IpcTest, SolvesTheTwoSmallestProblemsWithValidPlans) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Domains, IpcTest,
-                         // childsnack is missing: no search here solves
-                         // even its smallest problems reliably (nor does FF
-                         // 2.3); ChildsnackGrounds checks what works.
-                         ::testing::Values("blocks", "depot", "driverlog",
-                                           "freecell", "grid", "gripper",
-                                           "logistics00", "miconic", "rovers",
-                                           "satellite", "zenotravel"),
+                         // childsnack: hill-climbing fails and best-first
+                         // search needs its symmetry pruning (FF 2.3 solves
+                         // none of these).
+                         ::testing::Values("blocks", "childsnack-sat14-strips",
+                                           "depot", "driverlog", "freecell",
+                                           "grid", "gripper", "logistics00",
+                                           "miconic", "rovers", "satellite",
+                                           "zenotravel"),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            std::string name = info.param;
                            for (char& c : name) {
@@ -81,18 +83,46 @@ INSTANTIATE_TEST_SUITE_P(Domains, IpcTest,
                            return name;
                          });
 
-TEST(SearchTest, ChildsnackGrounds) {
-  for (const char* problem : {"p01", "p02"}) {
-    const std::string dir = "ipc/childsnack-sat14-strips/";
-    auto d = ParseDomainFile(kData + dir + "domain.pddl");
-    ASSERT_TRUE(d.ok());
-    auto p = ParseProblemFile(kData + dir + problem + ".pddl", *d);
-    ASSERT_TRUE(p.ok());
-    auto g = Ground(*d, *p);
-    ASSERT_TRUE(g.ok());
-    EXPECT_EQ(g->outcome, GroundingOutcome::kTask);
-    EXPECT_GT(g->task.actions.size(), 0u);
+TEST(SearchTest, SymmetryPruningSavesStatesAndCanBeTurnedOff) {
+  // Best-first search only, on problems with interchangeable objects (the
+  // balls of gripper, three directions of satellite p02): pruning symmetric
+  // states evaluates fewer of them; without pruning the search is FF's and
+  // finds a plan too.
+  struct Case {
+    BestFirstKind kind;
+    const char* domain;
+    const char* problem;
+  };
+  for (const Case& c :
+       {Case{BestFirstKind::kWeightedAStar, "gripper", "p01"},
+        Case{BestFirstKind::kGreedyHelpful, "satellite", "p02"}}) {
+    SearchOptions pruned;
+    pruned.hill_climbing = false;
+    pruned.best_first = c.kind;
+    SearchOptions plain = pruned;
+    plain.symmetry_pruning = false;
+    const std::string dir = std::string("ipc/") + c.domain + "/";
+    const std::string problem = dir + c.problem + ".pddl";
+    const Solved with = Solve(dir + "domain.pddl", problem, pruned);
+    const Solved without = Solve(dir + "domain.pddl", problem, plain);
+    ASSERT_EQ(with.result.outcome, SearchOutcome::kPlan) << problem;
+    ASSERT_EQ(without.result.outcome, SearchOutcome::kPlan) << problem;
+    EXPECT_TRUE(with.check.valid) << with.check.message;
+    EXPECT_TRUE(without.check.valid) << without.check.message;
+    EXPECT_LT(with.result.evaluated_states, without.result.evaluated_states)
+        << problem;
   }
+}
+
+TEST(SearchTest, ChildsnackNeedsTheCompleteSearch) {
+  // What the IPC test relies on: hill-climbing runs into a dead end (a
+  // gluten-free portion spent on a sandwich for a child who needs none).
+  const Solved s =
+      Solve("ipc/childsnack-sat14-strips/domain.pddl",
+            "ipc/childsnack-sat14-strips/p01.pddl", SearchOptions{});
+  ASSERT_EQ(s.result.outcome, SearchOutcome::kPlan);
+  EXPECT_TRUE(s.result.hill_climbing_failed);
+  EXPECT_TRUE(s.check.valid) << s.check.message;
 }
 
 TEST(SearchTest, BestFirstOnlyAndFfsWeightedAStarAlsoSolve) {
