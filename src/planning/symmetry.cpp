@@ -76,7 +76,8 @@ ObjectSymmetry::ObjectSymmetry(const Task& task)
       colour_(task.objects.size(), 0),
       next_colour_(task.objects.size(), 0),
       incidences_(task.objects.size()),
-      tied_(task.objects.size(), 0) {
+      tied_(task.objects.size(), 0),
+      slot_of_(task.objects.size(), 0) {
   for (int f : task.init) in_init_[f] = 1;
   for (int f : task.goal) in_goal_[f] = 1;
   for (size_t o = 0; o < renaming_.size(); ++o) {
@@ -93,6 +94,13 @@ ObjectSymmetry::ObjectSymmetry(const Task& task)
   for (size_t f = 0; f < atoms_.size(); ++f) {
     for (int o : atoms_[f].args) mentions_class_[f] |= class_of_[o] >= 0;
   }
+  size_t objects = 0;
+  for (const std::vector<int>& c : classes_) objects += c.size();
+  size_t table = 16;
+  while (table < 2 * objects) table *= 2;
+  tie_keys_.assign(table, 0);
+  tie_counts_.assign(table, 0);
+  tie_stamps_.assign(table, 0);
 }
 
 std::string ObjectSymmetry::Describe() const {
@@ -324,21 +332,31 @@ void ObjectSymmetry::FindClasses(const std::vector<std::vector<int>>& groups) {
 }
 
 // Number of distinct colours among the class objects; marks in tied_ the
-// objects whose colour another one shares.
+// objects whose colour another one shares. Colours are counted in a small
+// open-addressing table, stamped so that it needs no clearing.
 int ObjectSymmetry::MarkTies() {
-  sorted_.clear();
-  for (const std::vector<int>& c : classes_) {
-    for (int o : c) sorted_.emplace_back(colour_[o], o);
-  }
-  std::sort(sorted_.begin(), sorted_.end());
+  ++stamp_;
+  const size_t mask = tie_keys_.size() - 1;
   int distinct = 0;
-  for (size_t k = 0; k < sorted_.size(); ++k) {
-    const bool same_as_previous =
-        k > 0 && sorted_[k].first == sorted_[k - 1].first;
-    const bool same_as_next =
-        k + 1 < sorted_.size() && sorted_[k].first == sorted_[k + 1].first;
-    tied_[sorted_[k].second] = same_as_previous || same_as_next;
-    distinct += !same_as_previous;
+  for (const std::vector<int>& c : classes_) {
+    for (int o : c) {
+      const uint64_t colour = colour_[o];
+      size_t slot = colour & mask;
+      while (tie_stamps_[slot] == stamp_ && tie_keys_[slot] != colour) {
+        slot = (slot + 1) & mask;
+      }
+      if (tie_stamps_[slot] != stamp_) {
+        tie_stamps_[slot] = stamp_;
+        tie_keys_[slot] = colour;
+        tie_counts_[slot] = 0;
+        ++distinct;
+      }
+      ++tie_counts_[slot];
+      slot_of_[o] = static_cast<int>(slot);
+    }
+  }
+  for (const std::vector<int>& c : classes_) {
+    for (int o : c) tied_[o] = tie_counts_[slot_of_[o]] >= 2;
   }
   return distinct;
 }

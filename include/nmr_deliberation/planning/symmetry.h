@@ -26,7 +26,6 @@
 #include <cstdint>
 #include <string>
 #include <unordered_map>
-#include <utility>
 #include <vector>
 
 #include "nmr_deliberation/planning/grounding.h"
@@ -92,7 +91,11 @@ class ObjectSymmetry {
   std::vector<uint64_t> colour_, next_colour_;
   std::vector<std::vector<uint64_t>> incidences_;
   std::vector<char> tied_;
-  std::vector<std::pair<uint64_t, int>> sorted_;
+  std::vector<int> slot_of_;  // per object: its colour's slot in MarkTies()
+  std::vector<uint64_t> tie_keys_;
+  std::vector<int> tie_counts_;
+  std::vector<unsigned> tie_stamps_;
+  unsigned stamp_ = 0;
 };
 
 }  // namespace nmr_deliberation::planning
