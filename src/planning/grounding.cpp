@@ -78,16 +78,26 @@ class KeyMap {
   bool Contains(const Key& k) const { return Find(k) != nullptr; }
   // False if already present (the value is kept).
   bool Insert(const Key& k, int value) {
+    bool inserted = false;
+    FindOrInsert(k, value, &inserted);
+    return inserted;
+  }
+  // The value of `k`, inserting `value` for it if absent.
+  int FindOrInsert(const Key& k, int value, bool* inserted) {
     if ((size_ + 1) * 2 > slots_.size()) Grow();
     const size_t mask = slots_.size() - 1;
     size_t i = HashKey(k) & mask;
     for (; used_[i]; i = (i + 1) & mask) {
-      if (slots_[i].first == k) return false;
+      if (slots_[i].first == k) {
+        *inserted = false;
+        return slots_[i].second;
+      }
     }
     used_[i] = 1;
     slots_[i] = {k, value};
     ++size_;
-    return true;
+    *inserted = true;
+    return value;
   }
 
  private:
@@ -106,9 +116,75 @@ class KeyMap {
   size_t size_ = 0;
 };
 
+uint64_t KeyField(const Key& k, size_t i) {
+  return (k.w[i >> 2] >> ((i & 3) * 16)) & 0xFFFF;
+}
+
+void ClearKeyField(Key* k, size_t i) {
+  k->w[i >> 2] &= ~(uint64_t{0xFFFF} << ((i & 3) * 16));
+}
+
+// Which objects complete a partial atom: for a predicate and one argument
+// position, the atoms that agree on the other arguments (a key whose field
+// for that position is zero) share a bitset of the objects found there.
+// Bitsets are in object order, so walking their bits visits objects in the
+// order of the type lists.
+class AtomIndex {
+ public:
+  void Init(size_t words, size_t predicates) {
+    words_ = words;
+    positions_.assign(predicates, {});
+  }
+  // Keep the bitsets for `position` of `predicate` (before any Add).
+  void Want(int predicate, int position) {
+    std::vector<int>& p = positions_[predicate];
+    if (std::find(p.begin(), p.end(), position) == p.end()) {
+      p.push_back(position);
+    }
+  }
+  bool Wanted(int predicate) const { return !positions_[predicate].empty(); }
+  // `atom`: a full key, predicate + 1 in field 0, argument i + 1 in field
+  // i + 1.
+  void Add(const Key& atom) {
+    const int predicate = static_cast<int>(KeyField(atom, 0)) - 1;
+    for (int position : positions_[predicate]) {
+      Key partial = atom;
+      ClearKeyField(&partial, position + 1);
+      const uint64_t object = KeyField(atom, position + 1) - 1;
+      bool inserted = false;
+      const int id = map_.FindOrInsert(
+          partial, static_cast<int>(bits_.size() / words_), &inserted);
+      if (inserted) bits_.resize(bits_.size() + words_, 0);
+      bits_[id * words_ + (object >> 6)] |= uint64_t{1} << (object & 63);
+    }
+  }
+  // The bitset id of a partial key, -1 if no atom matches it (yet).
+  int Find(const Key& partial) const {
+    const int* id = map_.Find(partial);
+    return id == nullptr ? -1 : *id;
+  }
+  // Valid until the next Add.
+  const uint64_t* Bits(int id) const { return &bits_[id * words_]; }
+
+ private:
+  size_t words_ = 1;
+  std::vector<std::vector<int>> positions_;
+  KeyMap map_;
+  std::vector<uint64_t> bits_;
+};
+
 struct Constraint {  // checked once all its variables are bound
   const CFormula* formula;
   bool negated;
+};
+
+// A positive atom constraint on the parameter bound at its depth, which
+// appears once in it: answered by an AtomIndex, over the atoms reached so far
+// (a predicate some effect adds) or over the initial atoms (any other).
+struct IndexedConstraint {
+  const CFormula* formula;
+  bool reached;  // reached_index_, else init_index_
+  int position;  // the argument holding the parameter
 };
 
 Conj Merge(const Conj& a, const Conj& b) {
@@ -147,13 +223,20 @@ class Grounder {
                               "' has more than 16 parameters");
       }
     }
+    std::vector<Key> init_keys;
+    init_keys.reserve(problem_.init.size());
     for (const GroundAtom& atom : problem_.init) {
       std::vector<int> args;
       for (const std::string& a : atom.args) args.push_back(object_index_[a]);
       const int p = predicate_index_[atom.predicate];
-      init_atoms_.Insert(MakeKey(p, args), 1);
+      init_keys.push_back(MakeKey(p, args));
+      init_atoms_.Insert(init_keys.back(), 1);
     }
     reached_ = init_atoms_;
+    words_ = (objects_.size() + 63) / 64 == 0 ? 1 : (objects_.size() + 63) / 64;
+    init_index_.Init(words_, predicate_names_.size());
+    reached_index_.Init(words_, predicate_names_.size());
+    reached_count_.assign(predicate_names_.size(), 0);
     std::vector<std::unique_ptr<Schema>> schemas;
     for (size_t s = 0; s < domain_.actions.size(); ++s) {
       schemas.push_back(std::make_unique<Schema>());
@@ -162,14 +245,26 @@ class Grounder {
         return Unexpected(r.error());
       }
     }
+    for (const Key& k : init_keys) {
+      const int p = static_cast<int>(KeyField(k, 0)) - 1;
+      (added_[p] ? reached_index_ : init_index_).Add(k);
+    }
     // Ground to a fixpoint: a binding is grounded once its top-level
-    // preconditions are among the atoms its predecessors can add.
+    // preconditions are among the atoms its predecessors can add. A schema
+    // is enumerated again only if an atom of a predicate its constraints
+    // look up in reached_ came in since its last pass began (otherwise the
+    // pass would find no new binding).
     size_t reached_before;
     do {
       reached_before = reached_.size();
       for (size_t s = 0; s < schemas.size(); ++s) {
-        if (auto r = InstantiateSchema(static_cast<int>(s), schemas[s].get());
-            !r) {
+        Schema& schema = *schemas[s];
+        long long seen = 0;
+        for (int p : schema.reached_predicates) seen += reached_count_[p];
+        if (schema.passes > 0 && seen == schema.seen_at_last_pass) continue;
+        schema.seen_at_last_pass = seen;
+        ++schema.passes;
+        if (auto r = InstantiateSchema(static_cast<int>(s), &schema); !r) {
           return Unexpected(r.error());
         }
       }
@@ -276,16 +371,16 @@ class Grounder {
       predicate_index_[p.name] = static_cast<int>(predicate_names_.size());
       predicate_names_.push_back(p.name);
     }
-    static_.assign(predicate_names_.size(), true);
-    added_.assign(predicate_names_.size(), false);
+    static_.assign(predicate_names_.size(), 1);
+    added_.assign(predicate_names_.size(), 0);
     for (const Action& a : domain_.actions) MarkFluents(a.effect);
   }
 
   void MarkFluents(const Effect& e) {
     if (e.kind == EffectKind::kAdd || e.kind == EffectKind::kDelete) {
       const int p = predicate_index_[e.predicate];
-      static_[p] = false;
-      if (e.kind == EffectKind::kAdd) added_[p] = true;
+      static_[p] = 0;
+      if (e.kind == EffectKind::kAdd) added_[p] = 1;
     }
     for (const Effect& c : e.children) MarkFluents(c);
   }
@@ -644,11 +739,64 @@ class Grounder {
     std::vector<std::vector<int>> domains;
     std::vector<Constraint> constraints;
     std::vector<int> order;  // parameters in binding order
+    // Per depth: the constraints an AtomIndex answers, and the others.
+    std::vector<std::vector<IndexedConstraint>> indexed;
     std::vector<std::vector<const Constraint*>> at_depth;
+    std::vector<std::vector<Key>> partial_keys;      // per depth, per indexed
+    std::vector<std::vector<int>> bitset_ids;        // per depth, per indexed
+    std::vector<std::vector<uint64_t>> domain_bits;  // per parameter
+    // Predicates of the constraints looked up in reached_, and the sum of
+    // their reached_count_ when the last pass began.
+    std::vector<int> reached_predicates;
+    long long seen_at_last_pass = 0;
+    int passes = 0;
+    // A precondition that is a conjunction of literals and an effect that
+    // is a conjunction of atoms and negated atoms (STRIPS), as literals in
+    // the order ToDnf and CollectEffects visit them; Build then skips the
+    // normal forms.
+    bool simple = false;
+    std::vector<std::pair<const CFormula*, bool>> pre_literals;
+    std::vector<const CEffect*> effect_literals;
     KeyMap built;  // bindings already grounded
     size_t slots = 0;
     bool empty = false;  // a parameter type without objects
   };
+
+  // Appends the literals of a conjunction (FALSE for anything else).
+  static bool ConjunctionLiterals(
+      const CFormula& f, bool neg,
+      std::vector<std::pair<const CFormula*, bool>>* out) {
+    switch (f.kind) {
+      case FormulaKind::kTrue:
+      case FormulaKind::kAtom:
+      case FormulaKind::kEquals:
+        out->emplace_back(&f, neg);
+        return true;
+      case FormulaKind::kNot:
+        return ConjunctionLiterals(f.children[0], !neg, out);
+      case FormulaKind::kAnd:
+        if (neg) return false;
+        for (const CFormula& c : f.children) {
+          if (!ConjunctionLiterals(c, false, out)) return false;
+        }
+        return true;
+      default:
+        return false;
+    }
+  }
+
+  static bool EffectLiterals(const CEffect& e,
+                             std::vector<const CEffect*>* out) {
+    if (e.kind == EffectKind::kAdd || e.kind == EffectKind::kDelete) {
+      out->push_back(&e);
+      return true;
+    }
+    if (e.kind != EffectKind::kAnd) return false;
+    for (const CEffect& c : e.children) {
+      if (!EffectLiterals(c, out)) return false;
+    }
+    return true;
+  }
 
   Expected<void> PrepareSchema(int schema, Schema* out) {
     const Action& action = domain_.actions[schema];
@@ -711,6 +859,52 @@ class Grounder {
       }
       out->at_depth[depth].push_back(&constraints[c]);
     }
+    // Positive atoms on the parameter just bound, which appears once in
+    // them, are looked up in an AtomIndex instead.
+    out->indexed.resize(n + 1);
+    for (size_t depth = 1; depth <= n; ++depth) {
+      const int var_term = -order[depth - 1] - 1;
+      std::vector<const Constraint*> rest;
+      for (const Constraint* c : out->at_depth[depth]) {
+        const CFormula& f = *c->formula;
+        int position = -1, uses = 0;
+        for (size_t i = 0; i < f.terms.size(); ++i) {
+          if (f.terms[i] == var_term) {
+            position = static_cast<int>(i);
+            ++uses;
+          }
+        }
+        if (f.kind != FormulaKind::kAtom || c->negated || uses != 1) {
+          rest.push_back(c);
+          continue;
+        }
+        const bool reached = added_[f.predicate];
+        (reached ? reached_index_ : init_index_).Want(f.predicate, position);
+        out->indexed[depth].push_back(IndexedConstraint{&f, reached, position});
+      }
+      out->at_depth[depth] = std::move(rest);
+    }
+    for (const Constraint& c : constraints) {
+      const CFormula& f = *c.formula;
+      if (f.kind == FormulaKind::kAtom && added_[f.predicate] &&
+          std::find(out->reached_predicates.begin(),
+                    out->reached_predicates.end(),
+                    f.predicate) == out->reached_predicates.end()) {
+        out->reached_predicates.push_back(f.predicate);
+      }
+    }
+    out->partial_keys.resize(n + 1);
+    out->bitset_ids.resize(n + 1);
+    for (size_t depth = 0; depth <= n; ++depth) {
+      out->partial_keys[depth].resize(out->indexed[depth].size());
+      out->bitset_ids[depth].resize(out->indexed[depth].size());
+    }
+    for (const std::vector<int>& domain : out->domains) {
+      std::vector<uint64_t>& bits = out->domain_bits.emplace_back(words_, 0);
+      for (int o : domain) bits[o >> 6] |= uint64_t{1} << (o & 63);
+    }
+    out->simple = ConjunctionLiterals(out->pre, false, &out->pre_literals) &&
+                  EffectLiterals(out->eff, &out->effect_literals);
     return {};
   }
 
@@ -749,10 +943,43 @@ class Grounder {
       return Build(data.order.size(), data.pre, data.eff);
     }
     const int var = data.order[depth];
-    for (int o : data.domains[var]) {
-      slots_[var] = o;
+    // The objects of the parameter's type, in order, that pass the indexed
+    // constraints (their other arguments are bound already) and then the
+    // others. The bitsets are read again after each recursion: a binding
+    // grounded in it may have reached an atom that admits a later object.
+    const std::vector<IndexedConstraint>& indexed = data.indexed[depth + 1];
+    Key* keys = data.partial_keys[depth + 1].data();
+    int* ids = data.bitset_ids[depth + 1].data();
+    const size_t num_indexed = indexed.size();
+    for (size_t k = 0; k < num_indexed; ++k) {
+      const IndexedConstraint& c = indexed[k];
+      keys[k] = KeyOf(*c.formula);
+      ClearKeyField(&keys[k], c.position + 1);
+      ids[k] = (c.reached ? reached_index_ : init_index_).Find(keys[k]);
+      // No object passes now, so none is grounded and none will.
+      if (ids[k] < 0) return {};
+    }
+    const std::vector<const Constraint*>& checked = data.at_depth[depth + 1];
+    const uint64_t* domain = data.domain_bits[var].data();
+    const size_t words = words_;
+    size_t w = 0;
+    uint64_t from_bit = ~uint64_t{0};  // the bits of word w still to visit
+    while (w < words) {
+      uint64_t m = domain[w] & from_bit;
+      for (size_t k = 0; k < num_indexed && m != 0; ++k) {
+        m &=
+            (indexed[k].reached ? reached_index_ : init_index_).Bits(ids[k])[w];
+      }
+      if (m == 0) {
+        ++w;
+        from_bit = ~uint64_t{0};
+        continue;
+      }
+      const int bit = __builtin_ctzll(m);
+      from_bit = bit == 63 ? 0 : ~uint64_t{0} << (bit + 1);
+      slots_[var] = static_cast<int>(w * 64 + bit);
       bool ok = true;
-      for (const Constraint* c : data.at_depth[depth + 1]) {
+      for (const Constraint* c : checked) {
         if (!Holds(*c)) {
           ok = false;
           break;
@@ -764,8 +991,76 @@ class Grounder {
     return {};
   }
 
+  // The literal (negated if `neg`) under the current slots: 1 TRUE, 0
+  // FALSE, 2 a fact (*fact), as ToDnf decides it.
+  int Literal(const CFormula& f, bool neg, int* fact) {
+    switch (f.kind) {
+      case FormulaKind::kTrue:
+        return neg ? 0 : 1;
+      case FormulaKind::kEquals:
+        return (KnownValue(f) == 1) != neg ? 1 : 0;
+      case FormulaKind::kAtom: {
+        if (static_[f.predicate]) return StaticTrue(f) != neg ? 1 : 0;
+        if (!added_[f.predicate] && !StaticTrue(f)) return neg ? 1 : 0;
+        literal_args_.clear();
+        for (int t : f.terms) {
+          literal_args_.push_back(t >= 0 ? t : slots_[-t - 1]);
+        }
+        *fact = neg ? NegativeFact(f.predicate, literal_args_)
+                    : PositiveFact(f.predicate, literal_args_);
+        return 2;
+      }
+      default:
+        return 0;  // not a literal: never asked
+    }
+  }
+
+  // Build for a simple schema: one action, one unconditional effect, facts
+  // created in the order the normal forms would create them.
+  void BuildSimple(size_t num_params, const Schema& data) {
+    GroundAction a;
+    a.pre.reserve(data.pre_literals.size());
+    for (const auto& [f, neg] : data.pre_literals) {
+      int fact = -1;
+      const int v = Literal(*f, neg, &fact);
+      if (v == 0) return;  // FALSE: the remaining literals are not visited
+      if (v == 2) a.pre.push_back(fact);
+    }
+    SortUnique(&a.pre);
+    a.schema = schema_;
+    a.args.assign(slots_.begin(), slots_.begin() + num_params);
+    a.effects.reserve(1);
+    GroundEffect& e = a.effects.emplace_back();
+    // Room for the negated facts MaintainNegations may add.
+    e.add.reserve(data.effect_literals.size());
+    e.del.reserve(data.effect_literals.size());
+    for (const CEffect* lit : data.effect_literals) {
+      literal_args_.clear();
+      for (int t : lit->terms) {
+        literal_args_.push_back(t >= 0 ? t : slots_[-t - 1]);
+      }
+      const int fact = PositiveFact(lit->predicate, literal_args_);
+      (lit->kind == EffectKind::kAdd ? e.add : e.del).push_back(fact);
+    }
+    Normalize(&e);
+    for (int f : e.add) Reach(f);
+    actions_.push_back(std::move(a));
+  }
+
+  void Reach(int fact) {
+    const Key& key = fact_key_[fact];
+    if (!reached_.Insert(key, 1)) return;
+    const int predicate = static_cast<int>(KeyField(key, 0)) - 1;
+    ++reached_count_[predicate];
+    if (reached_index_.Wanted(predicate)) reached_index_.Add(key);
+  }
+
   Expected<void> Build(size_t num_params, const CFormula& pre,
                        const CEffect& eff) {
+    if (schema_data_->simple) {
+      BuildSimple(num_params, *schema_data_);
+      return {};
+    }
     const std::vector<int> args(slots_.begin(), slots_.begin() + num_params);
     Dnf pre_dnf;
     if (!ToDnf(pre, false, &pre_dnf)) {
@@ -794,12 +1089,12 @@ class Grounder {
       GroundAction a;
       a.schema = schema_;
       a.args = args;
-      a.pre = p;
+      a.pre = std::move(p);
       GroundEffect unconditional;
       for (const auto& [cond, sets] : effects) {
         Conj rest;
-        std::set_difference(cond.begin(), cond.end(), p.begin(), p.end(),
-                            std::back_inserter(rest));
+        std::set_difference(cond.begin(), cond.end(), a.pre.begin(),
+                            a.pre.end(), std::back_inserter(rest));
         if (rest.empty()) {
           unconditional.add.insert(unconditional.add.end(), sets.add.begin(),
                                    sets.add.end());
@@ -812,7 +1107,7 @@ class Grounder {
       a.effects.insert(a.effects.begin(), std::move(unconditional));
       for (GroundEffect& e : a.effects) {
         Normalize(&e);
-        for (int f : e.add) reached_.Insert(fact_key_[f], 1);
+        for (int f : e.add) Reach(f);
       }
       actions_.push_back(std::move(a));
     }
@@ -830,21 +1125,28 @@ class Grounder {
     SortUnique(&e->condition);
     SortUnique(&e->add);
     SortUnique(&e->del);
-    std::vector<int> del;
-    std::set_difference(e->del.begin(), e->del.end(), e->add.begin(),
-                        e->add.end(), std::back_inserter(del));
-    e->del = std::move(del);
+    // e->del minus e->add, in place.
+    auto out = e->del.begin();
+    auto add = e->add.begin();
+    for (int f : e->del) {
+      while (add != e->add.end() && *add < f) ++add;
+      if (add == e->add.end() || *add != f) *out++ = f;
+    }
+    e->del.erase(out, e->del.end());
   }
 
   // Negated fluents are facts of their own: adding p deletes (not p) and
   // deleting p adds it.
   void MaintainNegations() {
     std::vector<int> negation_of(fact_names_.size(), -1);
+    bool any = false;
     for (size_t f = 0; f < fact_positive_.size(); ++f) {
       if (fact_positive_[f] >= 0) {
         negation_of[fact_positive_[f]] = static_cast<int>(f);
+        any = true;
       }
     }
+    if (!any) return;
     for (GroundAction& a : actions_) {
       for (GroundEffect& e : a.effects) {
         const size_t adds = e.add.size(), dels = e.del.size();
@@ -856,7 +1158,8 @@ class Grounder {
           if (negation_of[e.del[i]] >= 0)
             e.add.push_back(negation_of[e.del[i]]);
         }
-        Normalize(&e);
+        // Effects are normalized already: only a grown one changes.
+        if (e.add.size() != adds || e.del.size() != dels) Normalize(&e);
       }
     }
   }
@@ -864,38 +1167,67 @@ class Grounder {
   void Finish(const std::vector<int>& init) {
     const size_t nf = fact_names_.size();
     const size_t na = actions_.size();
-    // Relaxed reachability.
-    std::vector<char> reached(nf, 0);
-    std::vector<int> queue;
-    std::vector<std::vector<int>> pre_users(nf);
-    std::vector<std::vector<std::pair<int, int>>> cond_users(nf);
-    std::vector<int> pre_count(na);
-    std::vector<std::vector<int>> cond_count(na);
-    std::vector<char> applicable(na, 0);
+    // Relaxed reachability, over flat lists: the actions needing each fact
+    // (users_begin), the effects whose condition needs it (cond_begin),
+    // and each effect's unsatisfied condition count (effect_begin[a] + e).
+    std::vector<int> pre_count(na), effect_begin(na + 1, 0);
+    std::vector<int> users_begin(nf + 1, 0), cond_begin(nf + 1, 0);
     for (size_t a = 0; a < na; ++a) {
-      pre_count[a] = static_cast<int>(actions_[a].pre.size());
-      for (int f : actions_[a].pre) pre_users[f].push_back(static_cast<int>(a));
-      for (size_t e = 0; e < actions_[a].effects.size(); ++e) {
-        const GroundEffect& eff = actions_[a].effects[e];
-        cond_count[a].push_back(static_cast<int>(eff.condition.size()));
-        for (int f : eff.condition) {
-          cond_users[f].emplace_back(static_cast<int>(a), static_cast<int>(e));
+      const GroundAction& action = actions_[a];
+      pre_count[a] = static_cast<int>(action.pre.size());
+      for (int f : action.pre) ++users_begin[f + 1];
+      for (const GroundEffect& e : action.effects) {
+        for (int f : e.condition) ++cond_begin[f + 1];
+      }
+      effect_begin[a + 1] =
+          effect_begin[a] + static_cast<int>(action.effects.size());
+    }
+    for (size_t f = 0; f < nf; ++f) {
+      users_begin[f + 1] += users_begin[f];
+      cond_begin[f + 1] += cond_begin[f];
+    }
+    std::vector<int> users(users_begin[nf]), cond_users(cond_begin[nf]);
+    std::vector<int> cond_count(effect_begin[na]);
+    {
+      std::vector<int> user_fill(users_begin.begin(), users_begin.end() - 1);
+      std::vector<int> cond_fill(cond_begin.begin(), cond_begin.end() - 1);
+      for (size_t a = 0; a < na; ++a) {
+        const GroundAction& action = actions_[a];
+        for (int f : action.pre) users[user_fill[f]++] = static_cast<int>(a);
+        for (size_t e = 0; e < action.effects.size(); ++e) {
+          const int id = effect_begin[a] + static_cast<int>(e);
+          cond_count[id] = static_cast<int>(action.effects[e].condition.size());
+          for (int f : action.effects[e].condition) {
+            cond_users[cond_fill[f]++] = id;
+          }
         }
       }
     }
+    // The action of an effect id.
+    std::vector<int> effect_action(effect_begin[na]);
+    for (size_t a = 0; a < na; ++a) {
+      for (int id = effect_begin[a]; id < effect_begin[a + 1]; ++id) {
+        effect_action[id] = static_cast<int>(a);
+      }
+    }
+    std::vector<char> reached(nf, 0);
+    std::vector<char> applicable(na, 0);
+    std::vector<int> queue;
+    queue.reserve(nf);
     auto reach = [&](int f) {
       if (!reached[f]) {
         reached[f] = 1;
         queue.push_back(f);
       }
     };
-    auto fire = [&](int a, int e) {
-      for (int f : actions_[a].effects[e].add) reach(f);
+    auto fire = [&](int id) {
+      const int a = effect_action[id];
+      for (int f : actions_[a].effects[id - effect_begin[a]].add) reach(f);
     };
     auto make_applicable = [&](int a) {
       applicable[a] = 1;
-      for (size_t e = 0; e < actions_[a].effects.size(); ++e) {
-        if (cond_count[a][e] == 0) fire(a, static_cast<int>(e));
+      for (int id = effect_begin[a]; id < effect_begin[a + 1]; ++id) {
+        if (cond_count[id] == 0) fire(id);
       }
     };
     for (int f : init) reach(f);
@@ -904,11 +1236,13 @@ class Grounder {
     }
     for (size_t q = 0; q < queue.size(); ++q) {
       const int f = queue[q];
-      for (int a : pre_users[f]) {
+      for (int k = users_begin[f]; k < users_begin[f + 1]; ++k) {
+        const int a = users[k];
         if (--pre_count[a] == 0) make_applicable(a);
       }
-      for (auto [a, e] : cond_users[f]) {
-        if (--cond_count[a][e] == 0 && applicable[a]) fire(a, e);
+      for (int k = cond_begin[f]; k < cond_begin[f + 1]; ++k) {
+        const int id = cond_users[k];
+        if (--cond_count[id] == 0 && applicable[effect_action[id]]) fire(id);
       }
     }
     for (int g : goal_) {
@@ -917,30 +1251,33 @@ class Grounder {
         return;
       }
     }
-    // Keep the reachable actions and effects.
-    std::vector<GroundAction> kept;
+    // The reachable actions, with their reachable effects.
+    int reachable_actions = 0;
     for (size_t a = 0; a < na; ++a) {
       if (!applicable[a]) continue;
+      ++reachable_actions;
       GroundAction& action = actions_[a];
-      std::vector<GroundEffect> effects;
+      size_t kept = 0;
       for (size_t e = 0; e < action.effects.size(); ++e) {
-        if (cond_count[a][e] == 0)
-          effects.push_back(std::move(action.effects[e]));
+        if (cond_count[effect_begin[a] + e] != 0) continue;
+        if (kept != e) action.effects[kept] = std::move(action.effects[e]);
+        ++kept;
       }
-      action.effects = std::move(effects);
-      kept.push_back(std::move(action));
+      action.effects.resize(kept);
     }
     int reachable_facts = 0;
     for (char r : reached) reachable_facts += r;
     result_.stats.reachable_facts = reachable_facts;
-    result_.stats.reachable_actions = static_cast<int>(kept.size());
+    result_.stats.reachable_actions = reachable_actions;
     // Facts that hold initially and are never deleted always hold; facts no
     // precondition, condition or goal mentions do not matter.
     std::vector<char> deleted(nf, 0), relevant(nf, 0), in_init(nf, 0);
     for (int f : init) in_init[f] = 1;
-    for (const GroundAction& a : kept) {
-      for (int f : a.pre) relevant[f] = 1;
-      for (const GroundEffect& e : a.effects) {
+    for (size_t a = 0; a < na; ++a) {
+      if (!applicable[a]) continue;
+      const GroundAction& action = actions_[a];
+      for (int f : action.pre) relevant[f] = 1;
+      for (const GroundEffect& e : action.effects) {
         for (int f : e.del) deleted[f] = 1;
         for (int f : e.condition) relevant[f] = 1;
       }
@@ -948,39 +1285,48 @@ class Grounder {
     for (int g : goal_) relevant[g] = 1;
     std::vector<int> new_id(nf, -1);
     Task& task = result_.task;
+    int kept_facts = 0;
     for (size_t f = 0; f < nf; ++f) {
       const bool always = in_init[f] && !deleted[f];
-      if (reached[f] && relevant[f] && !always) {
-        new_id[f] = static_cast<int>(task.facts.size());
-        task.facts.push_back(fact_names_[f]);
-      }
+      if (reached[f] && relevant[f] && !always) new_id[f] = kept_facts++;
     }
+    task.facts.reserve(kept_facts);
+    for (size_t f = 0; f < nf; ++f) {
+      if (new_id[f] >= 0) task.facts.push_back(std::move(fact_names_[f]));
+    }
+    // In place; stays sorted: new ids keep the order.
     auto remap = [&](std::vector<int>* v) {
-      std::vector<int> out;
+      auto out = v->begin();
       for (int f : *v) {
-        if (new_id[f] >= 0) out.push_back(new_id[f]);
+        if (new_id[f] >= 0) *out++ = new_id[f];
       }
-      *v = std::move(out);  // stays sorted: new ids keep the order
+      v->erase(out, v->end());
     };
-    for (GroundAction& a : kept) {
-      remap(&a.pre);
-      std::vector<GroundEffect> effects;
-      for (GroundEffect& e : a.effects) {
-        remap(&e.condition);
-        remap(&e.add);
-        remap(&e.del);
-        if (!e.add.empty() || !e.del.empty()) effects.push_back(std::move(e));
+    task.actions.reserve(reachable_actions);
+    for (size_t a = 0; a < na; ++a) {
+      if (!applicable[a]) continue;
+      GroundAction& action = actions_[a];
+      remap(&action.pre);
+      size_t kept = 0;
+      for (size_t e = 0; e < action.effects.size(); ++e) {
+        GroundEffect& effect = action.effects[e];
+        remap(&effect.condition);
+        remap(&effect.add);
+        remap(&effect.del);
+        if (effect.add.empty() && effect.del.empty()) continue;
+        if (kept != e) action.effects[kept] = std::move(effect);
+        ++kept;
       }
-      a.effects = std::move(effects);
-      if (a.effects.empty()) continue;
-      task.actions.push_back(std::move(a));
+      action.effects.resize(kept);
+      if (kept == 0) continue;
+      task.actions.push_back(std::move(action));
     }
     for (int f : init) {
       if (new_id[f] >= 0) task.init.push_back(new_id[f]);
     }
     task.goal = goal_;
     remap(&task.goal);
-    task.objects = objects_;
+    task.objects = std::move(objects_);
     for (const Action& a : domain_.actions) task.schema_names.push_back(a.name);
     result_.stats.relevant_facts = static_cast<int>(task.facts.size());
   }
@@ -993,9 +1339,13 @@ class Grounder {
   std::unordered_map<std::string, std::vector<int>> type_objects_;
   std::vector<std::string> predicate_names_;
   std::unordered_map<std::string, int> predicate_index_;
-  std::vector<bool> static_, added_;
+  std::vector<char> static_, added_;
   KeyMap init_atoms_;
   KeyMap reached_;  // atoms possibly reachable
+  AtomIndex init_index_, reached_index_;
+  std::vector<long long> reached_count_;  // per predicate, atoms reached
+  size_t words_ = 1;                      // of a bitset over the objects
+  std::vector<int> literal_args_;
   KeyMap positive_, negative_;
   std::vector<std::string> fact_names_;
   std::vector<int> fact_positive_;  // for (not p): the fact p; else -1

@@ -5,41 +5,83 @@
 
 namespace nmr_deliberation::planning {
 
+namespace {
+
+// Turns per-key counts in begin[1..n] into CSR offsets.
+void Offsets(std::vector<int>* begin) {
+  for (size_t i = 1; i < begin->size(); ++i) (*begin)[i] += (*begin)[i - 1];
+}
+
+}  // namespace
+
 FfHeuristic::FfHeuristic(const Task& task) : task_(task) {
   const size_t nf = task.facts.size();
-  std::vector<std::vector<int>> users(nf);
-  fact_achievers_.resize(nf);
-  std::vector<int> pre;
+  size_t units = 0, pre_total = 0, add_total = 0;
+  for (const GroundAction& action : task.actions) {
+    for (const GroundEffect& e : action.effects) {
+      if (e.add.empty()) continue;
+      ++units;
+      pre_total += action.pre.size() + e.condition.size();
+      add_total += e.add.size();
+    }
+  }
+  unit_action_.reserve(units);
+  unit_pre_begin_.reserve(units);
+  unit_pre_count_.reserve(units);
+  unit_add_begin_.reserve(units + 1);
+  unit_pre_.reserve(pre_total);
+  unit_add_.reserve(add_total);
+  users_begin_.assign(nf + 1, 0);
+  achievers_begin_.assign(nf + 1, 0);
   for (size_t a = 0; a < task.actions.size(); ++a) {
     const GroundAction& action = task.actions[a];
     for (const GroundEffect& e : action.effects) {
       if (e.add.empty()) continue;  // adds nothing in the relaxation
       const int u = static_cast<int>(unit_action_.size());
       unit_action_.push_back(static_cast<int>(a));
-      pre.clear();
+      const size_t begin = unit_pre_.size();
+      unit_pre_begin_.push_back(static_cast<int>(begin));
       std::set_union(action.pre.begin(), action.pre.end(), e.condition.begin(),
-                     e.condition.end(), std::back_inserter(pre));
-      unit_pre_begin_.push_back(static_cast<int>(unit_pre_.size()));
-      unit_pre_count_.push_back(static_cast<int>(pre.size()));
-      unit_pre_.insert(unit_pre_.end(), pre.begin(), pre.end());
+                     e.condition.end(), std::back_inserter(unit_pre_));
+      unit_pre_count_.push_back(static_cast<int>(unit_pre_.size() - begin));
       unit_add_begin_.push_back(static_cast<int>(unit_add_.size()));
       unit_add_.insert(unit_add_.end(), e.add.begin(), e.add.end());
-      for (int f : pre) users[f].push_back(u);
-      for (int f : e.add) fact_achievers_[f].push_back(u);
-      if (pre.empty()) zero_pre_units_.push_back(u);
+      for (size_t k = begin; k < unit_pre_.size(); ++k) {
+        ++users_begin_[unit_pre_[k] + 1];
+      }
+      for (int f : e.add) ++achievers_begin_[f + 1];
+      if (unit_pre_.size() == begin) zero_pre_units_.push_back(u);
     }
   }
   unit_add_begin_.push_back(static_cast<int>(unit_add_.size()));
-  for (size_t f = 0; f < nf; ++f) {
-    users_begin_.push_back(static_cast<int>(users_.size()));
-    users_.insert(users_.end(), users[f].begin(), users[f].end());
+  Offsets(&users_begin_);
+  Offsets(&achievers_begin_);
+  // Filled in unit order: each fact's users and achievers ascending.
+  users_.resize(users_begin_[nf]);
+  achievers_.resize(achievers_begin_[nf]);
+  {
+    std::vector<int> user_fill(users_begin_.begin(), users_begin_.end() - 1);
+    std::vector<int> achiever_fill(achievers_begin_.begin(),
+                                   achievers_begin_.end() - 1);
+    for (size_t u = 0; u < unit_action_.size(); ++u) {
+      const int* pre = &unit_pre_[unit_pre_begin_[u]];
+      for (int j = 0; j < unit_pre_count_[u]; ++j) {
+        users_[user_fill[pre[j]]++] = static_cast<int>(u);
+      }
+      for (int k = unit_add_begin_[u]; k < unit_add_begin_[u + 1]; ++k) {
+        achievers_[achiever_fill[unit_add_[k]]++] = static_cast<int>(u);
+      }
+    }
   }
-  users_begin_.push_back(static_cast<int>(users_.size()));
   is_goal_.assign(nf, 0);
   SetGoal(task.goal);
   fact_level_.assign(nf, kInfinity);
   unit_level_.assign(unit_action_.size(), kInfinity);
   counter_.resize(unit_action_.size());
+  // Each fact enters one layer once, each unit becomes applicable once.
+  frontier_.resize(nf);
+  next_.resize(nf);
+  applicable_.resize(unit_action_.size());
   goal_mark_.assign(nf, 0);
   true_low_.assign(nf, -2);
   true_stamp_.assign(nf, 0);
@@ -55,78 +97,96 @@ void FfHeuristic::SetGoal(const std::vector<int>& goal) {
 int FfHeuristic::Evaluate(const std::vector<int>& facts,
                           std::vector<int>* helpful) {
   std::fill(fact_level_.begin(), fact_level_.end(), kInfinity);
-  frontier_.clear();
+  int n = 0;
   for (int f : facts) {
     if (fact_level_[f] != 0) {
       fact_level_[f] = 0;
-      frontier_.push_back(f);
+      frontier_[n++] = f;
     }
   }
-  return Run(helpful);
+  return Run(n, helpful);
 }
 
 int FfHeuristic::EvaluateBits(const uint64_t* bits, std::vector<int>* helpful) {
   std::fill(fact_level_.begin(), fact_level_.end(), kInfinity);
-  frontier_.clear();
   const size_t nf = fact_level_.size();
   const size_t words = (nf + 63) / 64;
+  int* frontier = frontier_.data();
+  int* fact_level = fact_level_.data();
+  int n = 0;
   for (size_t w = 0; w < words; ++w) {
     uint64_t x = bits[w];
     while (x != 0) {
       const int f = static_cast<int>(w * 64 + __builtin_ctzll(x));
       x &= x - 1;
-      fact_level_[f] = 0;
-      frontier_.push_back(f);
+      fact_level[f] = 0;
+      frontier[n++] = f;
     }
   }
-  return Run(helpful);
+  return Run(n, helpful);
 }
 
-int FfHeuristic::Run(std::vector<int>* helpful) {
+// The relaxed planning graph, layer by layer from the `frontier_size` facts
+// of layer 0 in frontier_. The inner loops use local pointers and bounds:
+// through the int pointers they write, the compiler could not otherwise keep
+// the CSR offsets in registers.
+int FfHeuristic::Run(int frontier_size, std::vector<int>* helpful) {
   relaxed_plan_.clear();
   if (helpful != nullptr) helpful->clear();
+  int* fact_level = fact_level_.data();
+  int open_goals = 0;
+  for (int g : goal_) open_goals += fact_level[g] != 0;
+  if (open_goals == 0) return 0;
   std::fill(unit_level_.begin(), unit_level_.end(), kInfinity);
   std::copy(unit_pre_count_.begin(), unit_pre_count_.end(), counter_.begin());
-  int open_goals = 0;
-  for (int g : goal_) open_goals += fact_level_[g] != 0;
-  if (open_goals == 0) return 0;
+  int* counter = counter_.data();
+  int* unit_level = unit_level_.data();
+  const int* users = users_.data();
+  const int* users_begin = users_begin_.data();
+  const int* adds = unit_add_.data();
+  const int* add_begin = unit_add_begin_.data();
+  const char* is_goal = is_goal_.data();
+  int* frontier = frontier_.data();
+  int* next = next_.data();
+  int* applicable = applicable_.data();
+  int num_applicable = 0;
+  for (int u : zero_pre_units_) {
+    unit_level[u] = 0;
+    applicable[num_applicable++] = u;
+  }
   int level = 0;
-  applicable_ = zero_pre_units_;
-  for (int u : applicable_) unit_level_[u] = 0;
   while (true) {
-    int* counter = counter_.data();
-    int* unit_level = unit_level_.data();
-    int* fact_level = fact_level_.data();
-    const int* users = users_.data();
-    const int* users_begin = users_begin_.data();
-    const int* adds = unit_add_.data();
-    const int* add_begin = unit_add_begin_.data();
-    const char* is_goal = is_goal_.data();
-    for (int f : frontier_) {
-      for (int k = users_begin[f]; k < users_begin[f + 1]; ++k) {
-        const int u = users[k];
+    for (int i = 0; i < frontier_size; ++i) {
+      const int f = frontier[i];
+      for (const int *k = users + users_begin[f],
+                     *end = users + users_begin[f + 1];
+           k != end; ++k) {
+        const int u = *k;
         if (--counter[u] == 0) {
           unit_level[u] = level;
-          applicable_.push_back(u);
+          applicable[num_applicable++] = u;
         }
       }
     }
-    next_.clear();
-    for (int u : applicable_) {
-      for (int k = add_begin[u]; k < add_begin[u + 1]; ++k) {
-        const int f = adds[k];
+    int num_next = 0;
+    for (int i = 0; i < num_applicable; ++i) {
+      const int u = applicable[i];
+      for (const int *k = adds + add_begin[u], *end = adds + add_begin[u + 1];
+           k != end; ++k) {
+        const int f = *k;
         if (fact_level[f] == kInfinity) {
           fact_level[f] = level + 1;
-          next_.push_back(f);
+          next[num_next++] = f;
           open_goals -= is_goal[f];
         }
       }
     }
-    applicable_.clear();
+    num_applicable = 0;
     ++level;
     if (open_goals == 0) break;
-    if (next_.empty()) return kInfinity;
-    frontier_.swap(next_);
+    if (num_next == 0) return kInfinity;
+    std::swap(frontier, next);
+    frontier_size = num_next;
   }
   return Extract(level, helpful);
 }
@@ -147,8 +207,8 @@ int FfHeuristic::Extract(int max_level, std::vector<int>* helpful) {
   // true_low_[f] = i: f counts as achieved at layers i and i + 1 (FF marks
   // the adds of an effect selected at layer i-1 true at i-1 and i).
   int h = 0;
-  std::vector<int>& plan = relaxed_plan_;
-  std::vector<int> reversed;
+  std::vector<int>& reversed = reversed_plan_;
+  reversed.clear();
   for (int i = max_level; i > 0; --i) {
     for (size_t k = 0; k < buckets_[i].size(); ++k) {
       const int g = buckets_[i][k];
@@ -158,7 +218,8 @@ int FfHeuristic::Extract(int max_level, std::vector<int>* helpful) {
       }
       int best = -1;
       long best_difficulty = 0;
-      for (int u : fact_achievers_[g]) {
+      for (int k = achievers_begin_[g]; k < achievers_begin_[g + 1]; ++k) {
+        const int u = achievers_[k];
         if (unit_level_[u] != i - 1) continue;
         long difficulty = 0;
         const int* pre = &unit_pre_[unit_pre_begin_[u]];
@@ -191,14 +252,15 @@ int FfHeuristic::Extract(int max_level, std::vector<int>* helpful) {
       }
     }
   }
-  plan.assign(reversed.rbegin(), reversed.rend());
+  relaxed_plan_.assign(reversed.rbegin(), reversed.rend());
   if (helpful != nullptr && max_level >= 1) {
     // The first layer's subgoals latest-found first, which is the order FF
     // tries its helpful actions in (and gives FF's plans on the benchmarks).
     const std::vector<int>& g1 = buckets_[1];
     for (size_t k = 0; k < g1.size(); ++k) {
       const int g = latest_first_ ? g1[g1.size() - 1 - k] : g1[k];
-      for (int u : fact_achievers_[g]) {
+      for (int k = achievers_begin_[g]; k < achievers_begin_[g + 1]; ++k) {
+        const int u = achievers_[k];
         if (unit_level_[u] != 0) continue;
         const int a = unit_action_[u];
         if (action_mark_[a] != stamp_) {

@@ -49,7 +49,7 @@ class FfHeuristic {
   int fact_level(int fact) const { return fact_level_[fact]; }
 
  private:
-  int Run(std::vector<int>* helpful);
+  int Run(int frontier_size, std::vector<int>* helpful);
   int Extract(int max_level, std::vector<int>* helpful);
 
   const Task& task_;
@@ -59,7 +59,7 @@ class FfHeuristic {
   std::vector<int> unit_pre_;
   std::vector<int> unit_add_begin_, unit_add_;    // CSR: adds of each unit
   std::vector<int> users_begin_, users_;          // CSR: units needing a fact
-  std::vector<std::vector<int>> fact_achievers_;  // units adding the fact
+  std::vector<int> achievers_begin_, achievers_;  // CSR: units adding a fact
   std::vector<int> zero_pre_units_;
   std::vector<int> goal_;
   std::vector<char> is_goal_;
@@ -68,12 +68,13 @@ class FfHeuristic {
   std::vector<int> fact_level_;
   std::vector<int> unit_level_;
   std::vector<int> counter_;
+  // Layer buffers, sized once: facts of a layer, units made applicable.
   std::vector<int> frontier_, next_, applicable_;
   std::vector<std::vector<int>> buckets_;
   std::vector<int> goal_mark_, true_low_, true_stamp_, action_mark_;
   int stamp_ = 0;
   bool latest_first_ = true;
-  std::vector<int> relaxed_plan_;
+  std::vector<int> relaxed_plan_, reversed_plan_;
 };
 
 }  // namespace nmr_deliberation::planning
