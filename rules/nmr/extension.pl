@@ -16,68 +16,72 @@ The theory in force is the one nmr_loader compiled into module nmr_theory.
 
 The literals derived so far are kept in the store:
 
-  - a trie (the global variable nmr_facts) mapping each derived Literal to
-    by(Label, Kind, Premises), its first derivation, Kind one of
-    observation, rule, default: trie_lookup/3, trie_insert/3 and
+  - a trie (the global variable nmr_facts) whose keys are the atoms of the
+    derived literals, P for both P and ~P (the store never holds both),
+    with the value p(N) for P and n(N) for ~P: one trie_lookup/3 tells
+    whether a literal, its complement or neither is derived.  N numbers
+    the literals in derivation order; the values are that small so that
+    a lookup copies next to nothing.  trie_lookup/3, trie_insert/3 and
     trie_delete/3 are C, and cost far less than asserting and erasing a
     clause;
+  - the derivations: argument N of a term in the global variable nmr_by
+    (b_setval/2) is by(Label, Kind, Premises), the first derivation of
+    the literal numbered N, Kind one of observation, rule, default.  The
+    term is set in place with setarg/3 and replaced by one twice as large
+    when it is full;
   - the index, for the predicates some body literal scans
-    (nmr_theory:index_key/2): a term ix(List1, ..., ListN), the global
-    variable nmr_ix (b_setval/2), whose argument Slot lists the derived
-    literals of that key, most recent first.  It is updated in place with
-    setarg/3, as cheap as a clause is costly to assert and erase.
+    (nmr_theory:slot_p/2, slot_n/2): a term ix(List1, ..., ListN), the
+    global variable nmr_ix (b_setval/2), whose argument Slot lists the
+    derived literals of that predicate and sign, most recent first.  It is
+    updated in place with setarg/3, as cheap as a clause is costly to
+    assert and erase.
 
-The state keeps a log of what it added, most recent first: the literal
-(its trie entry) or the index slot (an integer) it was added to.  A
-consequent that proves inconsistent, or a branch of the search for all
+The state keeps a log of what it added, most recent first: the key of the
+literal (its trie entry) or the index slot (an integer) it was added to.
+A consequent that proves inconsistent, or a branch of the search for all
 extensions, is undone by removing what was added since the state it
 started from; the additions are undone in the reverse order they were
-made, so undoing an index slot drops the head of its list.
+made, so undoing an index slot drops the head of its list (and the
+derivations numbered beyond the state's count are overwritten later).
 initial_state/2 empties the store first, so a computation cut short by an
 exception leaves nothing behind that matters.
 
-The state is a term threaded through the computation (and handed to release/1
-at its end):
+The state is a term threaded through the computation (and handed to
+release/1 at its end):
 
-    st(Order, Cands, Seq, Refused, Applied, Blocked, Log)
+    st(Order, Log, Count, Cands, Refused, Applied, Blocked)
 
   - Order: the literals, most recent first.
-  - Cands: q(Sorted, Heap, Pending), the instances whose prerequisite
-    holds, waiting to be tried, as Priority-cand(Label, Consequent,
-    Premises) with Priority = DefaultIndex << 32 + Seq (the default's
-    position, then the order of queueing).  New instances are consed on
-    Pending; before each pop a large batch becomes the sorted list Sorted
-    (when that is empty; msort/2 is cheap), others go to the pairing heap
-    Heap (library(heaps)); the next instance is the smaller head.
+  - Log: the keys and index slots added to, most recent first.
+  - Count: the number of literals, the number of the last derivation.
+  - Cands: q(Sorted, Heap, Pending, Seq), the instances whose
+    prerequisite held when they were found, waiting to be tried.  New
+    instances are consed on Pending as c(DefaultIndex, Label, Consequent,
+    Premises), most recent first.  Before each pop they get the priority
+    DefaultIndex << 32 + Seq (the default's position, then the order in
+    which they were found; Seq counts them) and a large batch becomes the
+    sorted list Sorted (when that is empty; msort/2 is cheap), others go
+    to the pairing heap Heap (library(heaps)); the next instance is the
+    smaller head.
   - Refused: the keys DefaultIndex-Consequent of the instances found
     blocked (or, in the search for all extensions, left out), most recent
     first; they are entries of a second trie (the global variable
-    nmr_refused), a lookup there being far cheaper than in a red-black
-    tree, and removed as literals are (release/1; each branch of the
-    search removes its own).  An instance whose consequent is derived, or
-    that is refused, is never tried again.
+    nmr_refused), and removed as literals are (release/1; each branch of
+    the search removes its own).  An instance whose consequent is
+    derived, or that is refused, is never tried again.
   - Applied, Blocked: most recent first.
-  - Log: the literals and index slots added to, most recent first.
 
-The closure is semi-naive and agenda driven: each new literal fires only
-the W rules and defaults that have a body literal unifying with it (first
-argument indexing of nmr_theory:w_trigger/6 and d_trigger/7), and the rest
-of that body is matched against the literals already derived.
+The closure is semi-naive and agenda driven: each new literal runs the
+code nmr_loader compiled from the triggers of its predicate and sign
+(nmr_theory:fire_p/7, fire_n/7), which matches the rest of each body
+against the literals already derived and gives the W rules' heads and
+the defaults' instances it finds.
 */
 
-:- use_module(library(rbtrees)).
 :- use_module(library(heaps)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(syntax).
-
-%   The lookups of the agenda loop are expanded in line (holds/1, fact_by/2
-%   and refused/2 below are the same goals): one call fewer each, and they
-%   run tens of thousands of times per extension of a large theory.
-
-goal_expansion(holds(L), (nb_getval(nmr_facts, T), trie_lookup(T, L, _))).
-goal_expansion(fact_by(L, By), (nb_getval(nmr_facts, T), trie_lookup(T, L, By))).
-goal_expansion(refused(Idx, C), (nb_getval(nmr_refused, R), trie_lookup(R, Idx-C, _))).
 
 %   The trie of the store (the global variable nmr_facts, of the thread that
 %   computes): created at the first computation, replaced by a new one when
@@ -108,14 +112,20 @@ initial_state(Observations, Result) :-
     ;   flag(nmr_store_in_use, _, 1),
         new_facts_trie
     ),
-    empty_index,
-    empty_state(S0),
+    empty_index(Ix),
+    empty_derivations(H),
     findall(c(I, Label, C, []), nmr_theory:d_start(I, Label, C), Starts),
-    push_cands(Starts, S0, S1),
+    reverse(Starts, Pending),
     findall(L-by(observation, observation, []), member(L, Observations), Obs),
-    findall(H-by(Label, rule, []), nmr_theory:w_fact(H, Label), Facts),
+    findall(F-by(Label, rule, []), nmr_theory:w_fact(F, Label), Facts),
     append(Obs, Facts, Seeds),
-    add_and_close(Seeds, S1, Result).
+    facts_trie(T),
+    news(Seeds, T, Ix, H, [], [], 0, Q, Q, Pending, R),
+    (   R = ok(O, G, N, P)
+    ->  empty_heap(Heap),
+        Result = ok(st(O, G, N, q([], Heap, P, 0), [], [], []))
+    ;   Result = R
+    ).
 
 %!  release(+StateOrConflict) is det.
 %
@@ -126,33 +136,34 @@ initial_state(Observations, Result) :-
 %   initial_state/2, which then starts a new trie.
 
 release(State) :-
-    (   State = st(_, _, _, Refusals, _, _, Log)
+    (   State = st(_, Log, _, _, Refusals, _, _)
     ->  unrefuse_to(Refusals, [])
     ;   arg(5, State, Log)
     ),
     facts_trie(T),
-    undo_all(Log, T),
+    b_getval(nmr_ix, Ix),
+    undo_to(Log, [], T, Ix),
     flag(nmr_store_in_use, _, 0).
 
-undo_all([], _).
-undo_all([E|Es], T) :-
-    undo_entry(E, T),
-    undo_all(Es, T).
+%   undo_to(+Log, +Log0, +Trie, +Index): removes the additions of Log made
+%   after Log0 (a tail of it), most recent first.
 
-%   undo_entry(+LogEntry, +Trie): removes one addition to the store.
-
-undo_entry(E, T) :-
-    (   integer(E)
-    ->  b_getval(nmr_ix, Ix),
-        arg(E, Ix, [_|Tail]),
-        setarg(E, Ix, Tail)
-    ;   trie_delete(T, E, _)
+undo_to(Log, Log0, T, Ix) :-
+    (   Log == Log0
+    ->  true
+    ;   Log = [E|Log1],
+        (   integer(E)
+        ->  arg(E, Ix, [_|Tail]),
+            setarg(E, Ix, Tail)
+        ;   trie_delete(T, E, _)
+        ),
+        undo_to(Log1, Log0, T, Ix)
     ).
 
-%   empty_index: the index of an empty store, one empty list per slot.
-%   Backtracking before empty_index/0 (the end of a request) discards it.
+%   empty_index(-Ix): the index of an empty store, one empty list per
+%   slot.  Backtracking before it (the end of a request) discards it.
 
-empty_index :-
+empty_index(Ix) :-
     (   nmr_theory:index_slots(N)
     ->  true
     ;   N = 0
@@ -162,9 +173,37 @@ empty_index :-
     Ix =.. [ix|Empties],
     b_setval(nmr_ix, Ix).
 
-empty_state(st([], C, 0, [], [], [], [])) :-
-    empty_heap(H),
-    C = q([], H, []).
+%   empty_derivations(-H): the derivations of an empty store, h(Array).
+
+empty_derivations(H) :-
+    functor(A, by, 256),
+    H = h(A),
+    b_setval(nmr_by, H).
+
+%   put_by(+H, +N, +By): By is the derivation of literal N.
+
+put_by(H, N, By) :-
+    arg(1, H, A),
+    (   arg(N, A, _)
+    ->  setarg(N, A, By)
+    ;   functor(A, _, Size),
+        Size2 is Size * 2,
+        functor(A2, by, Size2),
+        copy_args(Size, A, A2),
+        setarg(1, H, A2),
+        setarg(N, A2, By)
+    ).
+
+copy_args(0, _, _) :- !.
+copy_args(I, A, A2) :-
+    arg(I, A, X),
+    arg(I, A2, X),
+    I1 is I - 1,
+    copy_args(I1, A, A2).
+
+by_of(N, By) :-
+    b_getval(nmr_by, h(A)),
+    arg(N, A, By).
 
 %!  priority_extension(+State0, -State) is det.
 %
@@ -175,8 +214,8 @@ empty_state(st([], C, 0, [], [], [], [])) :-
 %   blocked instance stays blocked, since states only grow.
 
 priority_extension(S0, S) :-
-    (   next_candidate(S0, Key, Cand, S1)
-    ->  try_consequent(Cand, S1, R),
+    (   next_candidate(S0, Key, Cand, Status, S1)
+    ->  try_consequent(Cand, Status, S1, R),
         (   R = ok(SApply)
         ->  priority_extension(SApply, S)
         ;   blocked_state(Key, Cand, R, S1, S2),
@@ -185,36 +224,78 @@ priority_extension(S0, S) :-
     ;   S = S0
     ).
 
-%   next_candidate(+S0, -Key, -Cand, -S): pops the lowest waiting instance
-%   whose consequent is not derived and that is not refused.
+%   next_candidate(+S0, -Key, -Cand, -Status, -S): pops the lowest waiting
+%   instance whose consequent is not derived and that is not refused.
+%   Status is `free` when the complement of the consequent is not derived
+%   either, else clash(Complement, ItsDerivation).
 
-next_candidate(S0, Key, Cand, S) :-
-    S0 = st(O, Cands00, Seq, D, A, B, G),
-    flush_pending(Cands00, Cands0),
-    pop_candidate(Cands0, Priority, Cand0, Cands1),
+next_candidate(S0, Key, Cand, Status, S) :-
+    S0 = st(O, G, N, Q00, D, A, B),
+    flush_pending(Q00, Q0),
+    pop_candidate(Q0, Priority, Cand0, Q1),
     Idx is Priority >> 32,
     Cand0 = cand(_, C0, _),
-    (   (   holds(C0)
-        ;   refused(Idx, C0)
-        )
-    ->  next_candidate(st(O, Cands1, Seq, D, A, B, G), Key, Cand, S)
-    ;   Key = Idx-C0,
+    (   candidate_status(Idx, C0, Status0)
+    ->  Key = Idx-C0,
         Cand = Cand0,
-        S = st(O, Cands1, Seq, D, A, B, G)
+        Status = Status0,
+        S = st(O, G, N, Q1, D, A, B)
+    ;   next_candidate(st(O, G, N, Q1, D, A, B), Key, Cand, Status, S)
     ).
 
-flush_pending(q(Sorted, Heap, []), q(Sorted, Heap, [])) :- !.
-flush_pending(q([], Heap, Pending), q(Sorted, Heap, [])) :-
-    Pending = [_, _, _, _, _, _, _, _|_],
-    !,
-    msort(Pending, Sorted).
-flush_pending(q(Sorted, Heap0, Pending), q(Sorted, Heap, [])) :-
-    foldl(heap_add, Pending, Heap0, Heap).
+%   candidate_status(+Idx, +C, -Status) is semidet: fails when C is
+%   derived or Idx-C refused.
+
+candidate_status(Idx, C, Status) :-
+    nb_getval(nmr_facts, T),
+    (   C = ~(K)
+    ->  (   trie_lookup(T, K, V)
+        ->  V = p(M),
+            not_refused(Idx, C),
+            by_of(M, By),
+            Status = clash(K, By)
+        ;   not_refused(Idx, C),
+            Status = free
+        )
+    ;   (   trie_lookup(T, C, V)
+        ->  V = n(M),
+            not_refused(Idx, C),
+            by_of(M, By),
+            Status = clash(~(C), By)
+        ;   not_refused(Idx, C),
+            Status = free
+        )
+    ).
+
+not_refused(Idx, C) :-
+    nb_getval(nmr_refused, R),
+    \+ trie_lookup(R, Idx-C, _).
+
+flush_pending(Q, Q) :-
+    arg(3, Q, []),
+    !.
+flush_pending(q(Sorted0, Heap0, Pending, Seq0), q(Sorted, Heap, [], Seq)) :-
+    reverse(Pending, InOrder),
+    prioritise(InOrder, Seq0, Seq, Prioritised),
+    (   Sorted0 == [],
+        Prioritised = [_, _, _, _, _, _, _, _|_]
+    ->  msort(Prioritised, Sorted),
+        Heap = Heap0
+    ;   Sorted = Sorted0,
+        foldl(heap_add, Prioritised, Heap0, Heap)
+    ).
+
+prioritise([], Seq, Seq, []).
+prioritise([c(Idx, Label, C, Prems)|T], Seq0, Seq,
+           [Priority-cand(Label, C, Prems)|Ps]) :-
+    Seq1 is Seq0 + 1,
+    Priority is Idx << 32 \/ Seq1,
+    prioritise(T, Seq1, Seq, Ps).
 
 heap_add(P-Cand, Heap0, Heap) :-
     add_to_heap(Heap0, P, Cand, Heap).
 
-pop_candidate(q(Sorted, Heap, []), P, Cand, q(Sorted1, Heap1, [])) :-
+pop_candidate(q(Sorted, Heap, [], Seq), P, Cand, q(Sorted1, Heap1, [], Seq)) :-
     (   Sorted = [P0-Cand0|Rest]
     ->  (   min_of_heap(Heap, HP, _),
             HP < P0
@@ -227,24 +308,29 @@ pop_candidate(q(Sorted, Heap, []), P, Cand, q(Sorted1, Heap1, [])) :-
         Sorted1 = []
     ).
 
-%   try_consequent(+Cand, +S0, -Result) is det.
+%   try_consequent(+Cand, +Status, +S0, -Result) is det.
 %   Adds the instance's consequent and closes.  Result is ok(S), S
 %   recording it applied, or the conflict, the store then being back to
 %   that of S0.
 
-try_consequent(cand(Label, C, Prems), S0, Result) :-
-    add_and_close([C-by(Label, default, Prems)], S0, R),
-    (   R = ok(S1)
-    ->  add_applied(Label, C, S1, S),
-        Result = ok(S)
-    ;   arg(5, R, Log),
-        state_log(S0, Log0),
-        undo_to(Log, Log0),
-        Result = R
+try_consequent(cand(Label, C, Prems), Status, S0, Result) :-
+    By = by(Label, default, Prems),
+    (   Status = clash(CL, CBy)
+    ->  arg(2, S0, Log),
+        Result = conflict(C, By, CL, CBy, Log)
+    ;   add_and_close([C-By], S0, R),
+        (   R = ok(S1)
+        ->  add_applied(Label, C, S1, S),
+            Result = ok(S)
+        ;   arg(5, R, Log),
+            arg(2, S0, Log0),
+            undo_to(Log, Log0),
+            Result = R
+        )
     ).
 
 %   blocked_state(+Key, +Cand, +Conflict, +S0, -S): S0 with the instance
-%   blocked (and refused) after try_consequent/3 found Conflict.
+%   blocked (and refused) after try_consequent/4 found Conflict.
 
 blocked_state(Key, Cand, Conflict, S0, S) :-
     record_blocked(Cand, Conflict, S0, S1),
@@ -254,21 +340,17 @@ record_blocked(cand(Label, C, _), Conflict, S0, S) :-
     blocker(Conflict, BLit, BRule),
     add_blocked(blk(Label, C, BLit, BRule), S0, S).
 
-add_applied(Label, C, st(O, Cs, Seq, D, A, B, G),
-            st(O, Cs, Seq, D, [app(Label, C)|A], B, G)).
+add_applied(Label, C, st(O, G, N, Q, D, A, B),
+            st(O, G, N, Q, D, [app(Label, C)|A], B)).
 
-add_blocked(Blk, st(O, Cs, Seq, D, A, B, G),
-            st(O, Cs, Seq, D, A, [Blk|B], G)).
+add_blocked(Blk, st(O, G, N, Q, D, A, B),
+            st(O, G, N, Q, D, A, [Blk|B])).
 
-refuse(Key, st(O, Cs, Seq, D, A, B, G), st(O, Cs, Seq, [Key|D], A, B, G)) :-
+refuse(Key, st(O, G, N, Q, D, A, B), st(O, G, N, Q, [Key|D], A, B)) :-
     nb_getval(nmr_refused, R),
     trie_insert(R, Key, true).
 
-refused(Idx, C) :-
-    nb_getval(nmr_refused, R),
-    trie_lookup(R, Idx-C, _).
-
-state_refusals(st(_, _, _, D, _, _, _), D).
+state_refusals(st(_, _, _, _, D, _, _), D).
 
 %   unrefuse_to(+Refusals, +Refusals0): removes the refusals of Refusals
 %   made after Refusals0 (a tail of it).
@@ -288,22 +370,15 @@ unrefuse_to(D, D0, R) :-
         unrefuse_to(D1, D0, R)
     ).
 
-state_log(st(_, _, _, _, _, _, G), G).
+state_log(st(_, G, _, _, _, _, _), G).
 
-%   undo_to(+Log, +Log0): erases the clauses of Log asserted after Log0
-%   (Log0 is a tail of Log).
+%   undo_to(+Log, +Log0): removes from the store what was added after Log0
+%   (a tail of Log).
 
 undo_to(Log, Log0) :-
     facts_trie(T),
-    undo_to(Log, Log0, T).
-
-undo_to(Log, Log0, T) :-
-    (   Log == Log0
-    ->  true
-    ;   Log = [E|Log1],
-        undo_entry(E, T),
-        undo_to(Log1, Log0, T)
-    ).
+    b_getval(nmr_ix, Ix),
+    undo_to(Log, Log0, T, Ix).
 
 %   blocker(+Conflict, -Literal, -RuleLabel): the literal that blocks a
 %   consequent, called once the attempt is undone: the derived literal it
@@ -352,8 +427,8 @@ search(_, _, Limit, N-Acc, N-Acc) :-
     N >= Limit,
     !.
 search(S0, Excluded, Limit, Acc0, Acc) :-
-    (   next_candidate(S0, Key, Cand, S1)
-    ->  try_consequent(Cand, S1, R),
+    (   next_candidate(S0, Key, Cand, Status, S1)
+    ->  try_consequent(Cand, Status, S1, R),
         (   R = ok(SApply)
         ->  search(SApply, Excluded, Limit, Acc0, Acc1),
             state_log(SApply, LogApply),
@@ -385,8 +460,8 @@ undo_refusals(S, S0) :-
 all_blocked([], S, S).
 all_blocked([Cand|T], S0, S) :-
     Cand = cand(_, C, _),
-    \+ holds(C),
-    try_consequent(Cand, S0, R),
+    consequent_status(C, Status),
+    try_consequent(Cand, Status, S0, R),
     (   R = ok(S1)
     ->  state_log(S1, Log1),
         state_log(S0, Log0),
@@ -394,6 +469,26 @@ all_blocked([Cand|T], S0, S) :-
         fail
     ;   record_blocked(Cand, R, S0, S2),
         all_blocked(T, S2, S)
+    ).
+
+%   consequent_status(+C, -Status) is semidet: as candidate_status/3,
+%   without refusals.
+
+consequent_status(C, Status) :-
+    nb_getval(nmr_facts, T),
+    (   C = ~(K)
+    ->  (   trie_lookup(T, K, V)
+        ->  V = p(M),
+            by_of(M, By),
+            Status = clash(K, By)
+        ;   Status = free
+        )
+    ;   (   trie_lookup(T, C, V)
+        ->  V = n(M),
+            by_of(M, By),
+            Status = clash(~(C), By)
+        ;   Status = free
+        )
     ).
 
 %!  state_literals(+State, -Literals) is det.
@@ -406,14 +501,14 @@ state_literals(st(O, _, _, _, _, _, _), Ls) :- reverse(O, Ls).
 %
 %   app(Label, Consequent) for each applied instance, in order.
 
-state_applied(st(_, _, _, _, A, _, _), As) :- reverse(A, As).
+state_applied(st(_, _, _, _, _, A, _), As) :- reverse(A, As).
 
 %!  state_blocked(+State, -Blocked) is det.
 %
 %   blk(Label, Consequent, BlockingLiteral, BlockingRule) for each blocked
 %   instance, in the order they were tried.
 
-state_blocked(st(_, _, _, _, _, B, _), Bs) :- reverse(B, Bs).
+state_blocked(st(_, _, _, _, _, _, B), Bs) :- reverse(B, Bs).
 
 %!  derivation(+Literal, -Derivation) is semidet.
 %
@@ -438,28 +533,25 @@ premise_derivation(L, D) :-
 
 %   The store.
 
-%   Literals are ground, so a trie lookup (of a variant) is the test of
-%   identity that the clause store did by unification.
+%   holds(+Literal) is semidet: Literal is derived.
 
-holds(L) :-
+holds(~(A)) :-
+    !,
     nb_getval(nmr_facts, T),
-    trie_lookup(T, L, _).
+    trie_lookup(T, A, n(_)).
+holds(A) :-
+    nb_getval(nmr_facts, T),
+    trie_lookup(T, A, p(_)).
+
+%   fact_by(+Literal, -By) is semidet: the derivation of a derived literal.
 
 fact_by(L, By) :-
     nb_getval(nmr_facts, T),
-    trie_lookup(T, L, By).
-
-store(L, By, Log0, Log) :-
-    nb_getval(nmr_facts, T),
-    trie_insert(T, L, By),
-    literal_key(L, K),
-    (   nmr_theory:index_key(K, Slot)
-    ->  b_getval(nmr_ix, Ix),
-        arg(Slot, Ix, Ls),
-        setarg(Slot, Ix, [L|Ls]),
-        Log = [Slot, L|Log0]
-    ;   Log = [L|Log0]
-    ).
+    (   L = ~(A)
+    ->  trie_lookup(T, A, n(N))
+    ;   trie_lookup(T, L, p(N))
+    ),
+    by_of(N, By).
 
 %!  store_size(-Count) is det.
 %
@@ -474,40 +566,87 @@ store_size(N) :-
 %   add_and_close(+Pending, +S0, -Result): adds the literals L-By of
 %   Pending and closes under the W rules, queueing the defaults they make
 %   applicable.  Result is ok(S) or conflict(L, ByL, CL, ByCL, Log), Log
-%   the references of the clauses asserted until then.
+%   the store's log when the conflict was found.
 
-add_and_close(Pending, S0, Result) :-
-    add_news(Pending, S0, Q, QT, R0),
-    (   R0 = ok(S1)
-    ->  close_queue(Q, QT, S1, Result)
-    ;   Result = R0
+add_and_close(Items, st(O0, G0, N0, q(So, H, P0, Seq), D, A, B), Result) :-
+    nb_getval(nmr_facts, T),
+    b_getval(nmr_ix, Ix),
+    b_getval(nmr_by, By),
+    news(Items, T, Ix, By, O0, G0, N0, Q, Q, P0, R),
+    (   R = ok(O, G, N, P)
+    ->  Result = ok(st(O, G, N, q(So, H, P, Seq), D, A, B))
+    ;   Result = R
     ).
 
-close_queue(Q, QT, S0, Result) :-
-    (   Q == QT
-    ->  Result = ok(S0)
-    ;   Q = [L|Q1],
-        fire(L, News, DCands),
-        push_cands(DCands, S0, S1),
-        add_news(News, S1, QT, QT1, R0),
-        (   R0 = ok(S2)
-        ->  close_queue(Q1, QT1, S2, Result)
-        ;   Result = R0
+%   news(+Items, +T, +Ix, +H, +O0, +G0, +N0, +Q, ?QT, +P0, -Result): adds
+%   each L-By of Items that is not derived yet, appending it to the agenda
+%   Q-QT, then closes (close_queue/10).  Result is ok(O, G, N, P) (order,
+%   log, count, pending instances) or the conflict.
+
+news([], T, Ix, H, O, G, N, Q, QT, P, R) :-
+    close_queue(Q, QT, T, Ix, H, O, G, N, P, R).
+news([L-By|Xs], T, Ix, H, O0, G0, N0, Q, QT, P, R) :-
+    (   L = ~(A)
+    ->  (   trie_lookup(T, A, V)
+        ->  (   V = n(_)
+            ->  news(Xs, T, Ix, H, O0, G0, N0, Q, QT, P, R)
+            ;   arg(1, V, M),
+                by_of(M, CBy),
+                R = conflict(L, By, A, CBy, G0)
+            )
+        ;   N is N0 + 1,
+            trie_insert(T, A, n(N)),
+            put_by(H, N, By),
+            (   nmr_theory:slot_n(A, Slot)
+            ->  arg(Slot, Ix, Ls),
+                setarg(Slot, Ix, [L|Ls]),
+                G = [Slot, A|G0]
+            ;   G = [A|G0]
+            ),
+            QT = [L|QT1],
+            news(Xs, T, Ix, H, [L|O0], G, N, Q, QT1, P, R)
         )
+    ;   L == false
+    ->  R = conflict(false, By, none, none, G0)
+    ;   trie_lookup(T, L, V)
+    ->  (   V = p(_)
+        ->  news(Xs, T, Ix, H, O0, G0, N0, Q, QT, P, R)
+        ;   arg(1, V, M),
+            by_of(M, CBy),
+            R = conflict(L, By, ~(L), CBy, G0)
+        )
+    ;   N is N0 + 1,
+        trie_insert(T, L, p(N)),
+        put_by(H, N, By),
+        (   nmr_theory:slot_p(L, Slot)
+        ->  arg(Slot, Ix, Ls),
+            setarg(Slot, Ix, [L|Ls]),
+            G = [Slot, L|G0]
+        ;   G = [L|G0]
+        ),
+        QT = [L|QT1],
+        news(Xs, T, Ix, H, [L|O0], G, N, Q, QT1, P, R)
     ).
 
-fire(L, News, DCands) :-
-    findall(X, fired(L, X), Xs),
-    split_fired(Xs, News, DCands).
+%   close_queue(+Q, ?QT, +T, +Ix, +H, +O, +G, +N, +P, -Result): fires the
+%   literals of the agenda Q-QT in turn.
 
-fired(L, H-by(Label, rule, Prems)) :-
-    nmr_theory:w_trigger(L, Label, Rest, H, Prems, Grows),
-    match(Rest),
-    size_guard(Grows, H, Label).
-fired(L, c(I, Label, C, Prems)) :-
-    nmr_theory:d_trigger(L, I, Label, Rest, C, Prems, Grows),
-    match(Rest),
-    size_guard(Grows, C, Label).
+close_queue(Q, QT, T, Ix, H, O, G, N, P, R) :-
+    (   Q == QT
+    ->  R = ok(O, G, N, P)
+    ;   Q = [L|Q1],
+        (   L = ~(A)
+        ->  nmr_theory:fire_n(A, T, Ix, News, [], P, P1)
+        ;   nmr_theory:fire_p(L, T, Ix, News, [], P, P1)
+        ),
+        news(News, T, Ix, H, O, G, N, Q1, QT, P1, R)
+    ).
+
+%   rev_append(+Xs, +Tail, -List): List is the reverse of Xs, then Tail.
+
+rev_append([], L, L).
+rev_append([X|Xs], L0, L) :-
+    rev_append(Xs, [X|L0], L).
 
 %   size_guard(+Grows, +Literal, +Label): a rule whose head builds compound
 %   arguments may derive ever larger literals (p(X) -> p(s(X))); comparing
@@ -521,58 +660,6 @@ size_guard(yes, L, Label) :-
     (   small_literal(L)
     ->  true
     ;   too_large(L, Label)
-    ).
-
-split_fired([], [], []).
-split_fired([X|Xs], News, DCands) :-
-    (   X = c(_, _, _, _)
-    ->  DCands = [X|DCands1],
-        split_fired(Xs, News, DCands1)
-    ;   News = [X|News1],
-        split_fired(Xs, News1, DCands)
-    ).
-
-match([]).
-match([G|Gs]) :-
-    match_goal(G),
-    match(Gs).
-
-match_goal(gnd(L)) :-
-    nb_getval(nmr_facts, T),
-    trie_lookup(T, L, _).
-match_goal(idx(Slot, L)) :-
-    b_getval(nmr_ix, Ix),
-    arg(Slot, Ix, Ls),
-    reverse(Ls, InOrder),
-    member(L, InOrder).
-match_goal(cmp(G)) :-
-    catch(G, error(_, _), fail).
-
-%   add_news(+Items, +S0, ?QT0, -QT, -Result): adds each L-By; appends the
-%   new literals to the agenda QT0.
-
-add_news([], S, QT, QT, ok(S)).
-add_news([L-By|T], S0, QT0, QT, Result) :-
-    add_lit(L, By, S0, R0),
-    (   R0 = new(S1)
-    ->  QT0 = [L|QT1],
-        add_news(T, S1, QT1, QT, Result)
-    ;   R0 = old
-    ->  add_news(T, S0, QT0, QT, Result)
-    ;   Result = R0
-    ).
-
-add_lit(L, By, S0, R) :-
-    S0 = st(O, Cs, Seq, D, A, B, G),
-    (   L == false
-    ->  R = conflict(false, By, none, none, G)
-    ;   holds(L)
-    ->  R = old
-    ;   complement(L, CL),
-        fact_by(CL, CBy)
-    ->  R = conflict(L, By, CL, CBy, G)
-    ;   store(L, By, G, G1),
-        R = new(st([L|O], Cs, Seq, D, A, B, G1))
     ).
 
 max_literal_size(1000).
@@ -608,18 +695,3 @@ too_large(L, Label) :-
            "rule ~w derived a literal of ~w/~w with more than ~D nodes: does the theory derive without end?",
            [Label, N, A, Max]),
     throw(nmr_error(resource, Msg)).
-
-push_cands([], S, S).
-push_cands([c(Idx, Label, C, Prems)|T], S0, S) :-
-    S0 = st(O, Cs0, Seq0, D, A, B, G),
-    (   (   holds(C)
-        ;   refused(Idx, C)
-        )
-    ->  S1 = S0
-    ;   Seq is Seq0 + 1,
-        Priority is Idx << 32 \/ Seq,
-        Cs0 = q(Sorted, Heap, Pending),
-        Cs1 = q(Sorted, Heap, [Priority-cand(Label, C, Prems)|Pending]),
-        S1 = st(O, Cs1, Seq, D, A, B, G)
-    ),
-    push_cands(T, S1, S).

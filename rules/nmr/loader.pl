@@ -14,29 +14,43 @@ literals are matched against derived literals, never run.
 The compiled theory lives in module nmr_theory:
 
   - w_fact(Head, Label): a W rule whose body holds unconditionally.
-  - w_trigger(Lit, Label, Rest, Head, Premises, Grows): for each body
-    literal Lit of a W rule, the rest of its body (goals, see below) and
-    its head.  Grows is `yes` when the head builds a compound argument
-    (p(s(X))), whose size the closure must then bound, else `no`: a head
-    whose arguments are variables and constants only passes on terms
-    that already occur, so it cannot derive ever larger literals.
   - d_start(Index, Label, Consequent): a default whose prerequisite holds
     unconditionally; Index is its position in the theory (file order).
-  - d_trigger(Lit, Index, Label, Rest, Consequent, Premises, Grows): as
-    w_trigger/6, for defaults.
+  - fire_p(Atom, Facts, Index, W0, W, D0, D) and fire_n(Atom, ...): what a
+    newly derived literal Atom (fire_p) or ~Atom (fire_n) fires, as code
+    compiled from the rules.  Each body literal of a rule is a trigger;
+    the triggers of one predicate and sign are the body of one clause
+    (first argument indexing finds it), in rule order, each matching the
+    new literal against its body literal and the rest of its body against
+    the store (Facts, the store's trie, and Index, its index term; see
+    nmr_extension).  A W rule's instances are the difference list W0-W of
+    Head-by(Label, rule, Premises), in the order they were found; a
+    default's are consed on D0 (giving D), most recent first, as
+    c(DefaultIndex, Label, Consequent, Premises).  Premises are the
+    instance's body literals.  A head that builds a compound argument
+    (p(s(X))) has its size bounded (nmr_extension:size_guard/3): a head
+    whose arguments are variables and constants only passes on terms that
+    already occur, so it cannot derive ever larger literals.  The last
+    clause of each fires nothing.
+  - fire_chunk(Id, Literal, Facts, Index, W0, W, D0, D): the triggers of a
+    predicate that has more than max_chunk/1 of them, in chunks.
+  - slot_p(Atom, Slot), slot_n(Atom, Slot): literals Atom (or ~Atom) of
+    this predicate are matched by a body literal that is not ground when
+    it is reached, so the derived literals of that predicate and sign are
+    kept in an index, slot Slot (1, 2, ...) of the store's index term.
   - rule_at(Label, Kind, File, Line): where each rule was read.
-  - index_key(Key, Slot): literals of this key (literal_key/2) are
-    matched by a body literal that is not ground when it is reached, so
-    the derived literals of that key are kept in an index, slot Slot
-    (1, 2, ...) of the store's index term (nmr_extension).
+  - index_key(Key, Slot): slot_p/slot_n by literal_key/2.
   - index_slots(N): the number of index_key/2 slots.
 
-The rest of a body is a list of goals: gnd(L) (L is ground when reached: a
-lookup), idx(Slot, L) (a scan of the derived literals of L's predicate and
-sign, kept in index slot Slot) and cmp(G).
-
-Clause indexing on the first argument of the triggers makes the rules a
-new literal can fire found without scanning the theory.
+The rest of a body is compiled from a list of goals: gnd(L) (L is ground
+when reached: a lookup in the trie), idx(Slot, L) (a scan of the derived
+literals of L's predicate and sign, kept in index slot Slot, most recent
+first) and cmp(G) (a comparison, false when it raises an error).  A
+trigger whose rest has no scan has at most one instance per new literal
+and is compiled to an if-then-else; the others collect their instances
+with findall/3.  As the scans run most recent first, the instances come
+in the reverse of derivation order, and are turned back (W rules) or
+consed as they are (defaults).
 */
 
 :- use_module(library(lists)).
@@ -44,13 +58,17 @@ new literal can fire found without scanning the theory.
 :- use_module(library(sha)).
 :- use_module(library(aggregate)).
 :- use_module(library(rbtrees)).
+:- use_module(library(pairs)).
 :- use_module(syntax).
 
 :- dynamic
     nmr_theory:w_fact/2,
-    nmr_theory:w_trigger/6,
     nmr_theory:d_start/3,
-    nmr_theory:d_trigger/7,
+    nmr_theory:fire_p/7,
+    nmr_theory:fire_n/7,
+    nmr_theory:fire_chunk/8,
+    nmr_theory:slot_p/2,
+    nmr_theory:slot_n/2,
     nmr_theory:rule_at/4,
     nmr_theory:index_key/2,
     nmr_theory:index_slots/1.
@@ -444,44 +462,245 @@ dup_scan([Label-(File:Line)|T], Seen, Errors) :-
 
 install(Rules, NDefaults, NWRules) :-
     retractall(nmr_theory:w_fact(_, _)),
-    retractall(nmr_theory:w_trigger(_, _, _, _, _, _)),
     retractall(nmr_theory:d_start(_, _, _)),
-    retractall(nmr_theory:d_trigger(_, _, _, _, _, _, _)),
+    retractall(nmr_theory:fire_p(_, _, _, _, _, _, _)),
+    retractall(nmr_theory:fire_n(_, _, _, _, _, _, _)),
+    retractall(nmr_theory:fire_chunk(_, _, _, _, _, _, _, _)),
+    retractall(nmr_theory:slot_p(_, _)),
+    retractall(nmr_theory:slot_n(_, _)),
     retractall(nmr_theory:rule_at(_, _, _, _)),
     retractall(nmr_theory:index_key(_, _)),
     retractall(nmr_theory:index_slots(_)),
-    foldl(install_rule, Rules, 0-0, NDefaults-NWRules),
+    install_rules(Rules, Triggers, 0-0, NDefaults-NWRules),
     aggregate_all(count, nmr_theory:index_key(_, _), NSlots),
-    assertz(nmr_theory:index_slots(NSlots)).
+    assertz(nmr_theory:index_slots(NSlots)),
+    forall(nmr_theory:index_key(Key, Slot), assert_slot(Key, Slot)),
+    compile_triggers(Triggers).
 
-install_rule(rule(Kind, Label, File, Line, Body, Head), D0-W0, D-W) :-
+install_rules([], [], Counts, Counts).
+install_rules([Rule|Rules], Triggers, Counts0, Counts) :-
+    install_rule(Rule, Triggers, Tail, Counts0, Counts1),
+    install_rules(Rules, Tail, Counts1, Counts).
+
+%   install_rule(+Rule, -Triggers, ?Tail, +Counts0, -Counts): asserts
+%   what Rule holds unconditionally and gives its triggers,
+%   Key-trig(Kind, Literal, Rest, Head, Premises, Grows) with Kind w(Label)
+%   or d(Index, Label), in body order.
+
+install_rule(rule(Kind, Label, File, Line, Body, Head), Trs, Tail, D0-W0, D-W) :-
     assertz(nmr_theory:rule_at(Label, Kind, File, Line)),
     body_parts(Body, Lits, Cmps),
     grows(Head, Grows),
     (   Kind == w
     ->  W is W0 + 1, D = D0,
-        (   Lits == []
-        ->  (   maplist(holds_now, Cmps)
-            ->  assertz(nmr_theory:w_fact(Head, Label))
-            ;   true
-            )
-        ;   forall(select(L, Lits, Others),
-                   ( schedule(L, Others, Cmps, Rest),
-                     assertz(nmr_theory:w_trigger(L, Label, Rest, Head, Lits, Grows))
-                   ))
-        )
+        TKind = w(Label),
+        Fact = nmr_theory:w_fact(Head, Label)
     ;   D is D0 + 1, W = W0,
-        (   Lits == []
-        ->  (   maplist(holds_now, Cmps)
-            ->  assertz(nmr_theory:d_start(D, Label, Head))
-            ;   true
-            )
-        ;   forall(select(L, Lits, Others),
-                   ( schedule(L, Others, Cmps, Rest),
-                     assertz(nmr_theory:d_trigger(L, D, Label, Rest, Head, Lits, Grows))
-                   ))
+        TKind = d(D, Label),
+        Fact = nmr_theory:d_start(D, Label, Head)
+    ),
+    (   Lits == []
+    ->  (   maplist(holds_now, Cmps)
+        ->  assertz(Fact)
+        ;   true
+        ),
+        Trs = Tail
+    ;   findall(Key-trig(TKind, L, Rest, Head, Lits, Grows),
+                ( select(L, Lits, Others),
+                  schedule(L, Others, Cmps, Rest),
+                  literal_key(L, Key)
+                ),
+                Trs0),
+        append(Trs0, Tail, Trs)
+    ).
+
+assert_slot(p(N, A), Slot) :-
+    functor(P, N, A),
+    assertz(nmr_theory:slot_p(P, Slot)).
+assert_slot(n(N, A), Slot) :-
+    functor(P, N, A),
+    assertz(nmr_theory:slot_n(P, Slot)).
+
+%   compile_triggers(+Triggers): the clauses of fire_p/7, fire_n/7 and
+%   fire_chunk/8, one clause per predicate and sign that a body literal
+%   names, its triggers in rule order (keysort/2 is stable).
+
+compile_triggers(Triggers) :-
+    keysort(Triggers, Sorted),
+    group_pairs_by_key(Sorted, Groups),
+    foldl(compile_group, Groups, 1, _),
+    assertz(nmr_theory:fire_p(_, _, _, W, W, D, D)),
+    assertz(nmr_theory:fire_n(_, _, _, W, W, D, D)).
+
+max_chunk(64).
+
+compile_group(Key-Trigs, Chunk0, Chunk) :-
+    Key =.. [Sign, Name, Arity],
+    functor(Lit, Name, Arity),
+    Lit =.. [_|Args],
+    max_chunk(Max),
+    length(Trigs, NTrigs),
+    (   NTrigs =< Max
+    ->  triggers_code(Trigs, Args, T, Ix, W0, W, D0, D, Body),
+        Chunk = Chunk0
+    ;   chunks(Trigs, Max, Chunks),
+        foldl(compile_chunk(Lit), Chunks, Calls, Chunk0, Chunk),
+        chain(Calls, T, Ix, W0, W, D0, D, Body)
+    ),
+    (   Sign == p
+    ->  Clause = nmr_theory:(fire_p(Lit, T, Ix, W0, W, D0, D) :- !, Body)
+    ;   Clause = nmr_theory:(fire_n(Lit, T, Ix, W0, W, D0, D) :- !, Body)
+    ),
+    assertz(Clause).
+
+chunks(List, Max, Chunks) :-
+    length(Chunk, Max),
+    (   append(Chunk, Rest, List),
+        Rest \== []
+    ->  Chunks = [Chunk|Chunks1],
+        chunks(Rest, Max, Chunks1)
+    ;   Chunks = [List]
+    ).
+
+compile_chunk(Lit0, Trigs, call(Id, Lit), Id, Id1) :-
+    copy_term(Lit0, Lit),
+    Lit =.. [_|Args],
+    triggers_code(Trigs, Args, T, Ix, W0, W, D0, D, Body),
+    assertz(nmr_theory:(fire_chunk(Id, Lit, T, Ix, W0, W, D0, D) :- Body)),
+    Id1 is Id + 1.
+
+chain([], _, _, W, W, D, D, true).
+chain([call(Id, Lit)|Cs], T, Ix, W0, W, D0, D, Body) :-
+    Goal = nmr_theory:fire_chunk(Id, Lit, T, Ix, W0, W1, D0, D1),
+    (   Cs == []
+    ->  Body = Goal, W1 = W, D1 = D
+    ;   Body = (Goal, Rest),
+        chain(Cs, T, Ix, W1, W, D1, D, Rest)
+    ).
+
+%   triggers_code(+Trigs, +Args, ?T, ?Ix, ?W0, ?W, ?D0, ?D, -Body): the
+%   code of the triggers, in order, for a new literal whose arguments are
+%   Args (bound when it runs).
+
+triggers_code([], _, _, _, W, W, D, D, true).
+triggers_code([Trig0|Trigs], Args, T, Ix, W0, W, D0, D, Body) :-
+    copy_term(Trig0, Trig),
+    trigger_code(Trig, Args, T, Ix, W0, W1, D0, D1, Code),
+    (   Trigs == []
+    ->  Body = Code, W1 = W, D1 = D
+    ;   Body = (Code, Rest),
+        triggers_code(Trigs, Args, T, Ix, W1, W, D1, D, Rest)
+    ).
+
+trigger_code(trig(Kind, Lit, Rest, Head, Prems, Grows), Args, T, Ix,
+             W0, W, D0, D, Code) :-
+    (   Lit = ~(Pat)
+    ->  true
+    ;   Pat = Lit
+    ),
+    Pat =.. [_|Pats],
+    arg_checks(Pats, Args, Args, Checks),
+    goals_code(Rest, T, Ix, Goals),
+    (   memberchk(idx(_, _), Rest)
+    ->  Det = false
+    ;   Det = true
+    ),
+    (   Grows == yes
+    ->  Guard = [nmr_extension:size_guard(yes, Head, Label)]
+    ;   Guard = []
+    ),
+    (   Kind = w(Label)
+    ->  Item = Head-by(Label, rule, Prems),
+        D = D0,
+        (   Det == true
+        ->  append(Guard, [W0 = [Item|W]], Then),
+            if_then(Checks, Goals, Then, W0 = W, Code)
+        ;   append(Goals, Guard, Found),
+            conj(Found, FoundGoal),
+            if_then(Checks, [],
+                    [ findall(Item, FoundGoal, Items),
+                      nmr_extension:rev_append(Items, W, W0)
+                    ],
+                    W0 = W, Code)
+        )
+    ;   Kind = d(Index, Label),
+        Item = c(Index, Label, Head, Prems),
+        W = W0,
+        (   Det == true
+        ->  append(Guard, [D = [Item|D0]], Then),
+            if_then(Checks, Goals, Then, D = D0, Code)
+        ;   append(Goals, Guard, Found),
+            conj(Found, FoundGoal),
+            if_then(Checks, [],
+                    [ findall(Item, FoundGoal, Items),
+                      lists:append(Items, D0, D)
+                    ],
+                    D = D0, Code)
         )
     ).
+
+%   arg_checks(+Pats, +Args, +AllArgs, -Checks): binds each argument
+%   pattern that is a variable met for the first time to the new
+%   literal's argument; the others become tests (Arg = Pattern).
+
+arg_checks([], [], _, []).
+arg_checks([P|Ps], [A|As], All, Checks) :-
+    (   var(P),
+        \+ memberchk_eq(P, All)
+    ->  P = A,
+        Checks = Checks1
+    ;   Checks = [A = P|Checks1]
+    ),
+    arg_checks(Ps, As, All, Checks1).
+
+goals_code([], _, _, []).
+goals_code([G|Gs], T, Ix, [Code|Codes]) :-
+    goal_code(G, T, Ix, Code),
+    goals_code(Gs, T, Ix, Codes).
+
+goal_code(gnd(L), T, _, Goal) :-
+    (   L = ~(A)
+    ->  Goal = trie_lookup(T, A, n(_))
+    ;   Goal = trie_lookup(T, L, p(_))
+    ).
+goal_code(idx(Slot, L), _, Ix, (arg(Slot, Ix, Ls), lists:member(L, Ls))).
+goal_code(cmp(G), _, _, Goal) :-
+    comparison_code(G, Goal).
+
+%   comparison_code(+Comparison, -Goal): a comparison that raises an error
+%   (its arguments are not numbers) is false.  Comparing two numbers
+%   raises none, so that case is tested first.
+
+comparison_code(G, Goal) :-
+    G =.. [Op, X, Y],
+    (   ( Op == (==) ; Op == (\==) )
+    ->  Goal = G
+    ;   Op \== is,
+        simple_operand(X),
+        simple_operand(Y)
+    ->  include(var, [X, Y], Vars),
+        maplist([V, number(V)]>>true, Vars, Tests),
+        conj(Tests, Test),
+        Goal = ( Test -> G ; catch(G, error(_, _), fail) )
+    ;   Goal = catch(G, error(_, _), fail)
+    ).
+
+simple_operand(X) :- var(X), !.
+simple_operand(X) :- number(X).
+
+%   if_then(+Conds, +Goals, +Then, +Else, -Code)
+
+if_then([], [], Then, _, Code) :-
+    !,
+    conj(Then, Code).
+if_then(Conds, Goals, Then, Else, (If -> ThenGoal ; Else)) :-
+    append(Conds, Goals, IfGoals),
+    conj(IfGoals, If),
+    conj(Then, ThenGoal).
+
+conj([], true).
+conj([G], G) :- !.
+conj([G|Gs], (G, C)) :- conj(Gs, C).
 
 %   grows(+Head, -Grows): yes when an argument of Head is compound.
 
