@@ -126,7 +126,9 @@ void ObjectSymmetry::ParseFacts() {
     object_index.emplace(task_.objects[o], static_cast<int>(o));
   }
   atoms_.resize(task_.facts.size());
-  std::vector<int> key;
+  size_t table = 16;
+  while (table < 2 * task_.facts.size()) table *= 2;
+  fact_table_.assign(table, -1);
   for (size_t f = 0; f < task_.facts.size(); ++f) {
     const std::vector<std::string> tokens = Tokens(task_.facts[f]);
     Atom& atom = atoms_[f];
@@ -149,9 +151,9 @@ void ObjectSymmetry::ParseFacts() {
         predicate_index
             .emplace(predicate, static_cast<int>(predicate_index.size()))
             .first->second;
-    key.assign(1, atom.predicate);
-    key.insert(key.end(), atom.args.begin(), atom.args.end());
-    fact_index_.emplace(key, static_cast<int>(f));
+    size_t slot = AtomHash(atom, renaming_) & (table - 1);
+    while (fact_table_[slot] >= 0) slot = (slot + 1) & (table - 1);
+    fact_table_[slot] = static_cast<int>(f);
     for (size_t i = 0; i < atom.args.size(); ++i) {
       const int o = atom.args[i];
       if (std::find(atom.args.begin(), atom.args.begin() + i, o) ==
@@ -242,16 +244,33 @@ void ObjectSymmetry::IndexActions(const std::vector<std::vector<int>>& groups) {
   }
 }
 
-// The fact whose objects are those of `fact` renamed, or -1.
+// A hash of the atom with its objects renamed.
+uint64_t ObjectSymmetry::AtomHash(const Atom& atom,
+                                  const std::vector<int>& renaming) {
+  uint64_t h = Mix(6, atom.predicate);
+  for (int o : atom.args) h = Mix(h, renaming[o]);
+  return h;
+}
+
+// The fact whose objects are those of `fact` renamed, or -1: looked up in
+// fact_table_ (open addressing over the facts' atom hashes), no allocation.
 int ObjectSymmetry::MapFact(int fact, const std::vector<int>& renaming) const {
   const Atom& atom = atoms_[fact];
   bool moved = false;
   for (int o : atom.args) moved |= renaming[o] != o;
   if (!moved) return fact;
-  std::vector<int> key(1, atom.predicate);
-  for (int o : atom.args) key.push_back(renaming[o]);
-  const auto it = fact_index_.find(key);
-  return it == fact_index_.end() ? -1 : it->second;
+  const size_t mask = fact_table_.size() - 1;
+  for (size_t slot = AtomHash(atom, renaming) & mask; fact_table_[slot] >= 0;
+       slot = (slot + 1) & mask) {
+    const Atom& other = atoms_[fact_table_[slot]];
+    if (other.predicate != atom.predicate) continue;
+    bool same = true;
+    for (size_t i = 0; same && i < atom.args.size(); ++i) {
+      same = other.args[i] == renaming[atom.args[i]];
+    }
+    if (same) return fact_table_[slot];
+  }
+  return -1;
 }
 
 // What identifies an action up to the order of its facts and effects: its

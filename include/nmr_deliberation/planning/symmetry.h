@@ -65,6 +65,7 @@ class ObjectSymmetry {
   void ParseFacts();
   std::vector<std::vector<int>> CandidateGroups() const;
   void IndexActions(const std::vector<std::vector<int>>& groups);
+  static uint64_t AtomHash(const Atom& atom, const std::vector<int>& renaming);
   int MapFact(int fact, const std::vector<int>& renaming) const;
   bool ActionSignature(int action, const std::vector<int>& renaming,
                        std::vector<int>* signature) const;
@@ -75,8 +76,8 @@ class ObjectSymmetry {
   void ColourState();
 
   const Task& task_;
-  std::vector<Atom> atoms_;  // per fact
-  std::unordered_map<std::vector<int>, int, VectorHash> fact_index_;
+  std::vector<Atom> atoms_;      // per fact
+  std::vector<int> fact_table_;  // facts by AtomHash(), -1: empty slot
   std::vector<std::vector<int>> facts_of_object_;
   std::vector<std::vector<int>> actions_of_object_;
   std::unordered_map<std::vector<int>, int, VectorHash> action_index_;
