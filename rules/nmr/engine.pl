@@ -153,14 +153,24 @@ api_set_stack_limit(Bytes) :-
 
 extension_term(S, extension(Texts, Applied, Blocked)) :-
     state_literals(S, Lits),
-    maplist(literal_text, Lits, Texts),
+    literal_texts(Lits, Texts),
     state_applied(S, As),
-    maplist(applied_text, As, Applied),
+    applied_texts(As, Applied),
     state_blocked(S, Bs),
     maplist(blocked_text, Bs, Blocked).
 
-applied_text(app(Label, C), app(Label, T)) :-
-    literal_text(C, T).
+applied_texts(As, Applied) :-
+    applied_consequents(As, Cs),
+    literal_texts(Cs, Ts),
+    applied_pairs(As, Ts, Applied).
+
+applied_consequents([], []).
+applied_consequents([app(_, C)|As], [C|Cs]) :-
+    applied_consequents(As, Cs).
+
+applied_pairs([], [], []).
+applied_pairs([app(Label, _)|As], [T|Ts], [app(Label, T)|Ps]) :-
+    applied_pairs(As, Ts, Ps).
 
 blocked_text(blk(Label, C, BL, BR), blk(Label, T, BT, BR)) :-
     literal_text(C, T),

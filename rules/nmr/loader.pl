@@ -523,12 +523,20 @@ assert_slot(n(N, A), Slot) :-
 
 %   compile_triggers(+Triggers): the clauses of fire_p/7, fire_n/7 and
 %   fire_chunk/8, one clause per predicate and sign that a body literal
-%   names, its triggers in rule order (keysort/2 is stable).
+%   names, its triggers in rule order (keysort/2 is stable).  They are
+%   compiled with the flag optimise, so that a comparison of two numbers
+%   is a virtual machine instruction rather than a call (comparisons are
+%   only reached that way when both sides are numbers; see
+%   comparison_code/2).
 
 compile_triggers(Triggers) :-
     keysort(Triggers, Sorted),
     group_pairs_by_key(Sorted, Groups),
-    foldl(compile_group, Groups, 1, _),
+    current_prolog_flag(optimise, Optimise),
+    setup_call_cleanup(
+        set_prolog_flag(optimise, true),
+        foldl(compile_group, Groups, 1, _),
+        set_prolog_flag(optimise, Optimise)),
     assertz(nmr_theory:fire_p(_, _, _, W, W, D, D)),
     assertz(nmr_theory:fire_n(_, _, _, W, W, D, D)).
 

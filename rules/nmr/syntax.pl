@@ -5,6 +5,7 @@
             nmr_read_options/2,
             parse_literal/2,
             literal_text/2,
+            literal_texts/2,
             literal/1,
             complement/2,
             literal_key/2
@@ -116,6 +117,24 @@ literal_text(Literal, Text) :-
     ;   format(string(Text), "~W",
                [Literal, [quoted(true), module(nmr_syntax), spacing(standard)]]),
         remember_text(Cache, Literal, Text)
+    ).
+
+%!  literal_texts(+Literals:list, -Texts:list) is det.
+%
+%   maplist(literal_text, Literals, Texts), fetching the cache once.
+
+literal_texts(Literals, Texts) :-
+    text_cache(Cache),
+    texts(Literals, Cache, Texts).
+
+texts([], _, []).
+texts([L|Ls], Cache, [T|Ts]) :-
+    (   trie_lookup(Cache, L, T0)
+    ->  T = T0,
+        texts(Ls, Cache, Ts)
+    ;   literal_text(L, T),
+        text_cache(Cache1),
+        texts(Ls, Cache1, Ts)
     ).
 
 %   The texts of the literals written lately, in a trie (the global
