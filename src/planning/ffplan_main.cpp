@@ -1,15 +1,23 @@
 // ffplan: the FF planning system's command line (see planning/ffplan.h).
 //
-// The planner's data are many small vectors (one per precondition, add and
-// delete list of every ground action), built once and freed together at the
-// end of a run that often lasts a few milliseconds; glibc's malloc and free
-// cost about 150 instructions per pair there, a fifth of a small problem.
-// This program therefore replaces the global operator new and delete with a
-// size-class allocator: blocks of up to kMaxSmall bytes are carved from
-// 1 MiB chunks and recycled through one free list per 16-byte class; larger
-// ones go to malloc. It is single-threaded, as ffplan is; the library
+// Memory for a run that often lasts a few milliseconds. The planner's data
+// are many small vectors (one per precondition, add and delete list of every
+// ground action), built once and freed together at the end; glibc's malloc
+// and free cost about 150 instructions per pair there. Worse, on the
+// virtual machines this runs on, every first touch of a 4 KiB page costs
+// 11-13 us (a page fault), and a small problem touches 150-250 of them: more
+// than all its computing. So this program replaces the global operator new
+// and delete with an allocator that takes its memory in 2 MiB-aligned
+// chunks marked MADV_HUGEPAGE (one fault for the whole chunk when the
+// kernel has a transparent huge page, about 0.2 ms measured; 4 KiB pages
+// otherwise, as before) and recycles blocks through free lists per size
+// class: 16-byte classes up to 4 KiB, powers of two up to 256 KiB; larger
+// blocks go to malloc. Each block carries a 16-byte header with its class,
+// for unsized deletes. It is single-threaded, as ffplan is; the library
 // (nmr_planning, ffplan_serve) keeps the standard allocator, and so does a
 // build with AddressSanitizer, which must see every allocation.
+#include <sys/mman.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -23,11 +31,14 @@ namespace {
 
 constexpr std::size_t kAlign = 16;  // __STDCPP_DEFAULT_NEW_ALIGNMENT__
 constexpr std::size_t kMaxSmall = 4096;
-constexpr std::size_t kClasses = kMaxSmall / kAlign + 1;
-constexpr std::size_t kChunk = std::size_t{1} << 20;
+constexpr std::size_t kSmallClasses = kMaxSmall / kAlign + 1;  // 1..256
+constexpr int kMediumShiftFirst = 13;                          // 8 KiB
+constexpr int kMediumShiftLast = 18;                           // 256 KiB
+constexpr std::size_t kClasses =
+    kSmallClasses + (kMediumShiftLast - kMediumShiftFirst + 1);
+constexpr std::size_t kChunk = std::size_t{2} << 20;
+constexpr std::size_t kLarge = 0;  // the class of a block from malloc
 
-// Each block is preceded by a 16-byte header holding its class (0: large,
-// from malloc), so that an unsized delete finds its list.
 struct FreeBlock {
   FreeBlock* next;
 };
@@ -36,26 +47,52 @@ FreeBlock* free_lists[kClasses];
 char* chunk_next = nullptr;
 char* chunk_end = nullptr;
 
+// Bytes of a block of class `cls`, header included.
+std::size_t BlockBytes(std::size_t cls) {
+  if (cls < kSmallClasses) return (cls + 1) * kAlign;
+  return (std::size_t{1} << (kMediumShiftFirst + (cls - kSmallClasses))) +
+         kAlign;
+}
+
+// A fresh chunk; the rest of the previous one (less than the request) is
+// dropped.
+void NewChunk() {
+  // Twice the size, so that an aligned chunk lies inside; the rest is
+  // unmapped.
+  void* m = mmap(nullptr, 2 * kChunk, PROT_READ | PROT_WRITE,
+                 MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (m == MAP_FAILED) throw std::bad_alloc();
+  char* begin = static_cast<char*>(m);
+  char* end = begin + 2 * kChunk;
+  char* aligned = reinterpret_cast<char*>(
+      (reinterpret_cast<std::uintptr_t>(begin) + kChunk - 1) & ~(kChunk - 1));
+  if (aligned > begin) munmap(begin, aligned - begin);
+  if (aligned + kChunk < end) munmap(aligned + kChunk, end - aligned - kChunk);
+  madvise(aligned, kChunk, MADV_HUGEPAGE);  // advice: failure is harmless
+  chunk_next = aligned;
+  chunk_end = aligned + kChunk;
+}
+
 void* Allocate(std::size_t size) {
-  const std::size_t cls = size == 0 ? 1 : (size + kAlign - 1) / kAlign;
-  if (cls >= kClasses) {
+  std::size_t cls;
+  if (size <= kMaxSmall) {
+    cls = size == 0 ? 1 : (size + kAlign - 1) / kAlign;
+  } else if (size <= (std::size_t{1} << kMediumShiftLast)) {
+    int shift = kMediumShiftFirst;
+    while ((std::size_t{1} << shift) < size) ++shift;
+    cls = kSmallClasses + (shift - kMediumShiftFirst);
+  } else {
     char* raw = static_cast<char*>(std::malloc(size + kAlign));
     if (raw == nullptr) throw std::bad_alloc();
-    *reinterpret_cast<std::size_t*>(raw) = 0;
+    *reinterpret_cast<std::size_t*>(raw) = kLarge;
     return raw + kAlign;
   }
   if (FreeBlock* block = free_lists[cls]) {
     free_lists[cls] = block->next;
     return block;
   }
-  const std::size_t bytes = (cls + 1) * kAlign;
-  if (static_cast<std::size_t>(chunk_end - chunk_next) < bytes) {
-    char* chunk = static_cast<char*>(std::malloc(kChunk));
-    if (chunk == nullptr) throw std::bad_alloc();
-    // malloc aligns to 16; the remainder of the old chunk is dropped.
-    chunk_next = chunk;
-    chunk_end = chunk + kChunk;
-  }
+  const std::size_t bytes = BlockBytes(cls);
+  if (static_cast<std::size_t>(chunk_end - chunk_next) < bytes) NewChunk();
   char* raw = chunk_next;
   chunk_next += bytes;
   *reinterpret_cast<std::size_t*>(raw) = cls;
@@ -66,7 +103,7 @@ void Release(void* p) {
   if (p == nullptr) return;
   char* raw = static_cast<char*>(p) - kAlign;
   const std::size_t cls = *reinterpret_cast<std::size_t*>(raw);
-  if (cls == 0) {
+  if (cls == kLarge) {
     std::free(raw);
     return;
   }
