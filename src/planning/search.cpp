@@ -387,6 +387,9 @@ class Searcher {
     while (!open.empty()) {
       const int s = open.Pop();
       Applicable(pool.Get(s), &applicable);
+      if (canonical != nullptr) {
+        symmetry_->PruneSymmetricActions(pool.Get(s), {&applicable});
+      }
       for (int a : applicable) {
         if (TimeUp()) return 2;
         Apply(pool.Get(s), a);
@@ -435,6 +438,9 @@ class Searcher {
     Trace("\nadvancing to distance : %4d", h);
     auto expand = [&](int s, int sh) {
       Applicable(pool.Get(s), &applicable);
+      if (canonical != nullptr) {
+        symmetry_->PruneSymmetricActions(pool.Get(s), {&helpful, &applicable});
+      }
       for (int a : helpful) preferred.Push(sh, Entry{s, a});
       for (int a : applicable) regular.Push(sh, Entry{s, a});
     };

@@ -101,6 +101,27 @@ ObjectSymmetry::ObjectSymmetry(const Task& task)
   tie_keys_.assign(table, 0);
   tie_counts_.assign(table, 0);
   tie_stamps_.assign(table, 0);
+  MarkUniqueActions();
+}
+
+// An action is unique when no other has its schema and arguments (one
+// ground action per binding: no disjunct of a normal form, no second
+// artificial goal action). PruneSymmetricActions() relies on it.
+void ObjectSymmetry::MarkUniqueActions() {
+  if (classes_.empty()) return;
+  std::unordered_map<std::vector<int>, int, VectorHash> count;
+  std::vector<int> key;
+  auto binding = [&](const GroundAction& a) {
+    key.assign(1, a.schema);
+    key.insert(key.end(), a.args.begin(), a.args.end());
+    return key;
+  };
+  for (const GroundAction& a : task_.actions) ++count[binding(a)];
+  unique_action_.resize(task_.actions.size());
+  for (size_t a = 0; a < task_.actions.size(); ++a) {
+    unique_action_[a] = count[binding(task_.actions[a])] == 1;
+    max_args_ = std::max(max_args_, task_.actions[a].args.size());
+  }
 }
 
 std::string ObjectSymmetry::Describe() const {
@@ -454,24 +475,30 @@ void ObjectSymmetry::ColourState() {
   }
 }
 
+// The facts of the state `bits` that mention an object of a class, into
+// true_facts_.
+void ObjectSymmetry::CollectFacts(const uint64_t* bits) {
+  const size_t words = (task_.facts.size() + 63) / 64;
+  true_facts_.clear();
+  for (size_t w = 0; w < words; ++w) {
+    uint64_t x = bits[w];
+    while (x != 0) {
+      const int f = static_cast<int>(w * 64 + __builtin_ctzll(x));
+      x &= x - 1;
+      if (mentions_class_[f]) true_facts_.push_back(f);
+    }
+  }
+}
+
 // Renames each class's objects so that the k-th smallest by colour (ties by
 // index) becomes the class's k-th object. The renaming is a symmetry, so
 // the key is a state symmetric to `bits`; states of one orbit get the same
 // colours, hence usually the same key.
 void ObjectSymmetry::Canonical(const uint64_t* bits, uint64_t* key) {
   const size_t words = (task_.facts.size() + 63) / 64;
-  true_facts_.clear();
-  for (size_t w = 0; w < words; ++w) {
-    key[w] = bits[w];
-    uint64_t x = bits[w];
-    while (x != 0) {
-      const int f = static_cast<int>(w * 64 + __builtin_ctzll(x));
-      x &= x - 1;
-      if (!mentions_class_[f]) continue;
-      true_facts_.push_back(f);
-      key[w] &= ~(uint64_t{1} << (f & 63));
-    }
-  }
+  CollectFacts(bits);
+  for (size_t w = 0; w < words; ++w) key[w] = bits[w];
+  for (int f : true_facts_) key[f >> 6] &= ~(uint64_t{1} << (f & 63));
   if (true_facts_.empty()) return;
   ColourState();
   for (const std::vector<int>& c : classes_) {
@@ -492,6 +519,67 @@ void ObjectSymmetry::Canonical(const uint64_t* bits, uint64_t* key) {
   }
   for (const std::vector<int>& c : classes_) {
     for (int o : c) renaming_[o] = o;
+  }
+}
+
+// After ColourState(), the objects of one colour (tied) can be permuted
+// freely without changing the state: each fact holds at most one of them,
+// and the others of the fact have colours of their own. Two unique actions
+// of one schema whose arguments differ only by such a permutation (the
+// same colours, the same pattern of repeated arguments, the same untied
+// objects) are therefore mapped onto each other by a symmetry that fixes
+// the state, and so are their successors: one of them is enough.
+void ObjectSymmetry::PruneSymmetricActions(
+    const uint64_t* bits, const std::vector<std::vector<int>*>& lists) {
+  if (classes_.empty()) return;
+  CollectFacts(bits);
+  ColourState();
+  const size_t stride = 1 + 2 * max_args_;
+  for (std::vector<int>* list : lists) {
+    size_t table = 16;
+    while (table < 2 * list->size()) table *= 2;
+    action_slots_.assign(table, -1);
+    action_keys_.assign(list->size() * stride, 0);
+    size_t kept = 0;
+    for (size_t k = 0; k < list->size(); ++k) {
+      const int action = (*list)[k];
+      if (!unique_action_[action]) {
+        (*list)[kept++] = action;
+        continue;
+      }
+      // The key: schema, then per argument its colour and the position
+      // where it first occurs if it is tied, else the object itself.
+      uint64_t* key = &action_keys_[kept * stride];
+      std::fill(key, key + stride, 0);
+      const GroundAction& a = task_.actions[action];
+      key[0] = static_cast<uint64_t>(a.schema + 2);
+      for (size_t i = 0; i < a.args.size(); ++i) {
+        const int o = a.args[i];
+        if (class_of_[o] >= 0 && tied_[o]) {
+          size_t first = 0;
+          while (a.args[first] != o) ++first;
+          key[1 + 2 * i] = colour_[o];
+          key[2 + 2 * i] = first + 1;
+        } else {
+          key[1 + 2 * i] = static_cast<uint64_t>(o);
+        }
+      }
+      uint64_t h = 0;
+      for (size_t i = 0; i < stride; ++i) h = Mix(h, key[i]);
+      size_t slot = h & (table - 1);
+      bool seen = false;
+      for (; action_slots_[slot] >= 0; slot = (slot + 1) & (table - 1)) {
+        const uint64_t* other = &action_keys_[action_slots_[slot] * stride];
+        if (std::equal(key, key + stride, other)) {
+          seen = true;
+          break;
+        }
+      }
+      if (seen) continue;
+      action_slots_[slot] = static_cast<int>(kept);
+      (*list)[kept++] = action;
+    }
+    list->resize(kept);
   }
 }
 

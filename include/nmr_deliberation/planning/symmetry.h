@@ -52,6 +52,14 @@ class ObjectSymmetry {
   // with the same key are always symmetric.
   void Canonical(const uint64_t* bits, uint64_t* key);
 
+  // Removes from each list of actions applicable in the state `bits` those
+  // that a symmetry fixing the state maps onto an action kept before them
+  // (their successors are symmetric to the kept one's); the order of the
+  // rest stays. Only actions that no other shares schema and arguments with
+  // are removed.
+  void PruneSymmetricActions(const uint64_t* bits,
+                             const std::vector<std::vector<int>*>& lists);
+
  private:
   struct Atom {
     int predicate = -1;     // index of the name with its non-object tokens
@@ -74,6 +82,8 @@ class ObjectSymmetry {
   int MarkTies();
   void Refine();
   void ColourState();
+  void CollectFacts(const uint64_t* bits);
+  void MarkUniqueActions();
 
   const Task& task_;
   std::vector<Atom> atoms_;      // per fact
@@ -97,6 +107,13 @@ class ObjectSymmetry {
   std::vector<int> tie_counts_;
   std::vector<unsigned> tie_stamps_;
   unsigned stamp_ = 0;
+
+  // PruneSymmetricActions(): per action whether its binding is unique, the
+  // largest number of arguments, and scratch space.
+  std::vector<char> unique_action_;
+  size_t max_args_ = 0;
+  std::vector<int> action_slots_;
+  std::vector<uint64_t> action_keys_;
 };
 
 }  // namespace nmr_deliberation::planning

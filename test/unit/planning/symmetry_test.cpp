@@ -1,6 +1,7 @@
 // Object symmetry: the classes found on small hand-made tasks (including
 // objects that look alike but are not interchangeable), canonical states,
-// and the classes of the childsnack problems the search relies on.
+// pruning of symmetric actions, and the classes of the childsnack problems
+// the search relies on.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -186,6 +187,66 @@ TEST(SymmetryTest, SymmetricStatesShareTheirCanonicalKeyOthersDoNot) {
   std::vector<uint64_t> again(one_carried.size(), 0);
   symmetry.Canonical(one_carried.data(), again.data());
   EXPECT_EQ(again, one_carried);
+}
+
+// The actions applicable in `bits`, by name, in task order.
+std::vector<int> ApplicableActions(const Task& task,
+                                   const std::vector<uint64_t>& bits) {
+  std::vector<int> actions;
+  for (size_t a = 0; a < task.actions.size(); ++a) {
+    bool holds = true;
+    for (int f : task.actions[a].pre) {
+      holds = holds && ((bits[f >> 6] >> (f & 63)) & 1);
+    }
+    if (holds) actions.push_back(static_cast<int>(a));
+  }
+  return actions;
+}
+
+std::string Names(const Task& task, const std::vector<int>& actions) {
+  std::string names;
+  for (int a : actions) names += task.ActionPddl(a) + " ";
+  return names;
+}
+
+TEST(SymmetryTest, ActionsWithSymmetricSuccessorsArePrunedOnePerOrbit) {
+  const Grounded g = GroundText(
+      kDomain, GripperProblem("(and (at b1 b) (at b2 b) (at b3 b))"));
+  ASSERT_TRUE(g.ok);
+  const Task& t = g.task;
+  ObjectSymmetry symmetry(t);
+  // Start: any ball with any gripper is the same pick; the empty rooms c
+  // and home are the same destination.
+  std::vector<uint64_t> bits =
+      State(t, {"(at-robby a)", "(at b1 a)", "(at b2 a)", "(at b3 a)",
+                "(free left)", "(free right)"});
+  std::vector<int> actions = ApplicableActions(t, bits);
+  ASSERT_EQ(actions.size(), 6u + 4u) << Names(t, actions);  // move a a too
+  symmetry.PruneSymmetricActions(bits.data(), {&actions});
+  std::vector<std::string> kept;
+  for (int a : actions) kept.push_back(t.ActionPddl(a));
+  std::sort(kept.begin(), kept.end());
+  ASSERT_EQ(kept.size(), 4u) << Names(t, actions);
+  EXPECT_EQ(kept[0], "(move a a)");
+  EXPECT_EQ(kept[1], "(move a b)");
+  EXPECT_TRUE(kept[2] == "(move a c)" || kept[2] == "(move a home)") << kept[2];
+  EXPECT_EQ(kept[3].rfind("(pick ", 0), 0u) << kept[3];
+  // b1 in the left hand: dropping it, and one pick with the right hand, no
+  // longer symmetric to each other; the order of the kept ones stays.
+  bits = State(t, {"(at-robby a)", "(carry b1 left)", "(at b2 a)", "(at b3 a)",
+                   "(free right)"});
+  actions = ApplicableActions(t, bits);
+  const std::vector<int> all = actions;
+  symmetry.PruneSymmetricActions(bits.data(), {&actions});
+  int picks = 0, drops = 0;
+  for (int a : actions) {
+    picks += t.ActionPddl(a).rfind("(pick ", 0) == 0;
+    drops += t.ActionPddl(a) == "(drop b1 a left)";
+  }
+  EXPECT_EQ(picks, 1) << Names(t, actions);
+  EXPECT_EQ(drops, 1) << Names(t, actions);
+  EXPECT_TRUE(
+      std::includes(all.begin(), all.end(), actions.begin(), actions.end()));
 }
 
 TEST(SymmetryTest, ChildsnackSandwichesTraysIngredientsAndLikeChildren) {
