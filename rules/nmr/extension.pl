@@ -18,10 +18,10 @@ The literals derived so far are kept in the store:
 
   - a trie (the global variable nmr_facts) whose keys are the atoms of the
     derived literals, P for both P and ~P (the store never holds both),
-    with the value p(N) for P and n(N) for ~P: one trie_lookup/3 tells
-    whether a literal, its complement or neither is derived.  N numbers
-    the literals in derivation order; the values are that small so that
-    a lookup copies next to nothing.  trie_lookup/3, trie_insert/3 and
+    with the value N for P and -N for ~P: one trie_lookup/3 tells whether
+    a literal, its complement or neither is derived.  N (1, 2, ...)
+    numbers the literals in derivation order; an integer value is stored
+    in the trie as it is, and a lookup copies nothing.  trie_lookup/3, trie_insert/3 and
     trie_delete/3 are C, and cost far less than asserting and erasing a
     clause;
   - the derivations: argument N of a term in the global variable nmr_by
@@ -55,14 +55,14 @@ release/1 at its end):
   - Log: the keys and index slots added to, most recent first.
   - Count: the number of literals, the number of the last derivation.
   - Cands: q(Sorted, Heap, Pending, Seq), the instances whose
-    prerequisite held when they were found, waiting to be tried.  New
-    instances are consed on Pending as c(DefaultIndex, Label, Consequent,
-    Premises), most recent first.  Before each pop they get the priority
-    DefaultIndex << 32 + Seq (the default's position, then the order in
-    which they were found; Seq counts them) and a large batch becomes the
-    sorted list Sorted (when that is empty; msort/2 is cheap), others go
-    to the pairing heap Heap (library(heaps)); the next instance is the
-    smaller head.
+    prerequisite held when they were found, waiting to be tried in the
+    order of their default's position, then of the order they were found.
+    New instances are consed on Pending as DefaultIndex-cand(Label,
+    Consequent, Premises), most recent first.  Before each pop, a large
+    batch becomes the sorted list Sorted (when that is empty; keysort/2 is
+    cheap), others go to the pairing heap Heap (library(heaps)) with the
+    priority DefaultIndex << 32 + Seq (Seq counts them); the next
+    instance is the smaller head (flush_pending/2, pop_candidate/4).
   - Refused: the keys DefaultIndex-Consequent of the instances found
     blocked (or, in the search for all extensions, left out), most recent
     first; they are entries of a second trie (the global variable
@@ -79,6 +79,9 @@ the defaults' instances it finds.
 */
 
 :- use_module(library(heaps)).
+
+%   Comparisons of numbers compiled in line (this file only).
+:- set_prolog_flag(optimise, true).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(syntax).
@@ -114,7 +117,7 @@ initial_state(Observations, Result) :-
     ),
     empty_index(Ix),
     empty_derivations(H),
-    findall(c(I, Label, C, []), nmr_theory:d_start(I, Label, C), Starts),
+    findall(I-cand(Label, C, []), nmr_theory:d_start(I, Label, C), Starts),
     reverse(Starts, Pending),
     findall(L-by(observation, observation, []), member(L, Observations), Obs),
     findall(F-by(Label, rule, []), nmr_theory:w_fact(F, Label), Facts),
@@ -232,8 +235,7 @@ priority_extension(S0, S) :-
 next_candidate(S0, Key, Cand, Status, S) :-
     S0 = st(O, G, N, Q00, D, A, B),
     flush_pending(Q00, Q0),
-    pop_candidate(Q0, Priority, Cand0, Q1),
-    Idx is Priority >> 32,
+    pop_candidate(Q0, Idx, Cand0, Q1),
     Cand0 = cand(_, C0, _),
     (   candidate_status(Idx, C0, Status0)
     ->  Key = Idx-C0,
@@ -250,16 +252,17 @@ candidate_status(Idx, C, Status) :-
     nb_getval(nmr_facts, T),
     (   C = ~(K)
     ->  (   trie_lookup(T, K, V)
-        ->  V = p(M),
+        ->  V > 0,
             not_refused(Idx, C),
-            by_of(M, By),
+            by_of(V, By),
             Status = clash(K, By)
         ;   not_refused(Idx, C),
             Status = free
         )
     ;   (   trie_lookup(T, C, V)
-        ->  V = n(M),
+        ->  V < 0,
             not_refused(Idx, C),
+            M is -V,
             by_of(M, By),
             Status = clash(~(C), By)
         ;   not_refused(Idx, C),
@@ -271,40 +274,59 @@ not_refused(Idx, C) :-
     nb_getval(nmr_refused, R),
     \+ trie_lookup(R, Idx-C, _).
 
+%   flush_pending(+Q0, -Q): Q0 with its pending instances (in the order
+%   they were found) moved to the sorted list or the heap.  A large batch
+%   arriving when the sorted list is empty becomes that list, with what
+%   the heap held, sorted by default index (keysort/2 is stable, so the
+%   instances of one default stay in the order they were found, the
+%   heap's first): every instance in the heap was then found after every
+%   instance in the sorted list.  Other batches go to the heap, with the
+%   priority DefaultIndex << 32 + Seq.
+
 flush_pending(Q, Q) :-
     arg(3, Q, []),
     !.
 flush_pending(q(Sorted0, Heap0, Pending, Seq0), q(Sorted, Heap, [], Seq)) :-
-    reverse(Pending, InOrder),
-    prioritise(InOrder, Seq0, Seq, Prioritised),
+    reverse(Pending, Batch),
     (   Sorted0 == [],
-        Prioritised = [_, _, _, _, _, _, _, _|_]
-    ->  msort(Prioritised, Sorted),
-        Heap = Heap0
+        Batch = [_, _, _, _, _, _, _, _|_]
+    ->  heap_to_list(Heap0, Prioritised),
+        by_index(Prioritised, Batch, Unsorted),
+        keysort(Unsorted, Sorted),
+        empty_heap(Heap),
+        Seq = Seq0
     ;   Sorted = Sorted0,
-        foldl(heap_add, Prioritised, Heap0, Heap)
+        heap_add_all(Batch, Seq0, Seq, Heap0, Heap)
     ).
 
-prioritise([], Seq, Seq, []).
-prioritise([c(Idx, Label, C, Prems)|T], Seq0, Seq,
-           [Priority-cand(Label, C, Prems)|Ps]) :-
+by_index([], Tail, Tail).
+by_index([P-Cand|Ps], Tail, [Idx-Cand|Is]) :-
+    Idx is P >> 32,
+    by_index(Ps, Tail, Is).
+
+heap_add_all([], Seq, Seq, Heap, Heap).
+heap_add_all([Idx-Cand|T], Seq0, Seq, Heap0, Heap) :-
     Seq1 is Seq0 + 1,
     Priority is Idx << 32 \/ Seq1,
-    prioritise(T, Seq1, Seq, Ps).
+    add_to_heap(Heap0, Priority, Cand, Heap1),
+    heap_add_all(T, Seq1, Seq, Heap1, Heap).
 
-heap_add(P-Cand, Heap0, Heap) :-
-    add_to_heap(Heap0, P, Cand, Heap).
+%   pop_candidate(+Q0, -Idx, -Cand, -Q): the instance of the lowest
+%   default index, the first found among those of that default (the
+%   sorted list's first on a tie, as the heap's are found later).
 
-pop_candidate(q(Sorted, Heap, [], Seq), P, Cand, q(Sorted1, Heap1, [], Seq)) :-
-    (   Sorted = [P0-Cand0|Rest]
+pop_candidate(q(Sorted, Heap, [], Seq), Idx, Cand, q(Sorted1, Heap1, [], Seq)) :-
+    (   Sorted = [Idx0-Cand0|Rest]
     ->  (   min_of_heap(Heap, HP, _),
-            HP < P0
+            HP >> 32 < Idx0
         ->  get_from_heap(Heap, P, Cand, Heap1),
+            Idx is P >> 32,
             Sorted1 = Sorted
-        ;   P = P0, Cand = Cand0,
+        ;   Idx = Idx0, Cand = Cand0,
             Sorted1 = Rest, Heap1 = Heap
         )
     ;   get_from_heap(Heap, P, Cand, Heap1),
+        Idx is P >> 32,
         Sorted1 = []
     ).
 
@@ -478,13 +500,14 @@ consequent_status(C, Status) :-
     nb_getval(nmr_facts, T),
     (   C = ~(K)
     ->  (   trie_lookup(T, K, V)
-        ->  V = p(M),
-            by_of(M, By),
+        ->  V > 0,
+            by_of(V, By),
             Status = clash(K, By)
         ;   Status = free
         )
     ;   (   trie_lookup(T, C, V)
-        ->  V = n(M),
+        ->  V < 0,
+            M is -V,
             by_of(M, By),
             Status = clash(~(C), By)
         ;   Status = free
@@ -538,18 +561,23 @@ premise_derivation(L, D) :-
 holds(~(A)) :-
     !,
     nb_getval(nmr_facts, T),
-    trie_lookup(T, A, n(_)).
+    trie_lookup(T, A, V),
+    V < 0.
 holds(A) :-
     nb_getval(nmr_facts, T),
-    trie_lookup(T, A, p(_)).
+    trie_lookup(T, A, V),
+    V > 0.
 
 %   fact_by(+Literal, -By) is semidet: the derivation of a derived literal.
 
 fact_by(L, By) :-
     nb_getval(nmr_facts, T),
     (   L = ~(A)
-    ->  trie_lookup(T, A, n(N))
-    ;   trie_lookup(T, L, p(N))
+    ->  trie_lookup(T, A, V),
+        V < 0,
+        N is -V
+    ;   trie_lookup(T, L, N),
+        N > 0
     ),
     by_of(N, By).
 
@@ -588,14 +616,14 @@ news([], T, Ix, H, O, G, N, Q, QT, P, R) :-
 news([L-By|Xs], T, Ix, H, O0, G0, N0, Q, QT, P, R) :-
     (   L = ~(A)
     ->  (   trie_lookup(T, A, V)
-        ->  (   V = n(_)
+        ->  (   V < 0
             ->  news(Xs, T, Ix, H, O0, G0, N0, Q, QT, P, R)
-            ;   arg(1, V, M),
-                by_of(M, CBy),
+            ;   by_of(V, CBy),
                 R = conflict(L, By, A, CBy, G0)
             )
         ;   N is N0 + 1,
-            trie_insert(T, A, n(N)),
+            NN is -N,
+            trie_insert(T, A, NN),
             put_by(H, N, By),
             (   nmr_theory:slot_n(A, Slot)
             ->  arg(Slot, Ix, Ls),
@@ -609,14 +637,14 @@ news([L-By|Xs], T, Ix, H, O0, G0, N0, Q, QT, P, R) :-
     ;   L == false
     ->  R = conflict(false, By, none, none, G0)
     ;   trie_lookup(T, L, V)
-    ->  (   V = p(_)
+    ->  (   V > 0
         ->  news(Xs, T, Ix, H, O0, G0, N0, Q, QT, P, R)
-        ;   arg(1, V, M),
+        ;   M is -V,
             by_of(M, CBy),
             R = conflict(L, By, ~(L), CBy, G0)
         )
     ;   N is N0 + 1,
-        trie_insert(T, L, p(N)),
+        trie_insert(T, L, N),
         put_by(H, N, By),
         (   nmr_theory:slot_p(L, Slot)
         ->  arg(Slot, Ix, Ls),

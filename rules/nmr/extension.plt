@@ -39,6 +39,25 @@ test(instance_queued_twice) :-
     memberchk(r(a), Lits),
     Applied == [app(d1, r(a)), app(d2, s)].
 
+%   Instances of one default found at different times are tried in the
+%   order they were found, those of an earlier default first, whether
+%   they wait in the sorted batch or in the heap: r(20) is found after
+%   r(2)..r(8) (while they wait in a batch of eight), u(2) in between but
+%   of an earlier default, and r(30)..r(37) in a second batch of eight
+%   after r(20), which waits in the heap.
+
+test(queue_order_across_batches) :-
+    theory("d0 :: s(X) :> u(X).\nd1 :: p(X) :> r(X).\nw1 :: r(1) -> p(20).\nw2 :: r(8), n(Y) -> p(Y).\nw3 :: r(2) -> s(2).\n"),
+    findall(p(I), between(1, 8, I), Ps),
+    findall(n(I), between(30, 37, I), Ns),
+    append(Ps, Ns, Obs),
+    priority(Obs, _, Applied, []),
+    findall(app(d1, r(I)), between(1, 2, I), A1),
+    findall(app(d1, r(I)), between(3, 8, I), A2),
+    findall(app(d1, r(I)), between(30, 37, I), A3),
+    append([A1, [app(d0, u(2))], A2, [app(d1, r(20))], A3], Expected),
+    Applied == Expected.
+
 test(later_prerequisite_reconsidered) :-
     theory("d1 :: b :> c.\nd2 :: true :> b.\n"),
     priority([], Lits, _, _),

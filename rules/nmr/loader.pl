@@ -632,7 +632,7 @@ trigger_code(trig(Kind, Lit, Rest, Head, Prems, Grows), Args, T, Ix,
                     W0 = W, Code)
         )
     ;   Kind = d(Index, Label),
-        Item = c(Index, Label, Head, Prems),
+        Item = Index-cand(Label, Head, Prems),
         W = W0,
         (   Det == true
         ->  append(Guard, [D = [Item|D0]], Then),
@@ -668,8 +668,8 @@ goals_code([G|Gs], T, Ix, [Code|Codes]) :-
 
 goal_code(gnd(L), T, _, Goal) :-
     (   L = ~(A)
-    ->  Goal = trie_lookup(T, A, n(_))
-    ;   Goal = trie_lookup(T, L, p(_))
+    ->  Goal = (trie_lookup(T, A, V), V < 0)
+    ;   Goal = (trie_lookup(T, L, V), V > 0)
     ).
 goal_code(idx(Slot, L), _, Ix, (arg(Slot, Ix, Ls), lists:member(L, Ls))).
 goal_code(cmp(G), _, _, Goal) :-
