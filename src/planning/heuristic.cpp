@@ -78,10 +78,9 @@ FfHeuristic::FfHeuristic(const Task& task) : task_(task) {
   fact_level_.assign(nf, kInfinity);
   unit_level_.assign(unit_action_.size(), kInfinity);
   counter_.resize(unit_action_.size());
-  // Each fact enters one layer once, each unit becomes applicable once.
+  // Each fact enters one layer once.
   frontier_.resize(nf);
   next_.resize(nf);
-  applicable_.resize(unit_action_.size());
   goal_mark_.assign(nf, 0);
   true_low_.assign(nf, -2);
   true_stamp_.assign(nf, 0);
@@ -148,11 +147,24 @@ int FfHeuristic::Run(int frontier_size, std::vector<int>* helpful) {
   const char* is_goal = is_goal_.data();
   int* frontier = frontier_.data();
   int* next = next_.data();
-  int* applicable = applicable_.data();
-  int num_applicable = 0;
+  int num_next = 0;
+  // A unit's adds are taken as soon as it becomes applicable: the facts of
+  // the next layer come in the same order as if the layer's units were
+  // listed first, and nothing of this layer reads them.
+  auto apply = [&](int u, int next_level) {
+    for (const int *k = adds + add_begin[u], *end = adds + add_begin[u + 1];
+         k != end; ++k) {
+      const int f = *k;
+      if (fact_level[f] == kInfinity) {
+        fact_level[f] = next_level;
+        next[num_next++] = f;
+        open_goals -= is_goal[f];
+      }
+    }
+  };
   for (int u : zero_pre_units_) {
     unit_level[u] = 0;
-    applicable[num_applicable++] = u;
+    apply(u, 1);
   }
   int level = 0;
   while (true) {
@@ -164,29 +176,16 @@ int FfHeuristic::Run(int frontier_size, std::vector<int>* helpful) {
         const int u = *k;
         if (--counter[u] == 0) {
           unit_level[u] = level;
-          applicable[num_applicable++] = u;
+          apply(u, level + 1);
         }
       }
     }
-    int num_next = 0;
-    for (int i = 0; i < num_applicable; ++i) {
-      const int u = applicable[i];
-      for (const int *k = adds + add_begin[u], *end = adds + add_begin[u + 1];
-           k != end; ++k) {
-        const int f = *k;
-        if (fact_level[f] == kInfinity) {
-          fact_level[f] = level + 1;
-          next[num_next++] = f;
-          open_goals -= is_goal[f];
-        }
-      }
-    }
-    num_applicable = 0;
     ++level;
     if (open_goals == 0) break;
     if (num_next == 0) return kInfinity;
     std::swap(frontier, next);
     frontier_size = num_next;
+    num_next = 0;
   }
   return Extract(level, helpful);
 }

@@ -68,8 +68,8 @@ class FfHeuristic {
   std::vector<int> fact_level_;
   std::vector<int> unit_level_;
   std::vector<int> counter_;
-  // Layer buffers, sized once: facts of a layer, units made applicable.
-  std::vector<int> frontier_, next_, applicable_;
+  // Layer buffers, sized once: the facts of a layer and of the next.
+  std::vector<int> frontier_, next_;
   std::vector<std::vector<int>> buckets_;
   std::vector<int> goal_mark_, true_low_, true_stamp_, action_mark_;
   int stamp_ = 0;
