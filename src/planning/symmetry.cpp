@@ -71,7 +71,7 @@ ObjectSymmetry::ObjectSymmetry(const Task& task)
       in_init_(task.facts.size(), 0),
       in_goal_(task.facts.size(), 0),
       class_of_(task.objects.size(), -1),
-      mentions_class_(task.facts.size(), 0),
+      class_args_(task.facts.size(), 0),
       renaming_(task.objects.size()),
       colour_(task.objects.size(), 0),
       next_colour_(task.objects.size(), 0),
@@ -92,7 +92,7 @@ ObjectSymmetry::ObjectSymmetry(const Task& task)
     for (int o : classes_[c]) class_of_[o] = static_cast<int>(c);
   }
   for (size_t f = 0; f < atoms_.size(); ++f) {
-    for (int o : atoms_[f].args) mentions_class_[f] |= class_of_[o] >= 0;
+    for (int o : atoms_[f].args) class_args_[f] += class_of_[o] >= 0;
   }
   size_t objects = 0;
   for (const std::vector<int>& c : classes_) objects += c.size();
@@ -401,45 +401,55 @@ int ObjectSymmetry::MarkTies() {
   return distinct;
 }
 
-// Colour refinement over the state's facts (true_facts_): an object's
-// colour is refined by the predicates and positions it occurs at and the
-// colours of the other objects of those facts, until no colour splits
-// further. Objects outside the classes keep their identity (every symmetry
-// fixes them).
-void ObjectSymmetry::Refine() {
-  int distinct = MarkTies();
+// One round of colour refinement over `facts`: an object's colour is
+// refined by the predicates and positions it occurs at and the colours of
+// the other objects of those facts. Objects outside the classes keep their
+// identity (every symmetry fixes them).
+void ObjectSymmetry::RefineOnce(const std::vector<int>& facts) {
+  for (const std::vector<int>& c : classes_) {
+    for (int o : c) incidences_[o].clear();
+  }
+  for (int f : facts) {
+    const Atom& atom = atoms_[f];
+    for (size_t i = 0; i < atom.args.size(); ++i) {
+      if (class_of_[atom.args[i]] < 0) continue;
+      uint64_t h = Mix(Mix(4, atom.predicate), i);
+      for (size_t j = 0; j < atom.args.size(); ++j) {
+        const int other = atom.args[j];
+        if (j == i) continue;
+        h = Mix(h, class_of_[other] >= 0 ? colour_[other]
+                                         : static_cast<uint64_t>(other));
+      }
+      incidences_[atom.args[i]].push_back(h);
+    }
+  }
+  for (const std::vector<int>& c : classes_) {
+    for (int o : c) {
+      std::sort(incidences_[o].begin(), incidences_[o].end());
+      uint64_t h = colour_[o];
+      for (uint64_t v : incidences_[o]) h = Mix(h, v);
+      next_colour_[o] = h;
+    }
+  }
+  for (const std::vector<int>& c : classes_) {
+    for (int o : c) colour_[o] = next_colour_[o];
+  }
+}
+
+// Refines the colours, `distinct` of them so far, until no colour splits;
+// returns their number. The first round (`all_facts`) reads every fact of
+// the state; a fact with at most one class object says the same in every
+// round, so the later rounds read only the facts that join two
+// (relational_facts_).
+int ObjectSymmetry::Refine(bool all_facts, int distinct) {
+  const std::vector<int>* facts = all_facts ? &true_facts_ : &relational_facts_;
   for (;;) {
-    for (const std::vector<int>& c : classes_) {
-      for (int o : c) incidences_[o].clear();
-    }
-    for (int f : true_facts_) {
-      const Atom& atom = atoms_[f];
-      for (size_t i = 0; i < atom.args.size(); ++i) {
-        if (class_of_[atom.args[i]] < 0) continue;
-        uint64_t h = Mix(Mix(4, atom.predicate), i);
-        for (size_t j = 0; j < atom.args.size(); ++j) {
-          const int other = atom.args[j];
-          if (j == i) continue;
-          h = Mix(h, class_of_[other] >= 0 ? colour_[other]
-                                           : static_cast<uint64_t>(other));
-        }
-        incidences_[atom.args[i]].push_back(h);
-      }
-    }
-    for (const std::vector<int>& c : classes_) {
-      for (int o : c) {
-        std::sort(incidences_[o].begin(), incidences_[o].end());
-        uint64_t h = colour_[o];
-        for (uint64_t v : incidences_[o]) h = Mix(h, v);
-        next_colour_[o] = h;
-      }
-    }
-    for (const std::vector<int>& c : classes_) {
-      for (int o : c) colour_[o] = next_colour_[o];
-    }
+    RefineOnce(*facts);
     const int now = MarkTies();
-    if (now <= distinct) return;
+    if (now <= distinct) return now;
     distinct = now;
+    if (relational_facts_.empty()) return distinct;
+    facts = &relational_facts_;
   }
 }
 
@@ -454,11 +464,11 @@ void ObjectSymmetry::ColourState() {
     for (int o : classes_[c]) colour_[o] = Mix(3, c);
     objects += classes_[c].size();
   }
+  int distinct = Refine(true, static_cast<int>(classes_.size()));
   // Each round gives one more object a colour of its own.
   for (size_t round = 0; round < objects; ++round) {
-    Refine();
     int pick = -1;
-    for (int f : true_facts_) {
+    for (int f : relational_facts_) {
       int tied_args = 0;
       for (int o : atoms_[f].args) tied_args += class_of_[o] >= 0 && tied_[o];
       if (tied_args < 2) continue;
@@ -472,20 +482,23 @@ void ObjectSymmetry::ColourState() {
     }
     if (pick < 0) return;
     colour_[pick] = Mix(colour_[pick], 5);
+    distinct = Refine(false, distinct + 1);
   }
 }
 
 // The facts of the state `bits` that mention an object of a class, into
-// true_facts_.
+// true_facts_, and those that mention two, into relational_facts_.
 void ObjectSymmetry::CollectFacts(const uint64_t* bits) {
   const size_t words = (task_.facts.size() + 63) / 64;
   true_facts_.clear();
+  relational_facts_.clear();
   for (size_t w = 0; w < words; ++w) {
     uint64_t x = bits[w];
     while (x != 0) {
       const int f = static_cast<int>(w * 64 + __builtin_ctzll(x));
       x &= x - 1;
-      if (mentions_class_[f]) true_facts_.push_back(f);
+      if (class_args_[f] > 0) true_facts_.push_back(f);
+      if (class_args_[f] > 1) relational_facts_.push_back(f);
     }
   }
 }

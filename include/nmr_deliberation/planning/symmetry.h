@@ -80,7 +80,8 @@ class ObjectSymmetry {
   bool IsTranspositionSymmetry(int a, int b);
   void FindClasses(const std::vector<std::vector<int>>& groups);
   int MarkTies();
-  void Refine();
+  void RefineOnce(const std::vector<int>& facts);
+  int Refine(bool all_facts, int distinct);
   void ColourState();
   void CollectFacts(const uint64_t* bits);
   void MarkUniqueActions();
@@ -93,12 +94,12 @@ class ObjectSymmetry {
   std::unordered_map<std::vector<int>, int, VectorHash> action_index_;
   std::vector<char> in_init_, in_goal_;
   std::vector<std::vector<int>> classes_;
-  std::vector<int> class_of_;         // per object, -1 outside every class
-  std::vector<char> mentions_class_;  // per fact
+  std::vector<int> class_of_;    // per object, -1 outside every class
+  std::vector<int> class_args_;  // per fact: its arguments in a class
 
   // Scratch space of Canonical().
   std::vector<int> renaming_;  // identity between calls
-  std::vector<int> true_facts_, order_;
+  std::vector<int> true_facts_, relational_facts_, order_;
   std::vector<uint64_t> colour_, next_colour_;
   std::vector<std::vector<uint64_t>> incidences_;
   std::vector<char> tied_;
