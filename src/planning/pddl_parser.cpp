@@ -1,7 +1,6 @@
 // The PDDL parser: a tokenizer that builds S-expressions with their source
 // positions, then a reader that interprets them as a domain or a problem and
 // checks every name against its declaration.
-#include <cctype>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -82,6 +81,23 @@ struct SExpr {
   int column = 0;
 };
 
+// Character classes of the tokenizer, for the C locale: white space (as
+// std::isspace), the characters that end an atom, and lower case.
+struct CharTable {
+  bool space[256] = {};
+  bool ends_atom[256] = {};
+  char lower[256] = {};
+  CharTable() {
+    for (int c = 0; c < 256; ++c) {
+      space[c] = c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' ||
+                 c == '\r';
+      ends_atom[c] = space[c] || c == '(' || c == ')' || c == ';';
+      lower[c] = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+    }
+  }
+};
+const CharTable kChars;
+
 class Tokenizer {
  public:
   Tokenizer(std::string_view text, const std::string& file)
@@ -106,29 +122,27 @@ class Tokenizer {
   }
 
  private:
+  // Columns count bytes from 1, as lines do.
+  int column() const { return static_cast<int>(pos_ - line_start_) + 1; }
+
   Unexpected Error(const std::string& what) const {
     return Unexpected(ErrorCode::kSyntax, file_ + ":" + std::to_string(line_) +
-                                              ":" + std::to_string(column_) +
+                                              ":" + std::to_string(column()) +
                                               ": syntax error: " + what);
   }
 
-  void Advance() {
-    if (text_[pos_] == '\n') {
-      ++line_;
-      column_ = 1;
-    } else {
-      ++column_;
-    }
-    ++pos_;
-  }
-
   void SkipSpace() {
-    while (pos_ < text_.size()) {
-      const char c = text_[pos_];
+    const size_t n = text_.size();
+    while (pos_ < n) {
+      const unsigned char c = static_cast<unsigned char>(text_[pos_]);
       if (c == ';') {
-        while (pos_ < text_.size() && text_[pos_] != '\n') Advance();
-      } else if (std::isspace(static_cast<unsigned char>(c))) {
-        Advance();
+        while (pos_ < n && text_[pos_] != '\n') ++pos_;
+      } else if (kChars.space[c]) {
+        if (c == '\n') {
+          ++line_;
+          line_start_ = pos_ + 1;
+        }
+        ++pos_;
       } else {
         return;
       }
@@ -140,8 +154,8 @@ class Tokenizer {
     std::vector<SExpr*> stack;
     out->is_list = true;
     out->line = line_;
-    out->column = column_;
-    Advance();
+    out->column = column();
+    ++pos_;
     stack.push_back(out);
     while (!stack.empty()) {
       SkipSpace();
@@ -153,31 +167,34 @@ class Tokenizer {
       }
       const char c = text_[pos_];
       if (c == ')') {
-        Advance();
+        ++pos_;
         stack.pop_back();
         continue;
       }
       SExpr& item = stack.back()->items.emplace_back();
       item.line = line_;
-      item.column = column_;
+      item.column = column();
       if (c == '(') {
         item.is_list = true;
-        Advance();
+        ++pos_;
         stack.push_back(&item);
         continue;
       }
-      while (pos_ < text_.size()) {
-        const char d = text_[pos_];
-        // As in FF's lexer, '?' starts a new name: "(aircraft?a)".
-        if (d == '(' || d == ')' || d == ';' ||
-            std::isspace(static_cast<unsigned char>(d)) ||
-            (d == '?' && !item.atom.empty())) {
-          break;
-        }
-        item.atom.push_back(
-            static_cast<char>(std::tolower(static_cast<unsigned char>(d))));
-        Advance();
+      // An atom: up to white space, a parenthesis or a comment; as in FF's
+      // lexer, '?' starts a new name: "(aircraft?a)". No newline inside.
+      const size_t begin = pos_;
+      size_t end = begin;
+      while (end < text_.size()) {
+        const unsigned char d = static_cast<unsigned char>(text_[end]);
+        if (kChars.ends_atom[d] || (d == '?' && end > begin)) break;
+        ++end;
       }
+      item.atom.resize(end - begin);
+      for (size_t i = begin; i < end; ++i) {
+        item.atom[i - begin] =
+            kChars.lower[static_cast<unsigned char>(text_[i])];
+      }
+      pos_ = end;
     }
     return {};
   }
@@ -186,7 +203,7 @@ class Tokenizer {
   const std::string& file_;
   size_t pos_ = 0;
   int line_ = 1;
-  int column_ = 1;
+  size_t line_start_ = 0;  // where line_ begins
 };
 
 bool IsAtom(const SExpr& e, const char* s) { return !e.is_list && e.atom == s; }
