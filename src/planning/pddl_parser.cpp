@@ -1,6 +1,11 @@
 // The PDDL parser: a tokenizer that builds S-expressions with their source
 // positions, then a reader that interprets them as a domain or a problem and
 // checks every name against its declaration.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -52,18 +57,36 @@ bool IsSupportedRequirement(std::string_view r) {
 }
 
 Expected<std::string> ReadTextFile(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
+  // open/read rather than stdio: no FILE and buffer to allocate, the bytes
+  // go straight into the string.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
     return Unexpected(ErrorCode::kIo, "cannot open file '" + path + "'");
   }
   std::string text;
-  char buffer[65536];
-  size_t n;
-  while ((n = std::fread(buffer, 1, sizeof(buffer), f)) > 0) {
-    text.append(buffer, n);
+  struct stat st;
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+    text.reserve(static_cast<size_t>(st.st_size) + 4096);
   }
-  const bool failed = std::ferror(f) != 0;
-  std::fclose(f);
+  bool failed = false;
+  while (true) {
+    if (text.capacity() - text.size() < 4096)
+      text.reserve(text.size() * 2 + 4096);
+    const size_t size = text.size();
+    const size_t room = text.capacity() - size;
+    text.resize(text.capacity());
+    const ssize_t n = ::read(fd, &text[size], room);
+    if (n < 0 && errno == EINTR) {
+      text.resize(size);
+      continue;
+    }
+    text.resize(size + (n > 0 ? static_cast<size_t>(n) : 0));
+    if (n <= 0) {
+      failed = n < 0;
+      break;
+    }
+  }
+  ::close(fd);
   if (failed) {
     return Unexpected(ErrorCode::kIo, "cannot read file '" + path + "'");
   }
