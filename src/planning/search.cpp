@@ -242,17 +242,6 @@ class Searcher {
     return std::make_unique<StatePool>(words_);
   }
 
-  // Adds the state in buffer_ to `pool`: its index, and whether it is new.
-  // With a `canonical` pool, a state symmetric to one added before is not
-  // new either (and not added: the index is then -1).
-  std::pair<int, bool> Register(StatePool* pool, StatePool* canonical) {
-    if (canonical != nullptr) {
-      symmetry_->Canonical(buffer_.data(), canonical_.data());
-      if (!canonical->Insert(canonical_.data()).second) return {-1, false};
-    }
-    return pool->Insert(buffer_.data());
-  }
-
   // 1 plan, 0 failed, 2 time up.
   int HillClimbing() {
     StatePool pool(words_);
@@ -360,6 +349,23 @@ class Searcher {
     int depth = 0;
   };
 
+  // Adds the state in buffer_, reached as `parent` says, to `pool` and its
+  // parent to `parents` (kept beside the pool): the state's index, and
+  // whether the search goes on from it. It does not when the state was
+  // added before or, with a `canonical` pool, when it is symmetric to one
+  // added before; such a state stays in the pool all the same, so that
+  // reaching it again costs no canonical form.
+  std::pair<int, bool> Register(StatePool* pool, StatePool* canonical,
+                                std::vector<Parent>* parents,
+                                const Parent& parent) {
+    const auto [id, fresh] = pool->Insert(buffer_.data());
+    if (!fresh) return {id, false};
+    parents->push_back(parent);
+    if (canonical == nullptr) return {id, true};
+    symmetry_->Canonical(buffer_.data(), canonical_.data());
+    return {id, canonical->Insert(canonical_.data()).second};
+  }
+
   void ExtractPlan(const std::vector<Parent>& parents, int goal) {
     std::vector<int> path;
     for (int s = goal; parents[s].state >= 0; s = parents[s].state) {
@@ -374,8 +380,7 @@ class Searcher {
     const std::unique_ptr<StatePool> canonical = CanonicalPool();
     std::vector<Parent> parents;
     buffer_ = init_;
-    const int root = Register(&pool, canonical.get()).first;
-    parents.resize(1);
+    const int root = Register(&pool, canonical.get(), &parents, Parent{}).first;
     int h = Evaluate(pool.Get(root), nullptr);
     if (h == kInf) return 0;
     if (h == 0) return 1;
@@ -393,9 +398,9 @@ class Searcher {
       for (int a : applicable) {
         if (TimeUp()) return 2;
         Apply(pool.Get(s), a);
-        const auto [id, fresh] = Register(&pool, canonical.get());
+        const auto [id, fresh] = Register(&pool, canonical.get(), &parents,
+                                          Parent{s, a, parents[s].depth + 1});
         if (!fresh) continue;
-        parents.push_back(Parent{s, a, parents[s].depth + 1});
         result_.max_depth = std::max(result_.max_depth, parents[id].depth);
         const int sh = Evaluate(pool.Get(id), nullptr);
         if (sh == kInf) continue;
@@ -428,8 +433,7 @@ class Searcher {
     BucketQueue<Entry> regular, preferred;
     int regular_priority = 0, preferred_priority = 0;
     buffer_ = init_;
-    const int root = Register(&pool, canonical.get()).first;
-    parents.resize(1);
+    const int root = Register(&pool, canonical.get(), &parents, Parent{}).first;
     std::vector<int> helpful, applicable;
     int h = Evaluate(pool.Get(root), &helpful);
     if (h == kInf) return 0;
@@ -453,10 +457,10 @@ class Searcher {
       const Entry e = use_preferred ? preferred.Pop() : regular.Pop();
       ++(use_preferred ? preferred_priority : regular_priority);
       Apply(pool.Get(e.parent), e.action);
-      const auto [id, fresh] = Register(&pool, canonical.get());
+      const auto [id, fresh] =
+          Register(&pool, canonical.get(), &parents,
+                   Parent{e.parent, e.action, parents[e.parent].depth + 1});
       if (!fresh) continue;
-      parents.push_back(
-          Parent{e.parent, e.action, parents[e.parent].depth + 1});
       result_.max_depth = std::max(result_.max_depth, parents[id].depth);
       const int sh = Evaluate(pool.Get(id), &helpful);
       if (sh == kInf) continue;

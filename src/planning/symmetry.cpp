@@ -509,11 +509,13 @@ void ObjectSymmetry::CollectFacts(const uint64_t* bits) {
 // colours, hence usually the same key.
 void ObjectSymmetry::Canonical(const uint64_t* bits, uint64_t* key) {
   const size_t words = (task_.facts.size() + 63) / 64;
+  coloured_.clear();
   CollectFacts(bits);
   for (size_t w = 0; w < words; ++w) key[w] = bits[w];
   for (int f : true_facts_) key[f >> 6] &= ~(uint64_t{1} << (f & 63));
   if (true_facts_.empty()) return;
   ColourState();
+  coloured_.assign(bits, bits + words);
   for (const std::vector<int>& c : classes_) {
     order_ = c;
     std::sort(order_.begin(), order_.end(), [&](int x, int y) {
@@ -545,8 +547,15 @@ void ObjectSymmetry::Canonical(const uint64_t* bits, uint64_t* key) {
 void ObjectSymmetry::PruneSymmetricActions(
     const uint64_t* bits, const std::vector<std::vector<int>*>& lists) {
   if (classes_.empty()) return;
-  CollectFacts(bits);
-  ColourState();
+  // The search expands a state right after registering it: its colours are
+  // then still those Canonical() computed.
+  const size_t words = (task_.facts.size() + 63) / 64;
+  if (coloured_.size() != words ||
+      !std::equal(bits, bits + words, coloured_.begin())) {
+    CollectFacts(bits);
+    ColourState();
+    coloured_.assign(bits, bits + words);
+  }
   const size_t stride = 1 + 2 * max_args_;
   for (std::vector<int>* list : lists) {
     size_t table = 16;

@@ -101,6 +101,7 @@ class ObjectSymmetry {
   std::vector<int> renaming_;  // identity between calls
   std::vector<int> true_facts_, relational_facts_, order_;
   std::vector<uint64_t> colour_, next_colour_;
+  std::vector<uint64_t> coloured_;  // the state colour_ is of, if known
   std::vector<std::vector<uint64_t>> incidences_;
   std::vector<char> tied_;
   std::vector<int> slot_of_;  // per object: its colour's slot in MarkTies()
