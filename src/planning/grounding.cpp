@@ -299,7 +299,7 @@ class Grounder {
     if (goal_dnf.size() == 1) {
       goal_ = goal_dnf[0];
     } else {
-      goal_fact = NewFact("(goal-reached)", -1);
+      goal_fact = NewFact(-1);
       for (const Conj& c : goal_dnf) {
         GroundAction a;
         a.pre = c;
@@ -500,24 +500,46 @@ class Grounder {
     return MakeKey(f.predicate, args_);
   }
 
-  int NewFact(std::string name, int positive) {
-    const int id = static_cast<int>(fact_names_.size());
-    fact_names_.push_back(std::move(name));
+  // A fact without a key: the artificial goal, or (with `positive`) the
+  // negation of a positive fact. Names are made only for the facts kept.
+  int NewFact(int positive) {
+    const int id = static_cast<int>(fact_positive_.size());
     fact_positive_.push_back(positive);
     fact_key_.emplace_back();
     return id;
   }
 
-  std::string AtomName(int predicate, const std::vector<int>& args) const {
-    std::string s = "(" + predicate_names_[predicate];
-    for (int a : args) s += " " + objects_[a];
-    return s + ")";
+  // "(on a b)", "(not (on a b))", or "(goal-reached)" for the artificial
+  // goal (no key).
+  std::string FactName(int fact) const {
+    const int pos = fact_positive_[fact];
+    const Key& key = fact_key_[pos >= 0 ? pos : fact];
+    const uint64_t field = KeyField(key, 0);
+    if (field == 0) return "(goal-reached)";
+    const int predicate = static_cast<int>(field) - 1;
+    const size_t arity = domain_.predicates[predicate].parameters.size();
+    size_t length = predicate_names_[predicate].size() + 2 + (pos >= 0) * 6;
+    for (size_t i = 0; i < arity; ++i) {
+      length += 1 + objects_[KeyField(key, i + 1) - 1].size();
+    }
+    std::string s;
+    s.reserve(length);
+    if (pos >= 0) s += "(not ";
+    s += '(';
+    s += predicate_names_[predicate];
+    for (size_t i = 0; i < arity; ++i) {
+      s += ' ';
+      s += objects_[KeyField(key, i + 1) - 1];
+    }
+    s += ')';
+    if (pos >= 0) s += ')';
+    return s;
   }
 
   int PositiveFact(int predicate, const std::vector<int>& args) {
     const Key key = MakeKey(predicate, args);
     if (const int* id = positive_.Find(key)) return *id;
-    const int id = NewFact(AtomName(predicate, args), -1);
+    const int id = NewFact(-1);
     fact_key_[id] = key;
     positive_.Insert(key, id);
     return id;
@@ -526,7 +548,7 @@ class Grounder {
   int NegativeFact(int predicate, const std::vector<int>& args) {
     const int pos = PositiveFact(predicate, args);
     if (const int* id = negative_.Find(fact_key_[pos])) return *id;
-    const int id = NewFact("(not " + fact_names_[pos] + ")", pos);
+    const int id = NewFact(pos);
     negative_.Insert(fact_key_[pos], id);
     return id;
   }
@@ -1138,7 +1160,7 @@ class Grounder {
   // Negated fluents are facts of their own: adding p deletes (not p) and
   // deleting p adds it.
   void MaintainNegations() {
-    std::vector<int> negation_of(fact_names_.size(), -1);
+    std::vector<int> negation_of(fact_positive_.size(), -1);
     bool any = false;
     for (size_t f = 0; f < fact_positive_.size(); ++f) {
       if (fact_positive_[f] >= 0) {
@@ -1165,7 +1187,7 @@ class Grounder {
   }
 
   void Finish(const std::vector<int>& init) {
-    const size_t nf = fact_names_.size();
+    const size_t nf = fact_positive_.size();
     const size_t na = actions_.size();
     // Relaxed reachability, over flat lists: the actions needing each fact
     // (users_begin), the effects whose condition needs it (cond_begin),
@@ -1292,7 +1314,7 @@ class Grounder {
     }
     task.facts.reserve(kept_facts);
     for (size_t f = 0; f < nf; ++f) {
-      if (new_id[f] >= 0) task.facts.push_back(std::move(fact_names_[f]));
+      if (new_id[f] >= 0) task.facts.push_back(FactName(static_cast<int>(f)));
     }
     // In place; stays sorted: new ids keep the order.
     auto remap = [&](std::vector<int>* v) {
@@ -1347,7 +1369,6 @@ class Grounder {
   size_t words_ = 1;                      // of a bitset over the objects
   std::vector<int> literal_args_;
   KeyMap positive_, negative_;
-  std::vector<std::string> fact_names_;
   std::vector<int> fact_positive_;  // for (not p): the fact p; else -1
   std::vector<Key> fact_key_;
   std::vector<GroundAction> actions_;
