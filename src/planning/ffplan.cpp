@@ -1,7 +1,6 @@
 // The ffplan command line: parse, ground, search, print as FF prints.
 #include "nmr_deliberation/planning/ffplan.h"
 
-#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cstdlib>
@@ -44,6 +43,36 @@ std::string Upper(std::string s) {
     c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   }
   return s;
+}
+
+// Replays `plan` on the grounded task: -1 if every step is applicable and
+// the goal holds at the end, the index of the first inapplicable step, or
+// the plan's length if the goal does not hold. Conditions are evaluated on
+// the state before the step, deletes applied before adds (as ApplyAction).
+int CheckPlan(const Task& task, const std::vector<int>& plan) {
+  std::vector<char> state(task.facts.size(), 0), next;
+  for (int f : task.init) state[f] = 1;
+  auto holds = [&](const std::vector<int>& facts) {
+    for (int f : facts) {
+      if (!state[f]) return false;
+    }
+    return true;
+  };
+  for (size_t k = 0; k < plan.size(); ++k) {
+    const GroundAction& a = task.actions[plan[k]];
+    if (!holds(a.pre)) return static_cast<int>(k);
+    next = state;
+    for (const GroundEffect& e : a.effects) {
+      if (!holds(e.condition)) continue;
+      for (int f : e.del) next[f] = 0;
+    }
+    for (const GroundEffect& e : a.effects) {
+      if (!holds(e.condition)) continue;
+      for (int f : e.add) next[f] = 1;
+    }
+    state.swap(next);
+  }
+  return holds(task.goal) ? -1 : static_cast<int>(plan.size());
 }
 
 int Validate(const char* domain_file, const char* problem_file,
@@ -131,19 +160,15 @@ int Plan(const char* domain_file, const char* problem_file,
   int code = kExitPlan;
   if (result.outcome == SearchOutcome::kPlan) {
     // The plan must hold on the grounded task; anything else is a bug.
-    std::vector<int> state = task.init;
-    for (int a : result.plan) {
-      if (!ApplyAction(task, a, &state)) {
-        std::fprintf(err, "ff: internal error: step %s is not applicable\n",
-                     task.ActionName(a).c_str());
-        return kExitInternal;
-      }
+    const int failed = CheckPlan(task, result.plan);
+    if (failed >= 0 && static_cast<size_t>(failed) < result.plan.size()) {
+      std::fprintf(err, "ff: internal error: step %s is not applicable\n",
+                   task.ActionName(result.plan[failed]).c_str());
+      return kExitInternal;
     }
-    for (int g : task.goal) {
-      if (!std::binary_search(state.begin(), state.end(), g)) {
-        std::fprintf(err, "ff: internal error: plan misses the goal\n");
-        return kExitInternal;
-      }
+    if (failed >= 0) {
+      std::fprintf(err, "ff: internal error: plan misses the goal\n");
+      return kExitInternal;
     }
     std::fprintf(out, "\n\nff: found legal plan as follows\n\nstep ");
     int step = 0;
