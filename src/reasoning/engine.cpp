@@ -147,10 +147,25 @@ bool ReadDerivation(term_t t, Derivation* out) {
   });
 }
 
+// The length of a proper list, 0 for anything else.
+std::size_t ListLength(term_t list) {
+  std::size_t length = 0;
+  return PL_skip_list(list, 0, &length) == PL_LIST ? length : 0;
+}
+
 bool ReadExtension(term_t t, Extension* out) {
   // extension(Literals, [app(Label, C)], [blk(Label, C, BL, BR)])
   if (!IsFunctor(t, "extension", 3)) return false;
   term_t a = PL_new_term_ref();
+  // Sized first: growing vectors of tens of thousands of strings one
+  // reallocation at a time cost more than reading the terms (glibc's
+  // malloc, a 10,000-rule theory).
+  if (!PL_get_arg(1, t, a)) return false;
+  out->literals.reserve(ListLength(a));
+  if (!PL_get_arg(2, t, a)) return false;
+  out->applied.reserve(ListLength(a));
+  if (!PL_get_arg(3, t, a)) return false;
+  out->blocked.reserve(ListLength(a));
   if (!PL_get_arg(1, t, a) || !ForEach(a, [out](term_t l) {
         std::string text;
         if (!GetText(l, &text)) return false;
