@@ -54,17 +54,23 @@ std::string ExecutablePath() {
   return std::string(buffer.data(), static_cast<std::size_t>(n));
 }
 
-// The text of an atom, string or number term.
+// The text of an atom, string or number term. The buffer PL_get_nchars()
+// may push on the string buffer stack is released at once, the text being
+// copied: an extension of a large theory reads tens of thousands of
+// texts, and one buffer (over 500 bytes) each, released only with the
+// request's frame, made the stack tens of megabytes, touched afresh at
+// every request.
 bool GetText(term_t t, std::string* out) {
   char* s = nullptr;
   std::size_t len = 0;
-  if (!PL_get_nchars(t, &len, &s,
-                     CVT_ATOM | CVT_STRING | CVT_INTEGER | CVT_FLOAT |
-                         REP_UTF8 | BUF_DISCARDABLE)) {
-    return false;
-  }
-  out->assign(s, len);
-  return true;
+  buf_mark_t mark;
+  PL_mark_string_buffers(&mark);
+  const bool ok = PL_get_nchars(
+      t, &len, &s,
+      CVT_ATOM | CVT_STRING | CVT_INTEGER | CVT_FLOAT | REP_UTF8 | BUF_STACK);
+  if (ok) out->assign(s, len);
+  PL_release_string_buffers_from_mark(mark);
+  return ok;
 }
 
 std::string TermText(term_t t) {
@@ -157,9 +163,7 @@ bool ReadExtension(term_t t, Extension* out) {
   // extension(Literals, [app(Label, C)], [blk(Label, C, BL, BR)])
   if (!IsFunctor(t, "extension", 3)) return false;
   term_t a = PL_new_term_ref();
-  // Sized first: growing vectors of tens of thousands of strings one
-  // reallocation at a time cost more than reading the terms (glibc's
-  // malloc, a 10,000-rule theory).
+  // Sized first, rather than grown one reallocation at a time.
   if (!PL_get_arg(1, t, a)) return false;
   out->literals.reserve(ListLength(a));
   if (!PL_get_arg(2, t, a)) return false;
