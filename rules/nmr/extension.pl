@@ -216,15 +216,50 @@ by_of(N, By) :-
 %   closure with its consequent is consistent, and blocked otherwise; a
 %   blocked instance stays blocked, since states only grow.
 
-priority_extension(S0, S) :-
-    (   next_candidate(S0, Key, Cand, Status, S1)
-    ->  try_consequent(Cand, Status, S1, R),
-        (   R = ok(SApply)
-        ->  priority_extension(SApply, S)
-        ;   blocked_state(Key, Cand, R, S1, S2),
-            priority_extension(S2, S)
+priority_extension(st(O, G, N, q(So, H, P, Seq), D, A, B), S) :-
+    nb_getval(nmr_facts, T),
+    nb_getval(nmr_refused, R),
+    b_getval(nmr_ix, Ix),
+    b_getval(nmr_by, By),
+    apply_loop(So, H, P, Seq, O, G, N, D, A, B, T, R, Ix, By, S).
+
+%   apply_loop(+Sorted, +Heap, +Pending, +Seq, +O, +G, +N, +D, +A, +B, +T,
+%              +R, +Ix, +By, -S): the state's arguments spread out (the
+%   same steps as next_candidate/5, try_consequent/4 and blocked_state/5,
+%   without a state term rebuilt at each).
+
+apply_loop(So0, H0, P0, Seq0, O, G, N, D, A, B, T, R, Ix, By, S) :-
+    (   P0 == []
+    ->  So1 = So0, H1 = H0, Seq1 = Seq0
+    ;   flush_pending(q(So0, H0, P0, Seq0), q(So1, H1, _, Seq1))
+    ),
+    (   pop_sorted_or_heap(So1, H1, Idx, Cand, So2, H2)
+    ->  Cand = cand(Label, C, Prems),
+        (   candidate_status(Idx, C, Status)
+        ->  (   Status == free
+            ->  news([C-by(Label, default, Prems)], T, Ix, By, O, G, N,
+                     Q, Q, [], Res),
+                (   Res = ok(O1, G1, N1, P1)
+                ->  apply_loop(So2, H2, P1, Seq1, O1, G1, N1, D,
+                               [app(Label, C)|A], B, T, R, Ix, By, S)
+                ;   arg(5, Res, Log),
+                    undo_to(Log, G, T, Ix),
+                    blocker(Res, BLit, BRule),
+                    Key = Idx-C,
+                    trie_insert(R, Key, true),
+                    apply_loop(So2, H2, [], Seq1, O, G, N, [Key|D], A,
+                               [blk(Label, C, BLit, BRule)|B],
+                               T, R, Ix, By, S)
+                )
+            ;   Status = clash(CL, by(CLabel, _, _)),
+                Key = Idx-C,
+                trie_insert(R, Key, true),
+                apply_loop(So2, H2, [], Seq1, O, G, N, [Key|D], A,
+                           [blk(Label, C, CL, CLabel)|B], T, R, Ix, By, S)
+            )
+        ;   apply_loop(So2, H2, [], Seq1, O, G, N, D, A, B, T, R, Ix, By, S)
         )
-    ;   S = S0
+    ;   S = st(O, G, N, q(So1, H1, [], Seq1), D, A, B)
     ).
 
 %   next_candidate(+S0, -Key, -Cand, -Status, -S): pops the lowest waiting
@@ -316,6 +351,9 @@ heap_add_all([Idx-Cand|T], Seq0, Seq, Heap0, Heap) :-
 %   sorted list's first on a tie, as the heap's are found later).
 
 pop_candidate(q(Sorted, Heap, [], Seq), Idx, Cand, q(Sorted1, Heap1, [], Seq)) :-
+    pop_sorted_or_heap(Sorted, Heap, Idx, Cand, Sorted1, Heap1).
+
+pop_sorted_or_heap(Sorted, Heap, Idx, Cand, Sorted1, Heap1) :-
     (   Sorted = [Idx0-Cand0|Rest]
     ->  (   min_of_heap(Heap, HP, _),
             HP >> 32 < Idx0
