@@ -34,6 +34,9 @@ The compiled theory lives in module nmr_theory:
     clause of each fires nothing.
   - fire_chunk(Id, Literal, Facts, Index, W0, W, D0, D): the triggers of a
     predicate that has more than max_chunk/1 of them, in chunks.
+  - scan(Id, Vars): the rest of the body of a trigger that scans an
+    index, Vars holding its variables, the goal of that trigger's
+    findall/3.
   - slot_p(Atom, Slot), slot_n(Atom, Slot): literals Atom (or ~Atom) of
     this predicate are matched by a body literal that is not ground when
     it is reached, so the derived literals of that predicate and sign are
@@ -67,6 +70,7 @@ consed as they are (defaults).
     nmr_theory:fire_p/7,
     nmr_theory:fire_n/7,
     nmr_theory:fire_chunk/8,
+    nmr_theory:scan/2,
     nmr_theory:slot_p/2,
     nmr_theory:slot_n/2,
     nmr_theory:rule_at/4,
@@ -466,6 +470,8 @@ install(Rules, NDefaults, NWRules) :-
     retractall(nmr_theory:fire_p(_, _, _, _, _, _, _)),
     retractall(nmr_theory:fire_n(_, _, _, _, _, _, _)),
     retractall(nmr_theory:fire_chunk(_, _, _, _, _, _, _, _)),
+    retractall(nmr_theory:scan(_, _)),
+    flag(nmr_scan_id, _, 0),
     retractall(nmr_theory:slot_p(_, _)),
     retractall(nmr_theory:slot_n(_, _)),
     retractall(nmr_theory:rule_at(_, _, _, _)),
@@ -624,7 +630,7 @@ trigger_code(trig(Kind, Lit, Rest, Head, Prems, Grows), Args, T, Ix,
         ->  append(Guard, [W0 = [Item|W]], Then),
             if_then(Checks, Goals, Then, W0 = W, Code)
         ;   append(Goals, Guard, Found),
-            conj(Found, FoundGoal),
+            scan_goal(Found, Item, FoundGoal),
             if_then(Checks, [],
                     [ findall(Item, FoundGoal, Items),
                       nmr_extension:rev_append(Items, W, W0)
@@ -638,7 +644,7 @@ trigger_code(trig(Kind, Lit, Rest, Head, Prems, Grows), Args, T, Ix,
         ->  append(Guard, [D = [Item|D0]], Then),
             if_then(Checks, Goals, Then, D = D0, Code)
         ;   append(Goals, Guard, Found),
-            conj(Found, FoundGoal),
+            scan_goal(Found, Item, FoundGoal),
             if_then(Checks, [],
                     [ findall(Item, FoundGoal, Items),
                       lists:append(Items, D0, D)
@@ -646,6 +652,19 @@ trigger_code(trig(Kind, Lit, Rest, Head, Prems, Grows), Args, T, Ix,
                     D = D0, Code)
         )
     ).
+
+%   scan_goal(+Goals, +Item, -Goal): Goal runs Goals as a clause of
+%   nmr_theory:scan/2 of its own (a conjunction given to findall/3 would
+%   be compiled again at each call), passed every variable of Goals and
+%   Item.
+
+scan_goal(Goals, Item, nmr_theory:scan(Id, Vars)) :-
+    flag(nmr_scan_id, Id0, Id0 + 1),
+    Id is Id0 + 1,
+    term_variables(Goals-Item, VarList),
+    Vars =.. [v|VarList],
+    conj(Goals, Body),
+    assertz(nmr_theory:(scan(Id, Vars) :- Body)).
 
 %   arg_checks(+Pats, +Args, +AllArgs, -Checks): binds each argument
 %   pattern that is a variable met for the first time to the new
