@@ -116,13 +116,23 @@ TEST(SearchTest, SymmetryPruningSavesStatesAndCanBeTurnedOff) {
 
 TEST(SearchTest, ChildsnackNeedsTheCompleteSearch) {
   // What the IPC test relies on: hill-climbing runs into a dead end (a
-  // gluten-free portion spent on a sandwich for a child who needs none).
+  // gluten-free portion spent on a sandwich for a child who needs none),
+  // and the best-first search with symmetry pruning solves the problem,
+  // also when it runs alone (FF's -E).
+  const std::string dir = "ipc/childsnack-sat14-strips/";
   const Solved s =
-      Solve("ipc/childsnack-sat14-strips/domain.pddl",
-            "ipc/childsnack-sat14-strips/p01.pddl", SearchOptions{});
+      Solve(dir + "domain.pddl", dir + "p01.pddl", SearchOptions{});
   ASSERT_EQ(s.result.outcome, SearchOutcome::kPlan);
   EXPECT_TRUE(s.result.hill_climbing_failed);
   EXPECT_TRUE(s.check.valid) << s.check.message;
+  SearchOptions best_first_only;
+  best_first_only.hill_climbing = false;
+  for (const char* problem : {"p01", "p02"}) {
+    const Solved b =
+        Solve(dir + "domain.pddl", dir + problem + ".pddl", best_first_only);
+    ASSERT_EQ(b.result.outcome, SearchOutcome::kPlan) << problem;
+    EXPECT_TRUE(b.check.valid) << problem << ": " << b.check.message;
+  }
 }
 
 TEST(SearchTest, BestFirstOnlyAndFfsWeightedAStarAlsoSolve) {
