@@ -53,13 +53,17 @@ struct Key {
 };
 constexpr size_t kMaxKeyNumbers = 16;
 
+// The words folded with odd multipliers, then a 64-bit finaliser (the
+// last steps of SplitMix64): keys of up to three arguments fill w[0] only.
 uint64_t HashKey(const Key& k) {
-  uint64_t h = 0x9E3779B97F4A7C15ULL;
-  for (uint64_t x : k.w) {
-    h ^= x;
-    h *= 0xBF58476D1CE4E5B9ULL;
-    h ^= h >> 29;
-  }
+  uint64_t h = k.w[0] ^ (k.w[1] * 0x9E3779B97F4A7C15ULL) ^
+               (k.w[2] * 0xC2B2AE3D27D4EB4FULL) ^
+               (k.w[3] * 0x165667B19E3779F9ULL);
+  h ^= h >> 30;
+  h *= 0xBF58476D1CE4E5B9ULL;
+  h ^= h >> 27;
+  h *= 0x94D049BB133111EBULL;
+  h ^= h >> 31;
   return h;
 }
 
@@ -494,11 +498,18 @@ class Grounder {
     return key_;
   }
 
-  const Key& KeyOf(const CFormula& f) {
-    args_.clear();
-    for (int t : f.terms) args_.push_back(t >= 0 ? t : slots_[-t - 1]);
-    return MakeKey(f.predicate, args_);
+  // The atom of `predicate` over `terms` under the current slots.
+  const Key& TermsKey(int predicate, const std::vector<int>& terms) {
+    key_ = Key{};
+    Put(&key_, 0, predicate + 1);
+    for (size_t i = 0; i < terms.size(); ++i) {
+      const int t = terms[i];
+      Put(&key_, i + 1, (t >= 0 ? t : slots_[-t - 1]) + 1);
+    }
+    return key_;
   }
+
+  const Key& KeyOf(const CFormula& f) { return TermsKey(f.predicate, f.terms); }
 
   // A fact without a key: the artificial goal, or (with `positive`) the
   // negation of a positive fact. Names are made only for the facts kept.
@@ -536,21 +547,32 @@ class Grounder {
     return s;
   }
 
-  int PositiveFact(int predicate, const std::vector<int>& args) {
-    const Key key = MakeKey(predicate, args);
-    if (const int* id = positive_.Find(key)) return *id;
-    const int id = NewFact(-1);
-    fact_key_[id] = key;
-    positive_.Insert(key, id);
+  int PositiveFact(const Key& atom) {
+    const Key key = atom;  // `atom` may be key_
+    bool inserted = false;
+    const int next = static_cast<int>(fact_positive_.size());
+    const int id = positive_.FindOrInsert(key, next, &inserted);
+    if (inserted) {
+      NewFact(-1);
+      fact_key_[id] = key;
+    }
     return id;
   }
 
-  int NegativeFact(int predicate, const std::vector<int>& args) {
-    const int pos = PositiveFact(predicate, args);
+  int PositiveFact(int predicate, const std::vector<int>& args) {
+    return PositiveFact(MakeKey(predicate, args));
+  }
+
+  int NegativeFact(const Key& atom) {
+    const int pos = PositiveFact(atom);
     if (const int* id = negative_.Find(fact_key_[pos])) return *id;
     const int id = NewFact(pos);
     negative_.Insert(fact_key_[pos], id);
     return id;
+  }
+
+  int NegativeFact(int predicate, const std::vector<int>& args) {
+    return NegativeFact(MakeKey(predicate, args));
   }
 
   bool StaticTrue(const CFormula& f) { return init_atoms_.Contains(KeyOf(f)); }
@@ -755,6 +777,12 @@ class Grounder {
   }
 
   // What enumerating a schema's bindings needs, computed once.
+  // What Build knows of a precondition literal once the enumeration has
+  // checked the constraints: a static atom or an equality holds (it is a
+  // constraint), a positive fluent is the fact of its atom (if never added,
+  // its constraint found it initially true); anything else is evaluated.
+  enum class LiteralMode : char { kEvaluate, kHolds, kFact };
+
   struct Schema {
     CFormula pre;
     CEffect eff;
@@ -778,6 +806,7 @@ class Grounder {
     // normal forms.
     bool simple = false;
     std::vector<std::pair<const CFormula*, bool>> pre_literals;
+    std::vector<LiteralMode> pre_modes;  // one per pre literal
     std::vector<const CEffect*> effect_literals;
     KeyMap built;  // bindings already grounded
     size_t slots = 0;
@@ -927,6 +956,16 @@ class Grounder {
     }
     out->simple = ConjunctionLiterals(out->pre, false, &out->pre_literals) &&
                   EffectLiterals(out->eff, &out->effect_literals);
+    for (const auto& [f, neg] : out->pre_literals) {
+      LiteralMode mode = LiteralMode::kEvaluate;
+      if (f->kind == FormulaKind::kEquals ||
+          (f->kind == FormulaKind::kAtom && static_[f->predicate])) {
+        mode = LiteralMode::kHolds;
+      } else if (f->kind == FormulaKind::kAtom && !neg) {
+        mode = LiteralMode::kFact;
+      }
+      out->pre_modes.push_back(mode);
+    }
     return {};
   }
 
@@ -1024,12 +1063,7 @@ class Grounder {
       case FormulaKind::kAtom: {
         if (static_[f.predicate]) return StaticTrue(f) != neg ? 1 : 0;
         if (!added_[f.predicate] && !StaticTrue(f)) return neg ? 1 : 0;
-        literal_args_.clear();
-        for (int t : f.terms) {
-          literal_args_.push_back(t >= 0 ? t : slots_[-t - 1]);
-        }
-        *fact = neg ? NegativeFact(f.predicate, literal_args_)
-                    : PositiveFact(f.predicate, literal_args_);
+        *fact = neg ? NegativeFact(KeyOf(f)) : PositiveFact(KeyOf(f));
         return 2;
       }
       default:
@@ -1042,7 +1076,14 @@ class Grounder {
   void BuildSimple(size_t num_params, const Schema& data) {
     GroundAction a;
     a.pre.reserve(data.pre_literals.size());
-    for (const auto& [f, neg] : data.pre_literals) {
+    for (size_t k = 0; k < data.pre_literals.size(); ++k) {
+      const auto& [f, neg] = data.pre_literals[k];
+      const LiteralMode mode = data.pre_modes[k];
+      if (mode == LiteralMode::kHolds) continue;
+      if (mode == LiteralMode::kFact) {
+        a.pre.push_back(PositiveFact(KeyOf(*f)));
+        continue;
+      }
       int fact = -1;
       const int v = Literal(*f, neg, &fact);
       if (v == 0) return;  // FALSE: the remaining literals are not visited
@@ -1057,11 +1098,7 @@ class Grounder {
     e.add.reserve(data.effect_literals.size());
     e.del.reserve(data.effect_literals.size());
     for (const CEffect* lit : data.effect_literals) {
-      literal_args_.clear();
-      for (int t : lit->terms) {
-        literal_args_.push_back(t >= 0 ? t : slots_[-t - 1]);
-      }
-      const int fact = PositiveFact(lit->predicate, literal_args_);
+      const int fact = PositiveFact(TermsKey(lit->predicate, lit->terms));
       (lit->kind == EffectKind::kAdd ? e.add : e.del).push_back(fact);
     }
     Normalize(&e);
@@ -1367,7 +1404,6 @@ class Grounder {
   AtomIndex init_index_, reached_index_;
   std::vector<long long> reached_count_;  // per predicate, atoms reached
   size_t words_ = 1;                      // of a bitset over the objects
-  std::vector<int> literal_args_;
   KeyMap positive_, negative_;
   std::vector<int> fact_positive_;  // for (not p): the fact p; else -1
   std::vector<Key> fact_key_;
