@@ -11,6 +11,7 @@
 #include <set>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -847,7 +848,7 @@ class Reader {
   const std::string& file_;
   Domain* domain_ = nullptr;
   std::set<std::string> declared_types_;
-  std::set<std::string> objects_;
+  std::unordered_set<std::string> objects_;  // only looked up
   bool reading_types_ = false;
   std::vector<std::pair<std::string, SourceLocation>> pending_parents_;
 };
