@@ -149,6 +149,28 @@ test(store_empty_after_release) :-
     release(S),
     nmr_extension:store_size(0),
 
+%   Released literals stay in the trie with the value 0: the next
+%   computation must take them for not derived.
+
+test(released_literals_are_not_derived) :-
+    theory("w :: a -> b.\nd :: true :> ~b.\n"),
+    initial_state([a], ok(S0)),
+    priority_extension(S0, S),
+    state_literals(S, Lits1),
+    state_blocked(S, Blocked1),
+    release(S),
+    initial_state([], ok(T0)),
+    priority_extension(T0, T),
+    state_literals(T, Lits2),
+    state_applied(T, Applied2),
+    \+ nmr_extension:holds(b),
+    release(T),
+    Lits1 == [a, b],
+    Blocked1 == [blk(d, ~(b), b, w)],
+    Lits2 == [~(b)],
+    Applied2 == [app(d, ~(b))],
+    nmr_extension:store_size(0).
+
 test(runaway_through_default_is_resource_error, throws(nmr_error(resource, _))) :-
     theory("d :: p(X) :> p(s(X)).\n"),
     initial_state([p(a)], ok(S0)),
