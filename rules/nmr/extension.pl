@@ -176,10 +176,14 @@ empty_index(Ix) :-
     Ix =.. [ix|Empties],
     b_setval(nmr_ix, Ix).
 
-%   empty_derivations(-H): the derivations of an empty store, h(Array).
+%   empty_derivations(-H): the derivations of an empty store, h(Array),
+%   Array as large as the largest one needed so far (the flag
+%   nmr_by_size), which the same theory needs again.
 
 empty_derivations(H) :-
-    functor(A, by, 256),
+    flag(nmr_by_size, Size0, Size0),
+    Size is max(256, Size0),
+    functor(A, by, Size),
     H = h(A),
     b_setval(nmr_by, H).
 
@@ -192,6 +196,7 @@ put_by(H, N, By) :-
     ;   functor(A, _, Size),
         Size2 is Size * 2,
         functor(A2, by, Size2),
+        flag(nmr_by_size, _, Size2),
         copy_args(Size, A, A2),
         setarg(1, H, A2),
         setarg(N, A2, By)

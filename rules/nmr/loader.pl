@@ -472,6 +472,7 @@ install(Rules, NDefaults, NWRules) :-
     retractall(nmr_theory:fire_chunk(_, _, _, _, _, _, _, _)),
     retractall(nmr_theory:scan(_, _)),
     flag(nmr_scan_id, _, 0),
+    flag(nmr_by_size, _, 0),
     retractall(nmr_theory:slot_p(_, _)),
     retractall(nmr_theory:slot_n(_, _)),
     retractall(nmr_theory:rule_at(_, _, _, _)),
