@@ -13,7 +13,9 @@ Every api_* predicate is det, never throws, and answers ok(...) or
 error(Code, Message), Code one of syntax, semantic, io, invalid_argument,
 resource, prolog.  Computations run under call_with_inference_limit/3 and
 report the logical inferences they took.  Literals cross the interface as
-strings written by nmr_syntax:literal_text/2.
+text written by nmr_syntax (strings from literal_text/2; atoms, which the
+text cache hands out without copying, from literal_texts/2 and
+literal_atom/2 in extensions).
 */
 
 :- use_module(library(lists)).
@@ -173,8 +175,8 @@ applied_pairs([app(Label, _)|As], [T|Ts], [app(Label, T)|Ps]) :-
     applied_pairs(As, Ts, Ps).
 
 blocked_text(blk(Label, C, BL, BR), blk(Label, T, BT, BR)) :-
-    literal_text(C, T),
-    literal_text(BL, BT).
+    literal_atom(C, T),
+    literal_atom(BL, BT).
 
 conflict_term(conflict(L, ByL, CL, ByCL, _), inconsistent(P, N)) :-
     !,

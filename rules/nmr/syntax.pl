@@ -5,6 +5,7 @@
             nmr_read_options/2,
             parse_literal/2,
             literal_text/2,
+            literal_atom/2,
             literal_texts/2,
             literal/1,
             complement/2,
@@ -111,17 +112,26 @@ connective((:- _)).
 %   Text is Literal written with quoting and the language's operators.
 
 literal_text(Literal, Text) :-
+    literal_atom(Literal, Atom),
+    atom_string(Atom, Text).
+
+%!  literal_atom(+Literal, -Text:atom) is det.
+%
+%   As literal_text/2, the text as an atom: the cache keeps atoms, which
+%   a lookup hands out without copying.
+
+literal_atom(Literal, Text) :-
     text_cache(Cache),
     (   trie_lookup(Cache, Literal, Text0)
     ->  Text = Text0
-    ;   format(string(Text), "~W",
+    ;   format(atom(Text), "~W",
                [Literal, [quoted(true), module(nmr_syntax), spacing(standard)]]),
         remember_text(Cache, Literal, Text)
     ).
 
-%!  literal_texts(+Literals:list, -Texts:list) is det.
+%!  literal_texts(+Literals:list, -Texts:list(atom)) is det.
 %
-%   maplist(literal_text, Literals, Texts), fetching the cache once.
+%   maplist(literal_atom, Literals, Texts), fetching the cache once.
 
 literal_texts(Literals, Texts) :-
     text_cache(Cache),
@@ -132,7 +142,7 @@ texts([L|Ls], Cache, [T|Ts]) :-
     (   trie_lookup(Cache, L, T0)
     ->  T = T0,
         texts(Ls, Cache, Ts)
-    ;   literal_text(L, T),
+    ;   literal_atom(L, T),
         text_cache(Cache1),
         texts(Ls, Cache1, Ts)
     ).
