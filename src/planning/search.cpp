@@ -1,4 +1,5 @@
-// Enforced hill-climbing with helpful actions, then best-first search.
+// Enforced hill-climbing with helpful actions and added-goal deletion, then
+// best-first search.
 #include "nmr_deliberation/planning/search.h"
 
 #include <algorithm>
@@ -129,6 +130,26 @@ class Searcher {
         watch_[pre[0]].push_back(static_cast<int>(a));
       }
     }
+    // Added-goal deletion reads, per action, the top-level goals its
+    // effects add and those they delete (CSR lists, usually empty).
+    std::vector<char> is_goal(task.facts.size(), 0);
+    for (int g : task.goal) is_goal[g] = 1;
+    goal_adds_begin_.push_back(0);
+    goal_dels_begin_.push_back(0);
+    for (const GroundAction& action : task.actions) {
+      for (const GroundEffect& e : action.effects) {
+        for (int f : e.add) {
+          if (is_goal[f]) goal_adds_.push_back(f);
+        }
+        for (int f : e.del) {
+          if (is_goal[f]) goal_dels_.push_back(f);
+        }
+      }
+      SortSegment(&goal_adds_, goal_adds_begin_.back());
+      SortSegment(&goal_dels_, goal_dels_begin_.back());
+      goal_adds_begin_.push_back(static_cast<int>(goal_adds_.size()));
+      goal_dels_begin_.push_back(static_cast<int>(goal_dels_.size()));
+    }
     buffer_.resize(words_);
     init_.assign(words_, 0);
     for (int f : task.init) init_[f >> 6] |= uint64_t{1} << (f & 63);
@@ -173,6 +194,34 @@ class Searcher {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_)
             .count();
     return elapsed >= options_.time_limit_seconds;
+  }
+
+  // Sorts and deduplicates the elements of *list from `begin` on.
+  static void SortSegment(std::vector<int>* list, int begin) {
+    std::sort(list->begin() + begin, list->end());
+    list->erase(std::unique(list->begin() + begin, list->end()), list->end());
+  }
+
+  // FF's added-goal deletion test (JAIR 14, section 7.2): whether `action`,
+  // leading from state `parent` to state `child`, made a top-level goal true
+  // that an action of the relaxed plan of the last evaluation (the child's)
+  // deletes. FF remembers one such goal per state, the last its effects add;
+  // every goal the action makes true is checked here. The relaxed plan names
+  // actions, not effects: any effect of its action deleting the goal counts
+  // (the same for STRIPS actions, a superset with conditional effects).
+  bool DeletesAddedGoal(const uint64_t* parent, const uint64_t* child,
+                        int action) const {
+    for (int k = goal_adds_begin_[action]; k < goal_adds_begin_[action + 1];
+         ++k) {
+      const int g = goal_adds_[k];
+      if (Test(parent, g) || !Test(child, g)) continue;
+      for (int b : heuristic_.relaxed_plan()) {
+        const auto begin = goal_dels_.begin() + goal_dels_begin_[b];
+        const auto end = goal_dels_.begin() + goal_dels_begin_[b + 1];
+        if (std::find(begin, end, g) != end) return true;
+      }
+    }
+    return false;
   }
 
   int Evaluate(const uint64_t* bits, std::vector<int>* helpful) {
@@ -246,6 +295,9 @@ class Searcher {
   int HillClimbing() {
     StatePool pool(words_);
     int current = pool.Insert(init_.data()).first;
+    plan_states_.assign(1, current);
+    plan_step_.assign(current + 1, -1);
+    plan_step_[current] = 0;
     const std::vector<std::vector<int>> agenda =
         options_.goal_agenda ? GoalAgenda(task_)
                              : std::vector<std::vector<int>>{task_.goal};
@@ -314,6 +366,13 @@ class Searcher {
           visited[id] = epoch;
           const int sh = Evaluate(pool.Get(id), &succ_helpful);
           if (sh == kInf) continue;
+          // As FF: checked before the comparison with h, so that a better
+          // state reached by achieving a goal too early is dropped as well.
+          if (options_.added_goal_deletion &&
+              DeletesAddedGoal(pool.Get(node.state), pool.Get(id), action)) {
+            ++result_.added_goal_pruned;
+            continue;
+          }
           const size_t begin = helpful_data.size();
           helpful_data.insert(helpful_data.end(), succ_helpful.begin(),
                               succ_helpful.end());
@@ -327,11 +386,7 @@ class Searcher {
         }
       }
       if (found < 0) return 0;
-      std::vector<int> path;
-      for (int n = found; nodes[n].parent >= 0; n = nodes[n].parent) {
-        path.push_back(nodes[n].action);
-      }
-      result_.plan.insert(result_.plan.end(), path.rbegin(), path.rend());
+      AppendPath(nodes, found);
       result_.max_depth =
           std::max(result_.max_depth, static_cast<int>(result_.plan.size()));
       current = nodes[found].state;
@@ -341,6 +396,40 @@ class Searcher {
       Trace("\n                                %4d            ", h);
     }
     return 1;
+  }
+
+  // Appends to the plan the path of the breadth-first search from its root
+  // (the plan's last state) to nodes[last]. As FF's extract_plan_fragment:
+  // when the path passes through a state the plan has already reached (under
+  // an earlier goal of the agenda, the search can lead back to one), the plan
+  // is cut back to that state first, so that it never visits a state twice.
+  template <typename Node>
+  void AppendPath(const std::vector<Node>& nodes, int last) {
+    std::vector<std::pair<int, int>> path;  // (action, state), last first
+    int step = -1;
+    for (int n = last; n >= 0; n = nodes[n].parent) {
+      const int s = nodes[n].state;
+      if (static_cast<size_t>(s) < plan_step_.size() && plan_step_[s] >= 0) {
+        step = plan_step_[s];
+        break;
+      }
+      path.emplace_back(nodes[n].action, s);
+    }
+    // The root is the plan's last state, so the walk always stops.
+    for (size_t k = step + 1; k < plan_states_.size(); ++k) {
+      plan_step_[plan_states_[k]] = -1;
+    }
+    plan_states_.resize(step + 1);
+    result_.plan.resize(step);
+    for (auto it = path.rbegin(); it != path.rend(); ++it) {
+      const auto [action, s] = *it;
+      if (plan_step_.size() <= static_cast<size_t>(s)) {
+        plan_step_.resize(static_cast<size_t>(s) * 2 + 16, -1);
+      }
+      plan_step_[s] = static_cast<int>(plan_states_.size());
+      plan_states_.push_back(s);
+      result_.plan.push_back(action);
+    }
   }
 
   struct Parent {
@@ -491,9 +580,14 @@ class Searcher {
   std::unique_ptr<ObjectSymmetry> symmetry_;
   std::vector<uint64_t> canonical_;  // Register()'s canonical key
   std::vector<int> firing_;
+  // Per action: the top-level goals its effects add and delete.
+  std::vector<int> goal_adds_begin_, goal_adds_, goal_dels_begin_, goal_dels_;
   unsigned clock_checks_ = 0;
   std::vector<int> visited_;
   int epoch_ = 0;
+  // Hill-climbing's plan as states: plan_states_[k] is reached after k
+  // steps; plan_step_[state] is that k, or -1 off the plan.
+  std::vector<int> plan_states_, plan_step_;
   SearchResult result_;
 };
 

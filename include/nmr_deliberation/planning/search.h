@@ -1,6 +1,7 @@
-// FF's search (Hoffmann & Nebel 2001, sections 4.3-4.5): enforced
+// FF's search (Hoffmann & Nebel 2001, sections 4.3-4.5 and 7.2): enforced
 // hill-climbing on h_FF, each step a breadth-first search over the helpful
-// actions' successors until a strictly better state appears; if it fails, a
+// actions' successors until a strictly better state appears, pruning the
+// states whose relaxed plan would delete a goal just achieved; if it fails, a
 // complete best-first search with the same heuristic from the initial state,
 // which by default also prunes states symmetric to states seen before.
 // States are bitsets over the task's facts, kept once in a hashed pool.
@@ -34,6 +35,11 @@ struct SearchOptions {
   // takes over: FF's weak spot, huge plateaus (blocks, depot), costs it
   // minutes where best-first search needs a fraction of a second.
   long long plateau_limit = 10000;
+  // FF's added-goal deletion (JAIR 14, section 7.2): in hill-climbing, a
+  // state reached by an action that makes a top-level goal true is dropped
+  // when its relaxed plan contains an action deleting that goal (the goal
+  // was achieved too early). false: every such state is kept.
+  bool added_goal_deletion = true;
   // Prune, in the best-first search, every state symmetric to one seen
   // before under a permutation of interchangeable objects (symmetry.h).
   // false: FF's duplicate check on identical states only.
@@ -48,6 +54,8 @@ struct SearchResult {
   SearchOutcome outcome = SearchOutcome::kUnsolvable;
   std::vector<int> plan;  // actions of the task, artificial ones included
   long long evaluated_states = 0;
+  // States hill-climbing evaluated and dropped by added-goal deletion.
+  long long added_goal_pruned = 0;
   int max_depth = 0;
   bool hill_climbing_failed = false;
 };

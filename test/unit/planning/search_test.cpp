@@ -1,8 +1,10 @@
 // Search: the two smallest problems of every IPC domain, each plan checked
 // by the independent validator; unsolvable problems recognised; symmetry
-// pruning.
+// pruning; added-goal deletion and plans without repeated states in
+// hill-climbing.
 #include <gtest/gtest.h>
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -18,17 +20,17 @@ const std::string kData = std::string(NMR_SOURCE_DIR) + "/test/data/pddl/";
 
 struct Solved {
   GroundingOutcome outcome = GroundingOutcome::kTask;
+  Task task;
   SearchResult result;
   PlanCheck check;
+  std::vector<std::string> steps;  // the plan's action names, in order
 };
 
-Solved Solve(const std::string& domain_file, const std::string& problem_file,
-             const SearchOptions& options) {
+Solved SolveParsed(const Expected<Domain>& d, const Expected<Problem>& p,
+                   const SearchOptions& options) {
   Solved s;
-  auto d = ParseDomainFile(kData + domain_file);
   EXPECT_TRUE(d.ok()) << d.error().message;
   if (!d.ok()) return s;
-  auto p = ParseProblemFile(kData + problem_file, *d);
   EXPECT_TRUE(p.ok()) << p.error().message;
   if (!p.ok()) return s;
   auto g = Ground(*d, *p);
@@ -36,20 +38,48 @@ Solved Solve(const std::string& domain_file, const std::string& problem_file,
   if (!g.ok()) return s;
   s.outcome = g->outcome;
   if (g->outcome != GroundingOutcome::kTask) return s;
-  s.result = Search(g->task, options);
+  s.task = std::move(g->task);
+  s.result = Search(s.task, options);
   if (s.result.outcome == SearchOutcome::kPlan) {
     std::vector<PlanAction> plan;
     for (int a : s.result.plan) {
-      if (g->task.IsArtificial(a)) continue;
-      const GroundAction& ga = g->task.actions[a];
+      if (s.task.IsArtificial(a)) continue;
+      const GroundAction& ga = s.task.actions[a];
       PlanAction step;
-      step.name = g->task.schema_names[ga.schema];
-      for (int o : ga.args) step.args.push_back(g->task.objects[o]);
+      step.name = s.task.schema_names[ga.schema];
+      for (int o : ga.args) step.args.push_back(s.task.objects[o]);
       plan.push_back(step);
+      s.steps.push_back(s.task.ActionPddl(a));
     }
     s.check = ValidatePlan(*d, *p, plan);
   }
   return s;
+}
+
+Solved Solve(const std::string& domain_file, const std::string& problem_file,
+             const SearchOptions& options) {
+  const Expected<Domain> d = ParseDomainFile(kData + domain_file);
+  if (!d.ok()) return SolveParsed(d, Unexpected(d.error()), options);
+  return SolveParsed(d, ParseProblemFile(kData + problem_file, *d), options);
+}
+
+Solved SolveText(const char* domain, const char* problem,
+                 const SearchOptions& options) {
+  const Expected<Domain> d = ParseDomain(domain, "domain.pddl");
+  if (!d.ok()) return SolveParsed(d, Unexpected(d.error()), options);
+  return SolveParsed(d, ParseProblem(problem, "problem.pddl", *d), options);
+}
+
+// The number of states the plan visits twice, the initial state included.
+int RepeatedStates(const Task& task, const std::vector<int>& plan) {
+  std::vector<int> state = task.init;
+  std::set<std::vector<int>> seen{state};
+  int repeated = 0;
+  for (int a : plan) {
+    EXPECT_TRUE(ApplyAction(task, a, &state)) << task.ActionPddl(a);
+    repeated += !seen.insert(state).second;
+  }
+  return repeated;
 }
 
 class IpcTest : public ::testing::TestWithParam<std::string> {};
@@ -164,6 +194,83 @@ TEST(SearchTest, PlateauLimitHandsWidePlateausToBestFirstSearch) {
   ASSERT_EQ(s.result.outcome, SearchOutcome::kPlan);
   EXPECT_TRUE(s.result.hill_climbing_failed);
   EXPECT_TRUE(s.check.valid) << s.check.message;
+}
+
+// Paint a chair and finish it: finishing needs it sanded, and sanding
+// removes the paint (and leaves it wet). Painting first brings h_FF from 3 to
+// 2, but the relaxed plan from there sands, deleting the goal just painted.
+constexpr char kPaintDomain[] = R"(
+(define (domain paint)
+  (:requirements :strips)
+  (:predicates (dry) (painted) (sanded) (finished))
+  (:action paint :parameters () :precondition (dry) :effect (painted))
+  (:action sand :parameters () :precondition (and)
+    :effect (and (sanded) (not (painted)) (not (dry))))
+  (:action dry-off :parameters () :precondition (and) :effect (dry))
+  (:action finish :parameters () :precondition (sanded)
+    :effect (finished)))
+)";
+constexpr char kPaintProblem[] = R"(
+(define (problem chair) (:domain paint)
+  (:init (dry))
+  (:goal (and (painted) (finished))))
+)";
+
+TEST(SearchTest, AddedGoalDeletionDropsAGoalAchievedTooEarly) {
+  // All goals at once (FF's goal agenda would put finishing first and hide
+  // the case). Hill-climbing with added-goal deletion drops the painted
+  // state and climbs through sanding instead: 4 steps, paint last. Without
+  // it, hill-climbing paints first and must paint again: 5 steps.
+  SearchOptions options;
+  options.goal_agenda = false;
+  const Solved with = SolveText(kPaintDomain, kPaintProblem, options);
+  ASSERT_EQ(with.result.outcome, SearchOutcome::kPlan);
+  EXPECT_TRUE(with.check.valid) << with.check.message;
+  EXPECT_FALSE(with.result.hill_climbing_failed);
+  EXPECT_GE(with.result.added_goal_pruned, 1);
+  EXPECT_EQ(with.steps, (std::vector<std::string>{"(sand)", "(dry-off)",
+                                                  "(finish)", "(paint)"}));
+
+  options.added_goal_deletion = false;
+  const Solved without = SolveText(kPaintDomain, kPaintProblem, options);
+  ASSERT_EQ(without.result.outcome, SearchOutcome::kPlan);
+  EXPECT_TRUE(without.check.valid) << without.check.message;
+  EXPECT_FALSE(without.result.hill_climbing_failed);
+  EXPECT_EQ(without.result.added_goal_pruned, 0);
+  ASSERT_FALSE(without.steps.empty());
+  EXPECT_EQ(without.steps.front(), "(paint)");
+  EXPECT_EQ(without.steps.size(), 5u);
+  EXPECT_GT(without.result.evaluated_states, with.result.evaluated_states);
+
+  // The agenda orders the goals itself; nothing to drop, the same plan.
+  const Solved agenda = SolveText(kPaintDomain, kPaintProblem, SearchOptions{});
+  ASSERT_EQ(agenda.result.outcome, SearchOutcome::kPlan);
+  EXPECT_TRUE(agenda.check.valid) << agenda.check.message;
+  EXPECT_EQ(agenda.steps.size(), 4u);
+}
+
+TEST(SearchTest, HillClimbingPlansVisitNoStateTwice) {
+  // blocks p02: a climb can lead back to a state the plan passed before
+  // (its first four steps used to be pick-up d, stack d c, unstack d c,
+  // put-down d); as FF, the plan is cut back to that state. FF 2.3's plans
+  // for p01 and p02 have 6 and 12 steps, and so have these.
+  for (const auto& [problem, length] :
+       {std::pair<const char*, size_t>{"p01", 6}, {"p02", 12}}) {
+    for (bool added_goal_deletion : {true, false}) {
+      SearchOptions options;
+      options.added_goal_deletion = added_goal_deletion;
+      const Solved s =
+          Solve("ipc/blocks/domain.pddl",
+                std::string("ipc/blocks/") + problem + ".pddl", options);
+      ASSERT_EQ(s.result.outcome, SearchOutcome::kPlan) << problem;
+      EXPECT_FALSE(s.result.hill_climbing_failed) << problem;
+      EXPECT_TRUE(s.check.valid) << problem << ": " << s.check.message;
+      EXPECT_EQ(RepeatedStates(s.task, s.result.plan), 0) << problem;
+      if (added_goal_deletion) {
+        EXPECT_EQ(s.steps.size(), length) << problem;
+      }
+    }
+  }
 }
 
 TEST(SearchTest, AdlProblemSolvedAndValidated) {
