@@ -166,6 +166,64 @@ TEST(GroundingTest, AdlCompiledToStripsWithConditionalEffects) {
   EXPECT_EQ(Names(t, helpful), std::vector<std::string>{"GO R1 R2"});
 }
 
+// The enumeration looks atoms up in bitset indexes (a static link with a
+// bound end, a constant, a fluent reached in an earlier pass) and checks
+// the rest one binding at a time (a repeated variable, a negated static
+// atom, an inequality); the result must be the relaxed-reachable actions.
+TEST(GroundingTest, EnumerationOverIndexedAndCheckedConstraints) {
+  constexpr const char* kDomain = R"(
+    (define (domain tour)
+      (:requirements :strips :equality :negative-preconditions)
+      (:constants hub)
+      (:predicates (link ?a ?b) (at ?a) (blocked ?a) (mark ?a ?b)
+                   (visited ?a))
+      (:action move :parameters (?from ?to)
+        :precondition (and (at ?from) (link ?from ?to) (not (blocked ?to))
+                           (not (= ?from ?to)))
+        :effect (and (not (at ?from)) (at ?to) (visited ?to)))
+      (:action stamp :parameters (?x)
+        :precondition (and (visited ?x) (link ?x hub))
+        :effect (mark ?x ?x))
+      (:action finish :parameters (?x)
+        :precondition (mark ?x ?x)
+        :effect (visited hub))))";
+  constexpr const char* kProblem = R"(
+    (define (problem t1) (:domain tour)
+      (:objects a b c d)
+      (:init (at a) (link a b) (link b c) (link c a) (link b b) (link c d)
+             (blocked d) (link b hub) (link c hub))
+      (:goal (visited hub))))";
+  auto d = ParseDomain(kDomain, "tour.pddl");
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  auto p = ParseProblem(kProblem, "t1.pddl", *d);
+  ASSERT_TRUE(p.ok()) << p.error().message;
+  auto g = Ground(*d, *p);
+  ASSERT_TRUE(g.ok()) << g.error().message;
+  ASSERT_EQ(g->outcome, GroundingOutcome::kTask);
+  const Task& t = g->task;
+  std::vector<std::string> actions;
+  for (size_t a = 0; a < t.actions.size(); ++a) {
+    actions.push_back(t.ActionName(static_cast<int>(a)));
+  }
+  std::sort(actions.begin(), actions.end());
+  // Not MOVE B B (equality), MOVE C D (blocked), STAMP A (no link to hub).
+  EXPECT_EQ(actions,
+            (std::vector<std::string>{"FINISH B", "FINISH C", "MOVE A B",
+                                      "MOVE B C", "MOVE B HUB", "MOVE C A",
+                                      "MOVE C HUB", "STAMP B", "STAMP C"}));
+  EXPECT_NE(std::find(t.facts.begin(), t.facts.end(), "(mark b b)"),
+            t.facts.end());
+  // Grounding twice gives the same task, in the same order.
+  auto again = Ground(*d, *p);
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again->task.facts, t.facts);
+  ASSERT_EQ(again->task.actions.size(), t.actions.size());
+  for (size_t a = 0; a < t.actions.size(); ++a) {
+    EXPECT_EQ(again->task.ActionName(static_cast<int>(a)),
+              t.ActionName(static_cast<int>(a)));
+  }
+}
+
 TEST(GroundingTest, GoalsSimplifiedToTrueOrFalse) {
   EXPECT_EQ(Load("line/domain.pddl", "line/static_true.pddl").grounded.outcome,
             GroundingOutcome::kGoalTrue);
