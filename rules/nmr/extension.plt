@@ -58,6 +58,17 @@ test(queue_order_across_batches) :-
     append([A1, [app(d0, u(2))], A2, [app(d1, r(20))], A3], Expected),
     Applied == Expected.
 
+%   A body literal that scans an index (q(X, Y) once X is bound) gives
+%   its instances in the order the scanned literals were derived, for W
+%   rules (r) and defaults (t) alike.
+
+test(scan_order) :-
+    theory("w0 :: z -> p(a).\nw1 :: z -> s(a).\nw :: p(X), q(X, Y), Y > 1 -> r(X, Y).\nd :: s(X), q(X, Y) :> t(X, Y).\n"),
+    priority([q(a, 1), q(b, 9), q(a, 2), q(a, 3), z], Lits, Applied, []),
+    Lits == [q(a, 1), q(b, 9), q(a, 2), q(a, 3), z, p(a), s(a),
+             r(a, 2), r(a, 3), t(a, 1), t(a, 2), t(a, 3)],
+    Applied == [app(d, t(a, 1)), app(d, t(a, 2)), app(d, t(a, 3))].
+
 test(later_prerequisite_reconsidered) :-
     theory("d1 :: b :> c.\nd2 :: true :> b.\n"),
     priority([], Lits, _, _),

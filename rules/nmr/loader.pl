@@ -34,9 +34,12 @@ The compiled theory lives in module nmr_theory:
     clause of each fires nothing.
   - fire_chunk(Id, Literal, Facts, Index, W0, W, D0, D): the triggers of a
     predicate that has more than max_chunk/1 of them, in chunks.
-  - scan(Id, Vars): the rest of the body of a trigger that scans an
-    index, Vars holding its variables, the goal of that trigger's
-    findall/3.
+  - scan_list(Id, Slot, Vars, A, B): for a trigger whose rest scans one
+    index slot, the walk over that slot's literals (see
+    scan_list_goal/10).
+  - scan(Id, Vars): the rest of the body of a trigger that scans more
+    than one index slot, Vars holding its variables, the goal of that
+    trigger's findall/3.
   - slot_p(Atom, Slot), slot_n(Atom, Slot): literals Atom (or ~Atom) of
     this predicate are matched by a body literal that is not ground when
     it is reached, so the derived literals of that predicate and sign are
@@ -71,6 +74,7 @@ consed as they are (defaults).
     nmr_theory:fire_n/7,
     nmr_theory:fire_chunk/8,
     nmr_theory:scan/2,
+    nmr_theory:scan_list/5,
     nmr_theory:slot_p/2,
     nmr_theory:slot_n/2,
     nmr_theory:rule_at/4,
@@ -471,6 +475,7 @@ install(Rules, NDefaults, NWRules) :-
     retractall(nmr_theory:fire_n(_, _, _, _, _, _, _)),
     retractall(nmr_theory:fire_chunk(_, _, _, _, _, _, _, _)),
     retractall(nmr_theory:scan(_, _)),
+    retractall(nmr_theory:scan_list(_, _, _, _, _)),
     flag(nmr_scan_id, _, 0),
     flag(nmr_by_size, _, 0),
     retractall(nmr_theory:slot_p(_, _)),
@@ -630,6 +635,13 @@ trigger_code(trig(Kind, Lit, Rest, Head, Prems, Grows), Args, T, Ix,
         (   Det == true
         ->  append(Guard, [W0 = [Item|W]], Then),
             if_then(Checks, Goals, Then, W0 = W, Code)
+        ;   one_scan(Rest, Pre, Slot, L, Post)
+        ->  goals_code(Pre, T, Ix, PreGoals),
+            goals_code(Post, T, Ix, PostGoals),
+            scan_list_goal(w, Args-Checks-PreGoals-T, L, PostGoals, Guard,
+                           Item, Ls, W, W0, ScanGoal),
+            if_then(Checks, PreGoals, [arg(Slot, Ix, Ls), ScanGoal],
+                    W0 = W, Code)
         ;   append(Goals, Guard, Found),
             scan_goal(Found, Item, FoundGoal),
             if_then(Checks, [],
@@ -644,6 +656,13 @@ trigger_code(trig(Kind, Lit, Rest, Head, Prems, Grows), Args, T, Ix,
         (   Det == true
         ->  append(Guard, [D = [Item|D0]], Then),
             if_then(Checks, Goals, Then, D = D0, Code)
+        ;   one_scan(Rest, Pre, Slot, L, Post)
+        ->  goals_code(Pre, T, Ix, PreGoals),
+            goals_code(Post, T, Ix, PostGoals),
+            scan_list_goal(d, Args-Checks-PreGoals-T, L, PostGoals, Guard,
+                           Item, Ls, D, D0, ScanGoal),
+            if_then(Checks, PreGoals, [arg(Slot, Ix, Ls), ScanGoal],
+                    D = D0, Code)
         ;   append(Goals, Guard, Found),
             scan_goal(Found, Item, FoundGoal),
             if_then(Checks, [],
@@ -653,6 +672,52 @@ trigger_code(trig(Kind, Lit, Rest, Head, Prems, Grows), Args, T, Ix,
                     D = D0, Code)
         )
     ).
+
+%   one_scan(+Rest, -Pre, -Slot, -L, -Post): Rest has one index scan
+%   idx(Slot, L), between the goals Pre and Post.
+
+one_scan(Rest, Pre, Slot, L, Post) :-
+    append(Pre, [idx(Slot, L)|Post], Rest),
+    \+ memberchk(idx(_, _), Pre),
+    \+ memberchk(idx(_, _), Post),
+    !.
+
+%   scan_list_goal(+Kind, +Before, +L, +PostGoals, +Guard, +Item, ?Ls, ?A,
+%                  ?B, -Goal): Goal walks the index slot Ls (most recent
+%   first) with a clause of nmr_theory:scan_list/5 of its own: each
+%   literal that matches L and passes PostGoals (which, with no scan,
+%   succeed at most once) gives an Item.  A W rule's instances must come
+%   in derivation order: they are consed on an accumulator that starts
+%   with the tail W (A) and ends as W0 (B); a default's, most recent
+%   first: a difference list D (A) - D0 (B).  The variables bound before
+%   the scan (in Before) are passed; the others are the clause's own, new
+%   for each literal of the slot.
+
+scan_list_goal(Kind, Before, L, PostGoals, Guard, Item, Ls, A, B,
+               nmr_theory:scan_list(Id, Ls, Vars, A, B)) :-
+    flag(nmr_scan_id, Id0, Id0 + 1),
+    Id is Id0 + 1,
+    term_variables(Before, VarList),
+    Vars =.. [v|VarList],
+    append([X = L|PostGoals], Guard, MatchGoals),
+    conj(MatchGoals, Match),
+    (   Kind == w
+    ->  Step = ( Match -> Acc1 = [Item|Acc0] ; Acc1 = Acc0 ),
+        Clause = ( scan_list(Id, Xs0, Vars, Acc0, Acc) :-
+                     (   Xs0 = [X|Xs]
+                     ->  Step,
+                         scan_list(Id, Xs, Vars, Acc1, Acc)
+                     ;   Acc = Acc0
+                     ) )
+    ;   Step = ( Match -> Out = [Item|Out1] ; Out = Out1 ),
+        Clause = ( scan_list(Id, Xs0, Vars, Out, Tail) :-
+                     (   Xs0 = [X|Xs]
+                     ->  Step,
+                         scan_list(Id, Xs, Vars, Out1, Tail)
+                     ;   Out = Tail
+                     ) )
+    ),
+    assertz(nmr_theory:Clause).
 
 %   scan_goal(+Goals, +Item, -Goal): Goal runs Goals as a clause of
 %   nmr_theory:scan/2 of its own (a conjunction given to findall/3 would
