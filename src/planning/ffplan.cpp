@@ -19,11 +19,15 @@ namespace nmr_deliberation::planning {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: ffplan -o DOMAIN -f PROBLEM [-E] [-A] [-t SECONDS] [-P STATES]\n"
-    "              [-B greedy|wastar]\n"
+    "usage: ffplan -o DOMAIN -f PROBLEM [-E] [-A] [-G] [-S] [-t SECONDS]\n"
+    "              [-P STATES] [-B greedy|wastar]\n"
     "       ffplan --validate DOMAIN PROBLEM PLANFILE\n"
     "  -E          skip enforced hill-climbing, best-first search only\n"
     "  -A          hill-climb to all goals at once (no goal agenda)\n"
+    "  -G          keep the states added-goal deletion would drop in\n"
+    "              hill-climbing\n"
+    "  -S          no symmetry pruning in best-first search: only identical\n"
+    "              states are duplicates, as in FF 2.3\n"
     "  -t SECONDS  give up (exit 4) after this much time\n"
     "  -P STATES   leave hill-climbing for best-first search when one\n"
     "              plateau takes more evaluations (default 10000; 0: never,\n"
@@ -254,6 +258,10 @@ int RunFfplan(int argc, const char* const* argv, std::FILE* out,
         options.hill_climbing = false;
       } else if (arg == "-A") {
         options.goal_agenda = false;
+      } else if (arg == "-G") {
+        options.added_goal_deletion = false;
+      } else if (arg == "-S") {
+        options.symmetry_pruning = false;
       } else if (arg == "-t") {
         const char* v = value("seconds");
         char* end = nullptr;

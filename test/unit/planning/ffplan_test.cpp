@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -175,6 +176,47 @@ TEST(FfplanTest, UnsolvableProblems) {
               kData + "fork/unsolvable.pddl"});
   EXPECT_EQ(r.code, kExitUnsolvable);
   EXPECT_FALSE(Has(r.out, "Hill-climbing"));
+}
+
+TEST(FfplanTest, SearchFlags) {
+  // -G keeps the state added-goal deletion drops: painting first, then again
+  // (paint/domain.pddl; all goals at once, -A, or the agenda hides it).
+  const std::string paint = kData + "paint/";
+  Outcome r =
+      Ffplan({"-A", "-o", paint + "domain.pddl", "-f", paint + "chair.pddl"});
+  EXPECT_EQ(r.code, kExitPlan);
+  EXPECT_TRUE(Has(r.out, "step    0: SAND\n")) << r.out;
+  EXPECT_TRUE(Has(r.out, "        3: PAINT\n")) << r.out;
+  r = Ffplan(
+      {"-A", "-G", "-o", paint + "domain.pddl", "-f", paint + "chair.pddl"});
+  EXPECT_EQ(r.code, kExitPlan);
+  EXPECT_TRUE(Has(r.out, "step    0: PAINT\n")) << r.out;
+  EXPECT_TRUE(Has(r.out, "        4: PAINT\n")) << r.out;
+
+  // -S: best-first search without symmetry pruning evaluates more states on
+  // gripper p01, whose balls are interchangeable.
+  const auto evaluated = [](const std::string& out) {
+    const std::string key = "seconds searching, evaluating ";
+    const std::size_t at = out.find(key);
+    return at == std::string::npos
+               ? -1L
+               : std::strtol(out.c_str() + at + key.size(), nullptr, 10);
+  };
+  const std::vector<std::string> gripper = {"-E",
+                                            "-B",
+                                            "wastar",
+                                            "-o",
+                                            kData + "ipc/gripper/domain.pddl",
+                                            "-f",
+                                            kData + "ipc/gripper/p01.pddl"};
+  const Outcome pruned = Ffplan(gripper);
+  std::vector<std::string> plain_args = gripper;
+  plain_args.push_back("-S");
+  const Outcome plain = Ffplan(plain_args);
+  EXPECT_EQ(pruned.code, kExitPlan);
+  EXPECT_EQ(plain.code, kExitPlan);
+  EXPECT_GT(evaluated(pruned.out), 0) << pruned.out;
+  EXPECT_GT(evaluated(plain.out), evaluated(pruned.out)) << plain.out;
 }
 
 TEST(FfplanTest, TimeLimit) {

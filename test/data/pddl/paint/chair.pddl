@@ -1,0 +1,3 @@
+(define (problem chair) (:domain paint)
+  (:init (dry))
+  (:goal (and (painted) (finished))))
