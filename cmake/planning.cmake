@@ -63,4 +63,12 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND ffplan -o ${CMAKE_CURRENT_SOURCE_DIR}/test/data/pddl/fork/domain.pddl
                    -f ${CMAKE_CURRENT_SOURCE_DIR}/test/data/pddl/fork/unsolvable.pddl)
   set_tests_properties(ffplan_executable_unsolvable PROPERTIES WILL_FAIL TRUE)
+  # Exit 5, internal error: out of memory, on childsnack p01 searched without
+  # symmetry pruning under a 40 MB address-space limit (the search fills it
+  # long before any plan, whatever the machine's speed).
+  add_test(NAME ffplan_executable_out_of_memory
+    COMMAND sh -c "ulimit -v 40000; err=$(\"$0\" -E -S -o \"$1\" -f \"$2\" 2>&1 >/dev/null); code=$?; echo \"exit $code: $err\"; [ $code -eq 5 ] && echo \"$err\" | grep -q 'ff: internal error: out of memory'"
+      $<TARGET_FILE:ffplan>
+      ${CMAKE_CURRENT_SOURCE_DIR}/test/data/pddl/ipc/childsnack-sat14-strips/domain.pddl
+      ${CMAKE_CURRENT_SOURCE_DIR}/test/data/pddl/ipc/childsnack-sat14-strips/p01.pddl)
 endif()
