@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <memory>
@@ -415,7 +416,8 @@ class Searcher {
       }
       path.emplace_back(nodes[n].action, s);
     }
-    // The root is the plan's last state, so the walk always stops.
+    // The root is the plan's last state, so the walk always stops there.
+    if (step < 0) std::abort();
     for (size_t k = step + 1; k < plan_states_.size(); ++k) {
       plan_step_[plan_states_[k]] = -1;
     }
