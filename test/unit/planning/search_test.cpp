@@ -63,13 +63,6 @@ Solved Solve(const std::string& domain_file, const std::string& problem_file,
   return SolveParsed(d, ParseProblemFile(kData + problem_file, *d), options);
 }
 
-Solved SolveText(const char* domain, const char* problem,
-                 const SearchOptions& options) {
-  const Expected<Domain> d = ParseDomain(domain, "domain.pddl");
-  if (!d.ok()) return SolveParsed(d, Unexpected(d.error()), options);
-  return SolveParsed(d, ParseProblem(problem, "problem.pddl", *d), options);
-}
-
 // The number of states the plan visits twice, the initial state included.
 int RepeatedStates(const Task& task, const std::vector<int>& plan) {
   std::vector<int> state = task.init;
@@ -199,22 +192,9 @@ TEST(SearchTest, PlateauLimitHandsWidePlateausToBestFirstSearch) {
 // Paint a chair and finish it: finishing needs it sanded, and sanding
 // removes the paint (and leaves it wet). Painting first brings h_FF from 3 to
 // 2, but the relaxed plan from there sands, deleting the goal just painted.
-constexpr char kPaintDomain[] = R"(
-(define (domain paint)
-  (:requirements :strips)
-  (:predicates (dry) (painted) (sanded) (finished))
-  (:action paint :parameters () :precondition (dry) :effect (painted))
-  (:action sand :parameters () :precondition (and)
-    :effect (and (sanded) (not (painted)) (not (dry))))
-  (:action dry-off :parameters () :precondition (and) :effect (dry))
-  (:action finish :parameters () :precondition (sanded)
-    :effect (finished)))
-)";
-constexpr char kPaintProblem[] = R"(
-(define (problem chair) (:domain paint)
-  (:init (dry))
-  (:goal (and (painted) (finished))))
-)";
+// The files are in test/data/pddl/paint/.
+const char kPaintDomain[] = "paint/domain.pddl";
+const char kPaintProblem[] = "paint/chair.pddl";
 
 TEST(SearchTest, AddedGoalDeletionDropsAGoalAchievedTooEarly) {
   // All goals at once (FF's goal agenda would put finishing first and hide
@@ -223,7 +203,7 @@ TEST(SearchTest, AddedGoalDeletionDropsAGoalAchievedTooEarly) {
   // it, hill-climbing paints first and must paint again: 5 steps.
   SearchOptions options;
   options.goal_agenda = false;
-  const Solved with = SolveText(kPaintDomain, kPaintProblem, options);
+  const Solved with = Solve(kPaintDomain, kPaintProblem, options);
   ASSERT_EQ(with.result.outcome, SearchOutcome::kPlan);
   EXPECT_TRUE(with.check.valid) << with.check.message;
   EXPECT_FALSE(with.result.hill_climbing_failed);
@@ -232,7 +212,7 @@ TEST(SearchTest, AddedGoalDeletionDropsAGoalAchievedTooEarly) {
                                                   "(finish)", "(paint)"}));
 
   options.added_goal_deletion = false;
-  const Solved without = SolveText(kPaintDomain, kPaintProblem, options);
+  const Solved without = Solve(kPaintDomain, kPaintProblem, options);
   ASSERT_EQ(without.result.outcome, SearchOutcome::kPlan);
   EXPECT_TRUE(without.check.valid) << without.check.message;
   EXPECT_FALSE(without.result.hill_climbing_failed);
@@ -243,7 +223,7 @@ TEST(SearchTest, AddedGoalDeletionDropsAGoalAchievedTooEarly) {
   EXPECT_GT(without.result.evaluated_states, with.result.evaluated_states);
 
   // The agenda orders the goals itself; nothing to drop, the same plan.
-  const Solved agenda = SolveText(kPaintDomain, kPaintProblem, SearchOptions{});
+  const Solved agenda = Solve(kPaintDomain, kPaintProblem, SearchOptions{});
   ASSERT_EQ(agenda.result.outcome, SearchOutcome::kPlan);
   EXPECT_TRUE(agenda.check.valid) << agenda.check.message;
   EXPECT_EQ(agenda.steps.size(), 4u);

@@ -1,5 +1,6 @@
-; Painting too early: sanding removes the paint (search_test.cpp holds the
-; same domain, and why it tests added-goal deletion).
+; Painting too early: finishing needs the chair sanded, and sanding removes
+; the paint. The case of added-goal deletion (search_test.cpp says why;
+; ffplan_test.cpp runs it with and without -G).
 (define (domain paint)
   (:requirements :strips)
   (:predicates (dry) (painted) (sanded) (finished))
