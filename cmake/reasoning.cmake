@@ -26,7 +26,7 @@ if(CATKIN_ENABLE_TESTING)
   # The plunit tests of the engine's Prolog modules (rules/nmr/*.plt).
   find_program(NMR_SWIPL_EXECUTABLE swipl REQUIRED)
   add_test(NAME reasoning_plunit
-    COMMAND ${NMR_SWIPL_EXECUTABLE} -q
+    COMMAND ${NMR_SWIPL_EXECUTABLE} -q --on-error=status
             -g "load_test_files([]),run_tests" -t halt
             ${CMAKE_CURRENT_SOURCE_DIR}/rules/nmr/engine.pl)
 endif()

@@ -151,14 +151,14 @@ test(store_clean_after_exception) :-
     priority([q], Lits, _, _),
     Lits == [q, r],
     \+ nmr_extension:holds(p(a)),
-    nmr_extension:store_size(2),
+    nmr_extension:store_size(2).
 
 test(store_empty_after_release) :-
     theory("d :: a :> b.\n"),
     initial_state([a], ok(S0)),
     priority_extension(S0, S),
     release(S),
-    nmr_extension:store_size(0),
+    nmr_extension:store_size(0).
 
 %   Released literals stay in the trie with the value 0: the next
 %   computation must take them for not derived.
