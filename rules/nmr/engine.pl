@@ -1,8 +1,9 @@
 :- module(nmr_engine,
           [ api_load/2,
+            api_set_static_facts/2,
             api_set_observations/2,
-            api_extension/2,
-            api_all_extensions/3,
+            api_extension/4,
+            api_all_extensions/4,
             api_explain/3,
             api_set_stack_limit/1
           ]).
@@ -24,10 +25,16 @@ literal_atom/2 in extensions).
 :- use_module(loader).
 :- use_module(extension).
 
-:- dynamic observations/1, observed_texts/1.
+:- dynamic given/3.
 
-observations([]).
-observed_texts([]).
+%   given(Which, Texts, Literals): the static facts (Which = static) and
+%   the observations (Which = observed) in force, as the texts the caller
+%   gave and as literals.  The flags nmr_static_key and nmr_observed_key
+%   number their versions: the store keeps their closure (nmr_extension,
+%   closure_state/4) while the number stays the same.
+
+given(static, [], []).
+given(observed, [], []).
 
 %!  api_load(+Files:list, -Reply) is det.
 %
@@ -37,23 +44,34 @@ api_load(Files0, Reply) :-
     maplist([F, A]>>atom_string(A, F), Files0, Files),
     guarded(load_theory(Files, Info), Info, Reply).
 
+%!  api_set_static_facts(+Texts:list, -Reply) is det.
+%
+%   Replaces the static facts (the part of W_obs that stays from one
+%   decision cycle to the next) with the literals written in Texts.
+%   Reply is ok(N) or error(Code, Msg); on error they are unchanged.
+
+api_set_static_facts(Texts, Reply) :-
+    set_given(static, nmr_static_key, Texts, Reply).
+
 %!  api_set_observations(+Texts:list, -Reply) is det.
 %
-%   Replaces W_obs with the literals written in Texts.  Reply is ok(N) or
-%   error(Code, Msg); on error W_obs is unchanged.  The same texts as last
-%   time (the usual case from one decision cycle to the next) change
-%   nothing and are not parsed again.
+%   Replaces the observations (the rest of W_obs) with the literals
+%   written in Texts.  Reply is ok(N) or error(Code, Msg); on error they
+%   are unchanged.  The same texts as last time change nothing and are not
+%   parsed again.
 
 api_set_observations(Texts, Reply) :-
-    (   observed_texts(Texts0),
+    set_given(observed, nmr_observed_key, Texts, Reply).
+
+set_given(Which, Flag, Texts, Reply) :-
+    (   given(Which, Texts0, _),
         Texts0 == Texts
     ->  length(Texts, N),
         Reply = ok(N)
     ;   guarded(( maplist(observation_literal, Texts, Lits),
-                  retractall(observations(_)),
-                  retractall(observed_texts(_)),
-                  assertz(observations(Lits)),
-                  assertz(observed_texts(Texts)),
+                  retractall(given(Which, _, _)),
+                  assertz(given(Which, Texts, Lits)),
+                  flag(Flag, K, K + 1),
                   length(Lits, N)
                 ), N, Reply)
     ).
@@ -78,41 +96,69 @@ observation_literal(Text, Literal) :-
         assertz(parsed(Key, Literal))
     ).
 
-%!  api_extension(+InferenceLimit, -Reply) is det.
+%   closure(+ExtraTexts, -Result): closure_state/4 of the static facts,
+%   the observations and the literals of ExtraTexts.
+
+closure(ExtraTexts, Result) :-
+    given(static, _, Static),
+    flag(nmr_static_key, SK, SK),
+    given(observed, _, Observed),
+    flag(nmr_observed_key, OK, OK),
+    maplist(observation_literal, ExtraTexts, Extra),
+    closure_state(SK-Static, OK-Observed, Extra, Result).
+
+%!  api_extension(+ExtraTexts:list, +StaticSerial, +InferenceLimit,
+%!                -Reply) is det.
 %
-%   Reply is ok(Result, Inferences) with Result either
-%   extension(Literals, Applied, Blocked) or inconsistent(Pos, Neg), or
-%   error(Code, Msg).
+%   The extension of W_obs and the literals of ExtraTexts (W_obs stays
+%   as it is).  Reply is ok(Result, Inferences) with Result
+%   with(Static, extension(Literals, Applied, Blocked)) or
+%   with(Static, inconsistent(Pos, Neg)), or error(Code, Msg).  Literals
+%   are those beyond the static level; Static is `same` when the static
+%   level is the one numbered StaticSerial, else static(Serial, Literals)
+%   (see static_reply/2).
 
-api_extension(Limit, Reply) :-
-    measured(Limit, extension_reply(Result), Result, Reply).
+api_extension(ExtraTexts, Serial, Limit, Reply) :-
+    measured(Limit, extension_reply(ExtraTexts, Serial, Result), Result,
+             Reply).
 
-extension_reply(Result) :-
-    observations(Obs),
-    initial_state(Obs, R),
+extension_reply(ExtraTexts, Serial, with(Static, Result)) :-
+    closure(ExtraTexts, R),
     (   R = ok(S0)
     ->  priority_extension(S0, S),
         extension_term(S, Result),
         release(S)
     ;   conflict_term(R, Result),
         release(R)
+    ),
+    static_reply(Serial, Static).
+
+%   static_reply(+Serial, -Static): `same` when the static level in force
+%   is numbered Serial, else static(Serial1, Texts) with its number and
+%   its literals, in derivation order, which every extension begins with.
+
+static_reply(Serial, Static) :-
+    static_part(Serial1, Lits),
+    (   Serial1 == Serial
+    ->  Static = same
+    ;   literal_texts(Lits, Texts),
+        Static = static(Serial1, Texts)
     ).
 
-%!  api_all_extensions(+Max, +InferenceLimit, -Reply) is det.
+%!  api_all_extensions(+Max, +StaticSerial, +InferenceLimit, -Reply) is det.
 %
-%   Reply is ok(all(Extensions, More), Inferences), ok(Inconsistent,
-%   Inferences) or error(Code, Msg).
+%   Reply is ok(with(Static, all(Extensions, More)), Inferences),
+%   ok(with(Static, Inconsistent), Inferences) or error(Code, Msg).
 
-api_all_extensions(Max, _, error(invalid_argument, Msg)) :-
+api_all_extensions(Max, _, _, error(invalid_argument, Msg)) :-
     \+ (integer(Max), Max >= 1),
     !,
     format(string(Msg), "the bound on the number of extensions must be at least 1, not ~w", [Max]).
-api_all_extensions(Max, Limit, Reply) :-
-    measured(Limit, all_reply(Max, Result), Result, Reply).
+api_all_extensions(Max, Serial, Limit, Reply) :-
+    measured(Limit, all_reply(Max, Serial, Result), Result, Reply).
 
-all_reply(Max, Result) :-
-    observations(Obs),
-    initial_state(Obs, R),
+all_reply(Max, Serial, with(Static, Result)) :-
+    closure([], R),
     (   R = ok(S0)
     ->  all_extensions(S0, Max, found(States, More)),
         maplist(extension_term, States, Terms),
@@ -120,7 +166,8 @@ all_reply(Max, Result) :-
         release(S0)
     ;   conflict_term(R, Result),
         release(R)
-    ).
+    ),
+    static_reply(Serial, Static).
 
 %!  api_explain(+Text, +InferenceLimit, -Reply) is det.
 %
@@ -132,8 +179,7 @@ api_explain(Text, Limit, Reply) :-
 
 explain_reply(Text, Result) :-
     parse_literal(Text, L),
-    observations(Obs),
-    initial_state(Obs, R),
+    closure([], R),
     (   R = ok(S0)
     ->  priority_extension(S0, S),
         (   derivation(L, D)
@@ -154,7 +200,7 @@ api_set_stack_limit(Bytes) :-
     catch(set_prolog_flag(stack_limit, Bytes), _, true).
 
 extension_term(S, extension(Texts, Applied, Blocked)) :-
-    state_literals(S, Lits),
+    state_new_literals(S, Lits),
     literal_texts(Lits, Texts),
     state_applied(S, As),
     applied_texts(As, Applied),

@@ -1,6 +1,9 @@
 :- module(nmr_extension,
           [ initial_state/2,
+            closure_state/4,
             release/1,
+            static_part/2,
+            state_new_literals/2,
             priority_extension/2,
             all_extensions/3,
             state_literals/2,
@@ -97,46 +100,232 @@ new_facts_trie :-
     trie_new(T),
     nb_setval(nmr_facts, T),
     trie_new(R),
-    nb_setval(nmr_refused, R).
+    nb_setval(nmr_refused, R),
+    nb_setval(nmr_level_static, none),
+    nb_setval(nmr_level_obs, none).
 
 %!  initial_state(+Observations:list, -Result) is det.
 %
-%   Result is ok(State) with State = Cl(W_obs) (observations, static facts
-%   and the closure under the W rules) and the defaults whose prerequisite
-%   holds in it queued, or conflict(L, ByL, CL, ByCL, Log) when the closure
-%   is inconsistent: L (or `false`) was derived by ByL while its complement
-%   CL was already derived by ByCL (CL = none for `false`).  The literals
-%   derived until the conflict stay in the store (for derivation/2).
+%   closure_state/4 with no static facts and Observations kept for this
+%   computation only.
 
 initial_state(Observations, Result) :-
+    closure_state(none-[], none-Observations, [], Result).
+
+%!  closure_state(+Static, +Observed, +Extra:list, -Result) is det.
+%
+%   Result is ok(State) with State = Cl(W_obs), W_obs the static facts,
+%   the observations and the Extra literals, the defaults whose
+%   prerequisite holds in it queued; or conflict(L, ByL, CL, ByCL, Log)
+%   when the closure is inconsistent: L (or `false`) was derived by ByL
+%   while its complement CL was already derived by ByCL (CL = none for
+%   `false`).  The literals derived until the conflict stay in the store
+%   (for derivation/2) until release/1.
+%
+%   Static and Observed are Key-Literals.  The closure is built in three
+%   steps, each closed before the next begins: the static facts with the
+%   theory's own facts (the rules whose body is `true`), then the
+%   observations, then Extra.  The first two are kept in the store
+%   between computations, as levels (below), and not computed again
+%   while the theory and their Key stay the same: an observation Key
+%   `none` is never kept.
+
+closure_state(SKey-SLits, OKey-OLits, Extra, Result) :-
+    open_store,
+    flag(nmr_theory_generation, TG, TG),
+    StaticKey = k(TG, SKey),
+    (   restore_level(nmr_level_static, StaticKey, S1)
+    ->  R1 = ok(S1)
+    ;   drop_level(nmr_level_obs),
+        drop_level(nmr_level_static),
+        b_setval(nmr_floor, floor(none, [], 0)),
+        empty_index(_),
+        empty_derivations(_),
+        findall(I-cand(Label, C, []), nmr_theory:d_start(I, Label, C), Starts),
+        reverse(Starts, Pending),
+        empty_heap(Heap),
+        S0 = st([], [], 0, q([], Heap, Pending, 0), [], [], []),
+        observed(SLits, Obs),
+        findall(F-by(Label, rule, []), nmr_theory:w_fact(F, Label), Facts),
+        append(Obs, Facts, Seeds),
+        add_and_close(Seeds, S0, R1),
+        keep_level(nmr_level_static, StaticKey, R1)
+    ),
+    (   R1 = ok(S1)
+    ->  (   OKey \== none,
+            ObsKey = k(StaticKey, OKey),
+            restore_level(nmr_level_obs, ObsKey, S2)
+        ->  R2 = ok(S2)
+        ;   drop_level(nmr_level_obs),
+            observed(OLits, OSeeds),
+            add_and_close(OSeeds, S1, R2),
+            (   OKey \== none
+            ->  keep_level(nmr_level_obs, k(StaticKey, OKey), R2)
+            ;   true
+            )
+        ),
+        (   R2 = ok(S2),
+            Extra \== []
+        ->  observed(Extra, ESeeds),
+            add_and_close(ESeeds, S2, Result)
+        ;   Result = R2
+        )
+    ;   Result = R1
+    ).
+
+observed(Literals, Seeds) :-
+    findall(L-by(observation, observation, []), member(L, Literals), Seeds).
+
+%   Levels.  A level is a closed state kept in the store between
+%   computations: its literals stay in the trie, and the global variable
+%   (nmr_level_static, nmr_level_obs) holds level(Key, State, Index,
+%   Derivations), copied there by nb_setval/2, or `none`.  A computation
+%   restores the index and the derivations of the level it starts from
+%   without copying them: what it changes in them (setarg/3) is undone by
+%   the backtracking that ends it.  The global variable nmr_floor holds
+%   floor(Var, Log, Room) for the highest level in force (Var = none when
+%   none is), down to whose log release/1 undoes, Room the size of its
+%   derivations; the observation level is built on the static one.  Each level holds no
+%   refusal, since no default was tried in it.
+
+restore_level(Var, Key, State) :-
+    nb_current(Var, level(Key0, State, Ix, H)),
+    Key0 == Key,
+    b_setval(nmr_ix, Ix),
+    b_setval(nmr_by, H),
+    arg(2, State, Log),
+    by_room(H, Room),
+    b_setval(nmr_floor, floor(Var, Log, Room)),
+    note_static(Var, State).
+
+by_room(h(A), Room) :-
+    functor(A, _, Room).
+
+%   keep_level(+Var, +Key, +Result): keeps Result's state as the level Var
+%   when it is consistent.  Its derivations are kept with room for as many
+%   as the theory needed so far (the flag nmr_by_size), so that a
+%   computation from it seldom grows them.
+
+keep_level(Var, Key, Result) :-
+    (   Result = ok(State)
+    ->  b_getval(nmr_ix, Ix),
+        b_getval(nmr_by, H0),
+        roomy_derivations(H0, H),
+        b_setval(nmr_by, H),
+        nb_setval(Var, level(Key, State, Ix, H)),
+        arg(2, State, Log),
+        by_room(H, Room),
+        b_setval(nmr_floor, floor(Var, Log, Room)),
+        (   Var == nmr_level_static
+        ->  flag(nmr_static_serial, Serial, Serial + 1)
+        ;   true
+        ),
+        note_static(Var, State)
+    ;   true
+    ).
+
+%   note_static(+Var, +State): for the static level, the global variable
+%   nmr_static holds static(Serial, Count), Serial numbering the static
+%   levels computed so far and Count its literals (see
+%   state_new_literals/2).
+
+note_static(Var, State) :-
+    (   Var == nmr_level_static
+    ->  flag(nmr_static_serial, Serial, Serial),
+        arg(3, State, N),
+        b_setval(nmr_static, static(Serial, N))
+    ;   true
+    ).
+
+roomy_derivations(H0, H) :-
+    arg(1, H0, A0),
+    functor(A0, _, Size0),
+    flag(nmr_by_size, Wanted, Wanted),
+    (   Size0 >= Wanted
+    ->  H = H0
+    ;   functor(A, by, Wanted),
+        copy_args(Size0, A0, A),
+        H = h(A)
+    ).
+
+%   drop_level(+Var): removes the literals of level Var from the store
+%   (the observation level first: its log ends with the static level's).
+
+drop_level(Var) :-
+    (   nb_current(Var, level(_, State, _, _))
+    ->  arg(2, State, Log),
+        (   Var == nmr_level_obs,
+            nb_current(nmr_level_static, level(_, Static, _, _))
+        ->  arg(2, Static, Log0)
+        ;   Log0 = []
+        ),
+        facts_trie(T),
+        forget_to(Log, Log0, T),
+        nb_setval(Var, none)
+    ;   true
+    ).
+
+forget_to(Log, Log0, T) :-
+    (   Log == Log0
+    ->  true
+    ;   Log = [E|Log1],
+        (   integer(E)
+        ->  true
+        ;   trie_delete(T, E, _)
+        ),
+        forget_to(Log1, Log0, T)
+    ).
+
+%   open_store: marks the store in use; a store still marked (a
+%   computation cut short by an exception) is replaced by an empty one.
+
+open_store :-
     (   nb_current(nmr_facts, _),
         flag(nmr_store_in_use, 0, 1)
     ->  true
     ;   flag(nmr_store_in_use, _, 1),
         new_facts_trie
     ),
-    empty_index(Ix),
-    empty_derivations(H),
-    findall(I-cand(Label, C, []), nmr_theory:d_start(I, Label, C), Starts),
-    reverse(Starts, Pending),
-    findall(L-by(observation, observation, []), member(L, Observations), Obs),
-    findall(F-by(Label, rule, []), nmr_theory:w_fact(F, Label), Facts),
-    append(Obs, Facts, Seeds),
-    facts_trie(T),
-    news(Seeds, T, Ix, H, [], [], 0, Q, Q, Pending, R),
-    (   R = ok(O, G, N, P)
-    ->  empty_heap(Heap),
-        Result = ok(st(O, G, N, q([], Heap, P, 0), [], [], []))
-    ;   Result = R
+    b_setval(nmr_static, static(-1, 0)).
+
+%!  static_part(-Serial, -Literals) is det.
+%
+%   The static level the last closure_state/4 built on: Serial numbers
+%   it (a new static level gets a new number), Literals are its literals
+%   in derivation order.
+
+static_part(Serial, Literals) :-
+    b_getval(nmr_static, static(Serial, _)),
+    (   nb_current(nmr_level_static, level(_, State, _, _))
+    ->  state_literals(State, Literals)
+    ;   Literals = []
+    ).
+
+%!  state_new_literals(+State, -Literals) is det.
+%
+%   The literals of State beyond those of its static level, in the order
+%   they were derived.
+
+state_new_literals(st(O, _, N, _, _, _, _), Ls) :-
+    b_getval(nmr_static, static(_, NS)),
+    K is N - NS,
+    take_reversed(K, O, [], Ls).
+
+take_reversed(K, O, Acc, Ls) :-
+    (   K =:= 0
+    ->  Ls = Acc
+    ;   O = [L|O1],
+        K1 is K - 1,
+        take_reversed(K1, O1, [L|Acc], Ls)
     ).
 
 %!  release(+StateOrConflict) is det.
 %
 %   Empties the store of the literals that StateOrConflict (a state, or the
-%   conflict initial_state/2 found) added, entry by entry (trie_destroy/1
-%   of the whole trie costs more).  A computation that does not end with
-%   release/1 (an exception) leaves its literals to the next
-%   initial_state/2, which then starts a new trie.
+%   conflict closure_state/4 found) added above the levels kept, entry by
+%   entry (trie_destroy/1 of the whole trie costs more).  A computation
+%   that does not end with release/1 (an exception) leaves its literals to
+%   the next closure_state/4, which then starts a new trie.
 
 release(State) :-
     (   State = st(_, Log, _, _, Refusals, _, _)
@@ -145,8 +334,25 @@ release(State) :-
     ),
     facts_trie(T),
     b_getval(nmr_ix, Ix),
-    undo_to(Log, [], T, Ix),
+    b_getval(nmr_floor, floor(Var, Floor, Room)),
+    undo_to(Log, Floor, T, Ix),
+    keep_grown_derivations(Var, Room),
     flag(nmr_store_in_use, _, 0).
+
+%   keep_grown_derivations(+Var, +Room): when the computation grew the
+%   derivations beyond the Room of the level Var it started from, the
+%   level keeps the grown ones (its own entries are the same in them), so
+%   that the next computation from it does not grow them again.
+
+keep_grown_derivations(Var, Room) :-
+    (   Var \== none,
+        b_getval(nmr_by, H),
+        by_room(H, Size),
+        Size > Room,
+        nb_current(Var, level(Key, State, Ix, _))
+    ->  nb_setval(Var, level(Key, State, Ix, H))
+    ;   true
+    ).
 
 %   undo_to(+Log, +Log0, +Trie, +Index): removes the additions of Log made
 %   after Log0 (a tail of it), most recent first.

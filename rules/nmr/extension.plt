@@ -187,4 +187,58 @@ test(runaway_through_default_is_resource_error, throws(nmr_error(resource, _))) 
     initial_state([p(a)], ok(S0)),
     priority_extension(S0, _).
 
+%   The static level stays in the store between computations, under its
+%   key; the observation level is built on it and dropped when its key
+%   changes; a new theory drops both.
+
+closure_literals(Static, Observed, Extra, Lits) :-
+    closure_state(Static, Observed, Extra, ok(S0)),
+    priority_extension(S0, S),
+    state_literals(S, Lits),
+    release(S).
+
+test(levels_kept_and_dropped) :-
+    theory("w :: a -> b.\nw2 :: c -> e.\nd :: b :> p.\n"),
+    closure_literals(1-[a], 1-[c], [], L1),
+    L1 == [a, b, c, e, p],
+    nmr_extension:store_size(4),
+    closure_literals(1-[a], 1-[c], [q], L2),
+    L2 == [a, b, c, e, q, p],
+    nmr_extension:store_size(4),
+    closure_literals(1-[a], 2-[], [], L3),
+    L3 == [a, b, p],
+    nmr_extension:store_size(2),
+    closure_literals(2-[c], 2-[], [], L4),
+    L4 == [c, e],
+    nmr_extension:store_size(2),
+    theory("w :: c -> f.\n"),
+    closure_literals(2-[c], 2-[], [], L5),
+    L5 == [c, f],
+    \+ nmr_extension:holds(e).
+
+%   The literals beyond the static level, for the engine's replies.
+
+test(new_literals) :-
+    theory("w :: a -> b.\nw0 :: true -> z.\n"),
+    closure_state(1-[a], 1-[c], [], ok(S)),
+    state_new_literals(S, New),
+    static_part(_, Static),
+    release(S),
+    Static == [a, z, b],
+    New == [c].
+
+%   A computation that grows the derivations beyond the room of the level
+%   it started from leaves the grown ones to that level.
+
+test(level_keeps_grown_derivations) :-
+    theory("d :: n(X) :> m(X).\n"),
+    numlist(1, 600, Ns),
+    maplist([N, n(N)]>>true, Ns, Obs),
+    closure_state(1-[], 1-Obs, [], ok(S0)),
+    priority_extension(S0, S),
+    release(S),
+    nb_getval(nmr_level_obs, level(_, _, _, h(A))),
+    functor(A, _, Room),
+    Room >= 1200.
+
 :- end_tests(nmr_extension).

@@ -478,6 +478,7 @@ install(Rules, NDefaults, NWRules) :-
     retractall(nmr_theory:scan_list(_, _, _, _, _)),
     flag(nmr_scan_id, _, 0),
     flag(nmr_by_size, _, 0),
+    flag(nmr_theory_generation, G, G + 1),
     retractall(nmr_theory:slot_p(_, _)),
     retractall(nmr_theory:slot_n(_, _)),
     retractall(nmr_theory:rule_at(_, _, _, _)),

@@ -159,13 +159,17 @@ std::size_t ListLength(term_t list) {
   return PL_skip_list(list, 0, &length) == PL_LIST ? length : 0;
 }
 
-bool ReadExtension(term_t t, Extension* out) {
+// `static_literals` are those of the static level, which every extension
+// begins with; the reply holds the literals beyond them.
+bool ReadExtension(term_t t, const std::vector<Literal>& static_literals,
+                   Extension* out) {
   // extension(Literals, [app(Label, C)], [blk(Label, C, BL, BR)])
   if (!IsFunctor(t, "extension", 3)) return false;
   term_t a = PL_new_term_ref();
   // Sized first, rather than grown one reallocation at a time.
   if (!PL_get_arg(1, t, a)) return false;
-  out->literals.reserve(ListLength(a));
+  out->literals.reserve(static_literals.size() + ListLength(a));
+  out->literals = static_literals;
   if (!PL_get_arg(2, t, a)) return false;
   out->applied.reserve(ListLength(a));
   if (!PL_get_arg(3, t, a)) return false;
@@ -268,6 +272,9 @@ class Engine::Impl {
     if (Expected<TheoryInfo> reset = LoadTheory({}); !reset) {
       return Unexpected(reset.error());
     }
+    if (Expected<void> cleared = SetStaticFacts({}); !cleared) {
+      return cleared;
+    }
     if (Expected<void> cleared = SetObservations({}); !cleared) {
       return cleared;
     }
@@ -314,32 +321,28 @@ class Engine::Impl {
     return info;
   }
 
-  Expected<void> SetObservations(const std::vector<Literal>& literals) {
-    if (Expected<void> ok = CheckThread(); !ok) return ok;
-    ForeignFrame frame;
-    term_t args = PL_new_term_refs(2);
-    if (!PutStringList(args, literals)) return Malformed("observations");
-    term_t reply = 0;
-    if (Expected<void> ok =
-            Call("nmr_engine", "api_set_observations", 2, args, &reply);
-        !ok) {
-      return ok;
-    }
-    term_t value = PL_new_term_ref();
-    return Reply(reply, value, nullptr);
+  Expected<void> SetStaticFacts(const std::vector<Literal>& literals) {
+    return SetGiven("api_set_static_facts", literals);
   }
 
-  Expected<ExtensionResult> ComputeExtension() {
+  Expected<void> SetObservations(const std::vector<Literal>& literals) {
+    return SetGiven("api_set_observations", literals);
+  }
+
+  Expected<ExtensionResult> ComputeExtension(
+      const std::vector<Literal>& extra) {
     if (Expected<void> ok = CheckThread(); !ok) return Unexpected(ok.error());
     const auto start = std::chrono::steady_clock::now();
     ForeignFrame frame;
-    term_t args = PL_new_term_refs(2);
-    if (!PL_put_int64(args, options_.inference_limit)) {
+    term_t args = PL_new_term_refs(4);
+    if (!PutStringList(args, extra) ||
+        !PL_put_int64(args + 1, static_serial_) ||
+        !PL_put_int64(args + 2, options_.inference_limit)) {
       return Malformed("extension");
     }
     term_t reply = 0;
     if (Expected<void> ok =
-            Call("nmr_engine", "api_extension", 2, args, &reply);
+            Call("nmr_engine", "api_extension", 4, args, &reply);
         !ok) {
       return Unexpected(ok.error());
     }
@@ -348,8 +351,10 @@ class Engine::Impl {
     if (Expected<void> ok = Reply(reply, value, &result.cost.inferences); !ok) {
       return Unexpected(ok.error());
     }
-    if (!ReadConflict(value, &result.inconsistency) &&
-        !ReadExtension(value, &result.extension)) {
+    term_t inner = PL_new_term_ref();
+    if (!ReadStatic(value, inner) ||
+        (!ReadConflict(inner, &result.inconsistency) &&
+         !ReadExtension(inner, static_literals_, &result.extension))) {
       return Malformed("extension");
     }
     result.cost.time_ms = MillisecondsSince(start);
@@ -365,14 +370,15 @@ class Engine::Impl {
     }
     const auto start = std::chrono::steady_clock::now();
     ForeignFrame frame;
-    term_t args = PL_new_term_refs(3);
+    term_t args = PL_new_term_refs(4);
     if (!PL_put_int64(args, static_cast<int64_t>(max_count)) ||
-        !PL_put_int64(args + 1, options_.inference_limit)) {
+        !PL_put_int64(args + 1, static_serial_) ||
+        !PL_put_int64(args + 2, options_.inference_limit)) {
       return Malformed("all extensions");
     }
     term_t reply = 0;
     if (Expected<void> ok =
-            Call("nmr_engine", "api_all_extensions", 3, args, &reply);
+            Call("nmr_engine", "api_all_extensions", 4, args, &reply);
         !ok) {
       return Unexpected(ok.error());
     }
@@ -381,19 +387,21 @@ class Engine::Impl {
     if (Expected<void> ok = Reply(reply, value, &result.cost.inferences); !ok) {
       return Unexpected(ok.error());
     }
-    if (!ReadConflict(value, &result.inconsistency)) {
+    term_t inner = PL_new_term_ref();
+    if (!ReadStatic(value, inner)) return Malformed("all extensions");
+    if (!ReadConflict(inner, &result.inconsistency)) {
       // all(Extensions, More)
       term_t a = PL_new_term_ref();
-      if (!IsFunctor(value, "all", 2) || !PL_get_arg(1, value, a) ||
-          !ForEach(a, [&result](term_t e) {
+      if (!IsFunctor(inner, "all", 2) || !PL_get_arg(1, inner, a) ||
+          !ForEach(a, [this, &result](term_t e) {
             Extension extension;
-            if (!ReadExtension(e, &extension)) return false;
+            if (!ReadExtension(e, static_literals_, &extension)) return false;
             result.extensions.push_back(std::move(extension));
             return true;
           })) {
         return Malformed("all extensions");
       }
-      result.truncated = Arg(value, 2) == "true";
+      result.truncated = Arg(inner, 2) == "true";
       result.multiple = result.extensions.size() > 1 || result.truncated;
     }
     result.cost.time_ms = MillisecondsSince(start);
@@ -425,6 +433,47 @@ class Engine::Impl {
   }
 
  private:
+  Expected<void> SetGiven(const char* api,
+                          const std::vector<Literal>& literals) {
+    if (Expected<void> ok = CheckThread(); !ok) return ok;
+    ForeignFrame frame;
+    term_t args = PL_new_term_refs(2);
+    if (!PutStringList(args, literals)) return Malformed("observations");
+    term_t reply = 0;
+    if (Expected<void> ok = Call("nmr_engine", api, 2, args, &reply); !ok) {
+      return ok;
+    }
+    term_t value = PL_new_term_ref();
+    return Reply(reply, value, nullptr);
+  }
+
+  // with(Static, Result): Static is `same` (the static level is still the
+  // one numbered static_serial_) or static(Serial, Literals), which
+  // replaces the copy kept here. `result` receives Result.
+  bool ReadStatic(term_t with, term_t result) {
+    if (!IsFunctor(with, "with", 2)) return false;
+    term_t a = PL_new_term_ref();
+    if (!PL_get_arg(1, with, a)) return false;
+    if (!IsFunctor(a, "same", 0)) {
+      term_t b = PL_new_term_ref();
+      int64_t serial = 0;
+      std::vector<Literal> literals;
+      if (!IsFunctor(a, "static", 2) || !PL_get_arg(1, a, b) ||
+          !PL_get_int64(b, &serial) || !PL_get_arg(2, a, b) ||
+          !ForEach(b, [&literals](term_t l) {
+            std::string text;
+            if (!GetText(l, &text)) return false;
+            literals.push_back(std::move(text));
+            return true;
+          })) {
+        return false;
+      }
+      static_serial_ = serial;
+      static_literals_ = std::move(literals);
+    }
+    return PL_get_arg(2, with, result);
+  }
+
   static double MillisecondsSince(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(
                std::chrono::steady_clock::now() - t0)
@@ -484,6 +533,9 @@ class Engine::Impl {
   }
 
   EngineOptions options_;
+  // The static level's literals, as the Prolog side numbered it last.
+  int64_t static_serial_ = -1;
+  std::vector<Literal> static_literals_;
 };
 
 Engine::Engine(Passkey) {}
@@ -520,12 +572,21 @@ Expected<TheoryInfo> Engine::LoadTheory(const std::vector<std::string>& files) {
   return impl_->LoadTheory(files);
 }
 
+Expected<void> Engine::SetStaticFacts(const std::vector<Literal>& literals) {
+  return impl_->SetStaticFacts(literals);
+}
+
 Expected<void> Engine::SetObservations(const std::vector<Literal>& literals) {
   return impl_->SetObservations(literals);
 }
 
 Expected<ExtensionResult> Engine::ComputeExtension() {
-  return impl_->ComputeExtension();
+  return impl_->ComputeExtension({});
+}
+
+Expected<ExtensionResult> Engine::ComputeExtensionWith(
+    const std::vector<Literal>& extra) {
+  return impl_->ComputeExtension(extra);
 }
 
 Expected<AllExtensionsResult> Engine::ComputeAllExtensions(

@@ -111,10 +111,26 @@ class Engine {
   // loaded theory stays in force.
   Expected<TheoryInfo> LoadTheory(const std::vector<std::string>& files);
 
-  // Replaces W_obs with these ground literals.
+  // W_obs is the static facts plus the observations, ground literals.
+  //
+  // The static facts are the part that stays the same from one decision
+  // cycle to the next (a mission's facts). Their closure under the W rules,
+  // with the theory's own facts, is computed once and kept until they or
+  // the theory change.
+  Expected<void> SetStaticFacts(const std::vector<Literal>& literals);
+  // Replaces the observations. The closure of W_obs is kept, built on that
+  // of the static facts, until the observations change.
   Expected<void> SetObservations(const std::vector<Literal>& literals);
 
+  // The extension of W_obs. Its literals begin with the closure of the
+  // static facts; then come those of the observations, then the rest, each
+  // part in derivation order.
   Expected<ExtensionResult> ComputeExtension();
+  // The extension of W_obs plus `extra`, W_obs unchanged: the closure kept
+  // for W_obs is extended with `extra`, not computed again (the check of a
+  // plan's first action, a fallback).
+  Expected<ExtensionResult> ComputeExtensionWith(
+      const std::vector<Literal>& extra);
   Expected<AllExtensionsResult> ComputeAllExtensions(std::size_t max_count);
 
   // The derivation of a literal of the priority extension under the current

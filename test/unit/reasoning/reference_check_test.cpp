@@ -121,5 +121,163 @@ TEST(ReferenceCheckTest, EngineExtensionsEqualTheBruteForceOnes) {
       checked, inconsistent, multiple);
 }
 
+// W_obs given in three parts: static facts, observations, and extra
+// literals to ComputeExtensionWith. Each part is closed before the next and
+// the first two are kept between computations; the extensions must be
+// those of W_obs given whole, and the kept closures must follow every change
+// of the parts.
+struct Split {
+  std::vector<int> static_facts, observations, extra;
+};
+
+Split RandomSplit(const ref::Theory& theory, std::mt19937& random) {
+  Split split;
+  for (int o : theory.observations) {
+    switch (random() % 3) {
+      case 0:
+        split.static_facts.push_back(o);
+        break;
+      case 1:
+        split.observations.push_back(o);
+        break;
+      default:
+        split.extra.push_back(o);
+        break;
+    }
+  }
+  return split;
+}
+
+std::vector<std::string> Names(const std::vector<int>& literals) {
+  std::vector<std::string> names;
+  for (int l : literals) names.push_back(ref::LiteralName(l));
+  return names;
+}
+
+ref::Theory WithObservations(ref::Theory theory, std::vector<int> observed) {
+  theory.observations = std::move(observed);
+  return theory;
+}
+
+std::vector<int> Joined(const std::vector<int>& a, const std::vector<int>& b) {
+  std::vector<int> joined = a;
+  joined.insert(joined.end(), b.begin(), b.end());
+  return joined;
+}
+
+// "" when `result` is the priority extension of `theory` (or both say
+// Cl(W_obs) is inconsistent), else what differs.
+std::string Mismatch(const ref::Theory& theory,
+                     const Expected<ExtensionResult>& result) {
+  if (!result.ok()) return "engine error: " + result.error().message;
+  const bool consistent =
+      ref::Consistent(ref::Closure(theory, ref::ObservationSet(theory)));
+  if (!consistent || result->inconsistency) {
+    return consistent == !result->inconsistency
+               ? ""
+               : std::string("inconsistency: expected ") +
+                     (consistent ? "none" : "one");
+  }
+  const Set expected = ToSet(ref::PriorityExtension(theory));
+  const Set actual = testing::AsSet(result->extension.literals);
+  if (actual.size() != result->extension.literals.size()) {
+    return "a literal is listed twice";
+  }
+  return actual == expected
+             ? ""
+             : "expected\n" + Show({expected}) + "engine's\n" + Show({actual});
+}
+
+TEST(ReferenceCheckTest, WObsInPartsGivesTheSameExtensions) {
+  Engine& engine = SharedEngine();
+  std::mt19937 random(kSeed + 1);
+  ref::GeneratorLimits limits;
+  limits.max_observations = 6;
+  int mismatches = 0;
+  int checked = 0;
+  for (int i = 0; i < kTheories / 2 && mismatches < 5; ++i) {
+    const ref::Theory theory = ref::RandomTheory(random, limits);
+    const Split split = RandomSplit(theory, random);
+    const ref::Theory kept = WithObservations(
+        theory, Joined(split.static_facts, split.observations));
+    const std::string text = ref::RuleFileText(theory);
+    std::ostringstream context;
+    context << "theory #" << i << " (seed " << kSeed + 1 << ")\n"
+            << text << "static facts:";
+    for (const auto& n : Names(split.static_facts)) context << " " << n;
+    context << "\nobservations:";
+    for (const auto& n : Names(split.observations)) context << " " << n;
+    context << "\nextra:";
+    for (const auto& n : Names(split.extra)) context << " " << n;
+    context << "\n";
+    const std::string path =
+        testing::WriteRuleFile("split_" + std::to_string(i) + ".pl", text);
+    ASSERT_TRUE(engine.LoadTheory({path}).ok()) << context.str();
+
+    // W_obs whole, as the reference of the applied defaults' order.
+    ASSERT_TRUE(engine.SetStaticFacts({}).ok());
+    ASSERT_TRUE(engine.SetObservations(Names(theory.observations)).ok());
+    const auto whole = engine.ComputeExtension();
+
+    ASSERT_TRUE(engine.SetStaticFacts(Names(split.static_facts)).ok());
+    ASSERT_TRUE(engine.SetObservations(Names(split.observations)).ok());
+    const auto with_extra = engine.ComputeExtensionWith(Names(split.extra));
+    const auto without = engine.ComputeExtension();
+    const auto again = engine.ComputeExtensionWith(Names(split.extra));
+    const auto all = engine.ComputeAllExtensions(2000);
+    // The observations change: the kept closure must follow.
+    ASSERT_TRUE(
+        engine.SetObservations(Names(Joined(split.observations, split.extra)))
+            .ok());
+    const auto moved = engine.ComputeExtension();
+    ++checked;
+
+    std::string why;
+    if (std::string m = Mismatch(theory, with_extra); !m.empty()) {
+      why += "with the extra literals: " + m + "\n";
+    }
+    if (std::string m = Mismatch(kept, without); !m.empty()) {
+      why += "without them: " + m + "\n";
+    }
+    if (std::string m = Mismatch(theory, again); !m.empty()) {
+      why += "with them again: " + m + "\n";
+    }
+    if (std::string m = Mismatch(theory, moved); !m.empty()) {
+      why += "extra literals moved to the observations: " + m + "\n";
+    }
+    if (whole.ok() && with_extra.ok() && !whole->inconsistency &&
+        !with_extra->inconsistency &&
+        testing::AppliedLabels(whole->extension) !=
+            testing::AppliedLabels(with_extra->extension)) {
+      why += "the applied defaults differ from those of W_obs whole\n";
+    }
+    if (!all.ok()) {
+      why += "all extensions: " + all.error().message + "\n";
+    } else {
+      const bool consistent =
+          ref::Consistent(ref::Closure(kept, ref::ObservationSet(kept)));
+      std::set<Set> expected;
+      for (ref::LiteralSet e : ref::AllExtensions(kept)) {
+        expected.insert(ToSet(e));
+      }
+      std::set<Set> actual;
+      for (const Extension& e : all->extensions) {
+        actual.insert(testing::AsSet(e.literals));
+      }
+      if (consistent == all->inconsistency.has_value() || actual != expected) {
+        why += "all extensions: expected\n" + Show(expected) + "engine's\n" +
+               Show(actual);
+      }
+    }
+    EXPECT_TRUE(why.empty()) << context.str() << why;
+    if (!why.empty()) ++mismatches;
+  }
+  EXPECT_EQ(mismatches, 0);
+  if (mismatches == 0) {
+    EXPECT_EQ(checked, kTheories / 2);
+  }
+  ASSERT_TRUE(engine.SetStaticFacts({}).ok());
+}
+
 }  // namespace
 }  // namespace nmr_deliberation::reasoning
