@@ -89,12 +89,22 @@ Deliberator::Deliberator(DeliberatorOptions options, Mission mission,
       clock_(clock) {}
 
 Expected<reasoning::ExtensionResult> Deliberator::Evaluate(
-    const std::vector<std::string>& observations, Decision& decision) {
-  auto set = engine_.SetObservations(observations);
-  if (!set.ok()) return Unexpected(set.error());
-  auto result = engine_.ComputeExtension();
+    const std::vector<std::string>& extra, Decision& decision) {
+  auto result = engine_.ComputeExtensionWith(extra);
   if (result.ok()) decision.inferences += result->cost.inferences;
   return result;
+}
+
+Expected<reasoning::ExtensionResult> Deliberator::Observe(
+    const std::vector<std::string>& observations, Decision& decision) {
+  if (!static_facts_set_) {
+    auto set = engine_.SetStaticFacts(mission_facts_);
+    if (!set.ok()) return Unexpected(set.error());
+    static_facts_set_ = true;
+  }
+  auto set = engine_.SetObservations(observations);
+  if (!set.ok()) return Unexpected(set.error());
+  return Evaluate({}, decision);
 }
 
 Decision Deliberator::Cycle(Seconds now) {
@@ -104,23 +114,27 @@ Decision Deliberator::Cycle(Seconds now) {
   decision.rules_hash = options_.rules_hash;
   const double start = clock_.NowMs();
 
-  std::vector<std::string> w_obs =
-      store_.Literals(now, options_.max_observation_age);
-  w_obs.insert(w_obs.end(), mission_facts_.begin(), mission_facts_.end());
-  decision.observations = w_obs;
-  last_observations_ = w_obs;
-
-  auto first = Evaluate(w_obs, decision);
+  last_observations_ = store_.Literals(now, options_.max_observation_age);
+  auto first = Observe(last_observations_, decision);
   decision.extension_ms = clock_.NowMs() - start;
+  decision.observations = last_observations_;
+  decision.observations.insert(decision.observations.end(),
+                               mission_facts_.begin(), mission_facts_.end());
   if (!first.ok()) {
     decision.outcome = outcome::kFallback;
     decision.reason = "the reasoning engine failed: " + ToString(first.error());
   } else if (first->inconsistency) {
     decision.inconsistent = true;
     decision.conflict = ConflictText(*first->inconsistency);
-    Fallback(FailureCause::kInconsistentObservations, mission_facts_,
-             "the observations are inconsistent: " + decision.conflict,
-             decision);
+    // The fallback reasons from the mission's facts alone.
+    if (auto cleared = engine_.SetObservations({}); !cleared.ok()) {
+      decision.reason =
+          "the reasoning engine failed: " + ToString(cleared.error());
+    } else {
+      Fallback(FailureCause::kInconsistentObservations,
+               "the observations are inconsistent: " + decision.conflict,
+               decision);
+    }
   } else {
     const reasoning::Extension& extension = first->extension;
     decision.extension = extension.literals;
@@ -131,12 +145,12 @@ Decision Deliberator::Cycle(Seconds now) {
     decision.blocked_defaults = extension.blocked;
     if (!store_.HasFresh(now, options_.max_observation_age)) {
       decision.goals = extension.Goals();
-      Fallback(FailureCause::kSkillLayerSilent, w_obs,
+      Fallback(FailureCause::kSkillLayerSilent,
                "no resource or datum is fresher than " +
                    FormatNumber(options_.max_observation_age) + " s",
                decision);
     } else {
-      Decide(extension, w_obs, decision);
+      Decide(extension, decision);
     }
   }
 
@@ -150,7 +164,6 @@ Decision Deliberator::Cycle(Seconds now) {
 }
 
 void Deliberator::Decide(const reasoning::Extension& extension,
-                         const std::vector<std::string>& w_obs,
                          Decision& decision) {
   const std::vector<std::string> safe = extension.SafeActions();
   decision.goals = extension.Goals();
@@ -179,7 +192,7 @@ void Deliberator::Decide(const reasoning::Extension& extension,
   auto problem = problem_writer_.Write(state, decision.goals);
   if (!problem.ok()) {
     decision.planning_ms = clock_.NowMs() - planning_start;
-    Fallback(FailureCause::kPlannerFailed, w_obs,
+    Fallback(FailureCause::kPlannerFailed,
              "no PDDL problem: " + problem.error().message, decision);
     return;
   }
@@ -192,14 +205,14 @@ void Deliberator::Decide(const reasoning::Extension& extension,
     } else if (plan.error().code == ErrorCode::kUnsolvable) {
       cause = FailureCause::kUnsolvable;
     }
-    Fallback(cause, w_obs, "planner: " + ToString(plan.error()), decision);
+    Fallback(cause, "planner: " + ToString(plan.error()), decision);
     return;
   }
   for (const auto& step : plan->steps) {
     decision.plan.push_back(PlanStepText(step));
   }
   if (plan->steps.empty()) {
-    Fallback(FailureCause::kPlannerFailed, w_obs,
+    Fallback(FailureCause::kPlannerFailed,
              "the planner returned the empty plan, but not every goal holds",
              decision);
     return;
@@ -207,10 +220,8 @@ void Deliberator::Decide(const reasoning::Extension& extension,
 
   const planning::PlanStep& step = plan->steps.front();
   const std::string a0 = FormatCompound(step.action, step.args);
-  std::vector<std::string> verify_obs = w_obs;
-  verify_obs.push_back("next_action(" + a0 + ")");
   const double verify_start = clock_.NowMs();
-  auto verified = Evaluate(verify_obs, decision);
+  auto verified = Evaluate({"next_action(" + a0 + ")"}, decision);
   decision.verification_ms = clock_.NowMs() - verify_start;
   std::string why;
   if (!verified.ok()) {
@@ -222,7 +233,7 @@ void Deliberator::Decide(const reasoning::Extension& extension,
     why = "the extension with next_action(" + a0 + ") has no do_safe";
   }
   if (!why.empty()) {
-    Fallback(FailureCause::kNoVerifiedAction, w_obs, why, decision);
+    Fallback(FailureCause::kNoVerifiedAction, why, decision);
     return;
   }
   const std::string chosen = verified->extension.SafeActions().front();
@@ -240,16 +251,13 @@ void Deliberator::Decide(const reasoning::Extension& extension,
   }
 }
 
-void Deliberator::Fallback(FailureCause cause,
-                           const std::vector<std::string>& base,
-                           const std::string& why, Decision& decision) {
+void Deliberator::Fallback(FailureCause cause, const std::string& why,
+                           Decision& decision) {
   const std::string cause_name = FailureCauseName(cause);
   decision.outcome = outcome::kFallback;
   decision.fallback_cause = cause_name;
-  std::vector<std::string> observations = base;
-  observations.push_back("decision_failure(" + cause_name + ")");
   const double start = clock_.NowMs();
-  auto result = Evaluate(observations, decision);
+  auto result = Evaluate({"decision_failure(" + cause_name + ")"}, decision);
   decision.fallback_ms = clock_.NowMs() - start;
   std::string none;
   if (!result.ok()) {

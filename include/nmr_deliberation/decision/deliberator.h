@@ -42,7 +42,8 @@ std::string FormatDerivation(const reasoning::Derivation& derivation);
 class Deliberator {
  public:
   // `engine` holds the loaded theory; it, `planner` and `clock` must
-  // outlive the Deliberator, which uses the engine from the calling thread.
+  // outlive the Deliberator, which uses the engine from the calling thread
+  // and sets its static facts and observations.
   Deliberator(DeliberatorOptions options, Mission mission,
               ProblemWriter problem_writer, reasoning::Engine& engine,
               Planner& planner, Clock& clock);
@@ -84,12 +85,16 @@ class Deliberator {
   Expected<Explanation> Explain(const std::string& literal);
 
  private:
-  Expected<reasoning::ExtensionResult> Evaluate(
+  // The engine's static facts are the mission's, set at the first cycle;
+  // its observations are the store's, set at each cycle.
+  Expected<reasoning::ExtensionResult> Observe(
       const std::vector<std::string>& observations, Decision& decision);
-  void Decide(const reasoning::Extension& extension,
-              const std::vector<std::string>& w_obs, Decision& decision);
-  void Fallback(FailureCause cause, const std::vector<std::string>& base,
-                const std::string& why, Decision& decision);
+  // The extension of the engine's W_obs plus `extra`.
+  Expected<reasoning::ExtensionResult> Evaluate(
+      const std::vector<std::string>& extra, Decision& decision);
+  void Decide(const reasoning::Extension& extension, Decision& decision);
+  // W_obs + decision_failure(Cause), W_obs as the engine holds it.
+  void Fallback(FailureCause cause, const std::string& why, Decision& decision);
   void TrackRunningSkill(Seconds now, Decision& decision);
 
   DeliberatorOptions options_;
@@ -102,6 +107,8 @@ class Deliberator {
   ObservationStore store_;
   std::uint64_t cycle_ = 0;
   bool mission_complete_ = false;
+  bool static_facts_set_ = false;
+  // The store's literals of the latest cycle (W_obs less the mission's).
   std::vector<std::string> last_observations_;
   std::optional<Decision> last_;
 };
