@@ -25,16 +25,25 @@ literal_atom/2 in extensions).
 :- use_module(loader).
 :- use_module(extension).
 
-:- dynamic given/3.
-
 %   given(Which, Texts, Literals): the static facts (Which = static) and
 %   the observations (Which = observed) in force, as the texts the caller
-%   gave and as literals.  The flags nmr_static_key and nmr_observed_key
-%   number their versions: the store keeps their closure (nmr_extension,
-%   closure_state/4) while the number stays the same.
+%   gave and as literals, held in the global variable nmr_given_Which
+%   (nb_getval/2 hands them out without copying them).  The flags
+%   nmr_static_key and nmr_observed_key number their versions: the store
+%   keeps their closure (nmr_extension, closure_state/4) while the number
+%   stays the same.
 
-given(static, [], []).
-given(observed, [], []).
+given(Which, Texts, Literals) :-
+    given_variable(Which, Var),
+    (   nb_current(Var, given(Texts0, Literals0))
+    ->  Texts = Texts0,
+        Literals = Literals0
+    ;   Texts = [],
+        Literals = []
+    ).
+
+given_variable(static, nmr_given_static).
+given_variable(observed, nmr_given_observed).
 
 %!  api_load(+Files:list, -Reply) is det.
 %
@@ -69,8 +78,8 @@ set_given(Which, Flag, Texts, Reply) :-
     ->  length(Texts, N),
         Reply = ok(N)
     ;   guarded(( maplist(observation_literal, Texts, Lits),
-                  retractall(given(Which, _, _)),
-                  assertz(given(Which, Texts, Lits)),
+                  given_variable(Which, Var),
+                  nb_setval(Var, given(Texts, Lits)),
                   flag(Flag, K, K + 1),
                   length(Lits, N)
                 ), N, Reply)
