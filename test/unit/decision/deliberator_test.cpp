@@ -383,6 +383,22 @@ TEST_F(DeliberatorTest, InconsistentObservationsFallBackOnMissionFacts) {
   EXPECT_TRUE(planner_.problems.empty());
 }
 
+// The fallback cleared the engine's observations; the next cycle sets the
+// store's again, and the mission's facts are still there.
+TEST_F(DeliberatorTest, CycleAfterAnInconsistentOneSeesTheObservations) {
+  Observe(10.0, "boat");
+  store().UpdateResource("x", "on", 10.0);
+  store().UpdateResource("y", "on", 10.0);
+  ASSERT_TRUE(deliberator_->Cycle(10.0).inconsistent);
+  store().UpdateResource("y", "off", 11.0);
+  const Decision d = deliberator_->Cycle(11.0);
+  EXPECT_FALSE(d.inconsistent) << d.conflict;
+  EXPECT_TRUE(Has(d.extension, "resource(place,boat)"));
+  EXPECT_TRUE(Has(d.extension, "p"));
+  EXPECT_TRUE(Has(d.extension, "waypoint(home)"));
+  EXPECT_NE(d.fallback_cause, "inconsistent_observations");
+}
+
 TEST_F(DeliberatorTest, SilentSkillLayerFallsBack) {
   Observe(10.0, "boat");
   const Decision d = deliberator_->Cycle(13.5);  // 3.5 s old: stale
