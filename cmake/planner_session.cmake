@@ -1,7 +1,8 @@
 # The planner kept running between problems: ffplan_serve (ffplan, one
 # problem per request on stdin/stdout), PlannerSession (its client) and the
 # decision layer's SessionPlanner.
-add_executable(ffplan_serve src/planning/ffplan_serve_main.cpp)
+add_executable(ffplan_serve src/planning/ffplan_serve_main.cpp
+  src/planning/ffplan_allocator.cpp)
 target_link_libraries(ffplan_serve PRIVATE nmr_planning)
 nmr_target_defaults(ffplan_serve)
 set_target_properties(ffplan_serve PROPERTIES RUNTIME_OUTPUT_DIRECTORY

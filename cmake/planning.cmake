@@ -30,6 +30,7 @@ target_link_libraries(nmr_planning PUBLIC nmr_common)
 nmr_target_defaults(nmr_planning)
 
 add_executable(ffplan src/planning/ffplan_main.cpp
+  src/planning/ffplan_allocator.cpp
   $<TARGET_OBJECTS:nmr_planning_objects>)
 target_include_directories(ffplan PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,5 +1,6 @@
 // ffplan_serve: ffplan kept running, one problem per request, so that a
-// caller planning often pays the program's start-up once.
+// caller planning often pays the program's start-up once. Its operator new
+// and delete are ffplan's (ffplan_allocator.cpp).
 //
 // Protocol (stdin/stdout, byte streams):
 //   request   one line: ffplan's arguments separated by tabs, e.g.
