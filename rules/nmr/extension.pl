@@ -185,8 +185,8 @@ observed(Literals, Seeds) :-
 %   the backtracking that ends it.  The global variable nmr_floor holds
 %   floor(Var, Log, Room) for the highest level in force (Var = none when
 %   none is), down to whose log release/1 undoes, Room the size of its
-%   derivations; the observation level is built on the static one.  Each level holds no
-%   refusal, since no default was tried in it.
+%   derivations.  The observation level is built on the static one.  A
+%   level holds no refusal, since no default was tried in it.
 
 restore_level(Var, Key, State) :-
     nb_current(Var, level(Key0, State, Ix, H)),
