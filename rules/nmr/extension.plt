@@ -21,6 +21,22 @@ priority(Obs, Lits, Applied, Blocked) :-
             ),
             [Lits-Applied-Blocked]).
 
+%   A predicate with more than 64 triggers (max_chunk/1) runs them in
+%   chunks, which must match the new literal: here m(o) comes after c(o),
+%   so every h<i>(o) is found by the trigger m(X).
+
+test(chunked_triggers_match_the_new_literal) :-
+    findall(R, ( between(1, 70, I),
+                 format(string(R), "r~w :: c(X), m(X) -> h~w(X).~n", [I, I])
+               ), Rules),
+    atomic_list_concat(["w :: c(X) -> m(X).\n"|Rules], Text),
+    theory(Text),
+    priority([c(o)], Lits, [], []),
+    findall(h, ( member(L, Lits), L =.. [F, o], sub_atom(F, 0, 1, _, h) ), Hs),
+    length(Hs, 70),
+    Lits = [c(o), m(o), h1(o)|_],
+    ground(Lits).
+
 test(blocked_by_w_rule) :-
     theory("d :: true :> p.\nw :: q -> ~p.\n"),
     priority([q], Lits, Applied, Blocked),

@@ -583,7 +583,7 @@ chunks(List, Max, Chunks) :-
     ;   Chunks = [List]
     ).
 
-compile_chunk(Lit0, Trigs, call(Id, Lit), Id, Id1) :-
+compile_chunk(Lit0, Trigs, call(Id, Lit0), Id, Id1) :-
     copy_term(Lit0, Lit),
     Lit =.. [_|Args],
     triggers_code(Trigs, Args, T, Ix, W0, W, D0, D, Body),
