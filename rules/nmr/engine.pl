@@ -208,26 +208,21 @@ explain_reply(Text, Result) :-
 api_set_stack_limit(Bytes) :-
     catch(set_prolog_flag(stack_limit, Bytes), _, true).
 
+%   extension_term(+State, -Term): the reply for State, each list in one
+%   pass over the state's own (kept most recent first).
+
 extension_term(S, extension(Texts, Applied, Blocked)) :-
-    state_new_literals(S, Lits),
-    literal_texts(Lits, Texts),
-    state_applied(S, As),
-    applied_texts(As, Applied),
+    state_recent(S, K, Recent),
+    first_texts_reversed(K, Recent, Texts),
+    state_applied_recent(S, As),
+    applied_texts_reversed(As, [], Applied),
     state_blocked(S, Bs),
     maplist(blocked_text, Bs, Blocked).
 
-applied_texts(As, Applied) :-
-    applied_consequents(As, Cs),
-    literal_texts(Cs, Ts),
-    applied_pairs(As, Ts, Applied).
-
-applied_consequents([], []).
-applied_consequents([app(_, C)|As], [C|Cs]) :-
-    applied_consequents(As, Cs).
-
-applied_pairs([], [], []).
-applied_pairs([app(Label, _)|As], [T|Ts], [app(Label, T)|Ps]) :-
-    applied_pairs(As, Ts, Ps).
+applied_texts_reversed([], Applied, Applied).
+applied_texts_reversed([app(Label, C)|As], Acc, Applied) :-
+    literal_atom(C, T),
+    applied_texts_reversed(As, [app(Label, T)|Acc], Applied).
 
 blocked_text(blk(Label, C, BL, BR), blk(Label, T, BT, BR)) :-
     literal_atom(C, T),

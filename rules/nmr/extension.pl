@@ -4,6 +4,8 @@
             release/1,
             static_part/2,
             state_new_literals/2,
+            state_recent/3,
+            state_applied_recent/2,
             priority_extension/2,
             all_extensions/3,
             state_literals/2,
@@ -24,8 +26,13 @@ The literals derived so far are kept in the store:
     with the value N for P and -N for ~P: one trie_lookup/3 tells whether
     a literal, its complement or neither is derived.  N (1, 2, ...)
     numbers the literals in derivation order; an integer value is stored
-    in the trie as it is, and a lookup copies nothing.  trie_lookup/3, trie_insert/3 and
-    trie_delete/3 are C, and cost far less than asserting and erasing a
+    in the trie as it is, and a lookup copies nothing.  A literal that is
+    removed keeps its entry with the value 0 (neither it nor its
+    complement is derived): the next computation derives mostly the same
+    literals and updates their entries (trie_update/3) instead of
+    inserting them again, and nothing is freed and allocated again (see
+    release/1 for the bound on the entries kept).  trie_lookup/3 and
+    trie_update/3 are C, and cost far less than asserting and erasing a
     clause;
   - the derivations: argument N of a term in the global variable nmr_by
     (b_setval/2) is by(Label, Kind, Premises), the first derivation of
@@ -87,6 +94,7 @@ the defaults' instances it finds.
 :- set_prolog_flag(optimise, true).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(aggregate)).
 :- use_module(syntax).
 
 %   The trie of the store (the global variable nmr_facts, of the thread that
@@ -128,7 +136,8 @@ initial_state(Observations, Result) :-
 %   observations, then Extra.  The first two are kept in the store
 %   between computations, as levels (below), and not computed again
 %   while the theory and their Key stay the same: an observation Key
-%   `none` is never kept.
+%   `none` is never kept, nor a closure of the observations larger than
+%   max_kept_literals/1.
 
 closure_state(SKey-SLits, OKey-OLits, Extra, Result) :-
     open_store,
@@ -138,7 +147,7 @@ closure_state(SKey-SLits, OKey-OLits, Extra, Result) :-
     ->  R1 = ok(S1)
     ;   drop_level(nmr_level_obs),
         drop_level(nmr_level_static),
-        b_setval(nmr_floor, floor(none, [], 0)),
+        b_setval(nmr_floor, floor(none, [])),
         empty_index(_),
         empty_derivations(_),
         findall(I-cand(Label, C, []), nmr_theory:d_start(I, Label, C), Starts),
@@ -159,7 +168,11 @@ closure_state(SKey-SLits, OKey-OLits, Extra, Result) :-
         ;   drop_level(nmr_level_obs),
             observed(OLits, OSeeds),
             add_and_close(OSeeds, S1, R2),
-            (   OKey \== none
+            (   OKey \== none,
+                R2 = ok(S2),
+                arg(3, S2, N2),
+                max_kept_literals(Max),
+                N2 =< Max
             ->  keep_level(nmr_level_obs, k(StaticKey, OKey), R2)
             ;   true
             )
@@ -173,33 +186,40 @@ closure_state(SKey-SLits, OKey-OLits, Extra, Result) :-
     ;   Result = R1
     ).
 
+%   max_kept_literals(-Max): the closure of the observations is kept when
+%   it holds at most Max literals.  Keeping copies it (nb_setval/2) and
+%   leaves it for every garbage collection to mark: beyond about a
+%   thousand literals that costs as much as closing the observations again
+%   (nmr_bench_engine, the synthetic theory of 1,000 rules: 1,200 literals
+%   in that closure, 3.6-6.0 ms per extension without keeping it, 7.1-7.3
+%   ms with it).
+
+max_kept_literals(1000).
+
 observed(Literals, Seeds) :-
     findall(L-by(observation, observation, []), member(L, Literals), Seeds).
 
 %   Levels.  A level is a closed state kept in the store between
 %   computations: its literals stay in the trie, and the global variable
 %   (nmr_level_static, nmr_level_obs) holds level(Key, State, Index,
-%   Derivations), copied there by nb_setval/2, or `none`.  A computation
-%   restores the index and the derivations of the level it starts from
-%   without copying them: what it changes in them (setarg/3) is undone by
-%   the backtracking that ends it.  The global variable nmr_floor holds
-%   floor(Var, Log, Room) for the highest level in force (Var = none when
-%   none is), down to whose log release/1 undoes, Room the size of its
-%   derivations.  The observation level is built on the static one.  A
-%   level holds no refusal, since no default was tried in it.
+%   h(Derivations)), copied there by nb_setval/2, or `none`.  A
+%   computation restores the index and the derivations of the level it
+%   starts from without copying them (the derivations in a holder h/1 of
+%   its own, which a growth replaces): what it changes in them (setarg/3)
+%   is undone by the backtracking that ends it.  The global variable
+%   nmr_floor holds floor(Var, Log) for the highest level in force (Var =
+%   none when none is), down to whose log release/1 undoes.  The
+%   observation level is built on the static one.  A level holds no
+%   refusal, since no default was tried in it.
 
 restore_level(Var, Key, State) :-
-    nb_current(Var, level(Key0, State, Ix, H)),
+    nb_current(Var, level(Key0, State, Ix, h(A))),
     Key0 == Key,
     b_setval(nmr_ix, Ix),
-    b_setval(nmr_by, H),
+    b_setval(nmr_by, h(A)),
     arg(2, State, Log),
-    by_room(H, Room),
-    b_setval(nmr_floor, floor(Var, Log, Room)),
+    b_setval(nmr_floor, floor(Var, Log)),
     note_static(Var, State).
-
-by_room(h(A), Room) :-
-    functor(A, _, Room).
 
 %   keep_level(+Var, +Key, +Result): keeps Result's state as the level Var
 %   when it is consistent.  Its derivations are kept with room for as many
@@ -214,8 +234,7 @@ keep_level(Var, Key, Result) :-
         b_setval(nmr_by, H),
         nb_setval(Var, level(Key, State, Ix, H)),
         arg(2, State, Log),
-        by_room(H, Room),
-        b_setval(nmr_floor, floor(Var, Log, Room)),
+        b_setval(nmr_floor, floor(Var, Log)),
         (   Var == nmr_level_static
         ->  flag(nmr_static_serial, Serial, Serial + 1)
         ;   true
@@ -271,7 +290,7 @@ forget_to(Log, Log0, T) :-
     ;   Log = [E|Log1],
         (   integer(E)
         ->  true
-        ;   trie_delete(T, E, _)
+        ;   trie_update(T, E, 0)
         ),
         forget_to(Log1, Log0, T)
     ).
@@ -306,10 +325,18 @@ static_part(Serial, Literals) :-
 %   The literals of State beyond those of its static level, in the order
 %   they were derived.
 
-state_new_literals(st(O, _, N, _, _, _, _), Ls) :-
-    b_getval(nmr_static, static(_, NS)),
-    K is N - NS,
+state_new_literals(State, Ls) :-
+    state_recent(State, K, O),
     take_reversed(K, O, [], Ls).
+
+%!  state_recent(+State, -K, -Recent) is det.
+%
+%   The literals of State beyond those of its static level are the first
+%   K of Recent, most recent first.
+
+state_recent(st(O, _, N, _, _, _, _), K, O) :-
+    b_getval(nmr_static, static(_, NS)),
+    K is N - NS.
 
 take_reversed(K, O, Acc, Ls) :-
     (   K =:= 0
@@ -323,7 +350,7 @@ take_reversed(K, O, Acc, Ls) :-
 %
 %   Empties the store of the literals that StateOrConflict (a state, or the
 %   conflict closure_state/4 found) added above the levels kept, entry by
-%   entry (trie_destroy/1 of the whole trie costs more).  A computation
+%   entry (their values set to 0).  A computation
 %   that does not end with release/1 (an exception) leaves its literals to
 %   the next closure_state/4, which then starts a new trie.
 
@@ -334,23 +361,44 @@ release(State) :-
     ),
     facts_trie(T),
     b_getval(nmr_ix, Ix),
-    b_getval(nmr_floor, floor(Var, Floor, Room)),
+    b_getval(nmr_floor, floor(_, Floor)),
     undo_to(Log, Floor, T, Ix),
-    keep_grown_derivations(Var, Room),
+    roomy_levels,
+    trie_property(T, value_count(Kept)),
+    (   max_released(Max),
+        Kept > Max
+    ->  trie_destroy(T),
+        new_facts_trie
+    ;   true
+    ),
     flag(nmr_store_in_use, _, 0).
 
-%   keep_grown_derivations(+Var, +Room): when the computation grew the
-%   derivations beyond the Room of the level Var it started from, the
-%   level keeps the grown ones (its own entries are the same in them), so
-%   that the next computation from it does not grow them again.
+%   max_released(-Max): the released literals stay in the trie with the
+%   value 0 (they are not derived), so that the next computation, which
+%   mostly derives the same literals, updates their entries instead of
+%   inserting them again; past Max entries the trie is replaced by an empty
+%   one (and the levels kept in it are dropped).
 
-keep_grown_derivations(Var, Room) :-
-    (   Var \== none,
-        b_getval(nmr_by, H),
-        by_room(H, Size),
-        Size > Room,
-        nb_current(Var, level(Key, State, Ix, _))
-    ->  nb_setval(Var, level(Key, State, Ix, H))
+max_released(200000).
+
+%   roomy_levels: each level's derivations get room for as many as the
+%   theory needed so far (the flag nmr_by_size, which a computation that
+%   grew them raised), so that the next computation from it does not grow
+%   them again; the level's own entries are copied, none beyond.
+
+roomy_levels :-
+    flag(nmr_by_size, Wanted, Wanted),
+    roomy_level(nmr_level_static, Wanted),
+    roomy_level(nmr_level_obs, Wanted).
+
+roomy_level(Var, Wanted) :-
+    (   nb_current(Var, level(Key, State, Ix, h(A0))),
+        functor(A0, _, Room),
+        Room < Wanted
+    ->  arg(3, State, N),
+        functor(A, by, Wanted),
+        copy_args(N, A0, A),
+        nb_setval(Var, level(Key, State, Ix, h(A)))
     ;   true
     ).
 
@@ -364,7 +412,7 @@ undo_to(Log, Log0, T, Ix) :-
         (   integer(E)
         ->  arg(E, Ix, [_|Tail]),
             setarg(E, Ix, Tail)
-        ;   trie_delete(T, E, _)
+        ;   trie_update(T, E, 0)
         ),
         undo_to(Log1, Log0, T, Ix)
     ).
@@ -393,12 +441,15 @@ empty_derivations(H) :-
     H = h(A),
     b_setval(nmr_by, H).
 
-%   put_by(+H, +N, +By): By is the derivation of literal N.
+%   put_by(+H, +N, +By): By is the derivation of literal N.  (setarg/3
+%   fails when N is beyond the array, which then grows.)  news/11 and
+%   fresh/9 run the first two goals in line and call put_by/3 only when
+%   the array is full.
 
 put_by(H, N, By) :-
     arg(1, H, A),
-    (   arg(N, A, _)
-    ->  setarg(N, A, By)
+    (   setarg(N, A, By)
+    ->  true
     ;   functor(A, _, Size),
         Size2 is Size * 2,
         functor(A2, by, Size2),
@@ -446,10 +497,9 @@ apply_loop(So0, H0, P0, Seq0, O, G, N, D, A, B, T, R, Ix, By, S) :-
     ),
     (   pop_sorted_or_heap(So1, H1, Idx, Cand, So2, H2)
     ->  Cand = cand(Label, C, Prems),
-        (   candidate_status(Idx, C, Status)
+        (   candidate_status(Idx, C, T, R, Status)
         ->  (   Status == free
-            ->  news([C-by(Label, default, Prems)], T, Ix, By, O, G, N,
-                     Q, Q, [], Res),
+            ->  fresh(C, by(Label, default, Prems), T, Ix, By, O, G, N, Res),
                 (   Res = ok(O1, G1, N1, P1)
                 ->  apply_loop(So2, H2, P1, Seq1, O1, G1, N1, D,
                                [app(Label, C)|A], B, T, R, Ix, By, S)
@@ -483,7 +533,9 @@ next_candidate(S0, Key, Cand, Status, S) :-
     flush_pending(Q00, Q0),
     pop_candidate(Q0, Idx, Cand0, Q1),
     Cand0 = cand(_, C0, _),
-    (   candidate_status(Idx, C0, Status0)
+    nb_getval(nmr_facts, T),
+    nb_getval(nmr_refused, R),
+    (   candidate_status(Idx, C0, T, R, Status0)
     ->  Key = Idx-C0,
         Cand = Cand0,
         Status = Status0,
@@ -491,34 +543,31 @@ next_candidate(S0, Key, Cand, Status, S) :-
     ;   next_candidate(st(O, G, N, Q1, D, A, B), Key, Cand, Status, S)
     ).
 
-%   candidate_status(+Idx, +C, -Status) is semidet: fails when C is
-%   derived or Idx-C refused.
+%   candidate_status(+Idx, +C, +T, +R, -Status) is semidet: fails when C
+%   is derived (in the trie T) or Idx-C refused (in the trie R).
 
-candidate_status(Idx, C, Status) :-
-    nb_getval(nmr_facts, T),
+candidate_status(Idx, C, T, R, Status) :-
     (   C = ~(K)
-    ->  (   trie_lookup(T, K, V)
+    ->  (   trie_lookup(T, K, V),
+            V =\= 0
         ->  V > 0,
-            not_refused(Idx, C),
+            \+ trie_lookup(R, Idx-C, _),
             by_of(V, By),
             Status = clash(K, By)
-        ;   not_refused(Idx, C),
+        ;   \+ trie_lookup(R, Idx-C, _),
             Status = free
         )
-    ;   (   trie_lookup(T, C, V)
+    ;   (   trie_lookup(T, C, V),
+            V =\= 0
         ->  V < 0,
-            not_refused(Idx, C),
+            \+ trie_lookup(R, Idx-C, _),
             M is -V,
             by_of(M, By),
             Status = clash(~(C), By)
-        ;   not_refused(Idx, C),
+        ;   \+ trie_lookup(R, Idx-C, _),
             Status = free
         )
     ).
-
-not_refused(Idx, C) :-
-    nb_getval(nmr_refused, R),
-    \+ trie_lookup(R, Idx-C, _).
 
 %   flush_pending(+Q0, -Q): Q0 with its pending instances (in the order
 %   they were found) moved to the sorted list or the heap.  A large batch
@@ -748,13 +797,15 @@ all_blocked([Cand|T], S0, S) :-
 consequent_status(C, Status) :-
     nb_getval(nmr_facts, T),
     (   C = ~(K)
-    ->  (   trie_lookup(T, K, V)
+    ->  (   trie_lookup(T, K, V),
+            V =\= 0
         ->  V > 0,
             by_of(V, By),
             Status = clash(K, By)
         ;   Status = free
         )
-    ;   (   trie_lookup(T, C, V)
+    ;   (   trie_lookup(T, C, V),
+            V =\= 0
         ->  V < 0,
             M is -V,
             by_of(M, By),
@@ -774,6 +825,12 @@ state_literals(st(O, _, _, _, _, _, _), Ls) :- reverse(O, Ls).
 %   app(Label, Consequent) for each applied instance, in order.
 
 state_applied(st(_, _, _, _, _, A, _), As) :- reverse(A, As).
+
+%!  state_applied_recent(+State, -Applied) is det.
+%
+%   As state_applied/2, most recent first.
+
+state_applied_recent(st(_, _, _, _, _, A, _), A).
 
 %!  state_blocked(+State, -Blocked) is det.
 %
@@ -832,13 +889,14 @@ fact_by(L, By) :-
 
 %!  store_size(-Count) is det.
 %
-%   The number of literals in the store (for tests).  (Not trie_gen/3:
-%   SWI-Prolog 9.0.4 crashes enumerating a trie whose entries were all
-%   deleted.)
+%   The number of literals in the store (for tests): the entries whose
+%   value is not 0.  (SWI-Prolog 9.0.4 was seen to crash enumerating a
+%   trie whose entries were all deleted; entries of this trie are set to
+%   0, never deleted.)
 
 store_size(N) :-
     facts_trie(T),
-    trie_property(T, value_count(N)).
+    aggregate_all(count, (trie_gen(T, _, V), V =\= 0), N).
 
 %   add_and_close(+Pending, +S0, -Result): adds the literals L-By of
 %   Pending and closes under the W rules, queueing the defaults they make
@@ -864,7 +922,8 @@ news([], T, Ix, H, O, G, N, Q, QT, P, R) :-
     close_queue(Q, QT, T, Ix, H, O, G, N, P, R).
 news([L-By|Xs], T, Ix, H, O0, G0, N0, Q, QT, P, R) :-
     (   L = ~(A)
-    ->  (   trie_lookup(T, A, V)
+    ->  (   trie_lookup(T, A, V),
+            V =\= 0
         ->  (   V < 0
             ->  news(Xs, T, Ix, H, O0, G0, N0, Q, QT, P, R)
             ;   by_of(V, CBy),
@@ -872,8 +931,12 @@ news([L-By|Xs], T, Ix, H, O0, G0, N0, Q, QT, P, R) :-
             )
         ;   N is N0 + 1,
             NN is -N,
-            trie_insert(T, A, NN),
-            put_by(H, N, By),
+            trie_update(T, A, NN),
+            arg(1, H, BA),
+            (   setarg(N, BA, By)
+            ->  true
+            ;   put_by(H, N, By)
+            ),
             (   nmr_theory:slot_n(A, Slot)
             ->  arg(Slot, Ix, Ls),
                 setarg(Slot, Ix, [L|Ls]),
@@ -885,7 +948,8 @@ news([L-By|Xs], T, Ix, H, O0, G0, N0, Q, QT, P, R) :-
         )
     ;   L == false
     ->  R = conflict(false, By, none, none, G0)
-    ;   trie_lookup(T, L, V)
+    ;   trie_lookup(T, L, V),
+        V =\= 0
     ->  (   V > 0
         ->  news(Xs, T, Ix, H, O0, G0, N0, Q, QT, P, R)
         ;   M is -V,
@@ -893,8 +957,12 @@ news([L-By|Xs], T, Ix, H, O0, G0, N0, Q, QT, P, R) :-
             R = conflict(L, By, ~(L), CBy, G0)
         )
     ;   N is N0 + 1,
-        trie_insert(T, L, N),
-        put_by(H, N, By),
+        trie_update(T, L, N),
+        arg(1, H, BA),
+        (   setarg(N, BA, By)
+        ->  true
+        ;   put_by(H, N, By)
+        ),
         (   nmr_theory:slot_p(L, Slot)
         ->  arg(Slot, Ix, Ls),
             setarg(Slot, Ix, [L|Ls]),
@@ -905,16 +973,62 @@ news([L-By|Xs], T, Ix, H, O0, G0, N0, Q, QT, P, R) :-
         news(Xs, T, Ix, H, [L|O0], G, N, Q, QT1, P, R)
     ).
 
+%   fresh(+L, +By, +T, +Ix, +H, +O0, +G0, +N0, -Result): news/11 for the
+%   one literal L (not `false`), which is known to be neither derived nor
+%   contradicted (candidate_status/5 just looked it up).  Its steps are
+%   news/11's for a new literal, written out again rather than shared
+%   through a call: they run once per derived literal, and a shared
+%   clause would add a call and a second test of the sign to each (about
+%   8 % more inferences on the 10,000-rule theory).
+
+fresh(L, By, T, Ix, H, O0, G0, N0, R) :-
+    N is N0 + 1,
+    (   L = ~(A)
+    ->  NN is -N,
+        trie_update(T, A, NN),
+        arg(1, H, BA),
+        (   setarg(N, BA, By)
+        ->  true
+        ;   put_by(H, N, By)
+        ),
+        (   nmr_theory:slot_n(A, Slot)
+        ->  arg(Slot, Ix, Ls),
+            setarg(Slot, Ix, [L|Ls]),
+            G = [Slot, A|G0]
+        ;   G = [A|G0]
+        )
+    ;   trie_update(T, L, N),
+        arg(1, H, BA),
+        (   setarg(N, BA, By)
+        ->  true
+        ;   put_by(H, N, By)
+        ),
+        (   nmr_theory:slot_p(L, Slot)
+        ->  arg(Slot, Ix, Ls),
+            setarg(Slot, Ix, [L|Ls]),
+            G = [Slot, L|G0]
+        ;   G = [L|G0]
+        )
+    ),
+    close_queue([L|Q], Q, T, Ix, H, [L|O0], G, N, [], R).
+
 %   close_queue(+Q, ?QT, +T, +Ix, +H, +O, +G, +N, +P, -Result): fires the
-%   literals of the agenda Q-QT in turn.
+%   literals of the agenda Q-QT in turn.  A literal that no body mentions
+%   has no clause of fire_p/7 or fire_n/7 (a clause for every other literal
+%   would leave a choice point at each call).
 
 close_queue(Q, QT, T, Ix, H, O, G, N, P, R) :-
     (   Q == QT
     ->  R = ok(O, G, N, P)
     ;   Q = [L|Q1],
         (   L = ~(A)
-        ->  nmr_theory:fire_n(A, T, Ix, News, [], P, P1)
+        ->  (   nmr_theory:fire_n(A, T, Ix, News, [], P, P1)
+            ->  true
+            ;   News = [], P1 = P
+            )
         ;   nmr_theory:fire_p(L, T, Ix, News, [], P, P1)
+        ->  true
+        ;   News = [], P1 = P
         ),
         news(News, T, Ix, H, O, G, N, Q1, QT, P1, R)
     ).

@@ -257,4 +257,25 @@ test(level_keeps_grown_derivations) :-
     functor(A, _, Room),
     Room >= 1200.
 
+%   A closure of the observations larger than max_kept_literals/1 is not
+%   kept: each computation closes the observations again, and removes
+%   them again at its end.
+
+test(large_observation_closure_not_kept) :-
+    theory("w :: n(X) -> m(X).\nd :: m(X), q :> r(X).\n"),
+    nmr_extension:max_kept_literals(Max),
+    Half is Max // 2 + 1,
+    numlist(1, Half, Ns),
+    maplist([N, n(N)]>>true, Ns, Obs),
+    closure_literals(1-[], 1-Obs, [], L1),
+    nb_getval(nmr_level_obs, none),
+    nmr_extension:store_size(0),
+    closure_literals(1-[], 1-Obs, [q], L2),
+    nmr_extension:store_size(0),
+    length(L1, N1),
+    N1 =:= 2 * Half,
+    length(L2, N2),
+    N2 =:= 3 * Half + 1,
+    memberchk(r(1), L2).
+
 :- end_tests(nmr_extension).

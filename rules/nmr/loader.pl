@@ -30,8 +30,8 @@ The compiled theory lives in module nmr_theory:
     instance's body literals.  A head that builds a compound argument
     (p(s(X))) has its size bounded (nmr_extension:size_guard/3): a head
     whose arguments are variables and constants only passes on terms that
-    already occur, so it cannot derive ever larger literals.  The last
-    clause of each fires nothing.
+    already occur, so it cannot derive ever larger literals.  A literal
+    that no body mentions has no clause.
   - fire_chunk(Id, Literal, Facts, Index, W0, W, D0, D): the triggers of a
     predicate that has more than max_chunk/1 of them, in chunks.
   - scan_list(Id, Slot, Vars, A, B): for a trigger whose rest scans one
@@ -549,9 +549,7 @@ compile_triggers(Triggers) :-
     setup_call_cleanup(
         set_prolog_flag(optimise, true),
         foldl(compile_group, Groups, 1, _),
-        set_prolog_flag(optimise, Optimise)),
-    assertz(nmr_theory:fire_p(_, _, _, W, W, D, D)),
-    assertz(nmr_theory:fire_n(_, _, _, W, W, D, D)).
+        set_prolog_flag(optimise, Optimise)).
 
 max_chunk(64).
 

@@ -7,6 +7,7 @@
             literal_text/2,
             literal_atom/2,
             literal_texts/2,
+            first_texts_reversed/3,
             literal/1,
             complement/2,
             literal_key/2
@@ -136,6 +137,28 @@ literal_atom(Literal, Text) :-
 literal_texts(Literals, Texts) :-
     text_cache(Cache),
     texts(Literals, Cache, Texts).
+
+%!  first_texts_reversed(+N, +Literals:list, -Texts:list(atom)) is det.
+%
+%   The texts of the first N Literals, in reverse order (a list kept most
+%   recent first, written in the order it grew), in one pass.
+
+first_texts_reversed(N, Literals, Texts) :-
+    text_cache(Cache),
+    texts_reversed(N, Literals, Cache, [], Texts).
+
+texts_reversed(N, Ls, Cache, Acc, Texts) :-
+    (   N =:= 0
+    ->  Texts = Acc
+    ;   Ls = [L|Ls1],
+        N1 is N - 1,
+        (   trie_lookup(Cache, L, T)
+        ->  texts_reversed(N1, Ls1, Cache, [T|Acc], Texts)
+        ;   literal_atom(L, T),
+            text_cache(Cache1),
+            texts_reversed(N1, Ls1, Cache1, [T|Acc], Texts)
+        )
+    ).
 
 texts([], _, []).
 texts([L|Ls], Cache, [T|Ts]) :-

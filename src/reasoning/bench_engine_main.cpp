@@ -4,8 +4,9 @@
 //
 //   nmr_bench_engine [--nmr-dir DIR] [--seconds S] [--sizes N,N,...]
 //
-// Each measurement repeats SetObservations + ComputeExtension (the work of
-// one decision cycle) for about S seconds (default 2, at least 11 times) and
+// Each measurement repeats SetObservations + ComputeExtension (an extension
+// computed from W_obs, as at the start of a decision cycle) for about S
+// seconds (default 2, at least 11 times) and
 // prints the median and 99th percentile of the wall time per extension, the
 // median CPU time of the engine's thread (which the load of a shared machine
 // does not inflate) and the logical inferences of one extension. Then the
@@ -115,13 +116,20 @@ bool Measure(Engine& engine, const std::string& name,
   std::vector<double> times;
   std::vector<double> cpu;
   std::vector<std::int64_t> inferences;
+  // The engine keeps the closure of W_obs while the observations stay the
+  // same; each repetition changes them, by a literal no rule mentions, as
+  // consecutive decision cycles do, so that every extension is computed
+  // from W_obs.
+  std::vector<std::vector<Literal>> rounds(2, observations);
+  rounds[0].push_back("nmr_bench_round(0)");
+  rounds[1].push_back("nmr_bench_round(1)");
   const auto start = std::chrono::steady_clock::now();
   while (times.size() < 11 ||
          std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
                  .count() < seconds) {
     const double c0 = ThreadCpuMs();
     const auto t0 = std::chrono::steady_clock::now();
-    const auto observed = engine.SetObservations(observations);
+    const auto observed = engine.SetObservations(rounds[times.size() % 2]);
     const auto result = engine.ComputeExtension();
     const auto t1 = std::chrono::steady_clock::now();
     cpu.push_back(ThreadCpuMs() - c0);
