@@ -315,11 +315,15 @@ void AuvSimulator::UpdateResources(double dt, double now) {
   const double depth = vehicle.depth();
   const bool at_surface = depth <= config_.surface_depth;
 
+  // At the surface means at or above surface_depth and no longer moving
+  // (config/auv_sim.yaml): a vehicle still rising in its last centimetres
+  // is surfacing, so that vertical_mode turns surface in the step the
+  // surface skill succeeds, never while it still runs.
   VerticalMode mode =
       at_surface ? VerticalMode::kSurface : VerticalMode::kUnderwater;
   if (vehicle.vertical_motion() == VerticalMotion::kDown) {
     mode = VerticalMode::kDiving;
-  } else if (vehicle.vertical_motion() == VerticalMotion::kUp && !at_surface) {
+  } else if (vehicle.vertical_motion() == VerticalMotion::kUp) {
     mode = VerticalMode::kSurfacing;
   }
   SetVerticalMode(mode);

@@ -92,6 +92,27 @@ TEST(SkillsTest, DiveThenSurfaceChangeVerticalModeGpsAndUsbl) {
   EXPECT_DOUBLE_EQ(sim.localization_precision(), 1.0);
 }
 
+// vertical_mode turns surface in the step the surface skill succeeds: not
+// in its last steps within surface_depth (0.1 m) of the top, which a cycle
+// would read as a vehicle at the surface whose surface skill still runs.
+TEST(SkillsTest, SurfaceModeOnlyOnceTheSurfaceSkillSucceeded) {
+  AuvSimulator sim = MakeSim();
+  Driver driver(&sim);
+  ASSERT_EQ(driver.Run("dive").status, kSuccess);
+  const auto up = driver.Trigger("surface");
+  int steps_near_the_top = 0;
+  while (driver.Latest(up).status == SkillStatus::kRunning &&
+         sim.time() < 600.0) {
+    EXPECT_NE(State(sim, ResourceId::kVerticalMode), "surface")
+        << "at depth " << sim.position().z() << ", t = " << sim.time();
+    if (sim.position().z() <= 0.1) ++steps_near_the_top;
+    driver.Advance(testing::kDt);
+  }
+  EXPECT_EQ(driver.Latest(up).status, kSuccess);
+  EXPECT_EQ(State(sim, ResourceId::kVerticalMode), "surface");
+  EXPECT_GT(steps_near_the_top, 0);  // the case the test is about happened
+}
+
 TEST(SkillsTest, UsblOnlyWithinRangeOfTheBoat) {
   // far is 290 m from the boat: the USBL is lost on the way there.
   AuvSimulator sim = MakeSim("faults: []\n", R"(name: far
