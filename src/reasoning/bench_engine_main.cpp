@@ -3,13 +3,16 @@
 // "Engine performance"). A benchmark program, not a test: it prints figures.
 //
 //   nmr_bench_engine [--nmr-dir DIR] [--seconds S] [--sizes N,N,...]
+//                    [--pause-ms P]
 //
 // Each measurement repeats SetObservations + ComputeExtension (an extension
 // computed from W_obs, as at the start of a decision cycle) for about S
 // seconds (default 2, at least 11 times) and
 // prints the median and 99th percentile of the wall time per extension, the
 // median CPU time of the engine's thread (which the load of a shared machine
-// does not inflate) and the logical inferences of one extension. Then the
+// does not inflate) and the logical inferences of one extension. With
+// --pause-ms, each repetition first sleeps P ms (not timed), as a decision
+// node's engine does between cycles. Then the
 // median times of the synthetic theories are fitted against their rule count
 // (least squares): slope, intercept and R^2.
 //
@@ -100,7 +103,7 @@ double Percentile(std::vector<double> values, double p) {
 bool Measure(Engine& engine, const std::string& name,
              const std::vector<std::string>& files,
              const std::vector<Literal>& observations, double seconds,
-             Figures& figures) {
+             int pause_ms, Figures& figures) {
   figures.name = name;
   const auto load_start = std::chrono::steady_clock::now();
   const auto loaded = engine.LoadTheory(files);
@@ -127,6 +130,7 @@ bool Measure(Engine& engine, const std::string& name,
   while (times.size() < 11 ||
          std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
                  .count() < seconds) {
+    if (pause_ms > 0) usleep(static_cast<useconds_t>(pause_ms) * 1000);
     const double c0 = ThreadCpuMs();
     const auto t0 = std::chrono::steady_clock::now();
     const auto observed = engine.SetObservations(rounds[times.size() % 2]);
@@ -217,7 +221,7 @@ struct Job {
 // (SWI-Prolog is initialised once per process). The child sends its
 // figures back through a pipe.
 bool MeasureInChild(const Job& job, const std::string& nmr_dir, double seconds,
-                    Figures& figures) {
+                    int pause_ms, Figures& figures) {
   int channel[2];
   if (pipe(channel) != 0) {
     std::perror("pipe");
@@ -240,7 +244,7 @@ bool MeasureInChild(const Job& job, const std::string& nmr_dir, double seconds,
     }
     Figures f;
     if (!Measure(**created, job.name, job.files, job.observations, seconds,
-                 f)) {
+                 pause_ms, f)) {
       _exit(3);
     }
     char line[512];
@@ -285,6 +289,7 @@ bool MeasureInChild(const Job& job, const std::string& nmr_dir, double seconds,
 int main(int argc, char** argv) {
   std::string nmr_dir = NMR_SOURCE_DIR "/rules/nmr";
   double seconds = 2.0;
+  int pause_ms = 0;
   std::vector<int> sizes = {100, 1000, 2500, 5000, 10000};
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -292,6 +297,8 @@ int main(int argc, char** argv) {
       nmr_dir = argv[++i];
     } else if (arg == "--seconds" && i + 1 < argc) {
       seconds = std::atof(argv[++i]);
+    } else if (arg == "--pause-ms" && i + 1 < argc) {
+      pause_ms = std::atoi(argv[++i]);
     } else if (arg == "--sizes" && i + 1 < argc) {
       sizes.clear();
       std::stringstream list(argv[++i]);
@@ -300,7 +307,7 @@ int main(int argc, char** argv) {
       }
     } else {
       std::cerr << "usage: nmr_bench_engine [--nmr-dir DIR] [--seconds S] "
-                   "[--sizes N,N,...]\n";
+                   "[--sizes N,N,...] [--pause-ms P]\n";
       return 1;
     }
   }
@@ -346,7 +353,7 @@ int main(int argc, char** argv) {
   std::vector<double> rules, medians, cpu_medians, inferences;
   for (const Job& job : jobs) {
     Figures figures;
-    if (!MeasureInChild(job, nmr_dir, seconds, figures)) {
+    if (!MeasureInChild(job, nmr_dir, seconds, pause_ms, figures)) {
       status = 3;
       continue;
     }
