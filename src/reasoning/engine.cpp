@@ -159,6 +159,16 @@ std::size_t ListLength(term_t list) {
   return PL_skip_list(list, 0, &length) == PL_LIST ? length : 0;
 }
 
+// Appends the texts of a list of atoms or strings.
+bool AppendTexts(term_t list, std::vector<std::string>* out) {
+  return ForEach(list, [out](term_t item) {
+    std::string text;
+    if (!GetText(item, &text)) return false;
+    out->push_back(std::move(text));
+    return true;
+  });
+}
+
 // `static_literals` are those of the static level, which every extension
 // begins with; the reply holds the literals beyond them.
 bool ReadExtension(term_t t, const std::vector<Literal>& static_literals,
@@ -174,14 +184,7 @@ bool ReadExtension(term_t t, const std::vector<Literal>& static_literals,
   out->applied.reserve(ListLength(a));
   if (!PL_get_arg(3, t, a)) return false;
   out->blocked.reserve(ListLength(a));
-  if (!PL_get_arg(1, t, a) || !ForEach(a, [out](term_t l) {
-        std::string text;
-        if (!GetText(l, &text)) return false;
-        out->literals.push_back(std::move(text));
-        return true;
-      })) {
-    return false;
-  }
+  if (!PL_get_arg(1, t, a) || !AppendTexts(a, &out->literals)) return false;
   if (!PL_get_arg(2, t, a) || !ForEach(a, [out](term_t x) {
         out->applied.push_back(AppliedDefault{Arg(x, 1), Arg(x, 2)});
         return true;
@@ -460,12 +463,7 @@ class Engine::Impl {
       std::vector<Literal> literals;
       if (!IsFunctor(a, "static", 2) || !PL_get_arg(1, a, b) ||
           !PL_get_int64(b, &serial) || !PL_get_arg(2, a, b) ||
-          !ForEach(b, [&literals](term_t l) {
-            std::string text;
-            if (!GetText(l, &text)) return false;
-            literals.push_back(std::move(text));
-            return true;
-          })) {
+          !AppendTexts(b, &literals)) {
         return false;
       }
       static_serial_ = serial;
