@@ -442,9 +442,9 @@ empty_derivations(H) :-
     b_setval(nmr_by, H).
 
 %   put_by(+H, +N, +By): By is the derivation of literal N.  (setarg/3
-%   fails when N is beyond the array, which then grows.)  news/11 and
-%   fresh/9 run the first two goals in line and call put_by/3 only when
-%   the array is full.
+%   fails when N is beyond the array, which then grows.)  add_positive/8
+%   and add_negative/9 run the first two goals in line and call put_by/3
+%   only when the array is full.
 
 put_by(H, N, By) :-
     arg(1, H, A),
@@ -930,19 +930,7 @@ news([L-By|Xs], T, Ix, H, O0, G0, N0, Q, QT, P, R) :-
                 R = conflict(L, By, A, CBy, G0)
             )
         ;   N is N0 + 1,
-            NN is -N,
-            trie_update(T, A, NN),
-            arg(1, H, BA),
-            (   setarg(N, BA, By)
-            ->  true
-            ;   put_by(H, N, By)
-            ),
-            (   nmr_theory:slot_n(A, Slot)
-            ->  arg(Slot, Ix, Ls),
-                setarg(Slot, Ix, [L|Ls]),
-                G = [Slot, A|G0]
-            ;   G = [A|G0]
-            ),
+            add_negative(L, A, N, By, T, Ix, H, G0, G),
             QT = [L|QT1],
             news(Xs, T, Ix, H, [L|O0], G, N, Q, QT1, P, R)
         )
@@ -957,60 +945,57 @@ news([L-By|Xs], T, Ix, H, O0, G0, N0, Q, QT, P, R) :-
             R = conflict(L, By, ~(L), CBy, G0)
         )
     ;   N is N0 + 1,
-        trie_update(T, L, N),
-        arg(1, H, BA),
-        (   setarg(N, BA, By)
-        ->  true
-        ;   put_by(H, N, By)
-        ),
-        (   nmr_theory:slot_p(L, Slot)
-        ->  arg(Slot, Ix, Ls),
-            setarg(Slot, Ix, [L|Ls]),
-            G = [Slot, L|G0]
-        ;   G = [L|G0]
-        ),
+        add_positive(L, N, By, T, Ix, H, G0, G),
         QT = [L|QT1],
         news(Xs, T, Ix, H, [L|O0], G, N, Q, QT1, P, R)
     ).
 
 %   fresh(+L, +By, +T, +Ix, +H, +O0, +G0, +N0, -Result): news/11 for the
 %   one literal L (not `false`), which is known to be neither derived nor
-%   contradicted (candidate_status/5 just looked it up).  Its steps are
-%   news/11's for a new literal, written out again rather than shared
-%   through a call: they run once per derived literal, and a shared
-%   clause would add a call and a second test of the sign to each (about
-%   8 % more inferences on the 10,000-rule theory).
+%   contradicted (candidate_status/5 just looked it up).
 
 fresh(L, By, T, Ix, H, O0, G0, N0, R) :-
     N is N0 + 1,
     (   L = ~(A)
-    ->  NN is -N,
-        trie_update(T, A, NN),
-        arg(1, H, BA),
-        (   setarg(N, BA, By)
-        ->  true
-        ;   put_by(H, N, By)
-        ),
-        (   nmr_theory:slot_n(A, Slot)
-        ->  arg(Slot, Ix, Ls),
-            setarg(Slot, Ix, [L|Ls]),
-            G = [Slot, A|G0]
-        ;   G = [A|G0]
-        )
-    ;   trie_update(T, L, N),
-        arg(1, H, BA),
-        (   setarg(N, BA, By)
-        ->  true
-        ;   put_by(H, N, By)
-        ),
-        (   nmr_theory:slot_p(L, Slot)
-        ->  arg(Slot, Ix, Ls),
-            setarg(Slot, Ix, [L|Ls]),
-            G = [Slot, L|G0]
-        ;   G = [L|G0]
-        )
+    ->  add_negative(L, A, N, By, T, Ix, H, G0, G)
+    ;   add_positive(L, N, By, T, Ix, H, G0, G)
     ),
     close_queue([L|Q], Q, T, Ix, H, [L|O0], G, N, [], R).
+
+%   add_positive(+L, +N, +By, +T, +Ix, +H, +G0, -G) and
+%   add_negative(+L, +A, +N, +By, +T, +Ix, +H, +G0, -G): store the new
+%   literal L (L = ~A) as number N derived by By, in the trie, the
+%   derivations and its index slot, G being the log G0 with what they
+%   added.
+
+add_positive(L, N, By, T, Ix, H, G0, G) :-
+    trie_update(T, L, N),
+    arg(1, H, BA),
+    (   setarg(N, BA, By)
+    ->  true
+    ;   put_by(H, N, By)
+    ),
+    (   nmr_theory:slot_p(L, Slot)
+    ->  arg(Slot, Ix, Ls),
+        setarg(Slot, Ix, [L|Ls]),
+        G = [Slot, L|G0]
+    ;   G = [L|G0]
+    ).
+
+add_negative(L, A, N, By, T, Ix, H, G0, G) :-
+    NN is -N,
+    trie_update(T, A, NN),
+    arg(1, H, BA),
+    (   setarg(N, BA, By)
+    ->  true
+    ;   put_by(H, N, By)
+    ),
+    (   nmr_theory:slot_n(A, Slot)
+    ->  arg(Slot, Ix, Ls),
+        setarg(Slot, Ix, [L|Ls]),
+        G = [Slot, A|G0]
+    ;   G = [A|G0]
+    ).
 
 %   close_queue(+Q, ?QT, +T, +Ix, +H, +O, +G, +N, +P, -Result): fires the
 %   literals of the agenda Q-QT in turn.  A literal that no body mentions
