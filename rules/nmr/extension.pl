@@ -384,7 +384,10 @@ max_released(200000).
 %   roomy_levels: each level's derivations get room for as many as the
 %   theory needed so far (the flag nmr_by_size, which a computation that
 %   grew them raised), so that the next computation from it does not grow
-%   them again; the level's own entries are copied, none beyond.
+%   them again; the level's own entries are copied, none beyond.  Only
+%   the derivations are replaced (nb_setarg/3): the rest of the level
+%   still holds what this computation put on its index, which the
+%   backtracking that ends the computation takes off.
 
 roomy_levels :-
     flag(nmr_by_size, Wanted, Wanted),
@@ -392,13 +395,14 @@ roomy_levels :-
     roomy_level(nmr_level_obs, Wanted).
 
 roomy_level(Var, Wanted) :-
-    (   nb_current(Var, level(Key, State, Ix, h(A0))),
+    (   nb_current(Var, Level),
+        Level = level(_, State, _, h(A0)),
         functor(A0, _, Room),
         Room < Wanted
     ->  arg(3, State, N),
         functor(A, by, Wanted),
         copy_args(N, A0, A),
-        nb_setval(Var, level(Key, State, Ix, h(A)))
+        nb_setarg(4, Level, h(A))
     ;   true
     ).
 

@@ -207,11 +207,17 @@ test(runaway_through_default_is_resource_error, throws(nmr_error(resource, _))) 
 %   key; the observation level is built on it and dropped when its key
 %   changes; a new theory drops both.
 
+%   closure_literals/4 runs as a request of the engine does: what the
+%   computation changed with setarg/3 is undone by backtracking at its end.
+
 closure_literals(Static, Observed, Extra, Lits) :-
-    closure_state(Static, Observed, Extra, ok(S0)),
-    priority_extension(S0, S),
-    state_literals(S, Lits),
-    release(S).
+    findall(Lits0,
+            ( closure_state(Static, Observed, Extra, ok(S0)),
+              priority_extension(S0, S),
+              state_literals(S, Lits0),
+              release(S)
+            ),
+            [Lits]).
 
 test(levels_kept_and_dropped) :-
     theory("w :: a -> b.\nw2 :: c -> e.\nd :: b :> p.\n"),
@@ -243,19 +249,22 @@ test(new_literals) :-
     Static == [a, z, b],
     New == [c].
 
-%   A computation that grows the derivations beyond the room of the level
-%   it started from leaves the grown ones to that level.
+%   A computation that grows the derivations beyond the room of the static
+%   level leaves the grown room to that level, and nothing else: the
+%   literals it put on the level's index slots are gone for the next
+%   computation.
 
 test(level_keeps_grown_derivations) :-
-    theory("d :: n(X) :> m(X).\n"),
+    theory("d :: n(X) :> m(X).\nw :: t(X), s(Y) -> u(X, Y).\n"),
     numlist(1, 600, Ns),
     maplist([N, n(N)]>>true, Ns, Obs),
-    closure_state(1-[], 1-Obs, [], ok(S0)),
-    priority_extension(S0, S),
-    release(S),
-    nb_getval(nmr_level_obs, level(_, _, _, h(A))),
+    closure_literals(1-[s(a)], 1-[], [], _),
+    closure_literals(1-[s(a)], 2-[s(b)|Obs], [], _),
+    nb_getval(nmr_level_static, level(_, _, _, h(A))),
     functor(A, _, Room),
-    Room >= 1200.
+    Room >= 1200,
+    closure_literals(1-[s(a)], 3-[t(c)], [], L),
+    L == [s(a), t(c), u(c, a)].
 
 %   A closure of the observations larger than max_kept_literals/1 is not
 %   kept: each computation closes the observations again, and removes
