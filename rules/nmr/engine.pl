@@ -147,11 +147,11 @@ extension_reply(ExtraTexts, Serial, with(Static, Result)) :-
 %   its literals, in derivation order, which every extension begins with.
 
 static_reply(Serial, Static) :-
-    static_part(Serial1, Lits),
-    (   Serial1 == Serial
-    ->  Static = same
-    ;   literal_texts(Lits, Texts),
+    static_part(Serial, Part),
+    (   Part = static(Serial1, Lits)
+    ->  literal_texts(Lits, Texts),
         Static = static(Serial1, Texts)
+    ;   Static = same
     ).
 
 %!  api_all_extensions(+Max, +StaticSerial, +InferenceLimit, -Reply) is det.

@@ -110,7 +110,7 @@ new_facts_trie :-
     trie_new(R),
     nb_setval(nmr_refused, R),
     nb_setval(nmr_level_static, none),
-    nb_setval(nmr_level_obs, none).
+    drop_kept_obs.
 
 %!  initial_state(+Observations:list, -Result) is det.
 %
@@ -136,14 +136,14 @@ initial_state(Observations, Result) :-
 %   observations, then Extra.  The first two are kept in the store
 %   between computations, as levels (below), and not computed again
 %   while the theory and their Key stay the same: an observation Key
-%   `none` is never kept, nor a closure of the observations larger than
-%   max_kept_literals/1.
+%   `none` is never kept, nor a closure of the observations that adds
+%   more than max_kept_literals/1 literals.
 
 closure_state(SKey-SLits, OKey-OLits, Extra, Result) :-
     open_store,
     flag(nmr_theory_generation, TG, TG),
     StaticKey = k(TG, SKey),
-    (   restore_level(nmr_level_static, StaticKey, S1)
+    (   restore_level(StaticKey, S1)
     ->  R1 = ok(S1)
     ;   drop_level(nmr_level_obs),
         drop_level(nmr_level_static),
@@ -158,22 +158,19 @@ closure_state(SKey-SLits, OKey-OLits, Extra, Result) :-
         findall(F-by(Label, rule, []), nmr_theory:w_fact(F, Label), Facts),
         append(Obs, Facts, Seeds),
         add_and_close(Seeds, S0, R1),
-        keep_level(nmr_level_static, StaticKey, R1)
+        keep_level(StaticKey, R1)
     ),
+    ObsKey = k(StaticKey, OKey),
     (   R1 = ok(S1)
     ->  (   OKey \== none,
-            ObsKey = k(StaticKey, OKey),
-            restore_level(nmr_level_obs, ObsKey, S2)
+            restore_obs_level(ObsKey, S1, S2)
         ->  R2 = ok(S2)
         ;   drop_level(nmr_level_obs),
             observed(OLits, OSeeds),
             add_and_close(OSeeds, S1, R2),
             (   OKey \== none,
-                R2 = ok(S2),
-                arg(3, S2, N2),
-                max_kept_literals(Max),
-                N2 =< Max
-            ->  keep_level(nmr_level_obs, k(StaticKey, OKey), R2)
+                R2 = ok(S2)
+            ->  keep_obs_level(ObsKey, S1, S2)
             ;   true
             )
         ),
@@ -187,12 +184,12 @@ closure_state(SKey-SLits, OKey-OLits, Extra, Result) :-
     ).
 
 %   max_kept_literals(-Max): the closure of the observations is kept when
-%   it holds at most Max literals.  Keeping copies it (nb_setval/2) and
-%   leaves it for every garbage collection to mark: beyond about a
-%   thousand literals that costs as much as closing the observations again
-%   (nmr_bench_engine, the synthetic theory of 1,000 rules: 1,200 literals
-%   in that closure, 3.6-6.0 ms per extension without keeping it, 7.1-7.3
-%   ms with it).
+%   it adds at most Max literals to the static level.  Keeping copies them
+%   (recorda/3), and restoring copies them back: beyond about a thousand
+%   literals that costs as much as closing the observations again
+%   (nmr_bench_engine, the synthetic theory of 1,000 rules, about 1,200
+%   literals in that closure: 3.3-3.4 ms per extension without keeping
+%   it, 6.3-6.5 ms with it).
 
 max_kept_literals(1000).
 
@@ -200,61 +197,74 @@ observed(Literals, Seeds) :-
     findall(L-by(observation, observation, []), member(L, Literals), Seeds).
 
 %   Levels.  A level is a closed state kept in the store between
-%   computations: its literals stay in the trie, and the global variable
-%   (nmr_level_static, nmr_level_obs) holds level(Key, State, Index,
-%   h(Derivations)), copied there by nb_setval/2, or `none`.  A
-%   computation restores the index and the derivations of the level it
-%   starts from without copying them (the derivations in a holder h/1 of
-%   its own, which a growth replaces): what it changes in them (setarg/3)
-%   is undone by the backtracking that ends it.  The global variable
-%   nmr_floor holds floor(Var, Log) for the highest level in force (Var =
-%   none when none is), down to whose log release/1 undoes.  The
-%   observation level is built on the static one.  A level holds no
-%   refusal, since no default was tried in it.
+%   computations: its literals stay in the trie, and what else it is made
+%   of is kept apart.
+%
+%   The static level is the global variable nmr_level_static, copied there
+%   by nb_setval/2: level(Key, State, Index, h(Derivations)), or `none`.  A computation restores its index and derivations
+%   without copying them (the derivations in a holder h/1 of its own,
+%   which a growth replaces): what it changes in them (setarg/3) is undone
+%   by the backtracking that ends it.
+%
+%   The observation level is built on the static one and holds only what
+%   it adds to it, so that keeping and restoring it costs in proportion to
+%   the observations' closure, not to the static facts: kept_obs(Key,
+%   Ref), Ref a record (recorda/3) of obs_level(K, Order, Log, Pending,
+%   Slots, Derivations), its K literals' derivations (oldest first) and,
+%   as lists whose tail is left open, the heads it puts on the static
+%   level's order, log and pending instances and on its index slots
+%   (Slot-Heads).  Restoring it binds each open tail to what the static
+%   level holds there (the bindings, as the changes to the index, are
+%   undone by the backtracking that ends the computation); their trie
+%   entries stayed.  A record, rather than a global variable: a global
+%   variable's value lives on the global stack, whose part below it then
+%   outlives the backtracking that ends each computation, for the garbage
+%   collector to reclaim; the observation level changes with the
+%   observations, at most every computation.
 
-restore_level(Var, Key, State) :-
-    nb_current(Var, level(Key0, State, Ix, h(A))),
+%   The global variable nmr_floor holds floor(Var, Log) for the highest
+%   level in force (Var = none when none is), down to whose log release/1
+%   undoes.  A level holds no refusal, since no default was tried in it.
+
+:- thread_local kept_obs/2.
+
+restore_level(Key, State) :-
+    nb_current(nmr_level_static, level(Key0, State, Ix, h(A))),
     Key0 == Key,
     b_setval(nmr_ix, Ix),
     b_setval(nmr_by, h(A)),
     arg(2, State, Log),
-    b_setval(nmr_floor, floor(Var, Log)),
-    note_static(Var, State).
+    b_setval(nmr_floor, floor(nmr_level_static, Log)),
+    note_static(State).
 
-%   keep_level(+Var, +Key, +Result): keeps Result's state as the level Var
+%   keep_level(+Key, +Result): keeps Result's state as the static level
 %   when it is consistent.  Its derivations are kept with room for as many
 %   as the theory needed so far (the flag nmr_by_size), so that a
 %   computation from it seldom grows them.
 
-keep_level(Var, Key, Result) :-
+keep_level(Key, Result) :-
     (   Result = ok(State)
     ->  b_getval(nmr_ix, Ix),
         b_getval(nmr_by, H0),
         roomy_derivations(H0, H),
         b_setval(nmr_by, H),
-        nb_setval(Var, level(Key, State, Ix, H)),
+        nb_setval(nmr_level_static, level(Key, State, Ix, H)),
         arg(2, State, Log),
-        b_setval(nmr_floor, floor(Var, Log)),
-        (   Var == nmr_level_static
-        ->  flag(nmr_static_serial, Serial, Serial + 1)
-        ;   true
-        ),
-        note_static(Var, State)
+        b_setval(nmr_floor, floor(nmr_level_static, Log)),
+        flag(nmr_static_serial, Serial, Serial + 1),
+        note_static(State)
     ;   true
     ).
 
-%   note_static(+Var, +State): for the static level, the global variable
-%   nmr_static holds static(Serial, Count), Serial numbering the static
-%   levels computed so far and Count its literals (see
+%   note_static(+State): the global variable nmr_static holds
+%   static(Serial, Count), Serial numbering the static levels computed so
+%   far and Count the literals of State, the static level (see
 %   state_new_literals/2).
 
-note_static(Var, State) :-
-    (   Var == nmr_level_static
-    ->  flag(nmr_static_serial, Serial, Serial),
-        arg(3, State, N),
-        b_setval(nmr_static, static(Serial, N))
-    ;   true
-    ).
+note_static(State) :-
+    flag(nmr_static_serial, Serial, Serial),
+    arg(3, State, N),
+    b_setval(nmr_static, static(Serial, N)).
 
 roomy_derivations(H0, H) :-
     arg(1, H0, A0),
@@ -267,20 +277,142 @@ roomy_derivations(H0, H) :-
         H = h(A)
     ).
 
-%   drop_level(+Var): removes the literals of level Var from the store
-%   (the observation level first: its log ends with the static level's).
 
-drop_level(Var) :-
-    (   nb_current(Var, level(_, State, _, _))
-    ->  arg(2, State, Log),
-        (   Var == nmr_level_obs,
-            nb_current(nmr_level_static, level(_, Static, _, _))
-        ->  arg(2, Static, Log0)
-        ;   Log0 = []
+%   keep_obs_level(+Key, +S1, +S2): keeps what S2, the closure of the
+%   observations, adds to S1, the static level, as the observation level,
+%   when it adds at most max_kept_literals/1 literals.
+
+keep_obs_level(Key, st(_, G1, N1, q(_, _, P1, _), _, _, _),
+               st(O2, G2, N2, q(_, _, P2, _), _, _, _)) :-
+    K is N2 - N1,
+    (   max_kept_literals(Max),
+        K =< Max
+    ->  open_heads(K, O2, Order, OT),
+        open_heads_above(G2, G1, Log, GT, Added),
+        open_heads_above(P2, P1, Pending, PT, _),
+        msort(Added, Sorted),
+        clumped(Sorted, Counts),
+        b_getval(nmr_ix, Ix),
+        slot_heads(Counts, Ix, Slots),
+        b_getval(nmr_by, h(A)),
+        derivations_above(N1, N2, A, Bys),
+        drop_kept_obs,
+        recorda(nmr_level_obs,
+                obs_level(K, Order-OT, Log-GT, Pending-PT, Slots, Bys), Ref),
+        assertz(kept_obs(Key, Ref)),
+        b_setval(nmr_floor, floor(nmr_level_obs, G2))
+    ;   true
+    ).
+
+%   restore_obs_level(+Key, +S1, -S2): S2 is the observation level kept
+%   under Key put back on S1, the static level it was built on.
+
+restore_obs_level(Key, st(O1, G1, N1, q(So, H, P1, Seq), D, A, B),
+                  st(O2, G2, N2, q(So, H, P2, Seq), D, A, B)) :-
+    kept_obs(Key, Ref),
+    instance(Ref, obs_level(K, O2-O1, G2-G1, P2-P1, Slots, Bys)),
+    N2 is N1 + K,
+    b_getval(nmr_ix, Ix),
+    restore_slots(Slots, Ix),
+    b_getval(nmr_by, By),
+    (   N2 > N1
+    ->  put_by(By, N2, _),
+        arg(1, By, Array),
+        restore_derivations(Bys, N1, Array)
+    ;   true
+    ),
+    b_setval(nmr_floor, floor(nmr_level_obs, G2)).
+
+%   open_heads(+K, +List, -Heads, -Tail): Heads is the first K elements of
+%   List followed by the variable Tail.
+
+open_heads(K, List, Heads, Tail) :-
+    (   K =:= 0
+    ->  Heads = Tail
+    ;   List = [X|List1],
+        Heads = [X|Heads1],
+        K1 is K - 1,
+        open_heads(K1, List1, Heads1, Tail)
+    ).
+
+%   open_heads_above(+List, +Below, -Heads, -Tail, -Integers): List is the
+%   elements of Heads followed by Below (the very term Below); Heads ends
+%   in the variable Tail.  Integers are those of its elements that are
+%   integers (index slots, in a log).
+
+open_heads_above(List, Below, Heads, Tail, Integers) :-
+    (   same_term(List, Below)
+    ->  Heads = Tail,
+        Integers = []
+    ;   List = [X|List1],
+        Heads = [X|Heads1],
+        (   integer(X)
+        ->  Integers = [X|Integers1]
+        ;   Integers = Integers1
         ),
+        open_heads_above(List1, Below, Heads1, Tail, Integers1)
+    ).
+
+%   slot_heads(+Counts, +Ix, -Slots): Slot-(Heads-Tail) for each
+%   Slot-Count of Counts, Heads the first Count literals of that index
+%   slot, ending in the variable Tail.
+
+slot_heads([], _, []).
+slot_heads([Slot-Count|Counts], Ix, [Slot-(Heads-Tail)|Slots]) :-
+    arg(Slot, Ix, Ls),
+    open_heads(Count, Ls, Heads, Tail),
+    slot_heads(Counts, Ix, Slots).
+
+restore_slots([], _).
+restore_slots([Slot-(Heads-Tail)|Slots], Ix) :-
+    arg(Slot, Ix, Tail),
+    setarg(Slot, Ix, Heads),
+    restore_slots(Slots, Ix).
+
+%   derivations_above(+N1, +N2, +A, -Bys): the derivations N1+1..N2 of the
+%   array A, oldest first.
+
+derivations_above(N1, N2, A, Bys) :-
+    (   N1 =:= N2
+    ->  Bys = []
+    ;   N is N1 + 1,
+        arg(N, A, By),
+        Bys = [By|Bys1],
+        derivations_above(N, N2, A, Bys1)
+    ).
+
+%   restore_derivations(+Bys, +N0, +A): puts Bys in the array A (which has
+%   room for them) from N0+1 on.
+
+restore_derivations([], _, _).
+restore_derivations([By|Bys], N0, A) :-
+    N is N0 + 1,
+    setarg(N, A, By),
+    restore_derivations(Bys, N, A).
+
+%   drop_kept_obs: forgets the observation level kept (its literals stay
+%   in the store: drop_level/1 removes them first).
+
+drop_kept_obs :-
+    forall(retract(kept_obs(_, Ref)), erase(Ref)).
+
+%   drop_level(+Var): removes the literals of level Var from the store
+%   (the observation level first: the static level is below it).
+
+drop_level(nmr_level_obs) :-
+    (   kept_obs(_, Ref)
+    ->  instance(Ref, obs_level(_, _, Log-Below, _, _, _)),
         facts_trie(T),
-        forget_to(Log, Log0, T),
-        nb_setval(Var, none)
+        forget_to(Log, Below, T),
+        drop_kept_obs
+    ;   true
+    ).
+drop_level(nmr_level_static) :-
+    (   nb_current(nmr_level_static, level(_, State, _, _))
+    ->  arg(2, State, Log),
+        facts_trie(T),
+        forget_to(Log, [], T),
+        nb_setval(nmr_level_static, none)
     ;   true
     ).
 
@@ -307,17 +439,21 @@ open_store :-
     ),
     b_setval(nmr_static, static(-1, 0)).
 
-%!  static_part(-Serial, -Literals) is det.
+%!  static_part(+Known, -Part) is det.
 %
-%   The static level the last closure_state/4 built on: Serial numbers
-%   it (a new static level gets a new number), Literals are its literals
-%   in derivation order.
+%   The static level the last closure_state/4 built on: Part is `same`
+%   when it is numbered Known (a new static level gets a new number),
+%   else static(Serial, Literals), its number and its literals in
+%   derivation order.
 
-static_part(Serial, Literals) :-
+static_part(Known, Part) :-
     b_getval(nmr_static, static(Serial, _)),
-    (   nb_current(nmr_level_static, level(_, State, _, _))
-    ->  state_literals(State, Literals)
-    ;   Literals = []
+    (   Serial == Known
+    ->  Part = same
+    ;   nb_current(nmr_level_static, level(_, State, _, _))
+    ->  state_literals(State, Literals),
+        Part = static(Serial, Literals)
+    ;   Part = static(Serial, [])
     ).
 
 %!  state_new_literals(+State, -Literals) is det.
@@ -381,23 +517,19 @@ release(State) :-
 
 max_released(200000).
 
-%   roomy_levels: each level's derivations get room for as many as the
-%   theory needed so far (the flag nmr_by_size, which a computation that
-%   grew them raised), so that the next computation from it does not grow
-%   them again; the level's own entries are copied, none beyond.  Only
-%   the derivations are replaced (nb_setarg/3): the rest of the level
+%   roomy_levels: the static level's derivations get room for as many as
+%   the theory needed so far (the flag nmr_by_size, which a computation
+%   that grew them raised), so that the next computation from it does not
+%   grow them again; the level's own entries are copied, none beyond.
+%   Only its derivations are replaced (nb_setarg/3): the rest of the level
 %   still holds what this computation put on its index, which the
 %   backtracking that ends the computation takes off.
 
 roomy_levels :-
-    flag(nmr_by_size, Wanted, Wanted),
-    roomy_level(nmr_level_static, Wanted),
-    roomy_level(nmr_level_obs, Wanted).
-
-roomy_level(Var, Wanted) :-
-    (   nb_current(Var, Level),
+    (   nb_current(nmr_level_static, Level),
         Level = level(_, State, _, h(A0)),
         functor(A0, _, Room),
+        flag(nmr_by_size, Wanted, Wanted),
         Room < Wanted
     ->  arg(3, State, N),
         functor(A, by, Wanted),

@@ -244,7 +244,7 @@ test(new_literals) :-
     theory("w :: a -> b.\nw0 :: true -> z.\n"),
     closure_state(1-[a], 1-[c], [], ok(S)),
     state_new_literals(S, New),
-    static_part(_, Static),
+    static_part(none, static(_, Static)),
     release(S),
     Static == [a, z, b],
     New == [c].
@@ -266,6 +266,26 @@ test(level_keeps_grown_derivations) :-
     closure_literals(1-[s(a)], 3-[t(c)], [], L),
     L == [s(a), t(c), u(c, a)].
 
+%   The observation level holds what it adds to the static level: put back
+%   on it, it gives the same closure as computing it again.
+
+test(observation_level_restored) :-
+    theory("w :: a(X), b(Y) -> c(X, Y).\nw2 :: c(X, Y) -> e(Y, X).\n\
+d :: e(Y, X), ~f(X) :> g(X).\nd2 :: b(Y) :> h(Y).\n"),
+    closure_literals(1-[a(1), b(2)], 1-[b(3), ~f(1)], [], L1),
+    nmr_extension:kept_obs(_, Ref),
+    instance(Ref, obs_level(K, _, _, _, _, _)),
+    K =:= 4,
+    closure_literals(1-[a(1), b(2)], 1-[b(3), ~f(1)], [], L2),
+    closure_literals(1-[a(1), b(2)], 1-[b(3), ~f(1)], [a(5)], L3),
+    closure_literals(1-[a(1), b(2)], 1-[b(3), ~f(1)], [], L4),
+    closure_literals(1-[a(1), b(2)], none-[b(3), ~f(1)], [], L5),
+    L1 == L2, L2 == L4, L4 == L5,
+    L1 == [a(1), b(2), c(1, 2), e(2, 1), b(3), ~f(1), c(1, 3), e(3, 1),
+           g(1), h(2), h(3)],
+    subtract(L3, L1, New),
+    New == [a(5), c(5, 2), c(5, 3), e(2, 5), e(3, 5)].
+
 %   A closure of the observations larger than max_kept_literals/1 is not
 %   kept: each computation closes the observations again, and removes
 %   them again at its end.
@@ -277,7 +297,7 @@ test(large_observation_closure_not_kept) :-
     numlist(1, Half, Ns),
     maplist([N, n(N)]>>true, Ns, Obs),
     closure_literals(1-[], 1-Obs, [], L1),
-    nb_getval(nmr_level_obs, none),
+    \+ nmr_extension:kept_obs(_, _),
     nmr_extension:store_size(0),
     closure_literals(1-[], 1-Obs, [q], L2),
     nmr_extension:store_size(0),
