@@ -39,12 +39,14 @@ The literals derived so far are kept in the store:
     the literal numbered N, Kind one of observation, rule, default.  The
     term is set in place with setarg/3 and replaced by one twice as large
     when it is full;
-  - the index, for the predicates some body literal scans
-    (nmr_theory:slot_p/2, slot_n/2): a term ix(List1, ..., ListN), the
-    global variable nmr_ix (b_setval/2), whose argument Slot lists the
-    derived literals of that predicate and sign, most recent first.  It is
-    updated in place with setarg/3, as cheap as a clause is costly to
-    assert and erase.
+  - the index, for the predicates some body literal scans: a term
+    ix(List1, ..., ListN), the global variable nmr_ix (b_setval/2), whose
+    arguments (slots) list derived literals, most recent first: all those
+    of a predicate and sign, or those of them whose first argument hashes
+    to the slot (for a body literal whose first argument is bound when it
+    is reached; see nmr_loader).  nmr_theory:index_p/5 and index_n/5 put a
+    new literal on its slots.  The index is updated in place with
+    setarg/3, as cheap as a clause is costly to assert and erase.
 
 The state keeps a log of what it added, most recent first: the key of the
 literal (its trie entry) or the index slot (an integer) it was added to.
@@ -1111,10 +1113,8 @@ add_positive(L, N, By, T, Ix, H, G0, G) :-
     ->  true
     ;   put_by(H, N, By)
     ),
-    (   nmr_theory:slot_p(L, Slot)
-    ->  arg(Slot, Ix, Ls),
-        setarg(Slot, Ix, [L|Ls]),
-        G = [Slot, L|G0]
+    (   nmr_theory:index_p(L, L, Ix, [L|G0], G)
+    ->  true
     ;   G = [L|G0]
     ).
 
@@ -1126,10 +1126,8 @@ add_negative(L, A, N, By, T, Ix, H, G0, G) :-
     ->  true
     ;   put_by(H, N, By)
     ),
-    (   nmr_theory:slot_n(A, Slot)
-    ->  arg(Slot, Ix, Ls),
-        setarg(Slot, Ix, [L|Ls]),
-        G = [Slot, A|G0]
+    (   nmr_theory:index_n(A, L, Ix, [A|G0], G)
+    ->  true
     ;   G = [A|G0]
     ).
 

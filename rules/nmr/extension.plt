@@ -307,4 +307,89 @@ test(large_observation_closure_not_kept) :-
     N2 =:= 3 * Half + 1,
     memberchk(r(1), L2).
 
+%   A body literal whose first argument is bound when reached scans only
+%   the literals of its hash slot (nmr_loader:hash_buckets/1).  Each rule
+%   q_i below has a twin r_i that reaches the same literal with its first
+%   argument free and compares afterwards (a scan of the whole index
+%   slot): on random literals of first arguments of every kind, spread
+%   over the static facts, the observations and the extra literals, and
+%   derived by rules too, the twins derive the same.
+
+hashed_theory(
+"q1 :: a(X), p(X, Y) -> q1(X, Y).
+r1 :: a(X), p(Z, Y), Z == X -> r1(X, Y).
+q2 :: a(X), ~p(X, Y) -> q2(X, Y).
+r2 :: a(X), ~p(Z, Y), Z == X -> r2(X, Y).
+q3 :: b(X, Y), p(Y, Z), p(Z, W) -> q3(X, W).
+r3 :: b(X, Y), p(Y1, Z), Y1 == Y, p(Z1, W), Z1 == Z -> r3(X, W).
+q4 :: a(X) :> m(X).
+q5 :: m(X), p(X, Y), ~n(Y) :> q5(X, Y).
+r5 :: m(X), p(Z, Y), Z == X, ~n(Y) :> r5(X, Y).
+q6 :: a(X), p(k1, Y) -> q6(X, Y).
+r6 :: a(X), p(Z, Y), Z == k1 -> r6(X, Y).
+w1 :: s(X, Y) -> p(X, Y).
+w2 :: t(X) -> p(f(X), X).
+").
+
+random_arg(X) :-
+    random_member(X, [k1, k2, k3, 1, 2, 2.5, -3, f(k1), f(2), g(k2, 1),
+                      "s", k4, k5, k6, k7, k8, k9, k10]).
+
+random_literal(L) :-
+    random_between(1, 9, K),
+    random_arg(X),
+    random_arg(Y),
+    (   K =< 3
+    ->  L = p(X, Y)
+    ;   K =:= 4
+    ->  L = ~(p(X, Y))
+    ;   K =:= 5
+    ->  L = a(X)
+    ;   K =:= 6
+    ->  L = b(X, Y)
+    ;   K =:= 7
+    ->  L = s(X, Y)
+    ;   K =:= 8
+    ->  L = t(X)
+    ;   L = ~(n(Y))
+    ).
+
+consistent_literals(N, Ls) :-
+    length(Ls0, N),
+    maplist(random_literal, Ls0),
+    include([L]>>( L = ~(A) -> \+ memberchk(A, Ls0) ; \+ memberchk(~(L), Ls0) ),
+            Ls0, Ls).
+
+twins_agree(Lits) :-
+    forall(( member(L, Lits), L =.. [F, X, Y], atom_concat(q, I, F) ),
+           ( atom_concat(r, I, G), T =.. [G, X, Y], memberchk(T, Lits) )),
+    forall(( member(L, Lits), L =.. [F, X, Y], atom_concat(r, I, F) ),
+           ( atom_concat(q, I, G), T =.. [G, X, Y], memberchk(T, Lits) )).
+
+test(hashed_scans_match_full_scans) :-
+    hashed_theory(Text),
+    theory(Text),
+    nmr_theory:index_key(hashed(p(p, 2)), _),
+    nmr_theory:index_key(hashed(n(p, 2)), _),
+    set_random(seed(7)),
+    forall(between(1, 150, I),
+           ( consistent_literals(24, Ls),
+             length(Ls, N),
+             random_between(0, N, NS),
+             length(Static, NS),
+             append(Static, Rest, Ls),
+             length(Rest, NR),
+             random_between(0, NR, NO),
+             length(Obs, NO),
+             append(Obs, Extra, Rest),
+             SK is I // 3,
+             (   closure_literals(SK-Static, I-Obs, Extra, Lits)
+             ->  twins_agree(Lits),
+                 closure_literals(SK-Static, I-Obs, [], Lits2),
+                 twins_agree(Lits2)
+             ;   true
+             )
+           )),
+    set_random(seed(random)).
+
 :- end_tests(nmr_extension).

@@ -40,18 +40,25 @@ The compiled theory lives in module nmr_theory:
   - scan(Id, Vars): the rest of the body of a trigger that scans more
     than one index slot, Vars holding its variables, the goal of that
     trigger's findall/3.
-  - slot_p(Atom, Slot), slot_n(Atom, Slot): literals Atom (or ~Atom) of
-    this predicate are matched by a body literal that is not ground when
-    it is reached, so the derived literals of that predicate and sign are
-    kept in an index, slot Slot (1, 2, ...) of the store's index term.
+  - index_key(Key, Slot): the derived literals of Key = p(Name, Arity)
+    (n(Name, Arity) for the negative ones) are matched by a body literal
+    that is not ground when it is reached, so they are kept in slot Slot
+    of the store's index term; for Key = hashed(K), by a body literal
+    whose first argument is bound then, so those of K are kept in the
+    hash_buckets/1 slots from Slot on, each in the slot of its first
+    argument's hash (term_hash/2), and in the slot of K as well when K
+    has one.
+  - index_p(Atom, L, Ix, G0, G), index_n(Atom, L, Ix, G0, G): puts the
+    new literal L (Atom, or ~Atom) on its index slots in Ix, G being the
+    log G0 with those slots; no clause for a predicate not indexed.
+  - index_slots(N): the number of slots of the index term.
   - rule_at(Label, Kind, File, Line): where each rule was read.
-  - index_key(Key, Slot): slot_p/slot_n by literal_key/2.
-  - index_slots(N): the number of index_key/2 slots.
 
 The rest of a body is compiled from a list of goals: gnd(L) (L is ground
 when reached: a lookup in the trie), idx(Slot, L) (a scan of the derived
 literals of L's predicate and sign, kept in index slot Slot, most recent
-first) and cmp(G) (a comparison, false when it raises an error).  A
+first; Slot is hashed(Base, Buckets, First) for the slot of First's
+hash) and cmp(G) (a comparison, false when it raises an error).  A
 trigger whose rest has no scan has at most one instance per new literal
 and is compiled to an if-then-else; the others collect their instances
 with findall/3.  As the scans run most recent first, the instances come
@@ -75,8 +82,8 @@ consed as they are (defaults).
     nmr_theory:fire_chunk/8,
     nmr_theory:scan/2,
     nmr_theory:scan_list/5,
-    nmr_theory:slot_p/2,
-    nmr_theory:slot_n/2,
+    nmr_theory:index_p/5,
+    nmr_theory:index_n/5,
     nmr_theory:rule_at/4,
     nmr_theory:index_key/2,
     nmr_theory:index_slots/1.
@@ -479,15 +486,16 @@ install(Rules, NDefaults, NWRules) :-
     flag(nmr_scan_id, _, 0),
     flag(nmr_by_size, _, 0),
     flag(nmr_theory_generation, G, G + 1),
-    retractall(nmr_theory:slot_p(_, _)),
-    retractall(nmr_theory:slot_n(_, _)),
+    retractall(nmr_theory:index_p(_, _, _, _, _)),
+    retractall(nmr_theory:index_n(_, _, _, _, _)),
     retractall(nmr_theory:rule_at(_, _, _, _)),
     retractall(nmr_theory:index_key(_, _)),
     retractall(nmr_theory:index_slots(_)),
+    flag(nmr_index_slots, _, 0),
     install_rules(Rules, Triggers, 0-0, NDefaults-NWRules),
-    aggregate_all(count, nmr_theory:index_key(_, _), NSlots),
+    flag(nmr_index_slots, NSlots, NSlots),
     assertz(nmr_theory:index_slots(NSlots)),
-    forall(nmr_theory:index_key(Key, Slot), assert_slot(Key, Slot)),
+    compile_index_updates,
     compile_triggers(Triggers).
 
 install_rules([], [], Counts, Counts).
@@ -527,12 +535,41 @@ install_rule(rule(Kind, Label, File, Line, Body, Head), Trs, Tail, D0-W0, D-W) :
         append(Trs0, Tail, Trs)
     ).
 
-assert_slot(p(N, A), Slot) :-
-    functor(P, N, A),
-    assertz(nmr_theory:slot_p(P, Slot)).
-assert_slot(n(N, A), Slot) :-
-    functor(P, N, A),
-    assertz(nmr_theory:slot_n(P, Slot)).
+%   compile_index_updates: a clause of index_p/5 (index_n/5) for each
+%   predicate whose positive (negative) literals are indexed.  It puts a
+%   new literal on its index slots and adds them to the log.
+
+compile_index_updates :-
+    findall(Key, ( nmr_theory:index_key(K, _),
+                   ( K = hashed(Key) -> true ; Key = K ) ), Keys0),
+    sort(Keys0, Keys),
+    maplist(compile_index_update, Keys).
+
+compile_index_update(Key) :-
+    Key =.. [Sign, Name, Arity],
+    functor(Atom, Name, Arity),
+    findall(K-Slot, ( member(K, [Key, hashed(Key)]),
+                      nmr_theory:index_key(K, Slot) ), Slots),
+    foldl(slot_update(Atom, L, Ix), Slots, Goals, G0, G),
+    conj(Goals, Body),
+    (   Sign == p
+    ->  Head = index_p(Atom, L, Ix, G0, G)
+    ;   Head = index_n(Atom, L, Ix, G0, G)
+    ),
+    assertz(nmr_theory:(Head :- Body)).
+
+slot_update(Atom, L, Ix, K-Slot0, Goal, G0, [Slot|G0]) :-
+    (   K = hashed(_)
+    ->  arg(1, Atom, First),
+        hash_buckets(Buckets),
+        Goal = ( term_hash(First, H),
+                 Slot is Slot0 + H mod Buckets,
+                 arg(Slot, Ix, Ls),
+                 setarg(Slot, Ix, [L|Ls]) )
+    ;   Slot = Slot0,
+        Goal = ( arg(Slot, Ix, Ls),
+                 setarg(Slot, Ix, [L|Ls]) )
+    ).
 
 %   compile_triggers(+Triggers): the clauses of fire_p/7, fire_n/7 and
 %   fire_chunk/8, one clause per predicate and sign that a body literal
@@ -639,7 +676,8 @@ trigger_code(trig(Kind, Lit, Rest, Head, Prems, Grows), Args, T, Ix,
             goals_code(Post, T, Ix, PostGoals),
             scan_list_goal(w, Args-Checks-PreGoals-T, L, PostGoals, Guard,
                            Item, Ls, W, W0, ScanGoal),
-            if_then(Checks, PreGoals, [arg(Slot, Ix, Ls), ScanGoal],
+            slot_goal(Slot, Ix, Ls, SlotGoal),
+            if_then(Checks, PreGoals, [SlotGoal, ScanGoal],
                     W0 = W, Code)
         ;   append(Goals, Guard, Found),
             scan_goal(Found, Item, FoundGoal),
@@ -660,7 +698,8 @@ trigger_code(trig(Kind, Lit, Rest, Head, Prems, Grows), Args, T, Ix,
             goals_code(Post, T, Ix, PostGoals),
             scan_list_goal(d, Args-Checks-PreGoals-T, L, PostGoals, Guard,
                            Item, Ls, D, D0, ScanGoal),
-            if_then(Checks, PreGoals, [arg(Slot, Ix, Ls), ScanGoal],
+            slot_goal(Slot, Ix, Ls, SlotGoal),
+            if_then(Checks, PreGoals, [SlotGoal, ScanGoal],
                     D = D0, Code)
         ;   append(Goals, Guard, Found),
             scan_goal(Found, Item, FoundGoal),
@@ -755,9 +794,28 @@ goal_code(gnd(L), T, _, Goal) :-
     ->  Goal = (trie_lookup(T, A, V), V < 0)
     ;   Goal = (trie_lookup(T, L, V), V > 0)
     ).
-goal_code(idx(Slot, L), _, Ix, (arg(Slot, Ix, Ls), lists:member(L, Ls))).
+goal_code(idx(Slot, L), _, Ix, (SlotGoal, lists:member(L, Ls))) :-
+    slot_goal(Slot, Ix, Ls, SlotGoal).
 goal_code(cmp(G), _, _, Goal) :-
     comparison_code(G, Goal).
+
+%   slot_goal(+Slot, +Ix, -Ls, -Goal): Goal gives the list Ls of index slot
+%   Slot: an integer, or hashed(Base, Buckets, First) for the slot of
+%   First's hash among the Buckets from Base, computed here when First is
+%   ground.
+
+slot_goal(Slot, Ix, Ls, arg(Slot, Ix, Ls)) :-
+    integer(Slot),
+    !.
+slot_goal(hashed(Base, Buckets, First), Ix, Ls, Goal) :-
+    (   ground(First)
+    ->  term_hash(First, H),
+        Slot is Base + H mod Buckets,
+        Goal = arg(Slot, Ix, Ls)
+    ;   Goal = ( term_hash(First, H),
+                 Slot is Base + H mod Buckets,
+                 arg(Slot, Ix, Ls) )
+    ).
 
 %   comparison_code(+Comparison, -Goal): a comparison that raises an error
 %   (its arguments are not numbers) is false.  Comparing two numbers
@@ -840,16 +898,54 @@ lookups([lit(L)|Gs0], Bound0, [G|Gs]) :-
     (   forall(member(V, Vs), memberchk_eq(V, Bound0))
     ->  G = gnd(L)
     ;   literal_key(L, Key),
-        G = idx(Slot, L),
-        (   nmr_theory:index_key(Key, Slot)
-        ->  true
-        ;   aggregate_all(count, nmr_theory:index_key(_, _), N),
-            Slot is N + 1,
-            assertz(nmr_theory:index_key(Key, Slot))
+        (   first_bound(L, Bound0, First)
+        ->  G = idx(hashed(Base, Buckets, First), L),
+            index_slot(hashed(Key), Base),
+            hash_buckets(Buckets)
+        ;   G = idx(Slot, L),
+            index_slot(Key, Slot)
         )
     ),
     term_variables(Vs-Bound0, Bound),
     lookups(Gs0, Bound, Gs).
+
+%   first_bound(+L, +Bound, -First) is semidet: First is the first
+%   argument of L's atom, all of whose variables are in Bound.
+
+first_bound(L, Bound, First) :-
+    (   L = ~(A)
+    ->  true
+    ;   A = L
+    ),
+    compound(A),
+    arg(1, A, First),
+    term_variables(First, Vs),
+    forall(member(V, Vs), memberchk_eq(V, Bound)).
+
+%   index_slot(+Key, -Slot): the index slot of Key (p(Name, Arity) or
+%   n(Name, Arity): a list of the derived literals of that predicate and
+%   sign), or the first of the hash_buckets/1 slots of hashed(Key) (the
+%   same literals, each in the slot of its first argument's hash), given
+%   the next free slots when it has none yet.
+
+index_slot(Key, Slot) :-
+    (   nmr_theory:index_key(Key, Slot)
+    ->  true
+    ;   (   Key = hashed(_)
+        ->  hash_buckets(Width)
+        ;   Width = 1
+        ),
+        flag(nmr_index_slots, Used, Used + Width),
+        Slot is Used + 1,
+        assertz(nmr_theory:index_key(Key, Slot))
+    ).
+
+%   hash_buckets(-N): a body literal whose first argument is bound when it
+%   is reached, and that is not ground then, scans only the derived
+%   literals whose first argument hashes (term_hash/2) to the same of N
+%   slots, rather than all those of its predicate and sign.
+
+hash_buckets(64).
 
 schedule_([], _, Cmps, Goals) :-
     maplist([G, cmp(G)]>>true, Cmps, Goals).
