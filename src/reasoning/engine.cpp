@@ -9,6 +9,7 @@
 #include <SWI-Prolog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <climits>
@@ -54,15 +55,28 @@ std::string ExecutablePath() {
   return std::string(buffer.data(), static_cast<std::size_t>(n));
 }
 
-// The text of an atom, string or number term. The buffer PL_get_nchars()
-// may push on the string buffer stack is released at once, the text being
-// copied: an extension of a large theory reads tens of thousands of
-// texts, and one buffer (over 500 bytes) each, released only with the
-// request's frame, made the stack tens of megabytes, touched afresh at
-// every request.
+// The text of an atom, string or number term. An atom whose text is ASCII
+// (every literal the engine hands out, as a rule) is read in place. For
+// the others, the buffer PL_get_nchars() may push on the string buffer
+// stack is released at once, the text being copied: an extension of a
+// large theory reads tens of thousands of texts, and one buffer (over 500
+// bytes) each, released only with the request's frame, made the stack tens
+// of megabytes, touched afresh at every request.
 bool GetText(term_t t, std::string* out) {
   char* s = nullptr;
   std::size_t len = 0;
+  atom_t atom;
+  if (PL_get_atom(t, &atom)) {
+    // NULL for an atom held as wide characters; ISO Latin-1 text beyond
+    // ASCII would need re-encoding as UTF-8.
+    const char* latin1 = PL_atom_nchars(atom, &len);
+    if (latin1 != nullptr && std::all_of(latin1, latin1 + len, [](char c) {
+          return static_cast<unsigned char>(c) < 0x80;
+        })) {
+      out->assign(latin1, len);
+      return true;
+    }
+  }
   buf_mark_t mark;
   PL_mark_string_buffers(&mark);
   const bool ok = PL_get_nchars(

@@ -139,6 +139,24 @@ w_goal   :: true -> goal(at(home)).
   EXPECT_TRUE(e.SafeActions().empty());
 }
 
+// Literal texts cross the interface as UTF-8, whether Prolog holds an atom
+// as ASCII, as ISO Latin-1 or as wide characters.
+TEST(EngineTest, LiteralTextsAreUtf8) {
+  Engine& engine = TheEngine();
+  const std::string file = Write("utf8.pl", R"(
+w_latin1 :: seen(X) -> place('café', X).
+w_wide   :: seen(X) -> place('δέλτα', X).
+w_ascii  :: seen(X) -> place(cafe, X).
+)");
+  ASSERT_TRUE(engine.LoadTheory({file}).ok());
+  ASSERT_TRUE(engine.SetObservations({"seen('Zürich')"}).ok());
+  Extension e = Priority(engine);
+  EXPECT_TRUE(e.Contains("seen('Zürich')"));
+  EXPECT_TRUE(e.Contains("place(café,'Zürich')"));
+  EXPECT_TRUE(e.Contains("place(δέλτα,'Zürich')"));
+  EXPECT_TRUE(e.Contains("place(cafe,'Zürich')"));
+}
+
 TEST(EngineTest, PriorityIsFileOrderAndAllExtensionsAreFound) {
   Engine& engine = TheEngine();
   const std::string file = Write("nixon.pl", R"(
