@@ -57,8 +57,7 @@ The compiled theory lives in module nmr_theory:
 The rest of a body is compiled from a list of goals: gnd(L) (L is ground
 when reached: a lookup in the trie), idx(Slot, L) (a scan of the derived
 literals of L's predicate and sign, kept in index slot Slot, most recent
-first; Slot is hashed(Base, Buckets, First) for the slot of First's
-hash) and cmp(G) (a comparison, false when it raises an error).  A
+first; Slot is hashed(Base, First) for the slot of First's hash) and cmp(G) (a comparison, false when it raises an error).  A
 trigger whose rest has no scan has at most one instance per new literal
 and is compiled to an if-then-else; the others collect their instances
 with findall/3.  As the scans run most recent first, the instances come
@@ -561,15 +560,13 @@ compile_index_update(Key) :-
 slot_update(Atom, L, Ix, K-Slot0, Goal, G0, [Slot|G0]) :-
     (   K = hashed(_)
     ->  arg(1, Atom, First),
-        hash_buckets(Buckets),
-        Goal = ( term_hash(First, H),
-                 Slot is Slot0 + H mod Buckets,
-                 arg(Slot, Ix, Ls),
-                 setarg(Slot, Ix, [L|Ls]) )
+        bucket_goal(Slot0, First, Slot, Bucket)
     ;   Slot = Slot0,
-        Goal = ( arg(Slot, Ix, Ls),
-                 setarg(Slot, Ix, [L|Ls]) )
-    ).
+        Bucket = true
+    ),
+    exclude(==(true), [Bucket, arg(Slot, Ix, Ls), setarg(Slot, Ix, [L|Ls])],
+            Goals),
+    conj(Goals, Goal).
 
 %   compile_triggers(+Triggers): the clauses of fire_p/7, fire_n/7 and
 %   fire_chunk/8, one clause per predicate and sign that a body literal
@@ -800,21 +797,28 @@ goal_code(cmp(G), _, _, Goal) :-
     comparison_code(G, Goal).
 
 %   slot_goal(+Slot, +Ix, -Ls, -Goal): Goal gives the list Ls of index slot
-%   Slot: an integer, or hashed(Base, Buckets, First) for the slot of
-%   First's hash among the Buckets from Base, computed here when First is
-%   ground.
+%   Slot: an integer, or hashed(Base, First) for the slot of First's hash.
 
 slot_goal(Slot, Ix, Ls, arg(Slot, Ix, Ls)) :-
     integer(Slot),
     !.
-slot_goal(hashed(Base, Buckets, First), Ix, Ls, Goal) :-
+slot_goal(hashed(Base, First), Ix, Ls, Goal) :-
+    bucket_goal(Base, First, Slot, Bucket),
+    exclude(==(true), [Bucket, arg(Slot, Ix, Ls)], Goals),
+    conj(Goals, Goal).
+
+%   bucket_goal(+Base, +First, -Slot, -Goal): Goal binds Slot to the slot
+%   of First's hash among the hash_buckets/1 slots from Base; it is `true`,
+%   Slot computed here, when First is ground.
+
+bucket_goal(Base, First, Slot, Goal) :-
+    hash_buckets(Buckets),
     (   ground(First)
     ->  term_hash(First, H),
         Slot is Base + H mod Buckets,
-        Goal = arg(Slot, Ix, Ls)
+        Goal = true
     ;   Goal = ( term_hash(First, H),
-                 Slot is Base + H mod Buckets,
-                 arg(Slot, Ix, Ls) )
+                 Slot is Base + H mod Buckets )
     ).
 
 %   comparison_code(+Comparison, -Goal): a comparison that raises an error
@@ -899,9 +903,8 @@ lookups([lit(L)|Gs0], Bound0, [G|Gs]) :-
     ->  G = gnd(L)
     ;   literal_key(L, Key),
         (   first_bound(L, Bound0, First)
-        ->  G = idx(hashed(Base, Buckets, First), L),
-            index_slot(hashed(Key), Base),
-            hash_buckets(Buckets)
+        ->  G = idx(hashed(Base, First), L),
+            index_slot(hashed(Key), Base)
         ;   G = idx(Slot, L),
             index_slot(Key, Slot)
         )
