@@ -203,10 +203,11 @@ observed(Literals, Seeds) :-
 %   of is kept apart.
 %
 %   The static level is the global variable nmr_level_static, copied there
-%   by nb_setval/2: level(Key, State, Index, h(Derivations)), or `none`.  A computation restores its index and derivations
-%   without copying them (the derivations in a holder h/1 of its own,
-%   which a growth replaces): what it changes in them (setarg/3) is undone
-%   by the backtracking that ends it.
+%   by nb_setval/2: level(Key, State, Index, h(Derivations)), or `none`.
+%   A computation restores its index and derivations without copying them
+%   (the derivations in a holder h/1 of its own, which a growth replaces):
+%   what it changes in them (setarg/3) is undone by the backtracking that
+%   ends it.
 %
 %   The observation level is built on the static one and holds only what
 %   it adds to it, so that keeping and restoring it costs in proportion to
