@@ -357,7 +357,10 @@ random_literal(L) :-
 consistent_literals(N, Ls) :-
     length(Ls0, N),
     maplist(random_literal, Ls0),
-    include([L]>>( L = ~(A) -> \+ memberchk(A, Ls0) ; \+ memberchk(~(L), Ls0) ),
+    include([L]>>(   L = ~(A)
+                  ->  \+ memberchk(A, Ls0)
+                  ;   \+ memberchk(~(L), Ls0)
+                  ),
             Ls0, Ls).
 
 twins_agree(Lits) :-

@@ -57,12 +57,13 @@ The compiled theory lives in module nmr_theory:
 The rest of a body is compiled from a list of goals: gnd(L) (L is ground
 when reached: a lookup in the trie), idx(Slot, L) (a scan of the derived
 literals of L's predicate and sign, kept in index slot Slot, most recent
-first; Slot is hashed(Base, First) for the slot of First's hash) and cmp(G) (a comparison, false when it raises an error).  A
-trigger whose rest has no scan has at most one instance per new literal
-and is compiled to an if-then-else; the others collect their instances
-with findall/3.  As the scans run most recent first, the instances come
-in the reverse of derivation order, and are turned back (W rules) or
-consed as they are (defaults).
+first; Slot is hashed(Base, First) for the slot of First's hash) and
+cmp(G) (a comparison, false when it raises an error).  A trigger whose
+rest has no scan has at most one instance per new literal and is
+compiled to an if-then-else; the others collect their instances with
+findall/3.  As the scans run most recent first, the instances come in the
+reverse of derivation order, and are turned back (W rules) or consed as
+they are (defaults).
 */
 
 :- use_module(library(lists)).
