@@ -6,6 +6,11 @@
 
 % (17) The planned step is executed, unless ...
 v_next          :: next_action(A) :> do_safe(A).
+% ... it has failed before (the skill layer refused it or it failed while
+% running): the same step would fail again, and a planner that knows no
+% better would order it every cycle. Without a verified step the cycle
+% falls back (60_fallback.pl): the vehicle holds at the surface.
+v_failed        :: next_action(A), failed(A) -> ~do_safe(A).
 % (18) ... it is not affordable: abort to the boat instead.
 v_energy        :: next_action(A), ~enough_energy(A) -> do_safe(go_boat).
 v_energy_not_a  :: next_action(A), ~enough_energy(A) -> ~do_safe(A).

@@ -137,12 +137,7 @@ Decision Deliberator::Cycle(Seconds now) {
     }
   } else {
     const reasoning::Extension& extension = first->extension;
-    decision.extension = extension.literals;
-    for (const auto& applied : extension.applied) {
-      decision.applied_defaults.push_back(applied.label + ": " +
-                                          applied.consequent);
-    }
-    decision.blocked_defaults = extension.blocked;
+    RecordExtension(extension, decision);
     if (!store_.HasFresh(now, options_.max_observation_age)) {
       decision.goals = extension.Goals();
       Fallback(FailureCause::kSkillLayerSilent,
@@ -161,6 +156,17 @@ Decision Deliberator::Cycle(Seconds now) {
   decision.total_ms = clock_.NowMs() - start;
   last_ = decision;
   return decision;
+}
+
+void Deliberator::RecordExtension(const reasoning::Extension& extension,
+                                  Decision& decision) {
+  decision.extension = extension.literals;
+  decision.applied_defaults.clear();
+  for (const auto& applied : extension.applied) {
+    decision.applied_defaults.push_back(applied.label + ": " +
+                                        applied.consequent);
+  }
+  decision.blocked_defaults = extension.blocked;
 }
 
 void Deliberator::Decide(const reasoning::Extension& extension,
@@ -197,6 +203,12 @@ void Deliberator::Decide(const reasoning::Extension& extension,
     return;
   }
   auto plan = planner_.Solve(*problem);
+  // The planner's answer is checked before any step of it is verified: a
+  // planner_command other than the package's ffplan may answer anything.
+  Expected<void> valid;
+  if (plan.ok() && !plan->steps.empty()) {
+    valid = problem_writer_.CheckPlan(*problem, *plan);
+  }
   decision.planning_ms = clock_.NowMs() - planning_start;
   if (!plan.ok()) {
     FailureCause cause = FailureCause::kPlannerFailed;
@@ -214,6 +226,14 @@ void Deliberator::Decide(const reasoning::Extension& extension,
   if (plan->steps.empty()) {
     Fallback(FailureCause::kPlannerFailed,
              "the planner returned the empty plan, but not every goal holds",
+             decision);
+    return;
+  }
+  if (!valid.ok()) {
+    Fallback(FailureCause::kPlannerFailed,
+             "the plan does not validate against the domain and the "
+             "problem: " +
+                 valid.error().message,
              decision);
     return;
   }

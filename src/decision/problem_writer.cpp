@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "nmr_deliberation/decision/term.h"
+#include "nmr_deliberation/planning/validator.h"
 
 namespace nmr_deliberation::decision {
 namespace {
@@ -61,9 +62,11 @@ DomainSignature SignatureOf(const planning::Domain& domain) {
   return signature;
 }
 
-ProblemWriter::ProblemWriter(DomainSignature domain,
+ProblemWriter::ProblemWriter(planning::Domain domain,
                              std::vector<std::string> objects)
-    : domain_(std::move(domain)), objects_(std::move(objects)) {
+    : model_(std::make_shared<const planning::Domain>(std::move(domain))),
+      domain_(SignatureOf(*model_)),
+      objects_(std::move(objects)) {
   names_.insert(objects_.begin(), objects_.end());
   names_.insert(domain_.constants.begin(), domain_.constants.end());
 }
@@ -72,7 +75,7 @@ Expected<ProblemWriter> ProblemWriter::FromDomainFile(
     const std::string& domain_file, std::vector<std::string> objects) {
   auto domain = planning::ParseDomainFile(domain_file);
   if (!domain.ok()) return Unexpected(domain.error());
-  return ProblemWriter(SignatureOf(*domain), std::move(objects));
+  return ProblemWriter(std::move(domain).value(), std::move(objects));
 }
 
 Expected<std::string> ProblemWriter::Write(
@@ -113,6 +116,22 @@ Expected<std::string> ProblemWriter::Write(
   }
   text += ")))\n";
   return text;
+}
+
+Expected<void> ProblemWriter::CheckPlan(const std::string& problem_pddl,
+                                        const planning::Plan& plan) const {
+  auto problem =
+      planning::ParseProblem(problem_pddl, "the cycle's problem", *model_);
+  if (!problem.ok()) return Unexpected(problem.error());
+  std::vector<planning::PlanAction> steps;
+  steps.reserve(plan.steps.size());
+  for (const planning::PlanStep& step : plan.steps) {
+    steps.push_back(planning::PlanAction{step.action, step.args, 0});
+  }
+  const planning::PlanCheck check =
+      planning::ValidatePlan(*model_, *problem, steps);
+  if (!check.valid) return Unexpected(ErrorCode::kSemantic, check.message);
+  return {};
 }
 
 }  // namespace nmr_deliberation::decision

@@ -93,6 +93,9 @@ class Deliberator {
   Expected<reasoning::ExtensionResult> Evaluate(
       const std::vector<std::string>& extra, Decision& decision);
   void Decide(const reasoning::Extension& extension, Decision& decision);
+  // Copies the first extension's literals and defaults into `decision`.
+  static void RecordExtension(const reasoning::Extension& extension,
+                              Decision& decision);
   // W_obs + decision_failure(Cause), W_obs as the engine holds it.
   void Fallback(FailureCause cause, const std::string& why, Decision& decision);
   void TrackRunningSkill(Seconds now, Decision& decision);

@@ -5,12 +5,14 @@
 
 #include <cstddef>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "nmr_deliberation/common/expected.h"
 #include "nmr_deliberation/planning/pddl.h"
+#include "nmr_deliberation/planning/planner_client.h"
 
 namespace nmr_deliberation::decision {
 
@@ -29,7 +31,7 @@ DomainSignature SignatureOf(const planning::Domain& domain);
 
 class ProblemWriter {
  public:
-  ProblemWriter(DomainSignature domain, std::vector<std::string> objects);
+  ProblemWriter(planning::Domain domain, std::vector<std::string> objects);
 
   // Reads the domain file with the planning library's parser.
   static Expected<ProblemWriter> FromDomainFile(
@@ -46,9 +48,20 @@ class ProblemWriter {
   Expected<std::string> Write(const std::vector<std::string>& state,
                               const std::vector<std::string>& goals) const;
 
+  // Checks `plan` against the domain and `problem_pddl`, a text Write()
+  // returned, with planning::ValidatePlan: every step's action is one of
+  // the domain, its arguments objects of the problem of the right types,
+  // its precondition holds when it starts, and the goal holds after the
+  // last step. kSemantic with the validator's reason (the step and what
+  // does not hold) otherwise; a planner's output is not trusted.
+  Expected<void> CheckPlan(const std::string& problem_pddl,
+                           const planning::Plan& plan) const;
+
   const DomainSignature& domain() const { return domain_; }
 
  private:
+  // Shared by the copies: the parsed domain does not change.
+  std::shared_ptr<const planning::Domain> model_;
   DomainSignature domain_;
   std::vector<std::string> objects_;
   std::set<std::string> names_;  // objects and constants

@@ -40,9 +40,25 @@ class AuvCycleTest : public ::testing::Test {
                                                  *engine_, planner_, clock_);
   }
 
+  // A Deliberator on the shipped theory, mission and domain with `planner`.
+  std::unique_ptr<Deliberator> MakeDeliberator(Planner& planner) {
+    auto mission =
+        LoadMission(NMR_SOURCE_DIR "/config/missions/two_transects.yaml");
+    EXPECT_TRUE(mission.ok()) << mission.error().message;
+    auto writer = ProblemWriter::FromDomainFile(kDomain, mission->Objects());
+    EXPECT_TRUE(writer.ok()) << writer.error().message;
+    DeliberatorOptions options;
+    options.rules_hash = hash_;
+    return std::make_unique<Deliberator>(options, *mission, *writer, *engine_,
+                                         planner, clock_);
+  }
+
   // The vehicle at home, at the surface, everything healthy.
   void ObserveStart(double t, double battery = 100.0) {
-    ObservationStore& store = deliberator_->observations();
+    ObserveStart(deliberator_->observations(), t, battery);
+  }
+  static void ObserveStart(ObservationStore& store, double t,
+                           double battery = 100.0) {
     const std::vector<std::pair<std::string, std::string>> resources = {
         {"gps", "captured"},
         {"usbl", "not_captured"},
@@ -112,6 +128,69 @@ TEST_F(AuvCycleTest, WaterIngressShutsDownAtOnce) {
   EXPECT_EQ(d.outcome, outcome::kSafety) << Summary(d);
   EXPECT_EQ(ActionTerm(d), "shut_down");
   EXPECT_TRUE(d.plan.empty());
+}
+
+// planner_command may name any planner: its answer is validated against
+// the domain and the problem written before its first step is verified. An
+// unknown action or object is the fallback planner_failed, never a trigger
+// the skill layer would refuse.
+TEST_F(AuvCycleTest, AnotherPlannersInvalidPlanIsAPlannerFailure) {
+  const std::vector<std::pair<std::string, std::string>> answers = {
+      {"TELEPORT HOME T1_START", "no action 'teleport' in the domain"},
+      {"MOVE_TO HOME ATLANTIS", "no object 'atlantis'"}};
+  for (const auto& [step, why] : answers) {
+    ProcessPlanner fake(
+        {NMR_SOURCE_DIR "/test/data/fake_planners/prints_given_plan.sh", step,
+         "-o", "{domain}", "-f", "{problem}"},
+        kDomain, std::chrono::milliseconds(5000));
+    auto deliberator = MakeDeliberator(fake);
+    for (double t = 1.0; t <= 3.0; t += 1.0) {
+      ObserveStart(deliberator->observations(), t);
+      const Decision d = deliberator->Cycle(t);
+      // The fallback, then the same fallback action running on.
+      EXPECT_EQ(d.outcome, t == 1.0 ? outcome::kFallback : outcome::kContinue)
+          << Summary(d);
+      EXPECT_EQ(d.fallback_cause, "planner_failed") << Summary(d);
+      EXPECT_NE(d.reason.find(why), std::string::npos) << d.reason;
+      // At the surface the fallback holds; it is sent once, then runs.
+      EXPECT_EQ(ActionTerm(d), "hold") << Summary(d);
+      if (d.trigger_id != 0) {
+        deliberator->observations().UpdateSkillStatus(
+            d.trigger_id, SkillCall{d.action, d.action_args},
+            SkillState::kRunning, "");
+      }
+      EXPECT_EQ(d.trigger_id != 0, t == 1.0) << Summary(d);
+    }
+  }
+}
+
+// A planned step the skill layer refuses at once is not sent again: the
+// theory does not verify a step that failed (v_failed), so the planner's
+// answer, the same every cycle, becomes the fallback, sent once.
+TEST_F(AuvCycleTest, ARefusedStepIsNotSentEveryCycle) {
+  int move_triggers = 0;
+  int triggers = 0;
+  for (double t = 1.0; t <= 6.0; t += 1.0) {
+    ObserveStart(t);
+    const Decision d = deliberator_->Cycle(t);
+    if (d.trigger_id == 0) continue;
+    ++triggers;
+    const SkillCall call{d.action, d.action_args};
+    if (d.action == "move_to") {
+      ++move_triggers;
+      deliberator_->observations().UpdateSkillStatus(
+          d.trigger_id, call, SkillState::kFailure, "refused: motors busy");
+    } else {
+      EXPECT_EQ(d.outcome, outcome::kFallback) << Summary(d);
+      EXPECT_EQ(d.fallback_cause, "no_verified_action") << Summary(d);
+      EXPECT_NE(d.reason.find("next_action(move_to(home,"), std::string::npos)
+          << d.reason;
+      deliberator_->observations().UpdateSkillStatus(
+          d.trigger_id, call, SkillState::kRunning, "");
+    }
+  }
+  EXPECT_EQ(move_triggers, 1);
+  EXPECT_EQ(triggers, 2);
 }
 
 TEST_F(AuvCycleTest, EveryFallbackCauseHasAnAction) {

@@ -92,6 +92,18 @@ f_hold    :: decision_failure(C) :> do_safe(hold).
 f_surface :: decision_failure(inconsistent_observations) :> do_safe(surface).
 )";
 
+// The planning model of the plans the fake planner answers.
+const char* kDomain = R"((define (domain test)
+  (:requirements :strips :typing)
+  (:types waypoint)
+  (:predicates (at ?w - waypoint))
+  (:action go
+    :parameters (?from ?to - waypoint)
+    :precondition (at ?from)
+    :effect (and (not (at ?from)) (at ?to)))
+  (:action rest :parameters () :precondition (and) :effect (and)))
+)";
+
 class DeliberatorTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -103,15 +115,13 @@ class DeliberatorTest : public ::testing::Test {
         "name: t\nwaypoints:\n  home: [0, 0, 0]\n  boat: [30, 40, 0]\n",
         "t.yaml");
     ASSERT_TRUE(mission.ok()) << mission.error().message;
-    DomainSignature domain;
-    domain.name = "test";
-    domain.predicates = {{"at", 1}};
-    domain.object_type = "waypoint";
+    auto domain = planning::ParseDomain(kDomain, "test.pddl");
+    ASSERT_TRUE(domain.ok()) << domain.error().message;
     DeliberatorOptions options;
     options.max_observation_age = 3.0;
     options.rules_hash = "h";
     deliberator_ = std::make_unique<Deliberator>(
-        options, *mission, ProblemWriter(domain, mission->Objects()),
+        options, *mission, ProblemWriter(*domain, mission->Objects()),
         SharedEngine(), planner_, clock_);
     planner_.plan = PlanOf({{"go", {"boat", "home"}}, {"rest", {}}});
   }
@@ -336,6 +346,36 @@ TEST_F(DeliberatorTest, AnEmptyPlanWhileGoalsDoNotHoldIsAFailure) {
   EXPECT_EQ(d.outcome, outcome::kFallback);
   EXPECT_EQ(d.fallback_cause, "planner_failed");
   EXPECT_NE(d.reason.find("empty plan"), std::string::npos) << d.reason;
+}
+
+// A plan is validated against the domain and the problem before its first
+// step is verified: none of these reaches the verification.
+TEST_F(DeliberatorTest, APlanThatDoesNotValidateIsAPlannerFailure) {
+  const std::vector<std::pair<planning::Plan, std::string>> cases = {
+      {PlanOf({{"teleport", {"boat", "home"}}}),
+       "no action 'teleport' in the domain"},
+      {PlanOf({{"go", {"boat", "atlantis"}}}), "no object 'atlantis'"},
+      {PlanOf({{"go", {"home", "boat"}}}), "precondition not satisfied"},
+      {PlanOf({{"go", {"boat"}}}), "takes 2 argument(s), found 1"},
+      {PlanOf({{"rest", {}}}), "goal not satisfied"},
+  };
+  double t = 10.0;
+  for (const auto& [plan, why] : cases) {
+    planner_.plan = plan;
+    Observe(t, "boat");
+    const Decision d = deliberator_->Cycle(t);
+    t += 1.0;
+    // The hold sent at the first cycle goes on (continue) while pending.
+    EXPECT_TRUE(d.outcome == outcome::kFallback ||
+                d.outcome == outcome::kContinue)
+        << Summary(d);
+    EXPECT_EQ(d.fallback_cause, "planner_failed") << why;
+    EXPECT_EQ(d.action, "hold") << why;
+    EXPECT_NE(d.reason.find("does not validate"), std::string::npos)
+        << d.reason;
+    EXPECT_NE(d.reason.find(why), std::string::npos) << d.reason;
+    EXPECT_EQ(d.verification_ms, 0.0) << why;
+  }
 }
 
 TEST_F(DeliberatorTest, AGoalOutsideTheDomainIsAPlannerFailure) {

@@ -21,7 +21,7 @@ const char* kDomain = R"((define (domain small)
 ProblemWriter SmallWriter() {
   auto domain = planning::ParseDomain(kDomain, "small.pddl");
   EXPECT_TRUE(domain.ok()) << domain.error().message;
-  return ProblemWriter(SignatureOf(*domain), {"home", "a", "b"});
+  return ProblemWriter(*domain, {"home", "a", "b"});
 }
 
 TEST(ProblemWriterTest, SignatureOfAParsedDomain) {
@@ -64,10 +64,10 @@ TEST(ProblemWriterTest, ExactProblemText) {
 }
 
 TEST(ProblemWriterTest, UntypedDomainsGetUntypedObjects) {
-  DomainSignature signature;
-  signature.name = "plain";
-  signature.predicates = {{"done", 0}};
-  const ProblemWriter writer(signature, {"p"});
+  auto domain = planning::ParseDomain(
+      "(define (domain plain) (:predicates (done)))", "plain.pddl");
+  ASSERT_TRUE(domain.ok()) << domain.error().message;
+  const ProblemWriter writer(*domain, {"p"});
   auto text = writer.Write({}, {"done"});
   ASSERT_TRUE(text.ok()) << text.error().message;
   EXPECT_EQ(*text,
