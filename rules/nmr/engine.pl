@@ -96,14 +96,29 @@ observation_literal(Text, Literal) :-
     (   parsed(Key, Literal0)
     ->  Literal = Literal0
     ;   parse_literal(Text, Literal),
-        flag(nmr_parsed, N, N + 1),
-        (   N >= 20000
-        ->  retractall(parsed(_, _)),
-            flag(nmr_parsed, _, 1)
-        ;   true
-        ),
-        assertz(parsed(Key, Literal))
+        remember_parsed(Key, Literal)
     ).
+
+%   remember_parsed(+Key, +Literal): a literal with a number in it (a
+%   datum's value: a position, a battery level) seldom comes back, and one
+%   such text a cycle filled the cache with entries of about 1 kB each
+%   (25 MB over the first 20,000, one long run's growth): it is not
+%   remembered.  What is remembered is the vocabulary of resource states,
+%   skills and goals, a few hundred texts; past 2,000 the cache starts
+%   afresh.
+
+remember_parsed(_, Literal) :-
+    sub_term(X, Literal),
+    number(X),
+    !.
+remember_parsed(Key, Literal) :-
+    flag(nmr_parsed, N, N + 1),
+    (   N >= 2000
+    ->  retractall(parsed(_, _)),
+        flag(nmr_parsed, _, 1)
+    ;   true
+    ),
+    assertz(parsed(Key, Literal)).
 
 %   closure(+ExtraTexts, -Result): closure_state/4 of the static facts,
 %   the observations and the literals of ExtraTexts.

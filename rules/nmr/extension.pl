@@ -516,9 +516,15 @@ release(State) :-
 %   value 0 (they are not derived), so that the next computation, which
 %   mostly derives the same literals, updates their entries instead of
 %   inserting them again; past Max entries the trie is replaced by an empty
-%   one (and the levels kept in it are dropped).
+%   one (and the levels kept in it are dropped).  A literal with a number
+%   computed from the observations (an estimate from a position or a
+%   battery level) is new almost every cycle, so the trie grows by a few
+%   entries a cycle until Max: 200,000 took a long mission about 60,000
+%   cycles and tens of MB.  20,000 holds every literal that comes back
+%   (a few thousand for the largest missions of scripts/bench_mission) and
+%   bounds the trie to a few MB (scripts/soak).
 
-max_released(200000).
+max_released(20000).
 
 %   roomy_levels: the static level's derivations get room for as many as
 %   the theory needed so far (the flag nmr_by_size, which a computation

@@ -188,7 +188,12 @@ new_text_cache :-
     trie_new(Cache),
     nb_setval(nmr_texts, Cache).
 
-max_cached_texts(100000).
+%   As with the store's trie (max_released/1 in nmr_extension), a literal
+%   holding a number computed from the observations is new almost every
+%   cycle: the bound is what keeps the cache (and the atoms it holds) to a
+%   few MB over a long run, and 20,000 is far above the texts that recur.
+
+max_cached_texts(20000).
 
 remember_text(Cache, Literal, Text) :-
     (   ground(Literal)

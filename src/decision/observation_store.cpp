@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "nmr_deliberation/decision/term.h"
 
@@ -57,6 +58,15 @@ void ObservationStore::UpdateSkillStatus(std::uint64_t id,
   max_id_ = std::max(max_id_, id);
   if (state == SkillState::kSuccess) succeeded_.insert(call.ToTerm());
   if (state == SkillState::kFailure) failed_.insert(call.ToTerm());
+  KeepLatestExecutions();
+}
+
+void ObservationStore::KeepLatestExecutions() {
+  // Only the latest execution is read; a few before it are kept for a
+  // status that arrives late. One entry per trigger grew without bound.
+  while (executions_.size() > kKeptExecutions) {
+    executions_.erase(executions_.begin());
+  }
 }
 
 void ObservationStore::RecordTrigger(std::uint64_t id, const SkillCall& call,
@@ -66,6 +76,15 @@ void ObservationStore::RecordTrigger(std::uint64_t id, const SkillCall& call,
   execution.call = call;
   execution.triggered_at = stamp;
   max_id_ = std::max(max_id_, id);
+  KeepLatestExecutions();
+}
+
+void ObservationStore::ClockWentBack() {
+  resources_.clear();
+  data_.clear();
+  for (auto& [id, execution] : executions_) {
+    execution.triggered_at = -std::numeric_limits<Seconds>::infinity();
+  }
 }
 
 bool ObservationStore::IsFresh(const Reading& reading, Seconds now,

@@ -6,6 +6,7 @@
 #ifndef NMR_DELIBERATION_DECISION_OBSERVATION_STORE_H_
 #define NMR_DELIBERATION_DECISION_OBSERVATION_STORE_H_
 
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -59,6 +60,14 @@ class ObservationStore {
   // A trigger the node sent (before any status for it arrived).
   void RecordTrigger(std::uint64_t id, const SkillCall& call, Seconds stamp);
 
+  // The node's clock went backwards (a restarted simulator or bag): the
+  // readings and trigger times belong to the old timeline, and a reading
+  // stamped "in the future" would count as fresh for as long as the jump.
+  // Drops every resource and datum (HasReceived() is false until the skill
+  // layer speaks again) and the send time of every trigger (none is
+  // pending any more). was/2, succeeded/1, failed/1 and the ids stay.
+  void ClockWentBack();
+
   // The W_obs literals at time `now`, in a fixed order: resource(R,S) and
   // data(D,V...) for what is at most `max_age` old (sorted by name), was(R,S)
   // for every state ever seen (sorted), skill(A,Status) for the latest
@@ -85,6 +94,10 @@ class ObservationStore {
     Seconds stamp = 0.0;
   };
   static bool IsFresh(const Reading& reading, Seconds now, Seconds max_age);
+  void KeepLatestExecutions();
+
+  // Executions kept, the latest ones (by id).
+  static constexpr std::size_t kKeptExecutions = 8;
 
   std::map<std::string, Reading> resources_;
   std::map<std::string, Reading> data_;

@@ -100,6 +100,26 @@ TEST(ObservationStoreTest, SkillTermsStatusesAndHistory) {
   EXPECT_EQ(store.NextTriggerId(), 3u);
 }
 
+// A simulator restarted at t = 0 after an hour: the old readings, stamped
+// "in the future", would stay fresh for an hour, and an unanswered trigger
+// would stay pending as long.
+TEST(ObservationStoreTest, ClockGoingBackDropsTheOldTimeline) {
+  ObservationStore store;
+  store.UpdateResource("gps", "captured", 3600.0);
+  store.UpdateDatum("battery", {80.0}, 3600.0);
+  store.RecordTrigger(7, SkillCall{"dive", {}}, 3600.0);
+  ASSERT_TRUE(store.HasFresh(5.0, 3.0));
+  ASSERT_TRUE(Has(store.Literals(5.0, 3.0), "skill(dive,running)"));
+  store.ClockWentBack();
+  EXPECT_FALSE(store.HasReceived());
+  EXPECT_FALSE(store.HasFresh(5.0, 3.0));
+  EXPECT_EQ(store.Literals(5.0, 3.0),
+            (std::vector<std::string>{"was(gps,captured)"}));
+  EXPECT_EQ(store.NextTriggerId(), 8u);
+  store.UpdateResource("gps", "not_captured", 5.0);
+  EXPECT_TRUE(Has(store.Literals(5.0, 3.0), "resource(gps,not_captured)"));
+}
+
 TEST(ObservationStoreTest, IdsSeenFromTheSkillLayerRaiseTheNextId) {
   ObservationStore store;
   store.UpdateSkillStatus(41, SkillCall{"hold", {}}, SkillState::kRunning, "");
