@@ -54,6 +54,27 @@ max_observation_age: 3.0
 # folder must exist. Empty: no trace. Default: "".
 trace_file: ""
 
+# Size at which the trace file rotates: the full file is renamed to
+# <trace_file>.1 (replacing an older one) and a new one begun, so that the
+# trace takes at most about twice this on disk (a cycle's record is about
+# 5.5 kB: 100 MB is about 5 hours at 1 Hz). 0: no limit. Unit: MB
+# (10^6 bytes). Default: 100. Must be >= 0.
+trace_max_size: 100.0
+
 # Number of latest cycles over which /diagnostics reports each stage's
 # mean and 99th percentile. Unit: cycles. Default: 60. Must be >= 1.
 diagnostics_window: 60
+
+# Wall time without ROS time advancing (under /use_sim_time: /clock
+# stopped) after which the node reports the stall: an ERROR in the log and
+# on /diagnostics every period of this length, no cycle and no trigger (the
+# last trigger sent stays in force) until time advances again. Time going
+# backwards (a simulator restarted) is reported at once and drops the
+# readings and trigger times of the old timeline. Unit: s (wall). Default:
+# 3.0. Must be > 0.
+clock_timeout: 3.0
+
+# Consecutive fallback cycles after which /diagnostics reports ERROR rather
+# than WARN (a single fallback, e.g. one planner timeout, is a transient).
+# Unit: cycles. Default: 5. Must be >= 1.
+fallback_error_cycles: 5

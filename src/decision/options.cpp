@@ -94,7 +94,10 @@ const std::vector<std::string>& ParameterNames() {
                                                  "planner_mode",
                                                  "max_observation_age",
                                                  "trace_file",
-                                                 "diagnostics_window"};
+                                                 "diagnostics_window",
+                                                 "trace_max_size",
+                                                 "clock_timeout",
+                                                 "fallback_error_cycles"};
   return names;
 }
 
@@ -167,6 +170,19 @@ Expected<void> Options::Validate() const {
                      "the folder of '" + trace_file + "' does not exist");
     }
   }
+  if (!std::isfinite(trace_max_mb) || trace_max_mb < 0.0) {
+    return Invalid("trace_max_size",
+                   "must be a number of MB >= 0 (0: no limit), got " +
+                       Number(trace_max_mb));
+  }
+  if (auto ok = Positive("clock_timeout", clock_timeout_s, "seconds"); !ok) {
+    return ok;
+  }
+  if (fallback_error_cycles < 1) {
+    return Invalid("fallback_error_cycles",
+                   "must be at least 1 cycle, got " +
+                       std::to_string(fallback_error_cycles));
+  }
   if (diagnostics_window < 1) {
     return Invalid(
         "diagnostics_window",
@@ -196,16 +212,21 @@ Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
   Options options = defaults;
   for (const auto& [name, value] : parameters) {
     if (name == "rate" || name == "planner_timeout" ||
-        name == "max_observation_age") {
+        name == "max_observation_age" || name == "trace_max_size" ||
+        name == "clock_timeout") {
       auto number = AsDouble(name, value);
       if (!number.ok()) return Unexpected(number.error());
-      (name == "rate"              ? options.rate_hz
-       : name == "planner_timeout" ? options.planner_timeout_s
-                                   : options.max_observation_age_s) = *number;
-    } else if (name == "diagnostics_window") {
+      (name == "rate"                  ? options.rate_hz
+       : name == "planner_timeout"     ? options.planner_timeout_s
+       : name == "max_observation_age" ? options.max_observation_age_s
+       : name == "trace_max_size"      ? options.trace_max_mb
+                                       : options.clock_timeout_s) = *number;
+    } else if (name == "diagnostics_window" ||
+               name == "fallback_error_cycles") {
       auto number = AsInt(name, value);
       if (!number.ok()) return Unexpected(number.error());
-      options.diagnostics_window = *number;
+      (name == "diagnostics_window" ? options.diagnostics_window
+                                    : options.fallback_error_cycles) = *number;
     } else {
       auto text = AsString(name, value);
       if (!text.ok()) return Unexpected(text.error());

@@ -143,27 +143,64 @@ std::string ToJson(const Decision& decision) {
   return json.Finish();
 }
 
-TraceWriter::TraceWriter(std::string path, std::FILE* file)
-    : path_(std::move(path)), file_(file) {}
+TraceWriter::TraceWriter(std::string path, std::FILE* file,
+                         std::uint64_t max_bytes, std::uint64_t size)
+    : path_(std::move(path)),
+      file_(file),
+      max_bytes_(max_bytes),
+      size_(size) {}
 
-Expected<TraceWriter> TraceWriter::Open(const std::string& path) {
+Expected<TraceWriter> TraceWriter::Open(const std::string& path,
+                                        std::uint64_t max_bytes) {
   std::FILE* file = std::fopen(path.c_str(), "a");
   if (file == nullptr) {
     return Unexpected(ErrorCode::kIo, path + ": cannot open the trace file: " +
                                           std::strerror(errno));
   }
-  return TraceWriter(path, file);
+  std::uint64_t size = 0;
+  if (std::fseek(file, 0, SEEK_END) == 0) {
+    const long end = std::ftell(file);
+    if (end > 0) size = static_cast<std::uint64_t>(end);
+  }
+  return TraceWriter(path, file, max_bytes, size);
+}
+
+Expected<void> TraceWriter::Rotate() {
+  file_.reset();
+  if (std::rename(path_.c_str(), rotated_path().c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    file_.reset(std::fopen(path_.c_str(), "a"));
+    return Unexpected(ErrorCode::kIo, path_ + ": cannot rotate the trace file "
+                                              "to " +
+                                          rotated_path() + ": " + why);
+  }
+  file_.reset(std::fopen(path_.c_str(), "a"));
+  size_ = 0;
+  if (!file_) {
+    return Unexpected(ErrorCode::kIo, path_ + ": cannot open the trace file: " +
+                                          std::strerror(errno));
+  }
+  return {};
 }
 
 Expected<void> TraceWriter::Write(const Decision& decision) {
   const std::string line = ToJson(decision) + "\n";
+  Expected<void> rotated;
+  if (max_bytes_ > 0 && size_ > 0 && size_ + line.size() > max_bytes_) {
+    rotated = Rotate();
+  }
+  if (!file_) {
+    if (!rotated) return rotated;
+    return Unexpected(ErrorCode::kIo, path_ + ": the trace file is not open");
+  }
   if (std::fwrite(line.data(), 1, line.size(), file_.get()) != line.size() ||
       std::fflush(file_.get()) != 0) {
     return Unexpected(
         ErrorCode::kIo,
         path_ + ": cannot write the trace file: " + std::strerror(errno));
   }
-  return {};
+  size_ += line.size();
+  return rotated;
 }
 
 }  // namespace nmr_deliberation::decision

@@ -25,6 +25,9 @@ struct Options {
   double max_observation_age_s = 3.0;     // ~max_observation_age
   std::string trace_file;                 // ~trace_file; empty: none
   int diagnostics_window = 60;            // ~diagnostics_window: cycles
+  double trace_max_mb = 100.0;            // ~trace_max_size: MB; 0: no limit
+  double clock_timeout_s = 3.0;           // ~clock_timeout: wall seconds
+  int fallback_error_cycles = 5;          // ~fallback_error_cycles
   // ~planner_mode, resolved: "session" or "process" (ResolvePlannerMode).
   std::string planner_mode;
 

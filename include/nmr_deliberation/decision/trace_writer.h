@@ -3,6 +3,7 @@
 #ifndef NMR_DELIBERATION_DECISION_TRACE_WRITER_H_
 #define NMR_DELIBERATION_DECISION_TRACE_WRITER_H_
 
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -18,22 +19,33 @@ std::string ToJson(const Decision& decision);
 
 class TraceWriter {
  public:
-  // Opens `path` for appending; kIo naming it if it cannot.
-  static Expected<TraceWriter> Open(const std::string& path);
+  // Opens `path` for appending; kIo naming it if it cannot. `max_bytes`
+  // bounds the file's size: 0 never rotates.
+  static Expected<TraceWriter> Open(const std::string& path,
+                                    std::uint64_t max_bytes = 0);
 
-  // Appends ToJson(decision) and a newline, and flushes.
+  // Appends ToJson(decision) and a newline, and flushes. When the line
+  // would take a non-empty file beyond max_bytes, the file is first
+  // renamed to `path`.1 (replacing an older one) and a new `path` begun:
+  // the trace never takes more than about twice max_bytes on disk.
   Expected<void> Write(const Decision& decision);
 
   const std::string& path() const { return path_; }
+  // The name the full file is renamed to.
+  std::string rotated_path() const { return path_ + ".1"; }
 
  private:
   struct Closer {
     void operator()(std::FILE* file) const { std::fclose(file); }
   };
-  TraceWriter(std::string path, std::FILE* file);
+  TraceWriter(std::string path, std::FILE* file, std::uint64_t max_bytes,
+              std::uint64_t size);
+  Expected<void> Rotate();
 
   std::string path_;
   std::unique_ptr<std::FILE, Closer> file_;
+  std::uint64_t max_bytes_ = 0;
+  std::uint64_t size_ = 0;  // bytes in the current file
 };
 
 }  // namespace nmr_deliberation::decision

@@ -53,6 +53,9 @@ TEST_F(OptionsTest, DefaultsAreValidAndFfplanIsResolved) {
   EXPECT_EQ(options->max_observation_age_s, 3.0);
   EXPECT_EQ(options->diagnostics_window, 60);
   EXPECT_EQ(options->trace_file, "");
+  EXPECT_EQ(options->trace_max_mb, 100.0);
+  EXPECT_EQ(options->clock_timeout_s, 3.0);
+  EXPECT_EQ(options->fallback_error_cycles, 5);
   EXPECT_EQ(
       options->planner_argv,
       (std::vector<std::string>{ffplan_, "-o", "{domain}", "-f", "{problem}"}));
@@ -64,6 +67,9 @@ TEST_F(OptionsTest, ParametersOverrideDefaults) {
        {"planner_timeout", 0.5},
        {"max_observation_age", 1.5},
        {"diagnostics_window", 10},
+       {"trace_max_size", 0},
+       {"clock_timeout", 0.5},
+       {"fallback_error_cycles", 2},
        {"planner_command", std::string("/bin/true  {problem}")},
        {"trace_file", (dir_ / "trace.jsonl").string()}},
       defaults_, ffplan_);
@@ -72,6 +78,9 @@ TEST_F(OptionsTest, ParametersOverrideDefaults) {
   EXPECT_EQ(options->planner_timeout_s, 0.5);
   EXPECT_EQ(options->max_observation_age_s, 1.5);
   EXPECT_EQ(options->diagnostics_window, 10);
+  EXPECT_EQ(options->trace_max_mb, 0.0);
+  EXPECT_EQ(options->clock_timeout_s, 0.5);
+  EXPECT_EQ(options->fallback_error_cycles, 2);
   EXPECT_EQ(options->planner_argv,
             (std::vector<std::string>{"/bin/true", "{problem}"}));
 }
@@ -99,6 +108,13 @@ TEST_F(OptionsTest, WrongTypesAndValuesNameTheParameter) {
             "~diagnostics_window: expected an integer, got a float");
   EXPECT_EQ(ErrorOf({{"diagnostics_window", 0}}).message,
             "~diagnostics_window: must be at least 1 cycle, got 0");
+  EXPECT_EQ(ErrorOf({{"trace_max_size", -1.0}}).message,
+            "~trace_max_size: must be a number of MB >= 0 (0: no limit), "
+            "got -1");
+  EXPECT_EQ(ErrorOf({{"clock_timeout", 0}}).message,
+            "~clock_timeout: must be a positive number of seconds, got 0");
+  EXPECT_EQ(ErrorOf({{"fallback_error_cycles", 0}}).message,
+            "~fallback_error_cycles: must be at least 1 cycle, got 0");
   EXPECT_EQ(ErrorOf({{"domain", OtherValue{"a list"}}}).message,
             "~domain: expected a string, got a list");
   EXPECT_EQ(ErrorOf({{"domain", true}}).message,

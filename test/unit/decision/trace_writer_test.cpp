@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <vector>
 
@@ -138,6 +140,41 @@ TEST(TraceWriterTest, AppendsOneFlushedLinePerDecision) {
   EXPECT_EQ(bad.error().code, ErrorCode::kIo);
   EXPECT_NE(bad.error().message.find("/nonexistent/trace.jsonl"),
             std::string::npos);
+}
+
+// 5.5 kB a cycle at 1 Hz is about 480 MB a day: the trace rotates.
+TEST(TraceWriterTest, RotatesBeyondItsSizeKeepingOneOldFile) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("nmr_trace_rotation_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "trace.jsonl").string();
+  const std::uint64_t line = ToJson(Sample()).size() + 1;
+  {
+    // Room for three lines a file.
+    auto writer = TraceWriter::Open(path, 3 * line + line / 2);
+    ASSERT_TRUE(writer.ok()) << writer.error().message;
+    EXPECT_EQ(writer->rotated_path(), path + ".1");
+    for (int i = 0; i < 10; ++i) ASSERT_TRUE(writer->Write(Sample()).ok());
+  }
+  // Lines 7..9 in the old file, line 10 in the current one.
+  EXPECT_EQ(std::filesystem::file_size(path), line);
+  EXPECT_EQ(std::filesystem::file_size(path + ".1"), 3 * line);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir),
+                          std::filesystem::directory_iterator()),
+            2);
+  {
+    // Reopened: the size already there counts.
+    auto writer = TraceWriter::Open(path, 2 * line);
+    ASSERT_TRUE(writer.ok()) << writer.error().message;
+    ASSERT_TRUE(writer->Write(Sample()).ok());
+    EXPECT_EQ(std::filesystem::file_size(path), 2 * line);
+    ASSERT_TRUE(writer->Write(Sample()).ok());
+    EXPECT_EQ(std::filesystem::file_size(path), line);
+    EXPECT_EQ(std::filesystem::file_size(path + ".1"), 2 * line);
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(StageStatisticsTest, LastMeanAndP99OverTheWindow) {

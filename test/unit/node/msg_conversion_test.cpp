@@ -114,7 +114,10 @@ TEST(ParametersTest, ThePackageDefaultsAndTheShippedConfigAreValid) {
       {"planner_timeout", 1.0},
       {"max_observation_age", 3.0},
       {"trace_file", std::string("")},
-      {"diagnostics_window", 60}};
+      {"diagnostics_window", 60},
+      {"trace_max_size", 100.0},
+      {"clock_timeout", 3.0},
+      {"fallback_error_cycles", 5}};
   auto options =
       decision::OptionsFromParameters(shipped, defaults, "/bin/true");
   ASSERT_TRUE(options.ok()) << options.error().message;
