@@ -2,6 +2,7 @@
 add_library(nmr_decision
   src/decision/clock.cpp
   src/decision/decision.cpp
+  src/decision/health.cpp
   src/decision/deliberator.cpp
   src/decision/mission.cpp
   src/decision/observation_store.cpp
@@ -39,6 +40,9 @@ if(CATKIN_ENABLE_TESTING)
     LIBRARIES nmr_decision)
   nmr_add_gtest(decision_options_test SANITIZE
     SOURCES test/unit/decision/options_test.cpp
+    LIBRARIES nmr_decision)
+  nmr_add_gtest(decision_health_test SANITIZE
+    SOURCES test/unit/decision/health_test.cpp
     LIBRARIES nmr_decision)
   nmr_add_gtest(decision_trace_writer_test SANITIZE
     SOURCES test/unit/decision/trace_writer_test.cpp

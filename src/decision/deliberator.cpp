@@ -1,6 +1,7 @@
 #include "nmr_deliberation/decision/deliberator.h"
 
 #include <algorithm>
+#include <chrono>
 #include <set>
 #include <utility>
 
@@ -169,6 +170,58 @@ void Deliberator::RecordExtension(const reasoning::Extension& extension,
   decision.blocked_defaults = extension.blocked;
 }
 
+std::optional<Expected<planning::Plan>> Deliberator::SolveWatching(
+    const std::string& problem, Decision& decision) {
+  if (!poll_) return planner_.Solve(problem);
+  // Whether the engine holds other observations than the cycle's.
+  bool moved = false;
+  // Waits for `call`, watching the observations; false when they give a
+  // do_safe, `decision` then being that safety decision.
+  auto watch = [&](std::future<Expected<planning::Plan>>& call) {
+    while (call.wait_for(std::chrono::milliseconds(10)) !=
+           std::future_status::ready) {
+      if (!poll_()) continue;
+      std::vector<std::string> literals =
+          store_.Literals(decision.stamp, options_.max_observation_age);
+      if (literals == last_observations_) continue;
+      auto now = Observe(literals, decision);
+      moved = true;
+      if (now.ok() && !now->inconsistency &&
+          !now->extension.SafeActions().empty()) {
+        last_observations_ = std::move(literals);
+        decision.observations = last_observations_;
+        decision.observations.insert(decision.observations.end(),
+                                     mission_facts_.begin(),
+                                     mission_facts_.end());
+        RecordExtension(now->extension, decision);
+        Decide(now->extension, decision);
+        decision.reason +=
+            " (observed while the planner ran; its answer is dropped)";
+        return false;
+      }
+    }
+    return true;
+  };
+  // The planner serves one call at a time: an answer dropped earlier comes
+  // first.
+  if (abandoned_.valid()) {
+    if (!watch(abandoned_)) return std::nullopt;
+    static_cast<void>(abandoned_.get());  // a moot answer
+  }
+  std::future<Expected<planning::Plan>> answer = std::async(
+      std::launch::async, [this, problem] { return planner_.Solve(problem); });
+  if (!watch(answer)) {
+    abandoned_ = std::move(answer);
+    return std::nullopt;
+  }
+  if (moved) {
+    // Back to the cycle's W_obs, which the verification extends.
+    auto back = Observe(last_observations_, decision);
+    if (!back.ok()) return Expected<planning::Plan>(Unexpected(back.error()));
+  }
+  return answer.get();
+}
+
 void Deliberator::Decide(const reasoning::Extension& extension,
                          Decision& decision) {
   const std::vector<std::string> safe = extension.SafeActions();
@@ -202,7 +255,13 @@ void Deliberator::Decide(const reasoning::Extension& extension,
              "no PDDL problem: " + problem.error().message, decision);
     return;
   }
-  auto plan = planner_.Solve(*problem);
+  auto answer = SolveWatching(*problem, decision);
+  if (!answer) {
+    // A safety action arrived while the planner ran: `decision` is it.
+    decision.planning_ms = clock_.NowMs() - planning_start;
+    return;
+  }
+  Expected<planning::Plan>& plan = *answer;
   // The planner's answer is checked before any step of it is verified: a
   // planner_command other than the package's ffplan may answer anything.
   Expected<void> valid;

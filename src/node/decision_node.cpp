@@ -1,9 +1,11 @@
 #include "nmr_deliberation/node/decision_node.h"
 
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include <ros/callback_queue.h>
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <exception>
 #include <memory>
 #include <sstream>
@@ -49,7 +51,9 @@ DecisionNode::DecisionNode(ros::NodeHandle& node, ros::NodeHandle& private_node,
     : options_(options),
       deliberator_(deliberator),
       trace_(std::move(trace)),
-      node_name_(ros::this_node::getName()) {
+      node_name_(ros::this_node::getName()),
+      health_(1.0 / options.rate_hz, options.fallback_error_cycles),
+      clock_watch_(options.clock_timeout_s) {
   for (const char* stage : kStages) {
     stages_.emplace(stage, decision::StageStatistics(static_cast<std::size_t>(
                                options_.diagnostics_window)));
@@ -69,30 +73,109 @@ DecisionNode::DecisionNode(ros::NodeHandle& node, ros::NodeHandle& private_node,
       "get_extension", &DecisionNode::OnGetExtension, this);
   explain_srv_ =
       private_node.advertiseService("explain", &DecisionNode::OnExplain, this);
+  deliberator_.SetObservationPoll([this] { return DeliverObservations(); });
   timer_ = node.createTimer(ros::Duration(1.0 / options_.rate_hz),
                             &DecisionNode::OnTimer, this);
+  watchdog_ = node.createWallTimer(ros::WallDuration(options_.clock_timeout_s),
+                                   &DecisionNode::OnWatchdog, this);
+}
+
+bool DecisionNode::DeliverObservations() {
+  observations_arrived_ = false;
+  ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0));
+  return observations_arrived_;
+}
+
+void DecisionNode::OnWatchdog(const ros::WallTimerEvent&) {
+  try {
+    CheckClock(ros::Time::now().toSec());
+  } catch (const std::exception& e) {
+    ROS_ERROR_STREAM("clock watchdog failed: " << e.what());
+  }
+}
+
+bool DecisionNode::CheckClock(double now) {
+  const decision::ClockWatch::Reading reading =
+      clock_watch_.Check(now, ros::WallTime::now().toSec());
+  using Event = decision::ClockWatch::Event;
+  std::ostringstream text;
+  switch (reading.event) {
+    case Event::kNone:
+      return true;
+    case Event::kStalled: {
+      text << "ROS time has not advanced for " << Fixed(reading.stalled_for_s)
+           << " s of wall time (/clock stopped?): no decision cycle runs and "
+              "nothing is sent";
+      if (const auto latest = deliberator_.observations().LatestSkill()) {
+        text << "; the latest trigger (" << latest->id << ", "
+             << latest->call.ToTerm() << ") stays in force";
+      }
+      ROS_ERROR_STREAM(text.str());
+      PublishClockDiagnostics(text.str());
+      return false;
+    }
+    case Event::kResumed:
+      ROS_WARN_STREAM("ROS time advances again after "
+                      << Fixed(reading.stalled_for_s)
+                      << " s of wall time standing still");
+      return true;
+    case Event::kJumpedBack:
+      text << "ROS time went back by " << Fixed(reading.jumped_by_s)
+           << " s (simulator or bag restarted): the readings and trigger "
+              "times of the old timeline are dropped; waiting for the skill "
+              "layer";
+      ROS_ERROR_STREAM(text.str());
+      deliberator_.observations().ClockWentBack();
+      last_cycle_time_.reset();
+      PublishClockDiagnostics(text.str());
+      return true;
+  }
+  return true;
+}
+
+void DecisionNode::PublishClockDiagnostics(const std::string& message) {
+  diagnostic_msgs::DiagnosticStatus status;
+  status.name = node_name_ + ": decision cycle";
+  status.hardware_id = node_name_;
+  status.level = diagnostic_msgs::DiagnosticStatus::ERROR;
+  status.message = message;
+  diagnostic_msgs::DiagnosticArray array;
+  array.header.stamp = ros::Time::now();
+  array.status.push_back(status);
+  diagnostics_pub_.publish(array);
 }
 
 void DecisionNode::OnTimer(const ros::TimerEvent&) {
   try {
     RunCycle();
   } catch (const std::exception& e) {
+    in_cycle_ = false;
     ROS_ERROR_STREAM("decision cycle failed: " << e.what());
   }
 }
 
 void DecisionNode::RunCycle() {
+  const ros::Time now = ros::Time::now();
+  if (!CheckClock(now.toSec())) return;
   // Until the skill layer has spoken once, there is nothing to decide on: a
   // node started before the skill layer would otherwise act on the
   // silent-skill-layer fallback for a vehicle it knows nothing about.
   if (!deliberator_.observations().HasReceived()) {
+    last_cycle_time_.reset();
     ROS_INFO_THROTTLE(5.0,
                       "waiting for the skill layer: nothing received yet on "
                       "/skill_layer/resources or /skill_layer/data");
     return;
   }
-  const ros::Time now = ros::Time::now();
+  // A cycle that overran its period delays the next one: ROS's timer skips
+  // the periods it missed, it does not queue them.
+  const std::uint64_t missed =
+      last_cycle_time_ ? health_.MissedBetween(*last_cycle_time_, now.toSec())
+                       : 0;
+  last_cycle_time_ = now.toSec();
+  in_cycle_ = true;
   const decision::Decision decision = deliberator_.Cycle(now.toSec());
+  in_cycle_ = false;
   if (decision.trigger_id != 0) {
     trigger_pub_.publish(ToTrigger(decision, now));
   }
@@ -102,11 +185,13 @@ void DecisionNode::RunCycle() {
       ROS_ERROR_STREAM_THROTTLE(10.0, written.error().message);
     }
   }
-  Log(decision);
-  PublishDiagnostics(decision);
+  const decision::Health health = health_.Judge(decision, missed);
+  Log(decision, health);
+  PublishDiagnostics(decision, health, missed);
 }
 
-void DecisionNode::Log(const decision::Decision& decision) {
+void DecisionNode::Log(const decision::Decision& decision,
+                       const decision::Health& health) {
   const std::string line = decision::Summary(decision);
   if (decision.outcome == decision::outcome::kMissionComplete) {
     // Reported once; the cycles that follow while it stays complete go to
@@ -125,24 +210,29 @@ void DecisionNode::Log(const decision::Decision& decision) {
     ROS_ERROR_STREAM(line);
     return;
   }
+  // A fallback (a crashing or hanging planner, a silent skill layer...) is
+  // a warning, an error once it persists (~fallback_error_cycles).
+  if (!decision.fallback_cause.empty()) {
+    if (health.level == decision::HealthLevel::kError) {
+      ROS_ERROR_STREAM(line << " [" << health_.fallback_streak()
+                            << " fallback cycles in a row]");
+    } else {
+      ROS_WARN_STREAM(line);
+    }
+    return;
+  }
   ROS_INFO_STREAM(line);
 }
 
-void DecisionNode::PublishDiagnostics(const decision::Decision& decision) {
+void DecisionNode::PublishDiagnostics(const decision::Decision& decision,
+                                      const decision::Health& health,
+                                      std::uint64_t missed_periods) {
   diagnostic_msgs::DiagnosticStatus status;
   status.name = node_name_ + ": decision cycle";
   status.hardware_id = node_name_;
   const double period_ms = 1000.0 / options_.rate_hz;
-  if (decision.total_ms > period_ms) {
-    status.level = diagnostic_msgs::DiagnosticStatus::WARN;
-    status.message = "cycle " + std::to_string(decision.cycle) + " took " +
-                     Fixed(decision.total_ms) + " ms, over its period of " +
-                     Fixed(period_ms) + " ms";
-  } else {
-    status.level = diagnostic_msgs::DiagnosticStatus::OK;
-    status.message =
-        "cycle " + std::to_string(decision.cycle) + ": " + decision.outcome;
-  }
+  status.level = static_cast<std::uint8_t>(health.level);
+  status.message = health.message;
   auto add = [&status](const std::string& key, const std::string& value) {
     diagnostic_msgs::KeyValue kv;
     kv.key = key;
@@ -152,6 +242,10 @@ void DecisionNode::PublishDiagnostics(const decision::Decision& decision) {
   add("cycle", std::to_string(decision.cycle));
   add("outcome", decision.outcome);
   add("period ms", Fixed(period_ms));
+  add("fallback cause", decision.fallback_cause);
+  add("fallback cycles in a row", std::to_string(health_.fallback_streak()));
+  add("missed periods before this cycle", std::to_string(missed_periods));
+  add("missed periods since start", std::to_string(health_.missed_periods()));
   for (const char* stage : kStages) {
     decision::StageStatistics& stats = stages_.at(stage);
     stats.Add(StageValue(decision, stage));
@@ -170,6 +264,7 @@ void DecisionNode::PublishDiagnostics(const decision::Decision& decision) {
 
 void DecisionNode::OnResources(const ResourceStates::ConstPtr& msg) {
   try {
+    observations_arrived_ = true;
     AddToStore(*msg, ros::Time::now(), deliberator_.observations());
   } catch (const std::exception& e) {
     ROS_ERROR_STREAM("resources message dropped: " << e.what());
@@ -178,6 +273,7 @@ void DecisionNode::OnResources(const ResourceStates::ConstPtr& msg) {
 
 void DecisionNode::OnData(const DataValues::ConstPtr& msg) {
   try {
+    observations_arrived_ = true;
     AddToStore(*msg, ros::Time::now(), deliberator_.observations());
   } catch (const std::exception& e) {
     ROS_ERROR_STREAM("data message dropped: " << e.what());
@@ -186,6 +282,7 @@ void DecisionNode::OnData(const DataValues::ConstPtr& msg) {
 
 void DecisionNode::OnStatus(const SkillStatus::ConstPtr& msg) {
   try {
+    observations_arrived_ = true;
     if (!AddToStore(*msg, deliberator_.observations())) {
       ROS_WARN_STREAM("skill status of trigger "
                       << msg->id << " ignored: unknown status value "
@@ -198,6 +295,11 @@ void DecisionNode::OnStatus(const SkillStatus::ConstPtr& msg) {
 
 bool DecisionNode::OnGetExtension(GetExtension::Request&,
                                   GetExtension::Response& response) {
+  if (in_cycle_) {
+    response.ok = false;
+    response.error = "a decision cycle is running; call again";
+    return true;
+  }
   try {
     const auto& last = deliberator_.last();
     if (!last) {
@@ -228,6 +330,11 @@ bool DecisionNode::OnGetExtension(GetExtension::Request&,
 
 bool DecisionNode::OnExplain(Explain::Request& request,
                              Explain::Response& response) {
+  if (in_cycle_) {
+    response.ok = false;
+    response.error = "a decision cycle is running; call again";
+    return true;
+  }
   try {
     auto explanation = deliberator_.Explain(request.literal);
     if (!explanation.ok()) {
@@ -285,7 +392,9 @@ int RunDecisionNode() {
   }
   std::optional<decision::TraceWriter> trace;
   if (!options->trace_file.empty()) {
-    auto opened = decision::TraceWriter::Open(options->trace_file);
+    auto opened = decision::TraceWriter::Open(
+        options->trace_file,
+        static_cast<std::uint64_t>(std::llround(options->trace_max_mb * 1e6)));
     if (!opened.ok()) {
       ROS_ERROR_STREAM("~trace_file: " << opened.error().message);
       return 1;

@@ -7,6 +7,8 @@
 #define NMR_DELIBERATION_DECISION_DELIBERATOR_H_
 
 #include <cstdint>
+#include <functional>
+#include <future>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,7 +61,8 @@ class Deliberator {
   //  - Cl(W_obs) inconsistent: fallback inconsistent_observations, W_obs
   //    replaced by the mission's facts.
   //  - no fresh resource or datum: fallback skill_layer_silent.
-  //  - do_safe(A) in the extension: outcome safety, the first such A.
+  //  - do_safe(A) in the extension: outcome safety, the first such A,
+  //    sent before any planning (and during it: SetObservationPoll).
   //  - no goal, or every goal holds in the state: mission_complete, no
   //    trigger (mission_complete_news on the first such cycle in a row).
   //  - else the problem goes to the planner; a timeout, an unsolvable
@@ -76,6 +79,20 @@ class Deliberator {
   // other action (a different one, or the same after a failure or an
   // interruption) is a new trigger, with an id larger than every id seen.
   Decision Cycle(Seconds now);
+
+  // Delivers what the skill layer sent since the last call into the store
+  // (the node runs its pending message callbacks) and says whether
+  // anything arrived.
+  using ObservationPoll = std::function<bool()>;
+  // With a poll, the planner runs on a thread of its own and the cycle
+  // calls `poll` every 10 ms of wall time until it answers. When something
+  // arrived, the first extension is computed again on the store's
+  // literals: one with a do_safe ends the cycle at once, outcome safety,
+  // and the planner's answer is dropped when it comes (the next planning
+  // cycle waits for it first, at most planner_timeout). A hanging planner
+  // thus never delays a safety action. Without a poll (the default) the
+  // planner runs on the calling thread.
+  void SetObservationPoll(ObservationPoll poll) { poll_ = std::move(poll); }
 
   // The latest cycle's record; nullopt before the first.
   const std::optional<Decision>& last() const { return last_; }
@@ -96,6 +113,11 @@ class Deliberator {
   // Copies the first extension's literals and defaults into `decision`.
   static void RecordExtension(const reasoning::Extension& extension,
                               Decision& decision);
+  // The planner's answer to `problem`; nullopt when observations that
+  // arrived meanwhile (poll_) give a do_safe, `decision` then being that
+  // safety decision.
+  std::optional<Expected<planning::Plan>> SolveWatching(
+      const std::string& problem, Decision& decision);
   // W_obs + decision_failure(Cause), W_obs as the engine holds it.
   void Fallback(FailureCause cause, const std::string& why, Decision& decision);
   void TrackRunningSkill(Seconds now, Decision& decision);
@@ -114,6 +136,9 @@ class Deliberator {
   // The store's literals of the latest cycle (W_obs less the mission's).
   std::vector<std::string> last_observations_;
   std::optional<Decision> last_;
+  ObservationPoll poll_;
+  // A planner call whose answer a safety action made moot.
+  std::future<Expected<planning::Plan>> abandoned_;
 };
 
 }  // namespace nmr_deliberation::decision

@@ -3,6 +3,7 @@
 #ifndef NMR_DELIBERATION_NODE_DECISION_NODE_H_
 #define NMR_DELIBERATION_NODE_DECISION_NODE_H_
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -15,6 +16,7 @@
 #include "nmr_deliberation/ResourceStates.h"
 #include "nmr_deliberation/SkillStatus.h"
 #include "nmr_deliberation/decision/deliberator.h"
+#include "nmr_deliberation/decision/health.h"
 #include "nmr_deliberation/decision/options.h"
 #include "nmr_deliberation/decision/stage_statistics.h"
 #include "nmr_deliberation/decision/trace_writer.h"
@@ -40,14 +42,35 @@ class DecisionNode {
   bool OnGetExtension(GetExtension::Request& request,
                       GetExtension::Response& response);
   bool OnExplain(Explain::Request& request, Explain::Response& response);
-  void Log(const decision::Decision& decision);
-  void PublishDiagnostics(const decision::Decision& decision);
+  void Log(const decision::Decision& decision,
+           const decision::Health& health);
+  void PublishDiagnostics(const decision::Decision& decision,
+                          const decision::Health& health,
+                          std::uint64_t missed_periods);
+  // Every ~clock_timeout of wall time, whether ROS time moves or not.
+  void OnWatchdog(const ros::WallTimerEvent& event);
+  // Checks ROS time `now` against the wall clock: logs and reports a stall
+  // or a jump back, and after a jump back drops the old timeline. False
+  // while ROS time stands still.
+  bool CheckClock(double now);
+  void PublishClockDiagnostics(const std::string& message);
+  // The messages received since the last call, delivered (the planner's
+  // wait, decision::Deliberator::SetObservationPoll); true if any.
+  bool DeliverObservations();
 
   decision::Options options_;
   decision::Deliberator& deliberator_;
   std::optional<decision::TraceWriter> trace_;
   std::string node_name_;
   std::map<std::string, decision::StageStatistics> stages_;
+  decision::HealthMonitor health_;
+  decision::ClockWatch clock_watch_;
+  // ROS time of the latest cycle; unset before one and after a pause.
+  std::optional<double> last_cycle_time_;
+  bool observations_arrived_ = false;
+  // Set while a cycle runs: the services answer "busy" if called from
+  // inside it (the planner's wait delivers pending callbacks).
+  bool in_cycle_ = false;
 
   ros::Subscriber resources_sub_;
   ros::Subscriber data_sub_;
@@ -58,6 +81,7 @@ class DecisionNode {
   ros::ServiceServer get_extension_srv_;
   ros::ServiceServer explain_srv_;
   ros::Timer timer_;
+  ros::WallTimer watchdog_;
 };
 
 // Reads the parameters, creates the engine, loads the theory, the mission

@@ -6,9 +6,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
+#include <mutex>
 
 #include "nmr_deliberation/decision/options.h"
 
@@ -49,6 +53,7 @@ class FakePlanner : public Planner {
   explicit FakePlanner(FakeClock& clock) : clock_(clock) {}
   Expected<planning::Plan> Solve(const std::string& problem) override {
     problems.push_back(problem);
+    if (hang) return hang();
     clock_.Advance(250.0);
     if (!errors.empty()) {
       Error error = errors.front();
@@ -60,6 +65,8 @@ class FakePlanner : public Planner {
   planning::Plan plan;
   std::vector<Error> errors;
   std::vector<std::string> problems;
+  // When set, Solve() answers what it returns (and touches nothing else).
+  std::function<Expected<planning::Plan>()> hang;
 
  private:
   FakeClock& clock_;
@@ -202,6 +209,63 @@ TEST_F(DeliberatorTest, SafetyActionSkipsThePlanner) {
   EXPECT_TRUE(planner_.problems.empty());
   EXPECT_EQ(d.planning_ms, 0.0);
   EXPECT_EQ(d.action_extension, d.extension);
+}
+
+// The planner hangs (until its timeout) while a sensor failure arrives:
+// the safety action is sent at once, not after the planner gives up.
+TEST_F(DeliberatorTest, ASafetyActionArrivingWhileThePlannerHangsIsNotDelayed) {
+  std::mutex mutex;
+  std::condition_variable changed;
+  bool planning = false;
+  bool released = false;
+  planner_.hang = [&] {
+    std::unique_lock<std::mutex> lock(mutex);
+    planning = true;
+    changed.notify_all();
+    // Its "timeout": long enough that nothing else ends the wait first.
+    changed.wait_for(lock, std::chrono::seconds(60), [&] { return released; });
+    return Expected<planning::Plan>(
+        Unexpected(ErrorCode::kTimeout, "killed at its timeout"));
+  };
+  int polls = 0;
+  deliberator_->SetObservationPoll([&] {
+    ++polls;
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      changed.wait(lock, [&] { return planning; });
+    }
+    // The message the node received while the planner ran.
+    store().UpdateResource("temperature_sensor", "failure", 10.5);
+    return true;
+  });
+  Observe(10.0, "boat");
+  const Decision d = deliberator_->Cycle(10.0);
+  {
+    std::unique_lock<std::mutex> lock(mutex);
+    EXPECT_FALSE(released);
+    released = true;
+    changed.notify_all();
+  }
+  EXPECT_EQ(d.outcome, outcome::kSafety) << Summary(d);
+  EXPECT_EQ(d.action, "shut_down");
+  EXPECT_NE(d.trigger_id, 0u);
+  EXPECT_NE(d.reason.find("observed while the planner ran"),
+            std::string::npos)
+      << d.reason;
+  EXPECT_TRUE(Has(d.observations, "resource(temperature_sensor,failure)"));
+  EXPECT_EQ(polls, 1);
+  // The next cycle, still in danger, does not plan; once safe again it
+  // waits for the dropped answer, then plans afresh.
+  const Decision next = deliberator_->Cycle(11.0);
+  EXPECT_EQ(next.outcome, outcome::kContinue) << Summary(next);
+  EXPECT_EQ(planner_.problems.size(), 1u);
+  planner_.hang = nullptr;
+  deliberator_->SetObservationPoll([] { return false; });
+  store().UpdateResource("temperature_sensor", "ok", 12.0);
+  Observe(12.0, "boat");
+  const Decision safe = deliberator_->Cycle(12.0);
+  EXPECT_EQ(safe.outcome, outcome::kPlan) << Summary(safe);
+  EXPECT_EQ(planner_.problems.size(), 2u);
 }
 
 TEST_F(DeliberatorTest, VerificationCanOverrideThePlannedStep) {
