@@ -5,6 +5,8 @@
 // step checked by verification always yields exactly one action.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <random>
 #include <string>
 #include <vector>
@@ -153,11 +155,24 @@ TEST(AuvProperties, VerificationYieldsExactlyOneAction) {
     const auto first = ExtensionOf(literals);
     if (!first.SafeActions().empty() || first.Goals().empty()) continue;
     ++verified;
-    literals.push_back(std::string("next_action(") + cases.Pick(kPlannable) +
-                       ")");
+    const std::string step = cases.Pick(kPlannable);
+    // A step that failed before is not verified (v_failed): at most another
+    // order (an abort, a move before a dive), else the cycle falls back.
+    const bool failed_before =
+        std::find(literals.begin(), literals.end(), "failed(" + step + ")") !=
+        literals.end();
+    literals.push_back("next_action(" + step + ")");
     const auto e = ExtensionOf(literals);
-    EXPECT_EQ(e.SafeActions().size(), 1u)
-        << Joined(e.SafeActions()) << "\n for " << Joined(literals);
+    const auto safe = e.SafeActions();
+    if (failed_before) {
+      EXPECT_LE(safe.size(), 1u)
+          << Joined(safe) << "\n for " << Joined(literals);
+      EXPECT_EQ(std::find(safe.begin(), safe.end(), step), safe.end())
+          << Joined(safe) << "\n for " << Joined(literals);
+    } else {
+      EXPECT_EQ(safe.size(), 1u)
+          << Joined(safe) << "\n for " << Joined(literals);
+    }
     if (::testing::Test::HasFailure()) return;
   }
   EXPECT_GE(verified, kCases / 4);

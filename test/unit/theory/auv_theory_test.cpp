@@ -30,10 +30,10 @@ TEST(AuvTheory, LoadsEveryFileInNameOrder) {
   EXPECT_THAT(names, ElementsAre("10_observation.pl", "20_estimation.pl",
                                  "30_safety.pl", "40_goals.pl",
                                  "50_verification.pl", "60_fallback.pl"));
-  // The counts of rules/auv/README.md: 23 defaults; 70 W rules, of which
+  // The counts of rules/auv/README.md: 23 defaults; 71 W rules, of which
   // 12 are static facts.
   EXPECT_EQ(info.defaults, 23u);
-  EXPECT_EQ(info.w_rules, 70u);
+  EXPECT_EQ(info.w_rules, 71u);
 }
 
 // --- the paper's examples -------------------------------------------------
