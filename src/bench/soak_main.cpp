@@ -20,11 +20,14 @@
 //
 // Every --sample-every cycles a line: cycle, RSS of this process and of the
 // planner server (kB), cycle wall time over the window (mean, p99, max;
-// ms), cycles that called the planner, triggers sent. At the end: the RSS
-// growth after warm-up (the highest sample after --warmup cycles minus the
-// sample at --warmup) and the verdict. Exit 1 when that growth exceeds
-// --max-growth-kb (of this process, or of the planner server), 2 for bad
-// arguments or a setup that does not load.
+// ms), cycles that called the planner, triggers sent, outcomes. At the
+// end: the RSS growth after warm-up (the highest sample after --warmup
+// cycles minus the sample at --warmup; by default 40 % of the cycles: the
+// engine's bounded caches fill during the first ~30,000 cycles of this
+// load) and the verdict. Exit 1 when that growth exceeds --max-growth-kb
+// (default 4096, of this process or of the planner server), 2 for bad
+// arguments or a setup that does not load. NMR_SOAK_VERBOSE=1 prints the
+// latest cycle's summary at every sample.
 #include <unistd.h>
 
 #include <algorithm>
@@ -61,7 +64,7 @@ struct Args {
   std::string domain;
   std::string out;
   long cycles = 100000;
-  long warmup = -1;  // -1: a tenth of the cycles, at least 1000
+  long warmup = -1;  // -1: 40 % of the cycles, at least 1000
   long sample_every = 1000;
   long max_growth_kb = 4096;
   unsigned seed = 1;
@@ -121,7 +124,7 @@ std::optional<Args> ParseArgs(int argc, char** argv) {
       return std::nullopt;
     }
   }
-  if (args.warmup < 0) args.warmup = std::max(1000L, args.cycles / 10);
+  if (args.warmup < 0) args.warmup = std::max(1000L, args.cycles * 2 / 5);
   if (args.ffplan.empty() || args.cycles < 1 || args.sample_every < 1 ||
       args.warmup >= args.cycles || args.max_growth_kb < 0) {
     Usage(std::cerr);
@@ -163,8 +166,8 @@ class RandomSkillLayer {
     if (battery_ < 20.0 || Chance(0.002)) battery_ = 100.0;
 
     store.UpdateResource("place", place_, now);
-    store.UpdateResource("vertical_mode", underwater_ ? "underwater" : "surface",
-                         now);
+    store.UpdateResource("vertical_mode",
+                         underwater_ ? "underwater" : "surface", now);
     store.UpdateResource(
         "gps", !underwater_ && !gps_lost_ ? "captured" : "not_captured", now);
     store.UpdateResource("usbl", underwater_ ? "captured" : "not_captured",
@@ -285,8 +288,8 @@ int Run(const Args& args) {
   const bool verbose = std::getenv("NMR_SOAK_VERBOSE") != nullptr;
   const std::vector<std::string> planner_argv = {args.ffplan, "-o", "{domain}",
                                                  "-f", "{problem}"};
-  auto mode = decision::ResolvePlannerMode("session", planner_argv,
-                                           args.ffplan);
+  auto mode =
+      decision::ResolvePlannerMode("session", planner_argv, args.ffplan);
   if (!mode.ok()) return Fail(mode.error().message);
   decision::SessionPlanner planner(
       {decision::FfplanServePath(args.ffplan)},
@@ -345,8 +348,8 @@ int Run(const Args& args) {
                     window.planned, window.triggers);
       std::string outcomes;
       for (const auto& [name, count] : window.outcomes) {
-        outcomes += (outcomes.empty() ? "" : " ") + name + ":" +
-                    std::to_string(count);
+        outcomes +=
+            (outcomes.empty() ? "" : " ") + name + ":" + std::to_string(count);
       }
       out << line << "," << outcomes << "\n" << std::flush;
       if (verbose) std::cerr << last_summary << "\n";

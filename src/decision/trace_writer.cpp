@@ -145,10 +145,7 @@ std::string ToJson(const Decision& decision) {
 
 TraceWriter::TraceWriter(std::string path, std::FILE* file,
                          std::uint64_t max_bytes, std::uint64_t size)
-    : path_(std::move(path)),
-      file_(file),
-      max_bytes_(max_bytes),
-      size_(size) {}
+    : path_(std::move(path)), file_(file), max_bytes_(max_bytes), size_(size) {}
 
 Expected<TraceWriter> TraceWriter::Open(const std::string& path,
                                         std::uint64_t max_bytes) {
@@ -170,8 +167,9 @@ Expected<void> TraceWriter::Rotate() {
   if (std::rename(path_.c_str(), rotated_path().c_str()) != 0) {
     const std::string why = std::strerror(errno);
     file_.reset(std::fopen(path_.c_str(), "a"));
-    return Unexpected(ErrorCode::kIo, path_ + ": cannot rotate the trace file "
-                                              "to " +
+    return Unexpected(ErrorCode::kIo, path_ +
+                                          ": cannot rotate the trace file "
+                                          "to " +
                                           rotated_path() + ": " + why);
   }
   file_.reset(std::fopen(path_.c_str(), "a"));

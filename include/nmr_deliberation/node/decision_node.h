@@ -42,8 +42,7 @@ class DecisionNode {
   bool OnGetExtension(GetExtension::Request& request,
                       GetExtension::Response& response);
   bool OnExplain(Explain::Request& request, Explain::Response& response);
-  void Log(const decision::Decision& decision,
-           const decision::Health& health);
+  void Log(const decision::Decision& decision, const decision::Health& health);
   void PublishDiagnostics(const decision::Decision& decision,
                           const decision::Health& health,
                           std::uint64_t missed_periods);

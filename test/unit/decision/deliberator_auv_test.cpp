@@ -185,8 +185,8 @@ TEST_F(AuvCycleTest, ARefusedStepIsNotSentEveryCycle) {
       EXPECT_EQ(d.fallback_cause, "no_verified_action") << Summary(d);
       EXPECT_NE(d.reason.find("next_action(move_to(home,"), std::string::npos)
           << d.reason;
-      deliberator_->observations().UpdateSkillStatus(
-          d.trigger_id, call, SkillState::kRunning, "");
+      deliberator_->observations().UpdateSkillStatus(d.trigger_id, call,
+                                                     SkillState::kRunning, "");
     }
   }
   EXPECT_EQ(move_triggers, 1);

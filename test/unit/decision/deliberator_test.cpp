@@ -249,8 +249,7 @@ TEST_F(DeliberatorTest, ASafetyActionArrivingWhileThePlannerHangsIsNotDelayed) {
   EXPECT_EQ(d.outcome, outcome::kSafety) << Summary(d);
   EXPECT_EQ(d.action, "shut_down");
   EXPECT_NE(d.trigger_id, 0u);
-  EXPECT_NE(d.reason.find("observed while the planner ran"),
-            std::string::npos)
+  EXPECT_NE(d.reason.find("observed while the planner ran"), std::string::npos)
       << d.reason;
   EXPECT_TRUE(Has(d.observations, "resource(temperature_sensor,failure)"));
   EXPECT_EQ(polls, 1);

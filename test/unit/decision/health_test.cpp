@@ -31,8 +31,9 @@ TEST(HealthMonitorTest, FallbacksWarnThenErrorWhenTheyPersist) {
 
   h = monitor.Judge(Cycle(2, outcome::kFallback, "planner_failed"), 0);
   EXPECT_EQ(h.level, HealthLevel::kWarn);
-  EXPECT_TRUE(Has(h.message, "cycle 2: fallback planner_failed: "
-                             "planner_failed: planner: the planner crashed"))
+  EXPECT_TRUE(Has(h.message,
+                  "cycle 2: fallback planner_failed: "
+                  "planner_failed: planner: the planner crashed"))
       << h.message;
   // The fallback action running on is still a cycle that did not decide.
   h = monitor.Judge(Cycle(3, outcome::kContinue, "planner_failed"), 0);
