@@ -38,7 +38,7 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES nmr_reasoning nmr_planning nmr_decision nmr_sim
+  LIBRARIES nmr_contract nmr_reasoning nmr_planning nmr_decision nmr_sim
   CATKIN_DEPENDS roscpp roslib std_msgs diagnostic_msgs rosgraph_msgs
                  message_runtime
 )
@@ -87,6 +87,7 @@ target_compile_features(nmr_common INTERFACE cxx_std_17)
 
 # Each layer of DESIGN.md lists its sources, executables and tests in a file
 # of its own.
+include(cmake/contract.cmake)
 include(cmake/reasoning.cmake)
 include(cmake/reasoning_tests.cmake)
 include(cmake/planning.cmake)

@@ -9,7 +9,6 @@ add_library(nmr_sim
   src/sim/skill_executor.cpp
   src/sim/vehicle.cpp
   src/sim/vehicle_config.cpp
-  src/sim/yaml_fields.cpp
 )
 target_include_directories(nmr_sim
   PUBLIC
@@ -17,10 +16,12 @@ target_include_directories(nmr_sim
     $<INSTALL_INTERFACE:include>
   PRIVATE
     ${CMAKE_CURRENT_SOURCE_DIR}/src/sim
+    # yaml_fields.h, the YAML field readers nmr_contract holds.
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/contract
 )
 target_link_libraries(nmr_sim
   PUBLIC nmr_common Eigen3::Eigen
-  PRIVATE yaml-cpp
+  PRIVATE nmr_contract yaml-cpp
 )
 nmr_target_defaults(nmr_sim)
 set_target_properties(nmr_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -15,8 +15,8 @@ std::string Mismatch(const std::string& resource, const std::string& actual,
 }
 
 std::size_t Arity(const std::string& name) {
-  if (name == "move_to" || name == "do_transect") {
-    return 2;
+  for (const auto& skill : SkillExecutor::Skills()) {
+    if (skill.name == name) return skill.arity;
   }
   return 0;
 }
@@ -48,6 +48,14 @@ void Require(const Expected<void>& transition) {
 }
 
 }  // namespace
+
+const std::vector<SkillExecutor::Signature>& SkillExecutor::Skills() {
+  static const std::vector<Signature> skills = {
+      {"move_to", 2},  {"dive", 0},    {"surface", 0},     {"camera_on", 0},
+      {"camera_off", 0}, {"do_transect", 2}, {"go_home", 0}, {"go_boat", 0},
+      {"shut_down", 0}, {"hold", 0}};
+  return skills;
+}
 
 std::optional<SkillExecutor::Kind> SkillExecutor::KindOf(
     const std::string& name) {

@@ -11,6 +11,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -70,6 +71,13 @@ class SkillExecutor {
   // include the shut-down check.
   static std::string PreconditionFailure(const SkillCall& call,
                                          const SkillContext& context);
+
+  // The skills it runs, with their number of arguments (each a waypoint).
+  struct Signature {
+    std::string_view name;
+    std::size_t arity;
+  };
+  static const std::vector<Signature>& Skills();
 
  private:
   enum class Kind {

@@ -1,7 +1,8 @@
 // Reading typed, validated fields from YAML documents, with error messages
-// that name the file, the line and the field. Internal to the sim library.
-#ifndef NMR_DELIBERATION_SRC_SIM_YAML_FIELDS_H_
-#define NMR_DELIBERATION_SRC_SIM_YAML_FIELDS_H_
+// that name the file, the line and the field. Internal to nmr_contract and
+// the libraries that read YAML through it (the simulator's configuration).
+#ifndef NMR_DELIBERATION_SRC_CONTRACT_YAML_FIELDS_H_
+#define NMR_DELIBERATION_SRC_CONTRACT_YAML_FIELDS_H_
 
 #include <initializer_list>
 #include <string>
@@ -11,7 +12,7 @@
 
 #include "nmr_deliberation/common/expected.h"
 
-namespace nmr_deliberation::sim::yaml_fields {
+namespace nmr_deliberation::yaml_fields {
 
 // "FILE:LINE" for a node (1-based line), or "FILE" when the node has no mark.
 std::string Where(const std::string& source, const YAML::Node& node);
@@ -54,6 +55,6 @@ Expected<std::string> RequiredString(const std::string& source,
 // True for a lower-case Prolog atom: [a-z][a-z0-9_]*.
 bool IsAtom(std::string_view text);
 
-}  // namespace nmr_deliberation::sim::yaml_fields
+}  // namespace nmr_deliberation::yaml_fields
 
-#endif  // NMR_DELIBERATION_SRC_SIM_YAML_FIELDS_H_
+#endif  // NMR_DELIBERATION_SRC_CONTRACT_YAML_FIELDS_H_

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace nmr_deliberation::sim::yaml_fields {
+namespace nmr_deliberation::yaml_fields {
 
 std::string Where(const std::string& source, const YAML::Node& node) {
   // A missing key yields an invalid node, which has no position.
@@ -141,4 +141,4 @@ bool IsAtom(std::string_view text) {
   return true;
 }
 
-}  // namespace nmr_deliberation::sim::yaml_fields
+}  // namespace nmr_deliberation::yaml_fields
