@@ -99,6 +99,7 @@ include(cmake/sim.cmake)
 include(cmake/node.cmake)
 include(cmake/mission.cmake)
 include(cmake/bench.cmake)
+include(cmake/tools.cmake)
 
 if(CATKIN_ENABLE_TESTING)
   nmr_add_gtest(common_expected_test SANITIZE

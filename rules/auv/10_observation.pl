@@ -19,6 +19,8 @@ f_sensor_leak        :: true -> safety_sensor(leak_sensor).
 % --- geo-referencing sensors (eq. (7): the surface situation) -------------
 o_gps_captured  :: resource(gps, captured) -> gps_captured.
 o_gps_lost      :: resource(gps, not_captured) -> ~gps_captured.
+% nmr_lint: allow(unread) the surface situation (7) in full: nmr_eval and
+% the decision record show whether the USBL answers now, no rule needs it.
 o_usbl_captured :: resource(usbl, captured) -> usbl_captured.
 o_usbl_lost     :: resource(usbl, not_captured) -> ~usbl_captured.
 

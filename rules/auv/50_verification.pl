@@ -15,6 +15,10 @@ v_energy_not_a  :: next_action(A), ~enough_energy(A) -> ~do_safe(A).
 % The move is checked for energy as the dive's travel (20_estimation.pl).
 v_dive_there    :: next_action(dive), at(W), goal(transect_done(S, _)), W \== S
                 -> ~do_safe(dive).
+% nmr_lint: allow(do_safe_conflict) next_action is added only when the
+% extension without it holds no do_safe (a safety order is executed before
+% any plan), and never with decision_failure; d_wait_fix needs the vehicle
+% at the transect's start, this default away from it.
 d_go_there      :: next_action(dive), at(W), goal(transect_done(S, _)), W \== S
                 :> do_safe(move_to(W, S)).
 v_go_there_low  :: next_action(dive), ~enough_energy(dive), at(W),

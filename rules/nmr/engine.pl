@@ -5,7 +5,8 @@
             api_extension/4,
             api_all_extensions/4,
             api_explain/3,
-            api_set_stack_limit/1
+            api_set_stack_limit/1,
+            api_lint/3
           ]).
 
 /** <module> The interface the C++ Engine calls
@@ -24,6 +25,7 @@ literal_atom/2 in extensions).
 :- use_module(syntax).
 :- use_module(loader).
 :- use_module(extension).
+:- use_module(lint).
 
 %   given(Which, Texts, Literals): the static facts (Which = static) and
 %   the observations (Which = observed) in force, as the texts the caller
@@ -202,6 +204,20 @@ explain_reply(Text, Result) :-
         throw(nmr_error(invalid_argument,
                         "the observations are inconsistent: there is no extension"))
     ).
+
+%!  api_lint(+Files:list, +VocabularyTexts:list, -Reply) is det.
+%
+%   Reply is ok(Findings) with the findings of lint_theory/3 (nmr_lint)
+%   for the rule files Files and the vocabulary written in
+%   VocabularyTexts (ground terms), or error(Code, Msg) when a file does
+%   not load or a vocabulary term does not parse.  The theory in force is
+%   left as it is.
+
+api_lint(Files0, Texts, Reply) :-
+    maplist([F, A]>>atom_string(A, F), Files0, Files),
+    guarded(( maplist(parse_literal, Texts, Vocabulary),
+              lint_theory(Files, Vocabulary, Findings) ),
+            Findings, Reply).
 
 %!  api_set_stack_limit(+Bytes) is det.
 

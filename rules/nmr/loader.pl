@@ -1,5 +1,6 @@
 :- module(nmr_loader,
           [ load_theory/2,
+            read_theory/3,
             theory_rule/4
           ]).
 
@@ -99,9 +100,32 @@ they are (defaults).
 %   untouched by a failed load.
 
 load_theory(Files, info(Files, NDefaults, NWRules, Hash)) :-
+    read_files(Files, Contents, Rules, _),
+    atomic_list_concat(Contents, Concat),
+    sha_hash(Concat, HashBytes, [algorithm(sha256), encoding(utf8)]),
+    hash_atom(HashBytes, Hash),
+    install(Rules, NDefaults, NWRules).
+
+%!  read_theory(+Files:list, -Rules:list, -Notes:list) is det.
+%
+%   Reads and checks Files as load_theory/2 does, with the same errors,
+%   but leaves the theory in force as it is.  Rules holds
+%   rule(Kind, Label, File, Line, Body, Head) for every rule, in theory
+%   order: Kind is `default` or `w`, Body a list of lit(Literal) and
+%   cmp(Comparison), Head a literal or `false`, with the rule's variables
+%   shared between Body and Head.  Notes holds note(Label, Comments) with
+%   the text of each comment read with the rule (those before it, back to
+%   the previous rule).  The designer tools (nmr_lint, nmr_check) read the
+%   theory this way.
+
+read_theory(Files, Rules, Notes) :-
+    read_files(Files, _, Rules, Notes).
+
+read_files(Files, Contents, Rules, Notes) :-
     must_be(list, Files),
     maplist(read_file_terms, Files, Contents, PerFile),
-    append(PerFile, Items),
+    append(PerFile, Items0),
+    pairs_keys_values(Items0, Items, Notes0),
     partition([I]>>(I = err(_, _)), Items, Errors0, Rules),
     duplicate_errors(Rules, DupErrors),
     append(Errors0, DupErrors, Errors),
@@ -111,10 +135,7 @@ load_theory(Files, info(Files, NDefaults, NWRules, Hash)) :-
         throw(nmr_error(Code, Message))
     ;   true
     ),
-    atomic_list_concat(Contents, Concat),
-    sha_hash(Concat, HashBytes, [algorithm(sha256), encoding(utf8)]),
-    hash_atom(HashBytes, Hash),
-    install(Rules, NDefaults, NWRules).
+    include(nonvar, Notes0, Notes).
 
 %!  theory_rule(?Label, ?Kind, ?File, ?Line) is nondet.
 %
@@ -124,7 +145,9 @@ theory_rule(Label, Kind, File, Line) :-
     nmr_theory:rule_at(Label, Kind, File, Line).
 
 %   read_file_terms(+File, -Content, -Items)
-%   Items holds rule(...) for each good term and err(Code, Msg) otherwise.
+%   Items holds Item-Note for each term: Item is rule(...) for a good term
+%   and err(Code, Msg) otherwise; Note is note(Label, Comments) for a rule
+%   and unbound for an error.
 
 read_file_terms(File, Content, Items) :-
     catch(read_file_to_string(File, Content0, [encoding(utf8)]), E, true),
@@ -137,7 +160,7 @@ read_file_terms(File, Content, Items) :-
     ;   io_message(E, Why),
         format(string(Msg), "~w: cannot read the rule file: ~w", [File, Why]),
         Content = "",
-        Items = [err(io, Msg)]
+        Items = [err(io, Msg)-_]
     ).
 
 io_message(error(existence_error(_, _), _), "no such file") :- !.
@@ -148,11 +171,11 @@ read_terms(Stream, File, Content, Items) :-
     stream_property(Stream, position(Start)),
     stream_position_data(char_count, Start, StartChar),
     nmr_read_options(VarNames, Options0),
-    Options = [term_position(Pos)|Options0],
+    Options = [term_position(Pos), comments(Comments)|Options0],
     catch(read_term(Stream, Term, Options), E, true),
     (   nonvar(E)
     ->  syntax_error_item(E, File, Content, StartChar, Item),
-        Items = [Item|Rest],
+        Items = [Item-_|Rest],
         (   at_end_of_stream(Stream)
         ->  Rest = []
         ;   read_terms(Stream, File, Content, Rest)
@@ -161,7 +184,8 @@ read_terms(Stream, File, Content, Items) :-
     ->  Items = []
     ;   stream_position_data(line_count, Pos, Line),
         check_term(Term, VarNames, File, Line, Item),
-        Items = [Item|Rest],
+        item_note(Item, Comments, Note),
+        Items = [Item-Note|Rest],
         read_terms(Stream, File, Content, Rest)
     ).
 
@@ -209,6 +233,11 @@ blanks --> [].
 label_codes([C|Cs]) --> [C], { code_type(C, lower) }, label_rest(Cs).
 label_rest([C|Cs]) --> [C], { code_type(C, csym) }, !, label_rest(Cs).
 label_rest([]) --> [].
+
+item_note(rule(_, Label, _, _, _, _), Comments, note(Label, Texts)) :-
+    !,
+    pairs_values(Comments, Texts).
+item_note(_, _, _).
 
 %   check_term(+Term, +VarNames, +File, +Line, -Item)
 

@@ -449,6 +449,40 @@ class Engine::Impl {
     return derivation;
   }
 
+  Expected<std::vector<LintFinding>> Lint(
+      const std::vector<std::string>& files,
+      const std::vector<std::string>& vocabulary) {
+    if (Expected<void> ok = CheckThread(); !ok) return Unexpected(ok.error());
+    ForeignFrame frame;
+    term_t args = PL_new_term_refs(3);
+    if (!PutStringList(args, files) || !PutStringList(args + 1, vocabulary)) {
+      return Malformed("lint");
+    }
+    term_t reply = 0;
+    if (Expected<void> ok = Call("nmr_engine", "api_lint", 3, args, &reply);
+        !ok) {
+      return Unexpected(ok.error());
+    }
+    term_t value = PL_new_term_ref();
+    if (Expected<void> ok = Reply(reply, value, nullptr); !ok) {
+      return Unexpected(ok.error());
+    }
+    // [finding(Severity, Check, File, Line, Label, Message)]
+    std::vector<LintFinding> findings;
+    if (!ForEach(value, [&findings](term_t f) {
+          if (!IsFunctor(f, "finding", 6)) return false;
+          term_t a = PL_new_term_ref();
+          int line = 0;
+          if (!PL_get_arg(4, f, a) || !PL_get_integer(a, &line)) return false;
+          findings.push_back(LintFinding{Arg(f, 1), Arg(f, 2), Arg(f, 3), line,
+                                         Arg(f, 5), Arg(f, 6)});
+          return true;
+        })) {
+      return Malformed("lint");
+    }
+    return findings;
+  }
+
  private:
   Expected<void> SetGiven(const char* api,
                           const std::vector<Literal>& literals) {
@@ -608,6 +642,12 @@ Expected<AllExtensionsResult> Engine::ComputeAllExtensions(
 
 Expected<Derivation> Engine::Explain(const Literal& literal) {
   return impl_->Explain(literal);
+}
+
+Expected<std::vector<LintFinding>> Engine::Lint(
+    const std::vector<std::string>& files,
+    const std::vector<std::string>& vocabulary) {
+  return impl_->Lint(files, vocabulary);
 }
 
 }  // namespace nmr_deliberation::reasoning

@@ -95,6 +95,16 @@ struct TheoryInfo {
   std::string hash;  // of the files' contents, in load order
 };
 
+// One finding of the designers' static checks (nmr_lint, rules/nmr/lint.pl).
+struct LintFinding {
+  std::string severity;  // "error", "warning" or "allowed"
+  std::string check;     // e.g. "unproducible", "unknown_state"
+  std::string file;
+  int line = 0;
+  std::string label;    // of the rule the finding is about
+  std::string message;  // what is wrong, naming the literal
+};
+
 // Owns the process's embedded SWI-Prolog. At most one Engine exists per
 // process, and it must be used from the thread that created it.
 class Engine {
@@ -136,6 +146,16 @@ class Engine {
   // The derivation of a literal of the priority extension under the current
   // observations; an error of kind kInvalidArgument if it is not in it.
   Expected<Derivation> Explain(const Literal& literal);
+
+  // The designers' static checks of rule files (rules/nmr/lint.pl), which
+  // are read as LoadTheory reads them (with its errors) but not loaded: the
+  // theory in force stays. `vocabulary` lists ground terms that say what
+  // the skill-layer contract and the planning domain provide
+  // (produced(resource,2), state(gps,captured), skill(move_to,2), ...;
+  // see lint.pl). Findings come in file and line order.
+  Expected<std::vector<LintFinding>> Lint(
+      const std::vector<std::string>& files,
+      const std::vector<std::string>& vocabulary);
 
  private:
   class Impl;
