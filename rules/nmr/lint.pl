@@ -72,19 +72,25 @@ apply_allowance(Notes, f(File, Line, Label, Severity, Check, Message, Also),
         Message1 = Message
     ).
 
+%   allowance(+Comment, +Check, -Reason): Comment allows Check; Reason is
+%   the text after it, to the end of the comment's paragraph (the comment
+%   lines that follow, up to an empty one).
+
 allowance(Comment, Check, Reason) :-
     format(string(Key), "nmr_lint: allow(~w)", [Check]),
     sub_string(Comment, Before, Len, _, Key),
     Start is Before + Len,
-    sub_string(Comment, Start, _, 0, Rest0),
-    (   sub_string(Rest0, End, _, _, "\n")
-    ->  sub_string(Rest0, 0, End, _, Rest1)
-    ;   Rest1 = Rest0
+    sub_string(Comment, Start, _, 0, Rest),
+    split_string(Rest, "\n", "", Lines),
+    maplist([L, T]>>split_string(L, "", " \t%", [T]), Lines, Texts),
+    (   append(Paragraph, ["" |_], Texts)
+    ->  true
+    ;   Paragraph = Texts
     ),
-    split_string(Rest1, "", " \t%", [Reason0]),
-    (   Reason0 == ""
+    exclude(==(""), Paragraph, Words),
+    (   Words == []
     ->  Reason = "no reason given"
-    ;   Reason = Reason0
+    ;   atomic_list_concat(Words, ' ', Reason)
     ).
 
 %   lint_finding(+Rules, +Vocabulary, -Finding) is nondet.
