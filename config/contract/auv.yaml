@@ -122,26 +122,36 @@ decision_failure_causes:
 #   cycle_reads: what the cycle reads from the extension (outputs of Δ).
 # `args` gives each argument's kind: resource, state (of the resource
 # before it), datum, number, skill (a skill term), status, waypoint, cause,
-# or any (a literal of the theory's own vocabulary).
+# or any (a literal of the theory's own vocabulary). `cases` (optional) says
+# which instances can hold together, for nmr_check's space of cases:
+# one_per_first_argument (one state per resource, one value per datum),
+# at_most_one, any_subset (the default for observations), one_per_request
+# (one literal of all the cycle_adds forms together, their default), fixed
+# (mission facts and outputs, their default).
 literals:
   - form: resource(R, S)
     produced_by: observation
+    cases: one_per_first_argument
     args: [resource, state]
     meaning: resource R's latest state is S (absent once older than max_observation_age)
   - form: was(R, S)
     produced_by: observation
+    cases: any_subset
     args: [resource, state]
     meaning: R has been seen in state S at least once since the node started
   - form: data(D, V)
     produced_by: observation
+    cases: one_per_first_argument
     args: [datum, number]
     meaning: datum D's latest value, a datum of one number (absent once stale)
   - form: data(D, X, Y, Z)
     produced_by: observation
+    cases: one_per_first_argument
     args: [datum, number, number, number]
     meaning: the same for a datum of three numbers (position)
   - form: skill(A, Status)
     produced_by: observation
+    cases: at_most_one
     args: [skill, status]
     meaning: the latest triggered skill A and its status
   - form: succeeded(A)

@@ -204,6 +204,28 @@ std::optional<Producer> ProducerFromName(std::string_view name) {
   return std::nullopt;
 }
 
+std::optional<Cases> CasesFromName(std::string_view name) {
+  for (Cases cases : {Cases::kFixed, Cases::kOnePerFirstArgument,
+                      Cases::kAtMostOne, Cases::kAnySubset,
+                      Cases::kOnePerRequest}) {
+    if (CasesName(cases) == name) return cases;
+  }
+  return std::nullopt;
+}
+
+Cases DefaultCases(Producer producer) {
+  switch (producer) {
+    case Producer::kObservation:
+      return Cases::kAnySubset;
+    case Producer::kCycleAdds:
+      return Cases::kOnePerRequest;
+    case Producer::kMission:
+    case Producer::kCycleReads:
+      return Cases::kFixed;
+  }
+  std::abort();
+}
+
 std::optional<ArgKind> ArgKindFromName(std::string_view name) {
   for (ArgKind kind :
        {ArgKind::kResource, ArgKind::kState, ArgKind::kDatum, ArgKind::kNumber,
@@ -244,7 +266,8 @@ Expected<std::vector<LiteralForm>> ReadLiterals(const std::string& source,
       return FieldError(source, item, field, "expected a mapping");
     }
     if (auto ok = CheckKeys(source, item, field,
-                            {"form", "produced_by", "args", "meaning"});
+                            {"form", "produced_by", "args", "cases",
+                             "meaning"});
         !ok) {
       return Unexpected(ok.error());
     }
@@ -270,6 +293,19 @@ Expected<std::vector<LiteralForm>> ReadLiterals(const std::string& source,
                             "cycle_adds, cycle_reads");
     }
     literal.producer = *kind;
+    literal.cases = DefaultCases(*kind);
+    if (item["cases"].IsDefined()) {
+      auto cases = ReadString(source, item["cases"], field + ".cases");
+      if (!cases) return Unexpected(cases.error());
+      const auto value = CasesFromName(*cases);
+      if (!value) {
+        return FieldError(source, item["cases"], field + ".cases",
+                          "'" + *cases +
+                              "' is not one of fixed, one_per_first_argument, "
+                              "at_most_one, any_subset, one_per_request");
+      }
+      literal.cases = *value;
+    }
     const YAML::Node args = item["args"];
     if (!args.IsDefined() || !args.IsSequence()) {
       return FieldError(source, args.IsDefined() ? args : item,
@@ -383,6 +419,22 @@ std::string_view ProducerName(Producer producer) {
       return "cycle_adds";
     case Producer::kCycleReads:
       return "cycle_reads";
+  }
+  std::abort();
+}
+
+std::string_view CasesName(Cases cases) {
+  switch (cases) {
+    case Cases::kFixed:
+      return "fixed";
+    case Cases::kOnePerFirstArgument:
+      return "one_per_first_argument";
+    case Cases::kAtMostOne:
+      return "at_most_one";
+    case Cases::kAnySubset:
+      return "any_subset";
+    case Cases::kOnePerRequest:
+      return "one_per_request";
   }
   std::abort();
 }

@@ -68,11 +68,27 @@ enum class ArgKind {
 };
 std::string_view ArgKindName(ArgKind kind);
 
+// Which instances of a form can hold together in one case (the space of
+// cases nmr_check enumerates).
+enum class Cases {
+  kFixed,                // mission facts and outputs: not enumerated
+  kOnePerFirstArgument,  // at most one per value of the first argument
+  kAtMostOne,            // at most one instance
+  kAnySubset,            // any set of instances
+  kOnePerRequest,        // at most one of all the cycle_adds forms together
+};
+// "fixed", "one_per_first_argument", "at_most_one", "any_subset",
+// "one_per_request".
+std::string_view CasesName(Cases cases);
+
 struct LiteralForm {
   std::string name;  // predicate name
   std::string form;  // as written, e.g. "resource(R, S)"
   Producer producer = Producer::kObservation;
   std::vector<ArgKind> args;
+  // Optional in the file: any_subset for observations, one_per_request for
+  // what the cycle adds, fixed for the others.
+  Cases cases = Cases::kAnySubset;
   std::string meaning;
   int line = 0;
 

@@ -77,6 +77,31 @@ TEST(ContractTest, ParsesEveryPart) {
   EXPECT_EQ(resource->producer, Producer::kObservation);
   EXPECT_EQ(resource->args[1], ArgKind::kState);
   EXPECT_EQ(contract->FindLiteral("resource", 3), nullptr);
+  EXPECT_EQ(resource->cases, Cases::kAnySubset);  // an observation's default
+}
+
+TEST(ContractTest, CasesOfALiteralForm) {
+  auto contract = ParseContract(
+      Replace(kSmall, "    args: [resource, state]\n",
+              "    args: [resource, state]\n    cases: one_per_first_argument\n"),
+      "c.yaml");
+  ASSERT_TRUE(contract.ok()) << contract.error().message;
+  EXPECT_EQ(contract->FindLiteral("resource", 2)->cases,
+            Cases::kOnePerFirstArgument);
+  EXPECT_EQ(ErrorOf(Replace(kSmall, "    args: [resource, state]\n",
+                            "    args: [resource, state]\n    cases: many\n")),
+            "c.yaml:26: literals.cases: 'many' is not one of fixed, "
+            "one_per_first_argument, at_most_one, any_subset, "
+            "one_per_request");
+  auto shipped = LoadContract(kShipped);
+  ASSERT_TRUE(shipped.ok()) << shipped.error().message;
+  EXPECT_EQ(shipped->FindLiteral("resource", 2)->cases,
+            Cases::kOnePerFirstArgument);
+  EXPECT_EQ(shipped->FindLiteral("was", 2)->cases, Cases::kAnySubset);
+  EXPECT_EQ(shipped->FindLiteral("skill", 2)->cases, Cases::kAtMostOne);
+  EXPECT_EQ(shipped->FindLiteral("next_action", 1)->cases,
+            Cases::kOnePerRequest);
+  EXPECT_EQ(shipped->FindLiteral("waypoint", 1)->cases, Cases::kFixed);
 }
 
 TEST(ContractTest, ShippedContractHoldsTheReadmeTables) {
