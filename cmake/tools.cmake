@@ -2,6 +2,8 @@
 # ROS-free; they read the skill-layer contract (nmr_contract), the planning
 # domain (nmr_planning) and run the engine (nmr_reasoning).
 add_library(nmr_tools_support STATIC
+  src/tools/check_run.cpp
+  src/tools/check_space.cpp
   src/tools/lint_run.cpp
   src/tools/vocabulary.cpp
 )
@@ -18,7 +20,17 @@ target_compile_definitions(nmr_lint PRIVATE
 nmr_target_defaults(nmr_lint)
 set_target_properties(nmr_lint PROPERTIES RUNTIME_OUTPUT_DIRECTORY
   ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS nmr_lint RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+add_executable(nmr_check src/tools/nmr_check_main.cpp)
+target_link_libraries(nmr_check PRIVATE nmr_tools_support)
+target_compile_definitions(nmr_check PRIVATE
+  NMR_DEFAULT_NMR_DIR="${CMAKE_CURRENT_SOURCE_DIR}/rules/nmr")
+nmr_target_defaults(nmr_check)
+set_target_properties(nmr_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+  ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+
+install(TARGETS nmr_lint nmr_check
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   nmr_add_gtest(tools_lint_test

@@ -6,7 +6,8 @@
             api_all_extensions/4,
             api_explain/3,
             api_set_stack_limit/1,
-            api_lint/3
+            api_lint/3,
+            api_check/5
           ]).
 
 /** <module> The interface the C++ Engine calls
@@ -26,6 +27,7 @@ literal_atom/2 in extensions).
 :- use_module(loader).
 :- use_module(extension).
 :- use_module(lint).
+:- use_module(check).
 
 %   given(Which, Texts, Literals): the static facts (Which = static) and
 %   the observations (Which = observed) in force, as the texts the caller
@@ -218,6 +220,37 @@ api_lint(Files0, Texts, Reply) :-
     guarded(( maplist(parse_literal, Texts, Vocabulary),
               lint_theory(Files, Vocabulary, Findings) ),
             Findings, Reply).
+
+%!  api_check(+Files:list, +PropertyFile, +SpaceTexts:list, +Options,
+%!            -Reply) is det.
+%
+%   Reply is ok(Report) with the report of check_theory/5 (nmr_check) for
+%   the theory in force, read from Files, the properties of PropertyFile
+%   and the space of cases written in SpaceTexts, with the static facts in
+%   force; or error(Code, Msg).  Numbers of cases are floats (they can
+%   exceed any integer the caller holds); literals are texts.
+
+api_check(Files0, PropertyFile0, Texts, Options, Reply) :-
+    maplist([F, A]>>atom_string(A, F), Files0, Files),
+    atom_string(PropertyFile, PropertyFile0),
+    guarded(( maplist(parse_literal, Texts, Space),
+              check_theory(Files, PropertyFile, Space, Options, Report0),
+              maplist(check_result_term, Report0, Report) ),
+            Report, Reply).
+
+check_result_term(result(Label, File, Line, counts(T, C, P, E), Verdict0),
+                  result(Label, File, Line, counts(TF, CF, PF, E), Verdict)) :-
+    TF is float(T), CF is float(C), PF is float(P),
+    (   Verdict0 = fails(N, Cxs0)
+    ->  maplist(counterexample_term, Cxs0, Cxs),
+        Verdict = fails(N, Cxs)
+    ;   Verdict = Verdict0
+    ).
+
+counterexample_term(cx(Obs, Extra, Offending), cx(TO, TE, TF)) :-
+    maplist(literal_text, Obs, TO),
+    maplist(literal_text, Extra, TE),
+    maplist(literal_text, Offending, TF).
 
 %!  api_set_stack_limit(+Bytes) is det.
 

@@ -228,6 +228,56 @@ bool ReadConflict(term_t t, std::optional<Conflict>* out) {
   return true;
 }
 
+// result(Label, File, Line, counts(Space, Cone, Pruned, Evaluated), V)
+// with V one of holds, undecided(Why), fails(N, [cx(Obs, Extra, Off)]).
+bool ReadPropertyResult(term_t t, std::vector<PropertyResult>* out) {
+  if (!IsFunctor(t, "result", 5)) return false;
+  PropertyResult result;
+  result.label = Arg(t, 1);
+  result.file = Arg(t, 2);
+  term_t a = PL_new_term_ref();
+  term_t b = PL_new_term_ref();
+  if (!PL_get_arg(3, t, a) || !PL_get_integer(a, &result.line)) return false;
+  if (!PL_get_arg(4, t, a) || !IsFunctor(a, "counts", 4)) return false;
+  double* counts[] = {&result.space, &result.cone, &result.pruned};
+  for (int i = 0; i < 3; ++i) {
+    if (!PL_get_arg(i + 1, a, b) || !PL_get_float(b, counts[i])) return false;
+  }
+  int64_t evaluated = 0;
+  if (!PL_get_arg(4, a, b) || !PL_get_int64(b, &evaluated)) return false;
+  result.evaluated = static_cast<std::uint64_t>(evaluated);
+  if (!PL_get_arg(5, t, a)) return false;
+  if (IsFunctor(a, "holds", 0)) {
+    result.verdict = "holds";
+  } else if (IsFunctor(a, "undecided", 1)) {
+    result.verdict = "undecided";
+    result.why = Arg(a, 1);
+  } else if (IsFunctor(a, "fails", 2)) {
+    result.verdict = "fails";
+    int64_t violations = 0;
+    if (!PL_get_arg(1, a, b) || !PL_get_int64(b, &violations)) return false;
+    result.violations = static_cast<std::uint64_t>(violations);
+    if (!PL_get_arg(2, a, b) || !ForEach(b, [&result](term_t cx) {
+          Counterexample c;
+          term_t part = PL_new_term_ref();
+          if (!IsFunctor(cx, "cx", 3) || !PL_get_arg(1, cx, part) ||
+              !AppendTexts(part, &c.observations) ||
+              !PL_get_arg(2, cx, part) || !AppendTexts(part, &c.extra) ||
+              !PL_get_arg(3, cx, part) || !AppendTexts(part, &c.offending)) {
+            return false;
+          }
+          result.counterexamples.push_back(std::move(c));
+          return true;
+        })) {
+      return false;
+    }
+  } else {
+    return false;
+  }
+  out->push_back(std::move(result));
+  return true;
+}
+
 }  // namespace
 
 class Engine::Impl {
@@ -449,6 +499,48 @@ class Engine::Impl {
     return derivation;
   }
 
+  Expected<std::vector<PropertyResult>> CheckProperties(
+      const std::vector<std::string>& files, const std::string& property_file,
+      const std::vector<std::string>& space, const CheckOptions& options) {
+    if (Expected<void> ok = CheckThread(); !ok) return Unexpected(ok.error());
+    ForeignFrame frame;
+    term_t args = PL_new_term_refs(5);
+    term_t option = PL_new_term_ref();
+    functor_t max_cases = PL_new_functor(PL_new_atom("max_cases"), 1);
+    functor_t max_cx = PL_new_functor(PL_new_atom("max_counterexamples"), 1);
+    if (!PutStringList(args, files) ||
+        !PL_put_chars(args + 1, PL_STRING | REP_UTF8, property_file.size(),
+                      property_file.data()) ||
+        !PutStringList(args + 2, space) || !PL_put_nil(args + 3) ||
+        !PL_unify_term(option, PL_FUNCTOR, max_cases, PL_INT64,
+                       static_cast<int64_t>(options.max_cases)) ||
+        !PL_cons_list(args + 3, option, args + 3)) {
+      return Malformed("check");
+    }
+    term_t option2 = PL_new_term_ref();
+    if (!PL_unify_term(option2, PL_FUNCTOR, max_cx, PL_INT64,
+                       static_cast<int64_t>(options.max_counterexamples)) ||
+        !PL_cons_list(args + 3, option2, args + 3)) {
+      return Malformed("check");
+    }
+    term_t reply = 0;
+    if (Expected<void> ok = Call("nmr_engine", "api_check", 5, args, &reply);
+        !ok) {
+      return Unexpected(ok.error());
+    }
+    term_t value = PL_new_term_ref();
+    if (Expected<void> ok = Reply(reply, value, nullptr); !ok) {
+      return Unexpected(ok.error());
+    }
+    std::vector<PropertyResult> results;
+    if (!ForEach(value, [&results](term_t r) {
+          return ReadPropertyResult(r, &results);
+        })) {
+      return Malformed("check");
+    }
+    return results;
+  }
+
   Expected<std::vector<LintFinding>> Lint(
       const std::vector<std::string>& files,
       const std::vector<std::string>& vocabulary) {
@@ -642,6 +734,12 @@ Expected<AllExtensionsResult> Engine::ComputeAllExtensions(
 
 Expected<Derivation> Engine::Explain(const Literal& literal) {
   return impl_->Explain(literal);
+}
+
+Expected<std::vector<PropertyResult>> Engine::CheckProperties(
+    const std::vector<std::string>& files, const std::string& property_file,
+    const std::vector<std::string>& space, const CheckOptions& options) {
+  return impl_->CheckProperties(files, property_file, space, options);
 }
 
 Expected<std::vector<LintFinding>> Engine::Lint(

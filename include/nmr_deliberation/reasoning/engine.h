@@ -105,6 +105,36 @@ struct LintFinding {
   std::string message;  // what is wrong, naming the literal
 };
 
+// Properties decided over a space of cases (nmr_check, rules/nmr/check.pl).
+struct CheckOptions {
+  // A property with more cases left after pruning is not decided.
+  std::uint64_t max_cases = 2'000'000;
+  std::size_t max_counterexamples = 3;  // kept per property
+};
+
+struct Counterexample {
+  std::vector<Literal> observations;  // W_obs beyond the static facts
+  std::vector<Literal> extra;         // what the cycle added, if anything
+  std::vector<Literal> offending;     // the literals that show the failure
+};
+
+struct PropertyResult {
+  std::string label;
+  std::string file;  // "builtin" for the built-in checks
+  int line = 0;
+  // Numbers of cases (floats: the whole space can exceed 2^64): the whole
+  // space, that of the property's dependency cone, those of the cone proved
+  // without evaluation, and those evaluated.
+  double space = 0;
+  double cone = 0;
+  double pruned = 0;
+  std::uint64_t evaluated = 0;
+  std::string verdict;  // "holds", "fails" or "undecided"
+  std::string why;      // for "undecided"
+  std::uint64_t violations = 0;
+  std::vector<Counterexample> counterexamples;
+};
+
 // Owns the process's embedded SWI-Prolog. At most one Engine exists per
 // process, and it must be used from the thread that created it.
 class Engine {
@@ -156,6 +186,15 @@ class Engine {
   Expected<std::vector<LintFinding>> Lint(
       const std::vector<std::string>& files,
       const std::vector<std::string>& vocabulary);
+
+  // Decides the properties of `property_file` for the theory in force,
+  // which was loaded from `files`, over the space of cases `space` (ground
+  // terms one(Id, Literals), any(Id, Literal), number(Id, Functor,
+  // FixedArgs, Size, Min, Max); see check.pl), with the static facts in
+  // force. The observations in force are left for the caller to set again.
+  Expected<std::vector<PropertyResult>> CheckProperties(
+      const std::vector<std::string>& files, const std::string& property_file,
+      const std::vector<std::string>& space, const CheckOptions& options);
 
  private:
   class Impl;

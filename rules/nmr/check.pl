@@ -1,0 +1,581 @@
+:- module(nmr_check,
+          [ check_theory/5
+          ]).
+
+/** <module> Properties decided over every observation the skill layer can send
+
+check_theory/5 decides properties of the theory in force (loaded by
+nmr_loader) over the space of cases the caller describes (from the
+skill-layer contract and the mission, in C++), with the static facts in
+force (the mission's) held fixed.
+
+The space is a list of slots, each a term:
+
+  - one(Id, Literals): at most one of Literals holds (a resource's latest
+    state, the latest skill and its status, what the cycle adds);
+  - any(Id, Literal): Literal holds or not (the was/2 history, a skill
+    that succeeded or failed once);
+  - number(Id, Form, Values, Min, Max): Form holds or not, Form being a
+    literal whose variables Values are numbers in [Min, Max] (a datum).
+
+Every slot may also be absent (a stale observation).  A property is a W
+rule of the rule language read from the properties file: in every case
+where its body holds in the priority extension, its head holds too (for
+the head `false`, the body never holds).  The property `allow(inconsistency)`
+with a body allows the cases where that body holds in the observations
+to be inconsistent.  The built-in checks are: at most one do_safe in an
+extension (at_most_one_do_safe), a do_safe in every extension with a
+decision_failure literal (fallback), and Cl(W_obs) consistent
+(consistency).
+
+To keep the space small, for each property:
+
+  1. the possible closure: every literal any case can derive, by all
+     rules (W and default) from every slot literal at once, numbers as
+     placeholders; each comparison of a datum with a number that is known
+     there is a threshold of that datum;
+  2. the dependency cone: the literals the property's literals depend on
+     (backwards over the rule instances of the possible closure, and for
+     a default instance forwards over what its consequent derives, since
+     anything that contradicts those can block it); the slots whose
+     literals are outside the cone, and the values of a slot outside it,
+     are left absent;
+  3. the classes: the values of a slot that match the same rule instances
+     (with the same other premises and the same head) are one value; the
+     any-slots that do are one slot; a number slot takes its thresholds,
+     the midpoints between them and its bounds;
+  4. the pruning: a value of a slot with which the property's body is not
+     in the possible closure (that slot fixed to it) is never tried;
+  5. the remaining cases are evaluated, the slot `cycle` innermost: the
+     closure of the observations is kept while only what the cycle adds
+     changes (nmr_extension keeps it as a level).
+*/
+
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(pairs)).
+:- use_module(library(ordsets)).
+:- use_module(library(assoc)).
+:- use_module(syntax).
+:- use_module(loader).
+:- use_module(extension).
+
+:- dynamic poss/1, inst/4, threshold/2.
+
+%!  check_theory(+TheoryFiles, +PropertyFile, +Space, +Options, -Report)
+%!      is det.
+%
+%   Options: max_cases(N) (a property whose cases after pruning exceed N
+%   is not decided), max_counterexamples(N) (kept per property).  Report
+%   is a list of result(Label, File, Line, Counts, Verdict) with Counts =
+%   counts(Space, Cone, Pruned, Evaluated) and Verdict one of holds,
+%   undecided(Why), fails(Violations, Counterexamples), each
+%   counterexample cx(Observations, Extra, Offending).  Throws
+%   nmr_error(Code, Message) for a property file with an error.
+
+check_theory(Files, PropertyFile, Space0, Options, Report) :-
+    maplist(space_slot, Space0, Space),
+    read_theory(Files, Rules0, _),
+    maplist(rule_r, Rules0, Rules),
+    read_properties(PropertyFile, Properties, Allowances),
+    static_literals(Static),
+    possible_closure(Rules, Static, Space, all),
+    builtin_properties(Rules, Space, Builtins),
+    append(Properties, Builtins, All),
+    maplist(check_one(Rules, Static, Space, Allowances, Options), All,
+            Report),
+    cleanup.
+
+%   The caller writes a number slot as number(Id, Functor, FixedArgs,
+%   Size, Min, Max): the literal Functor(FixedArgs..., V1, ..., VSize).
+
+space_slot(number(Id, F, Fixed, Size, Min, Max),
+           number(Id, Form, Vars, Min, Max)) :-
+    !,
+    length(Vars, Size),
+    append(Fixed, Vars, Args),
+    Form =.. [F|Args].
+space_slot(Slot, Slot).
+
+rule_r(rule(Kind, Label, File, Line, Body, Head),
+       r(Kind, Label, File, Line, Body, Head)).
+
+cleanup :-
+    retractall(poss(_)),
+    retractall(inst(_, _, _, _)),
+    retractall(threshold(_, _)).
+
+%   --- the properties file ---------------------------------------------
+
+read_properties(File, Properties, Allowances) :-
+    read_theory([File], Rules, _),
+    (   member(rule(default, Label, F, Line, _, _), Rules)
+    ->  format(string(Msg),
+               "~w:~w: label ~w: a property is a W rule (Label :: Body -> Head), not a default",
+               [F, Line, Label]),
+        throw(nmr_error(semantic, Msg))
+    ;   true
+    ),
+    partition([rule(_, _, _, _, _, H)]>>(H == allow(inconsistency)), Rules,
+              Allow, Props),
+    maplist([rule(_, L, F, Ln, B, H), p(L, F, Ln, user(B, H))]>>true,
+            Props, Properties),
+    maplist([rule(_, _, _, _, B, _), B]>>true, Allow, Allowances).
+
+static_literals(Static) :-
+    (   nb_current(nmr_given_static, given(_, Static0))
+    ->  Static = Static0
+    ;   Static = []
+    ).
+
+%   --- the possible closure --------------------------------------------
+
+%   possible_closure(+Rules, +Static, +Space, +Fixed): every literal a
+%   case can derive, as poss/1, and the rule instances, as inst/4; Fixed
+%   is `all`, or Id=Value to take only Value for slot Id (`absent` for
+%   none of its literals).
+
+possible_closure(Rules, Static, Space, Fixed) :-
+    retractall(poss(_)),
+    retractall(inst(_, _, _, _)),
+    retractall(threshold(_, _)),
+    forall(member(L, Static), add_poss(L)),
+    forall(( member(Slot, Space), slot_seed(Slot, Fixed, L) ), add_poss(L)),
+    saturate(Rules).
+
+slot_seed(one(Id, Ls), Fixed, L) :-
+    (   Fixed = (Id=V)
+    ->  V \== absent, L = V
+    ;   member(L, Ls)
+    ).
+slot_seed(any(Id, L), Fixed, L) :-
+    Fixed \== (Id=absent).
+slot_seed(number(Id, Form, Vars, _, _), Fixed, L) :-
+    Fixed \== (Id=absent),
+    copy_term(Form-Vars, L-Vs),
+    number_placeholders(Vs, Id, 1).
+
+number_placeholders([], _, _).
+number_placeholders(['$n'(Id, I)|Vs], Id, I) :-
+    I1 is I + 1,
+    number_placeholders(Vs, Id, I1).
+
+add_poss(L) :-
+    (   poss(L)
+    ->  true
+    ;   assertz(poss(L))
+    ).
+
+saturate(Rules) :-
+    predicate_property(poss(_), number_of_clauses(N0)),
+    forall(member(r(Kind, Label, _, _, Body, Head), Rules),
+           forall(possible_body(Body),
+                  record_instance(Label, Kind, Head, Body))),
+    predicate_property(poss(_), number_of_clauses(N)),
+    (   N =:= N0
+    ->  true
+    ;   saturate(Rules)
+    ).
+
+record_instance(Label, Kind, Head, Body) :-
+    findall(L, member(lit(L), Body), Lits),
+    (   inst(Label, Kind, Head, Lits)
+    ->  true
+    ;   assertz(inst(Label, Kind, Head, Lits)),
+        (   Head == false
+        ->  true
+        ;   add_poss(Head)
+        )
+    ).
+
+possible_body(Body) :-
+    partition([X]>>(X = lit(_)), Body, Lits, Cmps),
+    maplist([lit(L)]>>poss(L), Lits),
+    maplist([cmp(G)]>>possible_comparison(G), Cmps).
+
+%   possible_comparison(+G): G may hold in some case.  A comparison of a
+%   number placeholder with a known number records that number as a
+%   threshold of the placeholder's slot; any other with a placeholder may
+%   hold; a ground one is evaluated.
+
+possible_comparison(V is E) :-
+    !,
+    (   has_placeholder(E)
+    ->  (   E = '$n'(_, _)
+        ->  V = E
+        ;   V = '$n'(unknown, 0)
+        )
+    ;   catch(V is E, _, fail)
+    ).
+possible_comparison(G) :-
+    G =.. [_, X, Y],
+    (   has_placeholder(X-Y)
+    ->  record_threshold(X, Y),
+        record_threshold(Y, X)
+    ;   catch(G, _, fail)
+    ).
+
+has_placeholder(T) :-
+    sub_term(S, T), compound(S), S = '$n'(_, _), !.
+
+record_threshold(X, Y) :-
+    (   X = '$n'(Id, I), Id \== unknown,
+        \+ has_placeholder(Y),
+        catch(V is Y, _, fail)
+    ->  (   threshold('$n'(Id, I), V)
+        ->  true
+        ;   assertz(threshold('$n'(Id, I), V))
+        )
+    ;   true
+    ).
+
+%   --- the properties to decide ----------------------------------------
+
+builtin_properties(_, _, [ p(at_most_one_do_safe, builtin, 0, at_most_one),
+                           p(fallback, builtin, 0, fallback),
+                           p(consistency, builtin, 0, consistency) ]).
+
+%   The literals a property is about: its cone starts from them.
+
+property_atoms(user(Body, Head), Atoms) :-
+    findall(A, ( ( member(lit(L), Body) ; L = Head, L \== false ),
+                 possible_instance(L),
+                 atom_of(L, A) ), As),
+    sort(As, Atoms).
+property_atoms(at_most_one, Atoms) :-
+    findall(A, ( possible_instance(do_safe(X)), A = do_safe(X) ), As),
+    sort(As, Atoms).
+property_atoms(fallback, Atoms) :-
+    findall(A, ( possible_instance(do_safe(X)), A = do_safe(X) ), As0),
+    findall(A, ( possible_instance(decision_failure(X)),
+                 A = decision_failure(X) ), As1),
+    append(As0, As1, As),
+    sort(As, Atoms).
+property_atoms(consistency, Atoms) :-
+    findall(A, ( poss(L), L \= ~(_), poss(~L), A = L ), As),
+    sort(As, Atoms).
+
+possible_instance(L) :-
+    (   poss(L)
+    ;   complement(L, C), poss(C), atom_of(C, A), L = A
+    ).
+
+atom_of(~(A), A) :- !.
+atom_of(A, A).
+
+%   --- the cone ----------------------------------------------------------
+
+%   cone(+Kind, +Atoms, -Cone): an assoc of the atoms the property's atoms
+%   depend on.  For consistency only W rule instances count (Cl(W_obs)).
+
+cone(Kind, Atoms, Cone) :-
+    empty_assoc(E),
+    cone_walk(Atoms, Kind, E, Cone).
+
+cone_walk([], _, Cone, Cone).
+cone_walk([A|As], Kind, Seen, Cone) :-
+    (   get_assoc(A, Seen, _)
+    ->  cone_walk(As, Kind, Seen, Cone)
+    ;   put_assoc(A, Seen, true, Seen1),
+        findall(B, ( head_instance(A, Kind, IKind, Lits),
+                     (   member(L, Lits), atom_of(L, B)
+                     ;   IKind == default,
+                         forward_atom(A, B)
+                     ) ), Bs),
+        append(Bs, As, Next),
+        cone_walk(Next, Kind, Seen1, Cone)
+    ).
+
+head_instance(A, Kind, IKind, Lits) :-
+    ( H = A ; H = ~(A) ),
+    inst(_, IKind, H, Lits),
+    ( Kind == consistency -> IKind == w ; true ).
+
+%   forward_atom(+A, -B): B is derived, directly, from A or ~A.
+
+forward_atom(A, B) :-
+    ( L = A ; L = ~(A) ),
+    inst(_, _, H, Lits),
+    H \== false,
+    memberchk(L, Lits),
+    atom_of(H, B).
+
+in_cone(Cone, L) :-
+    atom_of(L, A),
+    get_assoc(A, Cone, _).
+
+%   --- classes -----------------------------------------------------------
+
+%   signature(+Cone, +PropAtoms, +L, -Sig): the instances L takes part in
+%   within the cone, L left out: values with the same signature derive
+%   the same.
+
+signature(Cone, PropAtoms, L, Sig) :-
+    atom_of(L, A),
+    (   memberchk(A, PropAtoms)
+    ->  Sig = [self(L)]
+    ;   findall(Label-H-Others,
+                ( inst(Label, _, H, Lits),
+                  select(L0, Lits, Others), L0 == L,
+                  ( H == false -> true ; in_cone(Cone, H) ) ),
+                Sig0),
+        sort(Sig0, Sig)
+    ).
+
+%   slot_values(+Cone, +PropAtoms, +Slot, -Values): the values of a slot
+%   to try: `absent` first, then one value per class; [absent] for a slot
+%   outside the cone.
+
+slot_values(Cone, PA, one(_, Ls), [absent|Vs]) :-
+    findall(Sig-L, ( member(L, Ls), in_cone(Cone, L),
+                     signature(Cone, PA, L, Sig), Sig \== [] ), Pairs),
+    class_representatives(Pairs, Vs).
+slot_values(Cone, PA, any(_, L), Values) :-
+    (   in_cone(Cone, L), signature(Cone, PA, L, Sig), Sig \== []
+    ->  Values = [absent, L]
+    ;   Values = [absent]
+    ).
+slot_values(Cone, _, number(Id, Form, Vars, Min, Max), Values) :-
+    copy_term(Form-Vars, L-Vs),
+    number_placeholders(Vs, Id, 1),
+    (   in_cone(Cone, L)
+    ->  maplist(component_points(Min, Max), Vs, Points),
+        findall(Form1, ( copy_term(Form-Vars, Form1-Vs1),
+                         maplist(member, Vs1, Points) ), Forms),
+        Values = [absent|Forms]
+    ;   Values = [absent]
+    ).
+
+class_representatives(Pairs, Vs) :-
+    findall(Sig, member(Sig-_, Pairs), Sigs0),
+    list_to_set(Sigs0, Sigs),
+    findall(V, ( member(Sig, Sigs), once(member(Sig-V, Pairs)) ), Vs).
+
+%   The points to try for one number: its thresholds within [Min, Max],
+%   the bounds, and the midpoints between consecutive ones.
+
+component_points(Min, Max, P, Points) :-
+    findall(T, ( threshold(P, T), T > Min, T < Max ), Ts),
+    append([[Min], Ts, [Max]], Ps0),
+    msort(Ps0, Ps1),
+    list_to_set(Ps1, Ps),
+    midpoints(Ps, Points).
+
+midpoints([X], [X]) :- !.
+midpoints([X, Y|T], [X, M|Rest]) :-
+    M is (X + Y) / 2,
+    midpoints([Y|T], Rest).
+
+%   any-slots with the same signature are one slot.
+
+merge_any(Cone, PA, Slots, Merged) :-
+    foldl(merge_any_(Cone, PA), Slots, []-[], Rev-_),
+    reverse(Rev, Merged).
+
+merge_any_(Cone, PA, Slot, Acc-Sigs, Acc1-Sigs1) :-
+    (   Slot = any(_, L),
+        in_cone(Cone, L),
+        signature(Cone, PA, L, Sig),
+        Sig \== []
+    ->  (   memberchk(Sig, Sigs)
+        ->  Acc1 = Acc, Sigs1 = Sigs
+        ;   Acc1 = [Slot|Acc], Sigs1 = [Sig|Sigs]
+        )
+    ;   Acc1 = [Slot|Acc], Sigs1 = Sigs
+    ).
+
+%   --- one property ----------------------------------------------------
+
+check_one(Rules, Static, Space, Allowances, Options,
+          p(Label, File, Line, Kind), result(Label, File, Line, Counts, Verdict)) :-
+    possible_closure(Rules, Static, Space, all),
+    property_atoms(Kind, Atoms),
+    cone(Kind, Atoms, Cone),
+    merge_any(Cone, Atoms, Space, Space1),
+    maplist(slot_values(Cone, Atoms), Space1, Values0),
+    pairs_keys_values(SlotValues0, Space1, Values0),
+    space_size(Space, Total),
+    product_of(Values0, ConeCount),
+    prune(Rules, Static, Space, Kind, SlotValues0, SlotValues),
+    pairs_values(SlotValues, Values),
+    product_of(Values, Evaluate),
+    Pruned is ConeCount - Evaluate,
+    option_value(Options, max_cases, 1000000, Max),
+    (   Evaluate > Max
+    ->  Counts = counts(Total, ConeCount, Pruned, 0),
+        format(string(Why), "~D cases left after pruning, above the bound of ~D (--max-cases)",
+               [Evaluate, Max]),
+        Verdict = undecided(Why)
+    ;   option_value(Options, max_counterexamples, 3, MaxCx),
+        evaluate(SlotValues, Static, Kind, Allowances, MaxCx, Evaluated,
+                 Violations, Cxs),
+        Counts = counts(Total, ConeCount, Pruned, Evaluated),
+        (   Violations =:= 0
+        ->  Verdict = holds
+        ;   Verdict = fails(Violations, Cxs)
+        )
+    ).
+
+option_value(Options, Name, Default, Value) :-
+    Opt =.. [Name, V],
+    (   memberchk(Opt, Options)
+    ->  Value = V
+    ;   Value = Default
+    ).
+
+space_size(Space, Total) :-
+    foldl([Slot, T0, T]>>( slot_count(Slot, N), T is T0 * N ), Space, 1,
+          Total).
+
+slot_count(one(_, Ls), N) :- length(Ls, N0), N is N0 + 1.
+slot_count(any(_, _), 2).
+slot_count(number(Id, Form, Vars, Min, Max), N) :-
+    % absent, or each component at one of its points (with thresholds
+    % found over the whole space).
+    copy_term(Form-Vars, _-Vs),
+    number_placeholders(Vs, Id, 1),
+    maplist(component_points(Min, Max), Vs, Points),
+    foldl([Ps, A0, A]>>( length(Ps, K), A is A0 * K ), Points, 1, M),
+    N is M + 1.
+
+product_of(Lists, N) :-
+    foldl([L, A0, A]>>( length(L, K), A is A0 * K ), Lists, 1, N).
+
+%   prune: drop the values with which the property's body (for a user
+%   property; the do_safe pair, the decision_failure, the clashing pair
+%   for the built-ins) is not in the possible closure.
+
+prune(Rules, Static, Space, Kind, SlotValues0, SlotValues) :-
+    maplist(prune_slot(Rules, Static, Space, Kind), SlotValues0, SlotValues),
+    possible_closure(Rules, Static, Space, all).
+
+prune_slot(Rules, Static, Space, Kind, Slot-Values0, Slot-Values) :-
+    slot_id(Slot, Id),
+    (   Values0 = [_, _|_]
+    ->  include(value_possible(Rules, Static, Space, Kind, Id), Values0,
+                Values)
+    ;   Values = Values0
+    ).
+
+slot_id(one(Id, _), Id).
+slot_id(any(Id, _), Id).
+slot_id(number(Id, _, _, _, _), Id).
+
+value_possible(Rules, Static, Space, Kind, Id, Value) :-
+    (   Value == absent
+    ->  Fixed = (Id=absent)
+    ;   Space = [_|_],
+        member(S, Space), slot_id(S, Id), S = number(_, _, _, _, _)
+    ->  Fixed = all
+    ;   Fixed = (Id=Value)
+    ),
+    (   Fixed == all
+    ->  true
+    ;   possible_closure(Rules, Static, Space, Fixed),
+        premise_possible(Kind)
+    ).
+
+premise_possible(user(Body, _)) :-
+    possible_body(Body).
+premise_possible(at_most_one) :-
+    poss(do_safe(A)), poss(do_safe(B)), A \== B, !.
+premise_possible(fallback) :-
+    poss(decision_failure(_)), !.
+premise_possible(consistency) :-
+    poss(L), L \= ~(_), poss(~L), !.
+
+%   --- evaluation --------------------------------------------------------
+
+%   evaluate(+SlotValues, +Static, +Kind, +Allowances, +MaxCx, -Evaluated,
+%   -Violations, -Counterexamples): every combination, the slot `cycle`
+%   (if any) innermost.
+
+evaluate(SlotValues, Static, Kind, Allowances, MaxCx, Evaluated, Violations,
+         Cxs) :-
+    partition([S-_]>>slot_id(S, cycle), SlotValues, CycleSV, ObsSV),
+    (   CycleSV = [_-CycleValues]
+    ->  true
+    ;   CycleValues = [absent]
+    ),
+    pairs_values(ObsSV, ObsValues),
+    nb_setval(nmr_check_counts, counts(0, 0, [])),
+    flag(nmr_static_key, SK, SK),
+    forall(maplist(member, Obs0, ObsValues),
+           ( exclude(==(absent), Obs0, Obs1),
+             observation_literals(Obs1, Obs),
+             flag(nmr_observed_key, K, K + 1),
+             OK is K + 1,
+             forall(member(C, CycleValues),
+                    evaluate_case(SK-Static, OK-Obs, C, Kind, Allowances,
+                                  MaxCx))
+           )),
+    nb_getval(nmr_check_counts, counts(Evaluated, Violations, Cxs0)),
+    reverse(Cxs0, Cxs),
+    % The observation level kept is the check's last case: the next
+    % request of the caller sets its own observations.
+    flag(nmr_observed_key, K1, K1 + 1).
+
+observation_literals(Values, Lits) :- Values = Lits.
+
+evaluate_case(Static, OK-Obs, Cycle, Kind, Allowances, MaxCx) :-
+    (   Cycle == absent
+    ->  Extra = []
+    ;   Extra = [Cycle]
+    ),
+    closure_state(Static, OK-Obs, Extra, R),
+    (   R = ok(S0)
+    ->  priority_extension(S0, S),
+        state_literals(S, Lits),
+        release(S),
+        violations(Kind, Lits, Offending)
+    ;   release(R),
+        R = conflict(L, _, CL, _, _),
+        (   Kind == consistency,
+            \+ allowed_inconsistency(Allowances, Obs, Extra)
+        ->  ( CL == none -> Offending = [[L]] ; Offending = [[L, CL]] )
+        ;   Offending = []
+        )
+    ),
+    nb_getval(nmr_check_counts, counts(E0, V0, C0)),
+    E is E0 + 1,
+    length(Offending, NV),
+    V is V0 + NV,
+    (   Offending = [First|_], length(C0, NC), NC < MaxCx
+    ->  C = [cx(Obs, Extra, First)|C0]
+    ;   C = C0
+    ),
+    nb_setval(nmr_check_counts, counts(E, V, C)).
+
+allowed_inconsistency(Allowances, Obs, Extra) :-
+    static_literals(Static),
+    append([Static, Obs, Extra], Given),
+    member(Body, Allowances),
+    body_holds(Body, Given), !.
+
+%   violations(+Kind, +Extension, -Offending): a list with, for each
+%   violation, the literals that show it.
+
+violations(user(Body, Head), Lits, Offending) :-
+    findall(Shown, ( body_holds(Body, Lits),
+                     \+ ( Head \== false, memberchk(Head, Lits) ),
+                     findall(L, member(lit(L), Body), Shown) ),
+            Offending0),
+    sort(Offending0, Offending).
+violations(at_most_one, Lits, Offending) :-
+    findall(do_safe(A), member(do_safe(A), Lits), Safe),
+    (   Safe = [_, _|_]
+    ->  Offending = [Safe]
+    ;   Offending = []
+    ).
+violations(fallback, Lits, Offending) :-
+    (   member(decision_failure(C), Lits),
+        \+ member(do_safe(_), Lits)
+    ->  Offending = [[decision_failure(C)]]
+    ;   Offending = []
+    ).
+violations(consistency, _, []).
+
+body_holds(Body, Lits) :-
+    partition([X]>>(X = lit(_)), Body, Ls, Cs),
+    maplist([lit(L)]>>member(L, Lits), Ls),
+    maplist([cmp(G)]>>catch(G, _, fail), Cs).
