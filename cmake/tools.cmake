@@ -40,4 +40,13 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND ${PYTHON_EXECUTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/tools/lint_cli_test.py
             $<TARGET_FILE:nmr_lint> ${CMAKE_CURRENT_SOURCE_DIR})
+  # Runs nmr_check on rules/auv/properties.pl over the AUV contract (no
+  # property may fail), on a copy with a broken safety rule (the
+  # counterexample must be found) and on bad input.
+  add_test(NAME tools_check_cli
+    COMMAND ${PYTHON_EXECUTABLE}
+            ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/tools/check_cli_test.py
+            $<TARGET_FILE:nmr_check> $<TARGET_FILE:nmr_eval>
+            ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(tools_check_cli PROPERTIES TIMEOUT 1800)
 endif()

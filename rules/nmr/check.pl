@@ -56,6 +56,7 @@ To keep the space small, for each property:
 :- use_module(library(pairs)).
 :- use_module(library(ordsets)).
 :- use_module(library(assoc)).
+:- use_module(library(aggregate)).
 :- use_module(syntax).
 :- use_module(loader).
 :- use_module(extension).
@@ -77,6 +78,7 @@ check_theory(Files, PropertyFile, Space0, Options, Report) :-
     maplist(space_slot, Space0, Space),
     read_theory(Files, Rules0, _),
     maplist(rule_r, Rules0, Rules),
+    nb_setval(nmr_check_rules, Rules),
     read_properties(PropertyFile, Properties, Allowances),
     static_literals(Static),
     possible_closure(Rules, Static, Space, all),
@@ -103,7 +105,8 @@ rule_r(rule(Kind, Label, File, Line, Body, Head),
 cleanup :-
     retractall(poss(_)),
     retractall(inst(_, _, _, _)),
-    retractall(threshold(_, _)).
+    retractall(threshold(_, _)),
+    retractall(req(_, _)).
 
 %   --- the properties file ---------------------------------------------
 
@@ -140,7 +143,9 @@ possible_closure(Rules, Static, Space, Fixed) :-
     retractall(inst(_, _, _, _)),
     retractall(threshold(_, _)),
     forall(member(L, Static), add_poss(L)),
-    forall(( member(Slot, Space), slot_seed(Slot, Fixed, L) ), add_poss(L)),
+    findall(L, ( member(Slot, Space), slot_seed(Slot, Fixed, L) ), Seeds),
+    nb_setval(nmr_check_seeds, Seeds),
+    forall(member(L, Seeds), add_poss(L)),
     saturate(Rules).
 
 slot_seed(one(Id, Ls), Fixed, L) :-
@@ -267,38 +272,123 @@ atom_of(A, A).
 
 %   cone(+Kind, +Atoms, -Cone): an assoc of the atoms the property's atoms
 %   depend on.  For consistency only W rule instances count (Cl(W_obs)).
+%
+%   Each atom is reached with a limit: the defaults of index below it
+%   matter to its derivation (the property's own atoms: all of them).  A
+%   default instance of index J matters to an atom whose limit is above J;
+%   then its premises matter with the same limit, and what can block it:
+%   the derivations of every atom its consequent derives by W rules.  When
+%   its premises need no default of index J or later in any case (the
+%   instance waits from the start), only the defaults before it can have
+%   applied when it is tried: those blockers get the limit J.
 
 cone(Kind, Atoms, Cone) :-
+    default_indexes,
+    availability,
     empty_assoc(E),
-    cone_walk(Atoms, Kind, E, Cone).
+    no_limit(Inf),
+    findall(A-Inf, member(A, Atoms), Items),
+    cone_walk(Items, Kind, E, Cone).
+
+no_limit(1000000000).
 
 cone_walk([], _, Cone, Cone).
-cone_walk([A|As], Kind, Seen, Cone) :-
-    (   get_assoc(A, Seen, _)
+cone_walk([A-Lim|As], Kind, Seen, Cone) :-
+    (   get_assoc(A, Seen, L0), L0 >= Lim
     ->  cone_walk(As, Kind, Seen, Cone)
-    ;   put_assoc(A, Seen, true, Seen1),
-        findall(B, ( head_instance(A, Kind, IKind, Lits),
-                     (   member(L, Lits), atom_of(L, B)
-                     ;   IKind == default,
-                         forward_atom(A, B)
-                     ) ), Bs),
-        append(Bs, As, Next),
+    ;   put_assoc(A, Seen, Lim, Seen1),
+        findall(Item, ( head_instance(A, Kind, Label, IKind, Lits),
+                        cone_item(Label, IKind, Lits, A, Lim, Item) ), Items),
+        append(Items, As, Next),
         cone_walk(Next, Kind, Seen1, Cone)
     ).
 
-head_instance(A, Kind, IKind, Lits) :-
+cone_item(_, w, Lits, _, Lim, B-Lim) :-
+    member(L, Lits), atom_of(L, B).
+cone_item(Label, default, Lits, A, Lim, Item) :-
+    default_index(Label, J),
+    J < Lim,
+    (   member(L, Lits), atom_of(L, B), Item = B-Lim
+    ;   (   waits_from_start(Lits, J)
+        ->  BL = J
+        ;   no_limit(BL)
+        ),
+        forward_closure(A, Fs),
+        member(B, Fs),
+        Item = B-BL
+    ).
+
+head_instance(A, Kind, Label, IKind, Lits) :-
     ( H = A ; H = ~(A) ),
-    inst(_, IKind, H, Lits),
+    inst(Label, IKind, H, Lits),
     ( Kind == consistency -> IKind == w ; true ).
 
-%   forward_atom(+A, -B): B is derived, directly, from A or ~A.
+%   forward_closure(+A, -Atoms): what A or ~A derives by W rules, directly
+%   or not (the consistency check of a default's consequent C is
+%   Cl(E + C), a closure under the W rules alone).
+
+forward_closure(A, Atoms) :-
+    forward_walk([A], [], Atoms).
+
+forward_walk([], Seen, Seen).
+forward_walk([A|As], Seen, Atoms) :-
+    (   memberchk(A, Seen)
+    ->  forward_walk(As, Seen, Atoms)
+    ;   findall(B, forward_atom(A, B), Bs),
+        append(Bs, As, Next),
+        forward_walk(Next, [A|Seen], Atoms)
+    ).
 
 forward_atom(A, B) :-
     ( L = A ; L = ~(A) ),
-    inst(_, _, H, Lits),
+    inst(_, w, H, Lits),
     H \== false,
     memberchk(L, Lits),
     atom_of(H, B).
+
+%   default_index(Label, J): the position of each default in the theory.
+
+:- dynamic default_index/2, needs/2.
+
+default_indexes :-
+    retractall(default_index(_, _)),
+    nb_getval(nmr_check_rules, Rules),
+    foldl([r(K, L, _, _, _, _), J0, J]>>(   K == default
+                                        ->  J is J0 + 1,
+                                            assertz(default_index(L, J))
+                                        ;   J = J0
+                                        ), Rules, 0, _).
+
+%   needs(L, J): in some case, deriving L takes a default of index J (the
+%   largest over every derivation; 0 for observations and facts).
+
+availability :-
+    retractall(needs(_, _)),
+    forall(poss(L), assertz(needs(L, 0))),
+    availability_pass.
+
+availability_pass :-
+    findall(L-J, ( poss(L), literal_needs(L, J), needs(L, J0), J > J0 ),
+            Raised),
+    (   Raised == []
+    ->  true
+    ;   forall(member(L-J, Raised),
+               ( retractall(needs(L, _)), assertz(needs(L, J)) )),
+        availability_pass
+    ).
+
+literal_needs(L, J) :-
+    aggregate_all(max(X), ( inst(Label, K, L, Lits),
+                            instance_needs(Label, K, Lits, X) ), J0),
+    J = J0.
+
+instance_needs(Label, K, Lits, X) :-
+    (   K == default, default_index(Label, D) -> true ; D = 0 ),
+    foldl([P, M0, M]>>( ( needs(P, N) -> true ; N = 0 ), M is max(M0, N) ),
+          Lits, D, X).
+
+waits_from_start(Lits, J) :-
+    forall(member(P, Lits), ( needs(P, N) -> N < J ; true )).
 
 in_cone(Cone, L) :-
     atom_of(L, A),
@@ -388,33 +478,54 @@ merge_any_(Cone, PA, Slot, Acc-Sigs, Acc1-Sigs1) :-
 
 check_one(Rules, Static, Space, Allowances, Options,
           p(Label, File, Line, Kind), result(Label, File, Line, Counts, Verdict)) :-
-    possible_closure(Rules, Static, Space, all),
-    property_atoms(Kind, Atoms),
-    cone(Kind, Atoms, Cone),
-    merge_any(Cone, Atoms, Space, Space1),
-    maplist(slot_values(Cone, Atoms), Space1, Values0),
-    pairs_keys_values(SlotValues0, Space1, Values0),
     space_size(Space, Total),
-    product_of(Values0, ConeCount),
-    prune(Rules, Static, Space, Kind, SlotValues0, SlotValues),
-    pairs_values(SlotValues, Values),
-    product_of(Values, Evaluate),
-    Pruned is ConeCount - Evaluate,
-    option_value(Options, max_cases, 1000000, Max),
-    (   Evaluate > Max
-    ->  Counts = counts(Total, ConeCount, Pruned, 0),
-        format(string(Why), "~D cases left after pruning, above the bound of ~D (--max-cases)",
-               [Evaluate, Max]),
-        Verdict = undecided(Why)
-    ;   option_value(Options, max_counterexamples, 3, MaxCx),
-        evaluate(SlotValues, Static, Kind, Allowances, MaxCx, Evaluated,
-                 Violations, Cxs),
-        Counts = counts(Total, ConeCount, Pruned, Evaluated),
-        (   Violations =:= 0
-        ->  Verdict = holds
-        ;   Verdict = fails(Violations, Cxs)
+    (   entailed(Rules, Static, Space, Kind)
+    ->  % Proved for every case: the cone is not even needed.
+        Counts = counts(Total, Total, Total, 0),
+        Verdict = holds
+    ;   property_atoms(Kind, Atoms),
+        cone(Kind, Atoms, Cone),
+        merge_any(Cone, Atoms, Space, Space1),
+        maplist(slot_values(Cone, Atoms), Space1, Values0),
+        product_of(Values0, ConeCount),
+        required_literals(Kind, Required),
+        maplist(required_slot(Required, Cone, Atoms), Space1, Values0,
+                Values),
+        pairs_keys_values(SlotValues, Space1, Values),
+        product_of(Values, Evaluate),
+        Pruned is ConeCount - Evaluate,
+        option_value(Options, max_cases, 1000000, Max),
+        (   Evaluate > Max
+        ->  Counts = counts(Total, ConeCount, Pruned, Tried),
+            largest_slots(SlotValues, Largest),
+            option_value(Options, max_counterexamples, 3, MaxCx),
+            evaluate(one_at_a_time, SlotValues, Static, Kind, Allowances,
+                     MaxCx, Tried, Violations, Cxs),
+            (   Violations > 0
+            ->  Verdict = fails(Violations, Cxs)
+            ;   format(string(Why), "~D cases left after pruning, above the bound of ~D (--max-cases); the largest slots: ~w; no counterexample in ~D cases varying one slot at a time",
+                       [Evaluate, Max, Largest, Tried]),
+                Verdict = undecided(Why)
+            )
+        ;   option_value(Options, max_counterexamples, 3, MaxCx),
+            evaluate(SlotValues, Static, Kind, Allowances, MaxCx, Evaluated,
+                     Violations, Cxs),
+            Counts = counts(Total, ConeCount, Pruned, Evaluated),
+            (   Violations =:= 0
+            ->  Verdict = holds
+            ;   Verdict = fails(Violations, Cxs)
+            )
         )
     ).
+
+largest_slots(SlotValues, Text) :-
+    findall(N-Id, ( member(Slot-Vs, SlotValues), length(Vs, N), N > 1,
+                    slot_id(Slot, Id) ), Pairs),
+    sort(1, @>=, Pairs, Sorted),
+    (   length(Top, 6), append(Top, _, Sorted) -> true ; Top = Sorted ),
+    findall(T, ( member(N-Id, Top), format(string(T), "~w ~w", [Id, N]) ),
+            Ts),
+    atomic_list_concat(Ts, ', ', Text).
 
 option_value(Options, Name, Default, Value) :-
     Opt =.. [Name, V],
@@ -441,48 +552,186 @@ slot_count(number(Id, Form, Vars, Min, Max), N) :-
 product_of(Lists, N) :-
     foldl([L, A0, A]>>( length(L, K), A is A0 * K ), Lists, 1, N).
 
-%   prune: drop the values with which the property's body (for a user
-%   property; the do_safe pair, the decision_failure, the clashing pair
-%   for the built-ins) is not in the possible closure.
+%   --- proof without evaluation: the W rules entail the property --------
 
-prune(Rules, Static, Space, Kind, SlotValues0, SlotValues) :-
-    maplist(prune_slot(Rules, Static, Space, Kind), SlotValues0, SlotValues),
-    possible_closure(Rules, Static, Space, all).
+%   entailed(+Rules, +Static, +Space, +Kind): the head follows from the body (its
+%   variables taken as fresh constants) and the static facts by the W
+%   rules alone, or the body is inconsistent under them.  Every extension
+%   is closed under the W rules, so the property holds in every case where
+%   its body holds (and a case without an extension has nothing to check).
 
-prune_slot(Rules, Static, Space, Kind, Slot-Values0, Slot-Values) :-
-    slot_id(Slot, Id),
-    (   Values0 = [_, _|_]
-    ->  include(value_possible(Rules, Static, Space, Kind, Id), Values0,
-                Values)
+entailed(Rules, Static, Space, user(Body0, Head0)) :-
+    copy_term(Body0-Head0, Body-Head),
+    numbervars(Body-Head, 0, End),
+    include([X]>>(X = lit(_)), Body, Lits0),
+    maplist([lit(L), L]>>true, Lits0, Lits1),
+    include([X]>>(X = cmp(_)), Body, Given),
+    foldl(default_support(Rules, Space), Lits1, Lits1-End, Lits-_),
+    findall(F, member(r(w, _, _, _, [], F), Rules), Facts),
+    append([Static, Facts, Lits], Start),
+    w_closure(Rules, Given, Start, Closure),
+    (   Head == false
+    ->  inconsistent_set(Closure)
+    ;   memberchk(Head, Closure)
+    ;   inconsistent_set(Closure)
+    ),
+    !.
+
+inconsistent_set(Set) :-
+    (   memberchk(false, Set)
+    ;   member(L, Set), L \= ~(_), memberchk(~L, Set)
+    ),
+    !.
+
+%   default_support(+Rules, +Space, +L, +Lits0-N0, -Lits-N): when the
+%   body literal L is no observation and only one rule concludes it, a
+%   default, that default's prerequisite holds too (its new variables
+%   frozen from N0 on): it is added.
+
+default_support(Rules, Space, L, Lits0-N0, Lits-N) :-
+    (   \+ ( member(Slot, Space), slot_literal(Slot, S), \+ S \= L ),
+        findall(R, ( member(R, Rules), R = r(_, _, _, _, _, H0),
+                     \+ H0 \= L ), [r(default, _, _, _, Pre0, H1)]),
+        copy_term(Pre0-H1, Pre-H),
+        H = L,
+        findall(P, member(lit(P), Pre), Ps),
+        Ps \== []
+    ->  numbervars(Ps, N0, N),
+        append(Lits0, Ps, Lits)
+    ;   Lits = Lits0,
+        N = N0
+    ).
+
+slot_literal(one(_, Ls), L) :- member(L, Ls).
+slot_literal(any(_, L), L).
+slot_literal(number(_, L, _, _, _), L).
+
+%   w_closure(+Rules, +Given, +Set0, -Set): Set0 closed under the W rules;
+%   a comparison of frozen variables holds only when it is one of Given
+%   (the property's own).
+
+w_closure(Rules, Given, Set0, Set) :-
+    findall(H, ( member(r(w, _, _, _, Body, H), Rules),
+                 Body \== [],
+                 w_body_holds(Body, Given, Set0),
+                 \+ memberchk(H, Set0) ), New0),
+    sort(New0, New),
+    (   New == []
+    ->  Set = Set0
+    ;   append(Set0, New, Set1),
+        w_closure(Rules, Given, Set1, Set)
+    ).
+
+w_body_holds(Body, Given, Set) :-
+    partition([X]>>(X = lit(_)), Body, Lits, Cmps),
+    maplist([lit(L)]>>member(L, Set), Lits),
+    maplist([cmp(G)]>>(   has_frozen(G)
+                      ->  member(cmp(G1), Given), G1 == G
+                      ;   catch(G, _, fail)
+                      ), Cmps).
+
+has_frozen(T) :-
+    sub_term(S, T), compound(S), S = '$VAR'(_), !.
+
+%   --- pruning: what the property's premises require ---------------------
+
+%   required(L, Req): every derivation of the possible literal L uses each
+%   slot literal of Req (the greatest fixpoint of Req(L) = the
+%   intersection, over the instances deriving L, of the union of the Req
+%   of their premises; a slot literal requires itself).
+
+:- dynamic req/2.
+
+required_literals(Kind, Required) :-
+    compute_requirements,
+    premises(Kind, Alternatives),
+    (   Alternatives == []
+    ->  Required = []
+    ;   maplist(requirement_of_set, Alternatives, Reqs),
+        intersect_all(Reqs, Required)
+    ).
+
+premises(user(Body, _), Alts) :-
+    findall(Lits, ( possible_body(Body),
+                    findall(L, member(lit(L), Body), Lits) ), Alts0),
+    sort(Alts0, Alts).
+premises(at_most_one, []).
+premises(fallback, Alts) :-
+    findall([decision_failure(C)], poss(decision_failure(C)), Alts).
+premises(consistency, []).
+
+requirement_of_set(Lits, Req) :-
+    foldl([L, R0, R]>>( ( req(L, RL) -> true ; RL = [] ),
+                        ord_union(R0, RL, R) ), Lits, [], Req).
+
+intersect_all([R|Rs], Req) :-
+    foldl([X, A0, A]>>ord_intersection(A0, X, A), Rs, R, Req).
+
+compute_requirements :-
+    retractall(req(_, _)),
+    forall(seed_literal(L), assertz(req(L, [L]))),
+    requirement_pass.
+
+seed_literal(L) :-
+    nb_getval(nmr_check_seeds, Seeds),
+    member(L, Seeds).
+
+requirement_pass :-
+    findall(L-R, ( poss(L), \+ seed_literal(L), literal_requirement(L, R) ),
+            Pairs),
+    (   forall(member(L-R, Pairs), ( req(L, R) ))
+    ->  true
+    ;   forall(member(L-R, Pairs),
+               ( retractall(req(L, _)), assertz(req(L, R)) )),
+        requirement_pass
+    ).
+
+literal_requirement(L, Req) :-
+    findall(R, ( inst(_, _, L, Lits),
+                 premise_requirement(Lits, R) ), Rs),
+    (   Rs == []
+    ->  Req = []            % a static fact, or a default of no premise
+    ;   intersect_all(Rs, Req)
+    ).
+
+premise_requirement(Lits, Req) :-
+    foldl([P, R0, R]>>( (   req(P, RP)
+                        ->  ord_union(R0, RP, R)
+                        ;   seed_literal(P)
+                        ->  ord_union(R0, [P], R)
+                        ;   R = R0      % not yet known: the top, kept open
+                        ) ), Lits, [], Req).
+
+%   required_slot(+Required, +Cone, +PA, +Slot, +Values0, -Values): the
+%   values of the slot that the required literals leave.
+
+required_slot(Required, Cone, PA, one(Id, Ls), Values0, Values) :-
+    include([L]>>memberchk(L, Ls), Required, Mine),
+    (   Mine == []
+    ->  Values = Values0
+    ;   Mine = [L]
+    ->  (   member(V, Values0), V \== absent,
+            signature(Cone, PA, V, Sig), signature(Cone, PA, L, Sig)
+        ->  Values = [V]
+        ;   Values = [L]
+        ),
+        Id = Id
+    ;   Values = []             % two values of one slot: no case
+    ).
+required_slot(Required, _, _, any(_, L), Values0, Values) :-
+    (   memberchk(L, Required)
+    ->  Values = [L]
+    ;   Values = Values0
+    ).
+required_slot(Required, _, _, number(_, Form, _, _, _), Values0, Values) :-
+    (   member(R, Required), subsumes_term(Form, R)
+    ->  exclude(==(absent), Values0, Values)
     ;   Values = Values0
     ).
 
 slot_id(one(Id, _), Id).
 slot_id(any(Id, _), Id).
 slot_id(number(Id, _, _, _, _), Id).
-
-value_possible(Rules, Static, Space, Kind, Id, Value) :-
-    (   Value == absent
-    ->  Fixed = (Id=absent)
-    ;   Space = [_|_],
-        member(S, Space), slot_id(S, Id), S = number(_, _, _, _, _)
-    ->  Fixed = all
-    ;   Fixed = (Id=Value)
-    ),
-    (   Fixed == all
-    ->  true
-    ;   possible_closure(Rules, Static, Space, Fixed),
-        premise_possible(Kind)
-    ).
-
-premise_possible(user(Body, _)) :-
-    possible_body(Body).
-premise_possible(at_most_one) :-
-    poss(do_safe(A)), poss(do_safe(B)), A \== B, !.
-premise_possible(fallback) :-
-    poss(decision_failure(_)), !.
-premise_possible(consistency) :-
-    poss(L), L \= ~(_), poss(~L), !.
 
 %   --- evaluation --------------------------------------------------------
 
@@ -492,6 +741,16 @@ premise_possible(consistency) :-
 
 evaluate(SlotValues, Static, Kind, Allowances, MaxCx, Evaluated, Violations,
          Cxs) :-
+    evaluate(all, SlotValues, Static, Kind, Allowances, MaxCx, Evaluated,
+             Violations, Cxs).
+
+%   evaluate(+Which, ...): Which is `all` (every combination) or
+%   `one_at_a_time` (the first value of every slot, and each other value
+%   of one slot with the first of the others: the search for a
+%   counterexample in a space too large to evaluate).
+
+evaluate(Which, SlotValues, Static, Kind, Allowances, MaxCx, Evaluated,
+         Violations, Cxs) :-
     partition([S-_]>>slot_id(S, cycle), SlotValues, CycleSV, ObsSV),
     (   CycleSV = [_-CycleValues]
     ->  true
@@ -500,12 +759,12 @@ evaluate(SlotValues, Static, Kind, Allowances, MaxCx, Evaluated, Violations,
     pairs_values(ObsSV, ObsValues),
     nb_setval(nmr_check_counts, counts(0, 0, [])),
     flag(nmr_static_key, SK, SK),
-    forall(maplist(member, Obs0, ObsValues),
-           ( exclude(==(absent), Obs0, Obs1),
-             observation_literals(Obs1, Obs),
+    forall(combination(Which, ObsValues, Obs0),
+           ( exclude(==(absent), Obs0, Obs),
              flag(nmr_observed_key, K, K + 1),
              OK is K + 1,
-             forall(member(C, CycleValues),
+             forall(( member(C, CycleValues),
+                      reachable(C, SK-Static, OK-Obs) ),
                     evaluate_case(SK-Static, OK-Obs, C, Kind, Allowances,
                                   MaxCx))
            )),
@@ -515,7 +774,37 @@ evaluate(SlotValues, Static, Kind, Allowances, MaxCx, Evaluated, Violations,
     % request of the caller sets its own observations.
     flag(nmr_observed_key, K1, K1 + 1).
 
-observation_literals(Values, Lits) :- Values = Lits.
+%   reachable(+Cycle, +Static, +Observed): the cycle adds a literal only
+%   when the extension without it orders no do_safe (a do_safe is executed
+%   at once, without planning); decision_failure(inconsistent_observations)
+%   replaces the observations by none.
+
+reachable(absent, _, _) :- !.
+reachable(decision_failure(inconsistent_observations), _, _-Obs) :-
+    !,
+    Obs == [].
+reachable(_, Static, Observed) :-
+    closure_state(Static, Observed, [], R),
+    (   R = ok(S0)
+    ->  priority_extension(S0, S),
+        state_literals(S, Lits),
+        release(S),
+        \+ memberchk(do_safe(_), Lits)
+    ;   release(R),
+        fail
+    ).
+
+combination(all, ValueLists, Values) :-
+    maplist(member, Values, ValueLists).
+combination(one_at_a_time, ValueLists, Values) :-
+    maplist([[V|_], V]>>true, ValueLists, Base),
+    (   Values = Base
+    ;   nth0(I, ValueLists, [_|Others]),
+        member(V, Others),
+        length(Before, I),
+        append(Before, [_|After], Base),
+        append(Before, [V|After], Values)
+    ).
 
 evaluate_case(Static, OK-Obs, Cycle, Kind, Allowances, MaxCx) :-
     (   Cycle == absent
