@@ -40,7 +40,7 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND ${PYTHON_EXECUTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/tools/lint_cli_test.py
             $<TARGET_FILE:nmr_lint> ${CMAKE_CURRENT_SOURCE_DIR})
-  # Runs nmr_check on rules/auv/properties.pl over the AUV contract (no
+  # Runs nmr_check on rules/auv/properties/safety.pl over the AUV contract (no
   # property may fail), on a copy with a broken safety rule (the
   # counterexample must be found) and on bad input.
   add_test(NAME tools_check_cli

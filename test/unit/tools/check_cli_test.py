@@ -38,8 +38,8 @@ def auv_rules(folder=None):
 def check(*args, rules=None, properties=None, contract=None):
     command = [NMR_CHECK, "--json",
                "--contract", contract or path("config", "contract", "auv.yaml"),
-               "--properties", properties or path("rules", "auv",
-                                                  "properties.pl"),
+               "--properties", properties or path("rules", "auv", "properties",
+                                                  "safety.pl"),
                "--mission", path("config", "missions", "two_transects.yaml"),
                *args, *(rules if rules is not None else auv_rules())]
     done = subprocess.run(command, capture_output=True, text=True, timeout=900)

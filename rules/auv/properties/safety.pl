@@ -4,15 +4,15 @@
 % cycle can add:
 %
 %   nmr_check --contract config/contract/auv.yaml \
-%             --properties rules/auv/properties.pl \
-%             --mission config/missions/two_transects.yaml rules/auv/[0-9]*.pl
+%             --properties rules/auv/properties/safety.pl \
+%             --mission config/missions/two_transects.yaml rules/auv/*.pl
 %
 % Each is a W rule read as: in every case where the body holds in the
 % priority extension, the head holds too (`false`: the body never holds).
 % The built-in checks (at most one do_safe, a fallback for every
 % decision_failure, consistent observations) are always made. Not a rule
-% file of the theory: its name does not start with a digit, and the node
-% loads rules_dir/*.pl only through the files given to it.
+% file of the theory: it lives in a folder of its own, since the node loads
+% every .pl file of rules_dir.
 
 % 1 never geo-referenced: not localised, so no transect is a goal.
 p_never_georeferenced :: ~gps_was_captured, ~usbl_was_captured -> ~localized.
