@@ -1,4 +1,4 @@
-# One decision cycle of the deliberation node (DESIGN.md, "Decision record").
+# One decision cycle of the deliberation node (doc/design.md, "The Decision record").
 # Literals are written as Prolog writes them, e.g. "~usbl_captured", "at(home)".
 # The trace file (~trace_file) holds the same record as one JSON line per
 # cycle, with these field names as keys and the header as "stamp" (seconds).

@@ -1,5 +1,5 @@
-// The record of one decision cycle (DESIGN.md, "Decision record"); it
-// mirrors msg/Decision.msg field by field.
+// The record of one decision cycle (doc/design.md, "The Decision
+// record"); it mirrors msg/Decision.msg field by field.
 #ifndef NMR_DELIBERATION_DECISION_DECISION_H_
 #define NMR_DELIBERATION_DECISION_DECISION_H_
 
@@ -23,7 +23,8 @@ inline constexpr const char* kContinue = "continue";
 inline constexpr const char* kMissionComplete = "mission_complete";
 }  // namespace outcome
 
-// Why a cycle could not decide (README.md: decision_failure(Cause)).
+// Why a cycle could not decide (doc/skill_layer_contract.md:
+// decision_failure(Cause)).
 enum class FailureCause {
   kPlannerFailed,
   kPlannerTimeout,

@@ -1,4 +1,4 @@
-// The decision cycle of DESIGN.md ("Data flow, one decision cycle") and the
+// The decision cycle of doc/design.md ("One decision cycle") and the
 // paper's section IV.C: observations -> extension -> safety action, or
 // goals and state -> planner -> verified first step -> skill trigger; a
 // rule-defined fallback when a step fails. ROS-free: the node feeds the

@@ -1,6 +1,6 @@
-// A reference implementation of the extension semantics of DESIGN.md ("The
-// rule language") for small propositional theories, written from the
-// definition alone and independent of the engine: every subset of defaults
+// A reference implementation of the extension semantics of doc/rule_language.md
+// ("What the engine computes") for small propositional theories, written from
+// the definition alone and independent of the engine: every subset of defaults
 // is a candidate, and a candidate is kept when it is a consistent fixed point
 // of Gamma. Used to check the engine on random theories.
 #ifndef NMR_DELIBERATION_TEST_UNIT_REASONING_BRUTE_FORCE_H_
@@ -46,7 +46,7 @@ LiteralSet Closure(const Theory& theory, LiteralSet set);
 // No `false`, no P together with ~P.
 bool Consistent(LiteralSet set);
 
-// Gamma(E) of DESIGN.md, computed as a fixpoint from Cl(W_obs).
+// Gamma(E) of doc/rule_language.md, computed as a fixpoint from Cl(W_obs).
 LiteralSet Gamma(const Theory& theory, LiteralSet candidate);
 
 LiteralSet ObservationSet(const Theory& theory);

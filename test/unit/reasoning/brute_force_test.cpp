@@ -1,5 +1,5 @@
 // The brute-force reference on its own: hand-checked theories, and
-// properties DESIGN.md states for every theory.
+// properties doc/rule_language.md states for every theory.
 #include "brute_force.h"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // The engine against the brute-force reference (brute_force.h): for random
 // small propositional theories, the set of extensions, the priority
 // extension and the inconsistency report must be those the definition of
-// DESIGN.md gives. Seeded, so every run checks the same theories.
+// doc/rule_language.md gives. Seeded, so every run checks the same theories.
 #include <gtest/gtest.h>
 
 #include <random>

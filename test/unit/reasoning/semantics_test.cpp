@@ -1,5 +1,5 @@
-// The extension semantics of DESIGN.md on small theories written inline:
-// multiple extensions and the priority tie-break, blocking through the
+// The extension semantics of doc/rule_language.md on small theories written
+// inline: multiple extensions and the priority tie-break, blocking through the
 // closure, constraints, inconsistent W, variables and arithmetic.
 #include <gtest/gtest.h>
 
@@ -222,8 +222,8 @@ w_dist    :: at(P), distance(P, Q, D), D > 100 -> far(Q).
 }
 
 // `is` binds a body variable that a later comparison reads; the variable
-// is not in the head, so the rule is range-restricted (DESIGN.md: only the
-// variables of a head or consequent must occur in a positive literal).
+// is not in the head, so the rule is range-restricted (doc/rule_language.md:
+// only the variables of a head or consequent must occur in a body literal).
 TEST_F(SemanticsTest, IsBindsAVariableForALaterComparison) {
   Load("is_binding", R"(
 w_reserve :: data(battery, B), R is B - 10, R >= 50 -> reserve.

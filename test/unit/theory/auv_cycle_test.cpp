@@ -1,6 +1,6 @@
 // The AUV theory with the domain and the package's planner, in the order of
-// one decision cycle (DESIGN.md, "Data flow"): the extension's do_safe, or
-// its state and goals written as a PDDL problem by the cycle's
+// one decision cycle (doc/design.md, "One decision cycle"): the extension's
+// do_safe, or its state and goals written as a PDDL problem by the cycle's
 // ProblemWriter, solved by ffplan, and the plan's first step verified with
 // next_action. Stages of the paper's simulated run (Fig. 2) and faults end
 // to end, the domain's actions against the skills, and the sample problems
