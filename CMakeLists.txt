@@ -85,7 +85,7 @@ target_include_directories(nmr_common INTERFACE
   $<INSTALL_INTERFACE:include>)
 target_compile_features(nmr_common INTERFACE cxx_std_17)
 
-# Each layer of DESIGN.md lists its sources, executables and tests in a file
+# Each layer of doc/design.md lists its sources, executables and tests in a file
 # of its own.
 include(cmake/reasoning.cmake)
 include(cmake/reasoning_tests.cmake)
@@ -103,6 +103,12 @@ if(CATKIN_ENABLE_TESTING)
   nmr_add_gtest(common_expected_test SANITIZE
     SOURCES test/unit/common/expected_test.cpp
     LIBRARIES nmr_common)
+  # Every relative link of README.md and doc/ names a file and heading
+  # that exist.
+  add_test(NAME docs_links_test
+    COMMAND /usr/bin/python3 -B
+            ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/docs/links_test.py
+            ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
 
 install(DIRECTORY include/${PROJECT_NAME}/

@@ -1,4 +1,4 @@
-# Private parameters of decision_node (README.md, "The decision node").
+# Private parameters of decision_node (doc/decision_node.md).
 # Every one is optional; any other private parameter stops the node at
 # start. launch/decision.launch and launch/mission.launch load this file.
 # Paths: absolute; "the package's" means ros::package::getPath("nmr_deliberation").

@@ -1,4 +1,4 @@
-// The decision node (README.md, "The decision node").
+// The decision node (doc/decision_node.md).
 #include <ros/ros.h>
 
 #include "nmr_deliberation/node/decision_node.h"

@@ -1,5 +1,5 @@
 // nmr_bench_engine: the engine's cost per extension on a theory of the
-// paper's size and on synthetic theories of growing size (README.md,
+// paper's size and on synthetic theories of growing size (doc/benchmarks.md,
 // "Engine performance"). A benchmark program, not a test: it prints figures.
 //
 //   nmr_bench_engine [--nmr-dir DIR] [--seconds S] [--sizes N,N,...]

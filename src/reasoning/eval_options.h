@@ -1,5 +1,5 @@
 // Command line and observation file of nmr_eval, the theory evaluator
-// (README.md, "nmr_eval, the theory evaluator").
+// (doc/nmr_eval.md).
 #ifndef NMR_DELIBERATION_SRC_REASONING_EVAL_OPTIONS_H_
 #define NMR_DELIBERATION_SRC_REASONING_EVAL_OPTIONS_H_
 

@@ -1,6 +1,5 @@
 // What nmr_eval prints: the evaluation of a theory as text for a rule
-// designer, or as one JSON object (README.md, "nmr_eval, the theory
-// evaluator").
+// designer, or as one JSON object (doc/nmr_eval.md).
 #ifndef NMR_DELIBERATION_SRC_REASONING_EVAL_REPORT_H_
 #define NMR_DELIBERATION_SRC_REASONING_EVAL_REPORT_H_
 
@@ -36,7 +35,7 @@ struct EvalReport {
 // inconsistent observations, the --why derivation tree, "Cost: ...".
 std::string FormatText(const EvalReport& report);
 
-// The report as one JSON object (keys documented in README.md).
+// The report as one JSON object (keys documented in doc/nmr_eval.md).
 std::string FormatJson(const EvalReport& report);
 
 // A derivation as an indented tree, one literal per line.

@@ -1,6 +1,5 @@
 // nmr_eval: evaluates rule files against observations and prints the
-// extension for a rule designer (README.md, "nmr_eval, the theory
-// evaluator").
+// extension for a rule designer (doc/nmr_eval.md).
 #include <iostream>
 #include <string>
 #include <vector>

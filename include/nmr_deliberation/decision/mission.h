@@ -1,7 +1,7 @@
-// A mission file (config/missions/*.yaml; README.md, "Mission files"): the
-// waypoints, which are the PDDL problem's objects, and the transects, in
-// mission order. The decision node adds its static facts to W_obs every
-// cycle.
+// A mission file (config/missions/*.yaml; doc/skill_layer_contract.md, "Mission
+// files"): the waypoints, which are the PDDL problem's objects, and the
+// transects, in mission order. The decision node adds its static facts to W_obs
+// every cycle.
 #ifndef NMR_DELIBERATION_DECISION_MISSION_H_
 #define NMR_DELIBERATION_DECISION_MISSION_H_
 

@@ -1,8 +1,8 @@
 // What the skill layer said last: the latest state of every resource and
 // value of every datum with the time it was read, what was ever seen, and
 // the statuses of the skills the node triggered. Literals() turns it into
-// the generic W_obs literals of README.md ("From observations to W_obs");
-// the rule files map them to the theory's vocabulary.
+// the generic W_obs literals of doc/skill_layer_contract.md ("From observations
+// to W_obs"); the rule files map them to the theory's vocabulary.
 #ifndef NMR_DELIBERATION_DECISION_OBSERVATION_STORE_H_
 #define NMR_DELIBERATION_DECISION_OBSERVATION_STORE_H_
 

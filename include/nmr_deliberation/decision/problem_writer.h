@@ -24,7 +24,8 @@ struct DomainSignature {
 };
 
 // The signature of a parsed domain; object_type is "waypoint" when the
-// domain declares that type (README.md, "Mission files"), else empty.
+// domain declares that type (doc/skill_layer_contract.md, "Mission files"),
+// else empty.
 DomainSignature SignatureOf(const planning::Domain& domain);
 
 class ProblemWriter {

@@ -1,5 +1,5 @@
 // The decision node: a thin bridge between the skill layer's topics and the
-// ROS-free decision::Deliberator (README.md, "The decision node").
+// ROS-free decision::Deliberator (doc/decision_node.md).
 #ifndef NMR_DELIBERATION_NODE_DECISION_NODE_H_
 #define NMR_DELIBERATION_NODE_DECISION_NODE_H_
 

@@ -1,6 +1,5 @@
 // The default-logic engine: an embedded SWI-Prolog that computes extensions
-// of normal default theories read from rule files (README.md, "The rule
-// language").
+// of normal default theories read from rule files (doc/rule_language.md).
 #ifndef NMR_DELIBERATION_REASONING_ENGINE_H_
 #define NMR_DELIBERATION_REASONING_ENGINE_H_
 

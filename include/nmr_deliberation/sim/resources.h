@@ -1,4 +1,4 @@
-// The eleven resources of the simulated AUV (README, "Skill layer contract"),
+// The eleven resources of the simulated AUV (doc/skill_layer_contract.md),
 // each a finite-state machine with an explicit set of allowed transitions.
 // A transition outside that set is refused with an error; the simulator
 // treats such a refusal as a broken invariant.
@@ -30,7 +30,7 @@ enum class ResourceId {
   kPlace,
 };
 
-// Every resource, in the order of the README table (and of publication).
+// Every resource, in the order of the contract's table (and of publication).
 inline constexpr std::array<ResourceId, 11> kAllResources = {
     ResourceId::kGps,
     ResourceId::kUsbl,

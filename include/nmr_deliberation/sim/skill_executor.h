@@ -3,7 +3,7 @@
 // does not hold fails at once with a reason; a running skill moves the
 // vehicle every step until it succeeds or fails.
 //
-// Skills (README, "Skill layer contract"): move_to(From, To), dive, surface,
+// Skills (doc/skill_layer_contract.md): move_to(From, To), dive, surface,
 // camera_on, camera_off, do_transect(A, B), go_home, go_boat, shut_down,
 // hold.
 #ifndef NMR_DELIBERATION_SIM_SKILL_EXECUTOR_H_

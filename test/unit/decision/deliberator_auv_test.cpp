@@ -80,8 +80,8 @@ TEST_F(AuvCycleTest, TheMissionStartsWithAMoveToATransect) {
   ObserveStart(1.0);
   const Decision d = deliberator_->Cycle(1.0);
   EXPECT_EQ(d.outcome, outcome::kPlan) << Summary(d);
-  // Both transects are goals; the order is the planner's (README.md: the
-  // rule files, not the node, choose among goals).
+  // Both transects are goals; the order is the planner's (doc/decision_node.md:
+  // the rule files, not the node, choose among goals).
   ASSERT_EQ(d.action, "move_to") << Summary(d);
   ASSERT_EQ(d.action_args.size(), 2u);
   EXPECT_EQ(d.action_args[0], "home");

@@ -1,7 +1,8 @@
 // What the AUV theory tests share: one engine per process holding the
 // shipped theory (rules/auv/*.pl in file-name order, as the decision node
 // loads it), the mission facts of config/missions/two_transects.yaml, and a
-// builder of observation cases in the W_obs vocabulary of README.md.
+// builder of observation cases in the W_obs vocabulary of
+// doc/skill_layer_contract.md.
 #ifndef NMR_DELIBERATION_TEST_UNIT_THEORY_AUV_FIXTURE_H_
 #define NMR_DELIBERATION_TEST_UNIT_THEORY_AUV_FIXTURE_H_
 

@@ -19,7 +19,7 @@ struct ResourceStates {
   std::vector<const char*> states;
 };
 
-// README.md, "Skill layer contract".
+// doc/skill_layer_contract.md.
 const std::vector<ResourceStates> kResources = {
     {"gps", {"captured", "not_captured"}},
     {"usbl", {"captured", "not_captured"}},

@@ -1,7 +1,7 @@
 % A theory of the paper's size (section V: 44 rules, 17 defaults, 27 W
 % formulas, 12 observed variables) after the AUV model, for the engine
 % benchmark and as a multi-file test theory. W_obs uses the observation
-% store's vocabulary (README.md, "From observations to W_obs"): the
+% store's vocabulary (doc/skill_layer_contract.md, "From observations to W_obs"): the
 % resources gps, usbl, localization, camera, vertical_mode, motors,
 % temperature_sensor, pressure_sensor, water_ingress and place, the data
 % battery and localization_precision, and the mission facts.
