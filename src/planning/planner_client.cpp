@@ -192,6 +192,21 @@ Expected<Plan> ParsePlanSteps(const std::vector<std::string_view>& lines,
                         "statistics block");
 }
 
+// The checks RunProgram and RunPlanner make before anything else.
+Expected<void> CheckCommand(const std::vector<std::string>& argv,
+                            std::chrono::milliseconds timeout,
+                            const std::string& role) {
+  if (argv.empty() || argv.front().empty()) {
+    return Unexpected(ErrorCode::kInvalidArgument, role + " command is empty");
+  }
+  if (timeout.count() <= 0) {
+    return Unexpected(ErrorCode::kInvalidArgument,
+                      role + " timeout must be positive, got " +
+                          std::to_string(timeout.count()) + " ms");
+  }
+  return {};
+}
+
 std::string ReplaceAll(std::string s, std::string_view from,
                        const std::string& to) {
   std::size_t pos = 0;
@@ -254,47 +269,17 @@ Expected<Plan> ParseFfOutput(std::string_view output) {
                         std::string(kEmptyLine) + "'");
 }
 
-Expected<Plan> RunPlanner(const std::vector<std::string>& command,
-                          const std::string& domain_file,
-                          const std::string& problem_pddl,
-                          std::chrono::milliseconds timeout) {
-  if (command.empty() || command.front().empty()) {
-    return Unexpected(ErrorCode::kInvalidArgument, "planner command is empty");
-  }
-  if (timeout.count() <= 0) {
-    return Unexpected(ErrorCode::kInvalidArgument,
-                      "planner timeout must be positive, got " +
-                          std::to_string(timeout.count()) + " ms");
+Expected<ProgramOutput> RunProgram(const std::vector<std::string>& argv,
+                                   const std::filesystem::path& cwd,
+                                   std::chrono::milliseconds timeout,
+                                   const std::string& role) {
+  if (Expected<void> ok = CheckCommand(argv, timeout, role); !ok) {
+    return Unexpected(ok.error());
   }
   std::error_code ec;
-  const fs::path domain = fs::absolute(domain_file, ec);
-  if (ec || !fs::is_regular_file(domain, ec)) {
-    return Unexpected(ErrorCode::kIo, "domain file '" + domain_file +
-                                          "' does not exist or is not a file");
-  }
-
-  Expected<PrivateDir> dir = PrivateDir::Create();
-  if (!dir) return Unexpected(dir.error());
-  const fs::path problem = dir->path() / "problem.pddl";
-  {
-    std::ofstream out(problem, std::ios::binary);
-    out << problem_pddl;
-    out.close();
-    if (!out) {
-      return Unexpected(ErrorCode::kIo, "cannot write " + problem.string());
-    }
-  }
-
-  std::vector<std::string> argv_strings;
-  argv_strings.reserve(command.size());
-  for (const std::string& arg : command) {
-    argv_strings.push_back(
-        ReplaceAll(ReplaceAll(arg, "{domain}", domain.string()), "{problem}",
-                   problem.string()));
-  }
   // For messages: the program as the child is started (a relative path is
   // resolved against the caller's working directory).
-  std::string program = argv_strings.front();
+  std::string program = argv.front();
   if (program.find('/') != std::string::npos) {
     program = fs::absolute(program, ec).string();
   }
@@ -314,8 +299,8 @@ Expected<Plan> RunPlanner(const std::vector<std::string>& command,
 
   const Clock::time_point start = Clock::now();
   const Clock::time_point deadline = start + timeout;
-  Expected<pid_t> spawned = internal::SpawnInOwnGroup(
-      argv_strings, -1, out_write.get(), err_write.get(), dir->path());
+  Expected<pid_t> spawned = internal::SpawnInOwnGroup(argv, -1, out_write.get(),
+                                                      err_write.get(), cwd);
   if (!spawned) return Unexpected(spawned.error());
   const pid_t pid = *spawned;
   Child child(pid);
@@ -337,7 +322,7 @@ Expected<Plan> RunPlanner(const std::vector<std::string>& command,
       child.Reap(&status);
       Drain(&err, true);
       return Unexpected(ErrorCode::kTimeout,
-                        "planner '" + program + "' killed after " +
+                        role + " '" + program + "' killed after " +
                             std::to_string(after) + " ms (timeout " +
                             std::to_string(timeout.count()) + " ms); " +
                             StderrTail(err));
@@ -371,7 +356,7 @@ Expected<Plan> RunPlanner(const std::vector<std::string>& command,
     }
     if (!within_limit) {
       return Unexpected(ErrorCode::kPlannerFailed,
-                        "planner '" + program + "' printed more than " +
+                        role + " '" + program + "' printed more than " +
                             std::to_string(kMaxStdoutBytes >> 20) +
                             " MiB on stdout");
     }
@@ -381,25 +366,70 @@ Expected<Plan> RunPlanner(const std::vector<std::string>& command,
   const int reap_error = child.Reap(&status);
   if (reap_error != 0) {
     return Unexpected(ErrorCode::kInternal,
-                      "cannot reap planner '" + program +
+                      "cannot reap " + role + " '" + program +
                           "': " + ErrnoText(reap_error) +
                           " (SIGCHLD ignored, or reaped elsewhere?)");
   }
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
     return Unexpected(ErrorCode::kPlannerFailed,
-                      "planner '" + program + "' killed by signal " +
+                      role + " '" + program + "' killed by signal " +
                           std::to_string(sig) + " (" + SignalName(sig) + ")" +
                           (WCOREDUMP(status) ? ", core dumped" : "") + "; " +
                           StderrTail(err));
   }
-  const int exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  Expected<Plan> plan = ParseFfOutput(out.data);
+  ProgramOutput output;
+  output.program = program;
+  output.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  output.out = std::move(out.data);
+  output.err = std::move(err.data);
+  output.err_dropped = err.dropped;
+  return output;
+}
+
+Expected<Plan> RunPlanner(const std::vector<std::string>& command,
+                          const std::string& domain_file,
+                          const std::string& problem_pddl,
+                          std::chrono::milliseconds timeout) {
+  if (Expected<void> ok = CheckCommand(command, timeout, "planner"); !ok) {
+    return Unexpected(ok.error());
+  }
+  std::error_code ec;
+  const fs::path domain = fs::absolute(domain_file, ec);
+  if (ec || !fs::is_regular_file(domain, ec)) {
+    return Unexpected(ErrorCode::kIo, "domain file '" + domain_file +
+                                          "' does not exist or is not a file");
+  }
+
+  Expected<PrivateDir> dir = PrivateDir::Create();
+  if (!dir) return Unexpected(dir.error());
+  const fs::path problem = dir->path() / "problem.pddl";
+  {
+    std::ofstream out(problem, std::ios::binary);
+    out << problem_pddl;
+    out.close();
+    if (!out) {
+      return Unexpected(ErrorCode::kIo, "cannot write " + problem.string());
+    }
+  }
+
+  std::vector<std::string> argv_strings;
+  argv_strings.reserve(command.size());
+  for (const std::string& arg : command) {
+    argv_strings.push_back(
+        ReplaceAll(ReplaceAll(arg, "{domain}", domain.string()), "{problem}",
+                   problem.string()));
+  }
+  Expected<ProgramOutput> run =
+      RunProgram(argv_strings, dir->path(), timeout, "planner");
+  if (!run) return Unexpected(run.error());
+  Expected<Plan> plan = ParseFfOutput(run->out);
   if (plan) return plan;
-  const std::string context = "planner '" + program + "' exit status " +
-                              std::to_string(exit_status) + ": ";
+  const std::string context = "planner '" + run->program + "' exit status " +
+                              std::to_string(run->exit_status) + ": ";
   return Unexpected(plan.error().code,
-                    context + plan.error().message + "; " + StderrTail(err));
+                    context + plan.error().message + "; " +
+                        StderrTail(run->err, run->err_dropped));
 }
 
 }  // namespace nmr_deliberation::planning

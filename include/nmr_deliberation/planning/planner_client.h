@@ -4,6 +4,7 @@
 #define NMR_DELIBERATION_PLANNING_PLANNER_CLIENT_H_
 
 #include <chrono>
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -49,6 +50,28 @@ struct Plan {
 // Anything else (a syntax-error report, garbage, empty output, two
 // contradicting answers) is kPlannerFailed, naming what was missing.
 Expected<Plan> ParseFfOutput(std::string_view output);
+
+// What a program printed and how it ended (RunProgram).
+struct ProgramOutput {
+  std::string program;       // argv[0], made absolute when it holds a '/'
+  int exit_status = -1;      // its exit code
+  std::string out;           // all of stdout
+  std::string err;           // the tail of stderr (see err_dropped)
+  bool err_dropped = false;  // the front of stderr was dropped
+};
+
+// Runs `argv` (never a shell) as RunPlanner runs a planner: posix_spawn, a
+// process group of its own, default signal dispositions, stdin from
+// /dev/null, stdout and stderr to pipes, `cwd` as working directory, killed
+// with its group at `timeout`. `role` names the program in messages
+// ("planner", "validator"). Errors: kInvalidArgument (empty argv, timeout
+// not positive), kTimeout, kPlannerFailed (not runnable, killed by a
+// signal, more than 64 MiB on stdout), kIo and kInternal (the plumbing).
+// Any exit code is a result, not an error.
+Expected<ProgramOutput> RunProgram(const std::vector<std::string>& argv,
+                                   const std::filesystem::path& cwd,
+                                   std::chrono::milliseconds timeout,
+                                   const std::string& role);
 
 // Runs `command` (an argv, never a shell; "{domain}" and "{problem}" in any
 // element are replaced by the absolute paths of `domain_file` and of a file
