@@ -3,6 +3,7 @@ add_library(nmr_decision
   src/decision/clock.cpp
   src/decision/decision.cpp
   src/decision/deliberator.cpp
+  src/decision/live_theory.cpp
   src/decision/mission.cpp
   src/decision/observation_store.cpp
   src/decision/options.cpp
@@ -50,6 +51,10 @@ if(CATKIN_ENABLE_TESTING)
   nmr_add_gtest(decision_deliberator_test
     SOURCES test/unit/decision/deliberator_test.cpp
     LIBRARIES nmr_decision)
+  # The live theory's checks run the built nmr_eval.
+  target_compile_definitions(decision_deliberator_test PRIVATE
+    NMR_EVAL="$<TARGET_FILE:nmr_eval>")
+  add_dependencies(decision_deliberator_test nmr_eval)
 endif()
 if(CATKIN_ENABLE_TESTING AND TARGET ffplan)
   nmr_add_gtest(decision_auv_cycle_test

@@ -57,3 +57,19 @@ trace_file: ""
 # Number of latest cycles over which /diagnostics reports each stage's
 # mean and 99th percentile. Unit: cycles. Default: 60. Must be >= 1.
 diagnostics_window: 60
+
+# Reload the theory when a .pl file of rules_dir is written, created,
+# removed or renamed: once the folder has been quiet for 0.5 s, it is
+# reloaded as ~reload_rules does (checked first; a theory that fails leaves
+# the one in force). Default: false.
+watch_rules: false
+
+# A new theory (~reload_rules, ~watch_rules) is evaluated by nmr_eval, in a
+# child process, on the W_obs of this many latest cycles (and loaded alone
+# before the first cycle) before it replaces the one in force. Unit:
+# cycles. Default: 5. Must be >= 1.
+reload_check_cycles: 5
+
+# Wall time one of those evaluations may take before it is killed and the
+# new theory rejected. Unit: s. Default: 10.0. Must be > 0.
+reload_timeout: 10.0

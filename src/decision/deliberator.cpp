@@ -46,6 +46,20 @@ std::string SourceOf(const reasoning::Extension& extension,
   return "a W rule";
 }
 
+// do_safe's argument as a skill and its atom arguments; nullopt for any
+// other term.
+std::optional<SkillCall> AsSkillCall(const std::string& action) {
+  auto term = ParseTerm(action);
+  if (!term.ok()) return std::nullopt;
+  SkillCall call;
+  call.skill = term->name;
+  for (const auto& arg : term->args) {
+    if (!arg.is_atom()) return std::nullopt;
+    call.args.push_back(arg.name);
+  }
+  return call;
+}
+
 bool GoalHolds(const std::string& goal, const std::set<std::string>& state) {
   auto literal = ParseLiteral(goal);
   if (!literal.ok()) return false;
@@ -120,6 +134,20 @@ Decision Deliberator::Cycle(Seconds now) {
   decision.observations = last_observations_;
   decision.observations.insert(decision.observations.end(),
                                mission_facts_.begin(), mission_facts_.end());
+  DecideFrom(first, store_.HasFresh(now, options_.max_observation_age),
+             decision);
+
+  const bool complete = decision.outcome == outcome::kMissionComplete;
+  decision.mission_complete_news = complete && !mission_complete_;
+  mission_complete_ = complete;
+  TrackRunningSkill(now, decision);
+  decision.total_ms = clock_.NowMs() - start;
+  last_ = decision;
+  return decision;
+}
+
+void Deliberator::DecideFrom(const Expected<reasoning::ExtensionResult>& first,
+                             bool fresh, Decision& decision) {
   if (!first.ok()) {
     decision.outcome = outcome::kFallback;
     decision.reason = "the reasoning engine failed: " + ToString(first.error());
@@ -143,7 +171,7 @@ Decision Deliberator::Cycle(Seconds now) {
                                           applied.consequent);
     }
     decision.blocked_defaults = extension.blocked;
-    if (!store_.HasFresh(now, options_.max_observation_age)) {
+    if (!fresh) {
       decision.goals = extension.Goals();
       Fallback(FailureCause::kSkillLayerSilent,
                "no resource or datum is fresher than " +
@@ -153,14 +181,6 @@ Decision Deliberator::Cycle(Seconds now) {
       Decide(extension, decision);
     }
   }
-
-  const bool complete = decision.outcome == outcome::kMissionComplete;
-  decision.mission_complete_news = complete && !mission_complete_;
-  mission_complete_ = complete;
-  TrackRunningSkill(now, decision);
-  decision.total_ms = clock_.NowMs() - start;
-  last_ = decision;
-  return decision;
 }
 
 void Deliberator::Decide(const reasoning::Extension& extension,
@@ -282,21 +302,13 @@ void Deliberator::Fallback(FailureCause cause, const std::string& why,
 
 void Deliberator::TrackRunningSkill(Seconds now, Decision& decision) {
   if (decision.action.empty()) return;
-  auto term = ParseTerm(decision.action);
-  SkillCall call;
-  bool plain = term.ok();
-  if (plain) {
-    call.skill = term->name;
-    for (const auto& arg : term->args) {
-      if (!arg.is_atom()) plain = false;
-      call.args.push_back(arg.name);
-    }
-  }
-  if (!plain) {
+  const std::optional<SkillCall> as_call = AsSkillCall(decision.action);
+  if (!as_call) {
     decision.reason += "; not sent: " + decision.action +
                        " is not a skill name with atom arguments";
     return;
   }
+  const SkillCall& call = *as_call;
   decision.action = call.skill;
   decision.action_args = call.args;
   const auto latest = store_.LatestSkill();
@@ -317,6 +329,116 @@ void Deliberator::TrackRunningSkill(Seconds now, Decision& decision) {
   }
   decision.trigger_id = store_.NextTriggerId();
   store_.RecordTrigger(decision.trigger_id, call, now);
+}
+
+Expected<WhatIfAnswer> Deliberator::WhatIf(
+    const std::vector<std::string>& add,
+    const std::vector<std::string>& remove) {
+  if (!last_) {
+    return Unexpected(ErrorCode::kInvalidArgument,
+                      "no decision cycle has run yet");
+  }
+  // Literals as the engine writes them, so that "~ usbl_captured" removes
+  // "~usbl_captured".
+  auto normalise = [](const std::vector<std::string>& texts)
+      -> Expected<std::vector<std::string>> {
+    std::vector<std::string> out;
+    for (const std::string& text : texts) {
+      auto literal = ParseLiteral(text);
+      if (!literal.ok()) {
+        return Unexpected(literal.error().code,
+                          "'" + text + "': " + literal.error().message);
+      }
+      out.push_back(ToString(*literal));
+    }
+    return out;
+  };
+  auto added = normalise(add);
+  if (!added) return Unexpected(added.error());
+  auto removed = normalise(remove);
+  if (!removed) return Unexpected(removed.error());
+  const std::set<std::string> gone(removed->begin(), removed->end());
+  auto keep = [&gone](const std::vector<std::string>& literals) {
+    std::vector<std::string> out;
+    for (const auto& literal : literals) {
+      if (gone.count(literal) == 0) out.push_back(literal);
+    }
+    return out;
+  };
+  std::vector<std::string> observations = keep(last_observations_);
+  for (const auto& literal : *added) {
+    if (std::find(observations.begin(), observations.end(), literal) ==
+        observations.end()) {
+      observations.push_back(literal);
+    }
+  }
+  const std::vector<std::string> statics = keep(mission_facts_);
+
+  WhatIfAnswer answer;
+  Decision& decision = answer.decision;
+  decision.cycle = last_->cycle;
+  decision.stamp = last_->stamp;
+  decision.rules_hash = options_.rules_hash;
+  decision.observations = observations;
+  decision.observations.insert(decision.observations.end(), statics.begin(),
+                               statics.end());
+  // Unchanged static facts are not closed again (Engine::SetStaticFacts).
+  Expected<reasoning::ExtensionResult> first =
+      Unexpected(ErrorCode::kInternal, "not computed");
+  if (auto set = engine_.SetStaticFacts(statics); !set.ok()) {
+    first = Unexpected(set.error());
+  } else if (auto obs = engine_.SetObservations(observations); !obs.ok()) {
+    first = Unexpected(obs.error());
+  } else {
+    first = Evaluate({}, decision);
+  }
+  if (first.ok() && !first->inconsistency &&
+      !first->extension.SafeActions().empty()) {
+    answer.safety_action = first->extension.SafeActions().front();
+  }
+  // The freshness of the latest cycle: what-if asks about literals, not
+  // about the time that has passed since.
+  const bool fresh = last_->fallback_cause !=
+                     FailureCauseName(FailureCause::kSkillLayerSilent);
+  DecideFrom(first, fresh, decision);
+  if (auto call = AsSkillCall(decision.action)) {
+    decision.action = call->skill;
+    decision.action_args = call->args;
+  }
+
+  // The engine back to the latest cycle's W_obs, so that the next cycle
+  // starts from what it would have started from.
+  Expected<void> restored = engine_.SetStaticFacts(mission_facts_);
+  if (restored.ok()) restored = engine_.SetObservations(last_observations_);
+  if (!restored.ok()) return Unexpected(restored.error());
+
+  auto difference = [](const std::vector<std::string>& a,
+                       const std::vector<std::string>& b) {
+    const std::set<std::string> in_b(b.begin(), b.end());
+    std::vector<std::string> out;
+    for (const auto& x : a) {
+      if (in_b.count(x) == 0) out.push_back(x);
+    }
+    return out;
+  };
+  auto blocked_texts = [](const std::vector<reasoning::BlockedDefault>& all) {
+    std::vector<std::string> out;
+    for (const auto& blocked : all) {
+      out.push_back(blocked.label + ": " + blocked.consequent);
+    }
+    return out;
+  };
+  answer.added = difference(decision.extension, last_->extension);
+  answer.removed = difference(last_->extension, decision.extension);
+  answer.now_applied =
+      difference(decision.applied_defaults, last_->applied_defaults);
+  answer.no_longer_applied =
+      difference(last_->applied_defaults, decision.applied_defaults);
+  const auto blocked_now = blocked_texts(decision.blocked_defaults);
+  const auto blocked_then = blocked_texts(last_->blocked_defaults);
+  answer.now_blocked = difference(blocked_now, blocked_then);
+  answer.no_longer_blocked = difference(blocked_then, blocked_now);
+  return answer;
 }
 
 Expected<Explanation> Deliberator::Explain(const std::string& text) {

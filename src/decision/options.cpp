@@ -42,6 +42,11 @@ Expected<int> AsInt(const std::string& name, const ParameterValue& value) {
   return Invalid(name, "expected an integer, got " + TypeName(value));
 }
 
+Expected<bool> AsBool(const std::string& name, const ParameterValue& value) {
+  if (const auto* b = std::get_if<bool>(&value)) return *b;
+  return Invalid(name, "expected true or false, got " + TypeName(value));
+}
+
 Expected<std::string> AsString(const std::string& name,
                                const ParameterValue& value) {
   if (const auto* s = std::get_if<std::string>(&value)) return *s;
@@ -94,7 +99,10 @@ const std::vector<std::string>& ParameterNames() {
                                                  "planner_mode",
                                                  "max_observation_age",
                                                  "trace_file",
-                                                 "diagnostics_window"};
+                                                 "diagnostics_window",
+                                                 "watch_rules",
+                                                 "reload_check_cycles",
+                                                 "reload_timeout"};
   return names;
 }
 
@@ -167,6 +175,14 @@ Expected<void> Options::Validate() const {
                      "the folder of '" + trace_file + "' does not exist");
     }
   }
+  if (reload_check_cycles < 1) {
+    return Invalid(
+        "reload_check_cycles",
+        "must be at least 1 cycle, got " + std::to_string(reload_check_cycles));
+  }
+  if (auto ok = Positive("reload_timeout", reload_timeout_s, "seconds"); !ok) {
+    return ok;
+  }
   if (diagnostics_window < 1) {
     return Invalid(
         "diagnostics_window",
@@ -196,16 +212,22 @@ Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
   Options options = defaults;
   for (const auto& [name, value] : parameters) {
     if (name == "rate" || name == "planner_timeout" ||
-        name == "max_observation_age") {
+        name == "max_observation_age" || name == "reload_timeout") {
       auto number = AsDouble(name, value);
       if (!number.ok()) return Unexpected(number.error());
-      (name == "rate"              ? options.rate_hz
-       : name == "planner_timeout" ? options.planner_timeout_s
-                                   : options.max_observation_age_s) = *number;
-    } else if (name == "diagnostics_window") {
+      (name == "rate"                  ? options.rate_hz
+       : name == "planner_timeout"     ? options.planner_timeout_s
+       : name == "max_observation_age" ? options.max_observation_age_s
+                                       : options.reload_timeout_s) = *number;
+    } else if (name == "diagnostics_window" || name == "reload_check_cycles") {
       auto number = AsInt(name, value);
       if (!number.ok()) return Unexpected(number.error());
-      options.diagnostics_window = *number;
+      (name == "diagnostics_window" ? options.diagnostics_window
+                                    : options.reload_check_cycles) = *number;
+    } else if (name == "watch_rules") {
+      auto flag = AsBool(name, value);
+      if (!flag.ok()) return Unexpected(flag.error());
+      options.watch_rules = *flag;
     } else {
       auto text = AsString(name, value);
       if (!text.ok()) return Unexpected(text.error());

@@ -155,8 +155,32 @@ Expected<TraceWriter> TraceWriter::Open(const std::string& path) {
   return TraceWriter(path, file);
 }
 
+std::string ToJson(const TheoryChange& change) {
+  JsonObject json;
+  json.String("kind", "theory_change");
+  json.Number("stamp", change.stamp);
+  json.String("event", change.event);
+  json.Bool("ok", change.ok);
+  json.String("old_hash", change.old_hash);
+  json.String("new_hash", change.new_hash);
+  json.String("rules_dir", change.rules_dir);
+  json.Strings("files", change.files);
+  json.Strings("errors", change.errors);
+  json.Unsigned("after_cycle", change.after_cycle);
+  json.Number("load_ms", change.load_ms);
+  return json.Finish();
+}
+
 Expected<void> TraceWriter::Write(const Decision& decision) {
-  const std::string line = ToJson(decision) + "\n";
+  return WriteLine(ToJson(decision));
+}
+
+Expected<void> TraceWriter::Write(const TheoryChange& change) {
+  return WriteLine(ToJson(change));
+}
+
+Expected<void> TraceWriter::WriteLine(const std::string& json) {
+  const std::string line = json + "\n";
   if (std::fwrite(line.data(), 1, line.size(), file_.get()) != line.size() ||
       std::fflush(file_.get()) != 0) {
     return Unexpected(

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "nmr_deliberation/common/expected.h"
@@ -34,6 +35,27 @@ struct Explanation {
   std::string literal;  // as the engine writes it
   bool holds = false;
   std::string text;
+};
+
+// What the node would do on the latest cycle's W_obs changed by a few
+// literals (Deliberator::WhatIf).
+struct WhatIfAnswer {
+  // The cycle's record as Cycle would fill it from the changed W_obs,
+  // before the comparison with the running skill: no trigger is sent and
+  // nothing is recorded. Its cycle and stamp are the latest cycle's.
+  Decision decision;
+  // A of the first extension's first do_safe(A); empty if none.
+  std::string safety_action;
+  // The extension's literals that the latest cycle's extension did not
+  // hold, and those it held that are gone.
+  std::vector<std::string> added;
+  std::vector<std::string> removed;
+  // Default instances ("label: consequent") applied or blocked now and not
+  // in the latest cycle, and the other way round.
+  std::vector<std::string> now_applied;
+  std::vector<std::string> no_longer_applied;
+  std::vector<std::string> now_blocked;
+  std::vector<std::string> no_longer_blocked;
 };
 
 // Multi-line text of a derivation, one literal per line, premises indented.
@@ -77,6 +99,18 @@ class Deliberator {
   // interruption) is a new trigger, with an id larger than every id seen.
   Decision Cycle(Seconds now);
 
+  // What Cycle would decide if the latest cycle's W_obs (the store's
+  // literals and the mission's facts) had `add` and lacked `remove`. The
+  // planner runs; the store, the running skill, the latest record and the
+  // engine's W_obs are as they were. kSyntax for a literal that does not
+  // parse; kInvalidArgument before the first cycle.
+  Expected<WhatIfAnswer> WhatIf(const std::vector<std::string>& add,
+                                const std::vector<std::string>& remove);
+
+  // The hash copied into every later Decision (after a change of theory).
+  void SetRulesHash(std::string hash) { options_.rules_hash = std::move(hash); }
+  const std::string& rules_hash() const { return options_.rules_hash; }
+
   // The latest cycle's record; nullopt before the first.
   const std::optional<Decision>& last() const { return last_; }
 
@@ -92,6 +126,10 @@ class Deliberator {
   // The extension of the engine's W_obs plus `extra`.
   Expected<reasoning::ExtensionResult> Evaluate(
       const std::vector<std::string>& extra, Decision& decision);
+  // Everything after the first extension: an engine failure or an
+  // inconsistency, the silent skill layer (`fresh` false), or Decide.
+  void DecideFrom(const Expected<reasoning::ExtensionResult>& first, bool fresh,
+                  Decision& decision);
   void Decide(const reasoning::Extension& extension, Decision& decision);
   // W_obs + decision_failure(Cause), W_obs as the engine holds it.
   void Fallback(FailureCause cause, const std::string& why, Decision& decision);

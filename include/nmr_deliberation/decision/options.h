@@ -25,6 +25,12 @@ struct Options {
   double max_observation_age_s = 3.0;     // ~max_observation_age
   std::string trace_file;                 // ~trace_file; empty: none
   int diagnostics_window = 60;            // ~diagnostics_window: cycles
+  // ~watch_rules: reload the theory when a .pl file of rules_dir changes.
+  bool watch_rules = false;
+  // ~reload_check_cycles: a new theory is evaluated on the W_obs of this
+  // many latest cycles before it replaces the one in force.
+  int reload_check_cycles = 5;
+  double reload_timeout_s = 10.0;  // ~reload_timeout: per evaluation, wall
   // ~planner_mode, resolved: "session" or "process" (ResolvePlannerMode).
   std::string planner_mode;
 

@@ -3,9 +3,11 @@
 #ifndef NMR_DELIBERATION_DECISION_TRACE_WRITER_H_
 #define NMR_DELIBERATION_DECISION_TRACE_WRITER_H_
 
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "nmr_deliberation/common/expected.h"
 #include "nmr_deliberation/decision/decision.h"
@@ -16,13 +18,37 @@ namespace nmr_deliberation::decision {
 // defaults are objects {label, consequent, blocking_literal, blocking_rule}.
 std::string ToJson(const Decision& decision);
 
+// A change of the theory in force in a running node (a reload or a
+// rollback, accepted or not): its own line in the trace, told apart from
+// the Decision records by "kind": "theory_change", so that a trace can be
+// read per theory. Decisions after it carry new_hash as rules_hash.
+struct TheoryChange {
+  double stamp = 0.0;     // the node's clock, seconds
+  std::string event;      // "reload", "watch" (a reload on file change),
+                          // "rollback"
+  bool ok = false;        // the theory in force changed
+  std::string old_hash;   // the theory in force before
+  std::string new_hash;   // after (old_hash when rejected)
+  std::string rules_dir;  // the folder read (empty for a rollback)
+  std::vector<std::string> files;
+  std::vector<std::string> errors;  // why it was rejected
+  std::uint64_t after_cycle = 0;    // the latest cycle before the change
+  double load_ms = 0.0;  // wall time the engine took to load it (on the
+                         // cycle's thread, between two cycles)
+};
+
+// One line of JSON, no newline: "kind", then the fields above in order.
+std::string ToJson(const TheoryChange& change);
+
 class TraceWriter {
  public:
   // Opens `path` for appending; kIo naming it if it cannot.
   static Expected<TraceWriter> Open(const std::string& path);
 
-  // Appends ToJson(decision) and a newline, and flushes.
+  // Appends ToJson(decision) (or of the change) and a newline, and
+  // flushes.
   Expected<void> Write(const Decision& decision);
+  Expected<void> Write(const TheoryChange& change);
 
   const std::string& path() const { return path_; }
 
@@ -31,6 +57,7 @@ class TraceWriter {
     void operator()(std::FILE* file) const { std::fclose(file); }
   };
   TraceWriter(std::string path, std::FILE* file);
+  Expected<void> WriteLine(const std::string& json);
 
   std::string path_;
   std::unique_ptr<std::FILE, Closer> file_;

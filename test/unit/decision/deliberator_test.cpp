@@ -6,10 +6,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 
+#include "nmr_deliberation/decision/live_theory.h"
 #include "nmr_deliberation/decision/options.h"
 
 namespace nmr_deliberation::decision {
@@ -472,6 +474,278 @@ TEST_F(DeliberatorTest, ExplainsABlockedDefault) {
   EXPECT_NE(blocked->text.find("its complement is in the extension"),
             std::string::npos)
       << blocked->text;
+}
+
+// --- what if ---------------------------------------------------------------
+
+TEST_F(DeliberatorTest, WhatIfDecidesWithoutActing) {
+  // A twin that runs the same cycles without the question, for comparison.
+  auto mission = ParseMission(
+      "name: t\nwaypoints:\n  home: [0, 0, 0]\n  boat: [30, 40, 0]\n",
+      "t.yaml");
+  ASSERT_TRUE(mission.ok()) << mission.error().message;
+  DomainSignature domain;
+  domain.name = "test";
+  domain.predicates = {{"at", 1}};
+  domain.object_type = "waypoint";
+  DeliberatorOptions options;
+  options.max_observation_age = 3.0;
+  options.rules_hash = "h";
+  Deliberator twin(options, *mission, ProblemWriter(domain, mission->Objects()),
+                   SharedEngine(), planner_, clock_);
+  twin.observations().UpdateResource("place", "boat", 10.0);
+  twin.observations().UpdateDatum("battery", {90.0}, 10.0);
+  twin.Cycle(10.0);
+
+  Observe(10.0, "boat");
+  const Decision before = deliberator_->Cycle(10.0);
+  ASSERT_EQ(before.outcome, outcome::kPlan);
+  const std::size_t problems = planner_.problems.size();
+
+  // A mission fact removed as well: the static facts must come back too.
+  auto answer =
+      deliberator_->WhatIf({"resource(temperature_sensor,failure)"},
+                           {"resource(place,boat)", "waypoint(boat)"});
+  ASSERT_TRUE(answer.ok()) << answer.error().message;
+  const Decision& d = answer->decision;
+  EXPECT_EQ(d.outcome, outcome::kSafety);
+  EXPECT_EQ(d.action, "shut_down");
+  EXPECT_EQ(answer->safety_action, "shut_down");
+  EXPECT_EQ(d.trigger_id, 0u);
+  EXPECT_EQ(d.cycle, before.cycle);
+  EXPECT_TRUE(Has(d.observations, "resource(temperature_sensor,failure)"));
+  EXPECT_FALSE(Has(d.observations, "resource(place,boat)"));
+  EXPECT_TRUE(Has(answer->added, "do_safe(shut_down)"));
+  EXPECT_TRUE(Has(answer->added, "sensor_failure(temperature_sensor)"));
+  EXPECT_TRUE(Has(answer->removed, "at(boat)"));
+  EXPECT_TRUE(Has(answer->removed, "waypoint(boat)"));
+  EXPECT_FALSE(Has(d.observations, "waypoint(boat)"));
+  EXPECT_TRUE(Has(answer->now_applied, "d_shut: do_safe(shut_down)"));
+  // A safety action needs no plan.
+  EXPECT_EQ(planner_.problems.size(), problems);
+
+  // Nothing of the node's state moved: the latest record, the store and
+  // the trigger ids.
+  ASSERT_TRUE(deliberator_->last().has_value());
+  EXPECT_EQ(deliberator_->last()->outcome, outcome::kPlan);
+  EXPECT_EQ(store().LatestSkill()->id, before.trigger_id);
+  const Decision next = deliberator_->Cycle(11.0);
+  const Decision expected = twin.Cycle(11.0);
+  EXPECT_EQ(next.outcome, outcome::kContinue);
+  EXPECT_EQ(next.outcome, expected.outcome);
+  EXPECT_EQ(next.reason, expected.reason);
+  EXPECT_EQ(next.extension, expected.extension);
+  EXPECT_EQ(next.observations, expected.observations);
+  EXPECT_EQ(next.trigger_id, 0u);
+}
+
+TEST_F(DeliberatorTest, WhatIfPlansAndNormalisesLiterals) {
+  Observe(10.0, "boat");
+  store().UpdateResource("temperature_sensor", "failure", 10.0);
+  ASSERT_EQ(deliberator_->Cycle(10.0).outcome, outcome::kSafety);
+  // Written with blanks: removed all the same.
+  auto answer = deliberator_->WhatIf({}, {"resource( temperature_sensor , "
+                                          "failure )"});
+  ASSERT_TRUE(answer.ok()) << answer.error().message;
+  EXPECT_EQ(answer->decision.outcome, outcome::kPlan);
+  EXPECT_EQ(answer->decision.action, "go");
+  EXPECT_EQ(answer->decision.action_args,
+            (std::vector<std::string>{"boat", "home"}));
+  EXPECT_EQ(answer->decision.plan,
+            (std::vector<std::string>{"(go boat home)", "(rest)"}));
+  EXPECT_TRUE(answer->safety_action.empty());
+  EXPECT_TRUE(Has(answer->removed, "do_safe(shut_down)"));
+  EXPECT_TRUE(Has(answer->no_longer_applied, "d_shut: do_safe(shut_down)"));
+  // The next cycle still sees the failure.
+  EXPECT_EQ(deliberator_->Cycle(11.0).outcome, outcome::kContinue);
+  EXPECT_EQ(deliberator_->last()->action, "shut_down");
+}
+
+TEST_F(DeliberatorTest, WhatIfRefusesBadInput) {
+  auto early = deliberator_->WhatIf({"p"}, {});
+  ASSERT_FALSE(early.ok());
+  EXPECT_EQ(early.error().code, ErrorCode::kInvalidArgument);
+  Observe(10.0, "boat");
+  deliberator_->Cycle(10.0);
+  auto bad = deliberator_->WhatIf({"resource(gps"}, {});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().code, ErrorCode::kSyntax);
+  EXPECT_NE(bad.error().message.find("'resource(gps'"), std::string::npos)
+      << bad.error().message;
+}
+
+TEST_F(DeliberatorTest, WhatIfReportsInconsistency) {
+  Observe(10.0, "boat");
+  deliberator_->Cycle(10.0);
+  auto answer = deliberator_->WhatIf({"resource(x,on)", "resource(y,on)"}, {});
+  ASSERT_TRUE(answer.ok()) << answer.error().message;
+  EXPECT_TRUE(answer->decision.inconsistent);
+  EXPECT_EQ(answer->decision.fallback_cause, "inconsistent_observations");
+  // As the cycle does (InconsistentObservationsFallBackOnMissionFacts).
+  EXPECT_EQ(answer->decision.action, "hold");
+  EXPECT_NE(answer->decision.conflict.find("p (o_x)"), std::string::npos);
+  // The engine has the latest W_obs back.
+  EXPECT_FALSE(deliberator_->Cycle(11.0).inconsistent);
+}
+
+// --- the live theory
+// -----------------------------------------------------------
+
+class LiveTheoryTest : public DeliberatorTest {
+ protected:
+  void SetUp() override {
+    DeliberatorTest::SetUp();
+    rules_ = dir_ / "rules";
+    fs::create_directories(rules_);
+    Write("10_theory.pl", kTheory);
+    Write("20_fallback.pl", kFallback);
+    auto snapshot = live_.Snapshot(rules_.string());
+    ASSERT_TRUE(snapshot.ok()) << snapshot.error().message;
+    auto installed = live_.Install(SharedEngine(), *snapshot);
+    ASSERT_TRUE(installed.ok()) << installed.error().message;
+    deliberator_->SetRulesHash(installed->hash);
+  }
+  void Write(const std::string& name, const std::string& text) {
+    std::ofstream(rules_ / name) << text;
+  }
+  // Copies the folder, checks it on `w_obs` and installs it when it passes.
+  TheoryCheck Reload(const std::vector<std::vector<std::string>>& w_obs) {
+    auto snapshot = live_.Snapshot(rules_.string());
+    if (!snapshot.ok())
+      return TheoryCheck{false, "", {snapshot.error().message}};
+    TheoryCheck check = live_.Check(*snapshot, w_obs);
+    if (check.ok) {
+      auto installed = live_.Install(SharedEngine(), *snapshot);
+      EXPECT_TRUE(installed.ok()) << installed.error().message;
+      if (installed.ok()) deliberator_->SetRulesHash(installed->hash);
+    }
+    return check;
+  }
+
+  fs::path rules_;
+  LiveTheory live_{LiveTheoryOptions{NMR_EVAL, NMR_SOURCE_DIR "/rules/nmr",
+                                     std::chrono::milliseconds(20000)}};
+};
+
+TEST_F(LiveTheoryTest, ReloadChangesTheNextCycleAndKeepsTheStore) {
+  Observe(10.0, "boat");
+  store().UpdateResource("camera", "on", 10.0);
+  const Decision before = deliberator_->Cycle(10.0);
+  ASSERT_EQ(before.outcome, outcome::kPlan);
+  const std::string old_hash = live_.current_hash();
+  EXPECT_EQ(before.rules_hash, old_hash);
+
+  // A rule that sends the vehicle to the boat whenever it is at the boat.
+  Write("15_more.pl", "w_stay :: at(boat) -> do_safe(hold).\n");
+  const TheoryCheck check = Reload({before.observations});
+  ASSERT_TRUE(check.ok) << (check.errors.empty() ? "" : check.errors[0]);
+  EXPECT_EQ(check.cases, 1);
+  EXPECT_EQ(check.hash, live_.current_hash());
+  EXPECT_NE(live_.current_hash(), old_hash);
+  EXPECT_EQ(live_.previous_hash(), old_hash);
+  EXPECT_EQ(live_.current()->source_files.size(), 3u);
+
+  const Decision after = deliberator_->Cycle(11.0);
+  EXPECT_EQ(after.outcome, outcome::kSafety);
+  EXPECT_EQ(after.action, "hold");
+  EXPECT_EQ(after.rules_hash, live_.current_hash());
+  // The store went on: the trigger ids and what was ever seen.
+  EXPECT_EQ(after.trigger_id, before.trigger_id + 1);
+  EXPECT_TRUE(Has(after.observations, "was(camera,on)"));
+
+  // Back to the theory before, and forward again.
+  auto back = live_.Rollback(SharedEngine());
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->hash, old_hash);
+  deliberator_->SetRulesHash(back->hash);
+  EXPECT_EQ(deliberator_->Cycle(12.0).outcome, outcome::kPlan);
+  auto forward = live_.Rollback(SharedEngine());
+  ASSERT_TRUE(forward.ok()) << forward.error().message;
+  EXPECT_EQ(forward->hash, check.hash);
+}
+
+TEST_F(LiveTheoryTest, ARejectedTheoryLeavesTheOneInForce) {
+  Observe(10.0, "boat");
+  const Decision before = deliberator_->Cycle(10.0);
+  const std::string hash = live_.current_hash();
+
+  Write("15_more.pl", "w_ok :: p -> q.\nw_bad :: p -> .\n");
+  const TheoryCheck syntax = Reload({before.observations});
+  EXPECT_FALSE(syntax.ok);
+  ASSERT_FALSE(syntax.errors.empty());
+  // Named as the user's file, with its line, not as the private copy.
+  const std::string where = (rules_ / "15_more.pl").string() + ":2:";
+  EXPECT_EQ(syntax.errors[0].compare(0, where.size(), where), 0)
+      << syntax.errors[0];
+  EXPECT_EQ(live_.current_hash(), hash);
+
+  // It loads, but the engine fails on a recorded W_obs.
+  Write("15_more.pl", "w_grow :: n(X) -> n(s(X)).\nf_n :: true -> n(z).\n");
+  const TheoryCheck runaway = Reload({before.observations});
+  EXPECT_FALSE(runaway.ok);
+  ASSERT_FALSE(runaway.errors.empty());
+  EXPECT_NE(runaway.errors[0].find("recorded cycle 1 of 1"), std::string::npos)
+      << runaway.errors[0];
+  EXPECT_EQ(live_.current_hash(), hash);
+  EXPECT_FALSE(live_.previous().has_value());
+
+  // The cycle goes on with the theory in force.
+  const Decision after = deliberator_->Cycle(11.0);
+  EXPECT_EQ(after.outcome, outcome::kContinue);
+  EXPECT_EQ(after.rules_hash, hash);
+  auto none = live_.Rollback(SharedEngine());
+  ASSERT_FALSE(none.ok());
+  EXPECT_EQ(none.error().code, ErrorCode::kInvalidArgument);
+}
+
+TEST_F(LiveTheoryTest, SnapshotIsACopy) {
+  std::string root;
+  {
+    auto snapshot = live_.Snapshot(rules_.string());
+    ASSERT_TRUE(snapshot.ok()) << snapshot.error().message;
+    ASSERT_EQ(snapshot->files.size(), 2u);
+    EXPECT_NE(snapshot->files[0], snapshot->source_files[0]);
+    // Editing the folder afterwards changes nothing of what was copied.
+    Write("10_theory.pl", "broken :: ->.\n");
+    EXPECT_TRUE(live_.Check(*snapshot, {}).ok);
+    root = snapshot->root;
+    EXPECT_TRUE(fs::is_directory(root));
+  }
+  // The last copy of the snapshot took its folder with it.
+  EXPECT_FALSE(fs::exists(root));
+
+  auto missing = live_.Snapshot((dir_ / "none").string());
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.error().code, ErrorCode::kIo);
+  fs::create_directories(dir_ / "empty");
+  auto no_rules = live_.Snapshot((dir_ / "empty").string());
+  ASSERT_FALSE(no_rules.ok());
+  EXPECT_NE(no_rules.error().message.find("no .pl file"), std::string::npos);
+}
+
+TEST(FolderWatchTest, ReportsABurstOnceItIsQuiet) {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("nmr_watch_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  auto watch = FolderWatch::Open(dir.string());
+  ASSERT_TRUE(watch.ok()) << watch.error().message;
+  using std::chrono::milliseconds;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::ofstream(dir / "notes.txt") << "not a rule file";
+  EXPECT_FALSE(watch->Poll(t0, milliseconds(500)));
+  EXPECT_FALSE(watch->Poll(t0 + milliseconds(600), milliseconds(500)));
+  std::ofstream(dir / "a.pl") << "w :: p -> q.\n";
+  std::ofstream(dir / "b.pl") << "w2 :: q -> r.\n";
+  EXPECT_FALSE(watch->Poll(t0 + milliseconds(700), milliseconds(500)));
+  EXPECT_FALSE(watch->Poll(t0 + milliseconds(1100), milliseconds(500)));
+  EXPECT_TRUE(watch->Poll(t0 + milliseconds(1200), milliseconds(500)));
+  EXPECT_FALSE(watch->Poll(t0 + milliseconds(2000), milliseconds(500)));
+  fs::remove(dir / "a.pl");
+  EXPECT_FALSE(watch->Poll(t0 + milliseconds(2100), milliseconds(500)));
+  EXPECT_TRUE(watch->Poll(t0 + milliseconds(2600), milliseconds(500)));
+  auto gone = FolderWatch::Open((dir / "none").string());
+  EXPECT_FALSE(gone.ok());
+  fs::remove_all(dir);
 }
 
 }  // namespace
