@@ -33,6 +33,9 @@ add_service_files(
   FILES
   Explain.srv
   GetExtension.srv
+  ReloadRules.srv
+  RollbackRules.srv
+  WhatIf.srv
 )
 generate_messages(DEPENDENCIES std_msgs)
 

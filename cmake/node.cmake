@@ -19,6 +19,11 @@ if(TARGET ffplan)
   target_compile_definitions(nmr_decision_node PRIVATE
     NMR_FFPLAN_PATH="$<TARGET_FILE:ffplan>")
 endif()
+if(TARGET nmr_eval)
+  # Likewise nmr_eval, which checks a theory before a reload.
+  target_compile_definitions(nmr_decision_node PRIVATE
+    NMR_EVAL_PATH="$<TARGET_FILE:nmr_eval>")
+endif()
 nmr_target_defaults(nmr_decision_node)
 set_target_properties(nmr_decision_node PROPERTIES
   POSITION_INDEPENDENT_CODE ON)
@@ -27,6 +32,9 @@ add_executable(decision_node src/node/decision_node_main.cpp)
 target_link_libraries(decision_node PRIVATE nmr_decision_node)
 if(TARGET ffplan)
   add_dependencies(decision_node ffplan ffplan_serve)
+endif()
+if(TARGET nmr_eval)
+  add_dependencies(decision_node nmr_eval)
 endif()
 nmr_target_defaults(decision_node)
 

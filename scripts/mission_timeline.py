@@ -2,7 +2,8 @@
 
 The decision node's trace (~trace_file) holds one JSON object per cycle whose
 keys are the fields of nmr_deliberation/Decision (msg/Decision.msg), with
-`stamp` in seconds of simulated time. mission_monitor writes the skill
+`stamp` in seconds of simulated time, and one per change of the theory in
+force ("kind": "theory_change"). mission_monitor writes the skill
 statuses, one JSON object per status: stamp, id, skill, args, status, reason.
 """
 
@@ -35,6 +36,26 @@ def read_jsonl(path):
             except json.JSONDecodeError as error:
                 raise ValueError("%s:%d: not JSON: %s" % (path, number, error))
     return records
+
+
+def is_theory_change(record):
+    """A line of the trace that records a reload or rollback of the rules,
+    not a decision cycle."""
+    return record.get("kind") == "theory_change"
+
+
+def theory_change_text(record):
+    """One line for a reload or rollback of the rules."""
+    event = record.get("event", "")
+    where = (" of " + record["rules_dir"]) if record.get("rules_dir") else ""
+    if record.get("ok"):
+        return "theory: %s%s at t=%.1f s: %s in force (was %s)" % (
+            event, where, float(record.get("stamp", 0.0)),
+            record.get("new_hash", ""), record.get("old_hash", ""))
+    errors = record.get("errors", [])
+    return "theory: %s%s at t=%.1f s refused: %s; %s stays" % (
+        event, where, float(record.get("stamp", 0.0)),
+        errors[0] if errors else "no reason given", record.get("old_hash", ""))
 
 
 def functor(literal):
@@ -134,6 +155,10 @@ class TimelinePrinter:
         self.quiet = []
 
     def add(self, record):
+        if is_theory_change(record):
+            self._flush_quiet()
+            self.write("        " + theory_change_text(record))
+            return
         facts, data = split_observations(record.get("observations", []))
         derived = derived_literals(record)
         goals = record.get("goals", [])

@@ -2,9 +2,11 @@
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 
+#include <boost/make_shared.hpp>
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <future>
 #include <memory>
 #include <sstream>
 #include <utility>
@@ -40,6 +42,31 @@ std::string Fixed(double value) {
   return out.str();
 }
 
+// A job for the cycle's thread, queued on the global callback queue that
+// thread spins.
+class JobCallback : public ros::CallbackInterface {
+ public:
+  explicit JobCallback(std::function<void()> job) : job_(std::move(job)) {}
+  CallResult call() override {
+    job_();
+    return Success;
+  }
+
+ private:
+  std::function<void()> job_;
+};
+
+// How long the folder must stay quiet before a watched change is reloaded.
+constexpr std::chrono::milliseconds kWatchQuiet(500);
+
+std::string FirstOf(const std::vector<std::string>& errors) {
+  if (errors.empty()) return "no reason given";
+  return errors.front() +
+         (errors.size() > 1
+              ? " (and " + std::to_string(errors.size() - 1) + " more)"
+              : "");
+}
+
 }  // namespace
 
 DecisionNode::DecisionNode(ros::NodeHandle& node, ros::NodeHandle& private_node,
@@ -73,6 +100,11 @@ DecisionNode::DecisionNode(ros::NodeHandle& node, ros::NodeHandle& private_node,
                             &DecisionNode::OnTimer, this);
 }
 
+DecisionNode::~DecisionNode() {
+  // The live-theory thread first: its callbacks use this object.
+  if (live_spinner_) live_spinner_->stop();
+}
+
 void DecisionNode::OnTimer(const ros::TimerEvent&) {
   try {
     RunCycle();
@@ -104,6 +136,14 @@ void DecisionNode::RunCycle() {
   }
   Log(decision);
   PublishDiagnostics(decision);
+  if (live_ != nullptr) {
+    recent_observations_.push_back(decision.observations);
+    while (recent_observations_.size() >
+           static_cast<std::size_t>(options_.reload_check_cycles)) {
+      recent_observations_.pop_front();
+    }
+    PublishRulesDiagnostics();
+  }
 }
 
 void DecisionNode::Log(const decision::Decision& decision) {
@@ -246,6 +286,320 @@ bool DecisionNode::OnExplain(Explain::Request& request,
   return true;
 }
 
+void DecisionNode::ServeLiveTheory(ros::NodeHandle& private_node,
+                                   reasoning::Engine& engine,
+                                   decision::LiveTheory& live) {
+  engine_ = &engine;
+  live_ = &live;
+  ros::NodeHandle live_node(private_node);
+  live_node.setCallbackQueue(&live_queue_);
+  reload_srv_ = live_node.advertiseService("reload_rules",
+                                           &DecisionNode::OnReloadRules, this);
+  rollback_srv_ = live_node.advertiseService(
+      "rollback_rules", &DecisionNode::OnRollbackRules, this);
+  what_if_srv_ =
+      live_node.advertiseService("what_if", &DecisionNode::OnWhatIf, this);
+  if (options_.watch_rules) {
+    auto watch = decision::FolderWatch::Open(options_.rules_dir);
+    if (watch.ok()) {
+      watch_.emplace(std::move(watch).value());
+      // Wall time: a paused simulation must not hold a reload back.
+      watch_timer_ = live_node.createWallTimer(
+          ros::WallDuration(0.1),
+          [this](const ros::WallTimerEvent&) { OnWatchTimer({}); });
+      ROS_INFO_STREAM("watching " << options_.rules_dir
+                                  << " for changes of its .pl files");
+    } else {
+      ROS_ERROR_STREAM("~watch_rules: " << watch.error().message);
+    }
+  }
+  live_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &live_queue_);
+  live_spinner_->start();
+}
+
+bool DecisionNode::RunOnCycleThread(const std::function<void()>& job) {
+  auto done = std::make_shared<std::promise<void>>();
+  std::future<void> finished = done->get_future();
+  ros::getGlobalCallbackQueue()->addCallback(
+      boost::make_shared<JobCallback>([job, done] {
+        try {
+          job();
+        } catch (const std::exception& e) {
+          ROS_ERROR_STREAM("live theory: " << e.what());
+        }
+        done->set_value();
+      }));
+  while (finished.wait_for(std::chrono::milliseconds(100)) !=
+         std::future_status::ready) {
+    if (!ros::ok()) return false;
+  }
+  return true;
+}
+
+DecisionNode::TheoryChangeResult DecisionNode::Reload(
+    const std::string& dir, const std::string& event) {
+  TheoryChangeResult result;
+  std::vector<std::vector<std::string>> w_obs;
+  std::uint64_t cycle = 0;
+  if (!RunOnCycleThread([&] {
+        w_obs.assign(recent_observations_.begin(), recent_observations_.end());
+        result.previous_hash = live_->current_hash();
+        cycle = deliberator_.last() ? deliberator_.last()->cycle : 0;
+      })) {
+    result.errors.push_back("the node is shutting down");
+    return result;
+  }
+  result.hash = result.previous_hash;
+  decision::TheoryChange change;
+  change.event = event;
+  change.rules_dir = dir;
+  change.old_hash = result.previous_hash;
+  change.new_hash = result.previous_hash;
+  change.after_cycle = cycle;
+
+  auto snapshot = live_->Snapshot(dir);
+  if (!snapshot.ok()) {
+    result.errors.push_back(snapshot.error().message);
+  } else {
+    result.files = snapshot->source_files;
+    const decision::TheoryCheck check = live_->Check(*snapshot, w_obs);
+    result.checked_cycles = static_cast<int>(w_obs.size());
+    if (!check.ok) result.errors = check.errors;
+    if (check.ok) {
+      RunOnCycleThread([&] {
+        const auto start = std::chrono::steady_clock::now();
+        auto installed = live_->Install(*engine_, *snapshot);
+        if (!installed.ok()) {
+          result.errors.push_back(installed.error().message);
+          return;
+        }
+        deliberator_.SetRulesHash(installed->hash);
+        result.ok = true;
+        result.hash = installed->hash;
+        change.load_ms = std::chrono::duration<double, std::milli>(
+                             std::chrono::steady_clock::now() - start)
+                             .count();
+      });
+      if (!result.ok && result.errors.empty()) {
+        result.errors.push_back("the node is shutting down");
+      }
+    }
+  }
+  change.ok = result.ok;
+  change.new_hash = result.hash;
+  change.files = result.files;
+  change.errors = result.errors;
+  RunOnCycleThread([&] { RecordTheoryChange(change); });
+  return result;
+}
+
+void DecisionNode::RecordTheoryChange(const decision::TheoryChange& change) {
+  decision::TheoryChange stamped = change;
+  stamped.stamp = ros::Time::now().toSec();
+  if (trace_) {
+    if (auto written = trace_->Write(stamped); !written) {
+      ROS_ERROR_STREAM_THROTTLE(10.0, written.error().message);
+    }
+  }
+  const std::string what =
+      change.event == "rollback" ? "rollback" : "reload of " + change.rules_dir;
+  if (change.ok) {
+    refused_change_.clear();
+    ROS_INFO_STREAM("theory " << change.new_hash << " in force (" << what
+                              << ", " << change.files.size()
+                              << " files, loaded between two cycles in "
+                              << Fixed(change.load_ms) << " ms; was "
+                              << change.old_hash << ")");
+    return;
+  }
+  refused_change_ = what + " refused: " + FirstOf(change.errors);
+  ROS_WARN_STREAM(refused_change_ << "; theory " << change.old_hash
+                                  << " stays in force");
+  for (std::size_t i = 1; i < change.errors.size(); ++i) {
+    ROS_WARN_STREAM("  " << change.errors[i]);
+  }
+}
+
+void DecisionNode::PublishRulesDiagnostics() {
+  diagnostic_msgs::DiagnosticStatus status;
+  status.name = node_name_ + ": theory";
+  status.hardware_id = node_name_;
+  if (refused_change_.empty()) {
+    status.level = diagnostic_msgs::DiagnosticStatus::OK;
+    status.message = "theory " + live_->current_hash() + " in force";
+  } else {
+    status.level = diagnostic_msgs::DiagnosticStatus::WARN;
+    status.message = refused_change_;
+  }
+  auto add = [&status](const std::string& key, const std::string& value) {
+    diagnostic_msgs::KeyValue kv;
+    kv.key = key;
+    kv.value = value;
+    status.values.push_back(kv);
+  };
+  add("rules hash", live_->current_hash());
+  add("rules dir",
+      live_->current() ? live_->current()->source_dir : std::string());
+  add("previous hash", live_->previous_hash());
+  diagnostic_msgs::DiagnosticArray array;
+  array.header.stamp = ros::Time::now();
+  array.status.push_back(status);
+  diagnostics_pub_.publish(array);
+}
+
+bool DecisionNode::OnReloadRules(ReloadRules::Request& request,
+                                 ReloadRules::Response& response) {
+  try {
+    std::lock_guard<std::mutex> lock(change_mutex_);
+    const std::string dir =
+        request.rules_dir.empty() ? options_.rules_dir : request.rules_dir;
+    const TheoryChangeResult result = Reload(dir, "reload");
+    response.ok = result.ok;
+    response.hash = result.hash;
+    response.previous_hash = result.previous_hash;
+    response.files = result.files;
+    response.errors = result.errors;
+    response.checked_cycles = result.checked_cycles;
+  } catch (const std::exception& e) {
+    response.ok = false;
+    response.errors.push_back(e.what());
+  }
+  return true;
+}
+
+bool DecisionNode::OnRollbackRules(RollbackRules::Request&,
+                                   RollbackRules::Response& response) {
+  try {
+    std::lock_guard<std::mutex> lock(change_mutex_);
+    const bool ran = RunOnCycleThread([&] {
+      decision::TheoryChange change;
+      change.event = "rollback";
+      change.old_hash = live_->current_hash();
+      change.new_hash = change.old_hash;
+      change.after_cycle = deliberator_.last() ? deliberator_.last()->cycle : 0;
+      response.previous_hash = change.old_hash;
+      const auto start = std::chrono::steady_clock::now();
+      auto back = live_->Rollback(*engine_);
+      change.load_ms = std::chrono::duration<double, std::milli>(
+                           std::chrono::steady_clock::now() - start)
+                           .count();
+      if (back.ok()) {
+        deliberator_.SetRulesHash(back->hash);
+        change.ok = true;
+        change.new_hash = back->hash;
+        change.files = back->files;
+        response.files = back->files;
+      } else {
+        change.errors.push_back(back.error().message);
+        response.error = back.error().message;
+      }
+      response.ok = change.ok;
+      response.hash = change.new_hash;
+      RecordTheoryChange(change);
+    });
+    if (!ran) {
+      response.ok = false;
+      response.error = "the node is shutting down";
+    }
+  } catch (const std::exception& e) {
+    response.ok = false;
+    response.error = e.what();
+  }
+  return true;
+}
+
+bool DecisionNode::OnWhatIf(WhatIf::Request& request,
+                            WhatIf::Response& response) {
+  try {
+    std::lock_guard<std::mutex> lock(change_mutex_);
+    std::optional<decision::RuleSnapshot> aside;
+    if (!request.rules_dir.empty()) {
+      // Other rules are checked out of process first, on the latest
+      // cycle's W_obs, like a reload.
+      std::vector<std::vector<std::string>> latest;
+      RunOnCycleThread([&] {
+        if (!recent_observations_.empty()) {
+          latest.push_back(recent_observations_.back());
+        }
+      });
+      auto snapshot = live_->Snapshot(request.rules_dir);
+      if (!snapshot.ok()) {
+        response.error = snapshot.error().message;
+        return true;
+      }
+      const decision::TheoryCheck check = live_->Check(*snapshot, latest);
+      if (!check.ok) {
+        response.error = request.rules_dir + ": " + FirstOf(check.errors);
+        return true;
+      }
+      aside = std::move(snapshot).value();
+    }
+    Expected<decision::WhatIfAnswer> answer =
+        Unexpected(ErrorCode::kInternal, "the node is shutting down");
+    RunOnCycleThread([&] {
+      if (!aside) {
+        answer = deliberator_.WhatIf(request.add, request.remove);
+        return;
+      }
+      auto loaded = live_->LoadAside(*engine_, *aside);
+      if (!loaded.ok()) {
+        answer = Unexpected(loaded.error());
+        return;
+      }
+      const std::string in_force = deliberator_.rules_hash();
+      deliberator_.SetRulesHash(loaded->hash);
+      answer = deliberator_.WhatIf(request.add, request.remove);
+      deliberator_.SetRulesHash(in_force);
+      if (auto restored = live_->Restore(*engine_); !restored.ok()) {
+        ROS_ERROR_STREAM("what-if: the theory in force did not load back: "
+                         << restored.error().message);
+      }
+    });
+    if (!answer.ok()) {
+      response.ok = false;
+      response.error = ToString(answer.error());
+      return true;
+    }
+    const decision::Decision& d = answer->decision;
+    response.ok = true;
+    response.rules_hash = d.rules_hash;
+    response.cycle = d.cycle;
+    response.observations = d.observations;
+    response.inconsistent = d.inconsistent;
+    response.conflict = d.conflict;
+    response.added = answer->added;
+    response.removed = answer->removed;
+    response.now_applied = answer->now_applied;
+    response.no_longer_applied = answer->no_longer_applied;
+    response.now_blocked = answer->now_blocked;
+    response.no_longer_blocked = answer->no_longer_blocked;
+    response.safety_action = answer->safety_action;
+    response.goals = d.goals;
+    response.plan = d.plan;
+    response.outcome = d.outcome;
+    response.action = d.action;
+    response.action_args = d.action_args;
+    response.reason = d.reason;
+    response.fallback_cause = d.fallback_cause;
+  } catch (const std::exception& e) {
+    response.ok = false;
+    response.error = e.what();
+  }
+  return true;
+}
+
+void DecisionNode::OnWatchTimer(const ros::TimerEvent&) {
+  if (!watch_ || !watch_->Poll(std::chrono::steady_clock::now(), kWatchQuiet)) {
+    return;
+  }
+  try {
+    std::lock_guard<std::mutex> lock(change_mutex_);
+    Reload(options_.rules_dir, "watch");
+  } catch (const std::exception& e) {
+    ROS_ERROR_STREAM("~watch_rules: " << e.what());
+  }
+}
+
 int RunDecisionNode() {
   ros::NodeHandle node;
   ros::NodeHandle private_node("~");
@@ -261,12 +615,18 @@ int RunDecisionNode() {
                      << ToString(engine.error()));
     return 1;
   }
-  auto files = decision::RuleFiles(options->rules_dir);
-  if (!files.ok()) {
-    ROS_ERROR_STREAM("~rules_dir: " << files.error().message);
+  // The theory in force is always a private copy of the folder's files, so
+  // that a rollback can return to it whatever happens to the files.
+  decision::LiveTheory live(decision::LiveTheoryOptions{
+      NmrEvalPath(), options->nmr_dir,
+      std::chrono::milliseconds(
+          static_cast<long>(std::llround(options->reload_timeout_s * 1000)))});
+  auto snapshot = live.Snapshot(options->rules_dir);
+  if (!snapshot.ok()) {
+    ROS_ERROR_STREAM("~rules_dir: " << snapshot.error().message);
     return 1;
   }
-  auto theory = (*engine)->LoadTheory(*files);
+  auto theory = live.Install(**engine, std::move(snapshot).value());
   if (!theory.ok()) {
     ROS_ERROR_STREAM(
         "~rules_dir: the theory does not load: " << ToString(theory.error()));
@@ -321,6 +681,7 @@ int RunDecisionNode() {
                               << " s); cycle at " << options->rate_hz << " Hz");
   DecisionNode decision_node(node, private_node, *options, deliberator,
                              std::move(trace));
+  decision_node.ServeLiveTheory(private_node, **engine, live);
   ros::spin();
   return 0;
 }

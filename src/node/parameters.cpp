@@ -33,17 +33,38 @@ decision::ParameterValue FromXmlRpc(XmlRpc::XmlRpcValue& value) {
 
 }  // namespace
 
-std::string FfplanPath() {
+namespace {
+
+// The package's executable `name`: next to this one, else where the build
+// put it (`built`, may be empty), else `name` to look up on PATH.
+std::string PackageExecutable(const std::string& name,
+                              const std::string& built) {
   std::error_code error;
   const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
   if (!error) {
-    const auto next_to_us = self.parent_path() / "ffplan";
+    const auto next_to_us = self.parent_path() / name;
     if (::access(next_to_us.c_str(), X_OK) == 0) return next_to_us.string();
   }
+  if (!built.empty() && ::access(built.c_str(), X_OK) == 0) return built;
+  return name;
+}
+
+}  // namespace
+
+std::string FfplanPath() {
 #ifdef NMR_FFPLAN_PATH
-  if (::access(NMR_FFPLAN_PATH, X_OK) == 0) return NMR_FFPLAN_PATH;
+  return PackageExecutable("ffplan", NMR_FFPLAN_PATH);
+#else
+  return PackageExecutable("ffplan", "");
 #endif
-  return "ffplan";
+}
+
+std::string NmrEvalPath() {
+#ifdef NMR_EVAL_PATH
+  return PackageExecutable("nmr_eval", NMR_EVAL_PATH);
+#else
+  return PackageExecutable("nmr_eval", "");
+#endif
 }
 
 decision::Options DefaultOptions(const std::string& package_dir) {

@@ -132,6 +132,43 @@ class TimelineTest(unittest.TestCase):
                 mission_timeline.read_jsonl(path)
 
 
+RELOAD = {"kind": "theory_change", "stamp": 25.0, "event": "reload",
+          "ok": True, "old_hash": "aaa", "new_hash": "bbb",
+          "rules_dir": "/r", "files": ["/r/a.pl"], "errors": [],
+          "after_cycle": 2}
+REFUSED = dict(RELOAD, ok=False, new_hash="aaa",
+               errors=["/r/a.pl:3: syntax error"])
+
+
+class TheoryChangeTest(unittest.TestCase):
+    def test_a_reload_is_a_line_of_its_own_not_a_cycle(self):
+        lines = []
+        printer = mission_timeline.TimelinePrinter(lines.append)
+        for record in RUN[:3] + [RELOAD, REFUSED] + RUN[3:]:
+            printer.add(record)
+        printer.finish()
+        self.assertIn("        theory: reload of /r at t=25.0 s: bbb in "
+                      "force (was aaa)", lines)
+        self.assertIn("        theory: reload of /r at t=25.0 s refused: "
+                      "/r/a.pl:3: syntax error; aaa stays", lines)
+        # The quiet cycles before it are told first.
+        at = lines.index("        theory: reload of /r at t=25.0 s: bbb in "
+                         "force (was aaa)")
+        self.assertTrue(lines[at - 1].startswith("        ... cycles 2-3"))
+
+    def test_the_report_counts_cycles_only(self):
+        with tempfile.TemporaryDirectory() as folder:
+            write_jsonl(os.path.join(folder, "trace.jsonl"),
+                        RUN[:2] + [RELOAD] + RUN[2:])
+            result = subprocess.run(
+                [os.path.join(SCRIPTS, "mission_report"), "--no-plots",
+                 folder], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                universal_newlines=True, check=False)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertIn("6 decision cycles", result.stdout)
+            self.assertIn("theory: reload of /r", result.stdout)
+
+
 class ReportTest(unittest.TestCase):
     def test_report_prints_the_summary_and_draws_both_pictures(self):
         with tempfile.TemporaryDirectory() as folder:

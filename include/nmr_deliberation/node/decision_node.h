@@ -3,21 +3,32 @@
 #ifndef NMR_DELIBERATION_NODE_DECISION_NODE_H_
 #define NMR_DELIBERATION_NODE_DECISION_NODE_H_
 
+#include <deque>
+#include <functional>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 
 #include "nmr_deliberation/DataValues.h"
 #include "nmr_deliberation/Explain.h"
 #include "nmr_deliberation/GetExtension.h"
+#include "nmr_deliberation/ReloadRules.h"
 #include "nmr_deliberation/ResourceStates.h"
+#include "nmr_deliberation/RollbackRules.h"
 #include "nmr_deliberation/SkillStatus.h"
+#include "nmr_deliberation/WhatIf.h"
 #include "nmr_deliberation/decision/deliberator.h"
+#include "nmr_deliberation/decision/live_theory.h"
 #include "nmr_deliberation/decision/options.h"
 #include "nmr_deliberation/decision/stage_statistics.h"
 #include "nmr_deliberation/decision/trace_writer.h"
+#include "nmr_deliberation/reasoning/engine.h"
 
 namespace nmr_deliberation::node {
 
@@ -30,6 +41,17 @@ class DecisionNode {
                const decision::Options& options,
                decision::Deliberator& deliberator,
                std::optional<decision::TraceWriter> trace);
+  ~DecisionNode();
+
+  // Serves ~reload_rules, ~rollback_rules and ~what_if, and watches the
+  // rules folder when options.watch_rules is set. Their callbacks run on a
+  // thread of their own, which copies and checks rule folders out of
+  // process (decision::LiveTheory); what needs the engine (loading a
+  // checked theory, a what-if evaluation) is handed to the cycle's thread
+  // and runs there between two cycles. `engine` and `live` must outlive the
+  // node; `live` holds the theory in force.
+  void ServeLiveTheory(ros::NodeHandle& private_node, reasoning::Engine& engine,
+                       decision::LiveTheory& live);
 
  private:
   void OnTimer(const ros::TimerEvent& event);
@@ -42,6 +64,31 @@ class DecisionNode {
   bool OnExplain(Explain::Request& request, Explain::Response& response);
   void Log(const decision::Decision& decision);
   void PublishDiagnostics(const decision::Decision& decision);
+
+  // The live theory (ServeLiveTheory).
+  struct TheoryChangeResult {
+    bool ok = false;
+    std::string hash;           // in force after the change
+    std::string previous_hash;  // in force before it
+    std::vector<std::string> files;
+    std::vector<std::string> errors;
+    int checked_cycles = 0;
+  };
+  bool OnReloadRules(ReloadRules::Request& request,
+                     ReloadRules::Response& response);
+  bool OnRollbackRules(RollbackRules::Request& request,
+                       RollbackRules::Response& response);
+  bool OnWhatIf(WhatIf::Request& request, WhatIf::Response& response);
+  void OnWatchTimer(const ros::TimerEvent& event);
+  // Copies, checks and installs `dir` (on the thread that calls it, but for
+  // the installation); `event` is "reload" or "watch".
+  TheoryChangeResult Reload(const std::string& dir, const std::string& event);
+  // Runs `job` on the cycle's thread and waits for it; false if the node
+  // shuts down first.
+  bool RunOnCycleThread(const std::function<void()>& job);
+  // On the cycle's thread: the trace line, the log line, /diagnostics.
+  void RecordTheoryChange(const decision::TheoryChange& change);
+  void PublishRulesDiagnostics();
 
   decision::Options options_;
   decision::Deliberator& deliberator_;
@@ -58,6 +105,22 @@ class DecisionNode {
   ros::ServiceServer get_extension_srv_;
   ros::ServiceServer explain_srv_;
   ros::Timer timer_;
+
+  reasoning::Engine* engine_ = nullptr;
+  decision::LiveTheory* live_ = nullptr;
+  // The W_obs of the latest cycles, newest last (the cycle's thread only).
+  std::deque<std::vector<std::string>> recent_observations_;
+  // The latest theory change that was refused, for /diagnostics; empty once
+  // one succeeds (the cycle's thread only).
+  std::string refused_change_;
+  ros::CallbackQueue live_queue_;
+  std::unique_ptr<ros::AsyncSpinner> live_spinner_;
+  std::mutex change_mutex_;  // one reload, rollback or what-if at a time
+  std::optional<decision::FolderWatch> watch_;
+  ros::ServiceServer reload_srv_;
+  ros::ServiceServer rollback_srv_;
+  ros::ServiceServer what_if_srv_;
+  ros::WallTimer watch_timer_;
 };
 
 // Reads the parameters, creates the engine, loads the theory, the mission

@@ -16,6 +16,8 @@ namespace nmr_deliberation::node {
 // The built ffplan: next to this executable (devel or install space), else
 // the path it had at build time, else "ffplan" (looked up on PATH).
 std::string FfplanPath();
+// The built nmr_eval, found the same way (the live theory's checker).
+std::string NmrEvalPath();
 
 // Defaults from the package's folder: rules/auv, rules/nmr,
 // pddl/auv_domain.pddl, config/missions/two_transects.yaml, and the
