@@ -7,7 +7,8 @@ While the simulated AUV runs the nominal two-transect mission, this node
      hash and that the vehicle goes home once the first transect is done,
      never starting the second;
   2. reloads a copy with a syntax error: refused, naming the file and line,
-     and the theory in force stays;
+     and the theory in force stays; rolls back to the shipped rules and
+     forward again;
   3. asks ~what_if the water ingress were detected now: the answer must be
      what nmr_eval says of the same W_obs, and the next cycle must not
      change;
@@ -28,7 +29,7 @@ import rospy
 import rostest
 
 from nmr_deliberation.msg import Decision, SkillStatus
-from nmr_deliberation.srv import ReloadRules, WhatIf
+from nmr_deliberation.srv import ReloadRules, RollbackRules, WhatIf
 
 PKG = "nmr_deliberation"
 NODE = "/decision_node"
@@ -55,9 +56,11 @@ class LiveTheoryTest(unittest.TestCase):
                          queue_size=100)
         rospy.Subscriber("/skill_layer/status", SkillStatus, self.on_status,
                          queue_size=100)
-        for name in ("reload_rules", "what_if"):
+        for name in ("reload_rules", "rollback_rules", "what_if"):
             rospy.wait_for_service(NODE + "/" + name, timeout=60)
         self.reload = rospy.ServiceProxy(NODE + "/reload_rules", ReloadRules)
+        self.rollback = rospy.ServiceProxy(NODE + "/rollback_rules",
+                                           RollbackRules)
         self.what_if = rospy.ServiceProxy(NODE + "/what_if", WhatIf)
 
     def tearDown(self):
@@ -129,6 +132,16 @@ class LiveTheoryTest(unittest.TestCase):
                               lambda: self.decisions.get(refused_at + 1))
         self.assertEqual(later.rules_hash, good_hash)
 
+        # Back to the shipped rules, and forward again.
+        back = self.rollback()
+        self.assertTrue(back.ok, back.error)
+        self.assertEqual((back.previous_hash, back.hash),
+                         (good_hash, first.rules_hash))
+        forward = self.rollback()
+        self.assertTrue(forward.ok, forward.error)
+        self.assertEqual(forward.hash, good_hash)
+        self.assertEqual(len(forward.files), 7)
+
         # 3. What if water came in now?
         answer = self.what_if(add=["resource(water_ingress,detected)"],
                               remove=["resource(water_ingress,dry)"],
@@ -182,7 +195,8 @@ class LiveTheoryTest(unittest.TestCase):
                 else:
                     self.assertIn("cycle", record, "line %d" % number)
         self.assertEqual([(c["event"], c["ok"]) for c in changes],
-                         [("reload", True), ("reload", False)])
+                         [("reload", True), ("reload", False),
+                          ("rollback", True), ("rollback", True)])
         self.assertEqual(changes[0]["old_hash"], first.rules_hash)
         self.assertEqual(changes[0]["new_hash"], good_hash)
         self.assertEqual(changes[1]["new_hash"], good_hash)

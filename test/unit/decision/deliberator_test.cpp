@@ -101,10 +101,16 @@ class DeliberatorTest : public ::testing::Test {
            ("nmr_deliberator_test_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
     LoadTheory(std::string(kTheory) + kFallback);
+    deliberator_ = MakeDeliberator();
+    planner_.plan = PlanOf({{"go", {"boat", "home"}}, {"rest", {}}});
+  }
+  // A cycle over the mission home-boat, with this fixture's planner and
+  // clock.
+  std::unique_ptr<Deliberator> MakeDeliberator() {
     auto mission = ParseMission(
         "name: t\nwaypoints:\n  home: [0, 0, 0]\n  boat: [30, 40, 0]\n",
         "t.yaml");
-    ASSERT_TRUE(mission.ok()) << mission.error().message;
+    EXPECT_TRUE(mission.ok()) << mission.error().message;
     DomainSignature domain;
     domain.name = "test";
     domain.predicates = {{"at", 1}};
@@ -112,10 +118,9 @@ class DeliberatorTest : public ::testing::Test {
     DeliberatorOptions options;
     options.max_observation_age = 3.0;
     options.rules_hash = "h";
-    deliberator_ = std::make_unique<Deliberator>(
+    return std::make_unique<Deliberator>(
         options, *mission, ProblemWriter(domain, mission->Objects()),
         SharedEngine(), planner_, clock_);
-    planner_.plan = PlanOf({{"go", {"boat", "home"}}, {"rest", {}}});
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -480,19 +485,8 @@ TEST_F(DeliberatorTest, ExplainsABlockedDefault) {
 
 TEST_F(DeliberatorTest, WhatIfDecidesWithoutActing) {
   // A twin that runs the same cycles without the question, for comparison.
-  auto mission = ParseMission(
-      "name: t\nwaypoints:\n  home: [0, 0, 0]\n  boat: [30, 40, 0]\n",
-      "t.yaml");
-  ASSERT_TRUE(mission.ok()) << mission.error().message;
-  DomainSignature domain;
-  domain.name = "test";
-  domain.predicates = {{"at", 1}};
-  domain.object_type = "waypoint";
-  DeliberatorOptions options;
-  options.max_observation_age = 3.0;
-  options.rules_hash = "h";
-  Deliberator twin(options, *mission, ProblemWriter(domain, mission->Objects()),
-                   SharedEngine(), planner_, clock_);
+  std::unique_ptr<Deliberator> twin_owner = MakeDeliberator();
+  Deliberator& twin = *twin_owner;
   twin.observations().UpdateResource("place", "boat", 10.0);
   twin.observations().UpdateDatum("battery", {90.0}, 10.0);
   twin.Cycle(10.0);
