@@ -164,11 +164,24 @@ class LiveTheoryTest(unittest.TestCase):
                              sorted(answer.added))
             self.assertEqual(sorted(set(base.extension) - set(extension)),
                              sorted(answer.removed))
+        # The same question under other rules: the shipped ones, then the
+        # broken copy, which is refused as a reload would be.
+        shipped = self.what_if(add=["resource(water_ingress,detected)"],
+                               remove=["resource(water_ingress,dry)"],
+                               rules_dir=self.source)
+        self.assertTrue(shipped.ok, shipped.error)
+        self.assertEqual(shipped.rules_hash, first.rules_hash)
+        self.assertEqual(shipped.safety_action, "shut_down")
+        refused_question = self.what_if(add=[], remove=[], rules_dir=broken)
+        self.assertFalse(refused_question.ok)
+        self.assertIn(where, refused_question.error)
         asked_at = self.latest().cycle
         nxt = self.wait_for("a cycle after the what-if",
                             lambda: self.decisions.get(asked_at + 1))
         self.assertNotEqual(nxt.action, "shut_down")
         self.assertNotIn("do_safe(shut_down)", nxt.extension)
+        # The theory in force came back after the question.
+        self.assertEqual(nxt.rules_hash, good_hash)
 
         # The new rule at work: home after the first transect.
         self.wait_for(
