@@ -3,6 +3,8 @@
 // closure, constraints, inconsistent W, variables and arithmetic.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "engine_fixture.h"
 
 namespace nmr_deliberation::reasoning {
@@ -265,12 +267,26 @@ w_home  :: ~localized -> goal(at(home)).
   EXPECT_EQ(missing.error().code, ErrorCode::kInvalidArgument);
 }
 
+// The cost follows the work: a longer chain of rules takes more
+// inferences, and the time is measured (a zero would mean it was not).
 TEST_F(SemanticsTest, CostIsReported) {
   Load("cost", "d_a :: true :> a.\nw_b :: a -> b.\n");
   Observe({});
-  const ExtensionResult result = Priority();
-  EXPECT_GT(result.cost.inferences, 0);
-  EXPECT_GE(result.cost.time_ms, 0.0);
+  const ExtensionResult small = Priority();
+  EXPECT_GT(small.cost.inferences, 0);
+  EXPECT_GT(small.cost.time_ms, 0.0);
+
+  std::string chain = "d_a :: true :> c0.\n";
+  for (int i = 1; i <= 200; ++i) {
+    chain += "w_" + std::to_string(i) + " :: c" + std::to_string(i - 1) +
+             " -> c" + std::to_string(i) + ".\n";
+  }
+  Load("cost_chain", chain);
+  Observe({});
+  const ExtensionResult large = Priority();
+  EXPECT_TRUE(large.extension.Contains("c200"));
+  EXPECT_GT(large.cost.inferences, small.cost.inferences + 200);
+  EXPECT_GT(large.cost.time_ms, 0.0);
 }
 
 }  // namespace
