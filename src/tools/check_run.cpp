@@ -134,8 +134,8 @@ std::string ObservationFile(const PropertyResult& result,
 
 // The derivations of the offending literals in the counterexample's
 // extension (or of the clash, when the observations are inconsistent).
-std::string Why(reasoning::Engine& engine, const reasoning::Counterexample& cx,
-                const std::vector<std::string>& static_facts) {
+std::string Why(reasoning::Engine& engine,
+                const reasoning::Counterexample& cx) {
   std::vector<std::string> observations = cx.observations;
   observations.insert(observations.end(), cx.extra.begin(), cx.extra.end());
   std::ostringstream out;
@@ -158,7 +158,6 @@ std::string Why(reasoning::Engine& engine, const reasoning::Counterexample& cx,
       out << "    " << literal << ": " << derivation.error().message << "\n";
     }
   }
-  (void)static_facts;
   return out.str();
 }
 
@@ -250,7 +249,7 @@ int RunCheck(const std::vector<std::string>& args,
     for (std::size_t k = 0; k < r.counterexamples.size(); ++k) {
       files[i].push_back(
           ObservationFile(r, r.counterexamples[k], static_facts));
-      whys[i].push_back(Why(engine, r.counterexamples[k], static_facts));
+      whys[i].push_back(Why(engine, r.counterexamples[k]));
       if (options->counterexample_dir) {
         const std::filesystem::path path =
             std::filesystem::path(*options->counterexample_dir) /
