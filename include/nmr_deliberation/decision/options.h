@@ -28,6 +28,12 @@ struct Options {
   double trace_max_mb = 100.0;            // ~trace_max_size: MB; 0: no limit
   double clock_timeout_s = 3.0;           // ~clock_timeout: wall seconds
   int fallback_error_cycles = 5;          // ~fallback_error_cycles
+  // ~watch_rules: reload the theory when a .pl file of rules_dir changes.
+  bool watch_rules = false;
+  // ~reload_check_cycles: a new theory is evaluated on the W_obs of this
+  // many latest cycles before it replaces the one in force.
+  int reload_check_cycles = 5;
+  double reload_timeout_s = 10.0;  // ~reload_timeout: per evaluation, wall
   // ~planner_mode, resolved: "session" or "process" (ResolvePlannerMode).
   std::string planner_mode;
 

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "nmr_deliberation/common/expected.h"
 #include "nmr_deliberation/decision/decision.h"
@@ -17,6 +18,28 @@ namespace nmr_deliberation::decision {
 // defaults are objects {label, consequent, blocking_literal, blocking_rule}.
 std::string ToJson(const Decision& decision);
 
+// A change of the theory in force in a running node (a reload or a
+// rollback, accepted or not): its own line in the trace, told apart from
+// the Decision records by "kind": "theory_change", so that a trace can be
+// read per theory. Decisions after it carry new_hash as rules_hash.
+struct TheoryChange {
+  double stamp = 0.0;     // the node's clock, seconds
+  std::string event;      // "reload", "watch" (a reload on file change),
+                          // "rollback"
+  bool ok = false;        // the theory in force changed
+  std::string old_hash;   // the theory in force before
+  std::string new_hash;   // after (old_hash when rejected)
+  std::string rules_dir;  // the folder read (empty for a rollback)
+  std::vector<std::string> files;
+  std::vector<std::string> errors;  // why it was rejected
+  std::uint64_t after_cycle = 0;    // the latest cycle before the change
+  double load_ms = 0.0;  // wall time the engine took to load it (on the
+                         // cycle's thread, between two cycles)
+};
+
+// One line of JSON, no newline: "kind", then the fields above in order.
+std::string ToJson(const TheoryChange& change);
+
 class TraceWriter {
  public:
   // Opens `path` for appending; kIo naming it if it cannot. `max_bytes`
@@ -24,11 +47,12 @@ class TraceWriter {
   static Expected<TraceWriter> Open(const std::string& path,
                                     std::uint64_t max_bytes = 0);
 
-  // Appends ToJson(decision) and a newline, and flushes. When the line
-  // would take a non-empty file beyond max_bytes, the file is first
+  // Appends ToJson(decision) (or of the change) and a newline, and
+  // flushes. When the line would take a non-empty file beyond max_bytes, the file is first
   // renamed to `path`.1 (replacing an older one) and a new `path` begun:
   // the trace never takes more than about twice max_bytes on disk.
   Expected<void> Write(const Decision& decision);
+  Expected<void> Write(const TheoryChange& change);
 
   const std::string& path() const { return path_; }
   // The name the full file is renamed to.
@@ -41,6 +65,7 @@ class TraceWriter {
   TraceWriter(std::string path, std::FILE* file, std::uint64_t max_bytes,
               std::uint64_t size);
   Expected<void> Rotate();
+  Expected<void> WriteLine(const std::string& json);
 
   std::string path_;
   std::unique_ptr<std::FILE, Closer> file_;

@@ -3,7 +3,7 @@
 // does not hold fails at once with a reason; a running skill moves the
 // vehicle every step until it succeeds or fails.
 //
-// Skills (README, "Skill layer contract"): move_to(From, To), dive, surface,
+// Skills (doc/skill_layer_contract.md): move_to(From, To), dive, surface,
 // camera_on, camera_off, do_transect(A, B), go_home, go_boat, shut_down,
 // hold.
 #ifndef NMR_DELIBERATION_SIM_SKILL_EXECUTOR_H_
@@ -11,6 +11,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -70,6 +71,13 @@ class SkillExecutor {
   // include the shut-down check.
   static std::string PreconditionFailure(const SkillCall& call,
                                          const SkillContext& context);
+
+  // The skills it runs, with their number of arguments (each a waypoint).
+  struct Signature {
+    std::string_view name;
+    std::size_t arity;
+  };
+  static const std::vector<Signature>& Skills();
 
  private:
   enum class Kind {
