@@ -432,17 +432,16 @@ void DecisionNode::ServeLiveTheory(ros::NodeHandle& private_node,
 bool DecisionNode::RunOnCycleThread(const std::function<void()>& job) {
   auto done = std::make_shared<std::promise<void>>();
   std::future<void> finished = done->get_future();
-  ros::getGlobalCallbackQueue()->addCallback(
-      boost::make_shared<JobCallback>(
-          [job, done] {
-            try {
-              job();
-            } catch (const std::exception& e) {
-              ROS_ERROR_STREAM("live theory: " << e.what());
-            }
-            done->set_value();
-          },
-          &in_cycle_));
+  ros::getGlobalCallbackQueue()->addCallback(boost::make_shared<JobCallback>(
+      [job, done] {
+        try {
+          job();
+        } catch (const std::exception& e) {
+          ROS_ERROR_STREAM("live theory: " << e.what());
+        }
+        done->set_value();
+      },
+      &in_cycle_));
   while (finished.wait_for(std::chrono::milliseconds(100)) !=
          std::future_status::ready) {
     if (!ros::ok()) return false;

@@ -48,9 +48,9 @@ class TraceWriter {
                                     std::uint64_t max_bytes = 0);
 
   // Appends ToJson(decision) (or of the change) and a newline, and
-  // flushes. When the line would take a non-empty file beyond max_bytes, the file is first
-  // renamed to `path`.1 (replacing an older one) and a new `path` begun:
-  // the trace never takes more than about twice max_bytes on disk.
+  // flushes. When the line would take a non-empty file beyond max_bytes, the
+  // file is first renamed to `path`.1 (replacing an older one) and a new `path`
+  // begun: the trace never takes more than about twice max_bytes on disk.
   Expected<void> Write(const Decision& decision);
   Expected<void> Write(const TheoryChange& change);
 

@@ -29,15 +29,7 @@ class AuvCycleTest : public ::testing::Test {
 
   void SetUp() override {
     ASSERT_NE(engine_, nullptr);
-    auto mission =
-        LoadMission(NMR_SOURCE_DIR "/config/missions/two_transects.yaml");
-    ASSERT_TRUE(mission.ok()) << mission.error().message;
-    auto writer = ProblemWriter::FromDomainFile(kDomain, mission->Objects());
-    ASSERT_TRUE(writer.ok()) << writer.error().message;
-    DeliberatorOptions options;
-    options.rules_hash = hash_;
-    deliberator_ = std::make_unique<Deliberator>(options, *mission, *writer,
-                                                 *engine_, planner_, clock_);
+    deliberator_ = MakeDeliberator(planner_);
   }
 
   // A Deliberator on the shipped theory, mission and domain with `planner`.
