@@ -53,8 +53,8 @@ if(CATKIN_ENABLE_TESTING)
     LIBRARIES nmr_decision)
   # The live theory's checks run the built nmr_eval.
   target_compile_definitions(decision_deliberator_test PRIVATE
-    NMR_EVAL="$<TARGET_FILE:nmr_eval>")
-  add_dependencies(decision_deliberator_test nmr_eval)
+    NMR_EVAL="$<TARGET_FILE:nmr_eval>" NMR_LINT="$<TARGET_FILE:nmr_lint>")
+  add_dependencies(decision_deliberator_test nmr_eval nmr_lint)
 endif()
 if(CATKIN_ENABLE_TESTING AND TARGET ffplan)
   nmr_add_gtest(decision_auv_cycle_test

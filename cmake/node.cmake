@@ -20,9 +20,11 @@ if(TARGET ffplan)
     NMR_FFPLAN_PATH="$<TARGET_FILE:ffplan>")
 endif()
 if(TARGET nmr_eval)
-  # Likewise nmr_eval, which checks a theory before a reload.
+  # Likewise nmr_eval and nmr_lint (cmake/tools.cmake), which check a theory
+  # before a reload.
   target_compile_definitions(nmr_decision_node PRIVATE
-    NMR_EVAL_PATH="$<TARGET_FILE:nmr_eval>")
+    NMR_EVAL_PATH="$<TARGET_FILE:nmr_eval>"
+    NMR_LINT_PATH="$<TARGET_FILE:nmr_lint>")
 endif()
 nmr_target_defaults(nmr_decision_node)
 set_target_properties(nmr_decision_node PROPERTIES
@@ -34,7 +36,7 @@ if(TARGET ffplan)
   add_dependencies(decision_node ffplan ffplan_serve)
 endif()
 if(TARGET nmr_eval)
-  add_dependencies(decision_node nmr_eval)
+  add_dependencies(decision_node nmr_eval nmr_lint)
 endif()
 nmr_target_defaults(decision_node)
 

@@ -26,6 +26,11 @@ namespace fs = std::filesystem;
 constexpr int kEvalOk = 0;
 constexpr int kEvalLoadError = 2;
 constexpr int kEvalInconsistent = 3;
+// nmr_lint's (doc/rule_designers.md).
+constexpr int kLintClean = 0;
+constexpr int kLintWarnings = 1;
+constexpr int kLintErrors = 2;
+constexpr int kLintLoadError = 4;
 
 // A folder made by mkdtemp, removed with what it holds when the last owner
 // goes.
@@ -94,10 +99,14 @@ std::string TheoryHash(const std::string& json) {
   return end == std::string::npos ? "" : json.substr(begin, end - begin);
 }
 
-// nmr_eval prefixes its messages with its name; the errors are the user's.
+// nmr_eval and nmr_lint prefix their messages with their name; the errors
+// are the user's.
 std::string WithoutProgramName(std::string line) {
-  const std::string prefix = "nmr_eval: ";
-  if (line.compare(0, prefix.size(), prefix) == 0) line.erase(0, prefix.size());
+  for (const std::string prefix : {"nmr_eval: ", "nmr_lint: "}) {
+    if (line.compare(0, prefix.size(), prefix) == 0) {
+      line.erase(0, prefix.size());
+    }
+  }
   return line;
 }
 
@@ -158,6 +167,43 @@ TheoryCheck LiveTheory::Check(
   if (error) {
     check.errors.push_back("cannot make " + folder.string());
     return check;
+  }
+  if (!options_.nmr_lint.empty()) {
+    std::vector<std::string> argv = {options_.nmr_lint, "--nmr-dir",
+                                     options_.nmr_dir};
+    if (!options_.contract.empty()) {
+      argv.insert(argv.end(), {"--contract", options_.contract});
+    }
+    if (!options_.domain.empty()) {
+      argv.insert(argv.end(), {"--domain", options_.domain});
+    }
+    argv.insert(argv.end(), snapshot.files.begin(), snapshot.files.end());
+    Expected<planning::ProgramOutput> run =
+        planning::RunProgram(argv, folder, options_.timeout, "linter");
+    if (!run) {
+      check.errors.push_back("nmr_lint: " +
+                             snapshot.ToSourceNames(run.error().message));
+      return check;
+    }
+    if (run->exit_status != kLintClean && run->exit_status != kLintWarnings) {
+      // The errors only: warnings do not reject a theory.
+      const std::string& report =
+          run->exit_status == kLintErrors ? run->out : run->err;
+      for (const std::string& line : Lines(report)) {
+        if (run->exit_status == kLintErrors &&
+            line.find(": error: ") == std::string::npos) {
+          continue;
+        }
+        check.errors.push_back(
+            snapshot.ToSourceNames(WithoutProgramName(line)));
+      }
+      if (check.errors.empty() || (run->exit_status != kLintErrors &&
+                                   run->exit_status != kLintLoadError)) {
+        check.errors.push_back("nmr_lint exit status " +
+                               std::to_string(run->exit_status));
+      }
+      return check;
+    }
   }
   // No recorded W_obs yet: the theory must at least load.
   const std::size_t runs = w_obs_sets.empty() ? 1 : w_obs_sets.size();

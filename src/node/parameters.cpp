@@ -67,6 +67,14 @@ std::string NmrEvalPath() {
 #endif
 }
 
+std::string NmrLintPath() {
+#ifdef NMR_LINT_PATH
+  return PackageExecutable("nmr_lint", NMR_LINT_PATH);
+#else
+  return PackageExecutable("nmr_lint", "");
+#endif
+}
+
 decision::Options DefaultOptions(const std::string& package_dir) {
   decision::Options options;
   if (!package_dir.empty()) {

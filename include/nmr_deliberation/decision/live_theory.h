@@ -49,6 +49,11 @@ struct TheoryCheck {
 struct LiveTheoryOptions {
   std::string nmr_eval;  // the nmr_eval executable
   std::string nmr_dir;   // the engine's own Prolog (nmr_eval --nmr-dir)
+  // The nmr_lint executable (empty: no lint), and what it checks the rules
+  // against (each may be empty: those checks are not made).
+  std::string nmr_lint;
+  std::string contract;
+  std::string domain;
   // Bound on one nmr_eval run (loading and one extension).
   std::chrono::milliseconds timeout{10000};
 };
@@ -62,13 +67,15 @@ class LiveTheory {
   // cannot be read, or a folder without .pl file.
   Expected<RuleSnapshot> Snapshot(const std::string& dir) const;
 
-  // Runs nmr_eval on the snapshot once per set of W_obs (once with no
-  // observation when there is none), each run a child process bounded by
-  // the timeout. ok when every run loaded the theory and computed an
-  // extension or found the observations inconsistent (which is a property
-  // of the observations, not an engine error); otherwise `errors` holds
-  // every load error with the original file names, or the engine's error
-  // and the W_obs set it came from.
+  // Runs nmr_lint on the snapshot (when configured): its errors reject it,
+  // its warnings do not. Then runs nmr_eval once per set of W_obs (once with
+  // no observation when there is none). Each run is a child process
+  // bounded by the timeout. ok when the lint found no error and every
+  // nmr_eval run loaded the theory and computed an extension or found the
+  // observations inconsistent (which is a property of the observations,
+  // not an engine error); otherwise `errors` holds every lint error or
+  // load error with the original file names, or the engine's error and the
+  // W_obs set it came from.
   TheoryCheck Check(
       const RuleSnapshot& snapshot,
       const std::vector<std::vector<std::string>>& w_obs_sets) const;

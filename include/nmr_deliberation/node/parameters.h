@@ -16,8 +16,10 @@ namespace nmr_deliberation::node {
 // The built ffplan: next to this executable (devel or install space), else
 // the path it had at build time, else "ffplan" (looked up on PATH).
 std::string FfplanPath();
-// The built nmr_eval, found the same way (the live theory's checker).
+// The built nmr_eval and nmr_lint, found the same way (the live theory's
+// checks).
 std::string NmrEvalPath();
+std::string NmrLintPath();
 
 // Defaults from the package's folder: rules/auv, rules/nmr,
 // pddl/auv_domain.pddl, config/missions/two_transects.yaml, and the

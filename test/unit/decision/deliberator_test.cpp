@@ -617,8 +617,8 @@ class LiveTheoryTest : public DeliberatorTest {
   }
 
   fs::path rules_;
-  LiveTheory live_{LiveTheoryOptions{NMR_EVAL, NMR_SOURCE_DIR "/rules/nmr",
-                                     std::chrono::milliseconds(20000)}};
+  LiveTheory live_{LiveTheoryOptions{NMR_EVAL, NMR_SOURCE_DIR "/rules/nmr", "",
+                                     "", "", std::chrono::milliseconds(20000)}};
 };
 
 TEST_F(LiveTheoryTest, ReloadChangesTheNextCycleAndKeepsTheStore) {
@@ -690,6 +690,44 @@ TEST_F(LiveTheoryTest, ARejectedTheoryLeavesTheOneInForce) {
   auto none = live_.Rollback(SharedEngine());
   ASSERT_FALSE(none.ok());
   EXPECT_EQ(none.error().code, ErrorCode::kInvalidArgument);
+}
+
+TEST(LiveTheoryLintTest, TheLintersErrorsRejectATheory) {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("nmr_live_lint_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "10_ok.pl") << "o_cam :: resource(camera, on) -> "
+                                     "filming.\nd_hold :: filming :> "
+                                     "do_safe(hold).\n";
+  LiveTheory live(LiveTheoryOptions{NMR_EVAL, NMR_SOURCE_DIR "/rules/nmr",
+                                    NMR_LINT,
+                                    NMR_SOURCE_DIR "/config/contract/auv.yaml",
+                                    NMR_SOURCE_DIR "/pddl/auv_domain.pddl",
+                                    std::chrono::milliseconds(20000)});
+  auto clean = live.Snapshot(dir.string());
+  ASSERT_TRUE(clean.ok()) << clean.error().message;
+  // Warnings (two do_safe without precedence) do not reject it.
+  std::ofstream(dir / "20_more.pl") << "d_surface :: filming :> "
+                                       "do_safe(surface).\n";
+  auto warned = live.Snapshot(dir.string());
+  ASSERT_TRUE(warned.ok()) << warned.error().message;
+  const TheoryCheck with_warnings = live.Check(*warned, {});
+  EXPECT_TRUE(with_warnings.ok)
+      << (with_warnings.errors.empty() ? "" : with_warnings.errors[0]);
+
+  // It loads and evaluates, but a body literal nothing produces is a typo.
+  std::ofstream(dir / "20_more.pl") << "w_typo :: ~filmng -> "
+                                       "do_safe(surface).\n";
+  auto typo = live.Snapshot(dir.string());
+  ASSERT_TRUE(typo.ok()) << typo.error().message;
+  const TheoryCheck rejected = live.Check(*typo, {});
+  EXPECT_FALSE(rejected.ok);
+  ASSERT_EQ(rejected.errors.size(), 1u);
+  const std::string where = (dir / "20_more.pl").string() + ":1: error:";
+  EXPECT_EQ(rejected.errors[0].compare(0, where.size(), where), 0)
+      << rejected.errors[0];
+  EXPECT_NE(rejected.errors[0].find("[unproducible]"), std::string::npos);
+  fs::remove_all(dir);
 }
 
 TEST_F(LiveTheoryTest, SnapshotIsACopy) {
