@@ -20,6 +20,14 @@ e_loc_imprecise :: localization_imprecise -> ~localized.
 % and the cycle lets it run instead of interrupting it. (A running transect
 % gets the same treatment in 40_goals.pl, as long as it is still a goal.)
 e_moving_from :: in_transit, skill(move_to(F, _), running) -> at(F).
+% A move that succeeded while `place` still says in_transit: the status
+% came before the resources that show the arrival (two topics, no order
+% between them). The vehicle is at the destination; without this the plan
+% would start from nowhere (go_home first) for that moment.
+e_arrived_move     :: in_transit, skill(move_to(_, T), success) -> at(T).
+e_arrived_transect :: in_transit, skill(do_transect(_, B), success) -> at(B).
+e_arrived_home     :: in_transit, skill(go_home, success) -> at(home).
+e_arrived_boat     :: in_transit, skill(go_boat, success) -> at(boat).
 % placed: the vehicle is at a known waypoint (a dive starts at one).
 e_placed      :: at(W) -> placed.
 

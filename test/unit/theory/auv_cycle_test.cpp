@@ -247,6 +247,23 @@ TEST(AuvCycle, BetweenWaypointsWithoutASkillGoesHomeFirst) {
   EXPECT_THAT(outcome.plan, ::testing::Contains("move_to(home,t1_start)"));
 }
 
+TEST(AuvCycle, ASuccessAheadOfTheResourcesPlansFromTheDestination) {
+  // The SUCCESS of a move came before the resources that show the
+  // arrival: `place` still says in_transit for that moment. The next step
+  // is planned from the destination, not from go_home.
+  const Outcome moved = Cycle(Obs()
+                                  .At("in_transit")
+                                  .Add("skill(move_to(home,t1_start),success)")
+                                  .Add("succeeded(move_to(home,t1_start))"));
+  EXPECT_EQ(moved.action, "dive");
+  const Outcome filmed =
+      Cycle(Survey()
+                .At("in_transit")
+                .Add("skill(do_transect(t1_start,t1_end),success)")
+                .Add("succeeded(do_transect(t1_start,t1_end))"));
+  EXPECT_EQ(filmed.action, "move_to(t1_end,t2_start)");
+}
+
 // --- the domain
 // ----------------------------------------------------------------
 

@@ -56,7 +56,8 @@ const std::vector<const char*> kStatuses = {"running", "success", "failure",
                                             "interrupted"};
 const std::vector<const char*> kCauses = {
     "planner_failed",     "planner_timeout",    "unsolvable",
-    "no_verified_action", "skill_layer_silent", "inconsistent_observations"};
+    "no_verified_action", "skill_layer_silent", "inconsistent_observations",
+    "no_skill_status"};
 
 class RandomCases {
  public:

@@ -30,10 +30,10 @@ TEST(AuvTheory, LoadsEveryFileInNameOrder) {
   EXPECT_THAT(names, ElementsAre("10_observation.pl", "20_estimation.pl",
                                  "30_safety.pl", "40_goals.pl",
                                  "50_verification.pl", "60_fallback.pl"));
-  // The counts of rules/auv/README.md: 23 defaults; 70 W rules, of which
+  // The counts of rules/auv/README.md: 24 defaults; 74 W rules, of which
   // 12 are static facts.
-  EXPECT_EQ(info.defaults, 23u);
-  EXPECT_EQ(info.w_rules, 70u);
+  EXPECT_EQ(info.defaults, 24u);
+  EXPECT_EQ(info.w_rules, 74u);
 }
 
 // --- the paper's examples -------------------------------------------------
@@ -404,6 +404,29 @@ TEST(AuvFallback, UnknownStateSurfaces) {
                 ElementsAre("surface"))
         << cause;
   }
+}
+
+TEST(AuvFallback, NoSkillStatusHoldsWhereTheVehicleIs) {
+  // A trigger sent twice without any status: hold, at the surface and
+  // underwater, whatever the vertical mode.
+  const std::string failure = "decision_failure(no_skill_status)";
+  EXPECT_THAT(ExtensionOf(Obs().Add(failure)).SafeActions(),
+              ElementsAre("hold"));
+  for (const char* mode : {"underwater", "diving", "surfacing"}) {
+    EXPECT_THAT(ExtensionOf(Obs()
+                                .Underwater()
+                                .At("in_transit")
+                                .Set("vertical_mode", mode)
+                                .Add(failure))
+                    .SafeActions(),
+                ElementsAre("hold"))
+        << mode;
+  }
+  // A safety order in force outranks it: the battery is critical
+  // underwater.
+  EXPECT_THAT(
+      ExtensionOf(Obs().Underwater().Battery(3.0).Add(failure)).SafeActions(),
+      ElementsAre("surface"));
 }
 
 TEST(AuvFallback, SafetyOrdersInForceOutrankTheFallback) {
