@@ -6,7 +6,7 @@
 # Faults: usbl_loss [duration], gps_failure [duration],
 # localization_drift rate [duration], sensor_failure sensor, water_ingress,
 # battery_drop to, skill_failure skill, camera_failure, motor_failure,
-# silence duration. See doc/simulator.md.
+# silence duration, status_loss duration. See doc/simulator.md.
 description: >
   The battery drops to 8 % one second before the first transect ends (it
   lasts 60 s), so the move to the second transect is not affordable.

@@ -6,6 +6,6 @@
 # Faults: usbl_loss [duration], gps_failure [duration],
 # localization_drift rate [duration], sensor_failure sensor, water_ingress,
 # battery_drop to, skill_failure skill, camera_failure, motor_failure,
-# silence duration. See doc/simulator.md.
+# silence duration, status_loss duration. See doc/simulator.md.
 description: No fault; the two transects run as planned.
 faults: []

@@ -6,7 +6,7 @@
 # Faults: usbl_loss [duration], gps_failure [duration],
 # localization_drift rate [duration], sensor_failure sensor, water_ingress,
 # battery_drop to, skill_failure skill, camera_failure, motor_failure,
-# silence duration. See doc/simulator.md.
+# silence duration, status_loss duration. See doc/simulator.md.
 description: The pressure sensor fails 15 s into the first transect, underwater.
 faults:
   - when_skill_starts: "do_transect(t1_start,t1_end)"

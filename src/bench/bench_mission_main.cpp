@@ -240,12 +240,6 @@ void StepAndFeed(sim::AuvSimulator& simulator,
           ToStoreState(event.status), event.reason);
     }
   }
-  if (was_silent && !silent && simulator.latest_status()) {
-    const sim::SkillStatusEvent& event = *simulator.latest_status();
-    store.UpdateSkillStatus(
-        event.call.id, decision::SkillCall{event.call.name, event.call.args},
-        ToStoreState(event.status), event.reason);
-  }
   was_silent = silent;
   const double now = simulator.time();
   if (now + 1e-9 >= next_publish) {
@@ -255,6 +249,13 @@ void StepAndFeed(sim::AuvSimulator& simulator,
       }
       for (const sim::DataReading& reading : simulator.Data()) {
         store.UpdateDatum(reading.name, reading.values, now);
+      }
+      // The current execution's status, repeated every period.
+      if (const auto& event = simulator.latest_status()) {
+        store.UpdateSkillStatus(
+            event->call.id,
+            decision::SkillCall{event->call.name, event->call.args},
+            ToStoreState(event->status), event->reason);
       }
     }
     while (next_publish <= now + 1e-9) next_publish += kPublishPeriod;

@@ -257,26 +257,33 @@ void AuvSimNode::StepOnce() {
     ROS_WARN("t=%.2f the skill layer %s", sim_.time(),
              silent ? "goes silent" : "speaks again");
   }
+  was_silent_ = silent;
+  const bool statuses_lost = sim_.statuses_lost();
+  if (statuses_lost != statuses_were_lost_) {
+    ROS_WARN("t=%.2f skill statuses %s", sim_.time(),
+             statuses_lost ? "are lost from now" : "are published again");
+  }
+  statuses_were_lost_ = statuses_lost;
   for (const sim::SkillStatusEvent& event : sim_.TakeStatusEvents()) {
     ROS_INFO("t=%.2f %s (id %lu): %s%s%s", event.time,
              sim::SkillTerm(event.call).c_str(),
              static_cast<unsigned long>(event.call.id),
              std::string(sim::SkillStatusName(event.status)).c_str(),
              event.reason.empty() ? "" : ": ", event.reason.c_str());
-    if (!silent) {
+    if (!silent && !statuses_lost) {
       PublishStatus(event);
     }
   }
-  if (was_silent_ && !silent && sim_.latest_status()) {
-    // Statuses sent during the silence were lost: say where things stand.
-    PublishStatus(*sim_.latest_status());
-  }
-  was_silent_ = silent;
   if (sim_.time() + 1e-9 >= next_publish_) {
     if (!silent) {
       resources_pub_.publish(
           ToResourceStatesMsg(sim_.ResourceStates(), sim_.time()));
       data_pub_.publish(ToDataValuesMsg(sim_.Data(), sim_.time()));
+      // The current execution's status every period, not only on a
+      // change, so that a lost status is made good within one period.
+      if (!statuses_lost && sim_.latest_status()) {
+        PublishStatus(*sim_.latest_status());
+      }
     }
     while (next_publish_ <= sim_.time() + 1e-9) {
       next_publish_ += options_.publish_period;

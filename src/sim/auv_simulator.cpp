@@ -181,6 +181,10 @@ double AuvSimulator::DriftRate(double now) const {
 
 bool AuvSimulator::silent() const { return Active(FaultKind::kSilence, time_); }
 
+bool AuvSimulator::statuses_lost() const {
+  return Active(FaultKind::kStatusLoss, time_);
+}
+
 void AuvSimulator::ApplyDueFaults(double now) {
   Resources& resources = state_.resources;
   for (ScheduledFault& scheduled : faults_) {
@@ -215,6 +219,7 @@ void AuvSimulator::ApplyDueFaults(double now) {
       case FaultKind::kGpsFailure:
       case FaultKind::kLocalizationDrift:
       case FaultKind::kSilence:
+      case FaultKind::kStatusLoss:
         break;  // effective while active, see Active()
     }
   }

@@ -18,7 +18,7 @@ using yaml_fields::ReadString;
 using yaml_fields::RequiredNumber;
 using yaml_fields::RequiredString;
 
-constexpr std::array<std::pair<FaultKind, std::string_view>, 10> kFaultNames = {
+constexpr std::array<std::pair<FaultKind, std::string_view>, 11> kFaultNames = {
     {
         {FaultKind::kUsblLoss, "usbl_loss"},
         {FaultKind::kGpsFailure, "gps_failure"},
@@ -30,11 +30,13 @@ constexpr std::array<std::pair<FaultKind, std::string_view>, 10> kFaultNames = {
         {FaultKind::kCameraFailure, "camera_failure"},
         {FaultKind::kMotorFailure, "motor_failure"},
         {FaultKind::kSilence, "silence"},
+        {FaultKind::kStatusLoss, "status_loss"},
     }};
 
 bool TakesDuration(FaultKind kind) {
   return kind == FaultKind::kUsblLoss || kind == FaultKind::kGpsFailure ||
-         kind == FaultKind::kLocalizationDrift || kind == FaultKind::kSilence;
+         kind == FaultKind::kLocalizationDrift || kind == FaultKind::kSilence ||
+         kind == FaultKind::kStatusLoss;
 }
 
 std::string RemoveSpaces(std::string text) {
@@ -72,6 +74,7 @@ Expected<Fault> FaultFromYaml(const YAML::Node& node, const std::string& source,
     case FaultKind::kUsblLoss:
     case FaultKind::kGpsFailure:
     case FaultKind::kSilence:
+    case FaultKind::kStatusLoss:
       allowed.push_back("duration");
       break;
     case FaultKind::kLocalizationDrift:
@@ -156,9 +159,11 @@ Expected<Fault> FaultFromYaml(const YAML::Node& node, const std::string& source,
                         "must be positive");
     }
     fault.duration = *duration;
-  } else if (fault.kind == FaultKind::kSilence) {
+  } else if (fault.kind == FaultKind::kSilence ||
+             fault.kind == FaultKind::kStatusLoss) {
     return FieldError(source, node, field + ".duration",
-                      "a silence fault needs a duration (s)");
+                      "a " + std::string(FaultName(fault.kind)) +
+                          " fault needs a duration (s)");
   }
   if (!TakesDuration(fault.kind) && fault.duration) {
     return FieldError(source, node, field + ".duration",

@@ -16,9 +16,11 @@
 //                    resources and data (default 0.2)
 // Topics: publishes /clock (rosgraph_msgs/Clock, every step),
 // /skill_layer/resources and /skill_layer/data (every publish_period),
-// /skill_layer/status (on every status change); subscribes to
-// /skill_layer/trigger. During a silence fault nothing is published on the
-// skill_layer topics; when it ends, the latest status is published again.
+// /skill_layer/status (on every status change, and the latest status, the
+// current execution's, again every publish_period after the resources);
+// subscribes to /skill_layer/trigger. During a silence fault nothing is
+// published on the skill_layer topics, during a status_loss fault no
+// status.
 #ifndef NMR_DELIBERATION_NODE_AUV_SIM_NODE_H_
 #define NMR_DELIBERATION_NODE_AUV_SIM_NODE_H_
 
@@ -96,6 +98,7 @@ class AuvSimNode {
   ros::Subscriber trigger_sub_;
   double next_publish_ = 0.0;  // sim s
   bool was_silent_ = false;
+  bool statuses_were_lost_ = false;
 };
 
 // The whole node after ros::init: options, simulator, loop. Returns the

@@ -85,6 +85,9 @@ class AuvSimulator {
   // True while a silence fault is active: the skill node then publishes
   // nothing on the skill_layer topics.
   bool silent() const;
+  // True while a status_loss fault is active: the skill node then
+  // publishes no skill status.
+  bool statuses_lost() const;
 
   // The status changes since the last call, oldest first.
   std::vector<SkillStatusEvent> TakeStatusEvents();

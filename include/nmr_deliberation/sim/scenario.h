@@ -30,6 +30,10 @@
 //   motor_failure                     the motors go to failure
 //   silence duration                  the skill node publishes nothing on the
 //                                     skill_layer topics for `duration` s
+//   status_loss duration              the skill node publishes no skill
+//                                     status (neither a change nor the
+//                                     periodic report) for `duration` s;
+//                                     resources and data go on
 #ifndef NMR_DELIBERATION_SIM_SCENARIO_H_
 #define NMR_DELIBERATION_SIM_SCENARIO_H_
 
@@ -54,6 +58,7 @@ enum class FaultKind {
   kCameraFailure,
   kMotorFailure,
   kSilence,
+  kStatusLoss,
 };
 
 // The name used in scenario files, e.g. "usbl_loss".
@@ -68,7 +73,8 @@ struct Fault {
   std::string when_skill_starts;
   double after = 0.0;
   std::optional<double> duration;  // s; usbl_loss, gps_failure,
-                                   // localization_drift, silence
+                                   // localization_drift, silence,
+                                   // status_loss
   double rate = 0.0;               // m/s; localization_drift
   ResourceId sensor = ResourceId::kTemperatureSensor;  // sensor_failure
   double to = 0.0;                                     // percent; battery_drop

@@ -170,6 +170,10 @@ TEST(ScenarioFileTest, ErrorsNameFileLineAndField) {
                                   "s.yaml")),
             "s.yaml:2: faults[0].duration: a silence fault needs a duration "
             "(s)");
+  EXPECT_EQ(ErrorOf(ParseScenario("faults:\n  - {at: 5, fault: status_loss}\n",
+                                  "s.yaml")),
+            "s.yaml:2: faults[0].duration: a status_loss fault needs a "
+            "duration (s)");
   EXPECT_EQ(
       ErrorOf(ParseScenario(
           "faults:\n  - {at: 5, fault: battery_drop, to: 120}\n", "s.yaml")),
@@ -252,7 +256,7 @@ TEST(ShippedConfigTest, EveryMissionScenarioAndVehicleFileLoads) {
   for (const char* required :
        {"paper_run", "nominal", "water_ingress", "temperature_sensor_failure",
         "pressure_sensor_failure", "battery_low", "never_georeferenced",
-        "skill_layer_silent", "camera_failure"}) {
+        "skill_layer_silent", "camera_failure", "status_loss"}) {
     EXPECT_TRUE(
         fs::exists(kConfig / "scenarios" / (std::string(required) + ".yaml")))
         << required;

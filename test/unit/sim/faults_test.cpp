@@ -202,6 +202,23 @@ TEST(FaultsTest, SilenceLastsItsDuration) {
   EXPECT_FALSE(sim.silent());
 }
 
+TEST(FaultsTest, StatusLossLastsItsDurationAndLeavesTheRestPublished) {
+  AuvSimulator sim = MakeSim(
+      "faults:\n  - {when_skill_starts: dive, after: 0, fault: status_loss,"
+      " duration: 4}\n");
+  Driver driver(&sim);
+  driver.Advance(1.0);
+  EXPECT_FALSE(sim.statuses_lost());
+  driver.Trigger("dive");
+  driver.Advance(0.1);
+  EXPECT_TRUE(sim.statuses_lost());
+  EXPECT_FALSE(sim.silent());
+  driver.Advance(3.8);
+  EXPECT_TRUE(sim.statuses_lost());
+  driver.Advance(0.1);
+  EXPECT_FALSE(sim.statuses_lost());
+}
+
 TEST(FaultsTest, TriggeredFaultLandsAfterTheSkillStartsWhateverTheTime) {
   for (double wait : {0.0, 37.0}) {
     AuvSimulator sim = MakeSim(
