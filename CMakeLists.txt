@@ -33,6 +33,7 @@ add_service_files(
   FILES
   Explain.srv
   GetExtension.srv
+  Reset.srv
 )
 generate_messages(DEPENDENCIES std_msgs)
 

@@ -26,6 +26,7 @@ if(CATKIN_ENABLE_TESTING AND TARGET decision_node AND TARGET auv_sim_node)
     test/rostest/skill_layer_silent.test
     test/rostest/planner_timeout.test
     test/rostest/planner_missing.test
+    test/rostest/status_loss.test
   )
   list(GET nmr_mission_scenarios 0 nmr_first_scenario)
   add_rostest_gtest(mission_checker ${nmr_first_scenario}

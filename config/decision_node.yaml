@@ -50,6 +50,15 @@ planner_timeout: 1.0
 # skill_layer_silent. Unit: s (ROS time). Default: 3.0. Must be > 0.
 max_observation_age: 3.0
 
+# A trigger that has no status (RUNNING or any other) this long after it
+# was sent is sent once more with the same id (the skill layer takes a
+# repeated id for a repeat, so a running skill goes on); one that has none
+# this long after that is given up: W_obs no longer says it runs, and the
+# cycle is the fallback decision_failure(no_skill_status) unless a safety
+# action applies. Until then it counts as running. Unit: s (ROS time).
+# Default: 3.0. Must be > 0.
+status_timeout: 3.0
+
 # File the Decision records are appended to, one JSON line per cycle; its
 # folder must exist. Empty: no trace. Default: "".
 trace_file: ""

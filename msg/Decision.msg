@@ -35,6 +35,7 @@ string reason                # why: the safety rule, the verified step, or the f
 string fallback_cause        # decision_failure(Cause) behind a fallback (e.g. "planner_timeout"), also when outcome is continue; empty otherwise
 string[] action_extension    # the extension whose first do_safe gave the action: the first one, the verifying one or the fallback's
 uint64 trigger_id            # id of the trigger sent this cycle, 0 if none
+string unacknowledged        # a trigger with no status within ~status_timeout: "resent" (sent again this cycle, same id in trigger_id) or "given_up" (none after that either: fallback no_skill_status unless a safety action applies); empty otherwise
 float64 extension_ms         # wall time of the first extension
 float64 planning_ms          # wall time of problem writing and the planner process
 float64 verification_ms      # wall time of the verifying extension

@@ -29,6 +29,8 @@ const char* FailureCauseName(FailureCause cause) {
       return "no_verified_action";
     case FailureCause::kSkillLayerSilent:
       return "skill_layer_silent";
+    case FailureCause::kNoSkillStatus:
+      return "no_skill_status";
   }
   return "unknown";
 }

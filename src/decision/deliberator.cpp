@@ -114,6 +114,20 @@ Decision Deliberator::Cycle(Seconds now) {
   decision.rules_hash = options_.rules_hash;
   const double start = clock_.NowMs();
 
+  // A trigger sent twice without a status is given up before W_obs is
+  // written, so that W_obs no longer says it runs.
+  std::string given_up;
+  if (const auto latest = store_.LatestSkill();
+      latest && !latest->state && !latest->given_up && latest->resent_at &&
+      now - *latest->resent_at > options_.status_timeout) {
+    store_.GiveUp(latest->id);
+    decision.unacknowledged = "given_up";
+    given_up = "trigger " + std::to_string(latest->id) + " (" +
+               latest->call.ToTerm() + ") got no status within " +
+               FormatNumber(options_.status_timeout) +
+               " s of being sent, nor of being sent again";
+  }
+
   last_observations_ = store_.Literals(now, options_.max_observation_age);
   auto first = Observe(last_observations_, decision);
   decision.extension_ms = clock_.NowMs() - start;
@@ -149,6 +163,9 @@ Decision Deliberator::Cycle(Seconds now) {
                "no resource or datum is fresher than " +
                    FormatNumber(options_.max_observation_age) + " s",
                decision);
+    } else if (!given_up.empty() && extension.SafeActions().empty()) {
+      decision.goals = extension.Goals();
+      Fallback(FailureCause::kNoSkillStatus, given_up, decision);
     } else {
       Decide(extension, decision);
     }
@@ -305,18 +322,33 @@ void Deliberator::TrackRunningSkill(Seconds now, Decision& decision) {
     // Its effect holds: sending it again would only repeat it (e.g. a
     // shut_down that the theory keeps ordering once stopped).
     const bool succeeded = latest->state == SkillState::kSuccess;
-    const bool pending = !latest->state && now - latest->triggered_at <=
-                                               options_.max_observation_age;
+    const bool pending = !latest->state && !latest->given_up;
     if (running || succeeded || pending) {
       const char* how = running ? "running" : succeeded ? "succeeded" : "sent";
       decision.reason = decision.outcome + " (" + decision.reason + "), " +
                         how + " as trigger " + std::to_string(latest->id);
       decision.outcome = outcome::kContinue;
+      if (pending && !latest->resent_at &&
+          now - latest->triggered_at > options_.status_timeout) {
+        // The trigger or its statuses may have been lost: once more, with
+        // the same id, which a skill layer that has it takes for a repeat.
+        decision.trigger_id = latest->id;
+        decision.unacknowledged = "resent";
+        decision.reason += ", sent again: no status within " +
+                           FormatNumber(options_.status_timeout) + " s";
+        store_.RecordResent(latest->id, now);
+      }
       return;
     }
   }
   decision.trigger_id = store_.NextTriggerId();
   store_.RecordTrigger(decision.trigger_id, call, now);
+}
+
+void Deliberator::Reset() {
+  store_.Reset();
+  mission_complete_ = false;
+  last_observations_.clear();
 }
 
 Expected<Explanation> Deliberator::Explain(const std::string& text) {

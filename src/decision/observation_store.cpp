@@ -23,12 +23,25 @@ const char* SkillStateName(SkillState state) {
 
 std::string SkillCall::ToTerm() const { return FormatCompound(skill, args); }
 
-void ObservationStore::UpdateResource(const std::string& name,
-                                      const std::string& state, Seconds stamp) {
+ResourceUse ObservationStore::UpdateResource(const std::string& name,
+                                             const std::string& state,
+                                             Seconds stamp) {
+  if (!known_.states.empty()) {
+    const auto known = known_.states.find(name);
+    if (known == known_.states.end()) return ResourceUse::kUnknownName;
+    const std::set<std::string>& states = known->second;
+    const bool waypoint = states.count(KnownResources::kAnyWaypoint) > 0 &&
+                          known_.waypoints.count(state) > 0;
+    if (!waypoint && states.count(state) == 0) {
+      resources_.erase(name);
+      return ResourceUse::kUnknownState;
+    }
+  }
   Reading& reading = resources_[name];
   reading.state = state;
   reading.stamp = stamp;
   seen_states_.emplace(name, state);
+  return ResourceUse::kStored;
 }
 
 void ObservationStore::UpdateDatum(const std::string& name,
@@ -45,18 +58,22 @@ void ObservationStore::UpdateDatum(const std::string& name,
   reading.stamp = stamp;
 }
 
-void ObservationStore::UpdateSkillStatus(std::uint64_t id,
-                                         const SkillCall& call,
-                                         SkillState state,
-                                         const std::string& reason) {
-  SkillExecution& execution = executions_[id];
-  execution.id = id;
-  execution.call = call;
+StatusUse ObservationStore::UpdateSkillStatus(std::uint64_t id,
+                                              const SkillCall& call,
+                                              SkillState state,
+                                              const std::string& reason) {
+  // Even an id this node never sent must not be reused by its next
+  // trigger: the skill layer would take that trigger for a repeat.
+  max_id_ = std::max(max_id_, id);
+  const auto found = executions_.find(id);
+  if (found == executions_.end()) return StatusUse::kNotSent;
+  SkillExecution& execution = found->second;
+  if (!(execution.call == call)) return StatusUse::kOtherSkill;
   execution.state = state;
   execution.reason = reason;
-  max_id_ = std::max(max_id_, id);
   if (state == SkillState::kSuccess) succeeded_.insert(call.ToTerm());
   if (state == SkillState::kFailure) failed_.insert(call.ToTerm());
+  return StatusUse::kStored;
 }
 
 void ObservationStore::RecordTrigger(std::uint64_t id, const SkillCall& call,
@@ -66,6 +83,25 @@ void ObservationStore::RecordTrigger(std::uint64_t id, const SkillCall& call,
   execution.call = call;
   execution.triggered_at = stamp;
   max_id_ = std::max(max_id_, id);
+}
+
+void ObservationStore::RecordResent(std::uint64_t id, Seconds stamp) {
+  const auto found = executions_.find(id);
+  if (found != executions_.end()) found->second.resent_at = stamp;
+}
+
+void ObservationStore::GiveUp(std::uint64_t id) {
+  const auto found = executions_.find(id);
+  if (found != executions_.end()) found->second.given_up = true;
+}
+
+void ObservationStore::Reset() {
+  resources_.clear();
+  data_.clear();
+  seen_states_.clear();
+  executions_.clear();
+  succeeded_.clear();
+  failed_.clear();
 }
 
 bool ObservationStore::IsFresh(const Reading& reading, Seconds now,
@@ -93,11 +129,9 @@ std::vector<std::string> ObservationStore::Literals(Seconds now,
                        ")");
   }
   if (auto latest = LatestSkill()) {
-    // A trigger without a status yet counts as running while it is fresh:
-    // the status may trail the resources that already show its effect.
-    const bool pending =
-        !latest->state && now - latest->triggered_at <= max_age;
-    if (latest->state || pending) {
+    // A trigger without a status yet counts as running until it is given
+    // up: the status may trail the resources that already show its effect.
+    if (latest->state || !latest->given_up) {
       literals.push_back(
           "skill(" + latest->call.ToTerm() + "," +
           SkillStateName(latest->state.value_or(SkillState::kRunning)) + ")");

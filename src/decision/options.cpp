@@ -93,6 +93,7 @@ const std::vector<std::string>& ParameterNames() {
                                                  "planner_timeout",
                                                  "planner_mode",
                                                  "max_observation_age",
+                                                 "status_timeout",
                                                  "trace_file",
                                                  "diagnostics_window"};
   return names;
@@ -159,6 +160,9 @@ Expected<void> Options::Validate() const {
       !ok) {
     return ok;
   }
+  if (auto ok = Positive("status_timeout", status_timeout_s, "seconds"); !ok) {
+    return ok;
+  }
   if (!trace_file.empty()) {
     fs::path parent = fs::path(trace_file).parent_path();
     std::error_code error;
@@ -196,12 +200,13 @@ Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
   Options options = defaults;
   for (const auto& [name, value] : parameters) {
     if (name == "rate" || name == "planner_timeout" ||
-        name == "max_observation_age") {
+        name == "max_observation_age" || name == "status_timeout") {
       auto number = AsDouble(name, value);
       if (!number.ok()) return Unexpected(number.error());
-      (name == "rate"              ? options.rate_hz
-       : name == "planner_timeout" ? options.planner_timeout_s
-                                   : options.max_observation_age_s) = *number;
+      (name == "rate"                  ? options.rate_hz
+       : name == "planner_timeout"     ? options.planner_timeout_s
+       : name == "max_observation_age" ? options.max_observation_age_s
+                                       : options.status_timeout_s) = *number;
     } else if (name == "diagnostics_window") {
       auto number = AsInt(name, value);
       if (!number.ok()) return Unexpected(number.error());

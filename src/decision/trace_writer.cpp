@@ -133,6 +133,7 @@ std::string ToJson(const Decision& decision) {
   json.String("fallback_cause", decision.fallback_cause);
   json.Strings("action_extension", decision.action_extension);
   json.Unsigned("trigger_id", decision.trigger_id);
+  json.String("unacknowledged", decision.unacknowledged);
   json.Number("extension_ms", decision.extension_ms);
   json.Number("planning_ms", decision.planning_ms);
   json.Number("verification_ms", decision.verification_ms);

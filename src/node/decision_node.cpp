@@ -69,6 +69,8 @@ DecisionNode::DecisionNode(ros::NodeHandle& node, ros::NodeHandle& private_node,
       "get_extension", &DecisionNode::OnGetExtension, this);
   explain_srv_ =
       private_node.advertiseService("explain", &DecisionNode::OnExplain, this);
+  reset_srv_ =
+      private_node.advertiseService("reset", &DecisionNode::OnReset, this);
   timer_ = node.createTimer(ros::Duration(1.0 / options_.rate_hz),
                             &DecisionNode::OnTimer, this);
 }
@@ -170,7 +172,24 @@ void DecisionNode::PublishDiagnostics(const decision::Decision& decision) {
 
 void DecisionNode::OnResources(const ResourceStates::ConstPtr& msg) {
   try {
-    AddToStore(*msg, ros::Time::now(), deliberator_.observations());
+    const auto refused =
+        AddToStore(*msg, ros::Time::now(), deliberator_.observations());
+    for (const RefusedResource& resource : refused) {
+      if (resource.use == decision::ResourceUse::kUnknownName) {
+        if (warned_names_.insert(resource.name).second) {
+          ROS_WARN_STREAM("resource '"
+                          << resource.name
+                          << "' is not in the skill-layer contract: ignored, "
+                             "it never enters W_obs (warned once)");
+        }
+      } else if (warned_states_.emplace(resource.name, resource.state).second) {
+        ROS_WARN_STREAM("resource '"
+                        << resource.name << "' in state '" << resource.state
+                        << "', which the skill-layer contract does not list: "
+                           "it counts as unknown (no resource/2, no was/2) "
+                           "until a listed state arrives (warned once)");
+      }
+    }
   } catch (const std::exception& e) {
     ROS_ERROR_STREAM("resources message dropped: " << e.what());
   }
@@ -186,10 +205,28 @@ void DecisionNode::OnData(const DataValues::ConstPtr& msg) {
 
 void DecisionNode::OnStatus(const SkillStatus::ConstPtr& msg) {
   try {
-    if (!AddToStore(*msg, deliberator_.observations())) {
-      ROS_WARN_STREAM("skill status of trigger "
-                      << msg->id << " ignored: unknown status value "
-                      << static_cast<int>(msg->status));
+    const auto use = AddToStore(*msg, deliberator_.observations());
+    if (!use) {
+      ++unknown_status_values_;
+      ROS_WARN_STREAM_THROTTLE(
+          10.0, "skill status of trigger "
+                    << msg->id << " ignored: unknown status value "
+                    << static_cast<int>(msg->status) << " ("
+                    << unknown_status_values_
+                    << " such statuses so far; at most one warning in 10 s)");
+    } else if (*use != decision::StatusUse::kStored) {
+      ++foreign_statuses_;
+      ROS_WARN_STREAM_THROTTLE(
+          10.0, "skill status " << msg->id << " (" << msg->skill
+                                << ") ignored: "
+                                << (*use == decision::StatusUse::kNotSent
+                                        ? "this node sent no trigger with "
+                                          "that id"
+                                        : "this node's trigger with that id "
+                                          "is another skill")
+                                << " (" << foreign_statuses_
+                                << " such statuses so far; at most one "
+                                   "warning in 10 s)");
     }
   } catch (const std::exception& e) {
     ROS_ERROR_STREAM("skill status dropped: " << e.what());
@@ -242,6 +279,22 @@ bool DecisionNode::OnExplain(Explain::Request& request,
   } catch (const std::exception& e) {
     response.ok = false;
     response.error = e.what();
+  }
+  return true;
+}
+
+bool DecisionNode::OnReset(Reset::Request&, Reset::Response& response) {
+  try {
+    deliberator_.Reset();
+    response.ok = true;
+    response.message =
+        "observations and skill executions forgotten; the next trigger id "
+        "is " +
+        std::to_string(deliberator_.observations().NextTriggerId());
+    ROS_INFO_STREAM("reset for a new mission: " << response.message);
+  } catch (const std::exception& e) {
+    response.ok = false;
+    response.message = e.what();
   }
   return true;
 }
@@ -301,6 +354,7 @@ int RunDecisionNode() {
   decision::SteadyClock clock;
   decision::DeliberatorOptions cycle_options;
   cycle_options.max_observation_age = options->max_observation_age_s;
+  cycle_options.status_timeout = options->status_timeout_s;
   cycle_options.rules_hash = theory->hash;
   decision::Deliberator deliberator(cycle_options, *mission, *writer, **engine,
                                     *planner, clock);

@@ -6,12 +6,19 @@ double StampOf(const std_msgs::Header& header, const ros::Time& received) {
   return header.stamp.isZero() ? received.toSec() : header.stamp.toSec();
 }
 
-void AddToStore(const ResourceStates& msg, const ros::Time& received,
-                decision::ObservationStore& store) {
+std::vector<RefusedResource> AddToStore(const ResourceStates& msg,
+                                        const ros::Time& received,
+                                        decision::ObservationStore& store) {
   const double stamp = StampOf(msg.header, received);
+  std::vector<RefusedResource> refused;
   for (const auto& resource : msg.resources) {
-    store.UpdateResource(resource.name, resource.state, stamp);
+    const decision::ResourceUse use =
+        store.UpdateResource(resource.name, resource.state, stamp);
+    if (use != decision::ResourceUse::kStored) {
+      refused.push_back({resource.name, resource.state, use});
+    }
   }
+  return refused;
 }
 
 void AddToStore(const DataValues& msg, const ros::Time& received,
@@ -37,12 +44,12 @@ std::optional<decision::SkillState> ToSkillState(std::uint8_t status) {
   }
 }
 
-bool AddToStore(const SkillStatus& msg, decision::ObservationStore& store) {
+std::optional<decision::StatusUse> AddToStore(
+    const SkillStatus& msg, decision::ObservationStore& store) {
   const auto state = ToSkillState(msg.status);
-  if (!state) return false;
-  store.UpdateSkillStatus(msg.id, decision::SkillCall{msg.skill, msg.args},
-                          *state, msg.reason);
-  return true;
+  if (!state) return std::nullopt;
+  return store.UpdateSkillStatus(
+      msg.id, decision::SkillCall{msg.skill, msg.args}, *state, msg.reason);
 }
 
 BlockedDefault ToMsg(const reasoning::BlockedDefault& blocked) {
@@ -75,6 +82,7 @@ nmr_deliberation::Decision ToMsg(const decision::Decision& d) {
   msg.fallback_cause = d.fallback_cause;
   msg.action_extension = d.action_extension;
   msg.trigger_id = d.trigger_id;
+  msg.unacknowledged = d.unacknowledged;
   msg.extension_ms = d.extension_ms;
   msg.planning_ms = d.planning_ms;
   msg.verification_ms = d.verification_ms;

@@ -10,6 +10,10 @@
 //                       (an item without arguments matches the skill name
 //                       with any arguments; statuses: running, success,
 //                       failure, interrupted)
+//   ~only_expected      true: the executions are exactly ~expected_skills,
+//                       no other skill triggered or interrupted (a trigger
+//                       counts even if none of its statuses arrives;
+//                       default false)
 //   ~forbidden_skills   skills that must never be triggered, names or terms,
 //                       comma separated (optional)
 //   ~expected_outcome   the outcome of the decision that ends the scenario:
@@ -187,6 +191,7 @@ class MissionChecker {
     private_.param<std::string>("react_to", react_to_, "");
     private_.param<std::string>("end_after", end_after_, "");
     private_.param<double>("sim_time_limit", sim_time_limit_, 0.0);
+    private_.param<bool>("only_expected", only_expected_, false);
     expected_action_ = WithoutSpaces(expected_action_);
     react_to_ = WithoutSpaces(react_to_);
     end_after_ = WithoutSpaces(end_after_);
@@ -217,6 +222,12 @@ class MissionChecker {
       const ros::Time now = ros::Time::now();
       if (start.isZero() && !now.isZero()) start = now;
       if (ended_ && MatchedPrefix(expected_, executions_) == expected_.size()) {
+        if (only_expected_ && executions_.size() != expected_.size()) {
+          violations_.push_back(
+              std::to_string(executions_.size() - expected_.size()) +
+              " execution(s) besides the expected ones");
+          return false;
+        }
         return true;
       }
       if (!start.isZero() && (now - start).toSec() > sim_time_limit_) {
@@ -304,6 +315,8 @@ class MissionChecker {
     if (decision.trigger_id != 0 && !decision.action.empty()) {
       CheckForbidden(action,
                      "decision cycle " + std::to_string(decision.cycle));
+      // A trigger whose statuses are all lost is an execution too.
+      Record(decision.trigger_id, action, "triggered", false);
     }
     if (!react_to_.empty() && !reacted_) {
       const bool observed = std::any_of(decision.observations.begin(),
@@ -330,20 +343,27 @@ class MissionChecker {
     if (!end_after_seen_ && TermMatches(end_after_, term)) {
       end_after_seen_ = true;
     }
-    auto found = std::find_if(
-        executions_.begin(), executions_.end(),
-        [&status](const Execution& e) { return e.id == status.id; });
-    if (found == executions_.end()) {
+    if (Record(status.id, term, StatusName(status.status), true)) {
       CheckForbidden(term, "skill status id " + std::to_string(status.id));
-      Execution execution{status.id, term, StatusName(status.status)};
-      // Keep trigger order even if statuses of two ids arrive interleaved.
-      auto position = std::find_if(
-          executions_.begin(), executions_.end(),
-          [&status](const Execution& e) { return e.id > status.id; });
-      executions_.insert(position, execution);
-    } else {
-      found->status = StatusName(status.status);
     }
+  }
+
+  // Adds execution `id`, or sets its status when `update`. True when it is
+  // new.
+  bool Record(uint64_t id, const std::string& term, const std::string& status,
+              bool update) {
+    auto found = std::find_if(executions_.begin(), executions_.end(),
+                              [id](const Execution& e) { return e.id == id; });
+    if (found != executions_.end()) {
+      if (update) found->status = status;
+      return false;
+    }
+    // Keep trigger order even if statuses of two ids arrive interleaved.
+    auto position =
+        std::find_if(executions_.begin(), executions_.end(),
+                     [id](const Execution& e) { return e.id > id; });
+    executions_.insert(position, Execution{id, term, status});
+    return true;
   }
 
   ros::NodeHandle node_;
@@ -357,6 +377,7 @@ class MissionChecker {
   std::string react_to_;
   std::string end_after_;
   bool end_after_seen_ = true;
+  bool only_expected_ = false;
   double sim_time_limit_ = 0.0;
   double elapsed_ = 0.0;
   std::vector<ExpectedSkill> expected_;

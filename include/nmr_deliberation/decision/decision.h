@@ -32,6 +32,7 @@ enum class FailureCause {
   kInconsistentObservations,
   kNoVerifiedAction,
   kSkillLayerSilent,
+  kNoSkillStatus,
 };
 // "planner_failed", "planner_timeout", ...: the atom Cause.
 const char* FailureCauseName(FailureCause cause);
@@ -58,6 +59,10 @@ struct Decision {
   // (safety), the verifying one (plan, override) or the fallback's.
   std::vector<std::string> action_extension;
   std::uint64_t trigger_id = 0;
+  // A trigger that got no status in time (Deliberator::Cycle): "resent"
+  // when it was sent once more in this cycle (trigger_id is its id),
+  // "given_up" when it got none after that either; empty otherwise.
+  std::string unacknowledged;
   double extension_ms = 0.0;
   double planning_ms = 0.0;
   double verification_ms = 0.0;

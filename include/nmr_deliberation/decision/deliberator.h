@@ -25,6 +25,9 @@ namespace nmr_deliberation::decision {
 struct DeliberatorOptions {
   // Resources and data older than this are absent from W_obs (seconds).
   Seconds max_observation_age = 3.0;
+  // A trigger with no status this long after it was sent is sent once
+  // more; with none this long after that, it is given up (seconds).
+  Seconds status_timeout = 3.0;
   // Hash of the loaded rule files, copied into every Decision.
   std::string rules_hash;
 };
@@ -71,11 +74,23 @@ class Deliberator {
   //  - fallback(Cause): W_obs + decision_failure(Cause); its first do_safe
   //    is the action; none leaves the action empty and says so.
   // An action equal to the latest skill while that one runs, after it
-  // succeeded, or while it has no status yet but was triggered at most
-  // max_observation_age ago, is outcome continue and sends nothing. Any
-  // other action (a different one, or the same after a failure or an
-  // interruption) is a new trigger, with an id larger than every id seen.
+  // succeeded, or while it has no status yet and is not given up, is
+  // outcome continue and sends nothing. Any other action (a different one,
+  // or the same after a failure or an interruption) is a new trigger, with
+  // an id larger than every id seen.
+  //
+  // A trigger without any status status_timeout after it was sent is sent
+  // once more, same id (unacknowledged "resent"; the skill layer ignores a
+  // repeated id, so a running skill goes on). Without a status
+  // status_timeout after that, it is given up (unacknowledged "given_up"):
+  // W_obs no longer says it runs and, unless the first extension holds a
+  // do_safe, the cycle is the fallback no_skill_status.
   Decision Cycle(Seconds now);
+
+  // Forgets the observations, the executions and the mission's completion,
+  // for a new mission with the same theory; the next trigger id is still
+  // larger than every id seen.
+  void Reset();
 
   // The latest cycle's record; nullopt before the first.
   const std::optional<Decision>& last() const { return last_; }

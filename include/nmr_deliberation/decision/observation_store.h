@@ -43,28 +43,73 @@ struct SkillExecution {
   // Unset while a trigger the node sent has no status yet.
   std::optional<SkillState> state;
   std::string reason;          // the skill layer's reason for a failure
-  Seconds triggered_at = 0.0;  // when the node sent it (0 if it did not)
+  Seconds triggered_at = 0.0;  // when the node sent it
+  // Set when the trigger got no status in time and was sent once more.
+  std::optional<Seconds> resent_at;
+  // Set when it got no status after being sent again either: it no longer
+  // counts as running.
+  bool given_up = false;
+};
+
+// What UpdateSkillStatus() did with a status.
+enum class StatusUse {
+  kStored,
+  kNotSent,     // no trigger of this node has its id: ignored
+  kOtherSkill,  // the id is this node's trigger of another skill: ignored
+};
+
+// What UpdateResource() did with a reading.
+enum class ResourceUse {
+  kStored,
+  kUnknownName,   // not a resource of the contract: not stored
+  kUnknownState,  // not one of its states: the resource counts as unknown
+};
+
+// The resources of the skill-layer contract and the states of each; a
+// resource whose states include kAnyWaypoint also takes every waypoint
+// name of the mission. Empty: every name and state is accepted.
+struct KnownResources {
+  static constexpr const char* kAnyWaypoint = "{waypoint}";
+  std::map<std::string, std::set<std::string>> states;
+  std::set<std::string> waypoints;
 };
 
 class ObservationStore {
  public:
-  void UpdateResource(const std::string& name, const std::string& state,
-                      Seconds stamp);
+  // Resources and states outside `known` (when it is not empty) are not
+  // stored; see UpdateResource().
+  void SetKnownResources(KnownResources known) { known_ = std::move(known); }
+
+  // A resource not in the known ones is not stored (kUnknownName); a known
+  // one in a state the contract does not list for it is removed, so that
+  // W_obs has neither its former state nor the new one (kUnknownState).
+  ResourceUse UpdateResource(const std::string& name, const std::string& state,
+                             Seconds stamp);
   // A datum that has a value that is not finite is kept as absent.
   void UpdateDatum(const std::string& name, const std::vector<double>& values,
                    Seconds stamp);
-  // A status the skill layer reported for trigger `id`.
-  void UpdateSkillStatus(std::uint64_t id, const SkillCall& call,
-                         SkillState state, const std::string& reason);
+  // A status the skill layer reported for trigger `id`. Only a status of a
+  // trigger this store recorded, for the same skill, is stored; any id
+  // seen still raises NextTriggerId().
+  StatusUse UpdateSkillStatus(std::uint64_t id, const SkillCall& call,
+                              SkillState state, const std::string& reason);
   // A trigger the node sent (before any status for it arrived).
   void RecordTrigger(std::uint64_t id, const SkillCall& call, Seconds stamp);
+  // Trigger `id` was sent once more at `stamp`, having no status yet.
+  void RecordResent(std::uint64_t id, Seconds stamp);
+  // Trigger `id` got no status after it was sent again: it no longer
+  // counts as running.
+  void GiveUp(std::uint64_t id);
+  // Forgets every observation and execution, for a new mission; ids go on
+  // from the largest one seen.
+  void Reset();
 
   // The W_obs literals at time `now`, in a fixed order: resource(R,S) and
   // data(D,V...) for what is at most `max_age` old (sorted by name), was(R,S)
   // for every state ever seen (sorted), skill(A,Status) for the latest
-  // execution (a trigger the node sent at most `max_age` ago without a
-  // status yet counts as running; an older one writes nothing), then
-  // succeeded(A) and failed(A) (sorted).
+  // execution (a trigger without a status yet counts as running until it
+  // is given up, then writes nothing), then succeeded(A) and failed(A)
+  // (sorted).
   // A datum of one number is data(D,V), of three data(D,X,Y,Z); the
   // contract has no other length, and such a datum writes no literal.
   std::vector<std::string> Literals(Seconds now, Seconds max_age) const;
@@ -93,6 +138,7 @@ class ObservationStore {
   std::set<std::string> succeeded_;
   std::set<std::string> failed_;
   std::uint64_t max_id_ = 0;
+  KnownResources known_;
 };
 
 }  // namespace nmr_deliberation::decision

@@ -23,6 +23,7 @@ struct Options {
   std::vector<std::string> planner_argv;  // it, split, ffplan resolved
   double planner_timeout_s = 1.0;         // ~planner_timeout
   double max_observation_age_s = 3.0;     // ~max_observation_age
+  double status_timeout_s = 3.0;          // ~status_timeout
   std::string trace_file;                 // ~trace_file; empty: none
   int diagnostics_window = 60;            // ~diagnostics_window: cycles
   // ~planner_mode, resolved: "session" or "process" (ResolvePlannerMode).

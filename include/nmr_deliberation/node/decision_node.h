@@ -3,15 +3,19 @@
 #ifndef NMR_DELIBERATION_NODE_DECISION_NODE_H_
 #define NMR_DELIBERATION_NODE_DECISION_NODE_H_
 
+#include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
+#include <utility>
 
 #include <ros/ros.h>
 
 #include "nmr_deliberation/DataValues.h"
 #include "nmr_deliberation/Explain.h"
 #include "nmr_deliberation/GetExtension.h"
+#include "nmr_deliberation/Reset.h"
 #include "nmr_deliberation/ResourceStates.h"
 #include "nmr_deliberation/SkillStatus.h"
 #include "nmr_deliberation/decision/deliberator.h"
@@ -40,6 +44,7 @@ class DecisionNode {
   bool OnGetExtension(GetExtension::Request& request,
                       GetExtension::Response& response);
   bool OnExplain(Explain::Request& request, Explain::Response& response);
+  bool OnReset(Reset::Request& request, Reset::Response& response);
   void Log(const decision::Decision& decision);
   void PublishDiagnostics(const decision::Decision& decision);
 
@@ -48,6 +53,12 @@ class DecisionNode {
   std::optional<decision::TraceWriter> trace_;
   std::string node_name_;
   std::map<std::string, decision::StageStatistics> stages_;
+  // Unknown resource names and (name, state) pairs already warned about.
+  std::set<std::string> warned_names_;
+  std::set<std::pair<std::string, std::string>> warned_states_;
+  // Statuses ignored so far, for the throttled warnings.
+  std::uint64_t foreign_statuses_ = 0;
+  std::uint64_t unknown_status_values_ = 0;
 
   ros::Subscriber resources_sub_;
   ros::Subscriber data_sub_;
@@ -57,6 +68,7 @@ class DecisionNode {
   ros::Publisher diagnostics_pub_;
   ros::ServiceServer get_extension_srv_;
   ros::ServiceServer explain_srv_;
+  ros::ServiceServer reset_srv_;
   ros::Timer timer_;
 };
 

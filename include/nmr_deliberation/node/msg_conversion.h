@@ -4,6 +4,8 @@
 #define NMR_DELIBERATION_NODE_MSG_CONVERSION_H_
 
 #include <optional>
+#include <string>
+#include <vector>
 
 #include <ros/time.h>
 
@@ -22,13 +24,24 @@ namespace nmr_deliberation::node {
 // when the publisher left it zero.
 double StampOf(const std_msgs::Header& header, const ros::Time& received);
 
-void AddToStore(const ResourceStates& msg, const ros::Time& received,
-                decision::ObservationStore& store);
+// A resource the store did not take as it was (ObservationStore::
+// UpdateResource()).
+struct RefusedResource {
+  std::string name;
+  std::string state;
+  decision::ResourceUse use;
+};
+// The resources the store refused, in message order.
+std::vector<RefusedResource> AddToStore(const ResourceStates& msg,
+                                        const ros::Time& received,
+                                        decision::ObservationStore& store);
 void AddToStore(const DataValues& msg, const ros::Time& received,
                 decision::ObservationStore& store);
-// False (and nothing stored) for a status value outside SkillStatus's
+// What the store did with it (ObservationStore::UpdateSkillStatus());
+// nullopt, and nothing stored, for a status value outside SkillStatus's
 // constants.
-bool AddToStore(const SkillStatus& msg, decision::ObservationStore& store);
+std::optional<decision::StatusUse> AddToStore(
+    const SkillStatus& msg, decision::ObservationStore& store);
 
 std::optional<decision::SkillState> ToSkillState(std::uint8_t status);
 

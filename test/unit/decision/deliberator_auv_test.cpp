@@ -115,8 +115,9 @@ TEST_F(AuvCycleTest, WaterIngressShutsDownAtOnce) {
 }
 
 TEST_F(AuvCycleTest, EveryFallbackCauseHasAnAction) {
-  for (const char* cause : {"planner_failed", "planner_timeout", "unsolvable",
-                            "no_verified_action", "skill_layer_silent"}) {
+  for (const char* cause :
+       {"planner_failed", "planner_timeout", "unsolvable", "no_verified_action",
+        "skill_layer_silent", "no_skill_status"}) {
     ObserveStart(1.0);
     auto set = engine_->SetObservations(
         {"resource(vertical_mode,surface)", "resource(place,home)",

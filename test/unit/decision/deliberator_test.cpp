@@ -229,6 +229,7 @@ TEST_F(DeliberatorTest, MissionCompleteIsNewsOnceAndResumes) {
 
 TEST_F(DeliberatorTest, NoGoalIsMissionComplete) {
   Observe(10.0, "boat");
+  store().RecordTrigger(4, SkillCall{"go", {"boat", "home"}}, 9.0);
   store().UpdateSkillStatus(4, SkillCall{"go", {"boat", "home"}},
                             SkillState::kSuccess, "");
   const Decision d = deliberator_->Cycle(10.0);
@@ -265,10 +266,11 @@ TEST_F(DeliberatorTest, RunningSkillContinuesAndAnotherDecisionInterrupts) {
   EXPECT_EQ(d.action, "shut_down");
 }
 
-TEST_F(DeliberatorTest, FinishedOrUnansweredSkillsAreSentAgain) {
+TEST_F(DeliberatorTest, FinishedSkillsAreSentAgain) {
   Observe(10.0, "boat");
   ASSERT_EQ(deliberator_->Cycle(10.0).trigger_id, 1u);
-  // The trigger got no status for longer than max_observation_age.
+  store().UpdateSkillStatus(1, SkillCall{"go", {"boat", "home"}},
+                            SkillState::kInterrupted, "");
   Observe(14.0, "boat");
   Decision d = deliberator_->Cycle(14.0);
   EXPECT_EQ(d.outcome, outcome::kPlan);
@@ -283,6 +285,123 @@ TEST_F(DeliberatorTest, FinishedOrUnansweredSkillsAreSentAgain) {
                             SkillState::kInterrupted, "");
   Observe(16.0, "boat");
   EXPECT_EQ(deliberator_->Cycle(16.0).trigger_id, 4u);
+}
+
+TEST_F(DeliberatorTest, ATriggerWithoutStatusIsSentOnceMoreThenGivenUp) {
+  Observe(10.0, "boat");
+  ASSERT_EQ(deliberator_->Cycle(10.0).trigger_id, 1u);
+  // No status for 3 s (status_timeout): still taken as running.
+  Observe(13.0, "boat");
+  Decision d = deliberator_->Cycle(13.0);
+  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.trigger_id, 0u);
+  EXPECT_TRUE(Has(d.observations, "skill(go(boat,home),running)"));
+  // Past it: the same trigger, same id, once more.
+  Observe(14.0, "boat");
+  d = deliberator_->Cycle(14.0);
+  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.trigger_id, 1u);
+  EXPECT_EQ(d.unacknowledged, "resent");
+  EXPECT_EQ(d.reason,
+            "plan (verified step 0 of 2), sent as trigger 1, sent again: no "
+            "status within 3.0 s");
+  EXPECT_TRUE(Has(d.observations, "skill(go(boat,home),running)"));
+  Observe(17.0, "boat");
+  d = deliberator_->Cycle(17.0);
+  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.trigger_id, 0u);
+  EXPECT_EQ(d.unacknowledged, "");
+  // No status 3 s after that either: given up, the fallback of its own
+  // cause, and W_obs no longer says it runs.
+  Observe(17.5, "boat");
+  d = deliberator_->Cycle(17.5);
+  EXPECT_EQ(d.outcome, outcome::kFallback);
+  EXPECT_EQ(d.fallback_cause, "no_skill_status");
+  EXPECT_EQ(d.unacknowledged, "given_up");
+  EXPECT_EQ(d.action, "hold");
+  EXPECT_EQ(d.trigger_id, 2u);
+  EXPECT_FALSE(Has(d.observations, "skill(go(boat,home),running)"));
+  EXPECT_NE(d.reason.find("no_skill_status: trigger 1 (go(boat,home)) got no "
+                          "status within 3.0 s of being sent, nor of being "
+                          "sent again"),
+            std::string::npos)
+      << d.reason;
+  // The fallback's trigger is a trigger like any other.
+  store().UpdateSkillStatus(2, SkillCall{"hold", {}}, SkillState::kRunning, "");
+  Observe(18.5, "boat");
+  d = deliberator_->Cycle(18.5);
+  EXPECT_EQ(d.outcome, outcome::kPlan);
+  EXPECT_EQ(d.trigger_id, 3u);
+  EXPECT_EQ(d.unacknowledged, "");
+}
+
+TEST_F(DeliberatorTest, AStatusAfterTheResendEndsTheWait) {
+  Observe(10.0, "boat");
+  ASSERT_EQ(deliberator_->Cycle(10.0).trigger_id, 1u);
+  Observe(14.0, "boat");
+  ASSERT_EQ(deliberator_->Cycle(14.0).unacknowledged, "resent");
+  store().UpdateSkillStatus(1, SkillCall{"go", {"boat", "home"}},
+                            SkillState::kRunning, "");
+  Observe(30.0, "boat");
+  const Decision d = deliberator_->Cycle(30.0);
+  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.trigger_id, 0u);
+  EXPECT_EQ(d.unacknowledged, "");
+}
+
+TEST_F(DeliberatorTest, StatusesOfTriggersNeverSentAreIgnored) {
+  Observe(10.0, "boat");
+  ASSERT_EQ(deliberator_->Cycle(10.0).trigger_id, 1u);
+  store().UpdateSkillStatus(1, SkillCall{"go", {"boat", "home"}},
+                            SkillState::kRunning, "");
+  // A forged SUCCESS of an id this node never sent, and one of its own id
+  // for another skill: neither is the latest skill, the move goes on.
+  EXPECT_EQ(store().UpdateSkillStatus(7, SkillCall{"go", {"boat", "home"}},
+                                      SkillState::kSuccess, ""),
+            StatusUse::kNotSent);
+  EXPECT_EQ(store().UpdateSkillStatus(1, SkillCall{"rest", {}},
+                                      SkillState::kFailure, "forged"),
+            StatusUse::kOtherSkill);
+  Observe(11.0, "boat");
+  const Decision d = deliberator_->Cycle(11.0);
+  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.trigger_id, 0u);
+  EXPECT_TRUE(Has(d.observations, "skill(go(boat,home),running)"));
+  EXPECT_FALSE(Has(d.observations, "succeeded(go(boat,home))"));
+  EXPECT_FALSE(Has(d.observations, "failed(rest)"));
+  // The next id is still larger than every id seen.
+  EXPECT_EQ(store().NextTriggerId(), 8u);
+}
+
+TEST_F(DeliberatorTest, ResetStartsANewMission) {
+  // The first mission ends at home: nothing left to do.
+  Observe(10.0, "boat");
+  ASSERT_EQ(deliberator_->Cycle(10.0).trigger_id, 1u);
+  store().UpdateSkillStatus(1, SkillCall{"go", {"boat", "home"}},
+                            SkillState::kSuccess, "");
+  Observe(11.0, "home");
+  Decision d = deliberator_->Cycle(11.0);
+  ASSERT_EQ(d.outcome, outcome::kMissionComplete);
+  ASSERT_TRUE(d.mission_complete_news);
+  // A new mission from the boat: without a reset, succeeded(go(boat,home))
+  // keeps the goal away for ever.
+  Observe(12.0, "boat");
+  ASSERT_EQ(deliberator_->Cycle(12.0).outcome, outcome::kMissionComplete);
+  deliberator_->Reset();
+  EXPECT_FALSE(store().HasReceived());
+  Observe(13.0, "boat");
+  d = deliberator_->Cycle(13.0);
+  EXPECT_EQ(d.outcome, outcome::kPlan);
+  EXPECT_FALSE(Has(d.observations, "succeeded(go(boat,home))"));
+  EXPECT_FALSE(Has(d.observations, "was(place,home)"));
+  // Ids go on: the skill layer must not take it for a repeat of trigger 1.
+  EXPECT_EQ(d.trigger_id, 2u);
+  store().UpdateSkillStatus(2, SkillCall{"go", {"boat", "home"}},
+                            SkillState::kSuccess, "");
+  Observe(14.0, "home");
+  d = deliberator_->Cycle(14.0);
+  EXPECT_EQ(d.outcome, outcome::kMissionComplete);
+  EXPECT_TRUE(d.mission_complete_news);
 }
 
 TEST_F(DeliberatorTest, ASucceededSkillDecidedAgainIsNotRepeated) {
@@ -458,6 +577,7 @@ TEST_F(DeliberatorTest, ExplainsWhatIsAndIsNotInTheExtension) {
 
 TEST_F(DeliberatorTest, ExplainsABlockedDefault) {
   Observe(10.0, "boat");
+  store().RecordTrigger(3, SkillCall{"go", {"boat", "home"}}, 9.0);
   store().UpdateSkillStatus(3, SkillCall{"go", {"boat", "home"}},
                             SkillState::kSuccess, "");
   const Decision d = deliberator_->Cycle(10.0);

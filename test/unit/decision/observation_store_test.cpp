@@ -78,10 +78,15 @@ TEST(ObservationStoreTest, SkillTermsStatusesAndHistory) {
   ASSERT_TRUE(store.LatestSkill().has_value());
   EXPECT_FALSE(store.LatestSkill()->state.has_value());
   EXPECT_EQ(store.LatestSkill()->triggered_at, 5.0);
-  // No status yet: running while the trigger is fresh, then nothing.
-  EXPECT_EQ(store.Literals(8.0, 3.0),
+  // No status yet: running until it is given up, then nothing.
+  EXPECT_EQ(store.Literals(8.5, 3.0),
             std::vector<std::string>{"skill(move_to(home,t1_start),running)"});
-  EXPECT_EQ(store.Literals(8.5, 3.0), std::vector<std::string>{});
+  store.RecordResent(1, 8.5);
+  EXPECT_EQ(store.LatestSkill()->resent_at, 8.5);
+  EXPECT_EQ(store.Literals(11.0, 3.0),
+            std::vector<std::string>{"skill(move_to(home,t1_start),running)"});
+  store.GiveUp(1);
+  EXPECT_EQ(store.Literals(11.5, 3.0), std::vector<std::string>{});
 
   store.UpdateSkillStatus(1, move, SkillState::kRunning, "");
   EXPECT_EQ(store.Literals(5.0, 3.0),
@@ -100,11 +105,69 @@ TEST(ObservationStoreTest, SkillTermsStatusesAndHistory) {
   EXPECT_EQ(store.NextTriggerId(), 3u);
 }
 
-TEST(ObservationStoreTest, IdsSeenFromTheSkillLayerRaiseTheNextId) {
+TEST(ObservationStoreTest, StatusesOfOtherTriggersAreIgnoredButRaiseTheNextId) {
   ObservationStore store;
-  store.UpdateSkillStatus(41, SkillCall{"hold", {}}, SkillState::kRunning, "");
+  EXPECT_EQ(store.UpdateSkillStatus(41, SkillCall{"hold", {}},
+                                    SkillState::kRunning, ""),
+            StatusUse::kNotSent);
   EXPECT_EQ(store.NextTriggerId(), 42u);
-  EXPECT_EQ(store.LatestSkill()->id, 41u);
+  EXPECT_FALSE(store.LatestSkill().has_value());
+  EXPECT_EQ(store.Literals(0.0, 3.0), std::vector<std::string>{});
+  store.RecordTrigger(42, SkillCall{"dive", {}}, 1.0);
+  EXPECT_EQ(store.UpdateSkillStatus(42, SkillCall{"surface", {}},
+                                    SkillState::kSuccess, ""),
+            StatusUse::kOtherSkill);
+  EXPECT_EQ(store.UpdateSkillStatus(42, SkillCall{"dive", {}},
+                                    SkillState::kSuccess, ""),
+            StatusUse::kStored);
+  EXPECT_EQ(
+      store.Literals(1.0, 3.0),
+      (std::vector<std::string>{"skill(dive,success)", "succeeded(dive)"}));
+}
+
+TEST(ObservationStoreTest, UnknownResourcesAndStatesStayOutOfWObs) {
+  ObservationStore store;
+  KnownResources known;
+  known.states["camera"] = {"off", "on", "failure"};
+  known.states["place"] = {"in_transit", KnownResources::kAnyWaypoint};
+  known.waypoints = {"home", "t1_start"};
+  store.SetKnownResources(known);
+  EXPECT_EQ(store.UpdateResource("camera", "on", 1.0), ResourceUse::kStored);
+  EXPECT_EQ(store.UpdateResource("place", "home", 1.0), ResourceUse::kStored);
+  EXPECT_EQ(store.UpdateResource("sonar", "on", 1.0),
+            ResourceUse::kUnknownName);
+  EXPECT_EQ(store.UpdateResource("Gps X", "captured", 1.0),
+            ResourceUse::kUnknownName);
+  EXPECT_EQ(
+      store.Literals(1.0, 3.0),
+      (std::vector<std::string>{"resource(camera,on)", "resource(place,home)",
+                                "was(camera,on)", "was(place,home)"}));
+  // A state the contract does not list: the resource counts as unknown.
+  EXPECT_EQ(store.UpdateResource("camera", "smoke", 2.0),
+            ResourceUse::kUnknownState);
+  EXPECT_EQ(store.UpdateResource("place", "atlantis", 2.0),
+            ResourceUse::kUnknownState);
+  EXPECT_EQ(store.Literals(2.0, 3.0),
+            (std::vector<std::string>{"was(camera,on)", "was(place,home)"}));
+  EXPECT_EQ(store.UpdateResource("place", "t1_start", 3.0),
+            ResourceUse::kStored);
+  EXPECT_EQ(
+      store.Literals(3.0, 3.0),
+      (std::vector<std::string>{"resource(place,t1_start)", "was(camera,on)",
+                                "was(place,home)", "was(place,t1_start)"}));
+}
+
+TEST(ObservationStoreTest, ResetForgetsAllButTheIds) {
+  ObservationStore store;
+  store.UpdateResource("camera", "on", 1.0);
+  store.UpdateDatum("battery", {80.0}, 1.0);
+  store.RecordTrigger(5, SkillCall{"dive", {}}, 1.0);
+  store.UpdateSkillStatus(5, SkillCall{"dive", {}}, SkillState::kSuccess, "");
+  store.Reset();
+  EXPECT_FALSE(store.HasReceived());
+  EXPECT_FALSE(store.LatestSkill().has_value());
+  EXPECT_EQ(store.Literals(1.0, 3.0), std::vector<std::string>{});
+  EXPECT_EQ(store.NextTriggerId(), 6u);
 }
 
 }  // namespace

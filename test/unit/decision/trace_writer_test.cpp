@@ -54,7 +54,8 @@ TEST(TraceWriterTest, OneJsonObjectWithTheMessageFieldNames) {
       "\"action_args\":[\"boat\",\"home\"],"
       "\"reason\":\"verified step 0 of 1\",\"fallback_cause\":\"\","
       "\"action_extension\":[\"do_safe(move_to(boat,home))\"],"
-      "\"trigger_id\":7,\"extension_ms\":0.25,\"planning_ms\":2,"
+      "\"trigger_id\":7,\"unacknowledged\":\"\",\"extension_ms\":0.25,"
+      "\"planning_ms\":2,"
       "\"verification_ms\":0.5,\"fallback_ms\":0,\"total_ms\":3,"
       "\"inferences\":1234,\"rules_hash\":\"abc\"}");
 }

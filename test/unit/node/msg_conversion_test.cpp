@@ -40,13 +40,18 @@ TEST(MsgConversionTest, SkillStatuses) {
   status.args = {"home", "t1_start"};
   status.status = SkillStatus::FAILURE;
   status.reason = "motors failed";
-  EXPECT_TRUE(AddToStore(status, store));
+  // A status of a trigger this node never sent is not stored.
+  EXPECT_EQ(AddToStore(status, store), decision::StatusUse::kNotSent);
+  EXPECT_FALSE(store.LatestSkill().has_value());
+  store.RecordTrigger(3, decision::SkillCall{"move_to", {"home", "t1_start"}},
+                      1.0);
+  EXPECT_EQ(AddToStore(status, store), decision::StatusUse::kStored);
   ASSERT_TRUE(store.LatestSkill().has_value());
   EXPECT_EQ(store.LatestSkill()->reason, "motors failed");
   EXPECT_EQ(store.LatestSkill()->state, decision::SkillState::kFailure);
   status.id = 4;
   status.status = 0;  // not a SkillStatus constant
-  EXPECT_FALSE(AddToStore(status, store));
+  EXPECT_FALSE(AddToStore(status, store).has_value());
   EXPECT_EQ(store.LatestSkill()->id, 3u);
   EXPECT_EQ(ToSkillState(SkillStatus::RUNNING), decision::SkillState::kRunning);
   EXPECT_EQ(ToSkillState(SkillStatus::SUCCESS), decision::SkillState::kSuccess);
