@@ -39,7 +39,7 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES nmr_reasoning nmr_planning nmr_decision nmr_sim
+  LIBRARIES nmr_contract nmr_reasoning nmr_planning nmr_decision nmr_sim
   CATKIN_DEPENDS roscpp roslib std_msgs diagnostic_msgs rosgraph_msgs
                  message_runtime
 )
@@ -88,6 +88,7 @@ target_compile_features(nmr_common INTERFACE cxx_std_17)
 
 # Each layer of doc/design.md lists its sources, executables and tests in a file
 # of its own.
+include(cmake/contract.cmake)
 include(cmake/reasoning.cmake)
 include(cmake/reasoning_tests.cmake)
 include(cmake/planning.cmake)
@@ -99,6 +100,7 @@ include(cmake/sim.cmake)
 include(cmake/node.cmake)
 include(cmake/mission.cmake)
 include(cmake/bench.cmake)
+include(cmake/tools.cmake)
 
 if(CATKIN_ENABLE_TESTING)
   nmr_add_gtest(common_expected_test SANITIZE
