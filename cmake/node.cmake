@@ -11,7 +11,8 @@ target_include_directories(nmr_decision_node PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_include_directories(nmr_decision_node SYSTEM PUBLIC
   ${catkin_INCLUDE_DIRS})
-target_link_libraries(nmr_decision_node PUBLIC nmr_decision ${catkin_LIBRARIES})
+target_link_libraries(nmr_decision_node PUBLIC nmr_decision nmr_contract
+  ${catkin_LIBRARIES})
 add_dependencies(nmr_decision_node
   ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
 if(TARGET ffplan)

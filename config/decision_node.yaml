@@ -59,6 +59,15 @@ max_observation_age: 3.0
 # Default: 3.0. Must be > 0.
 status_timeout: 3.0
 
+# The skill-layer contract (config/contract/*.yaml): the resources and the
+# states the node accepts. A resource it does not list is ignored (no
+# resource/2, no was/2; WARN once per name); a state it does not list for a
+# resource leaves that resource out of W_obs until a listed state arrives
+# (WARN once per resource and state). A resource with `waypoints: true`
+# also takes every waypoint of ~mission. "": every resource and state is
+# accepted. Default: the package's config/contract/auv.yaml.
+# contract: /path/to/contract.yaml
+
 # File the Decision records are appended to, one JSON line per cycle; its
 # folder must exist. Empty: no trace. Default: "".
 trace_file: ""

@@ -114,6 +114,7 @@ decision_failure_causes:
   - inconsistent_observations
   - no_verified_action
   - skill_layer_silent
+  - no_skill_status
 
 # The literal forms, by who produces them:
 #   observation: the observation store, every cycle (W_obs);

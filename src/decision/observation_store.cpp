@@ -26,6 +26,7 @@ std::string SkillCall::ToTerm() const { return FormatCompound(skill, args); }
 ResourceUse ObservationStore::UpdateResource(const std::string& name,
                                              const std::string& state,
                                              Seconds stamp) {
+  received_resources_ = true;
   if (!known_.states.empty()) {
     const auto known = known_.states.find(name);
     if (known == known_.states.end()) return ResourceUse::kUnknownName;
@@ -47,6 +48,7 @@ ResourceUse ObservationStore::UpdateResource(const std::string& name,
 void ObservationStore::UpdateDatum(const std::string& name,
                                    const std::vector<double>& values,
                                    Seconds stamp) {
+  received_data_ = true;
   const bool finite = std::all_of(values.begin(), values.end(),
                                   [](double v) { return std::isfinite(v); });
   if (!finite || values.empty()) {
@@ -96,6 +98,8 @@ void ObservationStore::GiveUp(std::uint64_t id) {
 }
 
 void ObservationStore::Reset() {
+  received_resources_ = false;
+  received_data_ = false;
   resources_.clear();
   data_.clear();
   seen_states_.clear();

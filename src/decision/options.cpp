@@ -94,6 +94,7 @@ const std::vector<std::string>& ParameterNames() {
                                                  "planner_mode",
                                                  "max_observation_age",
                                                  "status_timeout",
+                                                 "contract",
                                                  "trace_file",
                                                  "diagnostics_window"};
   return names;
@@ -163,6 +164,9 @@ Expected<void> Options::Validate() const {
   if (auto ok = Positive("status_timeout", status_timeout_s, "seconds"); !ok) {
     return ok;
   }
+  if (!contract.empty()) {
+    if (auto ok = IsFile("contract", contract); !ok) return ok;
+  }
   if (!trace_file.empty()) {
     fs::path parent = fs::path(trace_file).parent_path();
     std::error_code error;
@@ -221,6 +225,7 @@ Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
       if (name == "planner_command") options.planner_command = *text;
       if (name == "planner_mode") options.planner_mode = *text;
       if (name == "trace_file") options.trace_file = *text;
+      if (name == "contract") options.contract = *text;
     }
   }
   options.planner_argv = SplitCommand(options.planner_command, ffplan_path);

@@ -84,13 +84,15 @@ void DecisionNode::OnTimer(const ros::TimerEvent&) {
 }
 
 void DecisionNode::RunCycle() {
-  // Until the skill layer has spoken once, there is nothing to decide on: a
-  // node started before the skill layer would otherwise act on the
-  // silent-skill-layer fallback for a vehicle it knows nothing about.
+  // Until the skill layer has published both its resources and its data,
+  // there is nothing to decide on: a node started before the skill layer
+  // would otherwise act on the silent-skill-layer fallback for a vehicle it
+  // knows nothing about, and one that has the data but not yet the
+  // resources sees a vehicle without localisation and sends it home.
   if (!deliberator_.observations().HasReceived()) {
     ROS_INFO_THROTTLE(5.0,
                       "waiting for the skill layer: nothing received yet on "
-                      "/skill_layer/resources or /skill_layer/data");
+                      "/skill_layer/resources or on /skill_layer/data");
     return;
   }
   const ros::Time now = ros::Time::now();
@@ -336,6 +338,11 @@ int RunDecisionNode() {
     ROS_ERROR_STREAM("~domain: " << writer.error().message);
     return 1;
   }
+  auto known = LoadKnownResources(options->contract, mission->Objects());
+  if (!known.ok()) {
+    ROS_ERROR_STREAM("~contract: " << known.error().message);
+    return 1;
+  }
   std::optional<decision::TraceWriter> trace;
   if (!options->trace_file.empty()) {
     auto opened = decision::TraceWriter::Open(options->trace_file);
@@ -358,6 +365,7 @@ int RunDecisionNode() {
   cycle_options.rules_hash = theory->hash;
   decision::Deliberator deliberator(cycle_options, *mission, *writer, **engine,
                                     *planner, clock);
+  deliberator.observations().SetKnownResources(std::move(known).value());
 
   std::string command;
   for (const auto& word : options->planner_argv) {
@@ -373,6 +381,10 @@ int RunDecisionNode() {
   ROS_INFO_STREAM("planner: " << command << " (" << options->planner_mode
                               << " mode, timeout " << options->planner_timeout_s
                               << " s); cycle at " << options->rate_hz << " Hz");
+  ROS_INFO_STREAM("skill-layer contract: "
+                  << (options->contract.empty()
+                          ? std::string("none, every resource accepted")
+                          : options->contract));
   DecisionNode decision_node(node, private_node, *options, deliberator,
                              std::move(trace));
   ros::spin();

@@ -7,7 +7,9 @@
 #include <system_error>
 
 #include <ros/package.h>
+
 #include <xmlrpcpp/XmlRpcValue.h>
+#include "nmr_deliberation/contract/contract.h"
 
 namespace nmr_deliberation::node {
 namespace {
@@ -53,6 +55,7 @@ decision::Options DefaultOptions(const std::string& package_dir) {
     options.nmr_dir = package_dir + "/rules/nmr";
     options.domain = package_dir + "/pddl/auv_domain.pddl";
     options.mission = package_dir + "/config/missions/two_transects.yaml";
+    options.contract = package_dir + "/config/contract/auv.yaml";
   }
   options.planner_command = "ffplan -o {domain} -f {problem}";
   return options;
@@ -82,6 +85,23 @@ Expected<decision::Options> LoadOptions(const ros::NodeHandle& private_node) {
   const std::string package_dir = ros::package::getPath("nmr_deliberation");
   return decision::OptionsFromParameters(
       parameters, DefaultOptions(package_dir), FfplanPath());
+}
+
+Expected<decision::KnownResources> LoadKnownResources(
+    const std::string& contract_file,
+    const std::vector<std::string>& waypoints) {
+  decision::KnownResources known;
+  if (contract_file.empty()) return known;
+  auto contract = contract::LoadContract(contract_file);
+  if (!contract.ok()) return Unexpected(contract.error());
+  for (const contract::Resource& resource : contract->resources) {
+    std::set<std::string>& states = known.states[resource.name];
+    states.insert(resource.states.begin(), resource.states.end());
+    if (resource.waypoints)
+      states.insert(decision::KnownResources::kAnyWaypoint);
+  }
+  known.waypoints.insert(waypoints.begin(), waypoints.end());
+  return known;
 }
 
 }  // namespace nmr_deliberation::node

@@ -116,8 +116,10 @@ class ObservationStore {
 
   // True when at least one resource or datum is at most `max_age` old.
   bool HasFresh(Seconds now, Seconds max_age) const;
-  // True once any resource or datum has been received.
-  bool HasReceived() const { return !resources_.empty() || !data_.empty(); }
+  // True once resources and data have both been received (the skill layer
+  // publishes both every period; deciding on one alone, e.g. data without
+  // any resource, sees a vehicle without localisation and sends it home).
+  bool HasReceived() const { return received_resources_ && received_data_; }
 
   std::optional<SkillExecution> LatestSkill() const;
   // Ids the node sends must be larger than every id seen: this one is.
@@ -139,6 +141,8 @@ class ObservationStore {
   std::set<std::string> failed_;
   std::uint64_t max_id_ = 0;
   KnownResources known_;
+  bool received_resources_ = false;
+  bool received_data_ = false;
 };
 
 }  // namespace nmr_deliberation::decision

@@ -25,7 +25,10 @@ struct Options {
   double max_observation_age_s = 3.0;     // ~max_observation_age
   double status_timeout_s = 3.0;          // ~status_timeout
   std::string trace_file;                 // ~trace_file; empty: none
-  int diagnostics_window = 60;            // ~diagnostics_window: cycles
+  // ~contract: the skill-layer contract whose resources and states the node
+  // accepts; empty: every resource and state.
+  std::string contract;
+  int diagnostics_window = 60;  // ~diagnostics_window: cycles
   // ~planner_mode, resolved: "session" or "process" (ResolvePlannerMode).
   std::string planner_mode;
 

@@ -52,7 +52,8 @@ std::vector<std::string> SimStates(sim::ResourceId id) {
       return Names(
           {LocalizationState::kPrecise, LocalizationState::kImprecise});
     case ResourceId::kCamera:
-      return Names({CameraState::kOff, CameraState::kOn, CameraState::kFailure});
+      return Names(
+          {CameraState::kOff, CameraState::kOn, CameraState::kFailure});
     case ResourceId::kVerticalMode:
       return Names({VerticalMode::kSurface, VerticalMode::kDiving,
                     VerticalMode::kUnderwater, VerticalMode::kSurfacing});
@@ -72,7 +73,8 @@ std::vector<std::string> SimStates(sim::ResourceId id) {
 }
 
 sim::AuvSimulator NominalSimulator() {
-  auto mission = sim::LoadMission(kRoot + "/config/missions/two_transects.yaml");
+  auto mission =
+      sim::LoadMission(kRoot + "/config/missions/two_transects.yaml");
   auto config = sim::LoadVehicleConfig(kRoot + "/config/auv_sim.yaml");
   auto scenario = sim::LoadScenario(kRoot + "/config/scenarios/nominal.yaml");
   if (!mission.ok() || !config.ok() || !scenario.ok()) std::abort();
@@ -137,30 +139,30 @@ TEST(ContractAgreementTest, SimulatorSkillsAndStatuses) {
   }
   // The executor knows each contract skill, with its arity and no other.
   sim::AuvSimulator simulator = NominalSimulator();
-  sim::AuvState state{sim::Vehicle({0, 0, 0}),
-                      sim::Resources({"home"}, "home",
-                                     sim::VerticalMode::kSurface)};
+  sim::AuvState state{
+      sim::Vehicle({0, 0, 0}),
+      sim::Resources({"home"}, "home", sim::VerticalMode::kSurface)};
   std::vector<sim::SkillStatusEvent> events;
-  sim::SkillContext context{simulator.mission(), simulator.config(), state,
-                            0.0, events};
+  sim::SkillContext context{simulator.mission(), simulator.config(), state, 0.0,
+                            events};
   for (const contract::Skill& skill : contract.skills) {
-    sim::SkillCall call{1, skill.name,
-                        std::vector<std::string>(skill.parameters.size(),
-                                                 "home")};
+    sim::SkillCall call{
+        1, skill.name,
+        std::vector<std::string>(skill.parameters.size(), "home")};
     const std::string failure =
         sim::SkillExecutor::PreconditionFailure(call, context);
     EXPECT_EQ(failure.find("unknown skill"), std::string::npos) << failure;
     EXPECT_EQ(failure.find(" takes "), std::string::npos) << failure;
     call.args.push_back("home");
-    EXPECT_NE(sim::SkillExecutor::PreconditionFailure(call, context)
-                  .find(" takes "),
-              std::string::npos)
+    EXPECT_NE(
+        sim::SkillExecutor::PreconditionFailure(call, context).find(" takes "),
+        std::string::npos)
         << skill.name;
   }
   std::vector<std::string> statuses;
-  for (auto status : {sim::SkillStatus::kRunning, sim::SkillStatus::kSuccess,
-                      sim::SkillStatus::kFailure,
-                      sim::SkillStatus::kInterrupted}) {
+  for (auto status :
+       {sim::SkillStatus::kRunning, sim::SkillStatus::kSuccess,
+        sim::SkillStatus::kFailure, sim::SkillStatus::kInterrupted}) {
     statuses.emplace_back(sim::SkillStatusName(status));
   }
   EXPECT_EQ(statuses, contract.skill_statuses);
@@ -195,7 +197,8 @@ TEST(ContractAgreementTest, DecisionFailureCauses) {
                      decision::FailureCause::kUnsolvable,
                      decision::FailureCause::kInconsistentObservations,
                      decision::FailureCause::kNoVerifiedAction,
-                     decision::FailureCause::kSkillLayerSilent}) {
+                     decision::FailureCause::kSkillLayerSilent,
+                     decision::FailureCause::kNoSkillStatus}) {
     causes.emplace_back(decision::FailureCauseName(cause));
   }
   EXPECT_EQ(causes, contract.decision_failure_causes);

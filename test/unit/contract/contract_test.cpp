@@ -82,8 +82,9 @@ TEST(ContractTest, ParsesEveryPart) {
 
 TEST(ContractTest, CasesOfALiteralForm) {
   auto contract = ParseContract(
-      Replace(kSmall, "    args: [resource, state]\n",
-              "    args: [resource, state]\n    cases: one_per_first_argument\n"),
+      Replace(
+          kSmall, "    args: [resource, state]\n",
+          "    args: [resource, state]\n    cases: one_per_first_argument\n"),
       "c.yaml");
   ASSERT_TRUE(contract.ok()) << contract.error().message;
   EXPECT_EQ(contract->FindLiteral("resource", 2)->cases,
@@ -112,21 +113,23 @@ TEST(ContractTest, ShippedContractHoldsTheReadmeTables) {
   EXPECT_EQ(contract->FindDatum("position")->size(), 3u);
   EXPECT_EQ(contract->skills.size(), 10u);
   EXPECT_EQ(contract->FindSkill("move_to")->parameters.size(), 2u);
-  EXPECT_EQ(contract->decision_failure_causes.size(), 6u);
-  for (auto [name, arity] :
-       {std::pair<const char*, std::size_t>{"resource", 2},
-        {"was", 2}, {"data", 2}, {"data", 4}, {"skill", 2},
-        {"succeeded", 1}, {"failed", 1}}) {
+  EXPECT_EQ(contract->decision_failure_causes.size(), 7u);
+  for (auto [name, arity] : {std::pair<const char*, std::size_t>{"resource", 2},
+                             {"was", 2},
+                             {"data", 2},
+                             {"data", 4},
+                             {"skill", 2},
+                             {"succeeded", 1},
+                             {"failed", 1}}) {
     const LiteralForm* form = contract->FindLiteral(name, arity);
     ASSERT_NE(form, nullptr) << name << "/" << arity;
     EXPECT_EQ(form->producer, Producer::kObservation) << name;
   }
-  for (auto [name, arity] :
-       {std::pair<const char*, std::size_t>{"waypoint", 1},
-        {"transect", 2}, {"waypoint_at", 4}}) {
+  for (auto [name, arity] : {std::pair<const char*, std::size_t>{"waypoint", 1},
+                             {"transect", 2},
+                             {"waypoint_at", 4}}) {
     ASSERT_NE(contract->FindLiteral(name, arity), nullptr) << name;
-    EXPECT_EQ(contract->FindLiteral(name, arity)->producer,
-              Producer::kMission);
+    EXPECT_EQ(contract->FindLiteral(name, arity)->producer, Producer::kMission);
   }
   EXPECT_EQ(contract->FindLiteral("next_action", 1)->producer,
             Producer::kCycleAdds);
@@ -154,10 +157,10 @@ TEST(ContractTest, MalformedPartsNameTheirLine) {
             "c.yaml:4: resources.gps.states: 'captured' is listed twice");
   EXPECT_EQ(ErrorOf(Replace(kSmall, "    min: 0\n", "    min: 200\n")),
             "c.yaml:14: data.battery.max: is below min");
-  EXPECT_EQ(ErrorOf(Replace(kSmall, "args: [resource, state]",
-                            "args: [resource]")),
-            "c.yaml:25: literals.args: 1 kinds for the 2 arguments of "
-            "resource(R, S)");
+  EXPECT_EQ(
+      ErrorOf(Replace(kSmall, "args: [resource, state]", "args: [resource]")),
+      "c.yaml:25: literals.args: 1 kinds for the 2 arguments of "
+      "resource(R, S)");
   EXPECT_EQ(ErrorOf(Replace(kSmall, "args: [resource, state]",
                             "args: [state, resource]")),
             "c.yaml:25: literals.args: state must follow a resource argument");
@@ -165,10 +168,10 @@ TEST(ContractTest, MalformedPartsNameTheirLine) {
                             "produced_by: robot")),
             "c.yaml:24: literals.produced_by: 'robot' is not one of "
             "observation, mission, cycle_adds, cycle_reads");
-  EXPECT_EQ(ErrorOf(Replace(kSmall, "form: resource(R, S)",
-                            "form: Resource(R)")),
-            "c.yaml:23: literals.form: 'Resource(R)' is not of the form "
-            "name(Arg, ...)");
+  EXPECT_EQ(
+      ErrorOf(Replace(kSmall, "form: resource(R, S)", "form: Resource(R)")),
+      "c.yaml:23: literals.form: 'Resource(R)' is not of the form "
+      "name(Arg, ...)");
   EXPECT_EQ(ErrorOf(Replace(kSmall, "    meaning: down\n", "")),
             "c.yaml:18: skills.dive.meaning: missing string");
 }

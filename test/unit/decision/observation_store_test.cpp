@@ -43,17 +43,21 @@ TEST(ObservationStoreTest, StaleValuesAreAbsentButHistoryStays) {
   EXPECT_FALSE(Has(store.Literals(15.5, 3.0), "data(battery,50.0)"));
 }
 
-TEST(ObservationStoreTest, HasReceivedOnceAnythingArrivedEvenWhenStale) {
+TEST(ObservationStoreTest, HasReceivedOnceResourcesAndDataArrivedEvenStale) {
   ObservationStore store;
   EXPECT_FALSE(store.HasReceived());
   store.UpdateResource("gps", "captured", 10.0);
+  // Resources alone (or data alone) are half of what the skill layer
+  // publishes every period: not yet enough to decide on.
+  EXPECT_FALSE(store.HasReceived());
+  store.UpdateDatum("battery", {50.0}, 10.0);
   EXPECT_TRUE(store.HasReceived());
   EXPECT_FALSE(store.HasFresh(20.0, 3.0));
   EXPECT_TRUE(store.HasReceived());
 
   ObservationStore data_only;
   data_only.UpdateDatum("battery", {50.0}, 1.0);
-  EXPECT_TRUE(data_only.HasReceived());
+  EXPECT_FALSE(data_only.HasReceived());
 }
 
 TEST(ObservationStoreTest, NotFiniteOrOddSizedDataWriteNothing) {

@@ -118,12 +118,60 @@ TEST(ParametersTest, ThePackageDefaultsAndTheShippedConfigAreValid) {
       {"planner_command", std::string("ffplan -o {domain} -f {problem}")},
       {"planner_timeout", 1.0},
       {"max_observation_age", 3.0},
+      {"status_timeout", 3.0},
       {"trace_file", std::string("")},
       {"diagnostics_window", 60}};
   auto options =
       decision::OptionsFromParameters(shipped, defaults, "/bin/true");
   ASSERT_TRUE(options.ok()) << options.error().message;
   EXPECT_EQ(options->planner_argv.front(), "/bin/true");
+  EXPECT_EQ(options->contract, NMR_SOURCE_DIR "/config/contract/auv.yaml");
+}
+
+TEST(ParametersTest, TheContractNamesTheResourcesTheStoreAccepts) {
+  auto known = LoadKnownResources(NMR_SOURCE_DIR "/config/contract/auv.yaml",
+                                  {"home", "t1_start"});
+  ASSERT_TRUE(known.ok()) << known.error().message;
+  EXPECT_EQ(known->states.size(), 11u);
+  decision::ObservationStore store;
+  store.SetKnownResources(*known);
+  ResourceStates msg;
+  for (const auto& [name, state] :
+       std::vector<std::pair<std::string, std::string>>{
+           {"gps", "captured"},
+           {"place", "t1_start"},
+           {"sonar", "on"},
+           {"Gps X", "captured"},
+           {"camera", "smoke"},
+           {"place", "atlantis"}}) {
+    ResourceState resource;
+    resource.name = name;
+    resource.state = state;
+    msg.resources.push_back(resource);
+  }
+  msg.header.stamp = ros::Time(1.0);
+  const auto refused = AddToStore(msg, ros::Time(1.0), store);
+  ASSERT_EQ(refused.size(), 4u);
+  EXPECT_EQ(refused[0].name, "sonar");
+  EXPECT_EQ(refused[0].use, decision::ResourceUse::kUnknownName);
+  EXPECT_EQ(refused[1].name, "Gps X");
+  EXPECT_EQ(refused[2].use, decision::ResourceUse::kUnknownState);
+  EXPECT_EQ(refused[3].state, "atlantis");
+  EXPECT_EQ(refused[3].use, decision::ResourceUse::kUnknownState);
+  // The place left W_obs with its unknown state; what it was stays.
+  EXPECT_EQ(
+      store.Literals(1.0, 3.0),
+      (std::vector<std::string>{"resource(gps,captured)", "was(gps,captured)",
+                                "was(place,t1_start)"}));
+
+  auto none = LoadKnownResources("", {});
+  ASSERT_TRUE(none.ok());
+  EXPECT_TRUE(none->states.empty());
+  auto missing = LoadKnownResources("/nonexistent/auv.yaml", {});
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().message.find("/nonexistent/auv.yaml"),
+            std::string::npos)
+      << missing.error().message;
 }
 
 }  // namespace
