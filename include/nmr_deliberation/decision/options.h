@@ -28,7 +28,13 @@ struct Options {
   // ~contract: the skill-layer contract whose resources and states the node
   // accepts; empty: every resource and state.
   std::string contract;
-  int diagnostics_window = 60;  // ~diagnostics_window: cycles
+  int diagnostics_window = 60;            // ~diagnostics_window: cycles
+  // ~watch_rules: reload the theory when a .pl file of rules_dir changes.
+  bool watch_rules = false;
+  // ~reload_check_cycles: a new theory is evaluated on the W_obs of this
+  // many latest cycles before it replaces the one in force.
+  int reload_check_cycles = 5;
+  double reload_timeout_s = 10.0;  // ~reload_timeout: per evaluation, wall
   // ~planner_mode, resolved: "session" or "process" (ResolvePlannerMode).
   std::string planner_mode;
 
