@@ -149,7 +149,7 @@ Decision Deliberator::Cycle(Seconds now) {
   decision.observations.insert(decision.observations.end(),
                                mission_facts_.begin(), mission_facts_.end());
   DecideFrom(first, store_.HasFresh(now, options_.max_observation_age),
-             decision);
+             given_up, decision);
 
   const bool complete = decision.outcome == outcome::kMissionComplete;
   decision.mission_complete_news = complete && !mission_complete_;
@@ -161,7 +161,8 @@ Decision Deliberator::Cycle(Seconds now) {
 }
 
 void Deliberator::DecideFrom(const Expected<reasoning::ExtensionResult>& first,
-                             bool fresh, Decision& decision) {
+                             bool fresh, const std::string& given_up,
+                             Decision& decision) {
   if (!first.ok()) {
     decision.outcome = outcome::kFallback;
     decision.reason = "the reasoning engine failed: " + ToString(first.error());
@@ -432,7 +433,7 @@ Expected<WhatIfAnswer> Deliberator::WhatIf(
   // about the time that has passed since.
   const bool fresh = last_->fallback_cause !=
                      FailureCauseName(FailureCause::kSkillLayerSilent);
-  DecideFrom(first, fresh, decision);
+  DecideFrom(first, fresh, "", decision);
   if (auto call = AsSkillCall(decision.action)) {
     decision.action = call->skill;
     decision.action_args = call->args;

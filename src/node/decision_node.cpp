@@ -127,6 +127,17 @@ void DecisionNode::RunCycle() {
                       "/skill_layer/resources or on /skill_layer/data");
     return;
   }
+  // Nor before the skill layer's trigger subscription is connected: the
+  // first trigger would be lost (nothing queues it), and the skill it
+  // starts late, once sent again. Checked until the first cycle only: later,
+  // a lost skill layer is the status timeout's and the silence's to handle.
+  if (!cycled_ && trigger_pub_.getNumSubscribers() == 0) {
+    ROS_INFO_THROTTLE(5.0,
+                      "waiting for the skill layer: no subscriber yet on "
+                      "/skill_layer/trigger");
+    return;
+  }
+  cycled_ = true;
   const ros::Time now = ros::Time::now();
   const decision::Decision decision = deliberator_.Cycle(now.toSec());
   if (decision.trigger_id != 0) {
@@ -642,6 +653,7 @@ void DecisionNode::OnWatchTimer(const ros::TimerEvent&) {
 bool DecisionNode::OnReset(Reset::Request&, Reset::Response& response) {
   try {
     deliberator_.Reset();
+    cycled_ = false;
     response.ok = true;
     response.message =
         "observations and skill executions forgotten; the next trigger id "

@@ -142,9 +142,10 @@ class Deliberator {
   Expected<reasoning::ExtensionResult> Evaluate(
       const std::vector<std::string>& extra, Decision& decision);
   // Everything after the first extension: an engine failure or an
-  // inconsistency, the silent skill layer (`fresh` false), or Decide.
+  // inconsistency, the silent skill layer (`fresh` false), a trigger given
+  // up (`given_up` says which) without a safety action, or Decide.
   void DecideFrom(const Expected<reasoning::ExtensionResult>& first, bool fresh,
-                  Decision& decision);
+                  const std::string& given_up, Decision& decision);
   void Decide(const reasoning::Extension& extension, Decision& decision);
   // W_obs + decision_failure(Cause), W_obs as the engine holds it.
   void Fallback(FailureCause cause, const std::string& why, Decision& decision);

@@ -106,6 +106,8 @@ class DecisionNode {
   // Statuses ignored so far, for the throttled warnings.
   std::uint64_t foreign_statuses_ = 0;
   std::uint64_t unknown_status_values_ = 0;
+  // A cycle has run since the start or the latest ~reset.
+  bool cycled_ = false;
 
   ros::Subscriber resources_sub_;
   ros::Subscriber data_sub_;
