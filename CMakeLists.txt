@@ -36,6 +36,7 @@ add_service_files(
   ReloadRules.srv
   RollbackRules.srv
   WhatIf.srv
+  Reset.srv
 )
 generate_messages(DEPENDENCIES std_msgs)
 

@@ -128,6 +128,20 @@ Decision Deliberator::Cycle(Seconds now) {
   decision.rules_hash = options_.rules_hash;
   const double start = clock_.NowMs();
 
+  // A trigger sent twice without a status is given up before W_obs is
+  // written, so that W_obs no longer says it runs.
+  std::string given_up;
+  if (const auto latest = store_.LatestSkill();
+      latest && !latest->state && !latest->given_up && latest->resent_at &&
+      now - *latest->resent_at > options_.status_timeout) {
+    store_.GiveUp(latest->id);
+    decision.unacknowledged = "given_up";
+    given_up = "trigger " + std::to_string(latest->id) + " (" +
+               latest->call.ToTerm() + ") got no status within " +
+               FormatNumber(options_.status_timeout) +
+               " s of being sent, nor of being sent again";
+  }
+
   last_observations_ = store_.Literals(now, options_.max_observation_age);
   auto first = Observe(last_observations_, decision);
   decision.extension_ms = clock_.NowMs() - start;
@@ -135,7 +149,7 @@ Decision Deliberator::Cycle(Seconds now) {
   decision.observations.insert(decision.observations.end(),
                                mission_facts_.begin(), mission_facts_.end());
   DecideFrom(first, store_.HasFresh(now, options_.max_observation_age),
-             decision);
+             given_up, decision);
 
   const bool complete = decision.outcome == outcome::kMissionComplete;
   decision.mission_complete_news = complete && !mission_complete_;
@@ -147,7 +161,8 @@ Decision Deliberator::Cycle(Seconds now) {
 }
 
 void Deliberator::DecideFrom(const Expected<reasoning::ExtensionResult>& first,
-                             bool fresh, Decision& decision) {
+                             bool fresh, const std::string& given_up,
+                             Decision& decision) {
   if (!first.ok()) {
     decision.outcome = outcome::kFallback;
     decision.reason = "the reasoning engine failed: " + ToString(first.error());
@@ -177,6 +192,9 @@ void Deliberator::DecideFrom(const Expected<reasoning::ExtensionResult>& first,
                "no resource or datum is fresher than " +
                    FormatNumber(options_.max_observation_age) + " s",
                decision);
+    } else if (!given_up.empty() && extension.SafeActions().empty()) {
+      decision.goals = extension.Goals();
+      Fallback(FailureCause::kNoSkillStatus, given_up, decision);
     } else {
       Decide(extension, decision);
     }
@@ -317,18 +335,33 @@ void Deliberator::TrackRunningSkill(Seconds now, Decision& decision) {
     // Its effect holds: sending it again would only repeat it (e.g. a
     // shut_down that the theory keeps ordering once stopped).
     const bool succeeded = latest->state == SkillState::kSuccess;
-    const bool pending = !latest->state && now - latest->triggered_at <=
-                                               options_.max_observation_age;
+    const bool pending = !latest->state && !latest->given_up;
     if (running || succeeded || pending) {
       const char* how = running ? "running" : succeeded ? "succeeded" : "sent";
       decision.reason = decision.outcome + " (" + decision.reason + "), " +
                         how + " as trigger " + std::to_string(latest->id);
       decision.outcome = outcome::kContinue;
+      if (pending && !latest->resent_at &&
+          now - latest->triggered_at > options_.status_timeout) {
+        // The trigger or its statuses may have been lost: once more, with
+        // the same id, which a skill layer that has it takes for a repeat.
+        decision.trigger_id = latest->id;
+        decision.unacknowledged = "resent";
+        decision.reason += ", sent again: no status within " +
+                           FormatNumber(options_.status_timeout) + " s";
+        store_.RecordResent(latest->id, now);
+      }
       return;
     }
   }
   decision.trigger_id = store_.NextTriggerId();
   store_.RecordTrigger(decision.trigger_id, call, now);
+}
+
+void Deliberator::Reset() {
+  store_.Reset();
+  mission_complete_ = false;
+  last_observations_.clear();
 }
 
 Expected<WhatIfAnswer> Deliberator::WhatIf(
@@ -400,7 +433,7 @@ Expected<WhatIfAnswer> Deliberator::WhatIf(
   // about the time that has passed since.
   const bool fresh = last_->fallback_cause !=
                      FailureCauseName(FailureCause::kSkillLayerSilent);
-  DecideFrom(first, fresh, decision);
+  DecideFrom(first, fresh, "", decision);
   if (auto call = AsSkillCall(decision.action)) {
     decision.action = call->skill;
     decision.action_args = call->args;

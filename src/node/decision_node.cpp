@@ -96,6 +96,8 @@ DecisionNode::DecisionNode(ros::NodeHandle& node, ros::NodeHandle& private_node,
       "get_extension", &DecisionNode::OnGetExtension, this);
   explain_srv_ =
       private_node.advertiseService("explain", &DecisionNode::OnExplain, this);
+  reset_srv_ =
+      private_node.advertiseService("reset", &DecisionNode::OnReset, this);
   timer_ = node.createTimer(ros::Duration(1.0 / options_.rate_hz),
                             &DecisionNode::OnTimer, this);
 }
@@ -114,15 +116,28 @@ void DecisionNode::OnTimer(const ros::TimerEvent&) {
 }
 
 void DecisionNode::RunCycle() {
-  // Until the skill layer has spoken once, there is nothing to decide on: a
-  // node started before the skill layer would otherwise act on the
-  // silent-skill-layer fallback for a vehicle it knows nothing about.
+  // Until the skill layer has published both its resources and its data,
+  // there is nothing to decide on: a node started before the skill layer
+  // would otherwise act on the silent-skill-layer fallback for a vehicle it
+  // knows nothing about, and one that has the data but not yet the
+  // resources sees a vehicle without localisation and sends it home.
   if (!deliberator_.observations().HasReceived()) {
     ROS_INFO_THROTTLE(5.0,
                       "waiting for the skill layer: nothing received yet on "
-                      "/skill_layer/resources or /skill_layer/data");
+                      "/skill_layer/resources or on /skill_layer/data");
     return;
   }
+  // Nor before the skill layer's trigger subscription is connected: the
+  // first trigger would be lost (nothing queues it), and the skill it
+  // starts late, once sent again. Checked until the first cycle only: later,
+  // a lost skill layer is the status timeout's and the silence's to handle.
+  if (!cycled_ && trigger_pub_.getNumSubscribers() == 0) {
+    ROS_INFO_THROTTLE(5.0,
+                      "waiting for the skill layer: no subscriber yet on "
+                      "/skill_layer/trigger");
+    return;
+  }
+  cycled_ = true;
   const ros::Time now = ros::Time::now();
   const decision::Decision decision = deliberator_.Cycle(now.toSec());
   if (decision.trigger_id != 0) {
@@ -210,7 +225,24 @@ void DecisionNode::PublishDiagnostics(const decision::Decision& decision) {
 
 void DecisionNode::OnResources(const ResourceStates::ConstPtr& msg) {
   try {
-    AddToStore(*msg, ros::Time::now(), deliberator_.observations());
+    const auto refused =
+        AddToStore(*msg, ros::Time::now(), deliberator_.observations());
+    for (const RefusedResource& resource : refused) {
+      if (resource.use == decision::ResourceUse::kUnknownName) {
+        if (warned_names_.insert(resource.name).second) {
+          ROS_WARN_STREAM("resource '"
+                          << resource.name
+                          << "' is not in the skill-layer contract: ignored, "
+                             "it never enters W_obs (warned once)");
+        }
+      } else if (warned_states_.emplace(resource.name, resource.state).second) {
+        ROS_WARN_STREAM("resource '"
+                        << resource.name << "' in state '" << resource.state
+                        << "', which the skill-layer contract does not list: "
+                           "it counts as unknown (no resource/2, no was/2) "
+                           "until a listed state arrives (warned once)");
+      }
+    }
   } catch (const std::exception& e) {
     ROS_ERROR_STREAM("resources message dropped: " << e.what());
   }
@@ -226,10 +258,28 @@ void DecisionNode::OnData(const DataValues::ConstPtr& msg) {
 
 void DecisionNode::OnStatus(const SkillStatus::ConstPtr& msg) {
   try {
-    if (!AddToStore(*msg, deliberator_.observations())) {
-      ROS_WARN_STREAM("skill status of trigger "
-                      << msg->id << " ignored: unknown status value "
-                      << static_cast<int>(msg->status));
+    const auto use = AddToStore(*msg, deliberator_.observations());
+    if (!use) {
+      ++unknown_status_values_;
+      ROS_WARN_STREAM_THROTTLE(
+          10.0, "skill status of trigger "
+                    << msg->id << " ignored: unknown status value "
+                    << static_cast<int>(msg->status) << " ("
+                    << unknown_status_values_
+                    << " such statuses so far; at most one warning in 10 s)");
+    } else if (*use != decision::StatusUse::kStored) {
+      ++foreign_statuses_;
+      ROS_WARN_STREAM_THROTTLE(
+          10.0, "skill status " << msg->id << " (" << msg->skill
+                                << ") ignored: "
+                                << (*use == decision::StatusUse::kNotSent
+                                        ? "this node sent no trigger with "
+                                          "that id"
+                                        : "this node's trigger with that id "
+                                          "is another skill")
+                                << " (" << foreign_statuses_
+                                << " such statuses so far; at most one "
+                                   "warning in 10 s)");
     }
   } catch (const std::exception& e) {
     ROS_ERROR_STREAM("skill status dropped: " << e.what());
@@ -600,6 +650,23 @@ void DecisionNode::OnWatchTimer(const ros::TimerEvent&) {
   }
 }
 
+bool DecisionNode::OnReset(Reset::Request&, Reset::Response& response) {
+  try {
+    deliberator_.Reset();
+    cycled_ = false;
+    response.ok = true;
+    response.message =
+        "observations and skill executions forgotten; the next trigger id "
+        "is " +
+        std::to_string(deliberator_.observations().NextTriggerId());
+    ROS_INFO_STREAM("reset for a new mission: " << response.message);
+  } catch (const std::exception& e) {
+    response.ok = false;
+    response.message = e.what();
+  }
+  return true;
+}
+
 int RunDecisionNode() {
   ros::NodeHandle node;
   ros::NodeHandle private_node("~");
@@ -643,6 +710,11 @@ int RunDecisionNode() {
     ROS_ERROR_STREAM("~domain: " << writer.error().message);
     return 1;
   }
+  auto known = LoadKnownResources(options->contract, mission->Objects());
+  if (!known.ok()) {
+    ROS_ERROR_STREAM("~contract: " << known.error().message);
+    return 1;
+  }
   std::optional<decision::TraceWriter> trace;
   if (!options->trace_file.empty()) {
     auto opened = decision::TraceWriter::Open(options->trace_file);
@@ -661,9 +733,11 @@ int RunDecisionNode() {
   decision::SteadyClock clock;
   decision::DeliberatorOptions cycle_options;
   cycle_options.max_observation_age = options->max_observation_age_s;
+  cycle_options.status_timeout = options->status_timeout_s;
   cycle_options.rules_hash = theory->hash;
   decision::Deliberator deliberator(cycle_options, *mission, *writer, **engine,
                                     *planner, clock);
+  deliberator.observations().SetKnownResources(std::move(known).value());
 
   std::string command;
   for (const auto& word : options->planner_argv) {
@@ -679,6 +753,10 @@ int RunDecisionNode() {
   ROS_INFO_STREAM("planner: " << command << " (" << options->planner_mode
                               << " mode, timeout " << options->planner_timeout_s
                               << " s); cycle at " << options->rate_hz << " Hz");
+  ROS_INFO_STREAM("skill-layer contract: "
+                  << (options->contract.empty()
+                          ? std::string("none, every resource accepted")
+                          : options->contract));
   DecisionNode decision_node(node, private_node, *options, deliberator,
                              std::move(trace));
   decision_node.ServeLiveTheory(private_node, **engine, live);
