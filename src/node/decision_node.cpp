@@ -685,7 +685,8 @@ int RunDecisionNode() {
   // The theory in force is always a private copy of the folder's files, so
   // that a rollback can return to it whatever happens to the files.
   decision::LiveTheory live(decision::LiveTheoryOptions{
-      NmrEvalPath(), options->nmr_dir, NmrLintPath(), "", options->domain,
+      NmrEvalPath(), options->nmr_dir, NmrLintPath(), options->contract,
+      options->domain,
       std::chrono::milliseconds(
           static_cast<long>(std::llround(options->reload_timeout_s * 1000)))});
   auto snapshot = live.Snapshot(options->rules_dir);
