@@ -103,7 +103,7 @@ class JsonObject {
 
 }  // namespace
 
-std::string ToJson(const Decision& decision) {
+std::string ToJson(const Decision& decision, const TraceSettings* settings) {
   JsonObject json;
   json.Number("stamp", decision.stamp);
   json.Unsigned("cycle", decision.cycle);
@@ -140,23 +140,36 @@ std::string ToJson(const Decision& decision) {
   json.Number("total_ms", decision.total_ms);
   json.Integer("inferences", decision.inferences);
   json.String("rules_hash", decision.rules_hash);
+  if (settings != nullptr) {
+    JsonObject recorded;
+    recorded.String("rules_dir", settings->rules_dir);
+    recorded.String("domain", settings->domain);
+    recorded.String("mission", settings->mission);
+    recorded.String("planner_command", settings->planner_command);
+    recorded.String("planner_mode", settings->planner_mode);
+    recorded.Number("planner_timeout_s", settings->planner_timeout_s);
+    recorded.Number("max_observation_age_s", settings->max_observation_age_s);
+    json.Raw("settings", recorded.Finish());
+  }
   return json.Finish();
 }
 
-TraceWriter::TraceWriter(std::string path, std::FILE* file)
-    : path_(std::move(path)), file_(file) {}
+TraceWriter::TraceWriter(std::string path, TraceSettings settings,
+                         std::FILE* file)
+    : path_(std::move(path)), settings_(std::move(settings)), file_(file) {}
 
-Expected<TraceWriter> TraceWriter::Open(const std::string& path) {
+Expected<TraceWriter> TraceWriter::Open(const std::string& path,
+                                        TraceSettings settings) {
   std::FILE* file = std::fopen(path.c_str(), "a");
   if (file == nullptr) {
     return Unexpected(ErrorCode::kIo, path + ": cannot open the trace file: " +
                                           std::strerror(errno));
   }
-  return TraceWriter(path, file);
+  return TraceWriter(path, std::move(settings), file);
 }
 
 Expected<void> TraceWriter::Write(const Decision& decision) {
-  const std::string line = ToJson(decision) + "\n";
+  const std::string line = ToJson(decision, &settings_) + "\n";
   if (std::fwrite(line.data(), 1, line.size(), file_.get()) != line.size() ||
       std::fflush(file_.get()) != 0) {
     return Unexpected(

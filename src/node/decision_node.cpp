@@ -285,7 +285,15 @@ int RunDecisionNode() {
   }
   std::optional<decision::TraceWriter> trace;
   if (!options->trace_file.empty()) {
-    auto opened = decision::TraceWriter::Open(options->trace_file);
+    decision::TraceSettings recorded;
+    recorded.rules_dir = options->rules_dir;
+    recorded.domain = options->domain;
+    recorded.mission = options->mission;
+    recorded.planner_command = options->planner_command;
+    recorded.planner_mode = options->planner_mode;
+    recorded.planner_timeout_s = options->planner_timeout_s;
+    recorded.max_observation_age_s = options->max_observation_age_s;
+    auto opened = decision::TraceWriter::Open(options->trace_file, recorded);
     if (!opened.ok()) {
       ROS_ERROR_STREAM("~trace_file: " << opened.error().message);
       return 1;

@@ -1,5 +1,9 @@
 // The trace file: one JSON object per line and per cycle, with the keys of
-// msg/Decision.msg (the header becomes "stamp", in seconds).
+// msg/Decision.msg (the header becomes "stamp", in seconds) and, last,
+// "settings": the node's configuration that the cycle ran with, so that
+// nmr_replay can run it again (doc/replay.md). Lines written before
+// "settings" existed lack it; readers must accept that and ignore keys they
+// do not know.
 #ifndef NMR_DELIBERATION_DECISION_TRACE_WRITER_H_
 #define NMR_DELIBERATION_DECISION_TRACE_WRITER_H_
 
@@ -12,16 +16,33 @@
 
 namespace nmr_deliberation::decision {
 
+// The part of the node's configuration a trace line records: what replaying
+// the cycle needs besides its W_obs (the rules come from the replay).
+struct TraceSettings {
+  std::string rules_dir;        // ~rules_dir
+  std::string domain;           // ~domain
+  std::string mission;          // ~mission
+  std::string planner_command;  // ~planner_command, as given
+  std::string planner_mode;     // ~planner_mode, resolved
+  double planner_timeout_s = 1.0;
+  double max_observation_age_s = 3.0;
+};
+
 // One line of JSON, no newline. Keys in Decision.msg's order; blocked
-// defaults are objects {label, consequent, blocking_literal, blocking_rule}.
-std::string ToJson(const Decision& decision);
+// defaults are objects {label, consequent, blocking_literal, blocking_rule};
+// with `settings`, a last key "settings": {rules_dir, domain, mission,
+// planner_command, planner_mode, planner_timeout_s, max_observation_age_s}.
+std::string ToJson(const Decision& decision,
+                   const TraceSettings* settings = nullptr);
 
 class TraceWriter {
  public:
-  // Opens `path` for appending; kIo naming it if it cannot.
-  static Expected<TraceWriter> Open(const std::string& path);
+  // Opens `path` for appending; kIo naming it if it cannot. Every line
+  // records `settings`.
+  static Expected<TraceWriter> Open(const std::string& path,
+                                    TraceSettings settings);
 
-  // Appends ToJson(decision) and a newline, and flushes.
+  // Appends ToJson(decision, settings) and a newline, and flushes.
   Expected<void> Write(const Decision& decision);
 
   const std::string& path() const { return path_; }
@@ -30,9 +51,10 @@ class TraceWriter {
   struct Closer {
     void operator()(std::FILE* file) const { std::fclose(file); }
   };
-  TraceWriter(std::string path, std::FILE* file);
+  TraceWriter(std::string path, TraceSettings settings, std::FILE* file);
 
   std::string path_;
+  TraceSettings settings_;
   std::unique_ptr<std::FILE, Closer> file_;
 };
 

@@ -115,7 +115,10 @@ TEST(TraceWriterTest, AppendsOneFlushedLinePerDecision) {
           .string();
   std::filesystem::remove(path);
   {
-    auto writer = TraceWriter::Open(path);
+    TraceSettings settings;
+    settings.domain = "/pkg/pddl/auv_domain.pddl";
+    settings.planner_mode = "session";
+    auto writer = TraceWriter::Open(path, settings);
     ASSERT_TRUE(writer.ok()) << writer.error().message;
     Decision d = Sample();
     ASSERT_TRUE(writer->Write(d).ok());
@@ -128,12 +131,19 @@ TEST(TraceWriterTest, AppendsOneFlushedLinePerDecision) {
     ASSERT_TRUE(std::getline(in, first));
     ASSERT_TRUE(std::getline(in, second));
     EXPECT_FALSE(std::getline(in, third));
-    EXPECT_EQ(first, ToJson(Sample()));
+    EXPECT_EQ(first, ToJson(Sample(), &settings));
+    // The settings come last, after Decision.msg's keys.
+    const std::string plain = ToJson(Sample());
+    EXPECT_EQ(first.substr(0, plain.size() - 1),
+              plain.substr(0, plain.size() - 1));
+    EXPECT_NE(first.find(",\"settings\":{\"rules_dir\":\"\",\"domain\":"
+                         "\"/pkg/pddl/auv_domain.pddl\""),
+              std::string::npos);
     EXPECT_NE(second.find(",\"cycle\":4,"), std::string::npos);
     EXPECT_NE(second.find("line\\nbreak"), std::string::npos);
   }
   std::filesystem::remove(path);
-  auto bad = TraceWriter::Open("/nonexistent/trace.jsonl");
+  auto bad = TraceWriter::Open("/nonexistent/trace.jsonl", {});
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error().code, ErrorCode::kIo);
   EXPECT_NE(bad.error().message.find("/nonexistent/trace.jsonl"),
