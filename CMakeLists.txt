@@ -14,6 +14,7 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SWIPL REQUIRED IMPORTED_TARGET swipl)
@@ -98,6 +99,7 @@ include(cmake/sim.cmake)
 include(cmake/node.cmake)
 include(cmake/mission.cmake)
 include(cmake/bench.cmake)
+include(cmake/replay.cmake)
 
 if(CATKIN_ENABLE_TESTING)
   nmr_add_gtest(common_expected_test SANITIZE

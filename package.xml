@@ -28,6 +28,7 @@
   <depend>diagnostic_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>yaml-cpp</depend>
+  <build_depend>nlohmann-json-dev</build_depend>
 
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>swi-prolog</exec_depend>

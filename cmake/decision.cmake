@@ -10,6 +10,7 @@ add_library(nmr_decision
   src/decision/problem_writer.cpp
   src/decision/stage_statistics.cpp
   src/decision/term.cpp
+  src/decision/trace_reader.cpp
   src/decision/trace_writer.cpp
 )
 target_include_directories(nmr_decision PUBLIC
@@ -17,7 +18,7 @@ target_include_directories(nmr_decision PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(nmr_decision
   PUBLIC nmr_common nmr_reasoning nmr_planning nmr_planner_client
-  PRIVATE yaml-cpp)
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 nmr_target_defaults(nmr_decision)
 set_target_properties(nmr_decision PROPERTIES POSITION_INDEPENDENT_CODE ON)
 install(TARGETS nmr_decision

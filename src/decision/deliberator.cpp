@@ -111,13 +111,62 @@ Decision Deliberator::Cycle(Seconds now) {
   Decision decision;
   decision.cycle = ++cycle_;
   decision.stamp = now;
-  decision.rules_hash = options_.rules_hash;
   const double start = clock_.NowMs();
-
   last_observations_ = store_.Literals(now, options_.max_observation_age);
-  auto first = Observe(last_observations_, decision);
+  Deliberate(last_observations_,
+             store_.HasFresh(now, options_.max_observation_age), start,
+             decision);
+  TrackRunningSkill(now, store_.LatestSkill(), true, decision);
+  decision.total_ms = clock_.NowMs() - start;
+  last_ = decision;
+  return decision;
+}
+
+Decision Deliberator::Replay(std::uint64_t cycle, Seconds now,
+                             const std::vector<std::string>& observations) {
+  Decision decision;
+  decision.cycle = cycle;
+  decision.stamp = now;
+  const double start = clock_.NowMs();
+  bool fresh = false;
+  std::optional<SkillExecution> latest;
+  for (const auto& text : observations) {
+    auto literal = ParseLiteral(text);
+    if (!literal.ok() || literal->negated) continue;
+    const Term& atom = literal->atom;
+    if ((atom.name == "resource" && atom.arity() == 2) ||
+        (atom.name == "data" && (atom.arity() == 2 || atom.arity() == 4))) {
+      fresh = true;
+    } else if (atom.name == "skill" && atom.arity() == 2 &&
+               atom.args[1].is_atom()) {
+      SkillExecution execution;
+      execution.call.skill = atom.args[0].name;
+      for (const auto& arg : atom.args[0].args) {
+        execution.call.args.push_back(arg.name);
+      }
+      for (SkillState state :
+           {SkillState::kRunning, SkillState::kSuccess, SkillState::kFailure,
+            SkillState::kInterrupted}) {
+        if (atom.args[1].name == SkillStateName(state)) execution.state = state;
+      }
+      execution.triggered_at = now;
+      latest = execution;
+    }
+  }
+  last_observations_ = observations;
+  Deliberate(observations, fresh, start, decision);
+  TrackRunningSkill(now, latest, false, decision);
+  decision.total_ms = clock_.NowMs() - start;
+  last_ = decision;
+  return decision;
+}
+
+void Deliberator::Deliberate(const std::vector<std::string>& observations,
+                             bool fresh, double start, Decision& decision) {
+  decision.rules_hash = options_.rules_hash;
+  auto first = Observe(observations, decision);
   decision.extension_ms = clock_.NowMs() - start;
-  decision.observations = last_observations_;
+  decision.observations = observations;
   decision.observations.insert(decision.observations.end(),
                                mission_facts_.begin(), mission_facts_.end());
   if (!first.ok()) {
@@ -143,7 +192,7 @@ Decision Deliberator::Cycle(Seconds now) {
                                           applied.consequent);
     }
     decision.blocked_defaults = extension.blocked;
-    if (!store_.HasFresh(now, options_.max_observation_age)) {
+    if (!fresh) {
       decision.goals = extension.Goals();
       Fallback(FailureCause::kSkillLayerSilent,
                "no resource or datum is fresher than " +
@@ -157,10 +206,6 @@ Decision Deliberator::Cycle(Seconds now) {
   const bool complete = decision.outcome == outcome::kMissionComplete;
   decision.mission_complete_news = complete && !mission_complete_;
   mission_complete_ = complete;
-  TrackRunningSkill(now, decision);
-  decision.total_ms = clock_.NowMs() - start;
-  last_ = decision;
-  return decision;
 }
 
 void Deliberator::Decide(const reasoning::Extension& extension,
@@ -280,7 +325,9 @@ void Deliberator::Fallback(FailureCause cause, const std::string& why,
                     SourceOf(result->extension, decision.action);
 }
 
-void Deliberator::TrackRunningSkill(Seconds now, Decision& decision) {
+void Deliberator::TrackRunningSkill(Seconds now,
+                                    const std::optional<SkillExecution>& latest,
+                                    bool record, Decision& decision) {
   if (decision.action.empty()) return;
   auto term = ParseTerm(decision.action);
   SkillCall call;
@@ -299,7 +346,6 @@ void Deliberator::TrackRunningSkill(Seconds now, Decision& decision) {
   }
   decision.action = call.skill;
   decision.action_args = call.args;
-  const auto latest = store_.LatestSkill();
   if (latest && latest->call == call) {
     const bool running = latest->state == SkillState::kRunning;
     // Its effect holds: sending it again would only repeat it (e.g. a
@@ -309,12 +355,16 @@ void Deliberator::TrackRunningSkill(Seconds now, Decision& decision) {
                                                options_.max_observation_age;
     if (running || succeeded || pending) {
       const char* how = running ? "running" : succeeded ? "succeeded" : "sent";
+      // A replayed W_obs names the skill but not its trigger's id.
       decision.reason = decision.outcome + " (" + decision.reason + "), " +
-                        how + " as trigger " + std::to_string(latest->id);
+                        how +
+                        (record ? " as trigger " + std::to_string(latest->id)
+                                : std::string(" as the latest skill"));
       decision.outcome = outcome::kContinue;
       return;
     }
   }
+  if (!record) return;
   decision.trigger_id = store_.NextTriggerId();
   store_.RecordTrigger(decision.trigger_id, call, now);
 }

@@ -77,6 +77,16 @@ class Deliberator {
   // interruption) is a new trigger, with an id larger than every id seen.
   Decision Cycle(Seconds now);
 
+  // The cycle `cycle` at `now` again, from a recorded W_obs instead of the
+  // store (nmr_replay): `observations` are the store's literals of that
+  // cycle (W_obs less the mission's facts, which are this Deliberator's).
+  // A resource(R,S) or data literal among them is a fresh reading; their
+  // skill(A,Status) is the latest skill (a trigger without a status yet is
+  // written as running). The decision is Cycle's, but the store is neither
+  // read nor changed and no trigger is recorded: trigger_id is 0.
+  Decision Replay(std::uint64_t cycle, Seconds now,
+                  const std::vector<std::string>& observations);
+
   // The latest cycle's record; nullopt before the first.
   const std::optional<Decision>& last() const { return last_; }
 
@@ -95,7 +105,16 @@ class Deliberator {
   void Decide(const reasoning::Extension& extension, Decision& decision);
   // W_obs + decision_failure(Cause), W_obs as the engine holds it.
   void Fallback(FailureCause cause, const std::string& why, Decision& decision);
-  void TrackRunningSkill(Seconds now, Decision& decision);
+  // Everything of a cycle but the latest skill's bookkeeping; `start` is
+  // the clock's reading when the cycle began.
+  void Deliberate(const std::vector<std::string>& observations, bool fresh,
+                  double start, Decision& decision);
+  // Outcome continue when the action repeats `latest` while it runs, after
+  // it succeeded or while it has no status yet; else, with `record`, a new
+  // trigger in the store.
+  void TrackRunningSkill(Seconds now,
+                         const std::optional<SkillExecution>& latest,
+                         bool record, Decision& decision);
 
   DeliberatorOptions options_;
   Mission mission_;

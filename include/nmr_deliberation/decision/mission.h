@@ -42,6 +42,13 @@ Expected<Mission> LoadMission(const std::string& path);
 Expected<Mission> ParseMission(const std::string& yaml_text,
                                const std::string& file);
 
+// The mission whose Facts() are `facts` (a trace records them in W_obs):
+// waypoint(W), transect(A,B) and waypoint_at(W,X,Y,Z) literals; others are
+// ignored. The name is empty. kSemantic naming the literal when the facts
+// are not those of any mission: a transect or position of an undeclared
+// waypoint, a waypoint without a position, not in Facts()'s order.
+Expected<Mission> MissionFromFacts(const std::vector<std::string>& facts);
+
 }  // namespace nmr_deliberation::decision
 
 #endif  // NMR_DELIBERATION_DECISION_MISSION_H_
