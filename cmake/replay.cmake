@@ -1,0 +1,25 @@
+# nmr_replay, the decision replay for rule designers (doc/replay.md): the
+# cycles of a decision trace run again with other rule files.
+if(TARGET nmr_decision AND TARGET nmr_eval_support)
+  add_library(nmr_replay_support STATIC src/decision/replay.cpp)
+  target_include_directories(nmr_replay_support PUBLIC
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/decision)
+  target_link_libraries(nmr_replay_support
+    PUBLIC nmr_decision PRIVATE nlohmann_json::nlohmann_json)
+  nmr_target_defaults(nmr_replay_support)
+
+  add_executable(nmr_replay src/decision/nmr_replay_main.cpp)
+  target_link_libraries(nmr_replay PRIVATE nmr_replay_support nmr_eval_support)
+  target_compile_definitions(nmr_replay PRIVATE
+    NMR_DEFAULT_NMR_DIR="${CMAKE_CURRENT_SOURCE_DIR}/rules/nmr"
+    NMR_DEFAULT_FFPLAN="$<TARGET_FILE:ffplan>")
+  nmr_target_defaults(nmr_replay)
+  set_target_properties(nmr_replay PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+    ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_dependencies(nmr_replay ffplan)
+  if(TARGET ffplan_serve)
+    add_dependencies(nmr_replay ffplan_serve)
+  endif()
+  install(TARGETS nmr_replay
+    RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()

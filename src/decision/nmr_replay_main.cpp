@@ -1,0 +1,46 @@
+// nmr_replay: runs the cycles of a decision trace again with other rule
+// files and prints the decisions that change (doc/replay.md).
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "eval_options.h"
+#include "replay.h"
+
+int main(int argc, char** argv) {
+  namespace decision = nmr_deliberation::decision;
+  using decision::ReplayExit;
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  const auto options = decision::ParseReplayArguments(args);
+  if (!options) {
+    std::cerr << "nmr_replay: " << options.error().message << "\n"
+              << decision::ReplayUsage("nmr_replay");
+    return static_cast<int>(ReplayExit::kUsage);
+  }
+  if (options->help) {
+    std::cout << decision::ReplayUsage("nmr_replay");
+    return static_cast<int>(ReplayExit::kSame);
+  }
+  // The package's folder: the installed share folder or the source tree,
+  // as nmr_eval finds the engine's modules (its rules/nmr).
+  const std::filesystem::path package =
+      std::filesystem::path(nmr_deliberation::reasoning::ResolveNmrDir(
+                                {}, "/proc/self/exe", NMR_DEFAULT_NMR_DIR))
+          .parent_path()
+          .parent_path();
+  // The ffplan installed or built next to this executable.
+  std::error_code error;
+  const auto next_to_us =
+      std::filesystem::read_symlink("/proc/self/exe", error).parent_path() /
+      "ffplan";
+  const std::string ffplan = !error && ::access(next_to_us.c_str(), X_OK) == 0
+                                 ? next_to_us.string()
+                                 : NMR_DEFAULT_FFPLAN;
+  return decision::RunReplay(*options, (package / "rules" / "nmr").string(),
+                             (package / "rules" / "auv").string(),
+                             (package / "pddl" / "auv_domain.pddl").string(),
+                             ffplan, std::cout, std::cerr);
+}
