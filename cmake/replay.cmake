@@ -23,3 +23,13 @@ if(TARGET nmr_decision AND TARGET nmr_eval_support)
   install(TARGETS nmr_replay
     RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
+
+if(CATKIN_ENABLE_TESTING AND TARGET nmr_replay)
+  # nmr_replay on a trace of the demo (test/data/replay/README.md): the
+  # shipped rules change nothing, rule changes exactly their cycles, bad
+  # traces are named.
+  add_test(NAME decision_nmr_replay_cli
+    COMMAND ${PYTHON_EXECUTABLE} -B
+            ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/decision/nmr_replay_cli_test.py
+            $<TARGET_FILE:nmr_replay> ${CMAKE_CURRENT_SOURCE_DIR})
+endif()

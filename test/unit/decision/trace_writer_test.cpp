@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "nmr_deliberation/decision/stage_statistics.h"
+#include "nmr_deliberation/decision/trace_reader.h"
 
 namespace nmr_deliberation::decision {
 namespace {
@@ -163,6 +164,74 @@ TEST(StageStatisticsTest, LastMeanAndP99OverTheWindow) {
   StageStatistics big(200);
   for (int i = 1; i <= 200; ++i) big.Add(i);
   EXPECT_EQ(big.P99(), 198.0);
+}
+
+TEST(TraceReaderTest, ReadsBackWhatTheWriterWrote) {
+  TraceSettings settings;
+  settings.rules_dir = "/pkg/rules/auv";
+  settings.planner_command = "ffplan -o {domain} -f {problem}";
+  settings.planner_mode = "process";
+  settings.planner_timeout_s = 2.5;
+  Decision d = Sample();
+  d.inconsistent = true;
+  d.conflict = "a (r1) and ~a (r2)";
+  d.fallback_cause = "unsolvable";
+  d.fallback_ms = 0.125;
+  const std::string line = ToJson(d, &settings);
+  auto record = ParseTraceLine(line, "t.jsonl", 4);
+  ASSERT_TRUE(record.ok()) << record.error().message;
+  EXPECT_EQ(record->line, 4);
+  ASSERT_TRUE(record->settings.has_value());
+  EXPECT_EQ(ToJson(record->decision, &*record->settings), line);
+  // A line written before the settings were recorded has none.
+  auto old = ParseTraceLine(ToJson(d), "t.jsonl", 1);
+  ASSERT_TRUE(old.ok()) << old.error().message;
+  EXPECT_FALSE(old->settings.has_value());
+  EXPECT_EQ(ToJson(old->decision), ToJson(d));
+}
+
+TEST(TraceReaderTest, IgnoresUnknownKeysAndDefaultsOptionalOnes) {
+  auto record = ParseTraceLine(
+      R"({"cycle":2,"stamp":1.5,"observations":["a"],"outcome":"plan",)"
+      R"("action":"dive","rules_hash":"h","added_later":[1,2]})",
+      "t.jsonl", 1);
+  ASSERT_TRUE(record.ok()) << record.error().message;
+  EXPECT_EQ(record->decision.cycle, 2u);
+  EXPECT_EQ(record->decision.observations, std::vector<std::string>{"a"});
+  EXPECT_TRUE(record->decision.goals.empty());
+}
+
+TEST(TraceReaderTest, ErrorsNameFileLineAndField) {
+  auto not_json = ParseTraceLine("{\"cycle\": 3,", "t.jsonl", 7);
+  ASSERT_FALSE(not_json.ok());
+  EXPECT_EQ(not_json.error().code, ErrorCode::kSyntax);
+  EXPECT_EQ(not_json.error().message.rfind("t.jsonl:7: not JSON", 0), 0u)
+      << not_json.error().message;
+  auto list = ParseTraceLine("[1]", "t.jsonl", 2);
+  ASSERT_FALSE(list.ok());
+  EXPECT_EQ(list.error().message.rfind("t.jsonl:2: not a JSON object", 0), 0u);
+
+  const std::string line = ToJson(Sample());
+  std::string missing = line;
+  missing.replace(missing.find("\"outcome\""), 9, "\"outcomes\"");
+  auto no_outcome = ParseTraceLine(missing, "t.jsonl", 3);
+  ASSERT_FALSE(no_outcome.ok());
+  EXPECT_EQ(no_outcome.error().code, ErrorCode::kSemantic);
+  EXPECT_EQ(no_outcome.error().message, "t.jsonl:3: field outcome: missing");
+
+  std::string mistyped = line;
+  mistyped.replace(mistyped.find("\"cycle\":3"), 9, "\"cycle\":\"3\"");
+  auto bad_cycle = ParseTraceLine(mistyped, "t.jsonl", 5);
+  ASSERT_FALSE(bad_cycle.ok());
+  EXPECT_EQ(bad_cycle.error().message,
+            "t.jsonl:5: field cycle: expected a whole number");
+
+  std::string bad_blocked = line;
+  bad_blocked.replace(bad_blocked.find("\"label\":\"d_goal\","), 17, "");
+  auto blocked = ParseTraceLine(bad_blocked, "t.jsonl", 6);
+  ASSERT_FALSE(blocked.ok());
+  EXPECT_EQ(blocked.error().message,
+            "t.jsonl:6: blocked_defaults: field label: missing");
 }
 
 }  // namespace
