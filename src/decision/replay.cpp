@@ -198,13 +198,49 @@ Expected<RecordedRun> CheckTrace(const std::vector<TraceRecord>& records,
   return run;
 }
 
+bool SameChange(const CycleDifference& a, const CycleDifference& b) {
+  auto same_fields = [](const FieldChange& x, const FieldChange& y) {
+    return x.field == y.field && x.recorded == y.recorded &&
+           x.replayed == y.replayed;
+  };
+  auto same_literal = [](const std::optional<LiteralChange>& x,
+                         const std::optional<LiteralChange>& y) {
+    if (!x || !y) return !x && !y;
+    return x->literal == y->literal && x->change == y->change &&
+           x->extension == y->extension && x->explanation == y->explanation;
+  };
+  return std::equal(a.changes.begin(), a.changes.end(), b.changes.begin(),
+                    b.changes.end(), same_fields) &&
+         a.recorded_reason == b.recorded_reason &&
+         a.replayed_reason == b.replayed_reason &&
+         same_literal(a.first_literal, b.first_literal) &&
+         a.decisive_literal == b.decisive_literal;
+}
+
+// One block per run of differing cycles on consecutive lines that differ
+// alike (the decisive literal's derivation may differ in data values: the
+// first cycle's is shown).
 void PrintText(const std::string& header,
                const std::vector<CycleDifference>& diffs, std::size_t cycles,
                std::ostream& out) {
   out << header;
-  for (const auto& diff : diffs) {
-    out << "\ncycle " << diff.cycle << " (line " << diff.line << ", t "
-        << FormatNumber(diff.stamp) << " s):\n";
+  for (std::size_t i = 0; i < diffs.size();) {
+    const CycleDifference& diff = diffs[i];
+    std::size_t last = i;
+    while (last + 1 < diffs.size() &&
+           diffs[last + 1].line == diffs[last].line + 1 &&
+           SameChange(diffs[last + 1], diff)) {
+      ++last;
+    }
+    if (last == i) {
+      out << "\ncycle " << diff.cycle << " (line " << diff.line << ", t "
+          << FormatNumber(diff.stamp) << " s):\n";
+    } else {
+      out << "\ncycles " << diff.cycle << "-" << diffs[last].cycle << " ("
+          << last - i + 1 << " cycles, lines " << diff.line << "-"
+          << diffs[last].line << ", t " << FormatNumber(diff.stamp) << "-"
+          << FormatNumber(diffs[last].stamp) << " s), each:\n";
+    }
     for (const auto& change : diff.changes) {
       out << "  " << change.field << ": "
           << (change.recorded.empty() ? "none" : change.recorded) << " -> "
@@ -222,6 +258,17 @@ void PrintText(const std::string& header,
       std::string line;
       while (std::getline(lines, line)) out << "    " << line << "\n";
     }
+    if (!diff.decisive_literal.empty() &&
+        (!diff.first_literal ||
+         diff.decisive_literal != diff.first_literal->literal)) {
+      out << "  the replayed rules on " << diff.decisive_literal;
+      if (last > i) out << " in cycle " << diff.cycle;
+      out << ":\n";
+      std::istringstream lines(diff.decisive_explanation);
+      std::string line;
+      while (std::getline(lines, line)) out << "    " << line << "\n";
+    }
+    i = last + 1;
   }
   out << "\n" << diffs.size() << " of " << cycles << " cycles differ\n";
 }
@@ -246,6 +293,12 @@ Json ToJsonDiff(const CycleDifference& diff) {
                              {"explanation", diff.first_literal->explanation}};
   } else {
     item["first_literal"] = nullptr;
+  }
+  if (diff.decisive_literal.empty()) {
+    item["decisive_literal"] = nullptr;
+  } else {
+    item["decisive_literal"] = {{"literal", diff.decisive_literal},
+                                {"explanation", diff.decisive_explanation}};
   }
   return item;
 }
@@ -364,6 +417,25 @@ std::optional<LiteralChange> FirstLiteralDifference(const Decision& recorded,
                      "action_extension");
 }
 
+std::string DecisiveLiteral(const Decision& recorded,
+                            const Decision& replayed) {
+  const std::string old_safety = SafetyAction(recorded);
+  const std::string new_safety = SafetyAction(replayed);
+  if (old_safety != new_safety) {
+    return "do_safe(" + (new_safety.empty() ? old_safety : new_safety) + ")";
+  }
+  auto first_missing = [](const std::vector<std::string>& from,
+                          const std::vector<std::string>& in) {
+    for (const auto& goal : from) {
+      if (std::find(in.begin(), in.end(), goal) == in.end()) return goal;
+    }
+    return std::string();
+  };
+  std::string goal = first_missing(replayed.goals, recorded.goals);
+  if (goal.empty()) goal = first_missing(recorded.goals, replayed.goals);
+  return goal.empty() ? "" : "goal(" + goal + ")";
+}
+
 int RunReplay(const ReplayOptions& options, const std::string& nmr_default,
               const std::string& rules_default,
               const std::string& domain_default,
@@ -446,6 +518,14 @@ int RunReplay(const ReplayOptions& options, const std::string& nmr_default,
     diff.recorded_reason = old.reason;
     diff.replayed_reason = now.reason;
     diff.first_literal = FirstLiteralDifference(old, now);
+    diff.decisive_literal = DecisiveLiteral(old, now);
+    if (!diff.decisive_literal.empty()) {
+      auto explained = deliberator.Explain(diff.decisive_literal);
+      diff.decisive_explanation =
+          explained.ok()
+              ? (explained->holds ? "" : "not derived: ") + explained->text
+              : "not explained: " + ToString(explained.error());
+    }
     if (diff.first_literal) {
       LiteralChange& first = *diff.first_literal;
       if (first.extension == "extension") {

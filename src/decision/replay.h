@@ -70,6 +70,11 @@ struct LiteralChange {
 std::optional<LiteralChange> FirstLiteralDifference(const Decision& recorded,
                                                     const Decision& replayed);
 
+// The literal behind the changed decision, as the replayed rules see it:
+// do_safe of the safety action that changed (the new one, else the old
+// one), else goal(X) of the first goal that changed; "" when neither did.
+std::string DecisiveLiteral(const Decision& recorded, const Decision& replayed);
+
 struct CycleDifference {
   int line = 0;
   std::uint64_t cycle = 0;
@@ -78,6 +83,8 @@ struct CycleDifference {
   std::string recorded_reason;
   std::string replayed_reason;
   std::optional<LiteralChange> first_literal;
+  std::string decisive_literal;  // DecisiveLiteral; "" for none
+  std::string decisive_explanation;
 };
 
 // Runs the replay of `options` and prints its report to `out` (errors to

@@ -130,14 +130,26 @@ class NmrReplayTest(unittest.TestCase):
         expected = [r["cycle"] for r in records()
                     if "at(home)" in r["goals"]]
         self.assertTrue(expected)
+        code, out, err = run("--json", "--rules", rules, trace())
+        self.assertEqual(code, 1, out + err)
+        report = json.loads(out)
+        self.assertEqual([d["cycle"] for d in report["differences"]],
+                         expected)
+        for diff in report["differences"]:
+            self.assertEqual(diff["changes"]["goals"],
+                             {"recorded": "at(home), on_surface",
+                              "replayed": "on_surface"})
+            self.assertEqual(diff["decisive_literal"]["literal"],
+                             "goal(at(home))")
         code, out, err = run("--rules", rules, trace())
         self.assertEqual(code, 1, out + err)
         self.assertIn("\n%d of 14 cycles differ\n" % len(expected), out)
-        for cycle in expected:
-            self.assertIn("\ncycle %d (line " % cycle, out)
         self.assertIn("  goals: at(home), on_surface -> on_surface\n", out)
         self.assertIn("  first literal that differs: goal(at(home)) "
                       "(recorded, not derived now, in the extension)\n", out)
+        # The last two cycles, on consecutive lines, differ alike: one block.
+        self.assertIn("\ncycles 281-282 (2 cycles, lines 13-14, t "
+                      "286.55-287.55 s), each:\n", out)
 
     def test_a_line_that_is_not_json_is_named(self):
         lines = [json.dumps(r) for r in records()]
