@@ -33,3 +33,13 @@ if(CATKIN_ENABLE_TESTING AND TARGET nmr_replay)
             ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/decision/nmr_replay_cli_test.py
             $<TARGET_FILE:nmr_replay> ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
+
+if(CATKIN_ENABLE_TESTING AND TARGET nmr_replay)
+  # scripts/bag_to_trace: a bag of Decision messages becomes a trace that
+  # replays; it imports the package's generated Python messages.
+  add_test(NAME decision_bag_to_trace
+    COMMAND ${PYTHON_EXECUTABLE} -B
+            ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/decision/bag_to_trace_test.py
+            $<TARGET_FILE:nmr_replay> ${CMAKE_CURRENT_SOURCE_DIR}
+            ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DESTINATION})
+endif()

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -445,6 +446,18 @@ int RunReplay(const ReplayOptions& options, const std::string& nmr_default,
     err << "nmr_replay: " << message << "\n";
     return static_cast<int>(ReplayExit::kBadInput);
   };
+  if (std::ifstream probe(options.trace); probe) {
+    char magic[8] = {};
+    probe.read(magic, sizeof magic);
+    if (std::string(magic, static_cast<std::size_t>(probe.gcount())) ==
+        "#ROSBAG ") {
+      return bad(options.trace +
+                 ": a rosbag, not a trace: scripts/bag_to_trace " +
+                 options.trace +
+                 " > trace.jsonl writes its Decision "
+                 "messages as one");
+    }
+  }
   auto records = ReadTrace(options.trace);
   if (!records.ok()) return bad(records.error().message);
   auto run = CheckTrace(*records, options.trace);
