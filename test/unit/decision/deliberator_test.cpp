@@ -474,5 +474,75 @@ TEST_F(DeliberatorTest, ExplainsABlockedDefault) {
       << blocked->text;
 }
 
+// Replay, given the store's part of each recorded W_obs, decides every
+// kind of cycle as Cycle did, and leaves the store alone.
+TEST_F(DeliberatorTest, ReplayDecidesAsTheCycleDid) {
+  std::vector<Decision> recorded;
+  Observe(10.0, "boat");
+  recorded.push_back(deliberator_->Cycle(10.0));  // plan, trigger 1
+  Observe(11.0, "boat");
+  recorded.push_back(deliberator_->Cycle(11.0));  // continue: sent
+  store().UpdateSkillStatus(1, {"go", {"boat", "home"}}, SkillState::kRunning,
+                            "");
+  Observe(12.0, "boat");
+  recorded.push_back(deliberator_->Cycle(12.0));  // continue: running
+  store().UpdateSkillStatus(1, {"go", {"boat", "home"}}, SkillState::kFailure,
+                            "stuck");
+  Observe(13.0, "boat");
+  recorded.push_back(deliberator_->Cycle(13.0));  // plan again, trigger 2
+  Observe(14.0, "boat", 10.0);
+  recorded.push_back(deliberator_->Cycle(14.0));  // override: go_boat
+  store().UpdateResource("x", "on", 15.0);
+  store().UpdateResource("y", "on", 15.0);
+  Observe(15.0, "boat");
+  recorded.push_back(deliberator_->Cycle(15.0));  // inconsistent
+  recorded.push_back(deliberator_->Cycle(30.0));  // skill layer silent
+  store().UpdateResource("y", "off", 31.0);
+  store().UpdateResource("temperature_sensor", "failure", 31.0);
+  Observe(31.0, "boat");
+  recorded.push_back(deliberator_->Cycle(31.0));  // safety
+  const std::vector<std::string> outcomes = {"plan",     "continue", "continue",
+                                             "plan",     "override", "fallback",
+                                             "fallback", "safety"};
+  ASSERT_EQ(recorded.size(), outcomes.size());
+  const auto latest = store().LatestSkill();
+  const std::uint64_t next_id = store().NextTriggerId();
+  const std::size_t mission_facts = deliberator_->mission().Facts().size();
+  for (std::size_t i = 0; i < recorded.size(); ++i) {
+    const Decision& old = recorded[i];
+    EXPECT_EQ(old.outcome, outcomes[i]) << i << ": " << old.reason;
+    ASSERT_GE(old.observations.size(), mission_facts);
+    const std::vector<std::string> observations(
+        old.observations.begin(),
+        old.observations.end() - static_cast<std::ptrdiff_t>(mission_facts));
+    const Decision now =
+        deliberator_->Replay(old.cycle, old.stamp, observations);
+    EXPECT_EQ(now.cycle, old.cycle);
+    EXPECT_EQ(now.outcome, old.outcome) << i << ": " << now.reason;
+    EXPECT_EQ(now.action, old.action) << i;
+    EXPECT_EQ(now.action_args, old.action_args) << i;
+    EXPECT_EQ(now.fallback_cause, old.fallback_cause) << i;
+    EXPECT_EQ(now.goals, old.goals) << i;
+    EXPECT_EQ(now.observations, old.observations) << i;
+    EXPECT_EQ(now.extension, old.extension) << i;
+    EXPECT_EQ(now.action_extension, old.action_extension) << i;
+    EXPECT_EQ(now.trigger_id, 0u) << i;
+    if (old.outcome != outcome::kContinue) {
+      EXPECT_EQ(now.reason, old.reason) << i;
+    }
+  }
+  EXPECT_EQ(recorded[2].reason,
+            "plan (verified step 0 of 2), running as trigger 1");
+  EXPECT_EQ(
+      deliberator_
+          ->Replay(3, 12.0,
+                   {"resource(place,boat)", "skill(go(boat,home),running)"})
+          .reason,
+      "plan (verified step 0 of 2), running as the latest skill");
+  ASSERT_TRUE(store().LatestSkill().has_value());
+  EXPECT_EQ(store().LatestSkill()->id, latest->id);
+  EXPECT_EQ(store().NextTriggerId(), next_id);
+}
+
 }  // namespace
 }  // namespace nmr_deliberation::decision
