@@ -370,6 +370,11 @@ void Deliberator::TrackRunningSkill(Seconds now,
 }
 
 Expected<Explanation> Deliberator::Explain(const std::string& text) {
+  return ExplainWith(text, {});
+}
+
+Expected<Explanation> Deliberator::ExplainWith(
+    const std::string& text, const std::vector<std::string>& extra) {
   auto parsed = ParseLiteral(text);
   if (!parsed.ok()) return Unexpected(parsed.error());
   if (!last_) {
@@ -378,8 +383,25 @@ Expected<Explanation> Deliberator::Explain(const std::string& text) {
   }
   Explanation explanation;
   explanation.literal = ToString(*parsed);
-  auto set = engine_.SetObservations(last_observations_);
+  // The latest cycle's W_obs, or with `extra` the one its fallback or
+  // verification saw, and that extension's blocked defaults.
+  std::vector<std::string> observations = last_observations_;
+  std::vector<reasoning::BlockedDefault> blocked_defaults =
+      last_->blocked_defaults;
+  std::string conflict = last_->inconsistent ? last_->conflict : "";
+  if (!extra.empty()) {
+    if (last_->inconsistent) observations.clear();
+    observations.insert(observations.end(), extra.begin(), extra.end());
+  }
+  auto set = engine_.SetObservations(observations);
   if (!set.ok()) return Unexpected(set.error());
+  if (!extra.empty()) {
+    auto result = engine_.ComputeExtension();
+    if (!result.ok()) return Unexpected(result.error());
+    conflict =
+        result->inconsistency ? ConflictText(*result->inconsistency) : "";
+    blocked_defaults = result->extension.blocked;
+  }
   auto derivation = engine_.Explain(explanation.literal);
   if (derivation.ok()) {
     explanation.holds = true;
@@ -389,13 +411,13 @@ Expected<Explanation> Deliberator::Explain(const std::string& text) {
   if (derivation.error().code != ErrorCode::kInvalidArgument) {
     return Unexpected(derivation.error());
   }
-  if (last_->inconsistent) {
-    explanation.text = "W_obs is inconsistent (" + last_->conflict +
-                       "): there is no extension";
+  if (!conflict.empty()) {
+    explanation.text =
+        "W_obs is inconsistent (" + conflict + "): there is no extension";
     return explanation;
   }
   std::vector<std::string> reasons;
-  for (const auto& blocked : last_->blocked_defaults) {
+  for (const auto& blocked : blocked_defaults) {
     if (blocked.consequent != explanation.literal) continue;
     reasons.push_back("default " + blocked.label + " would add it, but " +
                       blocked.blocking_literal + " (by " +

@@ -304,6 +304,19 @@ Json ToJsonDiff(const CycleDifference& diff) {
   return item;
 }
 
+// The literal a cycle added to W_obs for its action's extension:
+// decision_failure(Cause) for a fallback, next_action(A) for a verified
+// first step; "" when that extension is the cycle's own (safety).
+std::string AddedLiteral(const Decision& decision) {
+  if (!decision.fallback_cause.empty()) {
+    return "decision_failure(" + decision.fallback_cause + ")";
+  }
+  auto plan = RecordedPlan(decision.plan);
+  if (!plan.ok() || plan->steps.empty()) return "";
+  return "next_action(" +
+         FormatCompound(plan->steps[0].action, plan->steps[0].args) + ")";
+}
+
 }  // namespace
 
 Expected<ReplayOptions> ParseReplayArguments(
@@ -406,16 +419,6 @@ std::vector<FieldChange> CompareDecisions(const Decision& recorded,
   compare("safety_action", SafetyAction(recorded), SafetyAction(replayed));
   compare("goals", GoalsText(recorded), GoalsText(replayed));
   return changes;
-}
-
-std::optional<LiteralChange> FirstLiteralDifference(const Decision& recorded,
-                                                    const Decision& replayed) {
-  if (auto change =
-          FirstChange(recorded.extension, replayed.extension, "extension")) {
-    return change;
-  }
-  return FirstChange(recorded.action_extension, replayed.action_extension,
-                     "action_extension");
 }
 
 std::string DecisiveLiteral(const Decision& recorded,
@@ -530,7 +533,36 @@ int RunReplay(const ReplayOptions& options, const std::string& nmr_default,
     diff.changes = std::move(changes);
     diff.recorded_reason = old.reason;
     diff.replayed_reason = now.reason;
-    diff.first_literal = FirstLiteralDifference(old, now);
+    diff.first_literal = FirstChange(old.extension, now.extension, "extension");
+    if (diff.first_literal) {
+      auto explained = deliberator.Explain(diff.first_literal->literal);
+      diff.first_literal->explanation =
+          explained.ok() ? explained->text
+                         : "not explained: " + ToString(explained.error());
+    } else if (const std::string added = AddedLiteral(old); !added.empty()) {
+      // The recorded action's extension against the replayed rules' one
+      // for the same W_obs and the same added literal.
+      std::vector<std::string> observations;
+      if (!old.inconsistent) observations = store;
+      observations.push_back(added);
+      auto set = (*engine)->SetObservations(observations);
+      auto result =
+          set.ok()
+              ? (*engine)->ComputeExtension()
+              : Expected<reasoning::ExtensionResult>(Unexpected(set.error()));
+      if (result.ok() && !result->inconsistency) {
+        diff.first_literal =
+            FirstChange(old.action_extension, result->extension.literals,
+                        "extension with " + added);
+      }
+      if (diff.first_literal) {
+        auto explained =
+            deliberator.ExplainWith(diff.first_literal->literal, {added});
+        diff.first_literal->explanation =
+            explained.ok() ? explained->text
+                           : "not explained: " + ToString(explained.error());
+      }
+    }
     diff.decisive_literal = DecisiveLiteral(old, now);
     if (!diff.decisive_literal.empty()) {
       auto explained = deliberator.Explain(diff.decisive_literal);
@@ -538,24 +570,6 @@ int RunReplay(const ReplayOptions& options, const std::string& nmr_default,
           explained.ok()
               ? (explained->holds ? "" : "not derived: ") + explained->text
               : "not explained: " + ToString(explained.error());
-    }
-    if (diff.first_literal) {
-      LiteralChange& first = *diff.first_literal;
-      if (first.extension == "extension") {
-        auto explained = deliberator.Explain(first.literal);
-        if (explained.ok()) {
-          first.explanation = explained->text;
-        } else {
-          first.explanation = "not explained: " + ToString(explained.error());
-        }
-      } else {
-        first.explanation =
-            "the action's extension adds " +
-            (now.fallback_cause.empty()
-                 ? std::string("next_action of the plan's first step")
-                 : "decision_failure(" + now.fallback_cause + ")") +
-            " to W_obs; nmr_eval --why explains it there";
-      }
     }
     diffs.push_back(std::move(diff));
   }

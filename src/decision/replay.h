@@ -59,16 +59,17 @@ std::vector<FieldChange> CompareDecisions(const Decision& recorded,
                                           const Decision& replayed);
 
 // The first literal, in derivation order, that one extension has and the
-// other has not: of the cycle's extension, else of the action's extension.
-// change is "added" (replayed only) or "dropped" (recorded only).
+// other has not: of the cycle's extension, else of the action's extension
+// (the recorded one against the replayed rules' extension of the same
+// W_obs plus the same next_action or decision_failure literal). change is
+// "added" (replayed only) or "dropped" (recorded only).
 struct LiteralChange {
   std::string literal;
   std::string change;
-  std::string extension;    // "extension" or "action_extension"
+  // "extension", or "extension with next_action(A)" (or decision_failure)
+  std::string extension;
   std::string explanation;  // how the replayed rules derive it, or why not
 };
-std::optional<LiteralChange> FirstLiteralDifference(const Decision& recorded,
-                                                    const Decision& replayed);
 
 // The literal behind the changed decision, as the replayed rules see it:
 // do_safe of the safety action that changed (the new one, else the old

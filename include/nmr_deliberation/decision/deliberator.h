@@ -93,6 +93,11 @@ class Deliberator {
   // Evaluates `literal` against the theory and the latest cycle's W_obs.
   // kSyntax if it does not parse; kInvalidArgument before the first cycle.
   Expected<Explanation> Explain(const std::string& literal);
+  // The same against the latest cycle's W_obs (none if it was
+  // inconsistent) plus `extra`, e.g. {"next_action(dive)"}: the extension
+  // that verifies a step or the fallback's.
+  Expected<Explanation> ExplainWith(const std::string& literal,
+                                    const std::vector<std::string>& extra);
 
  private:
   // The engine's static facts are the mission's, set at the first cycle;

@@ -544,5 +544,43 @@ TEST_F(DeliberatorTest, ReplayDecidesAsTheCycleDid) {
   EXPECT_EQ(store().NextTriggerId(), next_id);
 }
 
+// ExplainWith adds literals to the latest W_obs: the fallback's or the
+// verifying extension; after an inconsistent cycle, to none of it.
+TEST_F(DeliberatorTest, ExplainsInTheExtensionWithAddedLiterals) {
+  Observe(10.0, "boat");
+  deliberator_->Cycle(10.0);
+  auto plain = deliberator_->Explain("do_safe(hold)");
+  ASSERT_TRUE(plain.ok()) << plain.error().message;
+  EXPECT_FALSE(plain->holds);
+  auto with = deliberator_->ExplainWith("do_safe(hold)",
+                                        {"decision_failure(unsolvable)"});
+  ASSERT_TRUE(with.ok()) << with.error().message;
+  EXPECT_TRUE(with->holds);
+  EXPECT_EQ(with->text,
+            "do_safe(hold)  <- default f_hold\n"
+            "  decision_failure(unsolvable)  <- observation\n");
+  auto blocked = deliberator_->ExplainWith(
+      "do_safe(go(boat,home))", {"next_action(go(boat,home))", "low_battery"});
+  ASSERT_TRUE(blocked.ok()) << blocked.error().message;
+  EXPECT_FALSE(blocked->holds);
+  EXPECT_NE(blocked->text.find("its complement is in the extension:\n"
+                               "~do_safe(go(boat,home))  <- rule v_not_a"),
+            std::string::npos)
+      << blocked->text;
+
+  store().UpdateResource("x", "on", 11.0);
+  store().UpdateResource("y", "on", 11.0);
+  Observe(11.0, "boat");
+  ASSERT_TRUE(deliberator_->Cycle(11.0).inconsistent);
+  auto after = deliberator_->ExplainWith(
+      "do_safe(surface)", {"decision_failure(inconsistent_observations)"});
+  ASSERT_TRUE(after.ok()) << after.error().message;
+  // Without the store's clashing literals the fallback's extension exists.
+  EXPECT_TRUE(after->holds);
+  EXPECT_EQ(after->text,
+            "do_safe(surface)  <- default f_surface\n"
+            "  decision_failure(inconsistent_observations)  <- observation\n");
+}
+
 }  // namespace
 }  // namespace nmr_deliberation::decision

@@ -151,6 +151,34 @@ class NmrReplayTest(unittest.TestCase):
         self.assertIn("\ncycles 281-282 (2 cycles, lines 13-14, t "
                       "286.55-287.55 s), each:\n", out)
 
+    def test_a_verification_rule_shows_the_literal_of_the_step_it_rejects(self):
+        rules = self.rules_with(
+            "50_verification.pl",
+            "v_no_t2 :: next_action(do_transect(t2_start, t2_end)) "
+            "-> ~do_safe(do_transect(t2_start, t2_end)).")
+        expected = [r["cycle"] for r in records()
+                    if r["action"] == "do_transect"
+                    and r["action_args"] == ["t2_start", "t2_end"]]
+        self.assertEqual(len(expected), 3)
+        code, out, err = run("--json", "--rules", rules, trace())
+        self.assertEqual(code, 1, out + err)
+        report = json.loads(out)
+        self.assertEqual([d["cycle"] for d in report["differences"]],
+                         expected)
+        step = "next_action(do_transect(t2_start,t2_end))"
+        for diff in report["differences"]:
+            self.assertEqual(diff["changes"]["outcome"]["replayed"],
+                             "fallback(no_verified_action)")
+            self.assertNotIn("safety_action", diff["changes"])
+            first = diff["first_literal"]
+            self.assertEqual(first["literal"],
+                             "~do_safe(do_transect(t2_start,t2_end))")
+            self.assertEqual(first["change"], "added")
+            self.assertEqual(first["extension"], "extension with " + step)
+            self.assertEqual(first["explanation"],
+                             "~do_safe(do_transect(t2_start,t2_end))  <- "
+                             "rule v_no_t2\n  " + step + "  <- observation\n")
+
     def test_a_line_that_is_not_json_is_named(self):
         lines = [json.dumps(r) for r in records()]
         path = self.write("broken.jsonl", lines[:2] + ["{\"cycle\": 3,"] +
