@@ -15,6 +15,16 @@ std::string Ms(double ms) {
 
 }  // namespace
 
+std::string Join(const std::vector<std::string>& items,
+                 const std::string& separator) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i > 0) out += separator;
+    out += items[i];
+  }
+  return out;
+}
+
 const char* FailureCauseName(FailureCause cause) {
   switch (cause) {
     case FailureCause::kPlannerFailed:
@@ -45,14 +55,7 @@ std::string Summary(const Decision& decision) {
   line += action.empty() ? "no action" : action;
   if (!decision.reason.empty()) line += " (" + decision.reason + ")";
   line += " | goals: ";
-  if (decision.goals.empty()) {
-    line += "none";
-  } else {
-    for (std::size_t i = 0; i < decision.goals.size(); ++i) {
-      if (i > 0) line += ", ";
-      line += decision.goals[i];
-    }
-  }
+  line += decision.goals.empty() ? "none" : Join(decision.goals, ", ");
   line += " | ext " + Ms(decision.extension_ms) + ", plan " +
           Ms(decision.planning_ms) + ", verify " + Ms(decision.verification_ms);
   if (!decision.fallback_cause.empty()) {

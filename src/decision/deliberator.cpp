@@ -9,16 +9,6 @@
 namespace nmr_deliberation::decision {
 namespace {
 
-std::string Join(const std::vector<std::string>& items,
-                 const std::string& separator) {
-  std::string out;
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    if (i > 0) out += separator;
-    out += items[i];
-  }
-  return out;
-}
-
 std::string PlanStepText(const planning::PlanStep& step) {
   std::string out = "(" + step.action;
   for (const auto& arg : step.args) out += " " + arg;

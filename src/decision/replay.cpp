@@ -35,16 +35,6 @@ Unexpected UsageError(const std::string& message) {
   return Unexpected(ErrorCode::kInvalidArgument, message);
 }
 
-std::string Join(const std::vector<std::string>& items,
-                 const std::string& separator) {
-  std::string out;
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    if (i > 0) out += separator;
-    out += items[i];
-  }
-  return out;
-}
-
 std::string OutcomeText(const Decision& decision) {
   if (decision.fallback_cause.empty()) return decision.outcome;
   return decision.outcome + "(" + decision.fallback_cause + ")";

@@ -70,6 +70,10 @@ struct Decision {
   bool mission_complete_news = false;
 };
 
+// `items` with `separator` between them.
+std::string Join(const std::vector<std::string>& items,
+                 const std::string& separator);
+
 // "move_to(home,t1_start)", or "" when there is no action.
 std::string ActionTerm(const Decision& decision);
 

@@ -65,9 +65,28 @@ class NmrReplayTest(unittest.TestCase):
         code, out, err = run(*shipped(), trace())
         self.assertEqual(code, 0, out + err)
         self.assertIn("14 cycles", out)
-        self.assertIn("the same)", out)
         self.assertIn("planning with 'ffplan -o {domain} -f {problem}' "
                       "(session, timeout 1.0 s)", out)
+        self.assertIn("\n0 of 14 cycles differ\n", out)
+
+    def test_the_header_says_whether_the_theory_is_the_recorded_one(self):
+        # A comment in a rule file changes the hash, not the decisions.
+        code, out, err = run("--json", *shipped(), trace())
+        self.assertEqual(code, 0, out + err)
+        shipped_hash = json.loads(out)["rules_hash"]
+        lines = []
+        for record in records():
+            record["rules_hash"] = shipped_hash
+            lines.append(json.dumps(record))
+        path = self.write("same.jsonl", lines)
+        code, out, err = run(*shipped(), path)
+        self.assertEqual(code, 0, out + err)
+        self.assertIn("decided by the theory %s\n" % shipped_hash[:12], out)
+        self.assertIn("(theory %s, the same)" % shipped_hash[:12], out)
+        rules = self.rules_with("30_safety.pl", "% a comment")
+        code, out, err = run("--rules", rules, path)
+        self.assertEqual(code, 0, out + err)
+        self.assertIn(", another)", out)
         self.assertIn("\n0 of 14 cycles differ\n", out)
 
     def test_the_recorded_plans_decide_every_cycle_again(self):
