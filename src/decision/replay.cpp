@@ -126,6 +126,8 @@ struct RecordedRun {
   std::vector<std::string> mission_facts;
   std::optional<TraceSettings> settings;
   Mission mission;
+  // The theories accepted by theory_change lines, in order.
+  std::vector<std::string> theories;
 };
 
 std::vector<std::string> MissionFacts(const Decision& decision) {
@@ -148,41 +150,63 @@ std::string Short(const std::string& hash) { return hash.substr(0, 12); }
 
 Expected<RecordedRun> CheckTrace(const std::vector<TraceRecord>& records,
                                  const std::string& file) {
-  if (records.empty()) {
+  const TraceRecord* first = nullptr;
+  for (const auto& record : records) {
+    if (!record.theory_change) {
+      first = &record;
+      break;
+    }
+  }
+  if (first == nullptr) {
     return Unexpected(ErrorCode::kSemantic,
                       file + ": the trace holds no cycle");
   }
-  const TraceRecord& first = records.front();
   RecordedRun run;
-  run.rules_hash = first.decision.rules_hash;
-  run.mission_facts = MissionFacts(first.decision);
-  run.settings = first.settings;
+  run.rules_hash = first->decision.rules_hash;
+  run.mission_facts = MissionFacts(first->decision);
+  run.settings = first->settings;
+  // The theory in force: the first cycle's, then each accepted change's.
+  std::string in_force = run.rules_hash;
+  int changed_at = 0;
   for (const auto& record : records) {
     const std::string where = file + ":" + std::to_string(record.line) + ": ";
-    if (record.decision.rules_hash != run.rules_hash) {
+    if (record.theory_change) {
+      if (record.theory_change->ok) {
+        in_force = record.theory_change->new_hash;
+        changed_at = record.line;
+        run.theories.push_back(in_force);
+      }
+      continue;
+    }
+    if (record.decision.rules_hash != in_force) {
       return Unexpected(
           ErrorCode::kSemantic,
           where + "cycle " + std::to_string(record.decision.cycle) +
               " was decided by the theory with rules_hash " +
-              record.decision.rules_hash + ", line " +
-              std::to_string(first.line) + " by " + run.rules_hash +
-              ": the trace holds the cycles of two theories (two runs "
-              "appended to one file?); a replay compares every cycle with "
-              "the decisions of one recorded theory: split the file");
+              record.decision.rules_hash + ", but " +
+              (changed_at == 0
+                   ? "line " + std::to_string(first->line) + "'s was " +
+                         in_force
+                   : "the theory change of line " + std::to_string(changed_at) +
+                         " put " + in_force + " in force") +
+              " and no theory_change line between says so: the trace "
+              "holds the cycles of two runs appended to one file; a replay "
+              "compares each cycle with the decision of the theory "
+              "recorded for it: split the file");
     }
     if (MissionFacts(record.decision) != run.mission_facts) {
       return Unexpected(ErrorCode::kSemantic,
                         where +
                             "the mission facts of W_obs differ from "
                             "those of line " +
-                            std::to_string(first.line) +
+                            std::to_string(first->line) +
                             ": the trace holds two missions; split the file");
     }
   }
   auto mission = MissionFromFacts(run.mission_facts);
   if (!mission.ok()) {
     return Unexpected(ErrorCode::kSemantic, file + ":" +
-                                                std::to_string(first.line) +
+                                                std::to_string(first->line) +
                                                 ": " + mission.error().message);
   }
   run.mission = std::move(mission).value();
@@ -506,7 +530,10 @@ int RunReplay(const ReplayOptions& options, const std::string& nmr_default,
 
   std::vector<CycleDifference> diffs;
   std::size_t planned_cycles = 0;
+  std::size_t cycles = 0;
   for (const auto& record : *records) {
+    if (record.theory_change) continue;
+    ++cycles;
     const Decision& old = record.decision;
     const std::vector<std::string> store = StoreLiterals(old);
     kept.Keep(old.plan);
@@ -566,9 +593,11 @@ int RunReplay(const ReplayOptions& options, const std::string& nmr_default,
 
   const bool same_theory = theory->hash == run->rules_hash;
   std::ostringstream header;
-  header << "trace " << options.trace << ": " << records->size()
-         << " cycles, decided by the theory " << Short(run->rules_hash)
-         << "\nreplayed with " << rules_dir << " (theory "
+  header << "trace " << options.trace << ": " << cycles
+         << " cycles, decided by the theory " << Short(run->rules_hash);
+  for (const auto& hash : run->theories) header << " then " << Short(hash);
+  if (!run->theories.empty()) header << " (reloaded in the run)";
+  header << "\nreplayed with " << rules_dir << " (theory "
          << Short(theory->hash) << (same_theory ? ", the same" : ", another")
          << ")"
          << (options.keep_plans
@@ -589,7 +618,8 @@ int RunReplay(const ReplayOptions& options, const std::string& nmr_default,
   if (options.json) {
     Json report;
     report["trace"] = options.trace;
-    report["cycles"] = records->size();
+    report["cycles"] = cycles;
+    report["recorded_theories"] = run->theories;
     report["recorded_rules_hash"] = run->rules_hash;
     report["rules_dir"] = rules_dir;
     report["rules_hash"] = theory->hash;
@@ -600,7 +630,7 @@ int RunReplay(const ReplayOptions& options, const std::string& nmr_default,
     report["differences"] = list;
     out << report.dump(2) << "\n";
   } else {
-    PrintText(header.str(), diffs, records->size(), out);
+    PrintText(header.str(), diffs, cycles, out);
   }
   return static_cast<int>(diffs.empty() ? ReplayExit::kSame
                                         : ReplayExit::kDiffers);

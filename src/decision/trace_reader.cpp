@@ -96,8 +96,33 @@ Expected<TraceRecord> ParseTraceLine(std::string_view text,
   }
   TraceRecord record;
   record.line = line;
-  Decision& d = record.decision;
   FieldReader read(object, where);
+  std::string kind;
+  read.String("kind", false, kind);
+  if (kind == "theory_change") {
+    TheoryChange change;
+    read.Number("stamp", true, change.stamp);
+    read.String("event", true, change.event);
+    read.Bool("ok", true, change.ok);
+    read.String("old_hash", true, change.old_hash);
+    read.String("new_hash", true, change.new_hash);
+    read.String("rules_dir", false, change.rules_dir);
+    read.Strings("files", false, change.files);
+    read.Strings("errors", false, change.errors);
+    read.Integer("after_cycle", false, change.after_cycle);
+    read.Number("load_ms", false, change.load_ms);
+    if (!read.error().empty()) {
+      return Unexpected(ErrorCode::kSemantic, read.error());
+    }
+    record.theory_change = std::move(change);
+    return record;
+  }
+  if (!kind.empty()) {
+    read.Fail("kind", "'" + kind +
+                          "' is no kind of trace line (a Decision "
+                          "has none; \"theory_change\")");
+  }
+  Decision& d = record.decision;
   read.Integer("cycle", true, d.cycle);
   read.Number("stamp", true, d.stamp);
   read.Strings("observations", true, d.observations);

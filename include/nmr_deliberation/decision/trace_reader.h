@@ -17,15 +17,20 @@ namespace nmr_deliberation::decision {
 
 struct TraceRecord {
   int line = 0;  // 1-based line of the file
+  // Set for a line of "kind": "theory_change" (a reload or rollback in the
+  // running node), which holds no decision.
+  std::optional<TheoryChange> theory_change;
   Decision decision;
   // Unset for a line written before the trace recorded its settings.
   std::optional<TraceSettings> settings;
 };
 
-// One line. Required keys: cycle, stamp, observations, outcome, action,
-// rules_hash; every other key of ToJson is read when present (a missing
-// one keeps Decision's default); unknown keys are ignored. Errors name
-// "FILE:LINE: ": kSyntax when the line is not a JSON object, kSemantic for
+// One line. A line with "kind": "theory_change" is a TheoryChange (keys
+// stamp, event, ok, old_hash, new_hash required); any other "kind" is an
+// error. Else a Decision, required keys: cycle, stamp, observations,
+// outcome, action, rules_hash; every other key of ToJson is read when present
+// (a missing one keeps Decision's default); unknown keys are ignored. Errors
+// name "FILE:LINE: ": kSyntax when the line is not a JSON object, kSemantic for
 // a missing key or a value of the wrong type ("field goals: expected a
 // list of strings").
 Expected<TraceRecord> ParseTraceLine(std::string_view text,

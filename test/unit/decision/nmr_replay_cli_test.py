@@ -231,10 +231,49 @@ class NmrReplayTest(unittest.TestCase):
         code, out, err = run(*shipped(), path)
         self.assertEqual(code, 3, out + err)
         self.assertIn(path + ":5: cycle %d was decided by the theory with "
-                      "rules_hash %s, line 1 by %s: the trace holds the "
-                      "cycles of two theories" % (
+                      "rules_hash %s, but line 1's was %s and no "
+                      "theory_change line between says so: the trace holds "
+                      "the cycles of two runs appended to one file" % (
                           other["cycle"], "0" * 64, records()[0]["rules_hash"]),
                       err)
+
+    def test_a_theory_changed_in_the_run_is_followed(self):
+        # The node reloaded its rules after the fourth cycle: a
+        # theory_change line, then cycles with the new hash.
+        old_hash = records()[0]["rules_hash"]
+        lines = []
+        for i, record in enumerate(records()):
+            if i == 4:
+                lines.append(json.dumps({
+                    "kind": "theory_change", "stamp": record["stamp"],
+                    "event": "reload", "ok": True, "old_hash": old_hash,
+                    "new_hash": "1" * 64, "rules_dir": "/somewhere",
+                    "files": [], "errors": [], "after_cycle": 44,
+                    "load_ms": 2.5}))
+            if i >= 4:
+                record["rules_hash"] = "1" * 64
+            lines.append(json.dumps(record))
+        path = self.write("reloaded.jsonl", lines)
+        code, out, err = run(*shipped(), path)
+        self.assertEqual(code, 0, out + err)
+        self.assertIn(": 14 cycles, decided by the theory %s then %s "
+                      "(reloaded in the run)\n" % (old_hash[:12], "1" * 12),
+                      out)
+        self.assertIn("\n0 of 14 cycles differ\n", out)
+        # A rejected change leaves the theory in force as it was.
+        rejected = json.loads(lines[4])
+        rejected["ok"] = False
+        lines[4] = json.dumps(rejected)
+        path = self.write("rejected.jsonl", lines)
+        code, _, err = run(*shipped(), path)
+        self.assertEqual(code, 3)
+        self.assertIn(path + ":6: cycle ", err)
+        lines[4] = json.dumps({"kind": "comment"})
+        path = self.write("unknown_kind.jsonl", lines)
+        code, _, err = run(*shipped(), path)
+        self.assertEqual(code, 3)
+        self.assertIn(path + ":5: field kind: 'comment' is no kind of trace "
+                      "line", err)
 
     def test_an_empty_trace_and_a_missing_one_are_errors(self):
         path = self.write("empty.jsonl", [])

@@ -234,5 +234,28 @@ TEST(TraceReaderTest, ErrorsNameFileLineAndField) {
             "t.jsonl:6: blocked_defaults: field label: missing");
 }
 
+TEST(TraceReaderTest, ReadsATheoryChangeLine) {
+  TheoryChange change;
+  change.stamp = 40.5;
+  change.event = "reload";
+  change.ok = true;
+  change.old_hash = "a";
+  change.new_hash = "b";
+  change.rules_dir = "/r";
+  change.files = {"/r/10.pl"};
+  change.after_cycle = 12;
+  change.load_ms = 3.5;
+  auto record = ParseTraceLine(ToJson(change), "t.jsonl", 9);
+  ASSERT_TRUE(record.ok()) << record.error().message;
+  ASSERT_TRUE(record->theory_change.has_value());
+  EXPECT_EQ(ToJson(*record->theory_change), ToJson(change));
+  auto unknown = ParseTraceLine(R"({"kind":"note"})", "t.jsonl", 2);
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.error().message.rfind(
+                "t.jsonl:2: field kind: 'note' is no kind of trace line", 0),
+            0u)
+      << unknown.error().message;
+}
+
 }  // namespace
 }  // namespace nmr_deliberation::decision
