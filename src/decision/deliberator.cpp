@@ -9,16 +9,6 @@
 namespace nmr_deliberation::decision {
 namespace {
 
-std::string Join(const std::vector<std::string>& items,
-                 const std::string& separator) {
-  std::string out;
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    if (i > 0) out += separator;
-    out += items[i];
-  }
-  return out;
-}
-
 std::string PlanStepText(const planning::PlanStep& step) {
   std::string out = "(" + step.action;
   for (const auto& arg : step.args) out += " " + arg;
@@ -122,12 +112,6 @@ Expected<reasoning::ExtensionResult> Deliberator::Observe(
 }
 
 Decision Deliberator::Cycle(Seconds now) {
-  Decision decision;
-  decision.cycle = ++cycle_;
-  decision.stamp = now;
-  decision.rules_hash = options_.rules_hash;
-  const double start = clock_.NowMs();
-
   // A trigger sent twice without a status is given up before W_obs is
   // written, so that W_obs no longer says it runs.
   std::string given_up;
@@ -135,26 +119,69 @@ Decision Deliberator::Cycle(Seconds now) {
       latest && !latest->state && !latest->given_up && latest->resent_at &&
       now - *latest->resent_at > options_.status_timeout) {
     store_.GiveUp(latest->id);
-    decision.unacknowledged = "given_up";
     given_up = "trigger " + std::to_string(latest->id) + " (" +
                latest->call.ToTerm() + ") got no status within " +
                FormatNumber(options_.status_timeout) +
                " s of being sent, nor of being sent again";
   }
+  return Run(++cycle_, now, store_.Literals(now, options_.max_observation_age),
+             store_.HasFresh(now, options_.max_observation_age),
+             store_.LatestSkill(), true, given_up);
+}
 
-  last_observations_ = store_.Literals(now, options_.max_observation_age);
+Decision Deliberator::Replay(std::uint64_t cycle, Seconds now,
+                             const std::vector<std::string>& observations) {
+  bool fresh = false;
+  std::optional<SkillExecution> latest;
+  for (const auto& text : observations) {
+    auto literal = ParseLiteral(text);
+    if (!literal.ok() || literal->negated) continue;
+    const Term& atom = literal->atom;
+    if ((atom.name == "resource" && atom.arity() == 2) ||
+        (atom.name == "data" && (atom.arity() == 2 || atom.arity() == 4))) {
+      fresh = true;
+    } else if (atom.name == "skill" && atom.arity() == 2 &&
+               atom.args[1].is_atom()) {
+      SkillExecution execution;
+      execution.call.skill = atom.args[0].name;
+      for (const auto& arg : atom.args[0].args) {
+        execution.call.args.push_back(arg.name);
+      }
+      for (SkillState state :
+           {SkillState::kRunning, SkillState::kSuccess, SkillState::kFailure,
+            SkillState::kInterrupted}) {
+        if (atom.args[1].name == SkillStateName(state)) execution.state = state;
+      }
+      execution.triggered_at = now;
+      latest = execution;
+    }
+  }
+  return Run(cycle, now, observations, fresh, latest, false, "");
+}
+
+Decision Deliberator::Run(std::uint64_t cycle, Seconds now,
+                          std::vector<std::string> observations, bool fresh,
+                          const std::optional<SkillExecution>& latest,
+                          bool record, const std::string& given_up) {
+  Decision decision;
+  decision.cycle = cycle;
+  decision.stamp = now;
+  decision.rules_hash = options_.rules_hash;
+  const double start = clock_.NowMs();
+
+  if (!given_up.empty()) decision.unacknowledged = "given_up";
+  last_observations_ = std::move(observations);
   auto first = Observe(last_observations_, decision);
   decision.extension_ms = clock_.NowMs() - start;
   decision.observations = last_observations_;
   decision.observations.insert(decision.observations.end(),
                                mission_facts_.begin(), mission_facts_.end());
-  DecideFrom(first, store_.HasFresh(now, options_.max_observation_age),
-             given_up, decision);
+  DecideFrom(first, fresh, given_up, decision);
 
   const bool complete = decision.outcome == outcome::kMissionComplete;
   decision.mission_complete_news = complete && !mission_complete_;
   mission_complete_ = complete;
-  TrackRunningSkill(now, decision);
+  TrackRunningSkill(now, latest, record, decision);
   decision.total_ms = clock_.NowMs() - start;
   last_ = decision;
   return decision;
@@ -318,7 +345,9 @@ void Deliberator::Fallback(FailureCause cause, const std::string& why,
                     SourceOf(result->extension, decision.action);
 }
 
-void Deliberator::TrackRunningSkill(Seconds now, Decision& decision) {
+void Deliberator::TrackRunningSkill(Seconds now,
+                                    const std::optional<SkillExecution>& latest,
+                                    bool record, Decision& decision) {
   if (decision.action.empty()) return;
   const std::optional<SkillCall> as_call = AsSkillCall(decision.action);
   if (!as_call) {
@@ -329,7 +358,6 @@ void Deliberator::TrackRunningSkill(Seconds now, Decision& decision) {
   const SkillCall& call = *as_call;
   decision.action = call.skill;
   decision.action_args = call.args;
-  const auto latest = store_.LatestSkill();
   if (latest && latest->call == call) {
     const bool running = latest->state == SkillState::kRunning;
     // Its effect holds: sending it again would only repeat it (e.g. a
@@ -338,8 +366,11 @@ void Deliberator::TrackRunningSkill(Seconds now, Decision& decision) {
     const bool pending = !latest->state && !latest->given_up;
     if (running || succeeded || pending) {
       const char* how = running ? "running" : succeeded ? "succeeded" : "sent";
+      // A replayed W_obs names the skill but not its trigger's id.
       decision.reason = decision.outcome + " (" + decision.reason + "), " +
-                        how + " as trigger " + std::to_string(latest->id);
+                        how +
+                        (record ? " as trigger " + std::to_string(latest->id)
+                                : std::string(" as the latest skill"));
       decision.outcome = outcome::kContinue;
       if (pending && !latest->resent_at &&
           now - latest->triggered_at > options_.status_timeout) {
@@ -349,11 +380,12 @@ void Deliberator::TrackRunningSkill(Seconds now, Decision& decision) {
         decision.unacknowledged = "resent";
         decision.reason += ", sent again: no status within " +
                            FormatNumber(options_.status_timeout) + " s";
-        store_.RecordResent(latest->id, now);
+        if (record) store_.RecordResent(latest->id, now);
       }
       return;
     }
   }
+  if (!record) return;
   decision.trigger_id = store_.NextTriggerId();
   store_.RecordTrigger(decision.trigger_id, call, now);
 }
@@ -475,6 +507,11 @@ Expected<WhatIfAnswer> Deliberator::WhatIf(
 }
 
 Expected<Explanation> Deliberator::Explain(const std::string& text) {
+  return ExplainWith(text, {});
+}
+
+Expected<Explanation> Deliberator::ExplainWith(
+    const std::string& text, const std::vector<std::string>& extra) {
   auto parsed = ParseLiteral(text);
   if (!parsed.ok()) return Unexpected(parsed.error());
   if (!last_) {
@@ -483,8 +520,25 @@ Expected<Explanation> Deliberator::Explain(const std::string& text) {
   }
   Explanation explanation;
   explanation.literal = ToString(*parsed);
-  auto set = engine_.SetObservations(last_observations_);
+  // The latest cycle's W_obs, or with `extra` the one its fallback or
+  // verification saw, and that extension's blocked defaults.
+  std::vector<std::string> observations = last_observations_;
+  std::vector<reasoning::BlockedDefault> blocked_defaults =
+      last_->blocked_defaults;
+  std::string conflict = last_->inconsistent ? last_->conflict : "";
+  if (!extra.empty()) {
+    if (last_->inconsistent) observations.clear();
+    observations.insert(observations.end(), extra.begin(), extra.end());
+  }
+  auto set = engine_.SetObservations(observations);
   if (!set.ok()) return Unexpected(set.error());
+  if (!extra.empty()) {
+    auto result = engine_.ComputeExtension();
+    if (!result.ok()) return Unexpected(result.error());
+    conflict =
+        result->inconsistency ? ConflictText(*result->inconsistency) : "";
+    blocked_defaults = result->extension.blocked;
+  }
   auto derivation = engine_.Explain(explanation.literal);
   if (derivation.ok()) {
     explanation.holds = true;
@@ -494,13 +548,13 @@ Expected<Explanation> Deliberator::Explain(const std::string& text) {
   if (derivation.error().code != ErrorCode::kInvalidArgument) {
     return Unexpected(derivation.error());
   }
-  if (last_->inconsistent) {
-    explanation.text = "W_obs is inconsistent (" + last_->conflict +
-                       "): there is no extension";
+  if (!conflict.empty()) {
+    explanation.text =
+        "W_obs is inconsistent (" + conflict + "): there is no extension";
     return explanation;
   }
   std::vector<std::string> reasons;
-  for (const auto& blocked : last_->blocked_defaults) {
+  for (const auto& blocked : blocked_defaults) {
     if (blocked.consequent != explanation.literal) continue;
     reasons.push_back("default " + blocked.label + " would add it, but " +
                       blocked.blocking_literal + " (by " +

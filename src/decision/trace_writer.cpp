@@ -103,7 +103,7 @@ class JsonObject {
 
 }  // namespace
 
-std::string ToJson(const Decision& decision) {
+std::string ToJson(const Decision& decision, const TraceSettings* settings) {
   JsonObject json;
   json.Number("stamp", decision.stamp);
   json.Unsigned("cycle", decision.cycle);
@@ -141,19 +141,32 @@ std::string ToJson(const Decision& decision) {
   json.Number("total_ms", decision.total_ms);
   json.Integer("inferences", decision.inferences);
   json.String("rules_hash", decision.rules_hash);
+  if (settings != nullptr) {
+    JsonObject recorded;
+    recorded.String("rules_dir", settings->rules_dir);
+    recorded.String("domain", settings->domain);
+    recorded.String("mission", settings->mission);
+    recorded.String("planner_command", settings->planner_command);
+    recorded.String("planner_mode", settings->planner_mode);
+    recorded.Number("planner_timeout_s", settings->planner_timeout_s);
+    recorded.Number("max_observation_age_s", settings->max_observation_age_s);
+    json.Raw("settings", recorded.Finish());
+  }
   return json.Finish();
 }
 
-TraceWriter::TraceWriter(std::string path, std::FILE* file)
-    : path_(std::move(path)), file_(file) {}
+TraceWriter::TraceWriter(std::string path, TraceSettings settings,
+                         std::FILE* file)
+    : path_(std::move(path)), settings_(std::move(settings)), file_(file) {}
 
-Expected<TraceWriter> TraceWriter::Open(const std::string& path) {
+Expected<TraceWriter> TraceWriter::Open(const std::string& path,
+                                        TraceSettings settings) {
   std::FILE* file = std::fopen(path.c_str(), "a");
   if (file == nullptr) {
     return Unexpected(ErrorCode::kIo, path + ": cannot open the trace file: " +
                                           std::strerror(errno));
   }
-  return TraceWriter(path, file);
+  return TraceWriter(path, std::move(settings), file);
 }
 
 std::string ToJson(const TheoryChange& change) {
@@ -173,7 +186,7 @@ std::string ToJson(const TheoryChange& change) {
 }
 
 Expected<void> TraceWriter::Write(const Decision& decision) {
-  return WriteLine(ToJson(decision));
+  return WriteLine(ToJson(decision, &settings_));
 }
 
 Expected<void> TraceWriter::Write(const TheoryChange& change) {

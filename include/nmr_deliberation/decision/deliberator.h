@@ -114,6 +114,16 @@ class Deliberator {
   // larger than every id seen.
   void Reset();
 
+  // The cycle `cycle` at `now` again, from a recorded W_obs instead of the
+  // store (nmr_replay): `observations` are the store's literals of that
+  // cycle (W_obs less the mission's facts, which are this Deliberator's).
+  // A resource(R,S) or data literal among them is a fresh reading; their
+  // skill(A,Status) is the latest skill (a trigger without a status yet is
+  // written as running). The decision is Cycle's, but the store is neither
+  // read nor changed and no trigger is recorded: trigger_id is 0.
+  Decision Replay(std::uint64_t cycle, Seconds now,
+                  const std::vector<std::string>& observations);
+
   // What Cycle would decide if the latest cycle's W_obs (the store's
   // literals and the mission's facts) had `add` and lacked `remove`. The
   // planner runs; the store, the running skill, the latest record and the
@@ -132,6 +142,11 @@ class Deliberator {
   // Evaluates `literal` against the theory and the latest cycle's W_obs.
   // kSyntax if it does not parse; kInvalidArgument before the first cycle.
   Expected<Explanation> Explain(const std::string& literal);
+  // The same against the latest cycle's W_obs (none if it was
+  // inconsistent) plus `extra`, e.g. {"next_action(dive)"}: the extension
+  // that verifies a step or the fallback's.
+  Expected<Explanation> ExplainWith(const std::string& literal,
+                                    const std::vector<std::string>& extra);
 
  private:
   // The engine's static facts are the mission's, set at the first cycle;
@@ -149,7 +164,19 @@ class Deliberator {
   void Decide(const reasoning::Extension& extension, Decision& decision);
   // W_obs + decision_failure(Cause), W_obs as the engine holds it.
   void Fallback(FailureCause cause, const std::string& why, Decision& decision);
-  void TrackRunningSkill(Seconds now, Decision& decision);
+  // A cycle from `observations` (the store's part of W_obs), `fresh` (any
+  // resource or datum fresh), the latest skill and the trigger Cycle gave
+  // up on (`given_up`, empty if none); Cycle and Replay.
+  Decision Run(std::uint64_t cycle, Seconds now,
+               std::vector<std::string> observations, bool fresh,
+               const std::optional<SkillExecution>& latest, bool record,
+               const std::string& given_up);
+  // Outcome continue when the action repeats `latest` while it runs, after
+  // it succeeded or while it has no status yet; else, with `record`, a new
+  // trigger in the store.
+  void TrackRunningSkill(Seconds now,
+                         const std::optional<SkillExecution>& latest,
+                         bool record, Decision& decision);
 
   DeliberatorOptions options_;
   Mission mission_;
