@@ -97,6 +97,10 @@ the defaults' instances it finds.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(aggregate)).
+:- use_module(library(rbtrees)).
+:- use_module(library(pairs)).
+:- use_module(library(ordsets)).
+:- use_module(library(nb_set)).
 :- use_module(syntax).
 
 %   The trie of the store (the global variable nmr_facts, of the thread that
@@ -859,15 +863,22 @@ blocker(conflict(L, by(LLabel, _, _), CL, by(CLabel, _, _), _), BLit, BRule) :-
 %   another extension exists beyond them.  The final states hold their
 %   literals in Order (the store is back to State0's afterwards).
 %
-%   The search branches on the lowest waiting instance that may be
-%   applied: either it is applied, or it must end up blocked.  A final
-%   state in which a left-out instance is not blocked is no extension and
-%   is dropped; every extension is found exactly once, since the branches
-%   split on which defaults generate it.
+%   The search takes the waiting instances in the priority order.  An
+%   instance whose consequent no extension can block (search_plan/2) is
+%   applied without a choice: every extension above the current state
+%   holds its consequent.  Any other instance that may be applied is a
+%   choice: either it is applied, or it is left out and must end up
+%   blocked.  A final state in which a left-out instance is not blocked is
+%   no extension and is dropped; every extension is found exactly once,
+%   since the branches split on which consequents it holds.  After each
+%   left-out instance the search propagates: a branch in which a left-out
+%   instance can no longer be blocked (no instance that could block it is
+%   left) is cut at once instead of at its final states.
 
 all_extensions(S0, Max, found(States, More)) :-
     Limit is Max + 1,
-    search(S0, [], Limit, 0-[], _-Found0),
+    search_plan(S0, Plan),
+    search(S0, Plan, [], [], Limit, 0-[], _-Found0),
     reverse(Found0, Found),
     length(Found, N),
     (   N > Max
@@ -878,26 +889,41 @@ all_extensions(S0, Max, found(States, More)) :-
         More = false
     ).
 
-%   search(+S0, +Excluded, +Limit, +Acc0, -Acc): depth-first; Acc is
-%   Count-FinalStates (most recent first).  Each branch leaves the store as
-%   it found it.
+%   search(+S0, +Plan, +Excluded, +Open, +Limit, +Acc0, -Acc): depth-first;
+%   Acc is Count-FinalStates (most recent first).  Excluded holds the
+%   left-out instances, Open those of them not blocked yet whose blockers
+%   the search can count (search_plan/2), as Idx-Cand.  Each branch leaves
+%   the store as it found it.
 
-search(_, _, Limit, N-Acc, N-Acc) :-
+search(_, _, _, _, Limit, N-Acc, N-Acc) :-
     N >= Limit,
     !.
-search(S0, Excluded, Limit, Acc0, Acc) :-
+search(S0, Plan, Excluded, Open, Limit, Acc0, Acc) :-
     (   next_candidate(S0, Key, Cand, Status, S1)
     ->  try_consequent(Cand, Status, S1, R),
         (   R = ok(SApply)
-        ->  search(SApply, Excluded, Limit, Acc0, Acc1),
+        ->  Key = Idx-_,
+            search(SApply, Plan, Excluded, Open, Limit, Acc0, Acc1),
             state_log(SApply, LogApply),
             state_log(S1, Log1),
             undo_to(LogApply, Log1),
-            refuse(Key, S1, SLeft),
-            search(SLeft, [Cand|Excluded], Limit, Acc1, Acc),
-            undo_refusals(SLeft, S1)
+            plan_kind(Plan, Idx, Kind),
+            (   Kind == safe
+            ->  Acc = Acc1
+            ;   refuse(Key, S1, SLeft),
+                (   Kind == counted
+                ->  Open0 = [Idx-Cand|Open]
+                ;   Open0 = Open
+                ),
+                (   still_blockable(Open0, Plan, Open1)
+                ->  search(SLeft, Plan, [Cand|Excluded], Open1, Limit,
+                           Acc1, Acc)
+                ;   Acc = Acc1
+                ),
+                undo_refusals(SLeft, S1)
+            )
         ;   blocked_state(Key, Cand, R, S1, S2),
-            search(S2, Excluded, Limit, Acc0, Acc),
+            search(S2, Plan, Excluded, Open, Limit, Acc0, Acc),
             undo_refusals(S2, S1)
         )
     ;   (   all_blocked(Excluded, S0, S)
@@ -912,6 +938,177 @@ undo_refusals(S, S0) :-
     state_refusals(S, D),
     state_refusals(S0, D0),
     unrefuse_to(D, D0).
+
+%   still_blockable(+Open0, +Plan, -Open) is semidet: fails when a
+%   left-out instance of Open0 is not blocked and can no longer be: its
+%   consequent's complement is not derived and every instance that has
+%   that complement as its consequent is refused (left out or blocked).
+%   Open is Open0 without the instances already blocked.
+
+still_blockable([], _, []).
+still_blockable([Idx-Cand|T], Plan, Open) :-
+    Cand = cand(_, C, _),
+    complement(C, NC),
+    (   holds(NC)
+    ->  Open = Open1
+    ;   Plan = plan(_, Fixed),
+        rb_lookup(NC, Js, Fixed),
+        nb_getval(nmr_refused, R),
+        member(J, Js),
+        \+ trie_lookup(R, J-NC, _)
+    ->  Open = [Idx-Cand|Open1]
+    ;   fail
+    ),
+    still_blockable(T, Plan, Open1).
+
+%   Conflict analysis.  Which instances need a choice is found on the
+%   keys of the literals (predicate, arity and sign; literal_key/2), from
+%   the rules' keys (nmr_theory:rule_keys/4), then refined on Cl(W_obs).
+%
+%   An instance with consequent C, of key K, is blocked in an extension E
+%   when Cl(E + C) is inconsistent.  Let S be the state the search is in,
+%   with C applicable (Cl(S + C) consistent), and E any extension above
+%   S.  The literals of E not in S are derived from consequents of
+%   defaults, so their keys are in Dyn: the keys of the consequents,
+%   closed under the rules (a W rule or a default with a body key in the
+%   set adds its head key).  The cone of K is the set of keys reachable
+%   from K through one W rule or more.  A conflict in Cl(E + C) needs a
+%   literal of the cone (or C) against its complement, or `false`.  So C
+%   is never blocked above S when
+%     - `false` is not in the cone of K,
+%     - no key S of the cone has its complement in Dyn or among the keys
+%       of Cl(W_obs) (a cone literal derived later may meet a literal
+%       derived now), and
+%     - the complement of K is not in Dyn (~C cannot be derived later;
+%       it is not derived now, since C is applicable).
+%   Such an instance is `safe`.  When the first two hold and the
+%   complement of K is not in Prop, the keys derived in one step or more
+%   from a key of Dyn, then ~C can only ever be the consequent of an
+%   instance already waiting at the root (its prerequisite holds in
+%   Cl(W_obs)): the instance is blocked in the end only if one of those
+%   is applied, and is `counted` (still_blockable/3).  Any other instance
+%   is `open`: a left-out one is checked at the final state only.
+
+%   search_plan(+S0, -Plan): Plan is plan(Kinds, Fixed), Kinds a term
+%   whose argument I is the kind (safe, counted, open) of the instances of
+%   default I; Fixed maps each consequent C waiting in S0's queue to the
+%   default indexes of its instances there.
+
+search_plan(S0, plan(Kinds, Fixed)) :-
+    conflict_graph(g(WPred, Dyn, Prop, Cons)),
+    state_literals(S0, Lits),
+    maplist(literal_key, Lits, Keys0),
+    sort(Keys0, Present),
+    ord_union(Dyn, Present, Possible),
+    maplist(complement_key, Possible, Bad0),
+    sort([p(false, 0)|Bad0], Bad),
+    reaches(Bad, WPred, Loud),
+    length(Cons, N),
+    functor(Kinds, kinds, N),
+    foldl(default_kind(Loud, Dyn, Prop, Kinds), Cons, 1, _),
+    arg(4, S0, q(Sorted, Heap, Pending, _)),
+    heap_to_list(Heap, Prioritised),
+    by_index(Prioritised, Pending, Queued0),
+    append(Sorted, Queued0, Queued),
+    findall(C-I, member(I-cand(_, C, _), Queued), Pairs0),
+    sort(Pairs0, Pairs),
+    group_pairs_by_key(Pairs, Groups),
+    list_to_rbtree(Groups, Fixed).
+
+default_kind(Loud, Dyn, Prop, Kinds, K, I, I1) :-
+    I1 is I + 1,
+    complement_key(K, NK),
+    (   ord_memberchk(K, Loud)
+    ->  Kind = open
+    ;   \+ ord_memberchk(NK, Dyn)
+    ->  Kind = safe
+    ;   \+ ord_memberchk(NK, Prop)
+    ->  Kind = counted
+    ;   Kind = open
+    ),
+    nb_setarg(I, Kinds, Kind).
+
+plan_kind(plan(Kinds, _), I, Kind) :-
+    arg(I, Kinds, Kind).
+
+complement_key(p(N, A), n(N, A)).
+complement_key(n(N, A), p(N, A)).
+
+%   reaches(+Targets, +Pred, -Keys): Keys (ordered) are the keys from which
+%   a key of Targets is reached through one W rule or more; Pred maps a
+%   key to the body keys of the W rules whose head it is.
+
+reaches(Targets, Pred, Keys) :-
+    predecessors(Targets, Pred, Next),
+    empty_nb_set(Seen),
+    walk_back(Next, Pred, Seen),
+    findall(K, gen_nb_set(Seen, K), Keys0),
+    sort(Keys0, Keys).
+
+walk_back([], _, _).
+walk_back([K|Ks], Pred, Seen) :-
+    (   add_nb_set(K, Seen, true)
+    ->  predecessors([K], Pred, Next),
+        append(Next, Ks, Ks1)
+    ;   Ks1 = Ks
+    ),
+    walk_back(Ks1, Pred, Seen).
+
+predecessors(Keys, Pred, Next) :-
+    findall(B, ( member(K, Keys),
+                 rb_lookup(K, Bs, Pred),
+                 member(B, Bs) ),
+            Next).
+
+%   conflict_graph(-Graph): g(WPred, Dyn, Prop, Cons) for the theory in
+%   force, computed once per theory: WPred maps each W rule head key to
+%   its body keys, Dyn and Prop are ordered key lists (above), Cons the
+%   consequent keys of the defaults in order.
+
+conflict_graph(Graph) :-
+    flag(nmr_theory_generation, Gen, Gen),
+    (   nb_current(nmr_conflict_graph, graph(Gen0, Graph0)),
+        Gen0 == Gen
+    ->  Graph = Graph0
+    ;   build_conflict_graph(Graph),
+        nb_setval(nmr_conflict_graph, graph(Gen, Graph))
+    ).
+
+build_conflict_graph(g(WPred, Dyn, Prop, Cons)) :-
+    findall(H-B, ( nmr_theory:rule_keys(w, _, Bs, H), member(B, Bs) ), WE),
+    key_map(WE, WPred),
+    findall(B-H, ( nmr_theory:rule_keys(_, _, Bs, H), member(B, Bs) ), All),
+    key_map(All, Succ),
+    findall(I-C, nmr_theory:rule_keys(default, I, _, C), IC0),
+    keysort(IC0, IC),
+    pairs_values(IC, Cons),
+    sort(Cons, ConsSet),
+    empty_nb_set(Seen),
+    walk_forward(ConsSet, Succ, Seen),
+    findall(K, gen_nb_set(Seen, K), Dyn0),
+    sort(Dyn0, Dyn),
+    findall(H, ( member(K, Dyn), rb_lookup(K, Hs, Succ), member(H, Hs) ),
+            Prop0),
+    sort(Prop0, Prop).
+
+walk_forward([], _, _).
+walk_forward([K|Ks], Succ, Seen) :-
+    (   add_nb_set(K, Seen, true)
+    ->  (   rb_lookup(K, Next, Succ)
+        ->  append(Next, Ks, Ks1)
+        ;   Ks1 = Ks
+        )
+    ;   Ks1 = Ks
+    ),
+    walk_forward(Ks1, Succ, Seen).
+
+%   key_map(+Pairs, -Map): Map (an rbtree) maps each key of Pairs to the
+%   ordered list of its values.
+
+key_map(Pairs0, Map) :-
+    sort(Pairs0, Pairs),
+    group_pairs_by_key(Pairs, Groups),
+    list_to_rbtree(Groups, Map).
 
 %   all_blocked(+Excluded, +S0, -S): every left-out instance is blocked in
 %   the final state S0; S records them as blocked.

@@ -53,6 +53,10 @@ The compiled theory lives in module nmr_theory:
     log G0 with those slots; no clause for a predicate not indexed.
   - index_slots(N): the number of slots of the index term.
   - rule_at(Label, Kind, File, Line): where each rule was read.
+  - rule_keys(Kind, Index, BodyKeys, HeadKey): the keys (literal_key/2)
+    of each rule's body literals and head, Kind `w` or `default`, Index
+    the default's position (0 for a W rule); what nmr_extension's
+    conflict analysis reads.
 
 The rest of a body is compiled from a list of goals: gnd(L) (L is ground
 when reached: a lookup in the trie), idx(Slot, L) (a scan of the derived
@@ -85,6 +89,7 @@ they are (defaults).
     nmr_theory:index_p/5,
     nmr_theory:index_n/5,
     nmr_theory:rule_at/4,
+    nmr_theory:rule_keys/4,
     nmr_theory:index_key/2,
     nmr_theory:index_slots/1.
 
@@ -489,6 +494,7 @@ install(Rules, NDefaults, NWRules) :-
     retractall(nmr_theory:index_p(_, _, _, _, _)),
     retractall(nmr_theory:index_n(_, _, _, _, _)),
     retractall(nmr_theory:rule_at(_, _, _, _)),
+    retractall(nmr_theory:rule_keys(_, _, _, _)),
     retractall(nmr_theory:index_key(_, _)),
     retractall(nmr_theory:index_slots(_)),
     flag(nmr_index_slots, _, 0),
@@ -520,6 +526,10 @@ install_rule(rule(Kind, Label, File, Line, Body, Head), Trs, Tail, D0-W0, D-W) :
         TKind = d(D, Label),
         Fact = nmr_theory:d_start(D, Label, Head)
     ),
+    maplist(literal_key, Lits, BodyKeys),
+    literal_key(Head, HeadKey),
+    (   Kind == w -> KIndex = 0 ; KIndex = D ),
+    assertz(nmr_theory:rule_keys(Kind, KIndex, BodyKeys, HeadKey)),
     (   Lits == []
     ->  (   maplist(holds_now, Cmps)
         ->  assertz(Fact)

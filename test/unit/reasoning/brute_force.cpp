@@ -227,4 +227,49 @@ Theory RandomTheory(std::mt19937& random, const GeneratorLimits& limits) {
   return theory;
 }
 
+Theory ConflictingTheory(std::mt19937& random) {
+  Theory theory;
+  theory.atoms = std::uniform_int_distribution<int>(2, kMaxAtoms)(random);
+  std::uniform_int_distribution<int> percent(0, 99);
+  std::uniform_int_distribution<int> atom(0, theory.atoms - 1);
+  std::uniform_int_distribution<int> sign(0, 1);
+  // The chain along the atoms.
+  for (int i = 0; i + 1 < theory.atoms; ++i) {
+    if (percent(random) < 75) {
+      theory.rules.push_back(
+          WRule{{2 * i + sign(random)}, 2 * (i + 1) + sign(random)});
+    }
+  }
+  // A few other rules, some of them constraints.
+  const int others = std::uniform_int_distribution<int>(0, 3)(random);
+  for (int i = 0; i < others; ++i) {
+    WRule rule;
+    rule.body = RandomConjunction(random, theory.atoms, 2);
+    rule.head =
+        percent(random) < 30 ? kFalse : RandomLiteral(random, theory.atoms);
+    theory.rules.push_back(rule);
+  }
+  while (static_cast<int>(theory.defaults.size()) < kMaxDefaults &&
+         percent(random) < 90) {
+    Default d;
+    if (percent(random) < 40) d.prerequisite = {RandomLiteral(random, theory.atoms)};
+    d.consequent = 2 * atom(random) + sign(random);
+    theory.defaults.push_back(d);
+    if (static_cast<int>(theory.defaults.size()) < kMaxDefaults &&
+        percent(random) < 60) {
+      // Its opposite, under a prerequisite of its own.
+      Default opposite;
+      if (percent(random) < 40) {
+        opposite.prerequisite = {RandomLiteral(random, theory.atoms)};
+      }
+      opposite.consequent = d.consequent ^ 1;
+      theory.defaults.push_back(opposite);
+    }
+  }
+  if (percent(random) < 30) {
+    theory.observations.push_back(RandomLiteral(random, theory.atoms));
+  }
+  return theory;
+}
+
 }  // namespace nmr_deliberation::reasoning::reference

@@ -81,6 +81,13 @@ struct GeneratorLimits {
 // A random theory within the limits (at least one atom).
 Theory RandomTheory(std::mt19937& random, const GeneratorLimits& limits = {});
 
+// A random theory made of conflicts: defaults in opposite pairs (up to
+// 2^pairs extensions), prerequisites on other defaults' atoms, and W rules
+// chained along the atoms (p<i> -> p<i+1> or ~p<i+1>, either sign), so that
+// one applied default blocks others several rules away. At least 2 atoms,
+// at most kMaxDefaults defaults.
+Theory ConflictingTheory(std::mt19937& random);
+
 }  // namespace nmr_deliberation::reasoning::reference
 
 #endif  // NMR_DELIBERATION_TEST_UNIT_REASONING_BRUTE_FORCE_H_

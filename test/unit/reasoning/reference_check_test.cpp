@@ -4,6 +4,7 @@
 // DESIGN.md gives. Seeded, so every run checks the same theories.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <sstream>
 
@@ -39,18 +40,31 @@ Set ToSet(ref::LiteralSet set) {
   return Set(names.begin(), names.end());
 }
 
-TEST(ReferenceCheckTest, EngineExtensionsEqualTheBruteForceOnes) {
-  Engine& engine = SharedEngine();
-  std::mt19937 random(kSeed);
+struct Counts {
   int checked = 0;
   int inconsistent = 0;
   int multiple = 0;
+  int most_extensions = 0;
   int mismatches = 0;
-  for (int i = 0; i < kTheories && mismatches < 5; ++i) {
-    const ref::Theory theory = ref::RandomTheory(random);
+};
+
+// Checks `count` theories of `generate` (seeded with `seed`) against the
+// brute force: the set of extensions, the priority extension first, and
+// the inconsistency report.
+Counts CheckRandomTheories(ref::Theory (*generate)(std::mt19937&),
+                           unsigned seed, int count) {
+  Engine& engine = SharedEngine();
+  std::mt19937 random(seed);
+  Counts counts;
+  int& checked = counts.checked;
+  int& inconsistent = counts.inconsistent;
+  int& multiple = counts.multiple;
+  int& mismatches = counts.mismatches;
+  for (int i = 0; i < count && mismatches < 5; ++i) {
+    const ref::Theory theory = generate(random);
     const std::string text = ref::RuleFileText(theory);
     std::ostringstream context;
-    context << "theory #" << i << " (seed " << kSeed << ")\n"
+    context << "theory #" << i << " (seed " << seed << ")\n"
             << text << "W_obs:";
     for (const std::string& o : ref::ObservationLiterals(theory)) {
       context << " " << o;
@@ -59,19 +73,30 @@ TEST(ReferenceCheckTest, EngineExtensionsEqualTheBruteForceOnes) {
     const std::string path =
         testing::WriteRuleFile("random_" + std::to_string(i) + ".pl", text);
     const auto loaded = engine.LoadTheory({path});
-    ASSERT_TRUE(loaded.ok()) << context.str() << loaded.error().message;
+    if (!loaded.ok()) {
+      ADD_FAILURE() << context.str() << loaded.error().message;
+      ++mismatches;
+      continue;
+    }
     EXPECT_EQ(loaded->defaults, theory.defaults.size()) << context.str();
     EXPECT_EQ(loaded->w_rules, theory.rules.size()) << context.str();
-    ASSERT_TRUE(engine.SetObservations(ref::ObservationLiterals(theory)).ok())
-        << context.str();
+    if (!engine.SetObservations(ref::ObservationLiterals(theory)).ok()) {
+      ADD_FAILURE() << context.str() << "the observations were refused";
+      ++mismatches;
+      continue;
+    }
 
     const std::set<ref::LiteralSet> expected_sets = ref::AllExtensions(theory);
     const bool base_consistent =
         ref::Consistent(ref::Closure(theory, ref::ObservationSet(theory)));
     const auto priority = engine.ComputeExtension();
-    ASSERT_TRUE(priority.ok()) << context.str() << priority.error().message;
     const auto all = engine.ComputeAllExtensions(2000);
-    ASSERT_TRUE(all.ok()) << context.str() << all.error().message;
+    if (!priority.ok() || !all.ok()) {
+      ADD_FAILURE() << context.str() << "engine error: "
+                    << (priority.ok() ? all.error() : priority.error()).message;
+      ++mismatches;
+      continue;
+    }
     ++checked;
 
     if (!base_consistent) {
@@ -107,11 +132,23 @@ TEST(ReferenceCheckTest, EngineExtensionsEqualTheBruteForceOnes) {
                     << Show({actual_priority});
     if (!ok) ++mismatches;
     if (expected.size() > 1) ++multiple;
+    counts.most_extensions =
+        std::max(counts.most_extensions, static_cast<int>(expected.size()));
   }
   EXPECT_EQ(mismatches, 0);
   if (mismatches == 0) {
-    EXPECT_EQ(checked, kTheories);
+    EXPECT_EQ(checked, count);
   }
+  return counts;
+}
+
+TEST(ReferenceCheckTest, EngineExtensionsEqualTheBruteForceOnes) {
+  const Counts counts = CheckRandomTheories(
+      [](std::mt19937& random) { return ref::RandomTheory(random); }, kSeed,
+      kTheories);
+  const int checked = counts.checked;
+  const int inconsistent = counts.inconsistent;
+  const int multiple = counts.multiple;
   // The random theories exercise both interesting cases.
   EXPECT_GT(inconsistent, kTheories / 20);
   EXPECT_GT(multiple, kTheories / 20);
@@ -119,6 +156,21 @@ TEST(ReferenceCheckTest, EngineExtensionsEqualTheBruteForceOnes) {
       "checked %d theories: %d with inconsistent W_obs, %d with "
       "several extensions\n",
       checked, inconsistent, multiple);
+}
+
+// Theories made of conflicts (opposite defaults, blocking along chains of W
+// rules): many have several extensions, where the search must branch, and
+// its conflict analysis must not apply an instance that some extension
+// blocks.
+TEST(ReferenceCheckTest, ConflictingTheoriesHaveTheBruteForceExtensions) {
+  const Counts counts =
+      CheckRandomTheories(&ref::ConflictingTheory, kSeed + 2, kTheories / 2);
+  EXPECT_GT(counts.multiple, kTheories / 6);
+  EXPECT_GE(counts.most_extensions, 8);
+  std::printf(
+      "checked %d conflicting theories: %d with several extensions, at "
+      "most %d\n",
+      counts.checked, counts.multiple, counts.most_extensions);
 }
 
 // W_obs given in three parts: static facts, observations, and extra
