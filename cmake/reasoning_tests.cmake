@@ -55,6 +55,9 @@ if(CATKIN_ENABLE_TESTING AND TARGET nmr_reasoning)
     SOURCES test/unit/reasoning/reference_check_test.cpp
             test/unit/reasoning/brute_force.cpp
     LIBRARIES nmr_reasoning)
+  nmr_add_gtest(reasoning_extension_search_test
+    SOURCES test/unit/reasoning/extension_search_test.cpp
+    LIBRARIES nmr_reasoning)
   nmr_add_gtest(reasoning_endurance_test
     SOURCES test/unit/reasoning/endurance_test.cpp
     LIBRARIES nmr_reasoning nmr_eval_support)
