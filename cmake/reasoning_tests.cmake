@@ -69,6 +69,13 @@ if(CATKIN_ENABLE_TESTING AND TARGET nmr_reasoning)
     COMMAND ${PYTHON_EXECUTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/reasoning/nmr_eval_cli_test.py
             $<TARGET_FILE:nmr_eval> ${CMAKE_CURRENT_SOURCE_DIR})
+  # The extensions against clingo's answer sets (skipped without clingo).
+  add_test(NAME reasoning_asp_differential
+    COMMAND ${PYTHON_EXECUTABLE}
+            ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/reasoning/asp_differential_test.py
+            $<TARGET_FILE:nmr_eval> ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(reasoning_asp_differential PROPERTIES
+    SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
 
 # The engine benchmark (a program that prints figures, not a test).
