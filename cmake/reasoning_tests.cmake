@@ -87,4 +87,14 @@ if(TARGET nmr_reasoning)
   nmr_target_defaults(nmr_bench_engine)
   set_target_properties(nmr_bench_engine PROPERTIES RUNTIME_OUTPUT_DIRECTORY
     ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  # The search for extensions against clingo (scripts/bench_extensions).
+  add_executable(nmr_bench_extensions src/reasoning/bench_extensions_main.cpp)
+  target_link_libraries(nmr_bench_extensions PRIVATE nmr_eval_support
+    nmr_reasoning)
+  target_compile_definitions(nmr_bench_extensions PRIVATE
+    NMR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  nmr_target_defaults(nmr_bench_extensions)
+  set_target_properties(nmr_bench_extensions PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY
+    ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()

@@ -42,6 +42,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_theories.h"
 #include "eval_options.h"
 #include "nmr_deliberation/reasoning/engine.h"
 
@@ -51,6 +52,8 @@ namespace fs = std::filesystem;
 using nmr_deliberation::reasoning::Engine;
 using nmr_deliberation::reasoning::EngineOptions;
 using nmr_deliberation::reasoning::Literal;
+using nmr_deliberation::reasoning::SyntheticObservations;
+using nmr_deliberation::reasoning::SyntheticTheory;
 
 struct Figures {
   std::string name;
@@ -64,26 +67,6 @@ struct Figures {
   std::int64_t inferences = 0;
   std::size_t literals = 0;
 };
-
-std::string SyntheticTheory(int rules) {
-  std::ostringstream out;
-  out << "% Synthetic benchmark theory, " << rules << " rules.\n";
-  for (int i = 1; i <= rules / 4; ++i) {
-    out << "w" << i << " :: c" << i - 1 << "(X) -> c" << i << "(X).\n"
-        << "d" << i << " :: c" << i << "(X) :> a" << i << "(X).\n"
-        << "x" << i << " :: c" << i << "(X), mark" << i % 7 << "(X) -> ~a" << i
-        << "(X).\n"
-        << "v" << i << " :: a" << i << "(X), lim(X, L), L > " << i % 10
-        << " -> b" << i << "(X).\n";
-  }
-  return out.str();
-}
-
-std::vector<Literal> SyntheticObservations() {
-  return {"c0(o1)",    "c0(o2)",    "c0(o3)",    "c0(o4)",
-          "mark1(o1)", "mark0(o2)", "mark3(o3)", "mark5(o4)",
-          "lim(o1,5)", "lim(o2,2)", "lim(o3,8)", "lim(o4,1)"};
-}
 
 double ThreadCpuMs() {
   timespec t{};
