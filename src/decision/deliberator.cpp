@@ -319,6 +319,18 @@ void Deliberator::TrackRunningSkill(Seconds now, Decision& decision) {
   store_.RecordTrigger(decision.trigger_id, call, now);
 }
 
+Expected<bool> Deliberator::SeveralExtensions() {
+  if (!last_) {
+    return Unexpected(ErrorCode::kInvalidArgument,
+                      "no decision cycle has run yet");
+  }
+  auto set = engine_.SetObservations(last_observations_);
+  if (!set.ok()) return Unexpected(set.error());
+  auto two = engine_.ComputeAllExtensions(1);
+  if (!two.ok()) return Unexpected(two.error());
+  return two->multiple;
+}
+
 Expected<Explanation> Deliberator::Explain(const std::string& text) {
   auto parsed = ParseLiteral(text);
   if (!parsed.ok()) return Unexpected(parsed.error());

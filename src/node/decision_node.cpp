@@ -32,6 +32,10 @@ double StageValue(const decision::Decision& d, const std::string& stage) {
   return d.total_ms;
 }
 
+// How often the node looks for a second extension (ROS time): one
+// ComputeAllExtensions(1), a few milliseconds for rules/auv.
+const ros::Duration kExtensionsCheckPeriod(10.0);
+
 std::string Fixed(double value) {
   std::ostringstream out;
   out.setf(std::ios::fixed);
@@ -103,7 +107,34 @@ void DecisionNode::RunCycle() {
     }
   }
   Log(decision);
+  CheckExtensions(now);
   PublishDiagnostics(decision);
+}
+
+void DecisionNode::CheckExtensions(const ros::Time& now) {
+  if (!extensions_checked_.isZero() &&
+      now - extensions_checked_ < kExtensionsCheckPeriod) {
+    return;
+  }
+  extensions_checked_ = now;
+  const Expected<bool> several = deliberator_.SeveralExtensions();
+  if (!several) {
+    several_extensions_ = false;
+    extensions_note_ = "unknown: " + several.error().message;
+    ROS_WARN_STREAM("could not look for a second extension: "
+                    << several.error().message);
+    return;
+  }
+  several_extensions_ = *several;
+  extensions_note_ = *several ? "several: the priority order chose one"
+                              : "one";
+  if (*several) {
+    ROS_WARN_STREAM(
+        "the theory has several extensions under the current observations: "
+        "the priority order (file order of the defaults) chose the one acted "
+        "on (checked every "
+        << kExtensionsCheckPeriod.toSec() << " s)");
+  }
 }
 
 void DecisionNode::Log(const decision::Decision& decision) {
@@ -138,6 +169,12 @@ void DecisionNode::PublishDiagnostics(const decision::Decision& decision) {
     status.message = "cycle " + std::to_string(decision.cycle) + " took " +
                      Fixed(decision.total_ms) + " ms, over its period of " +
                      Fixed(period_ms) + " ms";
+  } else if (several_extensions_) {
+    status.level = diagnostic_msgs::DiagnosticStatus::WARN;
+    status.message = "cycle " + std::to_string(decision.cycle) + ": " +
+                     decision.outcome +
+                     "; the theory has several extensions, the priority "
+                     "order chose one";
   } else {
     status.level = diagnostic_msgs::DiagnosticStatus::OK;
     status.message =
@@ -162,6 +199,7 @@ void DecisionNode::PublishDiagnostics(const decision::Decision& decision) {
   }
   add("window cycles", std::to_string(stages_.at("total").count()));
   add("inferences", std::to_string(decision.inferences));
+  add("extensions", extensions_note_);
   diagnostic_msgs::DiagnosticArray array;
   array.header.stamp = ros::Time::now();
   array.status.push_back(status);

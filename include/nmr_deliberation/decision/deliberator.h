@@ -84,6 +84,11 @@ class Deliberator {
   // kSyntax if it does not parse; kInvalidArgument before the first cycle.
   Expected<Explanation> Explain(const std::string& literal);
 
+  // Whether the theory has more than one extension under the latest
+  // cycle's W_obs (the priority order then chose the one acted on); false
+  // when W_obs is inconsistent. kInvalidArgument before the first cycle.
+  Expected<bool> SeveralExtensions();
+
  private:
   // The engine's static facts are the mission's, set at the first cycle;
   // its observations are the store's, set at each cycle.

@@ -42,12 +42,19 @@ class DecisionNode {
   bool OnExplain(Explain::Request& request, Explain::Response& response);
   void Log(const decision::Decision& decision);
   void PublishDiagnostics(const decision::Decision& decision);
+  // At most once every kExtensionsCheckPeriod of ROS time: whether the
+  // theory has several extensions under the cycle's observations (WARN
+  // in the log and on /diagnostics when it has).
+  void CheckExtensions(const ros::Time& now);
 
   decision::Options options_;
   decision::Deliberator& deliberator_;
   std::optional<decision::TraceWriter> trace_;
   std::string node_name_;
   std::map<std::string, decision::StageStatistics> stages_;
+  ros::Time extensions_checked_;
+  bool several_extensions_ = false;
+  std::string extensions_note_ = "not checked yet";
 
   ros::Subscriber resources_sub_;
   ros::Subscriber data_sub_;

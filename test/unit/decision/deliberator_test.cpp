@@ -474,5 +474,27 @@ TEST_F(DeliberatorTest, ExplainsABlockedDefault) {
       << blocked->text;
 }
 
+// The node warns when the priority order chose among several extensions.
+TEST_F(DeliberatorTest, SaysWhetherTheTheoryHasSeveralExtensions) {
+  auto early = deliberator_->SeveralExtensions();
+  ASSERT_FALSE(early.ok());
+  EXPECT_EQ(early.error().code, ErrorCode::kInvalidArgument);
+
+  Observe(10.0, "boat");
+  deliberator_->Cycle(10.0);
+  auto one = deliberator_->SeveralExtensions();
+  ASSERT_TRUE(one.ok()) << one.error().message;
+  EXPECT_FALSE(*one);
+
+  LoadTheory(std::string(kTheory) + kFallback +
+             "n_calm  :: at(boat) :> calm.\n"
+             "n_rough :: at(boat) :> ~calm.\n");
+  Observe(11.0, "boat");
+  deliberator_->Cycle(11.0);
+  auto several = deliberator_->SeveralExtensions();
+  ASSERT_TRUE(several.ok()) << several.error().message;
+  EXPECT_TRUE(*several);
+}
+
 }  // namespace
 }  // namespace nmr_deliberation::decision
