@@ -993,12 +993,27 @@ still_blockable([Idx-Cand|T], Plan, Open) :-
 %   whose argument I is the kind (safe, counted, open) of the instances of
 %   default I; Fixed maps each consequent C waiting in S0's queue to the
 %   default indexes of its instances there.
+%
+%   Only the rules that can fire count: Avail is the least set of keys
+%   that holds those of Cl(W_obs) and the head key of every rule (W rule
+%   or default) whose body keys are all in it; a rule with a body key out
+%   of Avail never fires, in an extension or in the closure of one with a
+%   consequent.  Dyn and Prop are then taken over the rules that can fire.
 
 search_plan(S0, plan(Kinds, Fixed)) :-
-    conflict_graph(g(WPred, Dyn, Prop, Cons)),
+    conflict_graph(g(Rules, ByBody, Cons)),
     state_literals(S0, Lits),
     maplist(literal_key, Lits, Keys0),
     sort(Keys0, Present),
+    available(Present, Rules, ByBody, Live),
+    live_graph(Rules, Live, WPred, Succ, Starts),
+    empty_nb_set(DynSet),
+    walk_forward(Starts, Succ, DynSet),
+    findall(K, gen_nb_set(DynSet, K), Dyn0),
+    sort(Dyn0, Dyn),
+    findall(H, ( member(K, Dyn), rb_lookup(K, Hs, Succ), member(H, Hs) ),
+            Prop0),
+    sort(Prop0, Prop),
     ord_union(Dyn, Present, Possible),
     maplist(complement_key, Possible, Bad0),
     sort([p(false, 0)|Bad0], Bad),
@@ -1014,6 +1029,66 @@ search_plan(S0, plan(Kinds, Fixed)) :-
     sort(Pairs0, Pairs),
     group_pairs_by_key(Pairs, Groups),
     list_to_rbtree(Groups, Fixed).
+
+%   available(+Present, +Rules, +ByBody, -Live): Live is a term whose
+%   argument R is 0 when rule R can fire (all its body keys in Avail,
+%   above).  ByBody maps a key to the rules it is a body key of.
+
+available(Present, Rules, ByBody, Live) :-
+    functor(Rules, _, N),
+    functor(Live, live, N),
+    forall(between(1, N, R),
+           ( arg(R, Rules, r(_, _, Body, _)),
+             length(Body, Missing),
+             nb_setarg(R, Live, Missing) )),
+    empty_nb_set(Seen),
+    findall(R, ( between(1, N, R), arg(R, Live, 0) ), Free),
+    heads_of(Free, Rules, Heads),
+    append(Present, Heads, Keys),
+    make_available(Keys, Rules, ByBody, Live, Seen).
+
+make_available([], _, _, _, _).
+make_available([K|Ks], Rules, ByBody, Live, Seen) :-
+    (   add_nb_set(K, Seen, true)
+    ->  (   rb_lookup(K, Rs, ByBody)
+        ->  foldl(count_down(Live), Rs, [], Fired),
+            heads_of(Fired, Rules, Heads),
+            append(Heads, Ks, Ks1)
+        ;   Ks1 = Ks
+        )
+    ;   Ks1 = Ks
+    ),
+    make_available(Ks1, Rules, ByBody, Live, Seen).
+
+count_down(Live, R, Fired0, Fired) :-
+    arg(R, Live, M0),
+    M is M0 - 1,
+    nb_setarg(R, Live, M),
+    (   M =:= 0
+    ->  Fired = [R|Fired0]
+    ;   Fired = Fired0
+    ).
+
+heads_of([], _, []).
+heads_of([R|Rs], Rules, [H|Hs]) :-
+    arg(R, Rules, r(_, _, _, H)),
+    heads_of(Rs, Rules, Hs).
+
+%   live_graph(+Rules, +Live, -WPred, -Succ, -Starts): over the rules that
+%   can fire, WPred maps a W rule head key to its body keys, Succ a body
+%   key to the head keys, and Starts are the consequent keys of the
+%   defaults.
+
+live_graph(Rules, Live, WPred, Succ, Starts) :-
+    functor(Rules, _, N),
+    findall(R-Rule, ( between(1, N, R), arg(R, Live, 0),
+                      arg(R, Rules, Rule) ), LiveRules),
+    findall(H-B, ( member(_-r(w, _, Bs, H), LiveRules), member(B, Bs) ), WE),
+    key_map(WE, WPred),
+    findall(B-H, ( member(_-r(_, _, Bs, H), LiveRules), member(B, Bs) ), All),
+    key_map(All, Succ),
+    findall(C, member(_-r(default, _, _, C), LiveRules), Starts0),
+    sort(Starts0, Starts).
 
 default_kind(Loud, Dyn, Prop, Kinds, K, I, I1) :-
     I1 is I + 1,
@@ -1060,10 +1135,11 @@ predecessors(Keys, Pred, Next) :-
                  member(B, Bs) ),
             Next).
 
-%   conflict_graph(-Graph): g(WPred, Dyn, Prop, Cons) for the theory in
-%   force, computed once per theory: WPred maps each W rule head key to
-%   its body keys, Dyn and Prop are ordered key lists (above), Cons the
-%   consequent keys of the defaults in order.
+%   conflict_graph(-Graph): g(Rules, ByBody, Cons) for the theory in
+%   force, computed once per theory: Rules a term whose arguments are
+%   r(Kind, Index, BodyKeys, HeadKey) for each rule (BodyKeys without
+%   repetition), ByBody maps a key to the rules (argument numbers) it is a
+%   body key of, Cons the consequent keys of the defaults in order.
 
 conflict_graph(Graph) :-
     flag(nmr_theory_generation, Gen, Gen),
@@ -1074,22 +1150,16 @@ conflict_graph(Graph) :-
         nb_setval(nmr_conflict_graph, graph(Gen, Graph))
     ).
 
-build_conflict_graph(g(WPred, Dyn, Prop, Cons)) :-
-    findall(H-B, ( nmr_theory:rule_keys(w, _, Bs, H), member(B, Bs) ), WE),
-    key_map(WE, WPred),
-    findall(B-H, ( nmr_theory:rule_keys(_, _, Bs, H), member(B, Bs) ), All),
-    key_map(All, Succ),
-    findall(I-C, nmr_theory:rule_keys(default, I, _, C), IC0),
+build_conflict_graph(g(Rules, ByBody, Cons)) :-
+    findall(r(Kind, I, Bs, H), ( nmr_theory:rule_keys(Kind, I, Bs0, H),
+                                 sort(Bs0, Bs) ),
+            RuleList),
+    Rules =.. [rules|RuleList],
+    findall(B-R, ( nth1(R, RuleList, r(_, _, Bs, _)), member(B, Bs) ), BR),
+    key_map(BR, ByBody),
+    findall(I-C, member(r(default, I, _, C), RuleList), IC0),
     keysort(IC0, IC),
-    pairs_values(IC, Cons),
-    sort(Cons, ConsSet),
-    empty_nb_set(Seen),
-    walk_forward(ConsSet, Succ, Seen),
-    findall(K, gen_nb_set(Seen, K), Dyn0),
-    sort(Dyn0, Dyn),
-    findall(H, ( member(K, Dyn), rb_lookup(K, Hs, Succ), member(H, Hs) ),
-            Prop0),
-    sort(Prop0, Prop).
+    pairs_values(IC, Cons).
 
 walk_forward([], _, _).
 walk_forward([K|Ks], Succ, Seen) :-
