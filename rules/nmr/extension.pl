@@ -863,23 +863,28 @@ blocker(conflict(L, by(LLabel, _, _), CL, by(CLabel, _, _), _), BLit, BRule) :-
 %   another extension exists beyond them.  The final states hold their
 %   literals in Order (the store is back to State0's afterwards).
 %
-%   The search takes the waiting instances in the priority order.  An
-%   instance whose consequent no extension can block (search_plan/2) is
-%   applied without a choice: every extension above the current state
-%   holds its consequent.  Any other instance that may be applied is a
-%   choice: either it is applied, or it is left out and must end up
+%   An instance whose consequent no extension can block (search_plan/2)
+%   is applied without a choice, before any choice is made: every
+%   extension above the current state holds its consequent, and what the
+%   extensions share is computed once, above the branches.  The other
+%   waiting instances are taken in the priority order; one that may be
+%   applied is a choice: either it is applied, or it is left out and must end up
 %   blocked.  A final state in which a left-out instance is not blocked is
 %   no extension and is dropped; every extension is found exactly once,
 %   since the branches split on which consequents it holds.  After each
 %   left-out instance the search propagates: a branch in which a left-out
 %   instance can no longer be blocked (no instance that could block it is
-%   left) is cut at once instead of at its final states.
+%   left) is cut at once instead of at its final states.  The priority
+%   extension is computed apart (priority_extension/2) and put first.
 
 all_extensions(S0, Max, found(States, More)) :-
     Limit is Max + 1,
     search_plan(S0, Plan),
-    search(S0, Plan, [], [], Limit, 0-[], _-Found0),
-    reverse(Found0, Found),
+    priority_first(S0, First),
+    safe_first(S0, Plan, S1),
+    search(S1, Plan, [], [], Limit, 0-[], _-Found0),
+    reverse(Found0, Found1),
+    with_first(First, Found1, Limit, Found),
     length(Found, N),
     (   N > Max
     ->  length(States, Max),
@@ -888,6 +893,48 @@ all_extensions(S0, Max, found(States, More)) :-
     ;   States = Found,
         More = false
     ).
+
+%   priority_first(+S0, -First): the priority extension of S0 (the store
+%   back to S0 afterwards).
+
+priority_first(S0, First) :-
+    priority_extension(S0, First),
+    state_log(First, Log),
+    state_log(S0, Log0),
+    undo_to(Log, Log0),
+    undo_refusals(First, S0).
+
+%   with_first(+First, +Found, +Limit, -States): the final states Found
+%   with the priority extension First in front: in place of the state of
+%   Found with its literals, else (Found holds Limit states, so more
+%   exist) before them.
+
+with_first(First, Found, Limit, [First|Others]) :-
+    state_literals(First, L0),
+    msort(L0, Key),
+    (   select(S, Found, Others),
+        state_literals(S, L),
+        msort(L, Key)
+    ->  true
+    ;   length(Found, N),
+        (   N >= Limit
+        ->  append(Others, [_], Found)
+        ;   Others = Found
+        )
+    ).
+
+%   safe_first(+S0, +Plan, -S): S0's queue with the safe instances taken
+%   out of it, to be applied before any choice (search/7): the search
+%   then computes once, above every branch, what all extensions share.
+
+safe_first(st(O, G, N, q(Sorted, Heap, Pending, Seq), D, A, B), _,
+           st(O, G, N, q([], Heap1, Queued, Seq), D, A, B)) :-
+    heap_to_list(Heap, Prioritised),
+    by_index(Prioritised, [], FromHeap),
+    reverse(Pending, Found),
+    append([Sorted, FromHeap, Found], InOrder),
+    reverse(InOrder, Queued),
+    empty_heap(Heap1).
 
 %   search(+S0, +Plan, +Excluded, +Open, +Limit, +Acc0, -Acc): depth-first;
 %   Acc is Count-FinalStates (most recent first).  Excluded holds the
@@ -898,7 +945,53 @@ all_extensions(S0, Max, found(States, More)) :-
 search(_, _, _, _, Limit, N-Acc, N-Acc) :-
     N >= Limit,
     !.
-search(S0, Plan, Excluded, Open, Limit, Acc0, Acc) :-
+search(S00, Plan, Excluded, Open, Limit, Acc0, Acc) :-
+    apply_safe(S00, Plan, S0),
+    search_node(S0, Plan, Excluded, Open, Limit, Acc0, Acc),
+    state_log(S0, Log),
+    state_log(S00, Log0),
+    undo_to(Log, Log0),
+    undo_refusals(S0, S00).
+
+%   apply_safe(+S0, +Plan, -S): S0 with every safe instance waiting in its
+%   pending batch applied (or found blocked), and those their closures
+%   queue in turn; the others stay waiting.
+
+apply_safe(S0, Plan, S) :-
+    S0 = st(O, G, N, q(So, H, P, Seq), D, A, B),
+    (   P == []
+    ->  S = S0
+    ;   partition(safe_instance(Plan), P, Safe, Rest),
+        (   Safe == []
+        ->  S = S0
+        ;   reverse(Safe, InOrder),
+            foldl(apply_one_safe, InOrder,
+                  st(O, G, N, q(So, H, Rest, Seq), D, A, B), S1),
+            apply_safe(S1, Plan, S)
+        )
+    ).
+
+safe_instance(Plan, Idx-_) :-
+    plan_kind(Plan, Idx, safe).
+
+%   apply_one_safe(+Idx-Cand, +S0, -S): the instance applied, or blocked,
+%   unless its consequent is derived or it is refused.  Its closure's new
+%   instances go to S's pending batch.
+
+apply_one_safe(Idx-Cand, S0, S) :-
+    Cand = cand(_, C, _),
+    nb_getval(nmr_facts, T),
+    nb_getval(nmr_refused, R),
+    (   candidate_status(Idx, C, T, R, Status)
+    ->  try_consequent(Cand, Status, S0, Res),
+        (   Res = ok(S)
+        ->  true
+        ;   blocked_state(Idx-C, Cand, Res, S0, S)
+        )
+    ;   S = S0
+    ).
+
+search_node(S0, Plan, Excluded, Open, Limit, Acc0, Acc) :-
     (   next_candidate(S0, Key, Cand, Status, S1)
     ->  try_consequent(Cand, Status, S1, R),
         (   R = ok(SApply)
