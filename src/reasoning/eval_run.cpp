@@ -101,7 +101,7 @@ int RunEval(const EvalOptions& options, const std::string& nmr_dir,
       report.extensions.push_back(one->extension);
       // Whether another extension exists, for the rule designer's note;
       // its cost is not part of the figures printed.
-      Expected<AllExtensionsResult> two = engine.ComputeAllExtensions(2);
+      Expected<AllExtensionsResult> two = engine.ComputeAllExtensions(1);
       if (two) {
         report.multiple = two->multiple;
       } else {
