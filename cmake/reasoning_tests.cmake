@@ -57,7 +57,7 @@ if(CATKIN_ENABLE_TESTING AND TARGET nmr_reasoning)
     LIBRARIES nmr_reasoning)
   nmr_add_gtest(reasoning_extension_search_test
     SOURCES test/unit/reasoning/extension_search_test.cpp
-    LIBRARIES nmr_reasoning)
+    LIBRARIES nmr_reasoning nmr_eval_support)
   nmr_add_gtest(reasoning_endurance_test
     SOURCES test/unit/reasoning/endurance_test.cpp
     LIBRARIES nmr_reasoning nmr_eval_support)

@@ -6,8 +6,7 @@
 // (a count of inferences, not a time).
 #include <gtest/gtest.h>
 
-#include <sstream>
-
+#include "bench_theories.h"
 #include "engine_fixture.h"
 
 namespace nmr_deliberation::reasoning {
@@ -19,32 +18,19 @@ Engine& LimitedEngine() {
   return testing::SharedEngine(options);
 }
 
-// The engine benchmark's chain: stage i derives c<i> from c<i-1>, a default
-// gives a<i> and an exception ~a<i> applies to the marked objects.
-std::string ChainTheory(int stages) {
-  std::ostringstream out;
-  for (int i = 1; i <= stages; ++i) {
-    out << "w" << i << " :: c" << i - 1 << "(X) -> c" << i << "(X).\n"
-        << "d" << i << " :: c" << i << "(X) :> a" << i << "(X).\n"
-        << "x" << i << " :: c" << i << "(X), mark" << i % 7 << "(X) -> ~a"
-        << i << "(X).\n"
-        << "v" << i << " :: a" << i << "(X), lim(X, L), L > " << i % 10
-        << " -> b" << i << "(X).\n";
-  }
-  return out.str();
+// Loads `text` as the theory in force of the limited engine.
+Engine& Load(const std::string& name, const std::string& text) {
+  Engine& engine = LimitedEngine();
+  const auto loaded =
+      engine.LoadTheory({testing::WriteRuleFile(name, text)});
+  EXPECT_TRUE(loaded.ok()) << loaded.error().message;
+  return engine;
 }
 
-const std::vector<std::string> kChainObservations = {
-    "c0(o1)",    "c0(o2)",    "c0(o3)",    "c0(o4)",
-    "mark1(o1)", "mark0(o2)", "mark3(o3)", "mark5(o4)",
-    "lim(o1,5)", "lim(o2,2)", "lim(o3,8)", "lim(o4,1)"};
-
 TEST(ExtensionSearchTest, UnblockableDefaultsNeedNoChoice) {
-  Engine& engine = LimitedEngine();
-  ASSERT_TRUE(
-      engine.LoadTheory({testing::WriteRuleFile("chain.pl", ChainTheory(100))})
-          .ok());
-  ASSERT_TRUE(engine.SetObservations(kChainObservations).ok());
+  // The chain of the engine benchmark (bench_theories.h), 100 stages.
+  Engine& engine = Load("chain.pl", SyntheticTheory(400));
+  ASSERT_TRUE(engine.SetObservations(SyntheticObservations()).ok());
   const auto all = engine.ComputeAllExtensions(2);
   ASSERT_TRUE(all.ok()) << all.error().message;
   EXPECT_EQ(all->extensions.size(), 1u);
@@ -60,14 +46,10 @@ TEST(ExtensionSearchTest, UnblockableDefaultsNeedNoChoice) {
 
 // k diamonds over one predicate pair: quaker(o<i>) and republican(o<i>).
 TEST(ExtensionSearchTest, IndependentDiamondsHaveTwoToTheKExtensions) {
-  Engine& engine = LimitedEngine();
-  ASSERT_TRUE(engine
-                  .LoadTheory({testing::WriteRuleFile(
-                      "diamonds.pl",
-                      "q :: quaker(X) :> pacifist(X).\n"
-                      "r :: republican(X) :> ~pacifist(X).\n"
-                      "w :: pacifist(X) -> dove(X).\n")})
-                  .ok());
+  Engine& engine = Load("diamonds.pl",
+                        "q :: quaker(X) :> pacifist(X).\n"
+                        "r :: republican(X) :> ~pacifist(X).\n"
+                        "w :: pacifist(X) -> dove(X).\n");
   std::vector<std::string> observed;
   for (int i = 0; i < 10; ++i) {
     observed.push_back("quaker(o" + std::to_string(i) + ")");
@@ -94,15 +76,11 @@ TEST(ExtensionSearchTest, IndependentDiamondsHaveTwoToTheKExtensions) {
 // A default blocked only through a W rule that needs another default's
 // consequent: the analysis must leave it a choice.
 TEST(ExtensionSearchTest, BlockingThroughARuleIsAChoice) {
-  Engine& engine = LimitedEngine();
-  ASSERT_TRUE(engine
-                  .LoadTheory({testing::WriteRuleFile(
-                      "through.pl",
-                      "d1 :: true :> a.\n"
-                      "d2 :: true :> b.\n"
-                      "w :: a, b -> c.\n"
-                      "n :: e -> ~c.\n")})
-                  .ok());
+  Engine& engine = Load("through.pl",
+                        "d1 :: true :> a.\n"
+                        "d2 :: true :> b.\n"
+                        "w :: a, b -> c.\n"
+                        "n :: e -> ~c.\n");
   ASSERT_TRUE(engine.SetObservations({"e"}).ok());
   const auto all = engine.ComputeAllExtensions(10);
   ASSERT_TRUE(all.ok()) << all.error().message;
