@@ -69,6 +69,10 @@ class DecisionNode {
   bool OnReset(Reset::Request& request, Reset::Response& response);
   void Log(const decision::Decision& decision);
   void PublishDiagnostics(const decision::Decision& decision);
+  // At most once every kExtensionsCheckPeriod of ROS time: whether the
+  // theory has several extensions under the cycle's observations (WARN
+  // in the log and on /diagnostics when it has).
+  void CheckExtensions(const ros::Time& now);
 
   // The live theory (ServeLiveTheory).
   struct TheoryChangeResult {
@@ -108,6 +112,9 @@ class DecisionNode {
   std::uint64_t unknown_status_values_ = 0;
   // A cycle has run since the start or the latest ~reset.
   bool cycled_ = false;
+  ros::Time extensions_checked_;
+  bool several_extensions_ = false;
+  std::string extensions_note_ = "not checked yet";
 
   ros::Subscriber resources_sub_;
   ros::Subscriber data_sub_;

@@ -1,0 +1,95 @@
+// The search for all extensions branches only where a choice exists: a
+// theory whose defaults no extension can block is decided at once, and a
+// theory of k independent conflicts has its 2^k extensions found without
+// visiting the branches that lead to none. The engine's inference limit is
+// lowered, so that a search that branched on every instance would exceed it
+// (a count of inferences, not a time).
+#include <gtest/gtest.h>
+
+#include "bench_theories.h"
+#include "engine_fixture.h"
+
+namespace nmr_deliberation::reasoning {
+namespace {
+
+Engine& LimitedEngine() {
+  EngineOptions options = testing::DefaultTestEngineOptions();
+  options.inference_limit = 20'000'000;
+  return testing::SharedEngine(options);
+}
+
+// Loads `text` as the theory in force of the limited engine.
+Engine& Load(const std::string& name, const std::string& text) {
+  Engine& engine = LimitedEngine();
+  const auto loaded =
+      engine.LoadTheory({testing::WriteRuleFile(name, text)});
+  EXPECT_TRUE(loaded.ok()) << loaded.error().message;
+  return engine;
+}
+
+TEST(ExtensionSearchTest, UnblockableDefaultsNeedNoChoice) {
+  // The chain of the engine benchmark (bench_theories.h), 100 stages.
+  Engine& engine = Load("chain.pl", SyntheticTheory(400));
+  ASSERT_TRUE(engine.SetObservations(SyntheticObservations()).ok());
+  const auto all = engine.ComputeAllExtensions(2);
+  ASSERT_TRUE(all.ok()) << all.error().message;
+  EXPECT_EQ(all->extensions.size(), 1u);
+  EXPECT_FALSE(all->multiple);
+  EXPECT_FALSE(all->truncated);
+  // The exceptions still block their defaults: a<i>(o2) for i = 7, 14, ...
+  const std::set<std::string> literals =
+      testing::AsSet(all->extensions.front().literals);
+  EXPECT_EQ(literals.count("~a7(o2)"), 1u);
+  EXPECT_EQ(literals.count("a7(o2)"), 0u);
+  EXPECT_EQ(literals.count("a7(o1)"), 1u);
+}
+
+// k diamonds over one predicate pair: quaker(o<i>) and republican(o<i>).
+TEST(ExtensionSearchTest, IndependentDiamondsHaveTwoToTheKExtensions) {
+  Engine& engine = Load("diamonds.pl",
+                        "q :: quaker(X) :> pacifist(X).\n"
+                        "r :: republican(X) :> ~pacifist(X).\n"
+                        "w :: pacifist(X) -> dove(X).\n");
+  std::vector<std::string> observed;
+  for (int i = 0; i < 10; ++i) {
+    observed.push_back("quaker(o" + std::to_string(i) + ")");
+    observed.push_back("republican(o" + std::to_string(i) + ")");
+  }
+  ASSERT_TRUE(engine.SetObservations(observed).ok());
+  const auto all = engine.ComputeAllExtensions(5000);
+  ASSERT_TRUE(all.ok()) << all.error().message;
+  EXPECT_EQ(all->extensions.size(), 1024u);
+  EXPECT_FALSE(all->truncated);
+  std::set<std::set<std::string>> distinct;
+  for (const Extension& e : all->extensions) {
+    distinct.insert(testing::AsSet(e.literals));
+  }
+  EXPECT_EQ(distinct.size(), 1024u);
+
+  const auto some = engine.ComputeAllExtensions(7);
+  ASSERT_TRUE(some.ok()) << some.error().message;
+  EXPECT_EQ(some->extensions.size(), 7u);
+  EXPECT_TRUE(some->truncated);
+  EXPECT_TRUE(some->multiple);
+}
+
+// A default blocked only through a W rule that needs another default's
+// consequent: the analysis must leave it a choice.
+TEST(ExtensionSearchTest, BlockingThroughARuleIsAChoice) {
+  Engine& engine = Load("through.pl",
+                        "d1 :: true :> a.\n"
+                        "d2 :: true :> b.\n"
+                        "w :: a, b -> c.\n"
+                        "n :: e -> ~c.\n");
+  ASSERT_TRUE(engine.SetObservations({"e"}).ok());
+  const auto all = engine.ComputeAllExtensions(10);
+  ASSERT_TRUE(all.ok()) << all.error().message;
+  std::set<std::set<std::string>> sets;
+  for (const Extension& e : all->extensions) {
+    sets.insert(testing::AsSet(e.literals));
+  }
+  EXPECT_EQ(sets, (std::set<std::set<std::string>>{{"e", "~c", "a"}, {"e", "~c", "b"}}));
+}
+
+}  // namespace
+}  // namespace nmr_deliberation::reasoning
