@@ -26,6 +26,8 @@ if(CATKIN_ENABLE_TESTING AND TARGET decision_node AND TARGET auv_sim_node)
     test/rostest/skill_layer_silent.test
     test/rostest/planner_timeout.test
     test/rostest/planner_missing.test
+    test/rostest/fleet.test
+    test/rostest/vehicle_and_shore.test
   )
   list(GET nmr_mission_scenarios 0 nmr_first_scenario)
   add_rostest_gtest(mission_checker ${nmr_first_scenario}
@@ -47,4 +49,9 @@ if(CATKIN_ENABLE_TESTING AND TARGET decision_node AND TARGET auv_sim_node)
     set_tests_properties(_ctest_${PROJECT_NAME}_rostest_${nmr_test_name}
       PROPERTIES LABELS rostest)
   endforeach()
+  # Two machines on one: the master and the checker ashore on 127.0.0.3,
+  # the vehicle on 127.0.0.2 (the .test file's <env>).
+  set_tests_properties(
+    _ctest_${PROJECT_NAME}_rostest_test_rostest_vehicle_and_shore.test
+    PROPERTIES ENVIRONMENT "ROS_HOSTNAME=127.0.0.3")
 endif()

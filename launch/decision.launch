@@ -1,9 +1,16 @@
 <!--
   The decision node alone, for a skill layer started elsewhere (a real
   robot's, or auv_sim_node). Parameters: config/decision_node.yaml, then
-  the arguments below; an empty argument keeps the file's value.
+  the arguments below, one per parameter of that file; an empty argument
+  keeps the file's value. The node's topics and services are relative to
+  the namespace it is launched in (doc/fleet.md), e.g. skill_layer/status
+  in a <group ns="auv1"> is /auv1/skill_layer/status.
 
     roslaunch nmr_deliberation decision.launch trace_file:=/tmp/trace.jsonl
+
+  clear_params: the node's private parameters are deleted before each
+  start, so that a parameter left on the master by an earlier run (which
+  the node would refuse as unknown) does not stop this one.
 -->
 <launch>
   <arg name="rate" default=""/>
@@ -12,14 +19,18 @@
   <arg name="domain" default=""/>
   <arg name="mission" default=""/>
   <arg name="planner_command" default=""/>
+  <arg name="planner_mode" default=""/>
   <arg name="planner_timeout" default=""/>
   <arg name="max_observation_age" default=""/>
   <arg name="trace_file" default=""/>
   <arg name="diagnostics_window" default=""/>
   <arg name="output" default="screen"/>
+  <!-- the machine (a <machine> tag of the including file) to run on; empty: this one -->
+  <arg name="machine" default=""/>
 
   <node pkg="nmr_deliberation" type="decision_node" name="decision_node"
-        required="true" output="$(arg output)">
+        required="true" output="$(arg output)" clear_params="true"
+        machine="$(arg machine)">
     <rosparam command="load" file="$(find nmr_deliberation)/config/decision_node.yaml"/>
     <param if="$(eval rate != '')" name="rate" value="$(arg rate)" type="double"/>
     <param if="$(eval rules_dir != '')" name="rules_dir" value="$(arg rules_dir)" type="str"/>
@@ -27,6 +38,7 @@
     <param if="$(eval domain != '')" name="domain" value="$(arg domain)" type="str"/>
     <param if="$(eval mission != '')" name="mission" value="$(arg mission)" type="str"/>
     <param if="$(eval planner_command != '')" name="planner_command" value="$(arg planner_command)" type="str"/>
+    <param if="$(eval planner_mode != '')" name="planner_mode" value="$(arg planner_mode)" type="str"/>
     <param if="$(eval planner_timeout != '')" name="planner_timeout" value="$(arg planner_timeout)" type="double"/>
     <param if="$(eval max_observation_age != '')" name="max_observation_age" value="$(arg max_observation_age)" type="double"/>
     <param if="$(eval trace_file != '')" name="trace_file" value="$(arg trace_file)" type="str"/>

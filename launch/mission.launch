@@ -1,7 +1,10 @@
 <!--
   The AUV transect mission in simulation: the simulated AUV skill layer
-  (auv_sim_node, which publishes /clock) and the decision node, on simulated
-  time. For a real skill layer, launch decision.launch alone.
+  (launch/sim.launch: auv_sim_node, which publishes /clock) and the decision
+  node (launch/decision.launch), on simulated time. For a real skill layer,
+  launch decision.launch alone. In a <group ns="..."> every topic but
+  /clock and /diagnostics is in that namespace; launch/fleet.launch runs
+  several vehicles in this way (doc/fleet.md).
 
     roslaunch nmr_deliberation mission.launch scenario:=water_ingress
 
@@ -24,49 +27,61 @@
   <arg name="rate" default="1.0"/>
   <!-- simulated seconds per wall-clock second -->
   <arg name="time_scale" default="20"/>
+  <!-- true: the simulator publishes /clock; false: it follows another's -->
+  <arg name="publish_clock" default="true"/>
   <!-- JSON-lines trace of the Decision records; empty: none -->
   <arg name="trace_file" default=""/>
-  <!-- empty: the values of config/decision_node.yaml -->
+  <!-- the other parameters of config/decision_node.yaml; empty: the file's value -->
+  <arg name="nmr_dir" default=""/>
+  <arg name="domain" default=""/>
   <arg name="planner_command" default=""/>
+  <arg name="planner_mode" default=""/>
   <arg name="planner_timeout" default=""/>
+  <arg name="max_observation_age" default=""/>
+  <arg name="diagnostics_window" default=""/>
   <arg name="monitor" default="false"/>
   <arg name="monitor_time_limit" default="900"/>
+  <!-- false: the monitor's end does not end the launch (a fleet's vehicles) -->
+  <arg name="monitor_required" default="true"/>
   <!-- where the monitor writes the skill statuses (JSON lines); empty: none -->
   <arg name="skills_file" default=""/>
   <!-- output of the two nodes: log (files under ROS_HOME) or screen -->
   <arg name="output" default="log"/>
 
-  <param name="/use_sim_time" value="true"/>
+  <!-- The simulated AUV starts once these observers (comma separated,
+       NODE or NODE@NAMESPACE, see scripts/start_after_subscribers)
+       subscribe to the statuses and the decisions, so that they see the
+       whole run. Empty: at once. -->
+  <arg name="sim_waits_for" default="$(eval 'mission_monitor' if str(monitor).lower() == 'true' else '')"/>
 
-  <!-- The simulated AUV starts once these nodes (comma separated) subscribe
-       to the statuses and the decisions, so that they see the whole run.
-       Empty: at once. -->
-  <arg name="sim_waits_for" default="$(eval '/mission_monitor' if str(monitor).lower() == 'true' else '')"/>
-  <arg name="sim_prefix" value="$(eval '' if sim_waits_for == '' else find('nmr_deliberation') + '/scripts/start_after_subscribers ' + sim_waits_for)"/>
+  <include file="$(dirname)/sim.launch">
+    <arg name="mission_file" value="$(arg mission_file)"/>
+    <arg name="scenario_file" value="$(arg scenario_file)"/>
+    <arg name="vehicle_file" value="$(arg vehicle_file)"/>
+    <arg name="time_scale" value="$(arg time_scale)"/>
+    <arg name="publish_clock" value="$(arg publish_clock)"/>
+    <arg name="output" value="$(arg output)"/>
+    <arg name="launch_prefix" value="$(eval '' if sim_waits_for == '' else 'rosrun nmr_deliberation start_after_subscribers ' + sim_waits_for)"/>
+  </include>
 
-  <node pkg="nmr_deliberation" type="auv_sim_node" name="auv_sim"
-        required="true" output="$(arg output)" launch-prefix="$(arg sim_prefix)">
-    <param name="mission" value="$(arg mission_file)"/>
-    <param name="scenario" value="$(arg scenario_file)"/>
-    <param name="vehicle" value="$(arg vehicle_file)"/>
-    <param name="time_scale" value="$(arg time_scale)" type="double"/>
-  </node>
-
-  <node pkg="nmr_deliberation" type="decision_node" name="decision_node"
-        required="true" output="$(arg output)">
-    <rosparam command="load" file="$(find nmr_deliberation)/config/decision_node.yaml"/>
-    <param name="mission" value="$(arg mission_file)"/>
-    <param name="rules_dir" value="$(arg rules)"/>
-    <param name="rate" value="$(arg rate)" type="double"/>
-    <param name="trace_file" value="$(arg trace_file)" type="str"/>
-    <param if="$(eval planner_command != '')"
-           name="planner_command" value="$(arg planner_command)" type="str"/>
-    <param if="$(eval planner_timeout != '')"
-           name="planner_timeout" value="$(arg planner_timeout)" type="double"/>
-  </node>
+  <include file="$(dirname)/decision.launch">
+    <arg name="mission" value="$(arg mission_file)"/>
+    <arg name="rules_dir" value="$(arg rules)"/>
+    <arg name="rate" value="$(arg rate)"/>
+    <arg name="trace_file" value="$(arg trace_file)"/>
+    <arg name="nmr_dir" value="$(arg nmr_dir)"/>
+    <arg name="domain" value="$(arg domain)"/>
+    <arg name="planner_command" value="$(arg planner_command)"/>
+    <arg name="planner_mode" value="$(arg planner_mode)"/>
+    <arg name="planner_timeout" value="$(arg planner_timeout)"/>
+    <arg name="max_observation_age" value="$(arg max_observation_age)"/>
+    <arg name="diagnostics_window" value="$(arg diagnostics_window)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
 
   <node if="$(arg monitor)" pkg="nmr_deliberation" type="mission_monitor"
-        name="mission_monitor" required="true" output="screen">
+        name="mission_monitor" required="$(arg monitor_required)"
+        output="screen" clear_params="true">
     <param name="time_limit" value="$(arg monitor_time_limit)" type="double"/>
     <param name="skills_file" value="$(arg skills_file)" type="str"/>
   </node>

@@ -109,10 +109,19 @@ Expected<AuvSimNodeOptions> AuvSimOptionsFromParameters(
         options.publish_period = parsed;
       }
     }
+    if (name == "publish_clock") {
+      known = true;
+      if (value.getType() != XmlRpc::XmlRpcValue::TypeBoolean) {
+        return ParamError(name, "expected a boolean, got " + TypeName(value));
+      }
+      options.publish_clock =
+          static_cast<bool>(const_cast<XmlRpc::XmlRpcValue&>(value));
+    }
     if (!known) {
       return ParamError(name,
                         "unknown parameter (expected mission, scenario, "
-                        "vehicle, time_scale, step, publish_period)");
+                        "vehicle, time_scale, step, publish_period, "
+                        "publish_clock)");
     }
   }
   if (options.mission.empty()) {
@@ -227,12 +236,16 @@ rosgraph_msgs::Clock ToClockMsg(double sim_time) {
 AuvSimNode::AuvSimNode(ros::NodeHandle& node, const AuvSimNodeOptions& options,
                        sim::AuvSimulator simulator)
     : options_(options), sim_(std::move(simulator)) {
-  clock_pub_ = node.advertise<rosgraph_msgs::Clock>("/clock", 10);
-  resources_pub_ = node.advertise<ResourceStates>("/skill_layer/resources", 10);
-  data_pub_ = node.advertise<DataValues>("/skill_layer/data", 10);
-  status_pub_ = node.advertise<SkillStatus>("/skill_layer/status", 100);
+  if (options_.publish_clock) {
+    clock_pub_ = node.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  }
+  // Relative names: the skill layer of the node's namespace (one per
+  // vehicle in a fleet).
+  resources_pub_ = node.advertise<ResourceStates>("skill_layer/resources", 10);
+  data_pub_ = node.advertise<DataValues>("skill_layer/data", 10);
+  status_pub_ = node.advertise<SkillStatus>("skill_layer/status", 100);
   trigger_sub_ =
-      node.subscribe("/skill_layer/trigger", 100, &AuvSimNode::OnTrigger, this);
+      node.subscribe("skill_layer/trigger", 100, &AuvSimNode::OnTrigger, this);
 }
 
 void AuvSimNode::OnTrigger(const SkillTrigger::ConstPtr& msg) {
@@ -248,7 +261,9 @@ void AuvSimNode::PublishStatus(const sim::SkillStatusEvent& event) {
 
 void AuvSimNode::StepOnce() {
   sim_.Step(options_.step);
-  clock_pub_.publish(ToClockMsg(sim_.time()));
+  if (options_.publish_clock) {
+    clock_pub_.publish(ToClockMsg(sim_.time()));
+  }
   for (const sim::FaultEvent& fault : sim_.TakeFaultEvents()) {
     ROS_WARN("t=%.2f fault: %s", fault.time, fault.description.c_str());
   }
@@ -285,6 +300,10 @@ void AuvSimNode::StepOnce() {
 }
 
 void AuvSimNode::Run() {
+  if (!options_.publish_clock) {
+    FollowClock();
+    return;
+  }
   using Clock = std::chrono::steady_clock;
   const auto period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(options_.step / options_.time_scale));
@@ -304,12 +323,31 @@ void AuvSimNode::Run() {
   }
 }
 
+void AuvSimNode::FollowClock() {
+  // ros::Time::now() is the latest /clock (roscpp receives it on a thread of
+  // its own); step until the simulation has caught up with it.
+  while (ros::ok()) {
+    ros::spinOnce();
+    const double now = ros::Time::now().toSec();
+    while (ros::ok() && sim_.time() + options_.step <= now + 1e-9) {
+      StepOnce();
+    }
+    ros::WallDuration(0.001).sleep();
+  }
+}
+
 int RunAuvSimNode() {
   ros::NodeHandle node;
   ros::NodeHandle private_node("~");
   auto options = LoadAuvSimNodeOptions(private_node);
   if (!options) {
     ROS_ERROR("auv_sim_node: %s", ToString(options.error()).c_str());
+    return 2;
+  }
+  if (!options->publish_clock && !ros::Time::isSimTime()) {
+    ROS_ERROR(
+        "auv_sim_node: ~publish_clock false follows /clock, which needs "
+        "/use_sim_time true");
     return 2;
   }
   auto simulator = BuildSimulator(*options);
@@ -319,11 +357,12 @@ int RunAuvSimNode() {
   }
   ROS_INFO(
       "auv_sim_node: mission %s, scenario %s, vehicle %s, time_scale %g, "
-      "step %g s, publish_period %g s",
+      "step %g s, publish_period %g s, %s",
       options->mission.c_str(),
       options->scenario.empty() ? "(none)" : options->scenario.c_str(),
       options->vehicle.c_str(), options->time_scale, options->step,
-      options->publish_period);
+      options->publish_period,
+      options->publish_clock ? "publishes /clock" : "follows /clock");
   AuvSimNode sim_node(node, *options, std::move(simulator).value());
   sim_node.Run();
   return 0;

@@ -54,13 +54,13 @@ DecisionNode::DecisionNode(ros::NodeHandle& node, ros::NodeHandle& private_node,
     stages_.emplace(stage, decision::StageStatistics(static_cast<std::size_t>(
                                options_.diagnostics_window)));
   }
-  resources_sub_ = node.subscribe("/skill_layer/resources", 10,
+  resources_sub_ = node.subscribe("skill_layer/resources", 10,
                                   &DecisionNode::OnResources, this);
   data_sub_ =
-      node.subscribe("/skill_layer/data", 10, &DecisionNode::OnData, this);
+      node.subscribe("skill_layer/data", 10, &DecisionNode::OnData, this);
   status_sub_ =
-      node.subscribe("/skill_layer/status", 100, &DecisionNode::OnStatus, this);
-  trigger_pub_ = node.advertise<SkillTrigger>("/skill_layer/trigger", 10);
+      node.subscribe("skill_layer/status", 100, &DecisionNode::OnStatus, this);
+  trigger_pub_ = node.advertise<SkillTrigger>("skill_layer/trigger", 10);
   decision_pub_ =
       private_node.advertise<nmr_deliberation::Decision>("decision", 100);
   diagnostics_pub_ =
@@ -88,7 +88,9 @@ void DecisionNode::RunCycle() {
   if (!deliberator_.observations().HasReceived()) {
     ROS_INFO_THROTTLE(5.0,
                       "waiting for the skill layer: nothing received yet on "
-                      "/skill_layer/resources or /skill_layer/data");
+                      "%s or %s",
+                      resources_sub_.getTopic().c_str(),
+                      data_sub_.getTopic().c_str());
     return;
   }
   const ros::Time now = ros::Time::now();

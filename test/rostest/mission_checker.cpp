@@ -1,8 +1,8 @@
 // The rostest checker of the mission scenarios (test/rostest/*.test).
 //
-// It listens to the decision node's Decision records and to the skill
-// layer's statuses while the simulated AUV runs a scenario, and asserts,
-// from the <param>s of its <test> element:
+// It listens to the decision node's Decision records, to the skill
+// layer's triggers and statuses and to /clock while the simulated AUV runs
+// a scenario, and asserts, from the <param>s of its <test> element:
 //   ~expected_skills    the ordered subsequence of executed skills and the
 //                       final status of each, e.g.
 //                       "move_to(home,t1_start):success, dive:success,
@@ -27,18 +27,39 @@
 //                       fallback while the nodes start (optional)
 //   ~sim_time_limit     seconds of simulated time from the first clock tick
 //                       within which all of the above must be seen
-//   ~decision_topic     default /decision_node/decision
-//   ~status_topic       default /skill_layer/status
+//   ~decision_topic     default decision_node/decision
+//   ~status_topic       default skill_layer/status
+//   ~trigger_topic      default skill_layer/trigger
 // The scenario passes as soon as an ending decision has been seen and the
 // expected skills have reached their statuses; it fails when a forbidden
 // skill is triggered, when the reaction to ~react_to is not immediate, or
 // when the simulated time limit passes first.
+//
+// Whatever the scenario, it also fails when /clock goes backwards, when a
+// trigger was not decided by this vehicle's decision node (no Decision
+// record with its id and skill), when a status answers a trigger that this
+// decision node did not decide, or when the trigger topic has another
+// publisher than the decision node of the vehicle's namespace.
+//
+// On several machines (test/rostest/vehicle_and_shore.test), ~node_hosts
+// lists "NODE:HOST" items, comma separated: the XML-RPC URI of each NODE
+// on the master must name HOST (the ROS_HOSTNAME it was started with).
+//
+// A fleet (test/rostest/fleet.test): ~vehicles lists namespaces, e.g.
+// "auv1 auv2"; each vehicle's parameters above are ~<vehicle>/..., its
+// topics are resolved in its namespace, and every vehicle must pass, all
+// checked at once on one clock.
 #include <gtest/gtest.h>
 #include <nmr_deliberation/Decision.h>
 #include <nmr_deliberation/SkillStatus.h>
+#include <nmr_deliberation/SkillTrigger.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
 
 #include <algorithm>
+#include <map>
+#include <memory>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -169,13 +190,78 @@ size_t MatchedPrefix(const std::vector<ExpectedSkill>& expected,
   return matched;
 }
 
+// The publishers of `topic` on the master; false when it cannot be asked.
+bool TopicPublishers(const std::string& topic, std::set<std::string>* nodes) {
+  XmlRpc::XmlRpcValue request(std::string("/mission_checker"));
+  XmlRpc::XmlRpcValue response;
+  XmlRpc::XmlRpcValue payload;
+  if (!ros::master::execute("getSystemState", request, response, payload,
+                            false)) {
+    return false;
+  }
+  XmlRpc::XmlRpcValue& publishers = payload[0];
+  for (int i = 0; i < publishers.size(); ++i) {
+    if (static_cast<std::string>(publishers[i][0]) != topic) continue;
+    for (int j = 0; j < publishers[i][1].size(); ++j) {
+      nodes->insert(static_cast<std::string>(publishers[i][1][j]));
+    }
+  }
+  return true;
+}
+
+// The host of the XML-RPC URI the master has for `node`; "" if none.
+std::string NodeHost(const std::string& node) {
+  XmlRpc::XmlRpcValue request;
+  request[0] = std::string("/mission_checker");
+  request[1] = node;
+  XmlRpc::XmlRpcValue response;
+  XmlRpc::XmlRpcValue payload;
+  if (!ros::master::execute("lookupNode", request, response, payload,
+                            false)) {
+    return "";
+  }
+  const std::string uri = payload;  // http://HOST:PORT/
+  const auto begin = uri.find("://");
+  if (begin == std::string::npos) return "";
+  const auto end = uri.find(':', begin + 3);
+  return uri.substr(begin + 3, end - begin - 3);
+}
+
+// The violations of ~node_hosts ("NODE:HOST, ...").
+std::vector<std::string> NodeHostViolations(const std::string& node_hosts) {
+  std::vector<std::string> violations;
+  for (const std::string& item : SplitTopLevel(node_hosts)) {
+    const auto colon = item.rfind(':');
+    if (colon == std::string::npos) {
+      violations.push_back("~node_hosts: '" + item + "' is not NODE:HOST");
+      continue;
+    }
+    const std::string node = Trim(item.substr(0, colon));
+    const std::string host = Trim(item.substr(colon + 1));
+    const std::string actual = NodeHost(node);
+    if (actual != host) {
+      violations.push_back(node + " runs on '" + actual + "', expected '" +
+                           host + "'");
+    }
+  }
+  return violations;
+}
+
 class MissionChecker {
  public:
-  MissionChecker() : private_("~") {
+  // `vehicle`: "" for the checker's own namespace, else a namespace relative
+  // to it whose parameters are ~<vehicle>/...
+  explicit MissionChecker(const std::string& vehicle)
+      : node_(vehicle.empty() ? ros::NodeHandle() : ros::NodeHandle(vehicle)),
+        private_(vehicle.empty() ? ros::NodeHandle("~")
+                                 : ros::NodeHandle("~" + vehicle)),
+        vehicle_(vehicle) {
     private_.param<std::string>("decision_topic", decision_topic_,
-                                "/decision_node/decision");
+                                "decision_node/decision");
     private_.param<std::string>("status_topic", status_topic_,
-                                "/skill_layer/status");
+                                "skill_layer/status");
+    private_.param<std::string>("trigger_topic", trigger_topic_,
+                                "skill_layer/trigger");
     std::string expected_skills;
     std::string forbidden_skills;
     private_.param<std::string>("expected_skills", expected_skills, "");
@@ -199,7 +285,12 @@ class MissionChecker {
                                  &MissionChecker::OnDecision, this);
     statuses_ =
         node_.subscribe(status_topic_, 1000, &MissionChecker::OnStatus, this);
+    triggers_ =
+        node_.subscribe(trigger_topic_, 1000, &MissionChecker::OnTrigger, this);
+    clock_ = node_.subscribe("/clock", 1000, &MissionChecker::OnClock, this);
   }
+
+  const std::string& name() const { return vehicle_; }
 
   bool Configured() const {
     return sim_time_limit_ > 0.0 &&
@@ -207,29 +298,68 @@ class MissionChecker {
             !expected_action_.empty());
   }
 
-  // Spins until the scenario's end has been seen or the simulated time
-  // limit has passed. Returns true when the end was seen in time.
-  bool Run() {
-    ros::Time start;
-    while (ros::ok()) {
-      ros::spinOnce();
-      if (!violations_.empty()) return false;
-      const ros::Time now = ros::Time::now();
-      if (start.isZero() && !now.isZero()) start = now;
-      if (ended_ && MatchedPrefix(expected_, executions_) == expected_.size()) {
-        return true;
-      }
-      if (!start.isZero() && (now - start).toSec() > sim_time_limit_) {
-        elapsed_ = (now - start).toSec();
-        return false;
-      }
-      ros::WallDuration(0.005).sleep();
+  // Whether the scenario's end has been seen (true once it has).
+  bool Ended() const {
+    return ended_ && MatchedPrefix(expected_, executions_) == expected_.size();
+  }
+
+  // Whether a check has failed or the simulated time limit has passed,
+  // `now` being the current simulated time.
+  bool Failed(const ros::Time& now) {
+    if (!violations_.empty()) return true;
+    if (start_.isZero() && !now.isZero()) start_ = now;
+    if (!start_.isZero() && (now - start_).toSec() > sim_time_limit_) {
+      elapsed_ = (now - start_).toSec();
+      return true;
     }
     return false;
   }
 
+  // The checks that need the whole run: every trigger decided by this
+  // vehicle's decision node, every status answering one of its triggers,
+  // the trigger topic published by that node alone.
+  void CheckOwnership() {
+    uint64_t last_decided = 0;
+    for (const auto& [id, term] : decided_) last_decided = std::max(last_decided, id);
+    for (const auto& [id, term] : triggered_) {
+      if (id > last_decided) continue;  // its Decision record may follow
+      const auto decided = decided_.find(id);
+      if (decided == decided_.end() || decided->second != term) {
+        violations_.push_back("trigger " + std::to_string(id) + " " + term +
+                              " on " + triggers_.getTopic() +
+                              " is not in this vehicle's Decision records");
+      }
+    }
+    for (const Execution& execution : executions_) {
+      if (execution.id > last_decided) continue;
+      const auto decided = decided_.find(execution.id);
+      if (decided == decided_.end() || decided->second != execution.term) {
+        violations_.push_back("status of " + std::to_string(execution.id) +
+                              " " + execution.term + " on " +
+                              statuses_.getTopic() +
+                              " answers no trigger of this vehicle");
+      }
+    }
+    std::set<std::string> publishers;
+    if (!TopicPublishers(triggers_.getTopic(), &publishers)) {
+      violations_.push_back("the master does not answer getSystemState");
+      return;
+    }
+    const std::string own = node_.resolveName("decision_node");
+    for (const std::string& publisher : publishers) {
+      if (publisher != own) {
+        violations_.push_back(publisher + " publishes " +
+                              triggers_.getTopic() + " (only " + own +
+                              " may)");
+      }
+    }
+  }
+
+  bool Passed() const { return violations_.empty() && Ended(); }
+
   std::string Report() const {
     std::ostringstream out;
+    if (!vehicle_.empty()) out << "vehicle " << vehicle_ << ":\n";
     out << "expected skills (in order):";
     for (const ExpectedSkill& skill : expected_) {
       out << " " << skill.term << ":" << skill.status;
@@ -248,7 +378,8 @@ class MissionChecker {
       out << "\nsimulated time limit of " << sim_time_limit_ << " s passed ("
           << elapsed_ << " s)";
     }
-    out << "\ndecisions received: " << decision_count_ << "\nlast decisions:";
+    out << "\ndecisions received: " << decision_count_
+        << ", triggers: " << triggered_.size() << "\nlast decisions:";
     for (const std::string& line : last_decisions_) out << "\n  " << line;
     for (const std::string& violation : violations_) {
       out << "\nVIOLATION: " << violation;
@@ -301,6 +432,9 @@ class MissionChecker {
     if (last_decisions_.size() > 8) {
       last_decisions_.erase(last_decisions_.begin());
     }
+    if (decision.trigger_id != 0) {
+      decided_[decision.trigger_id] = action;
+    }
     if (decision.trigger_id != 0 && !decision.action.empty()) {
       CheckForbidden(action,
                      "decision cycle " + std::to_string(decision.cycle));
@@ -323,6 +457,23 @@ class MissionChecker {
     if (IsEnd(decision) && (react_to_.empty() || reacted_) && end_after_seen_) {
       ended_ = true;
     }
+  }
+
+  void OnTrigger(const nmr_deliberation::SkillTrigger& trigger) {
+    const std::string term = SkillTerm(trigger.skill, trigger.args);
+    if (!triggered_.emplace(trigger.id, term).second) {
+      violations_.push_back("trigger id " + std::to_string(trigger.id) +
+                            " sent twice on " + triggers_.getTopic());
+    }
+  }
+
+  void OnClock(const rosgraph_msgs::Clock& clock) {
+    if (clock.clock < last_clock_) {
+      violations_.push_back("/clock went back from " +
+                            std::to_string(last_clock_.toSec()) + " to " +
+                            std::to_string(clock.clock.toSec()) + " s");
+    }
+    last_clock_ = clock.clock;
   }
 
   void OnStatus(const nmr_deliberation::SkillStatus& status) {
@@ -348,8 +499,10 @@ class MissionChecker {
 
   ros::NodeHandle node_;
   ros::NodeHandle private_;
+  std::string vehicle_;
   std::string decision_topic_;
   std::string status_topic_;
+  std::string trigger_topic_;
   std::string expected_outcome_;
   std::string expected_action_;
   std::string expected_reason_;
@@ -364,20 +517,69 @@ class MissionChecker {
   std::vector<Execution> executions_;
   std::vector<std::string> last_decisions_;
   std::vector<std::string> violations_;
+  std::map<uint64_t, std::string> decided_;    // trigger id -> skill term
+  std::map<uint64_t, std::string> triggered_;  // trigger id -> skill term
+  ros::Time start_;
+  ros::Time last_clock_;
   uint64_t decision_count_ = 0;
   bool ended_ = false;
   bool reacted_ = false;
   ros::Subscriber decisions_;
   ros::Subscriber statuses_;
+  ros::Subscriber triggers_;
+  ros::Subscriber clock_;
 };
 
+// Spins until every checker has seen its scenario's end or one has failed.
+// Returns true when all ended in time and passed the ownership checks.
+bool RunAll(std::vector<std::unique_ptr<MissionChecker>>& checkers) {
+  while (ros::ok()) {
+    ros::spinOnce();
+    const ros::Time now = ros::Time::now();
+    bool all_ended = true;
+    for (auto& checker : checkers) {
+      if (checker->Failed(now)) return false;
+      all_ended = all_ended && checker->Ended();
+    }
+    if (all_ended) {
+      ros::spinOnce();  // what arrived with the last decision
+      bool passed = true;
+      for (auto& checker : checkers) {
+        checker->CheckOwnership();
+        passed = passed && checker->Passed();
+      }
+      return passed;
+    }
+    ros::WallDuration(0.005).sleep();
+  }
+  return false;
+}
+
 TEST(MissionScenario, SkillsAndEndAsExpected) {
-  MissionChecker checker;
-  ASSERT_TRUE(checker.Configured())
-      << "the <test> needs ~sim_time_limit and at least one of "
-         "~expected_skills, ~expected_outcome, ~expected_action";
-  EXPECT_TRUE(checker.Run()) << checker.Report();
-  std::cout << checker.Report() << std::endl;
+  std::string vehicles;
+  ros::NodeHandle("~").param<std::string>("vehicles", vehicles, "");
+  std::vector<std::unique_ptr<MissionChecker>> checkers;
+  std::istringstream names(vehicles);
+  for (std::string name; names >> name;) {
+    checkers.push_back(std::make_unique<MissionChecker>(name));
+  }
+  if (checkers.empty()) checkers.push_back(std::make_unique<MissionChecker>(""));
+  for (const auto& checker : checkers) {
+    ASSERT_TRUE(checker->Configured())
+        << checker->name()
+        << ": the <test> needs ~sim_time_limit and at least one of "
+           "~expected_skills, ~expected_outcome, ~expected_action";
+  }
+  const bool passed = RunAll(checkers);
+  std::string report;
+  for (const auto& checker : checkers) report += checker->Report() + "\n";
+  EXPECT_TRUE(passed) << report;
+  std::string node_hosts;
+  ros::NodeHandle("~").param<std::string>("node_hosts", node_hosts, "");
+  for (const std::string& violation : NodeHostViolations(node_hosts)) {
+    ADD_FAILURE() << violation;
+  }
+  std::cout << report << std::endl;
 }
 
 }  // namespace

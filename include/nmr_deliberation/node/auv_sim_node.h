@@ -1,8 +1,11 @@
 // The simulated AUV's skill node: a thin ROS bridge around
-// sim::AuvSimulator. It owns the clock: every iteration of its loop (paced
-// on wall time, `time_scale` simulated seconds per wall second) advances the
-// simulation by `step` seconds and publishes /clock, so that the nodes that
-// use_sim_time run as fast as the simulation does.
+// sim::AuvSimulator. By default it owns the clock: every iteration of its
+// loop (paced on wall time, `time_scale` simulated seconds per wall second)
+// advances the simulation by `step` seconds and publishes /clock, so that
+// the nodes that use_sim_time run as fast as the simulation does. With
+// ~publish_clock false it follows the /clock of another node instead (one
+// clock per ROS graph: the other vehicles of a fleet follow the first
+// one's), stepping whenever the clock is a step ahead of the simulation.
 //
 // Private parameters (any other one is refused at start):
 //   ~mission         path of the mission file (default: the package's
@@ -14,10 +17,14 @@
 //   ~step            simulated seconds per iteration (default 0.05)
 //   ~publish_period  simulated seconds between two publications of the
 //                    resources and data (default 0.2)
-// Topics: publishes /clock (rosgraph_msgs/Clock, every step),
-// /skill_layer/resources and /skill_layer/data (every publish_period),
-// /skill_layer/status (on every status change); subscribes to
-// /skill_layer/trigger. During a silence fault nothing is published on the
+//   ~publish_clock   true (default): publish /clock, paced by time_scale;
+//                    false: follow /clock (time_scale unused; needs
+//                    /use_sim_time)
+// Topics, relative to the node's namespace but /clock: publishes /clock
+// (rosgraph_msgs/Clock, every step, when ~publish_clock),
+// skill_layer/resources and skill_layer/data (every publish_period),
+// skill_layer/status (on every status change); subscribes to
+// skill_layer/trigger. During a silence fault nothing is published on the
 // skill_layer topics; when it ends, the latest status is published again.
 #ifndef NMR_DELIBERATION_NODE_AUV_SIM_NODE_H_
 #define NMR_DELIBERATION_NODE_AUV_SIM_NODE_H_
@@ -47,6 +54,7 @@ struct AuvSimNodeOptions {
   double time_scale = 1.0;      // sim s per wall s
   double step = 0.05;           // sim s
   double publish_period = 0.2;  // sim s
+  bool publish_clock = true;    // false: follow /clock
 };
 
 // Validates the node's private parameters (name relative to the node, e.g.
@@ -85,6 +93,7 @@ class AuvSimNode {
  private:
   void OnTrigger(const SkillTrigger::ConstPtr& msg);
   void StepOnce();
+  void FollowClock();
   void PublishStatus(const sim::SkillStatusEvent& event);
 
   AuvSimNodeOptions options_;

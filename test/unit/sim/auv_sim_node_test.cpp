@@ -18,6 +18,7 @@ TEST(AuvSimOptionsTest, DefaultsComeFromThePackage) {
   EXPECT_DOUBLE_EQ(options->time_scale, 1.0);
   EXPECT_DOUBLE_EQ(options->step, 0.05);
   EXPECT_DOUBLE_EQ(options->publish_period, 0.2);
+  EXPECT_TRUE(options->publish_clock);
 }
 
 TEST(AuvSimOptionsTest, ReadsEveryParameter) {
@@ -28,6 +29,7 @@ TEST(AuvSimOptionsTest, ReadsEveryParameter) {
   parameters["time_scale"] = 20;  // an integer is a number too
   parameters["step"] = 0.1;
   parameters["publish_period"] = 0.5;
+  parameters["publish_clock"] = false;
   auto options = AuvSimOptionsFromParameters(parameters, "");
   ASSERT_TRUE(options.ok()) << options.error().message;
   EXPECT_EQ(options->mission, "m.yaml");
@@ -36,6 +38,7 @@ TEST(AuvSimOptionsTest, ReadsEveryParameter) {
   EXPECT_DOUBLE_EQ(options->time_scale, 20.0);
   EXPECT_DOUBLE_EQ(options->step, 0.1);
   EXPECT_DOUBLE_EQ(options->publish_period, 0.5);
+  EXPECT_FALSE(options->publish_clock);
 }
 
 TEST(AuvSimOptionsTest, RefusesUnknownWrongTypedAndOutOfRange) {
@@ -47,7 +50,9 @@ TEST(AuvSimOptionsTest, RefusesUnknownWrongTypedAndOutOfRange) {
   };
   EXPECT_EQ(error_of("speed", 2.0),
             "~speed: unknown parameter (expected mission, scenario, vehicle, "
-            "time_scale, step, publish_period)");
+            "time_scale, step, publish_period, publish_clock)");
+  EXPECT_EQ(error_of("publish_clock", std::string("no")),
+            "~publish_clock: expected a boolean, got a string");
   EXPECT_EQ(error_of("time_scale", std::string("fast")),
             "~time_scale: expected a number, got a string");
   EXPECT_EQ(error_of("mission", 3),
