@@ -12,7 +12,6 @@ find_package(catkin REQUIRED COMPONENTS
   message_generation
 )
 find_package(Eigen3 REQUIRED NO_MODULE)
-find_package(Boost REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -41,6 +40,8 @@ catkin_package(
   LIBRARIES nmr_reasoning nmr_planning nmr_decision nmr_sim
   CATKIN_DEPENDS roscpp roslib std_msgs diagnostic_msgs rosgraph_msgs
                  message_runtime
+  # include/nmr_deliberation/sim/*.h include <Eigen/Core>
+  DEPENDS EIGEN3
 )
 
 # Compile options every target of this package gets: C++17, warnings as
@@ -109,9 +110,31 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND /usr/bin/python3 -B
             ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/docs/links_test.py
             ${CMAKE_CURRENT_SOURCE_DIR})
+  # package.xml, the find_package calls, the scripts' imports and
+  # scripts/debian-packages.txt name the same dependencies.
+  add_test(NAME package_dependencies_test
+    COMMAND /usr/bin/python3 -B
+            ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/package/dependencies_test.py
+            ${CMAKE_CURRENT_SOURCE_DIR})
+  # The launch files as roslaunch loads them: clear_params, every
+  # parameter an argument, one clock in a fleet.
+  add_test(NAME launch_files_test
+    COMMAND /usr/bin/python3 -B
+            ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/package/launch_files_test.py
+            ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(launch_files_test PROPERTIES
+    ENVIRONMENT "ROS_PACKAGE_PATH=${CMAKE_CURRENT_SOURCE_DIR}")
 endif()
 
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY rules pddl config launch
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# The scripts the launch files run, and the report with its modules.
+catkin_install_python(PROGRAMS
+  scripts/mission_monitor
+  scripts/start_after_subscribers
+  scripts/mission_report
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES scripts/mission_timeline.py scripts/plot_mission.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -16,10 +16,10 @@
 
   <buildtool_depend>catkin</buildtool_depend>
 
+  <!-- test/unit/package/dependencies_test.py compares these with the
+       find_package calls of CMakeLists.txt and cmake/, with the imports of
+       the Python scripts, and with scripts/debian-packages.txt. -->
   <build_depend>message_generation</build_depend>
-  <build_depend>eigen</build_depend>
-  <build_depend>boost</build_depend>
-  <build_depend>swi-prolog</build_depend>
   <build_depend>pkg-config</build_depend>
 
   <depend>roscpp</depend>
@@ -28,13 +28,20 @@
   <depend>diagnostic_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>yaml-cpp</depend>
+  <depend>swi-prolog</depend>
+  <!-- include/nmr_deliberation/sim/*.h include <Eigen/Core> -->
+  <build_export_depend>eigen</build_export_depend>
+  <build_depend>eigen</build_depend>
 
   <exec_depend>message_runtime</exec_depend>
-  <exec_depend>swi-prolog</exec_depend>
   <exec_depend>roslaunch</exec_depend>
+  <!-- the launch files start start_after_subscribers with rosrun -->
+  <exec_depend>rosbash</exec_depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>rosgraph</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
-  <exec_depend>python3-yaml</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>gmock</test_depend>
 </package>

@@ -7,6 +7,8 @@
 
 #include <ros/package.h>
 
+#include "nmr_deliberation/node/parameters.h"
+
 namespace nmr_deliberation::node {
 
 namespace {
@@ -160,8 +162,14 @@ Expected<AuvSimNodeOptions> LoadAuvSimNodeOptions(
     }
     parameters[name] = value;
   }
-  return AuvSimOptionsFromParameters(parameters,
-                                     ros::package::getPath("nmr_deliberation"));
+  auto options = AuvSimOptionsFromParameters(
+      parameters, ros::package::getPath("nmr_deliberation"));
+  if (!options) {
+    return Unexpected(options.error().code,
+                      options.error().message +
+                          ParameterServerHint(private_node.getNamespace()));
+  }
+  return options;
 }
 
 Expected<sim::AuvSimulator> BuildSimulator(const AuvSimNodeOptions& options) {

@@ -80,8 +80,14 @@ Expected<decision::Options> LoadOptions(const ros::NodeHandle& private_node) {
     parameters[name] = FromXmlRpc(value);
   }
   const std::string package_dir = ros::package::getPath("nmr_deliberation");
-  return decision::OptionsFromParameters(
+  auto options = decision::OptionsFromParameters(
       parameters, DefaultOptions(package_dir), FfplanPath());
+  if (!options) {
+    return Unexpected(options.error().code,
+                      options.error().message +
+                          ParameterServerHint(private_node.getNamespace()));
+  }
+  return options;
 }
 
 }  // namespace nmr_deliberation::node

@@ -23,8 +23,23 @@ std::string FfplanPath();
 decision::Options DefaultOptions(const std::string& package_dir);
 
 // Every private parameter of `private_node` (a nested one counts as its
-// top-level name), converted and checked. Errors name the parameter.
+// top-level name), converted and checked. Errors name the parameter, and
+// end with ParameterServerHint.
 Expected<decision::Options> LoadOptions(const ros::NodeHandle& private_node);
+
+// What to add to an error about a private parameter of the node whose
+// private namespace is `private_namespace` (e.g. "/auv1/decision_node"):
+// the parameter stays on the master after the node stops, so every later
+// start would fail the same way until it is deleted. (Inline: the
+// simulator's node uses it without linking the decision node.)
+inline std::string ParameterServerHint(const std::string& private_namespace) {
+  return ". Private parameters stay on the master after the node stops: "
+         "`rosparam list " +
+         private_namespace + "` shows them, `rosparam delete " +
+         private_namespace +
+         "/NAME` removes one (the package's launch files clear them at "
+         "every start)";
+}
 
 }  // namespace nmr_deliberation::node
 
