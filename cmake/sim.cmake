@@ -82,7 +82,7 @@ if(CATKIN_ENABLE_TESTING)
   # Links roscpp, so not under the sanitizers.
   nmr_add_gtest(sim_node_test
     SOURCES test/unit/sim/auv_sim_node_test.cpp
-    LIBRARIES nmr_auv_sim_node)
+    LIBRARIES nmr_auv_sim_node yaml-cpp)
 endif()
 
 if(CATKIN_ENABLE_TESTING)

@@ -3,6 +3,11 @@
 #include "nmr_deliberation/node/auv_sim_node.h"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
 
 namespace nmr_deliberation::node {
 namespace {
@@ -39,6 +44,47 @@ TEST(AuvSimOptionsTest, ReadsEveryParameter) {
   EXPECT_DOUBLE_EQ(options->step, 0.1);
   EXPECT_DOUBLE_EQ(options->publish_period, 0.5);
   EXPECT_FALSE(options->publish_clock);
+}
+
+// config/auv_sim_node.yaml, which sim.launch loads, holds the node's
+// defaults, and every parameter it documents (set or commented out) is one
+// the node knows.
+TEST(AuvSimOptionsTest, ShippedTemplateHoldsTheDefaults) {
+  const std::string path = NMR_SOURCE_DIR "/config/auv_sim_node.yaml";
+  Parameters parameters;
+  for (const auto& entry : YAML::LoadFile(path)) {
+    const std::string name = entry.first.as<std::string>();
+    const std::string text = entry.second.as<std::string>();
+    if (text == "true" || text == "false") {
+      parameters[name] = text == "true";
+    } else {
+      parameters[name] = entry.second.as<double>();
+    }
+  }
+  EXPECT_EQ(parameters.size(), 4u);
+  auto options = AuvSimOptionsFromParameters(parameters, "/pkg");
+  ASSERT_TRUE(options.ok()) << path << ": " << options.error().message;
+  const AuvSimNodeOptions defaults;
+  EXPECT_DOUBLE_EQ(options->time_scale, defaults.time_scale);
+  EXPECT_DOUBLE_EQ(options->step, defaults.step);
+  EXPECT_DOUBLE_EQ(options->publish_period, defaults.publish_period);
+  EXPECT_EQ(options->publish_clock, defaults.publish_clock);
+
+  std::ifstream file(path);
+  std::stringstream text;
+  text << file.rdbuf();
+  const std::string content = text.str();
+  const std::regex commented("^# ([a-z_]+): /path", std::regex::multiline);
+  int paths = 0;
+  for (std::sregex_iterator it(content.begin(), content.end(), commented), end;
+       it != end; ++it) {
+    Parameters one;
+    one[(*it)[1].str()] = std::string("/some/file.yaml");
+    auto known = AuvSimOptionsFromParameters(one, "/pkg");
+    EXPECT_TRUE(known.ok()) << (*it)[1].str() << ": " << known.error().message;
+    ++paths;
+  }
+  EXPECT_EQ(paths, 3);
 }
 
 TEST(AuvSimOptionsTest, RefusesUnknownWrongTypedAndOutOfRange) {
