@@ -24,6 +24,9 @@
   <arg name="max_observation_age" default=""/>
   <arg name="trace_file" default=""/>
   <arg name="diagnostics_window" default=""/>
+  <arg name="watch_rules" default=""/>
+  <arg name="reload_check_cycles" default=""/>
+  <arg name="reload_timeout" default=""/>
   <arg name="output" default="screen"/>
   <!-- the machine (a <machine> tag of the including file) to run on; empty: this one -->
   <arg name="machine" default=""/>
@@ -43,5 +46,8 @@
     <param if="$(eval max_observation_age != '')" name="max_observation_age" value="$(arg max_observation_age)" type="double"/>
     <param if="$(eval trace_file != '')" name="trace_file" value="$(arg trace_file)" type="str"/>
     <param if="$(eval diagnostics_window != '')" name="diagnostics_window" value="$(arg diagnostics_window)" type="int"/>
+    <param if="$(eval watch_rules != '')" name="watch_rules" value="$(arg watch_rules)" type="bool"/>
+    <param if="$(eval reload_check_cycles != '')" name="reload_check_cycles" value="$(arg reload_check_cycles)" type="int"/>
+    <param if="$(eval reload_timeout != '')" name="reload_timeout" value="$(arg reload_timeout)" type="double"/>
   </node>
 </launch>

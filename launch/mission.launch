@@ -39,6 +39,9 @@
   <arg name="planner_timeout" default=""/>
   <arg name="max_observation_age" default=""/>
   <arg name="diagnostics_window" default=""/>
+  <arg name="watch_rules" default=""/>
+  <arg name="reload_check_cycles" default=""/>
+  <arg name="reload_timeout" default=""/>
   <arg name="monitor" default="false"/>
   <arg name="monitor_time_limit" default="900"/>
   <!-- false: the monitor's end does not end the launch (a fleet's vehicles) -->
@@ -76,6 +79,9 @@
     <arg name="planner_timeout" value="$(arg planner_timeout)"/>
     <arg name="max_observation_age" value="$(arg max_observation_age)"/>
     <arg name="diagnostics_window" value="$(arg diagnostics_window)"/>
+    <arg name="watch_rules" value="$(arg watch_rules)"/>
+    <arg name="reload_check_cycles" value="$(arg reload_check_cycles)"/>
+    <arg name="reload_timeout" value="$(arg reload_timeout)"/>
     <arg name="output" value="$(arg output)"/>
   </include>
 

@@ -38,7 +38,8 @@ CMAKE_KEYS = {"catkin": "catkin", "Eigen3": "eigen", "yaml-cpp": "yaml-cpp",
 CMAKE_USES = {"Eigen3": "Eigen3::", "yaml-cpp": "yaml-cpp)",
               "swipl": "PkgConfig::SWIPL", "Boost": "Boost::"}
 # Imported Python module -> package.xml key.
-PYTHON_KEYS = {"rospy": "rospy", "rosgraph": "rosgraph",
+PYTHON_KEYS = {"rospy": "rospy", "rosgraph": "rosgraph", "roslib": "roslib",
+               "rostest": "rostest", "roslaunch": "roslaunch",
                "matplotlib": "python3-matplotlib"}
 # Modules of the package itself (scripts/ and the generated messages).
 OWN_MODULES = {"nmr_deliberation", "mission_timeline", "plot_mission",

@@ -70,7 +70,7 @@ class LaunchFilesTest(unittest.TestCase):
 
     def test_every_decision_parameter_is_an_argument(self):
         names = decision_parameters()
-        self.assertGreaterEqual(len(names), 11, names)
+        self.assertGreaterEqual(len(names), 14, names)
         for launch, node in (("decision.launch", "/decision_node"),
                              ("mission.launch", "/decision_node")):
             for name in names:
@@ -79,8 +79,12 @@ class LaunchFilesTest(unittest.TestCase):
                 value = "7.5" if name in ("rate", "planner_timeout",
                                         "max_observation_age",
                                         ) else "/x/y"
-                if name == "diagnostics_window":
+                if name in ("diagnostics_window", "reload_check_cycles"):
                     value = "7"
+                if name == "reload_timeout":
+                    value = "7.5"
+                if name == "watch_rules":
+                    value = "True"
                 if name == "planner_mode":
                     value = "process"
                 config = load(launch, "%s:=%s" % (arg, value))
