@@ -94,6 +94,46 @@ struct TheoryInfo {
   std::string hash;  // of the files' contents, in load order
 };
 
+// One finding of the designers' static checks (nmr_lint, rules/nmr/lint.pl).
+struct LintFinding {
+  std::string severity;  // "error", "warning" or "allowed"
+  std::string check;     // e.g. "unproducible", "unknown_state"
+  std::string file;
+  int line = 0;
+  std::string label;    // of the rule the finding is about
+  std::string message;  // what is wrong, naming the literal
+};
+
+// Properties decided over a space of cases (nmr_check, rules/nmr/check.pl).
+struct CheckOptions {
+  // A property with more cases left after pruning is not decided.
+  std::uint64_t max_cases = 2'000'000;
+  std::size_t max_counterexamples = 3;  // kept per property
+};
+
+struct Counterexample {
+  std::vector<Literal> observations;  // W_obs beyond the static facts
+  std::vector<Literal> extra;         // what the cycle added, if anything
+  std::vector<Literal> offending;     // the literals that show the failure
+};
+
+struct PropertyResult {
+  std::string label;
+  std::string file;  // "builtin" for the built-in checks
+  int line = 0;
+  // Numbers of cases (floats: the whole space can exceed 2^64): the whole
+  // space, that of the property's dependency cone, those of the cone proved
+  // without evaluation, and those evaluated.
+  double space = 0;
+  double cone = 0;
+  double pruned = 0;
+  std::uint64_t evaluated = 0;
+  std::string verdict;  // "holds", "fails" or "undecided"
+  std::string why;      // for "undecided"
+  std::uint64_t violations = 0;
+  std::vector<Counterexample> counterexamples;
+};
+
 // Owns the process's embedded SWI-Prolog. At most one Engine exists per
 // process, and it must be used from the thread that created it.
 class Engine {
@@ -135,6 +175,25 @@ class Engine {
   // The derivation of a literal of the priority extension under the current
   // observations; an error of kind kInvalidArgument if it is not in it.
   Expected<Derivation> Explain(const Literal& literal);
+
+  // The designers' static checks of rule files (rules/nmr/lint.pl), which
+  // are read as LoadTheory reads them (with its errors) but not loaded: the
+  // theory in force stays. `vocabulary` lists ground terms that say what
+  // the skill-layer contract and the planning domain provide
+  // (produced(resource,2), state(gps,captured), skill(move_to,2), ...;
+  // see lint.pl). Findings come in file and line order.
+  Expected<std::vector<LintFinding>> Lint(
+      const std::vector<std::string>& files,
+      const std::vector<std::string>& vocabulary);
+
+  // Decides the properties of `property_file` for the theory in force,
+  // which was loaded from `files`, over the space of cases `space` (ground
+  // terms one(Id, Literals), any(Id, Literal), number(Id, Functor,
+  // FixedArgs, Size, Min, Max); see check.pl), with the static facts in
+  // force. The observations in force are left for the caller to set again.
+  Expected<std::vector<PropertyResult>> CheckProperties(
+      const std::vector<std::string>& files, const std::string& property_file,
+      const std::vector<std::string>& space, const CheckOptions& options);
 
  private:
   class Impl;
