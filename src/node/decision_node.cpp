@@ -85,13 +85,13 @@ DecisionNode::DecisionNode(ros::NodeHandle& node, ros::NodeHandle& private_node,
     stages_.emplace(stage, decision::StageStatistics(static_cast<std::size_t>(
                                options_.diagnostics_window)));
   }
-  resources_sub_ = node.subscribe("/skill_layer/resources", 10,
+  resources_sub_ = node.subscribe("skill_layer/resources", 10,
                                   &DecisionNode::OnResources, this);
   data_sub_ =
-      node.subscribe("/skill_layer/data", 10, &DecisionNode::OnData, this);
+      node.subscribe("skill_layer/data", 10, &DecisionNode::OnData, this);
   status_sub_ =
-      node.subscribe("/skill_layer/status", 100, &DecisionNode::OnStatus, this);
-  trigger_pub_ = node.advertise<SkillTrigger>("/skill_layer/trigger", 10);
+      node.subscribe("skill_layer/status", 100, &DecisionNode::OnStatus, this);
+  trigger_pub_ = node.advertise<SkillTrigger>("skill_layer/trigger", 10);
   decision_pub_ =
       private_node.advertise<nmr_deliberation::Decision>("decision", 100);
   diagnostics_pub_ =
@@ -128,7 +128,9 @@ void DecisionNode::RunCycle() {
   if (!deliberator_.observations().HasReceived()) {
     ROS_INFO_THROTTLE(5.0,
                       "waiting for the skill layer: nothing received yet on "
-                      "/skill_layer/resources or on /skill_layer/data");
+                      "%s or %s",
+                      resources_sub_.getTopic().c_str(),
+                      data_sub_.getTopic().c_str());
     return;
   }
   // Nor before the skill layer's trigger subscription is connected: the
@@ -176,13 +178,12 @@ void DecisionNode::CheckExtensions(const ros::Time& now) {
   if (!several) {
     several_extensions_ = false;
     extensions_note_ = "unknown: " + several.error().message;
-    ROS_WARN_STREAM("could not look for a second extension: "
-                    << several.error().message);
+    ROS_WARN_STREAM(
+        "could not look for a second extension: " << several.error().message);
     return;
   }
   several_extensions_ = *several;
-  extensions_note_ = *several ? "several: the priority order chose one"
-                              : "one";
+  extensions_note_ = *several ? "several: the priority order chose one" : "one";
   if (*several) {
     ROS_WARN_STREAM(
         "the theory has several extensions under the current observations: "
