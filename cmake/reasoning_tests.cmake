@@ -55,6 +55,9 @@ if(CATKIN_ENABLE_TESTING AND TARGET nmr_reasoning)
     SOURCES test/unit/reasoning/reference_check_test.cpp
             test/unit/reasoning/brute_force.cpp
     LIBRARIES nmr_reasoning)
+  nmr_add_gtest(reasoning_extension_search_test
+    SOURCES test/unit/reasoning/extension_search_test.cpp
+    LIBRARIES nmr_reasoning nmr_eval_support)
   nmr_add_gtest(reasoning_endurance_test
     SOURCES test/unit/reasoning/endurance_test.cpp
     LIBRARIES nmr_reasoning nmr_eval_support)
@@ -66,6 +69,13 @@ if(CATKIN_ENABLE_TESTING AND TARGET nmr_reasoning)
     COMMAND ${PYTHON_EXECUTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/reasoning/nmr_eval_cli_test.py
             $<TARGET_FILE:nmr_eval> ${CMAKE_CURRENT_SOURCE_DIR})
+  # The extensions against clingo's answer sets (skipped without clingo).
+  add_test(NAME reasoning_asp_differential
+    COMMAND ${PYTHON_EXECUTABLE}
+            ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/reasoning/asp_differential_test.py
+            $<TARGET_FILE:nmr_eval> ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(reasoning_asp_differential PROPERTIES
+    SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
 
 # The engine benchmark (a program that prints figures, not a test).
@@ -76,5 +86,15 @@ if(TARGET nmr_reasoning)
     NMR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   nmr_target_defaults(nmr_bench_engine)
   set_target_properties(nmr_bench_engine PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+    ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  # The search for extensions against clingo (scripts/bench_extensions).
+  add_executable(nmr_bench_extensions src/reasoning/bench_extensions_main.cpp)
+  target_link_libraries(nmr_bench_extensions PRIVATE nmr_eval_support
+    nmr_reasoning)
+  target_compile_definitions(nmr_bench_extensions PRIVATE
+    NMR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  nmr_target_defaults(nmr_bench_extensions)
+  set_target_properties(nmr_bench_extensions PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY
     ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()

@@ -97,6 +97,10 @@ the defaults' instances it finds.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(aggregate)).
+:- use_module(library(rbtrees)).
+:- use_module(library(pairs)).
+:- use_module(library(ordsets)).
+:- use_module(library(nb_set)).
 :- use_module(syntax).
 
 %   The trie of the store (the global variable nmr_facts, of the thread that
@@ -865,16 +869,28 @@ blocker(conflict(L, by(LLabel, _, _), CL, by(CLabel, _, _), _), BLit, BRule) :-
 %   another extension exists beyond them.  The final states hold their
 %   literals in Order (the store is back to State0's afterwards).
 %
-%   The search branches on the lowest waiting instance that may be
-%   applied: either it is applied, or it must end up blocked.  A final
-%   state in which a left-out instance is not blocked is no extension and
-%   is dropped; every extension is found exactly once, since the branches
-%   split on which defaults generate it.
+%   An instance whose consequent no extension can block (search_plan/2)
+%   is applied without a choice, before any choice is made: every
+%   extension above the current state holds its consequent, and what the
+%   extensions share is computed once, above the branches.  The other
+%   waiting instances are taken in the priority order; one that may be
+%   applied is a choice: either it is applied, or it is left out and must end up
+%   blocked.  A final state in which a left-out instance is not blocked is
+%   no extension and is dropped; every extension is found exactly once,
+%   since the branches split on which consequents it holds.  After each
+%   left-out instance the search propagates: a branch in which a left-out
+%   instance can no longer be blocked (no instance that could block it is
+%   left) is cut at once instead of at its final states.  The priority
+%   extension is computed apart (priority_extension/2) and put first.
 
 all_extensions(S0, Max, found(States, More)) :-
     Limit is Max + 1,
-    search(S0, [], Limit, 0-[], _-Found0),
-    reverse(Found0, Found),
+    search_plan(S0, Plan),
+    priority_first(S0, First),
+    safe_first(S0, Plan, S1),
+    search(S1, Plan, [], [], Limit, 0-[], _-Found0),
+    reverse(Found0, Found1),
+    with_first(First, Found1, Limit, Found),
     length(Found, N),
     (   N > Max
     ->  length(States, Max),
@@ -884,26 +900,129 @@ all_extensions(S0, Max, found(States, More)) :-
         More = false
     ).
 
-%   search(+S0, +Excluded, +Limit, +Acc0, -Acc): depth-first; Acc is
-%   Count-FinalStates (most recent first).  Each branch leaves the store as
-%   it found it.
+%   priority_first(+S0, -First): the priority extension of S0 (the store
+%   back to S0 afterwards).
 
-search(_, _, Limit, N-Acc, N-Acc) :-
+priority_first(S0, First) :-
+    priority_extension(S0, First),
+    state_log(First, Log),
+    state_log(S0, Log0),
+    undo_to(Log, Log0),
+    undo_refusals(First, S0).
+
+%   with_first(+First, +Found, +Limit, -States): the final states Found
+%   with the priority extension First in front: in place of the state of
+%   Found with its literals, else (Found holds Limit states, so more
+%   exist) before them.
+
+with_first(First, Found, Limit, [First|Others]) :-
+    state_literals(First, L0),
+    msort(L0, Key),
+    (   select(S, Found, Others),
+        state_literals(S, L),
+        msort(L, Key)
+    ->  true
+    ;   length(Found, N),
+        (   N >= Limit
+        ->  append(Others, [_], Found)
+        ;   Others = Found
+        )
+    ).
+
+%   safe_first(+S0, +Plan, -S): S0's queue with the safe instances taken
+%   out of it, to be applied before any choice (search/7): the search
+%   then computes once, above every branch, what all extensions share.
+
+safe_first(st(O, G, N, q(Sorted, Heap, Pending, Seq), D, A, B), _,
+           st(O, G, N, q([], Heap1, Queued, Seq), D, A, B)) :-
+    heap_to_list(Heap, Prioritised),
+    by_index(Prioritised, [], FromHeap),
+    reverse(Pending, Found),
+    append([Sorted, FromHeap, Found], InOrder),
+    reverse(InOrder, Queued),
+    empty_heap(Heap1).
+
+%   search(+S0, +Plan, +Excluded, +Open, +Limit, +Acc0, -Acc): depth-first;
+%   Acc is Count-FinalStates (most recent first).  Excluded holds the
+%   left-out instances, Open those of them not blocked yet whose blockers
+%   the search can count (search_plan/2), as Idx-Cand.  Each branch leaves
+%   the store as it found it.
+
+search(_, _, _, _, Limit, N-Acc, N-Acc) :-
     N >= Limit,
     !.
-search(S0, Excluded, Limit, Acc0, Acc) :-
+search(S00, Plan, Excluded, Open, Limit, Acc0, Acc) :-
+    apply_safe(S00, Plan, S0),
+    search_node(S0, Plan, Excluded, Open, Limit, Acc0, Acc),
+    state_log(S0, Log),
+    state_log(S00, Log0),
+    undo_to(Log, Log0),
+    undo_refusals(S0, S00).
+
+%   apply_safe(+S0, +Plan, -S): S0 with every safe instance waiting in its
+%   pending batch applied (or found blocked), and those their closures
+%   queue in turn; the others stay waiting.
+
+apply_safe(S0, Plan, S) :-
+    S0 = st(O, G, N, q(So, H, P, Seq), D, A, B),
+    (   P == []
+    ->  S = S0
+    ;   partition(safe_instance(Plan), P, Safe, Rest),
+        (   Safe == []
+        ->  S = S0
+        ;   reverse(Safe, InOrder),
+            foldl(apply_one_safe, InOrder,
+                  st(O, G, N, q(So, H, Rest, Seq), D, A, B), S1),
+            apply_safe(S1, Plan, S)
+        )
+    ).
+
+safe_instance(Plan, Idx-_) :-
+    plan_kind(Plan, Idx, safe).
+
+%   apply_one_safe(+Idx-Cand, +S0, -S): the instance applied, or blocked,
+%   unless its consequent is derived or it is refused.  Its closure's new
+%   instances go to S's pending batch.
+
+apply_one_safe(Idx-Cand, S0, S) :-
+    Cand = cand(_, C, _),
+    nb_getval(nmr_facts, T),
+    nb_getval(nmr_refused, R),
+    (   candidate_status(Idx, C, T, R, Status)
+    ->  try_consequent(Cand, Status, S0, Res),
+        (   Res = ok(S)
+        ->  true
+        ;   blocked_state(Idx-C, Cand, Res, S0, S)
+        )
+    ;   S = S0
+    ).
+
+search_node(S0, Plan, Excluded, Open, Limit, Acc0, Acc) :-
     (   next_candidate(S0, Key, Cand, Status, S1)
     ->  try_consequent(Cand, Status, S1, R),
         (   R = ok(SApply)
-        ->  search(SApply, Excluded, Limit, Acc0, Acc1),
+        ->  Key = Idx-_,
+            search(SApply, Plan, Excluded, Open, Limit, Acc0, Acc1),
             state_log(SApply, LogApply),
             state_log(S1, Log1),
             undo_to(LogApply, Log1),
-            refuse(Key, S1, SLeft),
-            search(SLeft, [Cand|Excluded], Limit, Acc1, Acc),
-            undo_refusals(SLeft, S1)
+            plan_kind(Plan, Idx, Kind),
+            (   Kind == safe
+            ->  Acc = Acc1
+            ;   refuse(Key, S1, SLeft),
+                (   Kind == counted
+                ->  Open0 = [Idx-Cand|Open]
+                ;   Open0 = Open
+                ),
+                (   still_blockable(Open0, Plan, Open1)
+                ->  search(SLeft, Plan, [Cand|Excluded], Open1, Limit,
+                           Acc1, Acc)
+                ;   Acc = Acc1
+                ),
+                undo_refusals(SLeft, S1)
+            )
         ;   blocked_state(Key, Cand, R, S1, S2),
-            search(S2, Excluded, Limit, Acc0, Acc),
+            search(S2, Plan, Excluded, Open, Limit, Acc0, Acc),
             undo_refusals(S2, S1)
         )
     ;   (   all_blocked(Excluded, S0, S)
@@ -918,6 +1037,247 @@ undo_refusals(S, S0) :-
     state_refusals(S, D),
     state_refusals(S0, D0),
     unrefuse_to(D, D0).
+
+%   still_blockable(+Open0, +Plan, -Open) is semidet: fails when a
+%   left-out instance of Open0 is not blocked and can no longer be: its
+%   consequent's complement is not derived and every instance that has
+%   that complement as its consequent is refused (left out or blocked).
+%   Open is Open0 without the instances already blocked.
+
+still_blockable([], _, []).
+still_blockable([Idx-Cand|T], Plan, Open) :-
+    Cand = cand(_, C, _),
+    complement(C, NC),
+    (   holds(NC)
+    ->  Open = Open1
+    ;   Plan = plan(_, Fixed),
+        rb_lookup(NC, Js, Fixed),
+        nb_getval(nmr_refused, R),
+        member(J, Js),
+        \+ trie_lookup(R, J-NC, _)
+    ->  Open = [Idx-Cand|Open1]
+    ;   fail
+    ),
+    still_blockable(T, Plan, Open1).
+
+%   Conflict analysis.  Which instances need a choice is found on the
+%   keys of the literals (predicate, arity and sign; literal_key/2), from
+%   the rules' keys (nmr_theory:rule_keys/4), then refined on Cl(W_obs).
+%
+%   An instance with consequent C, of key K, is blocked in an extension E
+%   when Cl(E + C) is inconsistent.  Let S be the state the search is in,
+%   with C applicable (Cl(S + C) consistent), and E any extension above
+%   S.  The literals of E not in S are derived from consequents of
+%   defaults, so their keys are in Dyn: the keys of the consequents,
+%   closed under the rules (a W rule or a default with a body key in the
+%   set adds its head key).  The cone of K is the set of keys reachable
+%   from K through one W rule or more.  A conflict in Cl(E + C) needs a
+%   literal of the cone (or C) against its complement, or `false`.  So C
+%   is never blocked above S when
+%     - `false` is not in the cone of K,
+%     - no key S of the cone has its complement in Dyn or among the keys
+%       of Cl(W_obs) (a cone literal derived later may meet a literal
+%       derived now), and
+%     - the complement of K is not in Dyn (~C cannot be derived later;
+%       it is not derived now, since C is applicable).
+%   Such an instance is `safe`.  When the first two hold and the
+%   complement of K is not in Prop, the keys derived in one step or more
+%   from a key of Dyn, then ~C can only ever be the consequent of an
+%   instance already waiting at the root (its prerequisite holds in
+%   Cl(W_obs)): the instance is blocked in the end only if one of those
+%   is applied, and is `counted` (still_blockable/3).  Any other instance
+%   is `open`: a left-out one is checked at the final state only.
+
+%   search_plan(+S0, -Plan): Plan is plan(Kinds, Fixed), Kinds a term
+%   whose argument I is the kind (safe, counted, open) of the instances of
+%   default I; Fixed maps each consequent C waiting in S0's queue to the
+%   default indexes of its instances there.
+%
+%   Only the rules that can fire count: Avail is the least set of keys
+%   that holds those of Cl(W_obs) and the head key of every rule (W rule
+%   or default) whose body keys are all in it; a rule with a body key out
+%   of Avail never fires, in an extension or in the closure of one with a
+%   consequent.  Dyn and Prop are then taken over the rules that can fire.
+
+search_plan(S0, plan(Kinds, Fixed)) :-
+    conflict_graph(g(Rules, ByBody, Cons)),
+    state_literals(S0, Lits),
+    maplist(literal_key, Lits, Keys0),
+    sort(Keys0, Present),
+    available(Present, Rules, ByBody, Live),
+    live_graph(Rules, Live, WPred, Succ, Starts),
+    empty_nb_set(DynSet),
+    walk_forward(Starts, Succ, DynSet),
+    findall(K, gen_nb_set(DynSet, K), Dyn0),
+    sort(Dyn0, Dyn),
+    findall(H, ( member(K, Dyn), rb_lookup(K, Hs, Succ), member(H, Hs) ),
+            Prop0),
+    sort(Prop0, Prop),
+    ord_union(Dyn, Present, Possible),
+    maplist(complement_key, Possible, Bad0),
+    sort([p(false, 0)|Bad0], Bad),
+    reaches(Bad, WPred, Loud),
+    length(Cons, N),
+    functor(Kinds, kinds, N),
+    foldl(default_kind(Loud, Dyn, Prop, Kinds), Cons, 1, _),
+    arg(4, S0, q(Sorted, Heap, Pending, _)),
+    heap_to_list(Heap, Prioritised),
+    by_index(Prioritised, Pending, Queued0),
+    append(Sorted, Queued0, Queued),
+    findall(C-I, member(I-cand(_, C, _), Queued), Pairs0),
+    sort(Pairs0, Pairs),
+    group_pairs_by_key(Pairs, Groups),
+    list_to_rbtree(Groups, Fixed).
+
+%   available(+Present, +Rules, +ByBody, -Live): Live is a term whose
+%   argument R is 0 when rule R can fire (all its body keys in Avail,
+%   above).  ByBody maps a key to the rules it is a body key of.
+
+available(Present, Rules, ByBody, Live) :-
+    functor(Rules, _, N),
+    functor(Live, live, N),
+    forall(between(1, N, R),
+           ( arg(R, Rules, r(_, _, Body, _)),
+             length(Body, Missing),
+             nb_setarg(R, Live, Missing) )),
+    empty_nb_set(Seen),
+    findall(R, ( between(1, N, R), arg(R, Live, 0) ), Free),
+    heads_of(Free, Rules, Heads),
+    append(Present, Heads, Keys),
+    make_available(Keys, Rules, ByBody, Live, Seen).
+
+make_available([], _, _, _, _).
+make_available([K|Ks], Rules, ByBody, Live, Seen) :-
+    (   add_nb_set(K, Seen, true)
+    ->  (   rb_lookup(K, Rs, ByBody)
+        ->  foldl(count_down(Live), Rs, [], Fired),
+            heads_of(Fired, Rules, Heads),
+            append(Heads, Ks, Ks1)
+        ;   Ks1 = Ks
+        )
+    ;   Ks1 = Ks
+    ),
+    make_available(Ks1, Rules, ByBody, Live, Seen).
+
+count_down(Live, R, Fired0, Fired) :-
+    arg(R, Live, M0),
+    M is M0 - 1,
+    nb_setarg(R, Live, M),
+    (   M =:= 0
+    ->  Fired = [R|Fired0]
+    ;   Fired = Fired0
+    ).
+
+heads_of([], _, []).
+heads_of([R|Rs], Rules, [H|Hs]) :-
+    arg(R, Rules, r(_, _, _, H)),
+    heads_of(Rs, Rules, Hs).
+
+%   live_graph(+Rules, +Live, -WPred, -Succ, -Starts): over the rules that
+%   can fire, WPred maps a W rule head key to its body keys, Succ a body
+%   key to the head keys, and Starts are the consequent keys of the
+%   defaults.
+
+live_graph(Rules, Live, WPred, Succ, Starts) :-
+    functor(Rules, _, N),
+    findall(R-Rule, ( between(1, N, R), arg(R, Live, 0),
+                      arg(R, Rules, Rule) ), LiveRules),
+    findall(H-B, ( member(_-r(w, _, Bs, H), LiveRules), member(B, Bs) ), WE),
+    key_map(WE, WPred),
+    findall(B-H, ( member(_-r(_, _, Bs, H), LiveRules), member(B, Bs) ), All),
+    key_map(All, Succ),
+    findall(C, member(_-r(default, _, _, C), LiveRules), Starts0),
+    sort(Starts0, Starts).
+
+default_kind(Loud, Dyn, Prop, Kinds, K, I, I1) :-
+    I1 is I + 1,
+    complement_key(K, NK),
+    (   ord_memberchk(K, Loud)
+    ->  Kind = open
+    ;   \+ ord_memberchk(NK, Dyn)
+    ->  Kind = safe
+    ;   \+ ord_memberchk(NK, Prop)
+    ->  Kind = counted
+    ;   Kind = open
+    ),
+    nb_setarg(I, Kinds, Kind).
+
+plan_kind(plan(Kinds, _), I, Kind) :-
+    arg(I, Kinds, Kind).
+
+complement_key(p(N, A), n(N, A)).
+complement_key(n(N, A), p(N, A)).
+
+%   reaches(+Targets, +Pred, -Keys): Keys (ordered) are the keys from which
+%   a key of Targets is reached through one W rule or more; Pred maps a
+%   key to the body keys of the W rules whose head it is.
+
+reaches(Targets, Pred, Keys) :-
+    predecessors(Targets, Pred, Next),
+    empty_nb_set(Seen),
+    walk_back(Next, Pred, Seen),
+    findall(K, gen_nb_set(Seen, K), Keys0),
+    sort(Keys0, Keys).
+
+walk_back([], _, _).
+walk_back([K|Ks], Pred, Seen) :-
+    (   add_nb_set(K, Seen, true)
+    ->  predecessors([K], Pred, Next),
+        append(Next, Ks, Ks1)
+    ;   Ks1 = Ks
+    ),
+    walk_back(Ks1, Pred, Seen).
+
+predecessors(Keys, Pred, Next) :-
+    findall(B, ( member(K, Keys),
+                 rb_lookup(K, Bs, Pred),
+                 member(B, Bs) ),
+            Next).
+
+%   conflict_graph(-Graph): g(Rules, ByBody, Cons) for the theory in
+%   force, computed once per theory: Rules a term whose arguments are
+%   r(Kind, Index, BodyKeys, HeadKey) for each rule (BodyKeys without
+%   repetition), ByBody maps a key to the rules (argument numbers) it is a
+%   body key of, Cons the consequent keys of the defaults in order.
+
+conflict_graph(Graph) :-
+    flag(nmr_theory_generation, Gen, Gen),
+    (   nb_current(nmr_conflict_graph, graph(Gen0, Graph0)),
+        Gen0 == Gen
+    ->  Graph = Graph0
+    ;   build_conflict_graph(Graph),
+        nb_setval(nmr_conflict_graph, graph(Gen, Graph))
+    ).
+
+build_conflict_graph(g(Rules, ByBody, Cons)) :-
+    findall(r(Kind, I, Bs, H), ( nmr_theory:rule_keys(Kind, I, Bs0, H),
+                                 sort(Bs0, Bs) ),
+            RuleList),
+    Rules =.. [rules|RuleList],
+    findall(B-R, ( nth1(R, RuleList, r(_, _, Bs, _)), member(B, Bs) ), BR),
+    key_map(BR, ByBody),
+    findall(I-C, member(r(default, I, _, C), RuleList), IC0),
+    keysort(IC0, IC),
+    pairs_values(IC, Cons).
+
+walk_forward([], _, _).
+walk_forward([K|Ks], Succ, Seen) :-
+    (   add_nb_set(K, Seen, true)
+    ->  (   rb_lookup(K, Next, Succ)
+        ->  append(Next, Ks, Ks1)
+        ;   Ks1 = Ks
+        )
+    ;   Ks1 = Ks
+    ),
+    walk_forward(Ks1, Succ, Seen).
+
+%   key_map(+Pairs, -Map): Map (an rbtree) maps each key of Pairs to the
+%   ordered list of its values.
+
+key_map(Pairs0, Map) :-
+    sort(Pairs0, Pairs),
+    group_pairs_by_key(Pairs, Groups),
+    list_to_rbtree(Groups, Map).
 
 %   all_blocked(+Excluded, +S0, -S): every left-out instance is blocked in
 %   the final state S0; S records them as blocked.

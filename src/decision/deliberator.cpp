@@ -10,16 +10,6 @@
 namespace nmr_deliberation::decision {
 namespace {
 
-std::string Join(const std::vector<std::string>& items,
-                 const std::string& separator) {
-  std::string out;
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    if (i > 0) out += separator;
-    out += items[i];
-  }
-  return out;
-}
-
 std::string PlanStepText(const planning::PlanStep& step) {
   std::string out = "(" + step.action;
   for (const auto& arg : step.args) out += " " + arg;
@@ -123,36 +113,88 @@ Expected<reasoning::ExtensionResult> Deliberator::Observe(
 }
 
 Decision Deliberator::Cycle(Seconds now) {
+  // A trigger sent twice without a status is given up before W_obs is
+  // written, so that W_obs no longer says it runs.
+  std::string given_up;
+  if (const auto latest = store_.LatestSkill();
+      latest && !latest->state && !latest->given_up && latest->resent_at &&
+      now - *latest->resent_at > options_.status_timeout) {
+    store_.GiveUp(latest->id);
+    given_up = "trigger " + std::to_string(latest->id) + " (" +
+               latest->call.ToTerm() + ") got no status within " +
+               FormatNumber(options_.status_timeout) +
+               " s of being sent, nor of being sent again";
+  }
+  return Run(++cycle_, now, store_.Literals(now, options_.max_observation_age),
+             store_.HasFresh(now, options_.max_observation_age),
+             store_.LatestSkill(), true, given_up);
+}
+
+Decision Deliberator::Replay(std::uint64_t cycle, Seconds now,
+                             const std::vector<std::string>& observations) {
+  bool fresh = false;
+  std::optional<SkillExecution> latest;
+  for (const auto& text : observations) {
+    auto literal = ParseLiteral(text);
+    if (!literal.ok() || literal->negated) continue;
+    const Term& atom = literal->atom;
+    if ((atom.name == "resource" && atom.arity() == 2) ||
+        (atom.name == "data" && (atom.arity() == 2 || atom.arity() == 4))) {
+      fresh = true;
+    } else if (atom.name == "skill" && atom.arity() == 2 &&
+               atom.args[1].is_atom()) {
+      SkillExecution execution;
+      execution.call.skill = atom.args[0].name;
+      for (const auto& arg : atom.args[0].args) {
+        execution.call.args.push_back(arg.name);
+      }
+      for (SkillState state :
+           {SkillState::kRunning, SkillState::kSuccess, SkillState::kFailure,
+            SkillState::kInterrupted}) {
+        if (atom.args[1].name == SkillStateName(state)) execution.state = state;
+      }
+      execution.triggered_at = now;
+      latest = execution;
+    }
+  }
+  return Run(cycle, now, observations, fresh, latest, false, "");
+}
+
+Decision Deliberator::Run(std::uint64_t cycle, Seconds now,
+                          std::vector<std::string> observations, bool fresh,
+                          const std::optional<SkillExecution>& latest,
+                          bool record, const std::string& given_up) {
   Decision decision;
-  decision.cycle = ++cycle_;
+  decision.cycle = cycle;
   decision.stamp = now;
   decision.rules_hash = options_.rules_hash;
   const double start = clock_.NowMs();
 
-  last_observations_ = store_.Literals(now, options_.max_observation_age);
+  if (!given_up.empty()) decision.unacknowledged = "given_up";
+  last_observations_ = std::move(observations);
   auto first = Observe(last_observations_, decision);
   decision.extension_ms = clock_.NowMs() - start;
   decision.observations = last_observations_;
   decision.observations.insert(decision.observations.end(),
                                mission_facts_.begin(), mission_facts_.end());
   // Only a cycle watches the observations while the planner runs (not a
-  // what-if, whose W_obs is not the store's).
-  watching_ = true;
-  DecideFrom(first, store_.HasFresh(now, options_.max_observation_age),
-             decision);
+  // replay or a what-if, whose W_obs is not the store's).
+  watching_ = record;
+  DecideFrom(first, fresh, given_up, decision);
   watching_ = false;
 
   const bool complete = decision.outcome == outcome::kMissionComplete;
   decision.mission_complete_news = complete && !mission_complete_;
   mission_complete_ = complete;
-  TrackRunningSkill(now, decision);
+  TrackRunningSkill(now, latest, record, decision);
   decision.total_ms = clock_.NowMs() - start;
   last_ = decision;
   return decision;
 }
 
 void Deliberator::DecideFrom(const Expected<reasoning::ExtensionResult>& first,
-                             bool fresh, Decision& decision) {
+                             bool fresh, const std::string& given_up,
+                             Decision& decision) {
   if (!first.ok()) {
     decision.outcome = outcome::kFallback;
     decision.reason = "the reasoning engine failed: " + ToString(first.error());
@@ -177,6 +219,9 @@ void Deliberator::DecideFrom(const Expected<reasoning::ExtensionResult>& first,
                "no resource or datum is fresher than " +
                    FormatNumber(options_.max_observation_age) + " s",
                decision);
+    } else if (!given_up.empty() && extension.SafeActions().empty()) {
+      decision.goals = extension.Goals();
+      Fallback(FailureCause::kNoSkillStatus, given_up, decision);
     } else {
       Decide(extension, decision);
     }
@@ -387,7 +432,9 @@ void Deliberator::Fallback(FailureCause cause, const std::string& why,
                     SourceOf(result->extension, decision.action);
 }
 
-void Deliberator::TrackRunningSkill(Seconds now, Decision& decision) {
+void Deliberator::TrackRunningSkill(Seconds now,
+                                    const std::optional<SkillExecution>& latest,
+                                    bool record, Decision& decision) {
   if (decision.action.empty()) return;
   const std::optional<SkillCall> as_call = AsSkillCall(decision.action);
   if (!as_call) {
@@ -398,24 +445,42 @@ void Deliberator::TrackRunningSkill(Seconds now, Decision& decision) {
   const SkillCall& call = *as_call;
   decision.action = call.skill;
   decision.action_args = call.args;
-  const auto latest = store_.LatestSkill();
   if (latest && latest->call == call) {
     const bool running = latest->state == SkillState::kRunning;
     // Its effect holds: sending it again would only repeat it (e.g. a
     // shut_down that the theory keeps ordering once stopped).
     const bool succeeded = latest->state == SkillState::kSuccess;
-    const bool pending = !latest->state && now - latest->triggered_at <=
-                                               options_.max_observation_age;
+    const bool pending = !latest->state && !latest->given_up;
     if (running || succeeded || pending) {
       const char* how = running ? "running" : succeeded ? "succeeded" : "sent";
+      // A replayed W_obs names the skill but not its trigger's id.
       decision.reason = decision.outcome + " (" + decision.reason + "), " +
-                        how + " as trigger " + std::to_string(latest->id);
+                        how +
+                        (record ? " as trigger " + std::to_string(latest->id)
+                                : std::string(" as the latest skill"));
       decision.outcome = outcome::kContinue;
+      if (pending && !latest->resent_at &&
+          now - latest->triggered_at > options_.status_timeout) {
+        // The trigger or its statuses may have been lost: once more, with
+        // the same id, which a skill layer that has it takes for a repeat.
+        decision.trigger_id = latest->id;
+        decision.unacknowledged = "resent";
+        decision.reason += ", sent again: no status within " +
+                           FormatNumber(options_.status_timeout) + " s";
+        if (record) store_.RecordResent(latest->id, now);
+      }
       return;
     }
   }
+  if (!record) return;
   decision.trigger_id = store_.NextTriggerId();
   store_.RecordTrigger(decision.trigger_id, call, now);
+}
+
+void Deliberator::Reset() {
+  store_.Reset();
+  mission_complete_ = false;
+  last_observations_.clear();
 }
 
 Expected<WhatIfAnswer> Deliberator::WhatIf(
@@ -487,7 +552,7 @@ Expected<WhatIfAnswer> Deliberator::WhatIf(
   // about the time that has passed since.
   const bool fresh = last_->fallback_cause !=
                      FailureCauseName(FailureCause::kSkillLayerSilent);
-  DecideFrom(first, fresh, decision);
+  DecideFrom(first, fresh, "", decision);
   if (auto call = AsSkillCall(decision.action)) {
     decision.action = call->skill;
     decision.action_args = call->args;
@@ -528,7 +593,24 @@ Expected<WhatIfAnswer> Deliberator::WhatIf(
   return answer;
 }
 
+Expected<bool> Deliberator::SeveralExtensions() {
+  if (!last_) {
+    return Unexpected(ErrorCode::kInvalidArgument,
+                      "no decision cycle has run yet");
+  }
+  auto set = engine_.SetObservations(last_observations_);
+  if (!set.ok()) return Unexpected(set.error());
+  auto two = engine_.ComputeAllExtensions(1);
+  if (!two.ok()) return Unexpected(two.error());
+  return two->multiple;
+}
+
 Expected<Explanation> Deliberator::Explain(const std::string& text) {
+  return ExplainWith(text, {});
+}
+
+Expected<Explanation> Deliberator::ExplainWith(
+    const std::string& text, const std::vector<std::string>& extra) {
   auto parsed = ParseLiteral(text);
   if (!parsed.ok()) return Unexpected(parsed.error());
   if (!last_) {
@@ -537,8 +619,25 @@ Expected<Explanation> Deliberator::Explain(const std::string& text) {
   }
   Explanation explanation;
   explanation.literal = ToString(*parsed);
-  auto set = engine_.SetObservations(last_observations_);
+  // The latest cycle's W_obs, or with `extra` the one its fallback or
+  // verification saw, and that extension's blocked defaults.
+  std::vector<std::string> observations = last_observations_;
+  std::vector<reasoning::BlockedDefault> blocked_defaults =
+      last_->blocked_defaults;
+  std::string conflict = last_->inconsistent ? last_->conflict : "";
+  if (!extra.empty()) {
+    if (last_->inconsistent) observations.clear();
+    observations.insert(observations.end(), extra.begin(), extra.end());
+  }
+  auto set = engine_.SetObservations(observations);
   if (!set.ok()) return Unexpected(set.error());
+  if (!extra.empty()) {
+    auto result = engine_.ComputeExtension();
+    if (!result.ok()) return Unexpected(result.error());
+    conflict =
+        result->inconsistency ? ConflictText(*result->inconsistency) : "";
+    blocked_defaults = result->extension.blocked;
+  }
   auto derivation = engine_.Explain(explanation.literal);
   if (derivation.ok()) {
     explanation.holds = true;
@@ -548,13 +647,13 @@ Expected<Explanation> Deliberator::Explain(const std::string& text) {
   if (derivation.error().code != ErrorCode::kInvalidArgument) {
     return Unexpected(derivation.error());
   }
-  if (last_->inconsistent) {
-    explanation.text = "W_obs is inconsistent (" + last_->conflict +
-                       "): there is no extension";
+  if (!conflict.empty()) {
+    explanation.text =
+        "W_obs is inconsistent (" + conflict + "): there is no extension";
     return explanation;
   }
   std::vector<std::string> reasons;
-  for (const auto& blocked : last_->blocked_defaults) {
+  for (const auto& blocked : blocked_defaults) {
     if (blocked.consequent != explanation.literal) continue;
     reasons.push_back("default " + blocked.label + " would add it, but " +
                       blocked.blocking_literal + " (by " +

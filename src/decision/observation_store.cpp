@@ -24,17 +24,32 @@ const char* SkillStateName(SkillState state) {
 
 std::string SkillCall::ToTerm() const { return FormatCompound(skill, args); }
 
-void ObservationStore::UpdateResource(const std::string& name,
-                                      const std::string& state, Seconds stamp) {
+ResourceUse ObservationStore::UpdateResource(const std::string& name,
+                                             const std::string& state,
+                                             Seconds stamp) {
+  received_resources_ = true;
+  if (!known_.states.empty()) {
+    const auto known = known_.states.find(name);
+    if (known == known_.states.end()) return ResourceUse::kUnknownName;
+    const std::set<std::string>& states = known->second;
+    const bool waypoint = states.count(KnownResources::kAnyWaypoint) > 0 &&
+                          known_.waypoints.count(state) > 0;
+    if (!waypoint && states.count(state) == 0) {
+      resources_.erase(name);
+      return ResourceUse::kUnknownState;
+    }
+  }
   Reading& reading = resources_[name];
   reading.state = state;
   reading.stamp = stamp;
   seen_states_.emplace(name, state);
+  return ResourceUse::kStored;
 }
 
 void ObservationStore::UpdateDatum(const std::string& name,
                                    const std::vector<double>& values,
                                    Seconds stamp) {
+  received_data_ = true;
   const bool finite = std::all_of(values.begin(), values.end(),
                                   [](double v) { return std::isfinite(v); });
   if (!finite || values.empty()) {
@@ -46,25 +61,32 @@ void ObservationStore::UpdateDatum(const std::string& name,
   reading.stamp = stamp;
 }
 
-void ObservationStore::UpdateSkillStatus(std::uint64_t id,
-                                         const SkillCall& call,
-                                         SkillState state,
-                                         const std::string& reason) {
-  SkillExecution& execution = executions_[id];
-  execution.id = id;
-  execution.call = call;
+StatusUse ObservationStore::UpdateSkillStatus(std::uint64_t id,
+                                              const SkillCall& call,
+                                              SkillState state,
+                                              const std::string& reason) {
+  // Even an id this node never sent must not be reused by its next
+  // trigger: the skill layer would take that trigger for a repeat.
+  max_id_ = std::max(max_id_, id);
+  const auto found = executions_.find(id);
+  if (found == executions_.end()) {
+    return id <= forgotten_max_id_ ? StatusUse::kForgotten
+                                   : StatusUse::kNotSent;
+  }
+  SkillExecution& execution = found->second;
+  if (!(execution.call == call)) return StatusUse::kOtherSkill;
   execution.state = state;
   execution.reason = reason;
-  max_id_ = std::max(max_id_, id);
   if (state == SkillState::kSuccess) succeeded_.insert(call.ToTerm());
   if (state == SkillState::kFailure) failed_.insert(call.ToTerm());
-  KeepLatestExecutions();
+  return StatusUse::kStored;
 }
 
 void ObservationStore::KeepLatestExecutions() {
   // Only the latest execution is read; a few before it are kept for a
   // status that arrives late. One entry per trigger grew without bound.
   while (executions_.size() > kKeptExecutions) {
+    forgotten_max_id_ = std::max(forgotten_max_id_, executions_.begin()->first);
     executions_.erase(executions_.begin());
   }
 }
@@ -80,11 +102,37 @@ void ObservationStore::RecordTrigger(std::uint64_t id, const SkillCall& call,
 }
 
 void ObservationStore::ClockWentBack() {
+  received_resources_ = false;
+  received_data_ = false;
   resources_.clear();
   data_.clear();
   for (auto& [id, execution] : executions_) {
     execution.triggered_at = -std::numeric_limits<Seconds>::infinity();
+    // Not waited for any more, nor given up by a cycle.
+    if (!execution.state) execution.given_up = true;
   }
+}
+
+void ObservationStore::RecordResent(std::uint64_t id, Seconds stamp) {
+  const auto found = executions_.find(id);
+  if (found != executions_.end()) found->second.resent_at = stamp;
+}
+
+void ObservationStore::GiveUp(std::uint64_t id) {
+  const auto found = executions_.find(id);
+  if (found != executions_.end()) found->second.given_up = true;
+}
+
+void ObservationStore::Reset() {
+  received_resources_ = false;
+  received_data_ = false;
+  resources_.clear();
+  data_.clear();
+  seen_states_.clear();
+  executions_.clear();
+  succeeded_.clear();
+  failed_.clear();
+  forgotten_max_id_ = 0;
 }
 
 bool ObservationStore::IsFresh(const Reading& reading, Seconds now,
@@ -112,11 +160,9 @@ std::vector<std::string> ObservationStore::Literals(Seconds now,
                        ")");
   }
   if (auto latest = LatestSkill()) {
-    // A trigger without a status yet counts as running while it is fresh:
-    // the status may trail the resources that already show its effect.
-    const bool pending =
-        !latest->state && now - latest->triggered_at <= max_age;
-    if (latest->state || pending) {
+    // A trigger without a status yet counts as running until it is given
+    // up: the status may trail the resources that already show its effect.
+    if (latest->state || !latest->given_up) {
       literals.push_back(
           "skill(" + latest->call.ToTerm() + "," +
           SkillStateName(latest->state.value_or(SkillState::kRunning)) + ")");

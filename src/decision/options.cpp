@@ -98,6 +98,8 @@ const std::vector<std::string>& ParameterNames() {
                                                  "planner_timeout",
                                                  "planner_mode",
                                                  "max_observation_age",
+                                                 "status_timeout",
+                                                 "contract",
                                                  "trace_file",
                                                  "diagnostics_window",
                                                  "trace_max_size",
@@ -170,6 +172,12 @@ Expected<void> Options::Validate() const {
       !ok) {
     return ok;
   }
+  if (auto ok = Positive("status_timeout", status_timeout_s, "seconds"); !ok) {
+    return ok;
+  }
+  if (!contract.empty()) {
+    if (auto ok = IsFile("contract", contract); !ok) return ok;
+  }
   if (!trace_file.empty()) {
     fs::path parent = fs::path(trace_file).parent_path();
     std::error_code error;
@@ -228,13 +236,15 @@ Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
   Options options = defaults;
   for (const auto& [name, value] : parameters) {
     if (name == "rate" || name == "planner_timeout" ||
-        name == "max_observation_age" || name == "trace_max_size" ||
-        name == "clock_timeout" || name == "reload_timeout") {
+        name == "max_observation_age" || name == "status_timeout" ||
+        name == "trace_max_size" || name == "clock_timeout" ||
+        name == "reload_timeout") {
       auto number = AsDouble(name, value);
       if (!number.ok()) return Unexpected(number.error());
       (name == "rate"                  ? options.rate_hz
        : name == "planner_timeout"     ? options.planner_timeout_s
        : name == "max_observation_age" ? options.max_observation_age_s
+       : name == "status_timeout"      ? options.status_timeout_s
        : name == "trace_max_size"      ? options.trace_max_mb
        : name == "clock_timeout"       ? options.clock_timeout_s
                                        : options.reload_timeout_s) = *number;
@@ -261,6 +271,7 @@ Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
       if (name == "planner_command") options.planner_command = *text;
       if (name == "planner_mode") options.planner_mode = *text;
       if (name == "trace_file") options.trace_file = *text;
+      if (name == "contract") options.contract = *text;
     }
   }
   options.planner_argv = SplitCommand(options.planner_command, ffplan_path);

@@ -103,7 +103,7 @@ class JsonObject {
 
 }  // namespace
 
-std::string ToJson(const Decision& decision) {
+std::string ToJson(const Decision& decision, const TraceSettings* settings) {
   JsonObject json;
   json.Number("stamp", decision.stamp);
   json.Unsigned("cycle", decision.cycle);
@@ -133,6 +133,7 @@ std::string ToJson(const Decision& decision) {
   json.String("fallback_cause", decision.fallback_cause);
   json.Strings("action_extension", decision.action_extension);
   json.Unsigned("trigger_id", decision.trigger_id);
+  json.String("unacknowledged", decision.unacknowledged);
   json.Number("extension_ms", decision.extension_ms);
   json.Number("planning_ms", decision.planning_ms);
   json.Number("verification_ms", decision.verification_ms);
@@ -140,14 +141,31 @@ std::string ToJson(const Decision& decision) {
   json.Number("total_ms", decision.total_ms);
   json.Integer("inferences", decision.inferences);
   json.String("rules_hash", decision.rules_hash);
+  if (settings != nullptr) {
+    JsonObject recorded;
+    recorded.String("rules_dir", settings->rules_dir);
+    recorded.String("domain", settings->domain);
+    recorded.String("mission", settings->mission);
+    recorded.String("planner_command", settings->planner_command);
+    recorded.String("planner_mode", settings->planner_mode);
+    recorded.Number("planner_timeout_s", settings->planner_timeout_s);
+    recorded.Number("max_observation_age_s", settings->max_observation_age_s);
+    json.Raw("settings", recorded.Finish());
+  }
   return json.Finish();
 }
 
-TraceWriter::TraceWriter(std::string path, std::FILE* file,
-                         std::uint64_t max_bytes, std::uint64_t size)
-    : path_(std::move(path)), file_(file), max_bytes_(max_bytes), size_(size) {}
+TraceWriter::TraceWriter(std::string path, TraceSettings settings,
+                         std::FILE* file, std::uint64_t max_bytes,
+                         std::uint64_t size)
+    : path_(std::move(path)),
+      settings_(std::move(settings)),
+      file_(file),
+      max_bytes_(max_bytes),
+      size_(size) {}
 
 Expected<TraceWriter> TraceWriter::Open(const std::string& path,
+                                        TraceSettings settings,
                                         std::uint64_t max_bytes) {
   std::FILE* file = std::fopen(path.c_str(), "a");
   if (file == nullptr) {
@@ -159,7 +177,7 @@ Expected<TraceWriter> TraceWriter::Open(const std::string& path,
     const long end = std::ftell(file);
     if (end > 0) size = static_cast<std::uint64_t>(end);
   }
-  return TraceWriter(path, file, max_bytes, size);
+  return TraceWriter(path, std::move(settings), file, max_bytes, size);
 }
 
 Expected<void> TraceWriter::Rotate() {
@@ -198,7 +216,7 @@ std::string ToJson(const TheoryChange& change) {
 }
 
 Expected<void> TraceWriter::Write(const Decision& decision) {
-  return WriteLine(ToJson(decision));
+  return WriteLine(ToJson(decision, &settings_));
 }
 
 Expected<void> TraceWriter::Write(const TheoryChange& change) {

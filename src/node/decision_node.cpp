@@ -36,6 +36,10 @@ double StageValue(const decision::Decision& d, const std::string& stage) {
   return d.total_ms;
 }
 
+// How often the node looks for a second extension (ROS time): one
+// ComputeAllExtensions(1), a few milliseconds for rules/auv.
+const ros::Duration kExtensionsCheckPeriod(10.0);
+
 std::string Fixed(double value) {
   std::ostringstream out;
   out.setf(std::ios::fixed);
@@ -90,13 +94,13 @@ DecisionNode::DecisionNode(ros::NodeHandle& node, ros::NodeHandle& private_node,
     stages_.emplace(stage, decision::StageStatistics(static_cast<std::size_t>(
                                options_.diagnostics_window)));
   }
-  resources_sub_ = node.subscribe("/skill_layer/resources", 10,
+  resources_sub_ = node.subscribe("skill_layer/resources", 10,
                                   &DecisionNode::OnResources, this);
   data_sub_ =
-      node.subscribe("/skill_layer/data", 10, &DecisionNode::OnData, this);
+      node.subscribe("skill_layer/data", 10, &DecisionNode::OnData, this);
   status_sub_ =
-      node.subscribe("/skill_layer/status", 100, &DecisionNode::OnStatus, this);
-  trigger_pub_ = node.advertise<SkillTrigger>("/skill_layer/trigger", 10);
+      node.subscribe("skill_layer/status", 100, &DecisionNode::OnStatus, this);
+  trigger_pub_ = node.advertise<SkillTrigger>("skill_layer/trigger", 10);
   decision_pub_ =
       private_node.advertise<nmr_deliberation::Decision>("decision", 100);
   diagnostics_pub_ =
@@ -106,6 +110,8 @@ DecisionNode::DecisionNode(ros::NodeHandle& node, ros::NodeHandle& private_node,
   explain_srv_ =
       private_node.advertiseService("explain", &DecisionNode::OnExplain, this);
   deliberator_.SetObservationPoll([this] { return DeliverObservations(); });
+  reset_srv_ =
+      private_node.advertiseService("reset", &DecisionNode::OnReset, this);
   timer_ = node.createTimer(ros::Duration(1.0 / options_.rate_hz),
                             &DecisionNode::OnTimer, this);
   watchdog_ = node.createWallTimer(ros::WallDuration(options_.clock_timeout_s),
@@ -194,16 +200,33 @@ void DecisionNode::OnTimer(const ros::TimerEvent&) {
 void DecisionNode::RunCycle() {
   const ros::Time now = ros::Time::now();
   if (!CheckClock(now.toSec())) return;
-  // Until the skill layer has spoken once, there is nothing to decide on: a
-  // node started before the skill layer would otherwise act on the
-  // silent-skill-layer fallback for a vehicle it knows nothing about.
+  // Until the skill layer has published both its resources and its data,
+  // there is nothing to decide on: a node started before the skill layer
+  // would otherwise act on the silent-skill-layer fallback for a vehicle it
+  // knows nothing about, and one that has the data but not yet the
+  // resources sees a vehicle without localisation and sends it home.
   if (!deliberator_.observations().HasReceived()) {
     last_cycle_time_.reset();
     ROS_INFO_THROTTLE(5.0,
                       "waiting for the skill layer: nothing received yet on "
-                      "/skill_layer/resources or /skill_layer/data");
+                      "%s or %s",
+                      resources_sub_.getTopic().c_str(),
+                      data_sub_.getTopic().c_str());
     return;
   }
+  // Nor before the skill layer's trigger subscription is connected: the
+  // first trigger would be lost (nothing queues it), and the skill it
+  // starts late, once sent again. Checked until the first cycle only: later,
+  // a lost skill layer is the status timeout's and the silence's to handle.
+  if (!cycled_ && trigger_pub_.getNumSubscribers() == 0) {
+    last_cycle_time_.reset();
+    ROS_INFO_THROTTLE(5.0,
+                      "waiting for the skill layer: no subscriber yet on "
+                      "%s",
+                      trigger_pub_.getTopic().c_str());
+    return;
+  }
+  cycled_ = true;
   // A cycle that overran its period delays the next one: ROS's timer skips
   // the periods it missed, it does not queue them.
   const std::uint64_t missed =
@@ -224,6 +247,7 @@ void DecisionNode::RunCycle() {
   }
   const decision::Health health = health_.Judge(decision, missed);
   Log(decision, health);
+  CheckExtensions(now);
   PublishDiagnostics(decision, health, missed);
   if (live_ != nullptr) {
     recent_observations_.push_back(decision.observations);
@@ -232,6 +256,31 @@ void DecisionNode::RunCycle() {
       recent_observations_.pop_front();
     }
     PublishRulesDiagnostics();
+  }
+}
+
+void DecisionNode::CheckExtensions(const ros::Time& now) {
+  if (!extensions_checked_.isZero() &&
+      now - extensions_checked_ < kExtensionsCheckPeriod) {
+    return;
+  }
+  extensions_checked_ = now;
+  const Expected<bool> several = deliberator_.SeveralExtensions();
+  if (!several) {
+    several_extensions_ = false;
+    extensions_note_ = "unknown: " + several.error().message;
+    ROS_WARN_STREAM(
+        "could not look for a second extension: " << several.error().message);
+    return;
+  }
+  several_extensions_ = *several;
+  extensions_note_ = *several ? "several: the priority order chose one" : "one";
+  if (*several) {
+    ROS_WARN_STREAM(
+        "the theory has several extensions under the current observations: "
+        "the priority order (file order of the defaults) chose the one acted "
+        "on (checked every "
+        << kExtensionsCheckPeriod.toSec() << " s)");
   }
 }
 
@@ -278,6 +327,12 @@ void DecisionNode::PublishDiagnostics(const decision::Decision& decision,
   const double period_ms = 1000.0 / options_.rate_hz;
   status.level = static_cast<std::uint8_t>(health.level);
   status.message = health.message;
+  if (several_extensions_ &&
+      health.level == decision::HealthLevel::kOk) {
+    status.level = diagnostic_msgs::DiagnosticStatus::WARN;
+    status.message += "; the theory has several extensions, the priority "
+                      "order chose one";
+  }
   auto add = [&status](const std::string& key, const std::string& value) {
     diagnostic_msgs::KeyValue kv;
     kv.key = key;
@@ -301,6 +356,7 @@ void DecisionNode::PublishDiagnostics(const decision::Decision& decision,
   }
   add("window cycles", std::to_string(stages_.at("total").count()));
   add("inferences", std::to_string(decision.inferences));
+  add("extensions", extensions_note_);
   diagnostic_msgs::DiagnosticArray array;
   array.header.stamp = ros::Time::now();
   array.status.push_back(status);
@@ -310,7 +366,24 @@ void DecisionNode::PublishDiagnostics(const decision::Decision& decision,
 void DecisionNode::OnResources(const ResourceStates::ConstPtr& msg) {
   try {
     observations_arrived_ = true;
-    AddToStore(*msg, ros::Time::now(), deliberator_.observations());
+    const auto refused =
+        AddToStore(*msg, ros::Time::now(), deliberator_.observations());
+    for (const RefusedResource& resource : refused) {
+      if (resource.use == decision::ResourceUse::kUnknownName) {
+        if (warned_names_.insert(resource.name).second) {
+          ROS_WARN_STREAM("resource '"
+                          << resource.name
+                          << "' is not in the skill-layer contract: ignored, "
+                             "it never enters W_obs (warned once)");
+        }
+      } else if (warned_states_.emplace(resource.name, resource.state).second) {
+        ROS_WARN_STREAM("resource '"
+                        << resource.name << "' in state '" << resource.state
+                        << "', which the skill-layer contract does not list: "
+                           "it counts as unknown (no resource/2, no was/2) "
+                           "until a listed state arrives (warned once)");
+      }
+    }
   } catch (const std::exception& e) {
     ROS_ERROR_STREAM("resources message dropped: " << e.what());
   }
@@ -328,10 +401,31 @@ void DecisionNode::OnData(const DataValues::ConstPtr& msg) {
 void DecisionNode::OnStatus(const SkillStatus::ConstPtr& msg) {
   try {
     observations_arrived_ = true;
-    if (!AddToStore(*msg, deliberator_.observations())) {
-      ROS_WARN_STREAM("skill status of trigger "
-                      << msg->id << " ignored: unknown status value "
-                      << static_cast<int>(msg->status));
+    const auto use = AddToStore(*msg, deliberator_.observations());
+    if (!use) {
+      ++unknown_status_values_;
+      ROS_WARN_STREAM_THROTTLE(
+          10.0, "skill status of trigger "
+                    << msg->id << " ignored: unknown status value "
+                    << static_cast<int>(msg->status) << " ("
+                    << unknown_status_values_
+                    << " such statuses so far; at most one warning in 10 s)");
+    } else if (*use != decision::StatusUse::kStored) {
+      ++foreign_statuses_;
+      ROS_WARN_STREAM_THROTTLE(
+          10.0, "skill status " << msg->id << " (" << msg->skill
+                                << ") ignored: "
+                                << (*use == decision::StatusUse::kNotSent
+                                        ? "this node sent no trigger with "
+                                          "that id"
+                                    : *use == decision::StatusUse::kForgotten
+                                        ? "older than the latest triggers "
+                                          "this node keeps"
+                                        : "this node's trigger with that id "
+                                          "is another skill")
+                                << " (" << foreign_statuses_
+                                << " such statuses so far; at most one "
+                                   "warning in 10 s)");
     }
   } catch (const std::exception& e) {
     ROS_ERROR_STREAM("skill status dropped: " << e.what());
@@ -713,6 +807,29 @@ void DecisionNode::OnWatchTimer(const ros::TimerEvent&) {
   }
 }
 
+bool DecisionNode::OnReset(Reset::Request&, Reset::Response& response) {
+  if (in_cycle_) {
+    // Called from the planner's wait, in the middle of a cycle.
+    response.ok = false;
+    response.message = "a decision cycle is running; call again";
+    return true;
+  }
+  try {
+    deliberator_.Reset();
+    cycled_ = false;
+    response.ok = true;
+    response.message =
+        "observations and skill executions forgotten; the next trigger id "
+        "is " +
+        std::to_string(deliberator_.observations().NextTriggerId());
+    ROS_INFO_STREAM("reset for a new mission: " << response.message);
+  } catch (const std::exception& e) {
+    response.ok = false;
+    response.message = e.what();
+  }
+  return true;
+}
+
 int RunDecisionNode() {
   ros::NodeHandle node;
   ros::NodeHandle private_node("~");
@@ -731,7 +848,8 @@ int RunDecisionNode() {
   // The theory in force is always a private copy of the folder's files, so
   // that a rollback can return to it whatever happens to the files.
   decision::LiveTheory live(decision::LiveTheoryOptions{
-      NmrEvalPath(), options->nmr_dir,
+      NmrEvalPath(), options->nmr_dir, NmrLintPath(), options->contract,
+      options->domain,
       std::chrono::milliseconds(
           static_cast<long>(std::llround(options->reload_timeout_s * 1000)))});
   auto snapshot = live.Snapshot(options->rules_dir);
@@ -756,10 +874,23 @@ int RunDecisionNode() {
     ROS_ERROR_STREAM("~domain: " << writer.error().message);
     return 1;
   }
+  auto known = LoadKnownResources(options->contract, mission->Objects());
+  if (!known.ok()) {
+    ROS_ERROR_STREAM("~contract: " << known.error().message);
+    return 1;
+  }
   std::optional<decision::TraceWriter> trace;
   if (!options->trace_file.empty()) {
+    decision::TraceSettings recorded;
+    recorded.rules_dir = options->rules_dir;
+    recorded.domain = options->domain;
+    recorded.mission = options->mission;
+    recorded.planner_command = options->planner_command;
+    recorded.planner_mode = options->planner_mode;
+    recorded.planner_timeout_s = options->planner_timeout_s;
+    recorded.max_observation_age_s = options->max_observation_age_s;
     auto opened = decision::TraceWriter::Open(
-        options->trace_file,
+        options->trace_file, recorded,
         static_cast<std::uint64_t>(std::llround(options->trace_max_mb * 1e6)));
     if (!opened.ok()) {
       ROS_ERROR_STREAM("~trace_file: " << opened.error().message);
@@ -776,9 +907,11 @@ int RunDecisionNode() {
   decision::SteadyClock clock;
   decision::DeliberatorOptions cycle_options;
   cycle_options.max_observation_age = options->max_observation_age_s;
+  cycle_options.status_timeout = options->status_timeout_s;
   cycle_options.rules_hash = theory->hash;
   decision::Deliberator deliberator(cycle_options, *mission, *writer, **engine,
                                     *planner, clock);
+  deliberator.observations().SetKnownResources(std::move(known).value());
 
   std::string command;
   for (const auto& word : options->planner_argv) {
@@ -794,6 +927,10 @@ int RunDecisionNode() {
   ROS_INFO_STREAM("planner: " << command << " (" << options->planner_mode
                               << " mode, timeout " << options->planner_timeout_s
                               << " s); cycle at " << options->rate_hz << " Hz");
+  ROS_INFO_STREAM("skill-layer contract: "
+                  << (options->contract.empty()
+                          ? std::string("none, every resource accepted")
+                          : options->contract));
   DecisionNode decision_node(node, private_node, *options, deliberator,
                              std::move(trace));
   decision_node.ServeLiveTheory(private_node, **engine, live);

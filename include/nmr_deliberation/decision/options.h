@@ -23,7 +23,11 @@ struct Options {
   std::vector<std::string> planner_argv;  // it, split, ffplan resolved
   double planner_timeout_s = 1.0;         // ~planner_timeout
   double max_observation_age_s = 3.0;     // ~max_observation_age
+  double status_timeout_s = 3.0;          // ~status_timeout
   std::string trace_file;                 // ~trace_file; empty: none
+  // ~contract: the skill-layer contract whose resources and states the node
+  // accepts; empty: every resource and state.
+  std::string contract;
   int diagnostics_window = 60;            // ~diagnostics_window: cycles
   double trace_max_mb = 100.0;            // ~trace_max_size: MB; 0: no limit
   double clock_timeout_s = 3.0;           // ~clock_timeout: wall seconds

@@ -40,13 +40,18 @@ TEST(MsgConversionTest, SkillStatuses) {
   status.args = {"home", "t1_start"};
   status.status = SkillStatus::FAILURE;
   status.reason = "motors failed";
-  EXPECT_TRUE(AddToStore(status, store));
+  // A status of a trigger this node never sent is not stored.
+  EXPECT_EQ(AddToStore(status, store), decision::StatusUse::kNotSent);
+  EXPECT_FALSE(store.LatestSkill().has_value());
+  store.RecordTrigger(3, decision::SkillCall{"move_to", {"home", "t1_start"}},
+                      1.0);
+  EXPECT_EQ(AddToStore(status, store), decision::StatusUse::kStored);
   ASSERT_TRUE(store.LatestSkill().has_value());
   EXPECT_EQ(store.LatestSkill()->reason, "motors failed");
   EXPECT_EQ(store.LatestSkill()->state, decision::SkillState::kFailure);
   status.id = 4;
   status.status = 0;  // not a SkillStatus constant
-  EXPECT_FALSE(AddToStore(status, store));
+  EXPECT_FALSE(AddToStore(status, store).has_value());
   EXPECT_EQ(store.LatestSkill()->id, 3u);
   EXPECT_EQ(ToSkillState(SkillStatus::RUNNING), decision::SkillState::kRunning);
   EXPECT_EQ(ToSkillState(SkillStatus::SUCCESS), decision::SkillState::kSuccess);
@@ -113,6 +118,7 @@ TEST(ParametersTest, ThePackageDefaultsAndTheShippedConfigAreValid) {
       {"planner_command", std::string("ffplan -o {domain} -f {problem}")},
       {"planner_timeout", 1.0},
       {"max_observation_age", 3.0},
+      {"status_timeout", 3.0},
       {"trace_file", std::string("")},
       {"diagnostics_window", 60},
       {"trace_max_size", 100.0},
@@ -122,6 +128,53 @@ TEST(ParametersTest, ThePackageDefaultsAndTheShippedConfigAreValid) {
       decision::OptionsFromParameters(shipped, defaults, "/bin/true");
   ASSERT_TRUE(options.ok()) << options.error().message;
   EXPECT_EQ(options->planner_argv.front(), "/bin/true");
+  EXPECT_EQ(options->contract, NMR_SOURCE_DIR "/config/contract/auv.yaml");
+}
+
+TEST(ParametersTest, TheContractNamesTheResourcesTheStoreAccepts) {
+  auto known = LoadKnownResources(NMR_SOURCE_DIR "/config/contract/auv.yaml",
+                                  {"home", "t1_start"});
+  ASSERT_TRUE(known.ok()) << known.error().message;
+  EXPECT_EQ(known->states.size(), 11u);
+  decision::ObservationStore store;
+  store.SetKnownResources(*known);
+  ResourceStates msg;
+  for (const auto& [name, state] :
+       std::vector<std::pair<std::string, std::string>>{
+           {"gps", "captured"},
+           {"place", "t1_start"},
+           {"sonar", "on"},
+           {"Gps X", "captured"},
+           {"camera", "smoke"},
+           {"place", "atlantis"}}) {
+    ResourceState resource;
+    resource.name = name;
+    resource.state = state;
+    msg.resources.push_back(resource);
+  }
+  msg.header.stamp = ros::Time(1.0);
+  const auto refused = AddToStore(msg, ros::Time(1.0), store);
+  ASSERT_EQ(refused.size(), 4u);
+  EXPECT_EQ(refused[0].name, "sonar");
+  EXPECT_EQ(refused[0].use, decision::ResourceUse::kUnknownName);
+  EXPECT_EQ(refused[1].name, "Gps X");
+  EXPECT_EQ(refused[2].use, decision::ResourceUse::kUnknownState);
+  EXPECT_EQ(refused[3].state, "atlantis");
+  EXPECT_EQ(refused[3].use, decision::ResourceUse::kUnknownState);
+  // The place left W_obs with its unknown state; what it was stays.
+  EXPECT_EQ(
+      store.Literals(1.0, 3.0),
+      (std::vector<std::string>{"resource(gps,captured)", "was(gps,captured)",
+                                "was(place,t1_start)"}));
+
+  auto none = LoadKnownResources("", {});
+  ASSERT_TRUE(none.ok());
+  EXPECT_TRUE(none->states.empty());
+  auto missing = LoadKnownResources("/nonexistent/auv.yaml", {});
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().message.find("/nonexistent/auv.yaml"),
+            std::string::npos)
+      << missing.error().message;
 }
 
 }  // namespace
