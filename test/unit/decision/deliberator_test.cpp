@@ -724,7 +724,10 @@ TEST_F(DeliberatorTest, ReplayDecidesAsTheCycleDid) {
   store().UpdateResource("x", "on", 15.0);
   store().UpdateResource("y", "on", 15.0);
   Observe(15.0, "boat");
-  recorded.push_back(deliberator_->Cycle(15.0));  // inconsistent
+  recorded.push_back(deliberator_->Cycle(15.0));  // inconsistent, hold
+  // Its hold failed: the fallback's hold is a new trigger, not a repeat of
+  // a pending one.
+  store().UpdateSkillStatus(4, {"hold", {}}, SkillState::kFailure, "");
   recorded.push_back(deliberator_->Cycle(30.0));  // skill layer silent
   store().UpdateResource("y", "off", 31.0);
   store().UpdateResource("temperature_sensor", "failure", 31.0);
