@@ -22,6 +22,8 @@
   <arg name="planner_mode" default=""/>
   <arg name="planner_timeout" default=""/>
   <arg name="max_observation_age" default=""/>
+  <arg name="status_timeout" default=""/>
+  <arg name="contract" default=""/>
   <arg name="trace_file" default=""/>
   <arg name="diagnostics_window" default=""/>
   <arg name="trace_max_size" default=""/>
@@ -47,6 +49,8 @@
     <param if="$(eval planner_mode != '')" name="planner_mode" value="$(arg planner_mode)" type="str"/>
     <param if="$(eval planner_timeout != '')" name="planner_timeout" value="$(arg planner_timeout)" type="double"/>
     <param if="$(eval max_observation_age != '')" name="max_observation_age" value="$(arg max_observation_age)" type="double"/>
+    <param if="$(eval status_timeout != '')" name="status_timeout" value="$(arg status_timeout)" type="double"/>
+    <param if="$(eval contract != '')" name="contract" value="$(arg contract)" type="str"/>
     <param if="$(eval trace_file != '')" name="trace_file" value="$(arg trace_file)" type="str"/>
     <param if="$(eval diagnostics_window != '')" name="diagnostics_window" value="$(arg diagnostics_window)" type="int"/>
     <param if="$(eval trace_max_size != '')" name="trace_max_size" value="$(arg trace_max_size)" type="double"/>

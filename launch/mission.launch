@@ -38,6 +38,8 @@
   <arg name="planner_mode" default=""/>
   <arg name="planner_timeout" default=""/>
   <arg name="max_observation_age" default=""/>
+  <arg name="status_timeout" default=""/>
+  <arg name="contract" default=""/>
   <arg name="diagnostics_window" default=""/>
   <arg name="trace_max_size" default=""/>
   <arg name="clock_timeout" default=""/>
@@ -81,6 +83,8 @@
     <arg name="planner_mode" value="$(arg planner_mode)"/>
     <arg name="planner_timeout" value="$(arg planner_timeout)"/>
     <arg name="max_observation_age" value="$(arg max_observation_age)"/>
+    <arg name="status_timeout" value="$(arg status_timeout)"/>
+    <arg name="contract" value="$(arg contract)"/>
     <arg name="diagnostics_window" value="$(arg diagnostics_window)"/>
     <arg name="trace_max_size" value="$(arg trace_max_size)"/>
     <arg name="clock_timeout" value="$(arg clock_timeout)"/>
