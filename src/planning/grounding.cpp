@@ -5,9 +5,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cstdint>
+#include <cstdio>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -201,8 +204,15 @@ Conj Merge(const Conj& a, const Conj& b) {
 
 class Grounder {
  public:
-  Grounder(const Domain& domain, const Problem& problem)
-      : domain_(domain), problem_(problem) {}
+  Grounder(const Domain& domain, const Problem& problem,
+           const GroundingLimits& limits)
+      : domain_(domain), problem_(problem), limits_(limits) {
+    if (limits.time_limit_seconds > 0) {
+      deadline_ = Clock::now() +
+                  std::chrono::duration_cast<Clock::duration>(
+                      std::chrono::duration<double>(limits.time_limit_seconds));
+    }
+  }
 
   Expected<GroundingResult> Run() {
     if (auto r = SetUpObjects(); !r) return Unexpected(r.error());
@@ -285,9 +295,8 @@ class Grounder {
     slots_.assign(max_slots_ + 1, -1);
     Dnf goal_dnf;
     if (!ToDnf(goal, false, &goal_dnf)) {
-      return Unexpected(
-          ErrorCode::kResource,
-          problem_.file + ": the goal's normal form is too large");
+      return NormalFormError(problem_.file +
+                             ": the goal's normal form is too large");
     }
     if (goal_dnf.empty()) {
       result_.outcome = GroundingOutcome::kGoalFalse;
@@ -334,6 +343,63 @@ class Grounder {
   }
 
  private:
+  using Clock = std::chrono::steady_clock;
+
+  // What a fact costs in the tables that hold it (its key, its entries in
+  // the hash maps and indexes, its name's slot), and a vector's share of
+  // its heap block beyond its elements: the estimates held_bytes_ adds.
+  static constexpr size_t kFactBytes = sizeof(Key) * 3 + 64;
+  static constexpr size_t kVectorBytes = sizeof(std::vector<int>) + 16;
+
+  static size_t ConjBytes(const Conj& c) {
+    return kVectorBytes + c.capacity() * sizeof(int);
+  }
+  static size_t ActionBytes(const GroundAction& a) {
+    size_t bytes = sizeof(GroundAction) + 2 * kVectorBytes +
+                   (a.pre.capacity() + a.args.capacity()) * sizeof(int);
+    for (const GroundEffect& e : a.effects) {
+      bytes += sizeof(GroundEffect) + 3 * kVectorBytes +
+               (e.condition.capacity() + e.add.capacity() + e.del.capacity()) *
+                   sizeof(int);
+    }
+    return bytes;
+  }
+
+  // True, with limit_error_ set, once the time limit passed or the bytes
+  // held plus `transient` (a normal form being built) exceed the memory
+  // limit. The clock is read every 4096 calls.
+  bool Spent(size_t transient) {
+    if (limit_error_) return true;
+    if (limits_.max_bytes > 0 && held_bytes_ + transient > limits_.max_bytes) {
+      limit_error_ = Unexpected(
+          ErrorCode::kResource,
+          problem_.file + ": grounding needs more than " +
+              std::to_string(limits_.max_bytes >> 20) + " MiB of memory (" +
+              std::to_string(actions_.size()) + " ground actions, " +
+              std::to_string(fact_positive_.size()) + " facts so far)");
+      return true;
+    }
+    if (limits_.time_limit_seconds <= 0 || ++clock_calls_ % 4096 != 0) {
+      return false;
+    }
+    if (Clock::now() < deadline_) return false;
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%g", limits_.time_limit_seconds);
+    limit_error_ = Unexpected(
+        ErrorCode::kTimeout,
+        problem_.file + ": time limit of " + seconds +
+            " seconds reached while grounding (" +
+            std::to_string(actions_.size()) + " ground actions so far)");
+    return true;
+  }
+
+  // The error of a computation that gave up: the limit it ran into, else
+  // kResource with `message`.
+  Unexpected NormalFormError(const std::string& message) const {
+    if (limit_error_) return *limit_error_;
+    return Unexpected(ErrorCode::kResource, message);
+  }
+
   Expected<void> SetUpObjects() {
     // Type closure: each type's ancestors.
     std::unordered_map<std::string, std::vector<std::string>> parents;
@@ -514,6 +580,7 @@ class Grounder {
   // A fact without a key: the artificial goal, or (with `positive`) the
   // negation of a positive fact. Names are made only for the facts kept.
   int NewFact(int positive) {
+    held_bytes_ += kFactBytes;
     const int id = static_cast<int>(fact_positive_.size());
     fact_positive_.push_back(positive);
     fact_key_.emplace_back();
@@ -595,10 +662,13 @@ class Grounder {
   bool Product(Dnf* acc, const Dnf& other) {
     if (other.size() == 1 && other[0].empty()) return true;
     Dnf out;
+    size_t bytes = 0;
     for (const Conj& a : *acc) {
       for (const Conj& b : other) {
         out.push_back(Merge(a, b));
         if (out.size() > kMaxNormalForm) return false;
+        bytes += ConjBytes(out.back());
+        if (Spent(bytes)) return false;
       }
     }
     *acc = std::move(out);
@@ -615,6 +685,7 @@ class Grounder {
       return out->size() <= kMaxNormalForm;
     }
     for (int o : f.domains[var]) {
+      if (Spent(0)) return false;
       slots_[f.slots[var]] = o;
       if (!Quantified(f, var + 1, conjunctive, neg, out)) return false;
       if (conjunctive && out->empty()) return true;
@@ -756,6 +827,7 @@ class Grounder {
       return CollectEffects(e.children[0], condition, out);
     }
     for (int o : e.domains[var]) {
+      if (Spent(0)) return false;
       slots_[e.slots[var]] = o;
       if (!ForallEffects(e, var + 1, condition, out)) return false;
     }
@@ -1038,6 +1110,7 @@ class Grounder {
       }
       const int bit = __builtin_ctzll(m);
       from_bit = bit == 63 ? 0 : ~uint64_t{0} << (bit + 1);
+      if (Spent(0)) return NormalFormError("");
       slots_[var] = static_cast<int>(w * 64 + bit);
       bool ok = true;
       for (const Constraint* c : checked) {
@@ -1103,6 +1176,7 @@ class Grounder {
     }
     Normalize(&e);
     for (int f : e.add) Reach(f);
+    held_bytes_ += ActionBytes(a);
     actions_.push_back(std::move(a));
   }
 
@@ -1123,11 +1197,10 @@ class Grounder {
     const std::vector<int> args(slots_.begin(), slots_.begin() + num_params);
     Dnf pre_dnf;
     if (!ToDnf(pre, false, &pre_dnf)) {
-      return Unexpected(ErrorCode::kResource,
-                        ToString(domain_.actions[schema_].location) +
-                            ": the precondition of '" +
-                            domain_.actions[schema_].name +
-                            "' has too large a normal form");
+      return NormalFormError(ToString(domain_.actions[schema_].location) +
+                             ": the precondition of '" +
+                             domain_.actions[schema_].name +
+                             "' has too large a normal form");
     }
     if (pre_dnf.empty()) return {};
     for (const Conj& c : pre_dnf) {
@@ -1139,10 +1212,10 @@ class Grounder {
     std::map<Conj, EffectSets> effects;
     Dnf top(1);
     if (!CollectEffects(eff, top, &effects)) {
-      return Unexpected(
-          ErrorCode::kResource,
-          ToString(domain_.actions[schema_].location) + ": the effect of '" +
-              domain_.actions[schema_].name + "' has too large a normal form");
+      return NormalFormError(ToString(domain_.actions[schema_].location) +
+                             ": the effect of '" +
+                             domain_.actions[schema_].name +
+                             "' has too large a normal form");
     }
     for (Conj& p : pre_dnf) {
       GroundAction a;
@@ -1168,8 +1241,10 @@ class Grounder {
         Normalize(&e);
         for (int f : e.add) Reach(f);
       }
+      held_bytes_ += ActionBytes(a);
       actions_.push_back(std::move(a));
     }
+    if (Spent(0)) return NormalFormError("");
     return {};
   }
 
@@ -1392,6 +1467,11 @@ class Grounder {
 
   const Domain& domain_;
   const Problem& problem_;
+  const GroundingLimits limits_;
+  Clock::time_point deadline_;
+  long long clock_calls_ = 0;
+  size_t held_bytes_ = 0;  // estimated, of actions_ and the facts
+  std::optional<Unexpected> limit_error_;
   GroundingResult result_;
   std::vector<std::string> objects_;
   std::unordered_map<std::string, int> object_index_;
@@ -1442,8 +1522,9 @@ std::string Task::ActionPddl(int action) const {
   return s + ")";
 }
 
-Expected<GroundingResult> Ground(const Domain& domain, const Problem& problem) {
-  Grounder grounder(domain, problem);
+Expected<GroundingResult> Ground(const Domain& domain, const Problem& problem,
+                                 const GroundingLimits& limits) {
+  Grounder grounder(domain, problem, limits);
   return grounder.Run();
 }
 

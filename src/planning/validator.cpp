@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
+#include <cstdio>
 #include <set>
 #include <string>
 #include <unordered_map>
@@ -38,7 +40,15 @@ using Env = std::vector<std::pair<std::string, std::string>>;
 
 class Interpreter {
  public:
-  Interpreter(const Domain& domain, const Problem& problem) : domain_(domain) {
+  Interpreter(const Domain& domain, const Problem& problem,
+              const ValidationLimits& limits)
+      : domain_(domain) {
+    if (limits.time_limit_seconds > 0) {
+      deadline_ = Clock::now() +
+                  std::chrono::duration_cast<Clock::duration>(
+                      std::chrono::duration<double>(limits.time_limit_seconds));
+      time_limit_seconds_ = limits.time_limit_seconds;
+    }
     std::unordered_map<std::string, std::vector<std::string>> parents;
     for (const TypeDecl& t : domain.types) parents[t.name] = t.parents;
     for (const TypedName& o : AllObjects(domain, problem)) {
@@ -96,12 +106,14 @@ class Interpreter {
   }
 
   // Calls visit(env) for every binding of `vars`; stops when it returns
-  // false, and returns false then.
+  // false, and returns false then. Stops too when the time limit passed
+  // (stopped_ then; whatever was evaluated is meaningless).
   template <typename Visit>
   bool ForEachBinding(const std::vector<TypedName>& vars, size_t i, Env* env,
                       const Visit& visit) const {
     if (i == vars.size()) return visit(*env);
     for (const std::string& o : objects_) {
+      if (Stopped()) return false;
       if (!HasType(o, vars[i].types)) continue;
       env->emplace_back(vars[i].name, o);
       const bool go_on = ForEachBinding(vars, i + 1, env, visit);
@@ -213,6 +225,36 @@ class Interpreter {
   }
 
   PlanCheck Run(const Problem& problem, const std::vector<PlanAction>& plan) {
+    PlanCheck check = Check(problem, plan);
+    if (stopped_) {
+      check.valid = false;
+      check.timed_out = true;
+      check.message = "validation stopped at step " +
+                      std::to_string(check.failed_step) + ": time limit of " +
+                      FormatSeconds(time_limit_seconds_) + " s reached";
+    }
+    return check;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+
+  static std::string FormatSeconds(double s) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g", s);
+    return buffer;
+  }
+
+  // True once the deadline passed; the clock is read every 1024 calls.
+  bool Stopped() const {
+    if (stopped_) return true;
+    if (time_limit_seconds_ <= 0 || ++calls_ % 1024 != 0) return false;
+    stopped_ = Clock::now() >= deadline_;
+    return stopped_;
+  }
+
+  PlanCheck Check(const Problem& problem,
+                  const std::vector<PlanAction>& plan) {
     PlanCheck check;
     for (size_t i = 0; i < plan.size(); ++i) {
       const PlanAction& step = plan[i];
@@ -249,19 +291,24 @@ class Interpreter {
         }
         env.emplace_back(p.name, step.args[k]);
       }
-      if (!Eval(action->precondition, &env)) {
+      const bool holds = Eval(action->precondition, &env);
+      if (stopped_) return check;
+      if (!holds) {
         check.message = where + ": precondition not satisfied: " +
                         Explain(action->precondition, &env);
         return check;
       }
       std::vector<std::string> adds, dels;
       CollectEffects(action->effect, &env, &adds, &dels);
+      if (stopped_) return check;
       for (const std::string& d : dels) state_.erase(d);
       for (const std::string& a : adds) state_.insert(a);
     }
     Env env;
     check.failed_step = static_cast<int>(plan.size());
-    if (!Eval(problem.goal, &env)) {
+    const bool goal = Eval(problem.goal, &env);
+    if (stopped_) return check;
+    if (!goal) {
       check.message =
           "after the last step (" + std::to_string(plan.size()) +
           " steps): goal not satisfied: " + Explain(problem.goal, &env);
@@ -272,8 +319,11 @@ class Interpreter {
     return check;
   }
 
- private:
   const Domain& domain_;
+  Clock::time_point deadline_;
+  double time_limit_seconds_ = 0;
+  mutable long long calls_ = 0;
+  mutable bool stopped_ = false;
   std::vector<std::string> objects_;
   std::unordered_map<std::string, std::set<std::string>> types_;
   std::unordered_set<std::string> state_;
@@ -357,8 +407,9 @@ Expected<std::vector<PlanAction>> ParsePlan(std::string_view text,
 }
 
 PlanCheck ValidatePlan(const Domain& domain, const Problem& problem,
-                       const std::vector<PlanAction>& plan) {
-  Interpreter interpreter(domain, problem);
+                       const std::vector<PlanAction>& plan,
+                       const ValidationLimits& limits) {
+  Interpreter interpreter(domain, problem, limits);
   return interpreter.Run(problem, plan);
 }
 

@@ -9,6 +9,7 @@
 #ifndef NMR_DELIBERATION_PLANNING_GROUNDING_H_
 #define NMR_DELIBERATION_PLANNING_GROUNDING_H_
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -67,9 +68,25 @@ struct GroundingResult {
   GroundingStats stats;
 };
 
+// Bounds on one grounding. Grounding is polynomial in the objects with the
+// actions' arity as exponent (and exponential in a formula's quantifier and
+// disjunction structure), so a short file can ask for more than any machine
+// has: these bounds make such a run end with an error instead.
+struct GroundingLimits {
+  // Wall-clock seconds from the call; 0: no limit. Checked between ground
+  // actions, objects of a quantifier and conjunctions of a normal form.
+  double time_limit_seconds = 0;
+  // An estimate of the bytes the grounding holds (ground actions, facts and
+  // normal forms, with their containers' overhead); 0: no limit.
+  size_t max_bytes = size_t{4096} << 20;
+};
+
 // Grounds `problem`; errors (kSemantic, located) for an object of a wrong
-// type, and kResource if a formula's normal form grows beyond bounds.
-Expected<GroundingResult> Ground(const Domain& domain, const Problem& problem);
+// type; kResource if a formula's normal form grows beyond bounds or the
+// grounding would hold more than `limits.max_bytes`; kTimeout when
+// `limits.time_limit_seconds` passes.
+Expected<GroundingResult> Ground(const Domain& domain, const Problem& problem,
+                                 const GroundingLimits& limits = {});
 
 }  // namespace nmr_deliberation::planning
 

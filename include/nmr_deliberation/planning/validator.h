@@ -32,12 +32,20 @@ Expected<std::vector<PlanAction>> ParsePlan(std::string_view text,
 
 struct PlanCheck {
   bool valid = false;
-  int failed_step = -1;  // 0-based; plan.size() when the goal fails
-  std::string message;   // why, naming the step and what does not hold
+  bool timed_out = false;  // stopped by ValidationLimits: neither valid nor not
+  int failed_step = -1;    // 0-based; plan.size() when the goal fails
+  std::string message;     // why, naming the step and what does not hold
+};
+
+// A quantifier is evaluated over every object: a goal "(forall (?a ?b ?c ?d
+// ?e ?f) ...)" over 100 objects has 10^12 cases. This bounds the work.
+struct ValidationLimits {
+  double time_limit_seconds = 0;  // wall clock from the call; 0: no limit
 };
 
 PlanCheck ValidatePlan(const Domain& domain, const Problem& problem,
-                       const std::vector<PlanAction>& plan);
+                       const std::vector<PlanAction>& plan,
+                       const ValidationLimits& limits = {});
 
 }  // namespace nmr_deliberation::planning
 
