@@ -2,6 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 project(nmr_deliberation VERSION 0.1.0 LANGUAGES CXX)
 
 option(NMR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(NMR_FUZZ "Build the libFuzzer targets (clang++; cmake/fuzz.cmake)" OFF)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp
@@ -44,12 +45,18 @@ catkin_package(
 )
 
 # Compile options every target of this package gets: C++17, warnings as
-# errors, and the sanitizers when NMR_SANITIZE is on.
+# errors, and the sanitizers when NMR_SANITIZE is on; with NMR_FUZZ, the
+# sanitizers and libFuzzer's coverage instrumentation.
 function(nmr_target_defaults target)
   target_compile_features(${target} PUBLIC cxx_std_17)
   set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
-  if(NMR_SANITIZE)
+  if(NMR_FUZZ)
+    target_compile_options(${target} PRIVATE
+      -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+      -fno-sanitize-recover=undefined)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  elseif(NMR_SANITIZE)
     target_compile_options(${target} PRIVATE
       -fsanitize=address,undefined -fno-omit-frame-pointer
       -fno-sanitize-recover=undefined)
@@ -87,6 +94,7 @@ target_compile_features(nmr_common INTERFACE cxx_std_17)
 
 # Each layer of DESIGN.md lists its sources, executables and tests in a file
 # of its own.
+include(cmake/fuzz.cmake)
 include(cmake/reasoning.cmake)
 include(cmake/reasoning_tests.cmake)
 include(cmake/planning.cmake)

@@ -36,7 +36,7 @@ target_include_directories(ffplan PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ffplan PRIVATE nmr_common)
 nmr_target_defaults(ffplan)
-if(NOT NMR_SANITIZE)
+if(NOT NMR_SANITIZE AND NOT NMR_FUZZ)
   target_link_options(ffplan PRIVATE -static)
 endif()
 set_target_properties(ffplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY
@@ -73,3 +73,11 @@ if(CATKIN_ENABLE_TESTING)
       ${CMAKE_CURRENT_SOURCE_DIR}/test/data/pddl/ipc/childsnack-sat14-strips/domain.pddl
       ${CMAKE_CURRENT_SOURCE_DIR}/test/data/pddl/ipc/childsnack-sat14-strips/p01.pddl)
 endif()
+
+# The fuzzer of the PDDL parser, grounding and validator (cmake/fuzz.cmake).
+nmr_add_fuzz_target(pddl
+  SOURCES test/fuzz/pddl_fuzzer.cpp
+  LIBRARIES nmr_planning
+  SEEDS test/data/pddl pddl
+  DICT test/fuzz/pddl.dict
+  MAX_LEN 65536)

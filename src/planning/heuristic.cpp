@@ -14,7 +14,7 @@ void Offsets(std::vector<int>* begin) {
 
 }  // namespace
 
-FfHeuristic::FfHeuristic(const Task& task) : task_(task) {
+FfHeuristic::FfHeuristic(const Task& task) {
   const size_t nf = task.facts.size();
   size_t units = 0, pre_total = 0, add_total = 0;
   for (const GroundAction& action : task.actions) {

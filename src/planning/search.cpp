@@ -187,6 +187,11 @@ class Searcher {
     if (options_.trace != nullptr)
       std::fprintf(options_.trace, format, args...);
   }
+  // Text without conversions (clang's -Wformat-security rejects a
+  // non-literal format without arguments).
+  void Trace(const char* text) {
+    if (options_.trace != nullptr) std::fputs(text, options_.trace);
+  }
 
   bool TimeUp() {
     if (options_.time_limit_seconds <= 0) return false;

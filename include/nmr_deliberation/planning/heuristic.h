@@ -52,7 +52,6 @@ class FfHeuristic {
   int Run(int frontier_size, std::vector<int>* helpful);
   int Extract(int max_level, std::vector<int>* helpful);
 
-  const Task& task_;
   // Relaxed effects ("units"): action plus one of its effects.
   std::vector<int> unit_action_;
   std::vector<int> unit_pre_begin_, unit_pre_count_;  // into unit_pre_

@@ -1,0 +1,96 @@
+(define (domain satellite)
+(:requirements :equality :strips)
+(:predicates
+	 (on_board ?i ?s) (supports ?i ?m) (pointing ?s ?d) (power_avail ?s) (power_on ?i) (calibrated ?i) (have_image ?d ?m) (calibration_target ?i ?d)(satellite ?x) (direction ?x) (instrument ?x) (mode ?x) )
+(:action turn_to
+ :parameters ( ?s ?d_new ?d_prev)
+ :precondition
+	(and (satellite ?s) (direction ?d_new) (direction ?d_prev)  (pointing ?s ?d_prev))
+ :effect
+	(and (pointing ?s ?d_new) (not (pointing ?s ?d_prev))))
+
+(:action switch_on
+ :parameters ( ?i ?s)
+ :precondition
+	(and (instrument ?i) (satellite ?s)  (on_board ?i ?s) (power_avail ?s))
+ :effect
+	(and (power_on ?i) (not (calibrated ?i)) (not (power_avail ?s))))
+
+(:action switch_off
+ :parameters ( ?i ?s)
+ :precondition
+	(and (instrument ?i) (satellite ?s)  (on_board ?i ?s) (power_on ?i))
+ :effect
+	(and (power_avail ?s) (not (power_on ?i))))
+
+(:action calibrate
+ :parameters ( ?s ?i ?d)
+ :precondition
+	(and (satellite ?s) (instrument ?i) (direction ?d)  (on_board ?i ?s) (calibration_target ?i ?d) (pointing ?s ?d) (power_on ?i))
+ :effect
+	 (calibrated ?i))
+
+(:action take_image
+ :parameters ( ?s ?d ?i ?m)
+ :precondition
+	(and (satellite ?s) (direction ?d) (instrument ?i) (mode ?m)  (calibrated ?i) (on_board ?i ?s) (supports ?i ?m) (power_on ?i) (pointing ?s ?d) (power_on ?i))
+ :effect
+	 (have_image ?d ?m))
+
+)
+
+;;; problem
+(define (problem strips-sat-x-1)
+(:domain satellite)
+(:objects
+	satellite0
+	instrument0
+	instrument1
+	infrared0
+	infrared1
+	image2
+	GroundStation1
+	Star0
+	GroundStation2
+	Planet3
+	Planet4
+	Phenomenon5
+	Phenomenon6
+	Star7
+)
+(:init
+	(satellite satellite0)
+	(instrument instrument0)
+	(supports instrument0 infrared1)
+	(supports instrument0 infrared0)
+	(calibration_target instrument0 Star0)
+	(instrument instrument1)
+	(supports instrument1 image2)
+	(supports instrument1 infrared1)
+	(supports instrument1 infrared0)
+	(calibration_target instrument1 GroundStation2)
+	(on_board instrument0 satellite0)
+	(on_board instrument1 satellite0)
+	(power_avail satellite0)
+	(pointing satellite0 Planet4)
+	(mode infrared0)
+	(mode infrared1)
+	(mode image2)
+	(direction GroundStation1)
+	(direction Star0)
+	(direction GroundStation2)
+	(direction Planet3)
+	(direction Planet4)
+	(direction Phenomenon5)
+	(direction Phenomenon6)
+	(direction Star7)
+)
+(:goal (and
+	(have_image Planet3 infrared0)
+	(have_image Planet4 infrared0)
+	(have_image Phenomenon5 image2)
+	(have_image Phenomenon6 infrared0)
+	(have_image Star7 infrared0)
+))
+
+)

@@ -1,0 +1,197 @@
+// libFuzzer target: the PDDL parser, the grounding and the plan validator on
+// a domain, a problem and a plan read from one input.
+//
+// Input: the domain's text, then optionally a line ";;; problem" and the
+// problem's text, then optionally a line ";;; plan" and a plan (FF's output
+// or one "(action arg ...)" a line). A file of test/data/pddl alone is a
+// domain. Before it is split, the input is expanded by two macros, so that a
+// few mutated bytes stand for deep nesting and long bodies (plain byte
+// mutation does not reach 20,000 nested formulas):
+//   {N*TEXT}  TEXT N times, e.g. "{20000*(and }(p){20000*)}"
+//   {N#NAME}  "NAME0 NAME1 ... NAME<N-1> ", e.g. "(:objects {10000#o})"
+// (TEXT and NAME end at the first '}'; N is decimal; the expansion stops
+// growing at 4 MiB.) The custom mutator inserts such macros around and in
+// place of balanced lists of the input, the rest of the time it leaves the
+// mutation to libFuzzer.
+//
+// What must hold: no crash, no sanitizer report, every error message names
+// its file, and the grounding and the validator end within their bounds.
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <random>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "nmr_deliberation/planning/grounding.h"
+#include "nmr_deliberation/planning/pddl.h"
+#include "nmr_deliberation/planning/validator.h"
+
+extern "C" size_t LLVMFuzzerMutate(uint8_t* data, size_t size,
+                                   size_t max_size);
+
+namespace {
+
+using nmr_deliberation::planning::Ground;
+using nmr_deliberation::planning::GroundingLimits;
+using nmr_deliberation::planning::ParseDomain;
+using nmr_deliberation::planning::ParsePlan;
+using nmr_deliberation::planning::ParseProblem;
+using nmr_deliberation::planning::ToPddl;
+using nmr_deliberation::planning::ValidatePlan;
+using nmr_deliberation::planning::ValidationLimits;
+
+constexpr size_t kMaxExpanded = size_t{4} << 20;
+
+std::string Expand(std::string_view in) {
+  std::string out;
+  size_t i = 0;
+  while (i < in.size()) {
+    const char c = in[i];
+    if (c != '{') {
+      out += c;
+      ++i;
+      continue;
+    }
+    size_t j = i + 1;
+    long long n = 0;
+    while (j < in.size() && in[j] >= '0' && in[j] <= '9' && n < 10000000) {
+      n = n * 10 + (in[j] - '0');
+      ++j;
+    }
+    const size_t close = in.find('}', j);
+    if (j == i + 1 || j >= in.size() || (in[j] != '*' && in[j] != '#') ||
+        close == std::string_view::npos) {
+      out += c;
+      ++i;
+      continue;
+    }
+    const std::string_view text = in.substr(j + 1, close - j - 1);
+    for (long long k = 0; k < n && out.size() < kMaxExpanded; ++k) {
+      out += text;
+      if (in[j] == '#') {
+        out += std::to_string(k);
+        out += ' ';
+      }
+    }
+    i = close + 1;
+  }
+  return out;
+}
+
+// The part of `text` between the line `from` (or the start, if empty) and
+// the line `to` (or the end), "" if `from` is not there.
+std::string_view Part(std::string_view text, std::string_view from,
+                      std::string_view to) {
+  size_t begin = 0;
+  if (!from.empty()) {
+    begin = text.find(from);
+    if (begin == std::string_view::npos) return {};
+    begin += from.size();
+  }
+  const size_t end = to.empty() ? text.size() : text.find(to, begin);
+  return text.substr(begin, end == std::string_view::npos ? text.size() - begin
+                                                          : end - begin);
+}
+
+// Every error must name its file first ("FILE:LINE:COL: ..." or "FILE: ...").
+void CheckNamed(const std::string& message, const std::string& file) {
+  if (message.compare(0, file.size(), file) != 0) std::abort();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string input =
+      Expand(std::string_view(reinterpret_cast<const char*>(data), size));
+  const std::string_view domain_text =
+      Part(input, "", "\n;;; problem\n");
+  const std::string_view problem_text =
+      Part(input, "\n;;; problem\n", "\n;;; plan\n");
+  const std::string_view plan_text = Part(input, "\n;;; plan\n", "");
+
+  auto domain = ParseDomain(domain_text, "domain.pddl");
+  if (!domain) {
+    CheckNamed(domain.error().message, "domain.pddl:");
+    return 0;
+  }
+  auto problem = ParseProblem(problem_text, "problem.pddl", *domain);
+  if (!problem) {
+    CheckNamed(problem.error().message, "problem.pddl:");
+    return 0;
+  }
+  (void)ToPddl(problem->goal);
+
+  GroundingLimits grounding_limits;
+  grounding_limits.time_limit_seconds = 2;
+  grounding_limits.max_bytes = size_t{256} << 20;
+  auto grounded = Ground(*domain, *problem, grounding_limits);
+  if (!grounded && grounded.error().message.empty()) std::abort();
+
+  auto plan = ParsePlan(plan_text, "plan.txt");
+  if (!plan) {
+    CheckNamed(plan.error().message, "plan.txt:");
+    return 0;
+  }
+  ValidationLimits validation_limits;
+  validation_limits.time_limit_seconds = 2;
+  const auto check = ValidatePlan(*domain, *problem, *plan, validation_limits);
+  if (!check.valid && check.message.empty()) std::abort();
+  return 0;
+}
+
+// Structure-aware mutation: half of the time libFuzzer's own, otherwise a
+// balanced list "(...)" of the input is wrapped in N connectives, repeated
+// N times, or a long list of names is inserted after an opening parenthesis.
+extern "C" size_t LLVMFuzzerCustomMutator(uint8_t* data, size_t size,
+                                          size_t max_size,
+                                          unsigned int seed) {
+  std::minstd_rand rng(seed);
+  if (rng() % 2 == 0 || size == 0) {
+    return LLVMFuzzerMutate(data, size, max_size);
+  }
+  const std::string in(reinterpret_cast<const char*>(data), size);
+  std::vector<size_t> opens;
+  for (size_t i = 0; i < in.size(); ++i) {
+    if (in[i] == '(') opens.push_back(i);
+  }
+  if (opens.empty()) return LLVMFuzzerMutate(data, size, max_size);
+  const size_t begin = opens[rng() % opens.size()];
+  size_t end = begin;
+  for (int depth = 0; end < in.size(); ++end) {
+    if (in[end] == '(') ++depth;
+    if (in[end] == ')' && --depth == 0) break;
+  }
+  if (end >= in.size()) end = in.size() - 1;
+  static const char* const kCounts[] = {"2", "30", "1000", "25000", "400000"};
+  const std::string n = kCounts[rng() % 5];
+  static const char* const kWrappers[] = {
+      "(and ",         "(not ",        "(or ",         "(imply () ",
+      "(forall (?v) ", "(exists (?v) ", "(when (and) ", "(",
+  };
+  std::string out;
+  switch (rng() % 3) {
+    case 0:  // nesting
+      out = in.substr(0, begin) + "{" + n + "*" + kWrappers[rng() % 8] + "}" +
+            in.substr(begin, end + 1 - begin) + "{" + n + "*)}" +
+            in.substr(end + 1);
+      break;
+    case 1:  // a long body
+      out = in.substr(0, begin) + "{" + n + "*" +
+            in.substr(begin, end + 1 - begin) + "}" + in.substr(end + 1);
+      break;
+    default: {  // many names (objects, parameters, arguments)
+      static const char* const kNames[] = {"o", "?x", "t", "- t o"};
+      const size_t space = in.find(' ', begin);
+      const size_t pos =
+          rng() % 2 || space == std::string::npos ? begin + 1 : space;
+      out = in.substr(0, pos) + " {" + n + "#" + kNames[rng() % 4] + "} " +
+            in.substr(pos);
+    }
+  }
+  if (out.size() > max_size) return LLVMFuzzerMutate(data, size, max_size);
+  std::copy(out.begin(), out.end(), data);
+  return out.size();
+}
