@@ -49,7 +49,7 @@ install(TARGETS ffplan
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(test pddl_parser grounding search symmetry ffplan)
+  foreach(test pddl_parser grounding search symmetry ffplan hostile_input)
     nmr_add_gtest(planning_${test}_test SANITIZE
       SOURCES test/unit/planning/${test}_test.cpp
       LIBRARIES nmr_planning)
@@ -72,6 +72,17 @@ if(CATKIN_ENABLE_TESTING)
       $<TARGET_FILE:ffplan>
       ${CMAKE_CURRENT_SOURCE_DIR}/test/data/pddl/ipc/childsnack-sat14-strips/domain.pddl
       ${CMAKE_CURRENT_SOURCE_DIR}/test/data/pddl/ipc/childsnack-sat14-strips/p01.pddl)
+  # -t bounds the whole run: a domain file that never comes (a FIFO nobody
+  # writes to blocks open() for ever) ends with exit 4 by the watchdog.
+  add_test(NAME ffplan_executable_time_limit_while_reading
+    COMMAND sh -c "d=$(mktemp -d); mkfifo \"$d/domain.pddl\"; \"$0\" -t 0.5 -o \"$d/domain.pddl\" -f \"$d/domain.pddl\" 2>\"$d/err\"; code=$?; err=$(cat \"$d/err\"); rm -rf \"$d\"; echo \"exit $code: $err\"; [ $code -eq 4 ] && [ \"$err\" = 'ff: time limit of 0.5 seconds reached, no plan found' ]"
+      $<TARGET_FILE:ffplan>)
+  set_tests_properties(ffplan_executable_time_limit_while_reading PROPERTIES
+    TIMEOUT 60)
+  # 400,000 nested lists: exit 2 naming file, line and column, no crash.
+  add_test(NAME ffplan_executable_deep_nesting
+    COMMAND sh -c "d=$(mktemp -d); f=\"$d/deep.pddl\"; { printf '%400000s' '' | tr ' ' '('; printf '%400000s' '' | tr ' ' ')'; } >\"$f\"; err=$(\"$0\" -o \"$f\" -f \"$f\" 2>&1 >/dev/null); code=$?; rm -rf \"$d\"; echo \"exit $code: $err\"; [ $code -eq 2 ] && [ \"$err\" = \"$f:1:1001: syntax error: lists nested deeper than 1000 levels\" ]"
+      $<TARGET_FILE:ffplan>)
 endif()
 
 # The fuzzer of the PDDL parser, grounding and validator (cmake/fuzz.cmake).
@@ -80,4 +91,5 @@ nmr_add_fuzz_target(pddl
   LIBRARIES nmr_planning
   SEEDS test/data/pddl pddl
   DICT test/fuzz/pddl.dict
-  MAX_LEN 65536)
+  MAX_LEN 65536
+  REGRESSION_RUNS 500)

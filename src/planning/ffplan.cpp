@@ -1,8 +1,14 @@
 // The ffplan command line: parse, ground, search, print as FF prints.
 #include "nmr_deliberation/planning/ffplan.h"
 
+#include <signal.h>
+#include <sys/time.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <exception>
 #include <new>
@@ -20,15 +26,18 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: ffplan -o DOMAIN -f PROBLEM [-E] [-A] [-G] [-S] [-t SECONDS]\n"
-    "              [-P STATES] [-B greedy|wastar]\n"
-    "       ffplan --validate DOMAIN PROBLEM PLANFILE\n"
+    "              [-M MIB] [-P STATES] [-B greedy|wastar]\n"
+    "       ffplan [-t SECONDS] --validate DOMAIN PROBLEM PLANFILE\n"
     "  -E          skip enforced hill-climbing, best-first search only\n"
     "  -A          hill-climb to all goals at once (no goal agenda)\n"
     "  -G          keep the states added-goal deletion would drop in\n"
     "              hill-climbing\n"
     "  -S          no symmetry pruning in best-first search: only identical\n"
     "              states are duplicates, as in FF 2.3\n"
-    "  -t SECONDS  give up (exit 4) after this much time\n"
+    "  -t SECONDS  give up (exit 4) after this much time, parsing and\n"
+    "              grounding included\n"
+    "  -M MIB      give up (exit 5) when grounding would hold more than\n"
+    "              this much memory (default 4096)\n"
     "  -P STATES   leave hill-climbing for best-first search when one\n"
     "              plateau takes more evaluations (default 10000; 0: never,\n"
     "              as FF 2.3)\n"
@@ -37,6 +46,40 @@ constexpr const char* kUsage =
     "              preferred) or wastar (FF 2.3's, f = g + 5h)\n";
 
 using Clock = std::chrono::steady_clock;
+
+// The watchdog of the executable's -t: SIGALRM kWatchdogGraceSeconds after
+// the limit (parsing, grounding and search check the limit themselves and
+// end first, with their statistics; this catches whatever does not), and
+// the handler writes the message and exits 4 (async-signal-safe: write and
+// _exit only).
+constexpr double kWatchdogGraceSeconds = 0.5;
+char watchdog_message[160];
+size_t watchdog_message_size = 0;
+
+void OnWatchdog(int) {
+  ssize_t ignored = ::write(STDERR_FILENO, watchdog_message,
+                            watchdog_message_size);
+  (void)ignored;
+  ::_exit(kExitTimeout);
+}
+
+void ArmWatchdog(double seconds) {
+  const int n = std::snprintf(watchdog_message, sizeof watchdog_message,
+                              "ff: time limit of %g seconds reached, no plan "
+                              "found\n",
+                              seconds);
+  watchdog_message_size = n > 0 ? static_cast<size_t>(n) : 0;
+  struct sigaction action = {};
+  action.sa_handler = OnWatchdog;
+  sigemptyset(&action.sa_mask);
+  ::sigaction(SIGALRM, &action, nullptr);
+  const double at = seconds + kWatchdogGraceSeconds;
+  itimerval timer = {};
+  timer.it_value.tv_sec = static_cast<time_t>(at);
+  timer.it_value.tv_usec =
+      static_cast<suseconds_t>((at - std::floor(at)) * 1e6);
+  ::setitimer(ITIMER_REAL, &timer, nullptr);
+}
 
 double Seconds(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double>(to - from).count();
@@ -80,7 +123,9 @@ int CheckPlan(const Task& task, const std::vector<int>& plan) {
 }
 
 int Validate(const char* domain_file, const char* problem_file,
-             const char* plan_file, std::FILE* out, std::FILE* err) {
+             const char* plan_file, double time_limit_seconds, std::FILE* out,
+             std::FILE* err) {
+  const Clock::time_point start = Clock::now();
   auto domain = ParseDomainFile(domain_file);
   if (!domain) {
     std::fprintf(err, "%s\n", domain.error().message.c_str());
@@ -101,7 +146,16 @@ int Validate(const char* domain_file, const char* problem_file,
     std::fprintf(err, "%s\n", plan.error().message.c_str());
     return kExitInputError;
   }
-  const PlanCheck check = ValidatePlan(*domain, *problem, *plan);
+  ValidationLimits limits;
+  if (time_limit_seconds > 0) {
+    limits.time_limit_seconds =
+        std::max(1e-9, time_limit_seconds - Seconds(start, Clock::now()));
+  }
+  const PlanCheck check = ValidatePlan(*domain, *problem, *plan, limits);
+  if (check.timed_out) {
+    std::fprintf(err, "ff: %s\n", check.message.c_str());
+    return kExitTimeout;
+  }
   if (!check.valid) {
     std::fprintf(out, "plan invalid: %s\n", check.message.c_str());
     return kExitPlanInvalid;
@@ -110,8 +164,17 @@ int Validate(const char* domain_file, const char* problem_file,
   return kExitPlan;
 }
 
+// The -t message, as FF prints it.
+void PrintTimeLimit(double seconds, std::FILE* out) {
+  std::fprintf(out,
+               "\n\nff: time limit of %g seconds reached, no plan "
+               "found.\n\n\n\n",
+               seconds);
+}
+
 int Plan(const char* domain_file, const char* problem_file,
-         const SearchOptions& base_options, std::FILE* out, std::FILE* err) {
+         const SearchOptions& base_options, size_t grounding_bytes,
+         std::FILE* out, std::FILE* err) {
   const Clock::time_point start = Clock::now();
   std::fprintf(out, "\nff: parsing domain file\n");
   auto domain = ParseDomainFile(domain_file);
@@ -132,8 +195,24 @@ int Plan(const char* domain_file, const char* problem_file,
   std::fprintf(out, "problem '%s' defined\n ... done.\n\n\n",
                Upper(problem->name).c_str());
   const Clock::time_point parsed = Clock::now();
-  auto grounded = Ground(*domain, *problem);
+  GroundingLimits limits;
+  limits.max_bytes = grounding_bytes;
+  if (base_options.time_limit_seconds > 0) {
+    limits.time_limit_seconds = base_options.time_limit_seconds -
+                                Seconds(start, parsed);
+    if (limits.time_limit_seconds <= 0) {
+      PrintTimeLimit(base_options.time_limit_seconds, out);
+      return kExitTimeout;
+    }
+  }
+  auto grounded = Ground(*domain, *problem, limits);
   if (!grounded) {
+    if (grounded.error().code == ErrorCode::kTimeout) {
+      PrintTimeLimit(base_options.time_limit_seconds, out);
+      std::fflush(out);
+      std::fprintf(err, "%s\n", grounded.error().message.c_str());
+      return kExitTimeout;
+    }
     std::fflush(out);
     std::fprintf(err, "%s\n", grounded.error().message.c_str());
     return grounded.error().code == ErrorCode::kResource ? kExitInternal
@@ -187,10 +266,7 @@ int Plan(const char* domain_file, const char* problem_file,
                  "unsolvable.\n\n\n\n");
     code = kExitUnsolvable;
   } else {
-    std::fprintf(out,
-                 "\n\nff: time limit of %g seconds reached, no plan "
-                 "found.\n\n\n\n",
-                 base_options.time_limit_seconds);
+    PrintTimeLimit(base_options.time_limit_seconds, out);
     code = kExitTimeout;
   }
   const GroundingStats& s = grounded->stats;
@@ -226,11 +302,13 @@ int Usage(std::FILE* err, const std::string& why) {
 }  // namespace
 
 int RunFfplan(int argc, const char* const* argv, std::FILE* out,
-              std::FILE* err) {
+              std::FILE* err, bool watchdog) {
   try {
     const char* domain = nullptr;
     const char* problem = nullptr;
+    const char* const* validate = nullptr;
     SearchOptions options;
+    size_t grounding_mib = kDefaultGroundingMib;
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
       auto value = [&](const char* what) -> const char* {
@@ -239,13 +317,11 @@ int RunFfplan(int argc, const char* const* argv, std::FILE* out,
         return argv[++i];
       };
       if (arg == "--validate") {
-        if (argc - i - 1 != 3 || i != 1) {
+        if (argc - i - 1 != 3) {
           return Usage(err, "--validate takes DOMAIN PROBLEM PLANFILE");
         }
-        const int code =
-            Validate(argv[i + 1], argv[i + 2], argv[i + 3], out, err);
-        std::fflush(out);
-        return code;
+        validate = argv + i + 1;
+        i += 3;
       } else if (arg == "-o") {
         if ((domain = value("domain")) == nullptr) {
           return Usage(err, "-o needs a file");
@@ -270,6 +346,15 @@ int RunFfplan(int argc, const char* const* argv, std::FILE* out,
           return Usage(err, "-t needs a positive number of seconds");
         }
         options.time_limit_seconds = t;
+      } else if (arg == "-M") {
+        const char* v = value("mib");
+        char* end = nullptr;
+        const long long n = v == nullptr ? -1 : std::strtoll(v, &end, 10);
+        if (v == nullptr || end == v || *end != '\0' || n <= 0 ||
+            n > (1LL << 40)) {
+          return Usage(err, "-M needs a positive number of MiB");
+        }
+        grounding_mib = static_cast<size_t>(n);
       } else if (arg == "-P") {
         const char* v = value("states");
         char* end = nullptr;
@@ -294,10 +379,23 @@ int RunFfplan(int argc, const char* const* argv, std::FILE* out,
         return Usage(err, "unknown argument '" + arg + "'");
       }
     }
-    if (domain == nullptr || problem == nullptr) {
+    if (validate != nullptr && (domain != nullptr || problem != nullptr)) {
+      return Usage(err, "--validate takes its files, not -o or -f");
+    }
+    if (validate == nullptr && (domain == nullptr || problem == nullptr)) {
       return Usage(err, "both -o DOMAIN and -f PROBLEM are needed");
     }
-    const int code = Plan(domain, problem, options, out, err);
+    if (watchdog && options.time_limit_seconds > 0) {
+      ArmWatchdog(options.time_limit_seconds);
+    }
+    if (validate != nullptr) {
+      const int code = Validate(validate[0], validate[1], validate[2],
+                                options.time_limit_seconds, out, err);
+      std::fflush(out);
+      return code;
+    }
+    const int code =
+        Plan(domain, problem, options, grounding_mib << 20, out, err);
     std::fflush(out);
     return code;
   } catch (const std::bad_alloc&) {

@@ -5,5 +5,6 @@
 #include "nmr_deliberation/planning/ffplan.h"
 
 int main(int argc, char** argv) {
-  return nmr_deliberation::planning::RunFfplan(argc, argv, stdout, stderr);
+  return nmr_deliberation::planning::RunFfplan(argc, argv, stdout, stderr,
+                                               /*watchdog=*/true);
 }

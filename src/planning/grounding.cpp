@@ -7,7 +7,6 @@
 #include <cctype>
 #include <chrono>
 #include <cstdint>
-#include <cstdio>
 #include <map>
 #include <memory>
 #include <optional>
@@ -383,12 +382,9 @@ class Grounder {
       return false;
     }
     if (Clock::now() < deadline_) return false;
-    char seconds[32];
-    std::snprintf(seconds, sizeof seconds, "%g", limits_.time_limit_seconds);
     limit_error_ = Unexpected(
         ErrorCode::kTimeout,
-        problem_.file + ": time limit of " + seconds +
-            " seconds reached while grounding (" +
+        problem_.file + ": time limit reached while grounding (" +
             std::to_string(actions_.size()) + " ground actions so far)");
     return true;
   }

@@ -103,6 +103,26 @@ struct SExpr {
   std::vector<SExpr> items;
   int line = 0;
   int column = 0;
+
+  SExpr() = default;
+  SExpr(SExpr&&) = default;
+  SExpr& operator=(SExpr&&) = default;
+  SExpr(const SExpr&) = delete;
+  SExpr& operator=(const SExpr&) = delete;
+  // Frees the tree level by level: the implicit destructor would recurse
+  // once per level of nesting.
+  ~SExpr() {
+    if (items.empty()) return;
+    std::vector<std::vector<SExpr>> lists;
+    lists.push_back(std::move(items));
+    while (!lists.empty()) {
+      std::vector<SExpr> list = std::move(lists.back());
+      lists.pop_back();
+      for (SExpr& e : list) {
+        if (!e.items.empty()) lists.push_back(std::move(e.items));
+      }
+    }  // `list` goes here, its items without items of their own
+  }
 };
 
 // Character classes of the tokenizer, for the C locale: white space (as
@@ -173,7 +193,10 @@ class Tokenizer {
     }
   }
 
-  // At '(' : reads up to the matching ')'. Iterative to bound stack use.
+  // At '(' : reads up to the matching ')'. Iterative to bound stack use;
+  // lists nested deeper than kMaxPddlNesting are an error, so that the
+  // reader, the grounding and the validator, which recurse once per level,
+  // never exhaust the stack.
   Expected<void> ReadList(SExpr* out) {
     std::vector<SExpr*> stack;
     out->is_list = true;
@@ -199,6 +222,10 @@ class Tokenizer {
       item.line = line_;
       item.column = column();
       if (c == '(') {
+        if (stack.size() >= kMaxPddlNesting) {
+          return Error("lists nested deeper than " +
+                       std::to_string(kMaxPddlNesting) + " levels");
+        }
         item.is_list = true;
         ++pos_;
         stack.push_back(&item);
@@ -373,6 +400,75 @@ class Reader {
   Unexpected Semantic(const SExpr& e, const std::string& what) const {
     return Unexpected(ErrorCode::kSemantic, ToString(Loc(e)) + ": " + what);
   }
+  static Unexpected SemanticAt(const SourceLocation& at,
+                               const std::string& what) {
+    return Unexpected(ErrorCode::kSemantic, ToString(at) + ": " + what);
+  }
+
+  // An error at the second of two names of `list` (from `begin` on) that
+  // are the same: `what` is "parameter", "object", ...
+  static Expected<void> CheckDistinct(const std::vector<TypedName>& list,
+                                      size_t begin, const char* what) {
+    std::unordered_map<std::string_view, const TypedName*> seen;
+    for (size_t i = begin; i < list.size(); ++i) {
+      auto [it, inserted] = seen.emplace(list[i].name, &list[i]);
+      if (!inserted) {
+        return SemanticAt(list[i].location,
+                          std::string(what) + " '" + list[i].name +
+                              "' declared twice (first at line " +
+                              std::to_string(it->second->location.line) + ")");
+      }
+    }
+    return {};
+  }
+
+  // An error unless the scope, grown by the list `at`, is within bounds.
+  Expected<void> CheckScope(const Scope& scope, const SExpr& at) const {
+    if (scope.size() <= kMaxPddlVariablesInScope) return {};
+    return Semantic(at, "more than " +
+                            std::to_string(kMaxPddlVariablesInScope) +
+                            " variables in scope");
+  }
+
+  // An error naming the cycle if a type is its own ancestor
+  // ("a - b  b - a"). Depth-first, iterative, linear in the declarations.
+  Expected<void> CheckTypeCycles() const {
+    const std::vector<TypeDecl>& types = domain_->types;
+    std::unordered_map<std::string_view, size_t> index;
+    for (size_t i = 0; i < types.size(); ++i) index.emplace(types[i].name, i);
+    enum : char { kNew, kOnPath, kDone };
+    std::vector<char> state(types.size(), kNew);
+    std::vector<std::pair<size_t, size_t>> path;  // type, next parent
+    for (size_t start = 0; start < types.size(); ++start) {
+      if (state[start] != kNew) continue;
+      path.emplace_back(start, 0);
+      state[start] = kOnPath;
+      while (!path.empty()) {
+        auto& [type, next] = path.back();
+        if (next == types[type].parents.size()) {
+          state[type] = kDone;
+          path.pop_back();
+          continue;
+        }
+        auto it = index.find(types[type].parents[next++]);
+        if (it == index.end() || state[it->second] == kDone) continue;
+        const size_t parent = it->second;
+        if (state[parent] == kNew) {
+          state[parent] = kOnPath;
+          path.emplace_back(parent, 0);
+          continue;
+        }
+        std::string cycle;
+        size_t k = 0;
+        while (path[k].first != parent) ++k;
+        for (; k < path.size(); ++k) cycle += types[path[k].first].name + " - ";
+        cycle += types[parent].name;
+        return SemanticAt(types[path.back().first].location,
+                          "cyclic types: " + cycle);
+      }
+    }
+    return {};
+  }
 
   Expected<void> ExpectHeader(const SExpr& top, const char* kind,
                               std::string* name) {
@@ -496,11 +592,24 @@ class Reader {
       }
     }
     pending_parents_.clear();
+    std::unordered_map<std::string_view, int> declared_at;
+    for (const TypeDecl& d : domain_->types) {
+      declared_at.emplace(d.name, d.location.line);
+    }
+    for (TypedName& t : list) {
+      if (t.name == "object") continue;
+      auto [it, inserted] = declared_at.emplace(t.name, t.location.line);
+      if (!inserted) {
+        return SemanticAt(t.location, "type '" + t.name +
+                                          "' declared twice (first at line " +
+                                          std::to_string(it->second) + ")");
+      }
+    }
     for (TypedName& t : list) {
       if (t.name == "object") continue;
       domain_->types.push_back(TypeDecl{t.name, t.types, t.location});
     }
-    return {};
+    return CheckTypeCycles();
   }
 
   Expected<void> ReadObjects(const SExpr& section, std::vector<TypedName>* out,
@@ -508,8 +617,15 @@ class Reader {
     const size_t before = out->size();
     if (auto r = ReadTypedList(section, 1, false, out); !r) return r;
     for (size_t i = before; i < out->size(); ++i) {
-      (void)what;
-      objects_.insert((*out)[i].name);
+      const TypedName& o = (*out)[i];
+      // Against every section of this kind so far (there may be several).
+      auto [it, inserted] = listed_at_.emplace(o.name, o.location.line);
+      if (!inserted) {
+        return SemanticAt(o.location, std::string(what) + " '" + o.name +
+                                          "' declared twice (first at line " +
+                                          std::to_string(it->second) + ")");
+      }
+      objects_.insert(o.name);
     }
     return {};
   }
@@ -534,6 +650,8 @@ class Reader {
         return Semantic(e, "predicate '" + p.name + "' declared twice");
       }
       if (auto r = ReadTypedList(e, 1, true, &p.parameters); !r) return r;
+      // Parameters of a predicate only count (IPC's logistics declares
+      // "(in ?obj ?obj)"): the same name twice is no error here.
       domain_->predicates.push_back(std::move(p));
     }
     return {};
@@ -576,9 +694,13 @@ class Reader {
         if (auto r = ReadTypedList(value, 0, true, &action.parameters); !r) {
           return r;
         }
+        if (auto r = CheckDistinct(action.parameters, 0, "parameter"); !r) {
+          return r;
+        }
         for (const TypedName& p : action.parameters) {
           scope.emplace_back(p.name, p.types);
         }
+        if (auto r = CheckScope(scope, value); !r) return r;
         have_params = true;
       } else if (key.atom == ":precondition") {
         auto f = ReadFormula(value, &scope);
@@ -699,9 +821,15 @@ class Reader {
       if (auto r = ReadTypedList(e.items[1], 0, true, &f.variables); !r) {
         return Unexpected(r.error());
       }
+      if (auto r = CheckDistinct(f.variables, 0, "variable"); !r) {
+        return Unexpected(r.error());
+      }
       const size_t depth = scope->size();
       for (const TypedName& v : f.variables) {
         scope->emplace_back(v.name, v.types);
+      }
+      if (auto r = CheckScope(*scope, e.items[1]); !r) {
+        return Unexpected(r.error());
       }
       auto c = ReadFormula(e.items[2], scope);
       scope->resize(depth);
@@ -777,9 +905,15 @@ class Reader {
       if (auto r = ReadTypedList(e.items[1], 0, true, &eff.variables); !r) {
         return Unexpected(r.error());
       }
+      if (auto r = CheckDistinct(eff.variables, 0, "variable"); !r) {
+        return Unexpected(r.error());
+      }
       const size_t depth = scope->size();
       for (const TypedName& v : eff.variables) {
         scope->emplace_back(v.name, v.types);
+      }
+      if (auto r = CheckScope(*scope, e.items[1]); !r) {
+        return Unexpected(r.error());
       }
       auto c = ReadEffect(e.items[2], scope);
       scope->resize(depth);
@@ -849,6 +983,8 @@ class Reader {
   Domain* domain_ = nullptr;
   std::set<std::string> declared_types_;
   std::unordered_set<std::string> objects_;  // only looked up
+  // The constants or objects this reader listed, with their line.
+  std::unordered_map<std::string, int> listed_at_;
   bool reading_types_ = false;
   std::vector<std::pair<std::string, SourceLocation>> pending_parents_;
 };

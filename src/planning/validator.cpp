@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
-#include <cstdio>
 #include <set>
 #include <string>
 #include <unordered_map>
@@ -229,21 +228,18 @@ class Interpreter {
     if (stopped_) {
       check.valid = false;
       check.timed_out = true;
-      check.message = "validation stopped at step " +
-                      std::to_string(check.failed_step) + ": time limit of " +
-                      FormatSeconds(time_limit_seconds_) + " s reached";
+      check.message =
+          std::string("validation stopped ") +
+          (check.failed_step == static_cast<int>(plan.size())
+               ? "at the goal"
+               : "at step " + std::to_string(check.failed_step)) +
+          ": time limit reached";
     }
     return check;
   }
 
  private:
   using Clock = std::chrono::steady_clock;
-
-  static std::string FormatSeconds(double s) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%g", s);
-    return buffer;
-  }
 
   // True once the deadline passed; the clock is read every 1024 calls.
   bool Stopped() const {
@@ -331,8 +327,59 @@ class Interpreter {
 
 }  // namespace
 
+namespace {
+
+std::string_view TrimSpace(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) {
+    s.remove_prefix(1);
+  }
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) {
+    s.remove_suffix(1);
+  }
+  return s;
+}
+
+// After "step" (any case) and spaces, or at the start: "N:" with N decimal;
+// what follows in *rest; false if the line is not numbered.
+bool StripNumber(std::string_view line, bool allow_step,
+                 std::string_view* rest) {
+  if (allow_step && line.size() >= 4 &&
+      Lower(std::string(line.substr(0, 4))) == "step") {
+    line = TrimSpace(line.substr(4));
+  }
+  size_t k = 0;
+  while (k < line.size() && std::isdigit(static_cast<unsigned char>(line[k]))) {
+    ++k;
+  }
+  if (k == 0 || k >= line.size() || line[k] != ':') return false;
+  *rest = line.substr(k + 1);
+  return true;
+}
+
+// A line only FF's output has: "ff: ..." or "step    0: ...".
+bool IsFfLine(std::string_view line) {
+  line = TrimSpace(line);
+  if (line.substr(0, 3) == "ff:") return true;
+  std::string_view rest;
+  return line.size() >= 4 && Lower(std::string(line.substr(0, 4))) == "step" &&
+         StripNumber(line, true, &rest);
+}
+
+}  // namespace
+
 Expected<std::vector<PlanAction>> ParsePlan(std::string_view text,
                                             const std::string& file) {
+  // FF's output is recognised by its "ff: ..." or "step    0: ..." lines;
+  // there, the numbered lines are the steps and every other line is FF's
+  // talk. Anywhere else, each line that is not blank or a comment must be one
+  // step "(ACTION ARG ...)", optionally numbered "N: (...)".
+  bool ff_output = false;
+  for (size_t pos = 0; pos < text.size() && !ff_output;) {
+    size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    ff_output = IsFfLine(text.substr(pos, end - pos));
+    pos = end + 1;
+  }
   std::vector<PlanAction> plan;
   int line_number = 0;
   size_t pos = 0;
@@ -342,60 +389,54 @@ Expected<std::vector<PlanAction>> ParsePlan(std::string_view text,
     std::string_view line = text.substr(pos, end - pos);
     pos = end + 1;
     ++line_number;
+    const std::string where = file + ":" + std::to_string(line_number) + ": ";
     if (const size_t c = line.find(';'); c != std::string_view::npos) {
       line = line.substr(0, c);
     }
-    size_t i = 0;
-    while (i < line.size() &&
-           std::isspace(static_cast<unsigned char>(line[i]))) {
-      ++i;
-    }
-    line = line.substr(i);
+    line = TrimSpace(line);
     if (line.empty()) continue;
     std::string_view body;
-    if (line[0] == '(') {
-      body = line;
-    } else {
+    if (ff_output) {
       // FF: "step    0: A B", "        1: A B"
-      std::string_view rest = line;
-      if (Lower(std::string(rest.substr(0, 4))) == "step") {
-        rest = rest.substr(4);
-        size_t k = 0;
-        while (k < rest.size() &&
-               std::isspace(static_cast<unsigned char>(rest[k]))) {
-          ++k;
-        }
-        rest = rest.substr(k);
-      }
-      size_t k = 0;
-      while (k < rest.size() &&
-             std::isdigit(static_cast<unsigned char>(rest[k]))) {
-        ++k;
-      }
-      if (k == 0 || k >= rest.size() || rest[k] != ':') continue;
-      body = rest.substr(k + 1);
-    }
-    std::string s(body);
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) {
-      s.pop_back();
-    }
-    size_t b = 0;
-    while (b < s.size() && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-    s = s.substr(b);
-    if (!s.empty() && s[0] == '(') {
-      const size_t close = s.find(')');
-      if (close == std::string::npos) {
+      if (!StripNumber(line, true, &body)) continue;
+      body = TrimSpace(body);
+    } else {
+      if (line[0] != '(' && !StripNumber(line, false, &body)) {
         return Unexpected(ErrorCode::kSyntax,
-                          file + ":" + std::to_string(line_number) +
-                              ": expected ')' closing the plan step");
+                          where + "expected a plan step '(ACTION ARG ...)', "
+                                  "found '" + std::string(line) + "'");
       }
-      s = s.substr(1, close - 1);
+      if (line[0] == '(') body = line;
+      body = TrimSpace(body);
+      if (body.empty() || body[0] != '(') {
+        return Unexpected(ErrorCode::kSyntax,
+                          where + "expected a plan step '(ACTION ARG ...)' "
+                                  "after the step number");
+      }
     }
-    std::vector<std::string> words = Words(s);
+    if (!body.empty() && body[0] == '(') {
+      const size_t close = body.find(')');
+      if (body.find('(', 1) < close) {
+        return Unexpected(ErrorCode::kSyntax,
+                          where + "expected names in the plan step, "
+                                  "found '('");
+      }
+      if (close == std::string_view::npos) {
+        return Unexpected(ErrorCode::kSyntax,
+                          where + "expected ')' closing the plan step");
+      }
+      const std::string_view after = TrimSpace(body.substr(close + 1));
+      if (!after.empty()) {
+        return Unexpected(ErrorCode::kSyntax,
+                          where + "expected one plan step a line, found '" +
+                              std::string(after) + "' after it");
+      }
+      body = body.substr(1, close - 1);
+    }
+    std::vector<std::string> words = Words(body);
     if (words.empty()) {
       return Unexpected(ErrorCode::kSyntax,
-                        file + ":" + std::to_string(line_number) +
-                            ": expected an action name in the plan step");
+                        where + "expected an action name in the plan step");
     }
     PlanAction step;
     step.name = words[0];

@@ -8,6 +8,7 @@
 #ifndef NMR_DELIBERATION_PLANNING_PDDL_H_
 #define NMR_DELIBERATION_PLANNING_PDDL_H_
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -130,6 +131,15 @@ struct Problem {
   std::vector<GroundAtom> init;
   Formula goal;
 };
+
+// Bounds of the parser, so that what it accepts can be grounded and
+// validated by code that recurses once per level of nesting and once per
+// variable: lists nested deeper (the domain or problem's own "(define"
+// counts as level 1), and more variables in scope at one place (an action's
+// parameters and the variables of the quantifiers around it), are errors
+// naming file and line. FF itself allows 15 parameters a schema.
+inline constexpr size_t kMaxPddlNesting = 1000;
+inline constexpr size_t kMaxPddlVariablesInScope = 256;
 
 // The requirements the parser and planner support; any other one is an
 // error naming it.

@@ -23,10 +23,12 @@ struct PlanAction {
   int line = 0;                   // in the plan file, 0 if none
 };
 
-// Reads a plan: either FF's output ("step    0: PICK BALL1 ROOMA LEFT",
-// "        1: ..."; every other line is ignored) or one "(action arg ...)"
-// per line (";" starts a comment). kSyntax naming file and line for a
-// malformed step line.
+// Reads a plan: either FF's output, recognised by its "ff: ..." or "step
+// 0: PICK BALL1 ROOMA LEFT" lines (the numbered lines "        1: ..." are the steps,
+// every other line is ignored), or one "(action arg ...)" per line,
+// optionally numbered "0: (...)" (";" starts a comment). kSyntax naming
+// file and line for a malformed step and, outside FF's output, for any line
+// that is not blank, a comment or exactly one step.
 Expected<std::vector<PlanAction>> ParsePlan(std::string_view text,
                                             const std::string& file);
 

@@ -279,5 +279,72 @@ TEST(FfplanTest, ValidateExitCodes) {
   EXPECT_EQ(r.code, kExitInputError);
 }
 
+// A file in a fresh folder of its own under $TMPDIR or /tmp.
+std::string WriteTemp(const std::string& name, const std::string& text) {
+  const char* tmp = std::getenv("TMPDIR");
+  std::string pattern =
+      std::string(tmp != nullptr ? tmp : "/tmp") + "/ffplan_test.XXXXXX";
+  if (mkdtemp(pattern.data()) == nullptr) return "";
+  const std::string path = pattern + "/" + name;
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (f == nullptr) return "";
+  std::fwrite(text.data(), 1, text.size(), f);
+  std::fclose(f);
+  return path;
+}
+
+std::string Objects(int n) {
+  std::string out;
+  for (int i = 0; i < n; ++i) out += " o" + std::to_string(i);
+  return out;
+}
+
+constexpr const char* kPairsDomain =
+    "(define (domain d) (:predicates (p ?x ?y) (q))\n"
+    " (:action a :parameters (?x ?y) :precondition (q) :effect (p ?x ?y)))\n";
+
+TEST(FfplanTest, TimeLimitBoundsGroundingAndValidation) {
+  const std::string domain = WriteTemp("d.pddl", kPairsDomain);
+  // 100^6 cases of a goal that is always TRUE: only time grows.
+  const std::string problem = WriteTemp(
+      "p.pddl", "(define (problem q) (:domain d) (:objects" + Objects(100) +
+                    ")\n (:init (q)) (:goal (forall (?a ?b ?c ?d ?e ?f) (or "
+                    "(= ?a ?b) (not (= ?a ?b))))))\n");
+  Outcome r = Ffplan({"-o", domain, "-f", problem, "-t", "0.1"});
+  EXPECT_EQ(r.code, kExitTimeout);
+  EXPECT_TRUE(Has(r.out, "ff: time limit of 0.1 seconds reached")) << r.out;
+  EXPECT_TRUE(Has(r.err, problem + ": time limit reached while grounding"))
+      << r.err;
+  const std::string plan = WriteTemp("plan", "(a o1 o2)\n");
+  r = Ffplan({"-t", "0.1", "--validate", domain, problem, plan});
+  EXPECT_EQ(r.code, kExitTimeout);
+  EXPECT_EQ(r.err, "ff: validation stopped at the goal: time limit reached\n");
+}
+
+TEST(FfplanTest, GroundingMemoryBound) {
+  const std::string domain = WriteTemp("d.pddl", kPairsDomain);
+  const std::string problem = WriteTemp(
+      "p.pddl", "(define (problem r) (:domain d) (:objects" + Objects(10000) +
+                    ") (:init (q)) (:goal (p o1 o2)))\n");
+  const Outcome r = Ffplan({"-o", domain, "-f", problem, "-M", "16"});
+  EXPECT_EQ(r.code, kExitInternal);
+  EXPECT_TRUE(Has(r.err, problem + ": grounding needs more than 16 MiB"))
+      << r.err;
+  EXPECT_EQ(Ffplan({"-o", domain, "-f", problem, "-M", "0"}).code,
+            kExitUsage);
+}
+
+TEST(FfplanTest, ValidateNamesALineItCannotRead) {
+  for (const char* text : {"(move p0 p1)\ngarbage\n(move p1 p2)\n",
+                           "(move p0 p1) (move p1 p2)\n(move p2 p3)\n"}) {
+    const std::string plan = WriteTemp("plan.txt", text);
+    const Outcome r = Ffplan({"--validate", kData + "line/domain.pddl",
+                              kData + "line/walk.pddl", plan});
+    EXPECT_EQ(r.code, kExitInputError);
+    EXPECT_TRUE(Has(r.err, plan + ":")) << r.err;
+    EXPECT_EQ(r.out, "");
+  }
+}
+
 }  // namespace
 }  // namespace nmr_deliberation::planning
