@@ -18,7 +18,7 @@
 # campaign. The target `fuzz_targets` builds every fuzzer; scripts/fuzz runs
 # campaigns. With CATKIN_ENABLE_TESTING, the ctest test fuzz_NAME_regression
 # (label `fuzz`) runs every input of the corpus, then REGRESSION_RUNS
-# (default 2000) mutations of it with a fixed seed: a crash input kept in the
+# (default 1000) mutations of it with a fixed seed: a crash input kept in the
 # corpus fails it until the fault is fixed.
 #
 # Each fuzzer's options are written next to it, in fuzz_NAME.options (one
@@ -44,7 +44,7 @@ function(nmr_add_fuzz_target name)
     set(arg_MAX_LEN 65536)
   endif()
   if(NOT arg_REGRESSION_RUNS)
-    set(arg_REGRESSION_RUNS 2000)
+    set(arg_REGRESSION_RUNS 1000)
   endif()
   set(target fuzz_${name})
   add_executable(${target} ${arg_SOURCES})

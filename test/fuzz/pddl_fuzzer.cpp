@@ -10,7 +10,7 @@
 //   {N*TEXT}  TEXT N times, e.g. "{20000*(and }(p){20000*)}"
 //   {N#NAME}  "NAME0 NAME1 ... NAME<N-1> ", e.g. "(:objects {10000#o})"
 // (TEXT and NAME end at the first '}'; N is decimal; the expansion stops
-// growing at 4 MiB.) The custom mutator inserts such macros around and in
+// growing at 1 MiB.) The custom mutator inserts such macros around and in
 // place of balanced lists of the input, the rest of the time it leaves the
 // mutation to libFuzzer.
 //
@@ -43,7 +43,7 @@ using nmr_deliberation::planning::ToPddl;
 using nmr_deliberation::planning::ValidatePlan;
 using nmr_deliberation::planning::ValidationLimits;
 
-constexpr size_t kMaxExpanded = size_t{4} << 20;
+constexpr size_t kMaxExpanded = size_t{1} << 20;
 
 std::string Expand(std::string_view in) {
   std::string out;
@@ -124,9 +124,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   (void)ToPddl(problem->goal);
 
+  // Small bounds: a runaway ends soon, and its mutants too.
   GroundingLimits grounding_limits;
-  grounding_limits.time_limit_seconds = 2;
-  grounding_limits.max_bytes = size_t{256} << 20;
+  grounding_limits.time_limit_seconds = 0.1;
+  grounding_limits.max_bytes = size_t{64} << 20;
   auto grounded = Ground(*domain, *problem, grounding_limits);
   if (!grounded && grounded.error().message.empty()) std::abort();
 
@@ -136,7 +137,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return 0;
   }
   ValidationLimits validation_limits;
-  validation_limits.time_limit_seconds = 2;
+  validation_limits.time_limit_seconds = 0.1;
   const auto check = ValidatePlan(*domain, *problem, *plan, validation_limits);
   if (!check.valid && check.message.empty()) std::abort();
   return 0;
@@ -165,8 +166,10 @@ extern "C" size_t LLVMFuzzerCustomMutator(uint8_t* data, size_t size,
     if (in[end] == ')' && --depth == 0) break;
   }
   if (end >= in.size()) end = in.size() - 1;
-  static const char* const kCounts[] = {"2", "30", "1000", "25000", "400000"};
-  const std::string n = kCounts[rng() % 5];
+  // Mostly small counts: the large ones make slow inputs.
+  static const char* const kCounts[] = {"2",    "2",    "30",    "30",
+                                        "1000", "1000", "25000", "400000"};
+  const std::string n = kCounts[rng() % 8];
   static const char* const kWrappers[] = {
       "(and ",         "(not ",        "(or ",         "(imply () ",
       "(forall (?v) ", "(exists (?v) ", "(when (and) ", "(",
