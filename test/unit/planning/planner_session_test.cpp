@@ -229,6 +229,36 @@ TEST(PlannerSessionTest, SolvesSeveralProblemsWithOneServer) {
   EXPECT_EQ(session.starts(), 1);
 }
 
+// The timeout holds whatever the problem: grounding a goal of 100^6 cases
+// (each TRUE: no normal form grows, only time) is killed with the server at
+// the deadline, by the session and by RunPlanner, and the next call plans.
+TEST(PlannerSessionTest, TimeoutHoldsOnARunawayGrounding) {
+  TempDir dir;
+  const fs::path domain = dir.path() / "runaway.pddl";
+  WriteFile(domain.string(),
+            "(define (domain d) (:predicates (p ?x))\n"
+            " (:action a :parameters (?x) :effect (p ?x)))\n");
+  std::string objects;
+  for (int i = 0; i < 100; ++i) objects += " o" + std::to_string(i);
+  const std::string problem =
+      "(define (problem q) (:domain d) (:objects" + objects +
+      ")\n (:goal (forall (?a ?b ?c ?d ?e ?f) (or (= ?a ?b) (not (= ?a "
+      "?b))))))\n";
+  PlannerSession session({NMR_FFPLAN_SERVE});
+  Expected<Plan> plan =
+      session.Solve(domain.string(), problem, milliseconds(300));
+  ASSERT_FALSE(plan);
+  EXPECT_EQ(plan.error().code, ErrorCode::kTimeout) << plan.error().message;
+  plan = RunPlanner({NMR_FFPLAN, "-o", "{domain}", "-f", "{problem}"},
+                    domain.string(), problem, milliseconds(300));
+  ASSERT_FALSE(plan);
+  EXPECT_EQ(plan.error().code, ErrorCode::kTimeout) << plan.error().message;
+  plan = session.Solve(kDomain.string(),
+                       ReadFile(kData / (kProblems[0] + ".pddl")),
+                       milliseconds(20000));
+  EXPECT_TRUE(plan) << Describe(plan);
+}
+
 // The CPU of `pid`'s affinity when it holds exactly one, else -1.
 int OnlyCpu(pid_t pid) {
   cpu_set_t set;
