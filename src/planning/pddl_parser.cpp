@@ -330,6 +330,9 @@ class Reader {
       return Unexpected(r.error());
     }
     for (const TypeDecl& t : domain.types) declared_types_.insert(t.name);
+    for (size_t i = 0; i < domain.predicates.size(); ++i) {
+      predicate_index_.emplace(domain.predicates[i].name, i);
+    }
     for (const TypedName& c : domain.constants) objects_.insert(c.name);
     bool have_goal = false;
     for (size_t i = 2; i < top.items.size(); ++i) {
@@ -646,12 +649,13 @@ class Reader {
         return Syntax(e.items[0],
                       "expected a predicate name, found '" + p.name + "'");
       }
-      if (domain_->FindPredicate(p.name) != nullptr) {
+      if (predicate_index_.count(p.name) > 0) {
         return Semantic(e, "predicate '" + p.name + "' declared twice");
       }
       if (auto r = ReadTypedList(e, 1, true, &p.parameters); !r) return r;
       // Parameters of a predicate only count (IPC's logistics declares
       // "(in ?obj ?obj)"): the same name twice is no error here.
+      predicate_index_.emplace(p.name, domain_->predicates.size());
       domain_->predicates.push_back(std::move(p));
     }
     return {};
@@ -667,7 +671,7 @@ class Reader {
       return Syntax(section, "expected an action name after ':action'");
     }
     action.name = section.items[1].atom;
-    if (domain_->FindAction(action.name) != nullptr) {
+    if (!action_names_.insert(action.name).second) {
       return Semantic(section.items[1],
                       "action '" + action.name + "' declared twice");
     }
@@ -750,7 +754,10 @@ class Reader {
           e, "expected an atom '(PREDICATE ARG ...)', found " + Describe(e));
     }
     *predicate = e.items[0].atom;
-    const Predicate* p = domain_->FindPredicate(*predicate);
+    auto found = predicate_index_.find(*predicate);
+    const Predicate* p = found == predicate_index_.end()
+                             ? nullptr
+                             : &domain_->predicates[found->second];
     if (p == nullptr) {
       return Semantic(e.items[0], "undeclared predicate '" + *predicate + "'");
     }
@@ -983,6 +990,10 @@ class Reader {
   Domain* domain_ = nullptr;
   std::set<std::string> declared_types_;
   std::unordered_set<std::string> objects_;  // only looked up
+  // Lookups that would be linear in the declarations: the index of each
+  // predicate in domain_->predicates, the actions read so far.
+  std::unordered_map<std::string, size_t> predicate_index_;
+  std::unordered_set<std::string> action_names_;
   // The constants or objects this reader listed, with their line.
   std::unordered_map<std::string, int> listed_at_;
   bool reading_types_ = false;
