@@ -48,6 +48,7 @@ class Interpreter {
                       std::chrono::duration<double>(limits.time_limit_seconds));
       time_limit_seconds_ = limits.time_limit_seconds;
     }
+    max_effect_atoms_ = limits.max_effect_atoms;
     std::unordered_map<std::string, std::vector<std::string>> parents;
     for (const TypeDecl& t : domain.types) parents[t.name] = t.parents;
     for (const TypedName& o : AllObjects(domain, problem)) {
@@ -212,7 +213,9 @@ class Interpreter {
       case EffectKind::kForall:
         ForEachBinding(e.variables, 0, env, [&](Env& inner) {
           CollectEffects(e.children[0], &inner, adds, dels);
-          return true;
+          if (adds->size() + dels->size() <= max_effect_atoms_) return true;
+          too_many_effects_ = true;
+          return false;
         });
         return;
       case EffectKind::kWhen:
@@ -297,6 +300,11 @@ class Interpreter {
       std::vector<std::string> adds, dels;
       CollectEffects(action->effect, &env, &adds, &dels);
       if (stopped_) return check;
+      if (too_many_effects_) {
+        check.message = where + ": effects of more than " +
+                        std::to_string(max_effect_atoms_) + " atoms";
+        return check;
+      }
       for (const std::string& d : dels) state_.erase(d);
       for (const std::string& a : adds) state_.insert(a);
     }
@@ -320,6 +328,8 @@ class Interpreter {
   double time_limit_seconds_ = 0;
   mutable long long calls_ = 0;
   mutable bool stopped_ = false;
+  size_t max_effect_atoms_ = 0;
+  mutable bool too_many_effects_ = false;
   std::vector<std::string> objects_;
   std::unordered_map<std::string, std::set<std::string>> types_;
   std::unordered_set<std::string> state_;

@@ -8,6 +8,7 @@
 #ifndef NMR_DELIBERATION_PLANNING_VALIDATOR_H_
 #define NMR_DELIBERATION_PLANNING_VALIDATOR_H_
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -40,9 +41,14 @@ struct PlanCheck {
 };
 
 // A quantifier is evaluated over every object: a goal "(forall (?a ?b ?c ?d
-// ?e ?f) ...)" over 100 objects has 10^12 cases. This bounds the work.
+// ?e ?f) ...)" over 100 objects has 10^12 cases, an effect "(forall (?a ?b
+// ?c ?d) (p ?a ?b ?c ?d))" adds 10^8 atoms. These bound the work and the
+// memory.
 struct ValidationLimits {
   double time_limit_seconds = 0;  // wall clock from the call; 0: no limit
+  // Atoms one step may add and delete; beyond, the plan is invalid at that
+  // step ("effects of more than N atoms").
+  size_t max_effect_atoms = 10'000'000;
 };
 
 PlanCheck ValidatePlan(const Domain& domain, const Problem& problem,

@@ -272,5 +272,27 @@ TEST(HostileInputTest, GroundingAndValidationStopAtTheirTimeLimit) {
   EXPECT_EQ(check.message, "validation stopped at the goal: time limit reached");
 }
 
+TEST(HostileInputTest, ValidationBoundsTheAtomsOfOneStep) {
+  auto d = ParseDomain(
+      "(define (domain d) (:predicates (p ?a ?b ?c))\n (:action a :effect "
+      "(forall (?a ?b ?c) (p ?a ?b ?c))))",
+      "d.pddl");
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  auto p = ParseProblem("(define (problem q) (:domain d) (:objects" +
+                            Objects(20) + ") (:goal (p o1 o2 o3)))",
+                        "p.pddl", *d);
+  ASSERT_TRUE(p.ok()) << p.error().message;
+  auto plan = ParsePlan("(a)\n", "plan");
+  ASSERT_TRUE(plan.ok());
+  ValidationLimits limits;
+  limits.max_effect_atoms = 1000;
+  PlanCheck check = ValidatePlan(*d, *p, *plan, limits);
+  EXPECT_FALSE(check.valid);
+  EXPECT_FALSE(check.timed_out);
+  EXPECT_EQ(check.message, "step 0 (a) (line 1): effects of more than 1000 atoms");
+  // 8000 atoms are within the default bound.
+  EXPECT_TRUE(ValidatePlan(*d, *p, *plan).valid);
+}
+
 }  // namespace
 }  // namespace nmr_deliberation::planning
