@@ -11,6 +11,7 @@ add_library(nmr_decision
   src/decision/problem_writer.cpp
   src/decision/stage_statistics.cpp
   src/decision/term.cpp
+  src/decision/trace_reader.cpp
   src/decision/trace_writer.cpp
 )
 target_include_directories(nmr_decision PUBLIC
@@ -18,7 +19,7 @@ target_include_directories(nmr_decision PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(nmr_decision
   PUBLIC nmr_common nmr_reasoning nmr_planning nmr_planner_client
-  PRIVATE yaml-cpp)
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 nmr_target_defaults(nmr_decision)
 set_target_properties(nmr_decision PROPERTIES POSITION_INDEPENDENT_CODE ON)
 install(TARGETS nmr_decision
@@ -53,8 +54,8 @@ if(CATKIN_ENABLE_TESTING)
     LIBRARIES nmr_decision)
   # The live theory's checks run the built nmr_eval.
   target_compile_definitions(decision_deliberator_test PRIVATE
-    NMR_EVAL="$<TARGET_FILE:nmr_eval>")
-  add_dependencies(decision_deliberator_test nmr_eval)
+    NMR_EVAL="$<TARGET_FILE:nmr_eval>" NMR_LINT="$<TARGET_FILE:nmr_lint>")
+  add_dependencies(decision_deliberator_test nmr_eval nmr_lint)
 endif()
 if(CATKIN_ENABLE_TESTING AND TARGET ffplan)
   nmr_add_gtest(decision_auv_cycle_test

@@ -1,5 +1,6 @@
 :- module(nmr_loader,
           [ load_theory/2,
+            read_theory/3,
             theory_rule/4
           ]).
 
@@ -53,6 +54,10 @@ The compiled theory lives in module nmr_theory:
     log G0 with those slots; no clause for a predicate not indexed.
   - index_slots(N): the number of slots of the index term.
   - rule_at(Label, Kind, File, Line): where each rule was read.
+  - rule_keys(Kind, Index, BodyKeys, HeadKey): the keys (literal_key/2)
+    of each rule's body literals and head, Kind `w` or `default`, Index
+    the default's position (0 for a W rule); what nmr_extension's
+    conflict analysis reads.
 
 The rest of a body is compiled from a list of goals: gnd(L) (L is ground
 when reached: a lookup in the trie), idx(Slot, L) (a scan of the derived
@@ -85,6 +90,7 @@ they are (defaults).
     nmr_theory:index_p/5,
     nmr_theory:index_n/5,
     nmr_theory:rule_at/4,
+    nmr_theory:rule_keys/4,
     nmr_theory:index_key/2,
     nmr_theory:index_slots/1.
 
@@ -99,9 +105,32 @@ they are (defaults).
 %   untouched by a failed load.
 
 load_theory(Files, info(Files, NDefaults, NWRules, Hash)) :-
+    read_files(Files, Contents, Rules, _),
+    atomic_list_concat(Contents, Concat),
+    sha_hash(Concat, HashBytes, [algorithm(sha256), encoding(utf8)]),
+    hash_atom(HashBytes, Hash),
+    install(Rules, NDefaults, NWRules).
+
+%!  read_theory(+Files:list, -Rules:list, -Notes:list) is det.
+%
+%   Reads and checks Files as load_theory/2 does, with the same errors,
+%   but leaves the theory in force as it is.  Rules holds
+%   rule(Kind, Label, File, Line, Body, Head) for every rule, in theory
+%   order: Kind is `default` or `w`, Body a list of lit(Literal) and
+%   cmp(Comparison), Head a literal or `false`, with the rule's variables
+%   shared between Body and Head.  Notes holds note(Label, Comments) with
+%   the text of each comment read with the rule (those before it, back to
+%   the previous rule).  The designer tools (nmr_lint, nmr_check) read the
+%   theory this way.
+
+read_theory(Files, Rules, Notes) :-
+    read_files(Files, _, Rules, Notes).
+
+read_files(Files, Contents, Rules, Notes) :-
     must_be(list, Files),
     maplist(read_file_terms, Files, Contents, PerFile),
-    append(PerFile, Items),
+    append(PerFile, Items0),
+    pairs_keys_values(Items0, Items, Notes0),
     partition([I]>>(I = err(_, _)), Items, Errors0, Rules),
     duplicate_errors(Rules, DupErrors),
     append(Errors0, DupErrors, Errors),
@@ -111,10 +140,7 @@ load_theory(Files, info(Files, NDefaults, NWRules, Hash)) :-
         throw(nmr_error(Code, Message))
     ;   true
     ),
-    atomic_list_concat(Contents, Concat),
-    sha_hash(Concat, HashBytes, [algorithm(sha256), encoding(utf8)]),
-    hash_atom(HashBytes, Hash),
-    install(Rules, NDefaults, NWRules).
+    include(nonvar, Notes0, Notes).
 
 %!  theory_rule(?Label, ?Kind, ?File, ?Line) is nondet.
 %
@@ -124,7 +150,9 @@ theory_rule(Label, Kind, File, Line) :-
     nmr_theory:rule_at(Label, Kind, File, Line).
 
 %   read_file_terms(+File, -Content, -Items)
-%   Items holds rule(...) for each good term and err(Code, Msg) otherwise.
+%   Items holds Item-Note for each term: Item is rule(...) for a good term
+%   and err(Code, Msg) otherwise; Note is note(Label, Comments) for a rule
+%   and unbound for an error.
 
 read_file_terms(File, Content, Items) :-
     catch(read_file_to_string(File, Content0, [encoding(utf8)]), E, true),
@@ -137,7 +165,7 @@ read_file_terms(File, Content, Items) :-
     ;   io_message(E, Why),
         format(string(Msg), "~w: cannot read the rule file: ~w", [File, Why]),
         Content = "",
-        Items = [err(io, Msg)]
+        Items = [err(io, Msg)-_]
     ).
 
 io_message(error(existence_error(_, _), _), "no such file") :- !.
@@ -148,11 +176,11 @@ read_terms(Stream, File, Content, Items) :-
     stream_property(Stream, position(Start)),
     stream_position_data(char_count, Start, StartChar),
     nmr_read_options(VarNames, Options0),
-    Options = [term_position(Pos)|Options0],
+    Options = [term_position(Pos), comments(Comments)|Options0],
     catch(read_term(Stream, Term, Options), E, true),
     (   nonvar(E)
     ->  syntax_error_item(E, File, Content, StartChar, Item),
-        Items = [Item|Rest],
+        Items = [Item-_|Rest],
         (   at_end_of_stream(Stream)
         ->  Rest = []
         ;   read_terms(Stream, File, Content, Rest)
@@ -161,7 +189,8 @@ read_terms(Stream, File, Content, Items) :-
     ->  Items = []
     ;   stream_position_data(line_count, Pos, Line),
         check_term(Term, VarNames, File, Line, Item),
-        Items = [Item|Rest],
+        item_note(Item, Comments, Note),
+        Items = [Item-Note|Rest],
         read_terms(Stream, File, Content, Rest)
     ).
 
@@ -209,6 +238,11 @@ blanks --> [].
 label_codes([C|Cs]) --> [C], { code_type(C, lower) }, label_rest(Cs).
 label_rest([C|Cs]) --> [C], { code_type(C, csym) }, !, label_rest(Cs).
 label_rest([]) --> [].
+
+item_note(rule(_, Label, _, _, _, _), Comments, note(Label, Texts)) :-
+    !,
+    pairs_values(Comments, Texts).
+item_note(_, _, _).
 
 %   check_term(+Term, +VarNames, +File, +Line, -Item)
 
@@ -489,6 +523,7 @@ install(Rules, NDefaults, NWRules) :-
     retractall(nmr_theory:index_p(_, _, _, _, _)),
     retractall(nmr_theory:index_n(_, _, _, _, _)),
     retractall(nmr_theory:rule_at(_, _, _, _)),
+    retractall(nmr_theory:rule_keys(_, _, _, _)),
     retractall(nmr_theory:index_key(_, _)),
     retractall(nmr_theory:index_slots(_)),
     flag(nmr_index_slots, _, 0),
@@ -520,6 +555,10 @@ install_rule(rule(Kind, Label, File, Line, Body, Head), Trs, Tail, D0-W0, D-W) :
         TKind = d(D, Label),
         Fact = nmr_theory:d_start(D, Label, Head)
     ),
+    maplist(literal_key, Lits, BodyKeys),
+    literal_key(Head, HeadKey),
+    (   Kind == w -> KIndex = 0 ; KIndex = D ),
+    assertz(nmr_theory:rule_keys(Kind, KIndex, BodyKeys, HeadKey)),
     (   Lits == []
     ->  (   maplist(holds_now, Cmps)
         ->  assertz(Fact)

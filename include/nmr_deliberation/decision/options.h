@@ -23,7 +23,11 @@ struct Options {
   std::vector<std::string> planner_argv;  // it, split, ffplan resolved
   double planner_timeout_s = 1.0;         // ~planner_timeout
   double max_observation_age_s = 3.0;     // ~max_observation_age
+  double status_timeout_s = 3.0;          // ~status_timeout
   std::string trace_file;                 // ~trace_file; empty: none
+  // ~contract: the skill-layer contract whose resources and states the node
+  // accepts; empty: every resource and state.
+  std::string contract;
   int diagnostics_window = 60;            // ~diagnostics_window: cycles
   // ~watch_rules: reload the theory when a .pl file of rules_dir changes.
   bool watch_rules = false;

@@ -5,10 +5,12 @@
 #define NMR_DELIBERATION_NODE_PARAMETERS_H_
 
 #include <string>
+#include <vector>
 
 #include <ros/node_handle.h>
 
 #include "nmr_deliberation/common/expected.h"
+#include "nmr_deliberation/decision/observation_store.h"
 #include "nmr_deliberation/decision/options.h"
 
 namespace nmr_deliberation::node {
@@ -16,17 +18,43 @@ namespace nmr_deliberation::node {
 // The built ffplan: next to this executable (devel or install space), else
 // the path it had at build time, else "ffplan" (looked up on PATH).
 std::string FfplanPath();
-// The built nmr_eval, found the same way (the live theory's checker).
+// The built nmr_eval and nmr_lint, found the same way (the live theory's
+// checks).
 std::string NmrEvalPath();
+std::string NmrLintPath();
 
 // Defaults from the package's folder: rules/auv, rules/nmr,
-// pddl/auv_domain.pddl, config/missions/two_transects.yaml, and the
-// planner command "ffplan -o {domain} -f {problem}".
+// pddl/auv_domain.pddl, config/missions/two_transects.yaml,
+// config/contract/auv.yaml, and the planner command
+// "ffplan -o {domain} -f {problem}".
 decision::Options DefaultOptions(const std::string& package_dir);
 
 // Every private parameter of `private_node` (a nested one counts as its
-// top-level name), converted and checked. Errors name the parameter.
+// top-level name), converted and checked. Errors name the parameter, and
+// end with ParameterServerHint.
 Expected<decision::Options> LoadOptions(const ros::NodeHandle& private_node);
+
+// The resources of the contract file (~contract) and their states, a
+// resource that takes waypoint names taking those of `waypoints`; ""
+// accepts every resource and state (an empty KnownResources). A contract
+// that does not load is the loader's error (file, line, field).
+Expected<decision::KnownResources> LoadKnownResources(
+    const std::string& contract_file,
+    const std::vector<std::string>& waypoints);
+
+// What to add to an error about a private parameter of the node whose
+// private namespace is `private_namespace` (e.g. "/auv1/decision_node"):
+// the parameter stays on the master after the node stops, so every later
+// start would fail the same way until it is deleted. (Inline: the
+// simulator's node uses it without linking the decision node.)
+inline std::string ParameterServerHint(const std::string& private_namespace) {
+  return ". Private parameters stay on the master after the node stops: "
+         "`rosparam list " +
+         private_namespace + "` shows them, `rosparam delete " +
+         private_namespace +
+         "/NAME` removes one (the package's launch files clear them at "
+         "every start)";
+}
 
 }  // namespace nmr_deliberation::node
 

@@ -236,6 +236,7 @@ TEST_F(DeliberatorTest, MissionCompleteIsNewsOnceAndResumes) {
 
 TEST_F(DeliberatorTest, NoGoalIsMissionComplete) {
   Observe(10.0, "boat");
+  store().RecordTrigger(4, SkillCall{"go", {"boat", "home"}}, 9.0);
   store().UpdateSkillStatus(4, SkillCall{"go", {"boat", "home"}},
                             SkillState::kSuccess, "");
   const Decision d = deliberator_->Cycle(10.0);
@@ -272,10 +273,11 @@ TEST_F(DeliberatorTest, RunningSkillContinuesAndAnotherDecisionInterrupts) {
   EXPECT_EQ(d.action, "shut_down");
 }
 
-TEST_F(DeliberatorTest, FinishedOrUnansweredSkillsAreSentAgain) {
+TEST_F(DeliberatorTest, FinishedSkillsAreSentAgain) {
   Observe(10.0, "boat");
   ASSERT_EQ(deliberator_->Cycle(10.0).trigger_id, 1u);
-  // The trigger got no status for longer than max_observation_age.
+  store().UpdateSkillStatus(1, SkillCall{"go", {"boat", "home"}},
+                            SkillState::kInterrupted, "");
   Observe(14.0, "boat");
   Decision d = deliberator_->Cycle(14.0);
   EXPECT_EQ(d.outcome, outcome::kPlan);
@@ -290,6 +292,123 @@ TEST_F(DeliberatorTest, FinishedOrUnansweredSkillsAreSentAgain) {
                             SkillState::kInterrupted, "");
   Observe(16.0, "boat");
   EXPECT_EQ(deliberator_->Cycle(16.0).trigger_id, 4u);
+}
+
+TEST_F(DeliberatorTest, ATriggerWithoutStatusIsSentOnceMoreThenGivenUp) {
+  Observe(10.0, "boat");
+  ASSERT_EQ(deliberator_->Cycle(10.0).trigger_id, 1u);
+  // No status for 3 s (status_timeout): still taken as running.
+  Observe(13.0, "boat");
+  Decision d = deliberator_->Cycle(13.0);
+  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.trigger_id, 0u);
+  EXPECT_TRUE(Has(d.observations, "skill(go(boat,home),running)"));
+  // Past it: the same trigger, same id, once more.
+  Observe(14.0, "boat");
+  d = deliberator_->Cycle(14.0);
+  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.trigger_id, 1u);
+  EXPECT_EQ(d.unacknowledged, "resent");
+  EXPECT_EQ(d.reason,
+            "plan (verified step 0 of 2), sent as trigger 1, sent again: no "
+            "status within 3.0 s");
+  EXPECT_TRUE(Has(d.observations, "skill(go(boat,home),running)"));
+  Observe(17.0, "boat");
+  d = deliberator_->Cycle(17.0);
+  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.trigger_id, 0u);
+  EXPECT_EQ(d.unacknowledged, "");
+  // No status 3 s after that either: given up, the fallback of its own
+  // cause, and W_obs no longer says it runs.
+  Observe(17.5, "boat");
+  d = deliberator_->Cycle(17.5);
+  EXPECT_EQ(d.outcome, outcome::kFallback);
+  EXPECT_EQ(d.fallback_cause, "no_skill_status");
+  EXPECT_EQ(d.unacknowledged, "given_up");
+  EXPECT_EQ(d.action, "hold");
+  EXPECT_EQ(d.trigger_id, 2u);
+  EXPECT_FALSE(Has(d.observations, "skill(go(boat,home),running)"));
+  EXPECT_NE(d.reason.find("no_skill_status: trigger 1 (go(boat,home)) got no "
+                          "status within 3.0 s of being sent, nor of being "
+                          "sent again"),
+            std::string::npos)
+      << d.reason;
+  // The fallback's trigger is a trigger like any other.
+  store().UpdateSkillStatus(2, SkillCall{"hold", {}}, SkillState::kRunning, "");
+  Observe(18.5, "boat");
+  d = deliberator_->Cycle(18.5);
+  EXPECT_EQ(d.outcome, outcome::kPlan);
+  EXPECT_EQ(d.trigger_id, 3u);
+  EXPECT_EQ(d.unacknowledged, "");
+}
+
+TEST_F(DeliberatorTest, AStatusAfterTheResendEndsTheWait) {
+  Observe(10.0, "boat");
+  ASSERT_EQ(deliberator_->Cycle(10.0).trigger_id, 1u);
+  Observe(14.0, "boat");
+  ASSERT_EQ(deliberator_->Cycle(14.0).unacknowledged, "resent");
+  store().UpdateSkillStatus(1, SkillCall{"go", {"boat", "home"}},
+                            SkillState::kRunning, "");
+  Observe(30.0, "boat");
+  const Decision d = deliberator_->Cycle(30.0);
+  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.trigger_id, 0u);
+  EXPECT_EQ(d.unacknowledged, "");
+}
+
+TEST_F(DeliberatorTest, StatusesOfTriggersNeverSentAreIgnored) {
+  Observe(10.0, "boat");
+  ASSERT_EQ(deliberator_->Cycle(10.0).trigger_id, 1u);
+  store().UpdateSkillStatus(1, SkillCall{"go", {"boat", "home"}},
+                            SkillState::kRunning, "");
+  // A forged SUCCESS of an id this node never sent, and one of its own id
+  // for another skill: neither is the latest skill, the move goes on.
+  EXPECT_EQ(store().UpdateSkillStatus(7, SkillCall{"go", {"boat", "home"}},
+                                      SkillState::kSuccess, ""),
+            StatusUse::kNotSent);
+  EXPECT_EQ(store().UpdateSkillStatus(1, SkillCall{"rest", {}},
+                                      SkillState::kFailure, "forged"),
+            StatusUse::kOtherSkill);
+  Observe(11.0, "boat");
+  const Decision d = deliberator_->Cycle(11.0);
+  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.trigger_id, 0u);
+  EXPECT_TRUE(Has(d.observations, "skill(go(boat,home),running)"));
+  EXPECT_FALSE(Has(d.observations, "succeeded(go(boat,home))"));
+  EXPECT_FALSE(Has(d.observations, "failed(rest)"));
+  // The next id is still larger than every id seen.
+  EXPECT_EQ(store().NextTriggerId(), 8u);
+}
+
+TEST_F(DeliberatorTest, ResetStartsANewMission) {
+  // The first mission ends at home: nothing left to do.
+  Observe(10.0, "boat");
+  ASSERT_EQ(deliberator_->Cycle(10.0).trigger_id, 1u);
+  store().UpdateSkillStatus(1, SkillCall{"go", {"boat", "home"}},
+                            SkillState::kSuccess, "");
+  Observe(11.0, "home");
+  Decision d = deliberator_->Cycle(11.0);
+  ASSERT_EQ(d.outcome, outcome::kMissionComplete);
+  ASSERT_TRUE(d.mission_complete_news);
+  // A new mission from the boat: without a reset, succeeded(go(boat,home))
+  // keeps the goal away for ever.
+  Observe(12.0, "boat");
+  ASSERT_EQ(deliberator_->Cycle(12.0).outcome, outcome::kMissionComplete);
+  deliberator_->Reset();
+  EXPECT_FALSE(store().HasReceived());
+  Observe(13.0, "boat");
+  d = deliberator_->Cycle(13.0);
+  EXPECT_EQ(d.outcome, outcome::kPlan);
+  EXPECT_FALSE(Has(d.observations, "succeeded(go(boat,home))"));
+  EXPECT_FALSE(Has(d.observations, "was(place,home)"));
+  // Ids go on: the skill layer must not take it for a repeat of trigger 1.
+  EXPECT_EQ(d.trigger_id, 2u);
+  store().UpdateSkillStatus(2, SkillCall{"go", {"boat", "home"}},
+                            SkillState::kSuccess, "");
+  Observe(14.0, "home");
+  d = deliberator_->Cycle(14.0);
+  EXPECT_EQ(d.outcome, outcome::kMissionComplete);
+  EXPECT_TRUE(d.mission_complete_news);
 }
 
 TEST_F(DeliberatorTest, ASucceededSkillDecidedAgainIsNotRepeated) {
@@ -465,6 +584,7 @@ TEST_F(DeliberatorTest, ExplainsWhatIsAndIsNotInTheExtension) {
 
 TEST_F(DeliberatorTest, ExplainsABlockedDefault) {
   Observe(10.0, "boat");
+  store().RecordTrigger(3, SkillCall{"go", {"boat", "home"}}, 9.0);
   store().UpdateSkillStatus(3, SkillCall{"go", {"boat", "home"}},
                             SkillState::kSuccess, "");
   const Decision d = deliberator_->Cycle(10.0);
@@ -479,6 +599,136 @@ TEST_F(DeliberatorTest, ExplainsABlockedDefault) {
   EXPECT_NE(blocked->text.find("its complement is in the extension"),
             std::string::npos)
       << blocked->text;
+}
+
+// Replay, given the store's part of each recorded W_obs, decides every
+// kind of cycle as Cycle did, and leaves the store alone.
+TEST_F(DeliberatorTest, ReplayDecidesAsTheCycleDid) {
+  std::vector<Decision> recorded;
+  Observe(10.0, "boat");
+  recorded.push_back(deliberator_->Cycle(10.0));  // plan, trigger 1
+  Observe(11.0, "boat");
+  recorded.push_back(deliberator_->Cycle(11.0));  // continue: sent
+  store().UpdateSkillStatus(1, {"go", {"boat", "home"}}, SkillState::kRunning,
+                            "");
+  Observe(12.0, "boat");
+  recorded.push_back(deliberator_->Cycle(12.0));  // continue: running
+  store().UpdateSkillStatus(1, {"go", {"boat", "home"}}, SkillState::kFailure,
+                            "stuck");
+  Observe(13.0, "boat");
+  recorded.push_back(deliberator_->Cycle(13.0));  // plan again, trigger 2
+  Observe(14.0, "boat", 10.0);
+  recorded.push_back(deliberator_->Cycle(14.0));  // override: go_boat
+  store().UpdateResource("x", "on", 15.0);
+  store().UpdateResource("y", "on", 15.0);
+  Observe(15.0, "boat");
+  recorded.push_back(deliberator_->Cycle(15.0));  // inconsistent
+  recorded.push_back(deliberator_->Cycle(30.0));  // skill layer silent
+  store().UpdateResource("y", "off", 31.0);
+  store().UpdateResource("temperature_sensor", "failure", 31.0);
+  Observe(31.0, "boat");
+  recorded.push_back(deliberator_->Cycle(31.0));  // safety
+  const std::vector<std::string> outcomes = {"plan",     "continue", "continue",
+                                             "plan",     "override", "fallback",
+                                             "fallback", "safety"};
+  ASSERT_EQ(recorded.size(), outcomes.size());
+  const auto latest = store().LatestSkill();
+  const std::uint64_t next_id = store().NextTriggerId();
+  const std::size_t mission_facts = deliberator_->mission().Facts().size();
+  for (std::size_t i = 0; i < recorded.size(); ++i) {
+    const Decision& old = recorded[i];
+    EXPECT_EQ(old.outcome, outcomes[i]) << i << ": " << old.reason;
+    ASSERT_GE(old.observations.size(), mission_facts);
+    const std::vector<std::string> observations(
+        old.observations.begin(),
+        old.observations.end() - static_cast<std::ptrdiff_t>(mission_facts));
+    const Decision now =
+        deliberator_->Replay(old.cycle, old.stamp, observations);
+    EXPECT_EQ(now.cycle, old.cycle);
+    EXPECT_EQ(now.outcome, old.outcome) << i << ": " << now.reason;
+    EXPECT_EQ(now.action, old.action) << i;
+    EXPECT_EQ(now.action_args, old.action_args) << i;
+    EXPECT_EQ(now.fallback_cause, old.fallback_cause) << i;
+    EXPECT_EQ(now.goals, old.goals) << i;
+    EXPECT_EQ(now.observations, old.observations) << i;
+    EXPECT_EQ(now.extension, old.extension) << i;
+    EXPECT_EQ(now.action_extension, old.action_extension) << i;
+    EXPECT_EQ(now.trigger_id, 0u) << i;
+    if (old.outcome != outcome::kContinue) {
+      EXPECT_EQ(now.reason, old.reason) << i;
+    }
+  }
+  EXPECT_EQ(recorded[2].reason,
+            "plan (verified step 0 of 2), running as trigger 1");
+  EXPECT_EQ(
+      deliberator_
+          ->Replay(3, 12.0,
+                   {"resource(place,boat)", "skill(go(boat,home),running)"})
+          .reason,
+      "plan (verified step 0 of 2), running as the latest skill");
+  ASSERT_TRUE(store().LatestSkill().has_value());
+  EXPECT_EQ(store().LatestSkill()->id, latest->id);
+  EXPECT_EQ(store().NextTriggerId(), next_id);
+}
+
+// ExplainWith adds literals to the latest W_obs: the fallback's or the
+// verifying extension; after an inconsistent cycle, to none of it.
+TEST_F(DeliberatorTest, ExplainsInTheExtensionWithAddedLiterals) {
+  Observe(10.0, "boat");
+  deliberator_->Cycle(10.0);
+  auto plain = deliberator_->Explain("do_safe(hold)");
+  ASSERT_TRUE(plain.ok()) << plain.error().message;
+  EXPECT_FALSE(plain->holds);
+  auto with = deliberator_->ExplainWith("do_safe(hold)",
+                                        {"decision_failure(unsolvable)"});
+  ASSERT_TRUE(with.ok()) << with.error().message;
+  EXPECT_TRUE(with->holds);
+  EXPECT_EQ(with->text,
+            "do_safe(hold)  <- default f_hold\n"
+            "  decision_failure(unsolvable)  <- observation\n");
+  auto blocked = deliberator_->ExplainWith(
+      "do_safe(go(boat,home))", {"next_action(go(boat,home))", "low_battery"});
+  ASSERT_TRUE(blocked.ok()) << blocked.error().message;
+  EXPECT_FALSE(blocked->holds);
+  EXPECT_NE(blocked->text.find("its complement is in the extension:\n"
+                               "~do_safe(go(boat,home))  <- rule v_not_a"),
+            std::string::npos)
+      << blocked->text;
+
+  store().UpdateResource("x", "on", 11.0);
+  store().UpdateResource("y", "on", 11.0);
+  Observe(11.0, "boat");
+  ASSERT_TRUE(deliberator_->Cycle(11.0).inconsistent);
+  auto after = deliberator_->ExplainWith(
+      "do_safe(surface)", {"decision_failure(inconsistent_observations)"});
+  ASSERT_TRUE(after.ok()) << after.error().message;
+  // Without the store's clashing literals the fallback's extension exists.
+  EXPECT_TRUE(after->holds);
+  EXPECT_EQ(after->text,
+            "do_safe(surface)  <- default f_surface\n"
+            "  decision_failure(inconsistent_observations)  <- observation\n");
+}
+
+// The node warns when the priority order chose among several extensions.
+TEST_F(DeliberatorTest, SaysWhetherTheTheoryHasSeveralExtensions) {
+  auto early = deliberator_->SeveralExtensions();
+  ASSERT_FALSE(early.ok());
+  EXPECT_EQ(early.error().code, ErrorCode::kInvalidArgument);
+
+  Observe(10.0, "boat");
+  deliberator_->Cycle(10.0);
+  auto one = deliberator_->SeveralExtensions();
+  ASSERT_TRUE(one.ok()) << one.error().message;
+  EXPECT_FALSE(*one);
+
+  LoadTheory(std::string(kTheory) + kFallback +
+             "n_calm  :: at(boat) :> calm.\n"
+             "n_rough :: at(boat) :> ~calm.\n");
+  Observe(11.0, "boat");
+  deliberator_->Cycle(11.0);
+  auto several = deliberator_->SeveralExtensions();
+  ASSERT_TRUE(several.ok()) << several.error().message;
+  EXPECT_TRUE(*several);
 }
 
 // --- what if ---------------------------------------------------------------
@@ -617,8 +867,8 @@ class LiveTheoryTest : public DeliberatorTest {
   }
 
   fs::path rules_;
-  LiveTheory live_{LiveTheoryOptions{NMR_EVAL, NMR_SOURCE_DIR "/rules/nmr",
-                                     std::chrono::milliseconds(20000)}};
+  LiveTheory live_{LiveTheoryOptions{NMR_EVAL, NMR_SOURCE_DIR "/rules/nmr", "",
+                                     "", "", std::chrono::milliseconds(20000)}};
 };
 
 TEST_F(LiveTheoryTest, ReloadChangesTheNextCycleAndKeepsTheStore) {
@@ -690,6 +940,44 @@ TEST_F(LiveTheoryTest, ARejectedTheoryLeavesTheOneInForce) {
   auto none = live_.Rollback(SharedEngine());
   ASSERT_FALSE(none.ok());
   EXPECT_EQ(none.error().code, ErrorCode::kInvalidArgument);
+}
+
+TEST(LiveTheoryLintTest, TheLintersErrorsRejectATheory) {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("nmr_live_lint_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "10_ok.pl") << "o_cam :: resource(camera, on) -> "
+                                     "filming.\nd_hold :: filming :> "
+                                     "do_safe(hold).\n";
+  LiveTheory live(LiveTheoryOptions{NMR_EVAL, NMR_SOURCE_DIR "/rules/nmr",
+                                    NMR_LINT,
+                                    NMR_SOURCE_DIR "/config/contract/auv.yaml",
+                                    NMR_SOURCE_DIR "/pddl/auv_domain.pddl",
+                                    std::chrono::milliseconds(20000)});
+  auto clean = live.Snapshot(dir.string());
+  ASSERT_TRUE(clean.ok()) << clean.error().message;
+  // Warnings (two do_safe without precedence) do not reject it.
+  std::ofstream(dir / "20_more.pl") << "d_surface :: filming :> "
+                                       "do_safe(surface).\n";
+  auto warned = live.Snapshot(dir.string());
+  ASSERT_TRUE(warned.ok()) << warned.error().message;
+  const TheoryCheck with_warnings = live.Check(*warned, {});
+  EXPECT_TRUE(with_warnings.ok)
+      << (with_warnings.errors.empty() ? "" : with_warnings.errors[0]);
+
+  // It loads and evaluates, but a body literal nothing produces is a typo.
+  std::ofstream(dir / "20_more.pl") << "w_typo :: ~filmng -> "
+                                       "do_safe(surface).\n";
+  auto typo = live.Snapshot(dir.string());
+  ASSERT_TRUE(typo.ok()) << typo.error().message;
+  const TheoryCheck rejected = live.Check(*typo, {});
+  EXPECT_FALSE(rejected.ok);
+  ASSERT_EQ(rejected.errors.size(), 1u);
+  const std::string where = (dir / "20_more.pl").string() + ":1: error:";
+  EXPECT_EQ(rejected.errors[0].compare(0, where.size(), where), 0)
+      << rejected.errors[0];
+  EXPECT_NE(rejected.errors[0].find("[unproducible]"), std::string::npos);
+  fs::remove_all(dir);
 }
 
 TEST_F(LiveTheoryTest, SnapshotIsACopy) {
