@@ -103,6 +103,26 @@ struct SExpr {
   std::vector<SExpr> items;
   int line = 0;
   int column = 0;
+
+  SExpr() = default;
+  SExpr(SExpr&&) = default;
+  SExpr& operator=(SExpr&&) = default;
+  SExpr(const SExpr&) = delete;
+  SExpr& operator=(const SExpr&) = delete;
+  // Frees the tree level by level: the implicit destructor would recurse
+  // once per level of nesting.
+  ~SExpr() {
+    if (items.empty()) return;
+    std::vector<std::vector<SExpr>> lists;
+    lists.push_back(std::move(items));
+    while (!lists.empty()) {
+      std::vector<SExpr> list = std::move(lists.back());
+      lists.pop_back();
+      for (SExpr& e : list) {
+        if (!e.items.empty()) lists.push_back(std::move(e.items));
+      }
+    }  // `list` goes here, its items without items of their own
+  }
 };
 
 // Character classes of the tokenizer, for the C locale: white space (as
@@ -173,7 +193,10 @@ class Tokenizer {
     }
   }
 
-  // At '(' : reads up to the matching ')'. Iterative to bound stack use.
+  // At '(' : reads up to the matching ')'. Iterative to bound stack use;
+  // lists nested deeper than kMaxPddlNesting are an error, so that the
+  // reader, the grounding and the validator, which recurse once per level,
+  // never exhaust the stack.
   Expected<void> ReadList(SExpr* out) {
     std::vector<SExpr*> stack;
     out->is_list = true;
@@ -199,6 +222,10 @@ class Tokenizer {
       item.line = line_;
       item.column = column();
       if (c == '(') {
+        if (stack.size() >= kMaxPddlNesting) {
+          return Error("lists nested deeper than " +
+                       std::to_string(kMaxPddlNesting) + " levels");
+        }
         item.is_list = true;
         ++pos_;
         stack.push_back(&item);
@@ -303,6 +330,9 @@ class Reader {
       return Unexpected(r.error());
     }
     for (const TypeDecl& t : domain.types) declared_types_.insert(t.name);
+    for (size_t i = 0; i < domain.predicates.size(); ++i) {
+      predicate_index_.emplace(domain.predicates[i].name, i);
+    }
     for (const TypedName& c : domain.constants) objects_.insert(c.name);
     bool have_goal = false;
     for (size_t i = 2; i < top.items.size(); ++i) {
@@ -372,6 +402,75 @@ class Reader {
   }
   Unexpected Semantic(const SExpr& e, const std::string& what) const {
     return Unexpected(ErrorCode::kSemantic, ToString(Loc(e)) + ": " + what);
+  }
+  static Unexpected SemanticAt(const SourceLocation& at,
+                               const std::string& what) {
+    return Unexpected(ErrorCode::kSemantic, ToString(at) + ": " + what);
+  }
+
+  // An error at the second of two names of `list` (from `begin` on) that
+  // are the same: `what` is "parameter", "object", ...
+  static Expected<void> CheckDistinct(const std::vector<TypedName>& list,
+                                      size_t begin, const char* what) {
+    std::unordered_map<std::string_view, const TypedName*> seen;
+    for (size_t i = begin; i < list.size(); ++i) {
+      auto [it, inserted] = seen.emplace(list[i].name, &list[i]);
+      if (!inserted) {
+        return SemanticAt(list[i].location,
+                          std::string(what) + " '" + list[i].name +
+                              "' declared twice (first at line " +
+                              std::to_string(it->second->location.line) + ")");
+      }
+    }
+    return {};
+  }
+
+  // An error unless the scope, grown by the list `at`, is within bounds.
+  Expected<void> CheckScope(const Scope& scope, const SExpr& at) const {
+    if (scope.size() <= kMaxPddlVariablesInScope) return {};
+    return Semantic(at, "more than " +
+                            std::to_string(kMaxPddlVariablesInScope) +
+                            " variables in scope");
+  }
+
+  // An error naming the cycle if a type is its own ancestor
+  // ("a - b  b - a"). Depth-first, iterative, linear in the declarations.
+  Expected<void> CheckTypeCycles() const {
+    const std::vector<TypeDecl>& types = domain_->types;
+    std::unordered_map<std::string_view, size_t> index;
+    for (size_t i = 0; i < types.size(); ++i) index.emplace(types[i].name, i);
+    enum : char { kNew, kOnPath, kDone };
+    std::vector<char> state(types.size(), kNew);
+    std::vector<std::pair<size_t, size_t>> path;  // type, next parent
+    for (size_t start = 0; start < types.size(); ++start) {
+      if (state[start] != kNew) continue;
+      path.emplace_back(start, 0);
+      state[start] = kOnPath;
+      while (!path.empty()) {
+        auto& [type, next] = path.back();
+        if (next == types[type].parents.size()) {
+          state[type] = kDone;
+          path.pop_back();
+          continue;
+        }
+        auto it = index.find(types[type].parents[next++]);
+        if (it == index.end() || state[it->second] == kDone) continue;
+        const size_t parent = it->second;
+        if (state[parent] == kNew) {
+          state[parent] = kOnPath;
+          path.emplace_back(parent, 0);
+          continue;
+        }
+        std::string cycle;
+        size_t k = 0;
+        while (path[k].first != parent) ++k;
+        for (; k < path.size(); ++k) cycle += types[path[k].first].name + " - ";
+        cycle += types[parent].name;
+        return SemanticAt(types[path.back().first].location,
+                          "cyclic types: " + cycle);
+      }
+    }
+    return {};
   }
 
   Expected<void> ExpectHeader(const SExpr& top, const char* kind,
@@ -496,11 +595,24 @@ class Reader {
       }
     }
     pending_parents_.clear();
+    std::unordered_map<std::string_view, int> declared_at;
+    for (const TypeDecl& d : domain_->types) {
+      declared_at.emplace(d.name, d.location.line);
+    }
+    for (TypedName& t : list) {
+      if (t.name == "object") continue;
+      auto [it, inserted] = declared_at.emplace(t.name, t.location.line);
+      if (!inserted) {
+        return SemanticAt(t.location, "type '" + t.name +
+                                          "' declared twice (first at line " +
+                                          std::to_string(it->second) + ")");
+      }
+    }
     for (TypedName& t : list) {
       if (t.name == "object") continue;
       domain_->types.push_back(TypeDecl{t.name, t.types, t.location});
     }
-    return {};
+    return CheckTypeCycles();
   }
 
   Expected<void> ReadObjects(const SExpr& section, std::vector<TypedName>* out,
@@ -508,8 +620,15 @@ class Reader {
     const size_t before = out->size();
     if (auto r = ReadTypedList(section, 1, false, out); !r) return r;
     for (size_t i = before; i < out->size(); ++i) {
-      (void)what;
-      objects_.insert((*out)[i].name);
+      const TypedName& o = (*out)[i];
+      // Against every section of this kind so far (there may be several).
+      auto [it, inserted] = listed_at_.emplace(o.name, o.location.line);
+      if (!inserted) {
+        return SemanticAt(o.location, std::string(what) + " '" + o.name +
+                                          "' declared twice (first at line " +
+                                          std::to_string(it->second) + ")");
+      }
+      objects_.insert(o.name);
     }
     return {};
   }
@@ -530,10 +649,13 @@ class Reader {
         return Syntax(e.items[0],
                       "expected a predicate name, found '" + p.name + "'");
       }
-      if (domain_->FindPredicate(p.name) != nullptr) {
+      if (predicate_index_.count(p.name) > 0) {
         return Semantic(e, "predicate '" + p.name + "' declared twice");
       }
       if (auto r = ReadTypedList(e, 1, true, &p.parameters); !r) return r;
+      // Parameters of a predicate only count (IPC's logistics declares
+      // "(in ?obj ?obj)"): the same name twice is no error here.
+      predicate_index_.emplace(p.name, domain_->predicates.size());
       domain_->predicates.push_back(std::move(p));
     }
     return {};
@@ -549,7 +671,7 @@ class Reader {
       return Syntax(section, "expected an action name after ':action'");
     }
     action.name = section.items[1].atom;
-    if (domain_->FindAction(action.name) != nullptr) {
+    if (!action_names_.insert(action.name).second) {
       return Semantic(section.items[1],
                       "action '" + action.name + "' declared twice");
     }
@@ -576,9 +698,13 @@ class Reader {
         if (auto r = ReadTypedList(value, 0, true, &action.parameters); !r) {
           return r;
         }
+        if (auto r = CheckDistinct(action.parameters, 0, "parameter"); !r) {
+          return r;
+        }
         for (const TypedName& p : action.parameters) {
           scope.emplace_back(p.name, p.types);
         }
+        if (auto r = CheckScope(scope, value); !r) return r;
         have_params = true;
       } else if (key.atom == ":precondition") {
         auto f = ReadFormula(value, &scope);
@@ -628,7 +754,10 @@ class Reader {
           e, "expected an atom '(PREDICATE ARG ...)', found " + Describe(e));
     }
     *predicate = e.items[0].atom;
-    const Predicate* p = domain_->FindPredicate(*predicate);
+    auto found = predicate_index_.find(*predicate);
+    const Predicate* p = found == predicate_index_.end()
+                             ? nullptr
+                             : &domain_->predicates[found->second];
     if (p == nullptr) {
       return Semantic(e.items[0], "undeclared predicate '" + *predicate + "'");
     }
@@ -699,9 +828,15 @@ class Reader {
       if (auto r = ReadTypedList(e.items[1], 0, true, &f.variables); !r) {
         return Unexpected(r.error());
       }
+      if (auto r = CheckDistinct(f.variables, 0, "variable"); !r) {
+        return Unexpected(r.error());
+      }
       const size_t depth = scope->size();
       for (const TypedName& v : f.variables) {
         scope->emplace_back(v.name, v.types);
+      }
+      if (auto r = CheckScope(*scope, e.items[1]); !r) {
+        return Unexpected(r.error());
       }
       auto c = ReadFormula(e.items[2], scope);
       scope->resize(depth);
@@ -777,9 +912,15 @@ class Reader {
       if (auto r = ReadTypedList(e.items[1], 0, true, &eff.variables); !r) {
         return Unexpected(r.error());
       }
+      if (auto r = CheckDistinct(eff.variables, 0, "variable"); !r) {
+        return Unexpected(r.error());
+      }
       const size_t depth = scope->size();
       for (const TypedName& v : eff.variables) {
         scope->emplace_back(v.name, v.types);
+      }
+      if (auto r = CheckScope(*scope, e.items[1]); !r) {
+        return Unexpected(r.error());
       }
       auto c = ReadEffect(e.items[2], scope);
       scope->resize(depth);
@@ -849,6 +990,12 @@ class Reader {
   Domain* domain_ = nullptr;
   std::set<std::string> declared_types_;
   std::unordered_set<std::string> objects_;  // only looked up
+  // Lookups that would be linear in the declarations: the index of each
+  // predicate in domain_->predicates, the actions read so far.
+  std::unordered_map<std::string, size_t> predicate_index_;
+  std::unordered_set<std::string> action_names_;
+  // The constants or objects this reader listed, with their line.
+  std::unordered_map<std::string, int> listed_at_;
   bool reading_types_ = false;
   std::vector<std::pair<std::string, SourceLocation>> pending_parents_;
 };

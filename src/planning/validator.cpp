@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <set>
 #include <string>
 #include <unordered_map>
@@ -38,7 +39,16 @@ using Env = std::vector<std::pair<std::string, std::string>>;
 
 class Interpreter {
  public:
-  Interpreter(const Domain& domain, const Problem& problem) : domain_(domain) {
+  Interpreter(const Domain& domain, const Problem& problem,
+              const ValidationLimits& limits)
+      : domain_(domain) {
+    if (limits.time_limit_seconds > 0) {
+      deadline_ = Clock::now() +
+                  std::chrono::duration_cast<Clock::duration>(
+                      std::chrono::duration<double>(limits.time_limit_seconds));
+      time_limit_seconds_ = limits.time_limit_seconds;
+    }
+    max_effect_atoms_ = limits.max_effect_atoms;
     std::unordered_map<std::string, std::vector<std::string>> parents;
     for (const TypeDecl& t : domain.types) parents[t.name] = t.parents;
     for (const TypedName& o : AllObjects(domain, problem)) {
@@ -96,12 +106,14 @@ class Interpreter {
   }
 
   // Calls visit(env) for every binding of `vars`; stops when it returns
-  // false, and returns false then.
+  // false, and returns false then. Stops too when the time limit passed
+  // (stopped_ then; whatever was evaluated is meaningless).
   template <typename Visit>
   bool ForEachBinding(const std::vector<TypedName>& vars, size_t i, Env* env,
                       const Visit& visit) const {
     if (i == vars.size()) return visit(*env);
     for (const std::string& o : objects_) {
+      if (Stopped()) return false;
       if (!HasType(o, vars[i].types)) continue;
       env->emplace_back(vars[i].name, o);
       const bool go_on = ForEachBinding(vars, i + 1, env, visit);
@@ -201,7 +213,9 @@ class Interpreter {
       case EffectKind::kForall:
         ForEachBinding(e.variables, 0, env, [&](Env& inner) {
           CollectEffects(e.children[0], &inner, adds, dels);
-          return true;
+          if (adds->size() + dels->size() <= max_effect_atoms_) return true;
+          too_many_effects_ = true;
+          return false;
         });
         return;
       case EffectKind::kWhen:
@@ -213,6 +227,33 @@ class Interpreter {
   }
 
   PlanCheck Run(const Problem& problem, const std::vector<PlanAction>& plan) {
+    PlanCheck check = Check(problem, plan);
+    if (stopped_) {
+      check.valid = false;
+      check.timed_out = true;
+      check.message =
+          std::string("validation stopped ") +
+          (check.failed_step == static_cast<int>(plan.size())
+               ? "at the goal"
+               : "at step " + std::to_string(check.failed_step)) +
+          ": time limit reached";
+    }
+    return check;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+
+  // True once the deadline passed; the clock is read every 1024 calls.
+  bool Stopped() const {
+    if (stopped_) return true;
+    if (time_limit_seconds_ <= 0 || ++calls_ % 1024 != 0) return false;
+    stopped_ = Clock::now() >= deadline_;
+    return stopped_;
+  }
+
+  PlanCheck Check(const Problem& problem,
+                  const std::vector<PlanAction>& plan) {
     PlanCheck check;
     for (size_t i = 0; i < plan.size(); ++i) {
       const PlanAction& step = plan[i];
@@ -249,19 +290,29 @@ class Interpreter {
         }
         env.emplace_back(p.name, step.args[k]);
       }
-      if (!Eval(action->precondition, &env)) {
+      const bool holds = Eval(action->precondition, &env);
+      if (stopped_) return check;
+      if (!holds) {
         check.message = where + ": precondition not satisfied: " +
                         Explain(action->precondition, &env);
         return check;
       }
       std::vector<std::string> adds, dels;
       CollectEffects(action->effect, &env, &adds, &dels);
+      if (stopped_) return check;
+      if (too_many_effects_) {
+        check.message = where + ": effects of more than " +
+                        std::to_string(max_effect_atoms_) + " atoms";
+        return check;
+      }
       for (const std::string& d : dels) state_.erase(d);
       for (const std::string& a : adds) state_.insert(a);
     }
     Env env;
     check.failed_step = static_cast<int>(plan.size());
-    if (!Eval(problem.goal, &env)) {
+    const bool goal = Eval(problem.goal, &env);
+    if (stopped_) return check;
+    if (!goal) {
       check.message =
           "after the last step (" + std::to_string(plan.size()) +
           " steps): goal not satisfied: " + Explain(problem.goal, &env);
@@ -272,8 +323,13 @@ class Interpreter {
     return check;
   }
 
- private:
   const Domain& domain_;
+  Clock::time_point deadline_;
+  double time_limit_seconds_ = 0;
+  mutable long long calls_ = 0;
+  mutable bool stopped_ = false;
+  size_t max_effect_atoms_ = 0;
+  mutable bool too_many_effects_ = false;
   std::vector<std::string> objects_;
   std::unordered_map<std::string, std::set<std::string>> types_;
   std::unordered_set<std::string> state_;
@@ -281,8 +337,59 @@ class Interpreter {
 
 }  // namespace
 
+namespace {
+
+std::string_view TrimSpace(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) {
+    s.remove_prefix(1);
+  }
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) {
+    s.remove_suffix(1);
+  }
+  return s;
+}
+
+// After "step" (any case) and spaces, or at the start: "N:" with N decimal;
+// what follows in *rest; false if the line is not numbered.
+bool StripNumber(std::string_view line, bool allow_step,
+                 std::string_view* rest) {
+  if (allow_step && line.size() >= 4 &&
+      Lower(std::string(line.substr(0, 4))) == "step") {
+    line = TrimSpace(line.substr(4));
+  }
+  size_t k = 0;
+  while (k < line.size() && std::isdigit(static_cast<unsigned char>(line[k]))) {
+    ++k;
+  }
+  if (k == 0 || k >= line.size() || line[k] != ':') return false;
+  *rest = line.substr(k + 1);
+  return true;
+}
+
+// A line only FF's output has: "ff: ..." or "step    0: ...".
+bool IsFfLine(std::string_view line) {
+  line = TrimSpace(line);
+  if (line.substr(0, 3) == "ff:") return true;
+  std::string_view rest;
+  return line.size() >= 4 && Lower(std::string(line.substr(0, 4))) == "step" &&
+         StripNumber(line, true, &rest);
+}
+
+}  // namespace
+
 Expected<std::vector<PlanAction>> ParsePlan(std::string_view text,
                                             const std::string& file) {
+  // FF's output is recognised by its "ff: ..." or "step    0: ..." lines;
+  // there, the numbered lines are the steps and every other line is FF's
+  // talk. Anywhere else, each line that is not blank or a comment must be one
+  // step "(ACTION ARG ...)", optionally numbered "N: (...)".
+  bool ff_output = false;
+  for (size_t pos = 0; pos < text.size() && !ff_output;) {
+    size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    ff_output = IsFfLine(text.substr(pos, end - pos));
+    pos = end + 1;
+  }
   std::vector<PlanAction> plan;
   int line_number = 0;
   size_t pos = 0;
@@ -292,60 +399,54 @@ Expected<std::vector<PlanAction>> ParsePlan(std::string_view text,
     std::string_view line = text.substr(pos, end - pos);
     pos = end + 1;
     ++line_number;
+    const std::string where = file + ":" + std::to_string(line_number) + ": ";
     if (const size_t c = line.find(';'); c != std::string_view::npos) {
       line = line.substr(0, c);
     }
-    size_t i = 0;
-    while (i < line.size() &&
-           std::isspace(static_cast<unsigned char>(line[i]))) {
-      ++i;
-    }
-    line = line.substr(i);
+    line = TrimSpace(line);
     if (line.empty()) continue;
     std::string_view body;
-    if (line[0] == '(') {
-      body = line;
-    } else {
+    if (ff_output) {
       // FF: "step    0: A B", "        1: A B"
-      std::string_view rest = line;
-      if (Lower(std::string(rest.substr(0, 4))) == "step") {
-        rest = rest.substr(4);
-        size_t k = 0;
-        while (k < rest.size() &&
-               std::isspace(static_cast<unsigned char>(rest[k]))) {
-          ++k;
-        }
-        rest = rest.substr(k);
-      }
-      size_t k = 0;
-      while (k < rest.size() &&
-             std::isdigit(static_cast<unsigned char>(rest[k]))) {
-        ++k;
-      }
-      if (k == 0 || k >= rest.size() || rest[k] != ':') continue;
-      body = rest.substr(k + 1);
-    }
-    std::string s(body);
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) {
-      s.pop_back();
-    }
-    size_t b = 0;
-    while (b < s.size() && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-    s = s.substr(b);
-    if (!s.empty() && s[0] == '(') {
-      const size_t close = s.find(')');
-      if (close == std::string::npos) {
+      if (!StripNumber(line, true, &body)) continue;
+      body = TrimSpace(body);
+    } else {
+      if (line[0] != '(' && !StripNumber(line, false, &body)) {
         return Unexpected(ErrorCode::kSyntax,
-                          file + ":" + std::to_string(line_number) +
-                              ": expected ')' closing the plan step");
+                          where + "expected a plan step '(ACTION ARG ...)', "
+                                  "found '" + std::string(line) + "'");
       }
-      s = s.substr(1, close - 1);
+      if (line[0] == '(') body = line;
+      body = TrimSpace(body);
+      if (body.empty() || body[0] != '(') {
+        return Unexpected(ErrorCode::kSyntax,
+                          where + "expected a plan step '(ACTION ARG ...)' "
+                                  "after the step number");
+      }
     }
-    std::vector<std::string> words = Words(s);
+    if (!body.empty() && body[0] == '(') {
+      const size_t close = body.find(')');
+      if (body.find('(', 1) < close) {
+        return Unexpected(ErrorCode::kSyntax,
+                          where + "expected names in the plan step, "
+                                  "found '('");
+      }
+      if (close == std::string_view::npos) {
+        return Unexpected(ErrorCode::kSyntax,
+                          where + "expected ')' closing the plan step");
+      }
+      const std::string_view after = TrimSpace(body.substr(close + 1));
+      if (!after.empty()) {
+        return Unexpected(ErrorCode::kSyntax,
+                          where + "expected one plan step a line, found '" +
+                              std::string(after) + "' after it");
+      }
+      body = body.substr(1, close - 1);
+    }
+    std::vector<std::string> words = Words(body);
     if (words.empty()) {
       return Unexpected(ErrorCode::kSyntax,
-                        file + ":" + std::to_string(line_number) +
-                            ": expected an action name in the plan step");
+                        where + "expected an action name in the plan step");
     }
     PlanAction step;
     step.name = words[0];
@@ -357,8 +458,9 @@ Expected<std::vector<PlanAction>> ParsePlan(std::string_view text,
 }
 
 PlanCheck ValidatePlan(const Domain& domain, const Problem& problem,
-                       const std::vector<PlanAction>& plan) {
-  Interpreter interpreter(domain, problem);
+                       const std::vector<PlanAction>& plan,
+                       const ValidationLimits& limits) {
+  Interpreter interpreter(domain, problem, limits);
   return interpreter.Run(problem, plan);
 }
 

@@ -8,6 +8,7 @@
 #ifndef NMR_DELIBERATION_PLANNING_VALIDATOR_H_
 #define NMR_DELIBERATION_PLANNING_VALIDATOR_H_
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,21 +24,36 @@ struct PlanAction {
   int line = 0;                   // in the plan file, 0 if none
 };
 
-// Reads a plan: either FF's output ("step    0: PICK BALL1 ROOMA LEFT",
-// "        1: ..."; every other line is ignored) or one "(action arg ...)"
-// per line (";" starts a comment). kSyntax naming file and line for a
-// malformed step line.
+// Reads a plan: either FF's output, recognised by its "ff: ..." or "step
+// 0: PICK BALL1 ROOMA LEFT" lines (the numbered lines "        1: ..." are the steps,
+// every other line is ignored), or one "(action arg ...)" per line,
+// optionally numbered "0: (...)" (";" starts a comment). kSyntax naming
+// file and line for a malformed step and, outside FF's output, for any line
+// that is not blank, a comment or exactly one step.
 Expected<std::vector<PlanAction>> ParsePlan(std::string_view text,
                                             const std::string& file);
 
 struct PlanCheck {
   bool valid = false;
-  int failed_step = -1;  // 0-based; plan.size() when the goal fails
-  std::string message;   // why, naming the step and what does not hold
+  bool timed_out = false;  // stopped by ValidationLimits: neither valid nor not
+  int failed_step = -1;    // 0-based; plan.size() when the goal fails
+  std::string message;     // why, naming the step and what does not hold
+};
+
+// A quantifier is evaluated over every object: a goal "(forall (?a ?b ?c ?d
+// ?e ?f) ...)" over 100 objects has 10^12 cases, an effect "(forall (?a ?b
+// ?c ?d) (p ?a ?b ?c ?d))" adds 10^8 atoms. These bound the work and the
+// memory.
+struct ValidationLimits {
+  double time_limit_seconds = 0;  // wall clock from the call; 0: no limit
+  // Atoms one step may add and delete; beyond, the plan is invalid at that
+  // step ("effects of more than N atoms").
+  size_t max_effect_atoms = 10'000'000;
 };
 
 PlanCheck ValidatePlan(const Domain& domain, const Problem& problem,
-                       const std::vector<PlanAction>& plan);
+                       const std::vector<PlanAction>& plan,
+                       const ValidationLimits& limits = {});
 
 }  // namespace nmr_deliberation::planning
 
