@@ -1197,6 +1197,44 @@ args_within(I, Arity, T, B0, B) :-
         args_within(I2, Arity, T, B1, B)
     ).
 
+%   integer_guard(+Label): the rule Label computed an integer of more
+%   than max_digits/1 digits (see nmr_loader, comparison_code/3).
+
+integer_guard(Label) :-
+    max_digits(D),
+    format(string(Msg),
+           "rule ~w computed an integer of more than ~D digits (the bound on integers)",
+           [Label, D]),
+    throw(nmr_error(resource, Msg)).
+
+%   power_guard(+Op, +A, +B, +Label): A Op B (Op one of ^, **, <<, >>)
+%   is an integer of at most max_digits/1 digits, or not an integer.
+
+power_guard(Op, A, B, Label) :-
+    (   integer(A), integer(B),
+        result_bits(Op, A, B, Bits),
+        max_digits(D),
+        Bits > D * 3.33
+    ->  format(string(Msg),
+               "rule ~w: ~w ~w ~w would be an integer of more than ~D digits (the bound on integers)",
+               [Label, A, Op, B, D]),
+        throw(nmr_error(resource, Msg))
+    ;   true
+    ).
+
+result_bits(Op, A, B, Bits) :-
+    (   ( Op == (^) ; Op == (**) )
+    ->  B > 1,
+        abs(A) > 1,
+        Bits is B * msb(abs(A))
+    ;   Op == (<<)
+    ->  A =\= 0,
+        Bits is B + msb(abs(A))
+    ;   Op == (>>)
+    ->  A =\= 0,
+        Bits is -B + msb(abs(A))
+    ).
+
 too_large(L, Label) :-
     max_literal_size(Max),
     literal_key(L, Key),

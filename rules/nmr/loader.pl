@@ -111,6 +111,7 @@ load_theory(Files, info(Files, NDefaults, NWRules, Hash)) :-
         throw(nmr_error(Code, Message))
     ;   true
     ),
+    maplist(constant_rule_bounded, Rules),
     atomic_list_concat(Contents, Concat),
     sha_hash(Concat, HashBytes, [algorithm(sha256), encoding(utf8)]),
     hash_atom(HashBytes, Hash),
@@ -128,7 +129,13 @@ theory_rule(Label, Kind, File, Line) :-
 
 read_file_terms(File, Content, Items) :-
     catch(read_file_to_string(File, Content0, [encoding(utf8)]), E, true),
-    (   var(E)
+    (   var(E),
+        long_number(Content0, Line)
+    ->  Content = Content0,
+        max_digits(Max),
+        format(string(Msg), "~w:~w: a number of more than ~D digits (the bound on integers); the file is not read further", [File, Line, Max]),
+        Items = [err(syntax, Msg)]
+    ;   var(E)
     ->  Content = Content0,
         setup_call_cleanup(
             open_string(Content, Stream),
@@ -160,7 +167,12 @@ read_terms(Stream, File, Content, Items) :-
     ;   Term == end_of_file
     ->  Items = []
     ;   stream_position_data(line_count, Pos, Line),
-        check_term(Term, VarNames, File, Line, Item),
+        (   rule_nesting_within(Term)
+        ->  check_term(Term, VarNames, File, Line, Item)
+        ;   max_nesting(Max),
+            format(string(Msg), "~w:~w: a term nested deeper than ~D levels (the bound on terms)", [File, Line, Max]),
+            Item = err(syntax, Msg)
+        ),
         Items = [Item|Rest],
         read_terms(Stream, File, Content, Rest)
     ).
@@ -179,8 +191,47 @@ syntax_error_item(error(syntax_error(What), Context), File, Content, Start,
                [File, Line, Label, What])
     ;   format(string(Msg), "~w:~w: syntax error: ~w", [File, Line, What])
     ).
+syntax_error_item(error(resource_error(c_stack), _), File, Content, Start,
+                  err(syntax, Msg)) :-
+    !,
+    term_start_line(Content, Start, Line),
+    max_nesting(Max),
+    format(string(Msg), "~w:~w: resource error: a term nested too deeply to read (the C stack ran out; terms nest at most ~D levels)", [File, Line, Max]).
 syntax_error_item(E, File, _, _, err(syntax, Msg)) :-
     format(string(Msg), "~w: cannot read: ~q", [File, E]).
+
+%   rule_nesting_within(+Term): each literal and comparison of Term, a
+%   rule or what was read in its place, nests at most max_nesting/1
+%   levels (nesting_within/2; the rule's connectives do not count).
+
+rule_nesting_within(Term) :-
+    (   compound(Term),
+        Term = (Label :: Rule)
+    ->  nesting_within(Label, _),
+        (   compound(Rule),
+            ( Rule = (Body :> Head) ; Rule = (Body -> Head) )
+        ->  nesting_within(Body, _),
+            nesting_within(Head, _)
+        ;   nesting_within(Rule, _)
+        )
+    ;   nesting_within(Term, _)
+    ).
+
+%   term_start_line(+Content, +Start, -Line): the line of the first
+%   character at or after offset Start that is not layout or comment.
+
+term_start_line(Content, Start, Line) :-
+    sub_string(Content, 0, Start, _, Before),
+    sub_string(Content, Start, _, 0, After),
+    string_codes(After, Codes),
+    phrase(layout, Codes, Rest),
+    length(Codes, N),
+    length(Rest, R),
+    Skipped is N - R,
+    sub_string(After, 0, Skipped, _, Layout),
+    string_concat(Before, Layout, Prefix),
+    split_string(Prefix, "\n", "", Lines),
+    length(Lines, Line).
 
 %   raw_label(+Text, -Label) is semidet: the label of a term that did not
 %   parse, when its text starts with "label ::".
@@ -521,14 +572,15 @@ install_rule(rule(Kind, Label, File, Line, Body, Head), Trs, Tail, D0-W0, D-W) :
         Fact = nmr_theory:d_start(D, Label, Head)
     ),
     (   Lits == []
-    ->  (   maplist(holds_now, Cmps)
+    ->  (   maplist(holds_now(Label), Cmps)
         ->  assertz(Fact)
         ;   true
         ),
         Trs = Tail
     ;   findall(Key-trig(TKind, L, Rest, Head, Lits, Grows),
                 ( select(L, Lits, Others),
-                  schedule(L, Others, Cmps, Rest),
+                  schedule(L, Others, Cmps, Rest0),
+                  maplist(labelled(Label), Rest0, Rest),
                   literal_key(L, Key)
                 ),
                 Trs0),
@@ -794,8 +846,8 @@ goal_code(gnd(L), T, _, Goal) :-
     ).
 goal_code(idx(Slot, L), _, Ix, (SlotGoal, lists:member(L, Ls))) :-
     slot_goal(Slot, Ix, Ls, SlotGoal).
-goal_code(cmp(G), _, _, Goal) :-
-    comparison_code(G, Goal).
+goal_code(cmp(G, Label), _, _, Goal) :-
+    comparison_code(G, Label, Goal).
 
 %   slot_goal(+Slot, +Ix, -Ls, -Goal): Goal gives the list Ls of index slot
 %   Slot: an integer, or hashed(Base, First) for the slot of First's hash.
@@ -822,11 +874,16 @@ bucket_goal(Base, First, Slot, Goal) :-
                  Slot is Base + H mod Buckets )
     ).
 
-%   comparison_code(+Comparison, -Goal): a comparison that raises an error
-%   (its arguments are not numbers) is false.  Comparing two numbers
-%   raises none, so that case is tested first.
+%   comparison_code(+Comparison, +Label, -Goal): a comparison of rule
+%   Label that raises an error (its arguments are not numbers) is false.
+%   Comparing two numbers raises none, so that case is tested first.
+%   Arithmetic is not counted by the inference limit, so its integers are
+%   bounded (max_digits/1 digits): the result of `is`, and the operands of
+%   the operators whose result can outgrow them by far (^, **, <<, >>),
+%   each evaluated first and checked by nmr_extension:power_guard/4.  A
+%   larger integer is a resource error naming the rule.
 
-comparison_code(G, Goal) :-
+comparison_code(G, Label, Goal) :-
     G =.. [Op, X, Y],
     (   ( Op == (==) ; Op == (\==) )
     ->  Goal = G
@@ -837,8 +894,45 @@ comparison_code(G, Goal) :-
         maplist([V, number(V)]>>true, Vars, Tests),
         conj(Tests, Test),
         Goal = ( Test -> G ; catch(G, error(_, _), fail) )
-    ;   Goal = catch(G, error(_, _), fail)
+    ;   bounded_operands(X, Label, X1, Pre0, Pre1),
+        bounded_operands(Y, Label, Y1, Pre1, []),
+        (   Op == is
+        ->  max_digits(D),
+            Max is 10^D,
+            Check = ( integer(V), ( V >= Max ; V =< -Max )
+                    -> nmr_extension:integer_guard(Label)
+                    ;  true
+                    ),
+            append(Pre0, [V is Y1, Check, X1 = V], Goals)
+        ;   G1 =.. [Op, X1, Y1],
+            append(Pre0, [G1], Goals)
+        ),
+        conj(Goals, Body),
+        Goal = catch(Body, error(_, _), fail)
     ).
+
+%   bounded_operands(+Expr, +Label, -Expr1, -Pre0, ?Pre): Expr1 is Expr
+%   with the operands of each ^, **, << and >> evaluated beforehand (the
+%   goals Pre0-Pre) and checked.
+
+bounded_operands(E, _, E, Pre, Pre) :-
+    \+ compound(E),
+    !.
+bounded_operands(E, Label, E1, Pre0, Pre) :-
+    compound_name_arguments(E, Op, [A, B]),
+    memberchk(Op, [^, **, <<, >>]),
+    !,
+    bounded_operands(A, Label, A1, Pre0, Pre1),
+    bounded_operands(B, Label, B1, Pre1, Pre2),
+    Pre2 = [VA is A1, VB is B1, nmr_extension:power_guard(Op, VA, VB, Label)|Pre],
+    compound_name_arguments(E1, Op, [VA, VB]).
+bounded_operands(E, Label, E1, Pre0, Pre) :-
+    compound_name_arguments(E, Op, Args),
+    foldl(bounded_operand(Label), Args, Args1, Pre0, Pre),
+    compound_name_arguments(E1, Op, Args1).
+
+bounded_operand(Label, A, A1, Pre0, Pre) :-
+    bounded_operands(A, Label, A1, Pre0, Pre).
 
 simple_operand(X) :- var(X), !.
 simple_operand(X) :- number(X).
@@ -877,7 +971,27 @@ body_parts([], [], []).
 body_parts([lit(L)|T], [L|Ls], Cs) :- body_parts(T, Ls, Cs).
 body_parts([cmp(G)|T], Ls, [G|Cs]) :- body_parts(T, Ls, Cs).
 
-holds_now(G) :- catch(G, error(_, _), fail), !.
+holds_now(Label, G) :-
+    comparison_code(G, Label, Goal),
+    once(Goal).
+
+%   constant_rule_bounded(+Rule): a rule without body literals, whose
+%   comparisons install/3 evaluates, stays within the bounds on
+%   arithmetic (else a resource error, thrown before the theory in force
+%   is replaced).
+
+constant_rule_bounded(rule(_, Label, _, _, Body, _)) :-
+    body_parts(Body, Lits, Cmps),
+    (   Lits == []
+    ->  ignore(maplist(holds_now(Label), Cmps))
+    ;   true
+    ).
+
+%   labelled(+Label, +Goal0, -Goal): a comparison of the rule Label
+%   carries the label, for the bounds on its arithmetic.
+
+labelled(Label, cmp(G), cmp(G, Label)) :- !.
+labelled(_, G, G).
 
 %   schedule(+Trigger, +Others, +Cmps, -Goals): the goals left once Trigger
 %   matched, each comparison placed as soon as its variables are bound.

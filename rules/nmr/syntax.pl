@@ -10,7 +10,12 @@
             first_texts_reversed/3,
             literal/1,
             complement/2,
-            literal_key/2
+            literal_key/2,
+            max_nesting/1,
+            max_digits/1,
+            nesting_within/2,
+            long_number/2,
+            text_excerpt/2
           ]).
 
 /** <module> Operators and literals of the rule language
@@ -47,24 +52,178 @@ nmr_read_options(VarNames,
 %   it parses to something that is not a ground literal.
 
 parse_literal(Text, Literal) :-
-    nmr_read_options(_, Options),
-    catch(term_string(Term, Text, Options), E, true),
+    text_excerpt(Text, Shown),
+    (   long_number(Text, _)
+    ->  max_digits(MaxD),
+        format(string(Msg), "literal \"~w\": a number of more than ~D digits (the bound on integers)", [Shown, MaxD]),
+        throw(nmr_error(syntax, Msg))
+    ;   true
+    ),
+    catch(read_literal_text(Text, Term, Rest), E, true),
     (   var(E)
     ->  true
+    ;   E = error(resource_error(c_stack), _)
+    ->  max_nesting(MaxN),
+        format(string(Msg), "literal \"~w\": resource error: nested too deeply to read (the C stack ran out; terms nest at most ~D levels)", [Shown, MaxN]),
+        throw(nmr_error(syntax, Msg))
     ;   syntax_message(E, Why),
-        format(string(Msg), "literal \"~w\": syntax error: ~w", [Text, Why]),
+        format(string(Msg), "literal \"~w\": syntax error: ~w", [Shown, Why]),
         throw(nmr_error(syntax, Msg))
     ),
-    (   var(Term)
-    ->  format(string(Msg), "literal \"~w\" is empty or a variable", [Text]),
+    (   Rest \== ""
+    ->  text_excerpt(Rest, ShownRest),
+        format(string(Msg), "literal \"~w\": text after the literal: \"~w\" (one literal per text)", [Shown, ShownRest]),
+        throw(nmr_error(syntax, Msg))
+    ;   var(Term)
+    ->  format(string(Msg), "literal \"~w\" is empty or a variable", [Shown]),
         throw(nmr_error(invalid_argument, Msg))
+    ;   \+ nesting_within(Term, _)
+    ->  max_nesting(MaxN),
+        format(string(Msg), "literal \"~w\": nested deeper than ~D levels (the bound on terms)", [Shown, MaxN]),
+        throw(nmr_error(syntax, Msg))
     ;   \+ ground(Term)
-    ->  format(string(Msg), "literal \"~w\" is not ground", [Text]),
+    ->  format(string(Msg), "literal \"~w\" is not ground", [Shown]),
         throw(nmr_error(invalid_argument, Msg))
     ;   literal(Term)
     ->  Literal = Term
-    ;   format(string(Msg), "\"~w\" is not a literal (P or ~~P)", [Text]),
+    ;   format(string(Msg), "\"~w\" is not a literal (P or ~~P)", [Shown]),
         throw(nmr_error(invalid_argument, Msg))
+    ).
+
+%   read_literal_text(+Text, -Term, -Rest): Term is read from Text as
+%   term_string/3 reads it (a final "." is optional); Rest is what follows
+%   it, blanks and a final "." removed: "" unless Text holds more than one
+%   term ("p. q" is not read as p).
+
+read_literal_text(Text, Term, Rest) :-
+    nmr_read_options(_, Options),
+    string_concat(Text, " . ", Padded),
+    setup_call_cleanup(
+        open_string(Padded, Stream),
+        ( read_term(Stream, Term, [syntax_errors(error)|Options]),
+          read_string(Stream, _, After)
+        ),
+        close(Stream)),
+    split_string(After, "", " \t\r\n", [Rest0]),
+    (   Rest0 == "."
+    ->  Rest = ""
+    ;   sub_string(Rest0, Before, 1, 0, "."),
+        sub_string(Rest0, 0, Before, _, Rest1),
+        split_string(Rest1, "", " \t\r\n", [Rest])
+    ->  true
+    ;   Rest = Rest0
+    ).
+
+%!  text_excerpt(+Text, -Shown) is det.
+%
+%   Text, cut after 60 characters, for a message.
+
+text_excerpt(Text, Shown) :-
+    string_length(Text, N),
+    (   N =< 60
+    ->  Shown = Text
+    ;   sub_string(Text, 0, 60, _, Start),
+        format(string(Shown), "~w... (~D characters)", [Start, N])
+    ).
+
+%!  max_nesting(-Depth) is det.
+%
+%   The deepest nesting of a term read from a rule file or a literal:
+%   p(f(a)) nests 2 levels; the elements of a list and the literals of a
+%   body (the tails of '[|]' and of ','/2) do not nest further.  Writing
+%   and reading terms recurse on the C stack, which a nesting of some
+%   20,000 exhausts.
+
+max_nesting(1000).
+
+%!  max_digits(-Digits) is det.
+%
+%   The most digits an integer read from a rule file or a literal, or
+%   computed by a comparison, may have: reading an integer costs time
+%   quadratic in its digits, and arithmetic on large ones is not counted
+%   by the inference limit.
+
+max_digits(1000).
+
+%!  nesting_within(+Term, -Depth) is semidet.
+%
+%   Term nests at most max_nesting/1 levels; Depth is how deep.
+
+nesting_within(Term, Depth) :-
+    max_nesting(Max),
+    nesting(Term, Max, Depth).
+
+nesting(T, Max, D) :-
+    (   compound(T)
+    ->  Max > 0,
+        Max1 is Max - 1,
+        compound_name_arity(T, Name, Arity),
+        (   ( Name == '[|]' ; Name == ',' ), Arity =:= 2
+        ->  arg(1, T, H),
+            arg(2, T, Tail),
+            nesting(H, Max1, DH),
+            nesting(Tail, Max, DT),
+            D is max(DH + 1, DT)
+        ;   args_nesting(1, Arity, T, Max1, 0, DA),
+            D is DA + 1
+        )
+    ;   D = 0
+    ).
+
+args_nesting(I, Arity, T, Max, D0, D) :-
+    (   I > Arity
+    ->  D = D0
+    ;   arg(I, T, A),
+        nesting(A, Max, DA),
+        D1 is max(D0, DA),
+        I1 is I + 1,
+        args_nesting(I1, Arity, T, Max, D1, D)
+    ).
+
+%!  long_number(+Text, -Line) is semidet.
+%
+%   Text holds a run of more than max_digits/1 digits (digit groups
+%   1_000_000 count as one run), on line Line: the reader would take time
+%   quadratic in its length to read it as an integer.  Runs inside quoted
+%   text and comments count too.
+
+long_number(Text, Line) :-
+    max_digits(Max),
+    split_string(Text, "\n", "", Lines),
+    long_number_line(Lines, Max, 1, 0, 0, Line).
+
+%   The lines are walked one at a time, as code lists: string_code/3 is
+%   not constant time.  Run is the length of the run of digits so far,
+%   Prev the code before (a newline between lines).
+
+long_number_line([L|Ls], Max, N, Run0, Prev0, Line) :-
+    string_codes(L, Codes),
+    (   digit_runs(Codes, Max, Run0, Prev0, Run, Prev)
+    ->  N1 is N + 1,
+        long_number_line(Ls, Max, N1, Run, Prev, Line)
+    ;   Line = N
+    ).
+
+%   digit_runs(+Codes, +Max, +Run0, +Prev0, -Run, -Prev) fails when a run
+%   grows beyond Max; Run and Prev are those after the line's newline.
+
+digit_runs([], _, Run0, Prev0, Run, Prev) :-
+    (   Prev0 == 0'_
+    ->  Run = Run0,
+        Prev = Prev0
+    ;   Run = 0,
+        Prev = 0'\n
+    ).
+digit_runs([C|Cs], Max, Run0, Prev0, Run, Prev) :-
+    (   C >= 0'0, C =< 0'9
+    ->  Run1 is Run0 + 1,
+        Run1 =< Max,
+        digit_runs(Cs, Max, Run1, C, Run, Prev)
+    ;   C == 0'_, Run0 > 0
+    ->  digit_runs(Cs, Max, Run0, C, Run, Prev)
+    ;   Prev0 == 0'_, Run0 > 0, code_type(C, space)
+    ->  digit_runs(Cs, Max, Run0, Prev0, Run, Prev)
+    ;   digit_runs(Cs, Max, 0, C, Run, Prev)
     ).
 
 syntax_message(error(syntax_error(What), _), Why) :-

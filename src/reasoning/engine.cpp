@@ -7,6 +7,8 @@
 #include "nmr_deliberation/reasoning/engine.h"
 
 #include <SWI-Prolog.h>
+#include <pthread.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -46,6 +48,84 @@ class ForeignFrame {
   fid_t frame_;
   buf_mark_t strings_;
 };
+
+// SWI-Prolog guards its term reader and writer, which recurse on a term's
+// nesting, with a SIGSEGV handler on an alternate stack: an overflow of the
+// C stack inside them becomes resource_error(c_stack). Started with
+// --no-signals it installs no handler, and a term nested some 20,000 deep
+// in a rule file or an observation killed the process. So Prolog is started
+// with its signal handling, and every signal but SIGSEGV (and SIGUSR2, which
+// it claims either way to wake its threads) is handed back as the host had
+// it: SIGINT, SIGTERM, SIGPIPE and the rest stay the host's. SIGSEGV goes
+// to HandleSegv(), which gives it to Prolog's handler while the Prolog
+// thread is inside a Prolog call, and to the host's handler (the default,
+// or a sanitizer's) otherwise.
+struct sigaction g_prolog_segv;
+struct sigaction g_host_segv;
+pthread_t g_prolog_pthread;
+volatile sig_atomic_t g_in_prolog = 0;
+
+// Marks the Prolog thread as inside a Prolog call for its lifetime.
+class InProlog {
+ public:
+  InProlog() { ++g_in_prolog; }
+  ~InProlog() { --g_in_prolog; }
+  InProlog(const InProlog&) = delete;
+  InProlog& operator=(const InProlog&) = delete;
+};
+
+void CallHandler(const struct sigaction& action, int sig, siginfo_t* info,
+                 void* context) {
+  if ((action.sa_flags & SA_SIGINFO) != 0) {
+    action.sa_sigaction(sig, info, context);
+  } else if (action.sa_handler != SIG_DFL && action.sa_handler != SIG_IGN) {
+    action.sa_handler(sig);
+  } else {
+    // The fault happens again on return, and the default action ends the
+    // process.
+    signal(sig, SIG_DFL);
+  }
+}
+
+void HandleSegv(int sig, siginfo_t* info, void* context) {
+  if (g_in_prolog > 0 && pthread_equal(pthread_self(), g_prolog_pthread)) {
+    CallHandler(g_prolog_segv, sig, info, context);
+  } else {
+    CallHandler(g_host_segv, sig, info, context);
+  }
+}
+
+// The alternate stack HandleSegv() runs on, on the Prolog thread: larger
+// than the one Prolog sets up, for a sanitizer's report.
+constexpr std::size_t kSignalStackBytes = std::size_t{256} << 10;
+
+// PL_initialise(), keeping the host's signal dispositions but SIGSEGV's.
+bool InitialisePrologWithStackGuard(int argc, char** argv) {
+  std::vector<struct sigaction> host(NSIG);
+  for (int sig = 1; sig < NSIG; ++sig) sigaction(sig, nullptr, &host[sig]);
+  if (!PL_initialise(argc, argv)) return false;
+  for (int sig = 1; sig < NSIG; ++sig) {
+    if (sig == SIGSEGV || sig == SIGUSR2 || sig == SIGKILL || sig == SIGSTOP) {
+      continue;
+    }
+    sigaction(sig, &host[sig], nullptr);
+  }
+  g_host_segv = host[SIGSEGV];
+  sigaction(SIGSEGV, nullptr, &g_prolog_segv);
+  g_prolog_pthread = pthread_self();
+  static std::vector<char> signal_stack(kSignalStackBytes);
+  stack_t stack{};
+  stack.ss_sp = signal_stack.data();
+  stack.ss_size = signal_stack.size();
+  sigaltstack(&stack, nullptr);
+  struct sigaction segv {};
+  segv.sa_sigaction = HandleSegv;
+  segv.sa_flags = SA_SIGINFO | SA_ONSTACK;
+  sigemptyset(&segv.sa_mask);
+  sigaction(SIGSEGV, &segv, nullptr);
+  // As with --no-signals, collecting garbage stays on this thread.
+  return PL_set_prolog_flag("gc_thread", PL_BOOL, FALSE);
+}
 
 std::string ExecutablePath() {
   std::array<char, PATH_MAX> buffer{};
@@ -88,6 +168,7 @@ bool GetText(term_t t, std::string* out) {
 }
 
 std::string TermText(term_t t) {
+  InProlog in_prolog;
   char* s = nullptr;
   std::size_t len = 0;
   if (PL_get_nchars(t, &len, &s,
@@ -244,12 +325,13 @@ class Engine::Impl {
                                 "k";
       // No init file and no packs: nothing but the engine's own modules runs.
       std::vector<std::string> args = {
-          ExecutablePath(), "-q", "--no-signals", "--no-tty",
-          "--no-packs",     "-f", "none",         stack};
+          ExecutablePath(), "-q", "--no-tty", "--no-packs", "-f", "none",
+          stack};
       std::vector<char*> argv;
       for (std::string& arg : args) argv.push_back(arg.data());
       argv.push_back(nullptr);
-      if (!PL_initialise(static_cast<int>(args.size()), argv.data())) {
+      if (!InitialisePrologWithStackGuard(static_cast<int>(args.size()),
+                                          argv.data())) {
         return Unexpected(ErrorCode::kProlog,
                           "SWI-Prolog could not be initialised");
       }
@@ -503,7 +585,10 @@ class Engine::Impl {
     if (query == 0) {
       return Unexpected(ErrorCode::kProlog, "cannot open a Prolog query");
     }
-    const int ok = PL_next_solution(query);
+    const int ok = [query] {
+      InProlog in_prolog;
+      return PL_next_solution(query);
+    }();
     Expected<void> result;
     if (!ok) {
       if (term_t exception = PL_exception(query); exception != 0) {

@@ -206,5 +206,150 @@ TEST_F(BadInputTest, BadObservationsAreRejected) {
   EXPECT_FALSE(TheEngine().SetObservations({"a :- b"}).ok());
 }
 
+TEST_F(BadInputTest, TwoTermsInOneObservationAreAnError) {
+  // "p. q" was read as p, q dropped without a word.
+  const auto set = TheEngine().SetObservations({"p. q"});
+  ASSERT_FALSE(set.ok()) << "\"p. q\" was accepted";
+  EXPECT_EQ(set.error().code, ErrorCode::kSyntax);
+  EXPECT_TRUE(Contains(set.error().message, "text after the literal"))
+      << set.error().message;
+  // A final "." alone is still fine.
+  EXPECT_TRUE(TheEngine().SetObservations({"p.", "q(a) . "}).ok());
+}
+
+std::string Repeat(const std::string& part, int n) {
+  std::string out;
+  for (int i = 0; i < n; ++i) out += part;
+  return out;
+}
+
+// Terms nested this deep crashed the process (SIGSEGV in the recursive
+// reader or writer of SWI-Prolog, whose C-stack guard was off).
+constexpr int kCrashingDepth = 20000;
+
+// Each shape of a term nested kCrashingDepth deep: compound arguments,
+// lists, parentheses, prefix operators.
+std::vector<std::pair<std::string, std::string>> DeepTerms(int depth) {
+  return {
+      {"f", "p(" + Repeat("f(", depth) + "a" + Repeat(")", depth) + ")"},
+      {"list", "p(" + Repeat("[", depth) + "a" + Repeat("]", depth) + ")"},
+      {"parens", "p(" + Repeat("(", depth) + "a" + Repeat(")", depth) + ")"},
+      {"prefix", "p(" + Repeat("- ", depth) + "a)"},
+  };
+}
+
+TEST_F(BadInputTest, DeeplyNestedRuleIsAnErrorWithItsLine) {
+  for (const auto& [shape, term] : DeepTerms(kCrashingDepth)) {
+    const Error e = ExpectLoadError("deep_" + shape + ".pl",
+                                    "d_ok :: true :> p.\n\n"
+                                    "w_deep :: " +
+                                        term + " -> q.\n",
+                                    3, {"nest"});
+    EXPECT_EQ(e.code, ErrorCode::kSyntax) << shape << ": " << e.message;
+  }
+  // The bound is 1000 levels: just beyond it is an error, at it a rule.
+  ExpectLoadError("deep_1001.pl",
+                  "w_deep :: true -> p(" + Repeat("f(", 1000) + "a" +
+                      Repeat(")", 1000) + ").\n",
+                  1, {"nested deeper than 1,000 levels"});
+  const std::string at_bound = WriteRuleFile(
+      "deep_1000.pl", "w_deep :: true -> p(" + Repeat("f(", 999) + "a" +
+                          Repeat(")", 999) + ").\n");
+  const auto loaded = TheEngine().LoadTheory({at_bound});
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  const auto result = TheEngine().ComputeExtension();
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  ASSERT_EQ(result->extension.literals.size(), 1u);
+  EXPECT_EQ(result->extension.literals[0].size(), 2u + 3 * 999 + 1 + 1);
+}
+
+TEST_F(BadInputTest, DeeplyNestedObservationIsAnErrorAndTheEngineAnswers) {
+  for (const auto& [shape, term] : DeepTerms(kCrashingDepth)) {
+    const auto set = TheEngine().SetObservations({"ok", term});
+    ASSERT_FALSE(set.ok()) << shape << " was accepted";
+    EXPECT_EQ(set.error().code, ErrorCode::kSyntax) << set.error().message;
+    EXPECT_TRUE(Contains(set.error().message, "nest")) << set.error().message;
+    // The message shows the start of the literal, not all of it.
+    EXPECT_LT(set.error().message.size(), 400u) << shape;
+    ExpectGoodTheoryIntact();
+  }
+  const auto why = TheEngine().Explain(DeepTerms(kCrashingDepth)[0].second);
+  EXPECT_FALSE(why.ok());
+  const auto with = TheEngine().ComputeExtensionWith(
+      {DeepTerms(kCrashingDepth)[1].second});
+  EXPECT_FALSE(with.ok());
+  ExpectGoodTheoryIntact();
+}
+
+TEST_F(BadInputTest, LongIntegersAreAnErrorWithTheirLine) {
+  // Reading an integer of 10^6 digits took minutes.
+  const std::string digits = Repeat("7", 1000000);
+  ExpectLoadError("long_integer.pl",
+                  "d_ok :: true :> p.\nw_big :: n(" + digits + ") -> q.\n",
+                  2, {"more than 1,000 digits"});
+  // Digit groups make one integer.
+  ExpectLoadError("grouped_integer.pl",
+                  "w_big :: n(" + Repeat("7", 600) + "_\n" +
+                      Repeat("7", 600) + ") -> q.\n",
+                  2, {"more than 1,000 digits"});
+  const auto set = TheEngine().SetObservations({"n(" + digits + ")"});
+  ASSERT_FALSE(set.ok());
+  EXPECT_TRUE(Contains(set.error().message, "more than 1,000 digits"))
+      << set.error().message;
+  EXPECT_TRUE(TheEngine().SetObservations({"n(" + Repeat("7", 1000) + ")"})
+                  .ok());
+}
+
+// Arithmetic is not counted by the inference limit: 7 ^ 1000000000 ran
+// for minutes and took a gigabyte.
+TEST_F(BadInputTest, HugeArithmeticIsAResourceErrorNamingTheRule) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"w_pow", "w_pow :: data(b, B), X is B ^ 1000000000, X > 0 -> big.\n"},
+      {"w_starstar",
+       "w_starstar :: data(b, B), B ** 1000000000 > 0 -> big.\n"},
+      {"w_shift", "w_shift :: data(b, B), X is B << 100000000, X > 0 -> big.\n"},
+      {"w_nested",
+       "w_nested :: data(b, B), X is 1 + (B ^ (B ^ 20)), X > 0 -> big.\n"},
+      // The result of `is` is bounded too, as it can be an operand next.
+      {"w_product",
+       "w_product :: data(b, B), X is B * 10 ^ 999 * 10, Y is X * X, "
+       "Y > 0 -> big.\n"},
+  };
+  for (const auto& [label, text] : cases) {
+    const std::string path = WriteRuleFile(label + ".pl", text);
+    ASSERT_TRUE(TheEngine().LoadTheory({path}).ok()) << label;
+    ASSERT_TRUE(TheEngine().SetObservations({"data(b, 7)"}).ok());
+    const auto result = TheEngine().ComputeExtension();
+    ASSERT_FALSE(result.ok()) << label << " was computed";
+    EXPECT_EQ(result.error().code, ErrorCode::kResource) << label;
+    EXPECT_TRUE(Contains(result.error().message, "rule " + label))
+        << result.error().message;
+    EXPECT_TRUE(Contains(result.error().message, "1,000 digits"))
+        << result.error().message;
+  }
+  // Within the bound, the same operators compute as before.
+  const std::string path = WriteRuleFile(
+      "small_pow.pl",
+      "w_pow :: data(b, B), X is B ^ 3 + (1 << 4) + 2 ** 2, X =:= 363 -> "
+      "ok.\n");
+  ASSERT_TRUE(TheEngine().LoadTheory({path}).ok());
+  ASSERT_TRUE(TheEngine().SetObservations({"data(b, 7)"}).ok());
+  const auto result = TheEngine().ComputeExtension();
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  EXPECT_TRUE(result->extension.Contains("ok"));
+  ASSERT_TRUE(TheEngine().SetObservations({}).ok());
+}
+
+TEST_F(BadInputTest, HugeArithmeticInARuleWithoutLiteralsFailsTheLoad) {
+  const std::string path = WriteRuleFile(
+      "load_pow.pl", "w_now :: X is 7 ^ 1000000000, X > 0 -> big.\n");
+  const auto loaded = TheEngine().LoadTheory({path});
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_EQ(loaded.error().code, ErrorCode::kResource);
+  EXPECT_TRUE(Contains(loaded.error().message, "rule w_now"))
+      << loaded.error().message;
+  ExpectGoodTheoryIntact();
+}
+
 }  // namespace
 }  // namespace nmr_deliberation::reasoning
