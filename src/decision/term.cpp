@@ -12,6 +12,11 @@ bool IsAlnum(char c) {
   return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
 }
 
+// As deep as the engine lets a term nest (rules/nmr/syntax.pl,
+// max_nesting/1): reading, writing and destroying a Term recurse on its
+// nesting, and a text nested tens of thousands deep overflowed the stack.
+constexpr int kMaxTermDepth = 1000;
+
 class Reader {
  public:
   explicit Reader(std::string_view text) : text_(text) {}
@@ -71,8 +76,15 @@ class Reader {
   Unexpected Fail(const std::string& expected) const {
     std::string found = AtEnd() ? std::string("the end")
                                 : "'" + std::string(1, text_[pos_]) + "'";
+    // A long text is shown by its start.
+    constexpr std::size_t kShown = 60;
+    const std::string shown =
+        text_.size() <= kShown
+            ? std::string(text_)
+            : std::string(text_.substr(0, kShown)) + "... (" +
+                  std::to_string(text_.size()) + " characters)";
     return Unexpected(ErrorCode::kSyntax, "column " + std::to_string(pos_ + 1) +
-                                              " of \"" + std::string(text_) +
+                                              " of \"" + shown +
                                               "\": expected " + expected +
                                               ", found " + found);
   }
@@ -118,7 +130,12 @@ class Reader {
   Expected<Term> ReadArgsOf(std::string name) {
     Term term{Term::Kind::kAtom, std::move(name), {}};
     if (AtEnd() || text_[pos_] != '(') return term;
+    if (depth_ == kMaxTermDepth) {
+      return Fail("a term nested at most " + std::to_string(kMaxTermDepth) +
+                  " levels");
+    }
     ++pos_;
+    ++depth_;
     term.kind = Term::Kind::kCompound;
     while (true) {
       auto arg = ReadTerm();
@@ -132,6 +149,7 @@ class Reader {
       }
       if (text_[pos_] == ')') {
         ++pos_;
+        --depth_;
         return term;
       }
       return Fail("',' or ')'");
@@ -174,6 +192,7 @@ class Reader {
 
   std::string_view text_;
   std::size_t pos_ = 0;
+  int depth_ = 0;  // compounds open at pos_
 };
 
 }  // namespace

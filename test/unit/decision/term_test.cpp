@@ -36,6 +36,30 @@ TEST(TermTest, RejectsVariablesAndTrailingText) {
   EXPECT_FALSE(ParseLiteral("~").ok());
 }
 
+std::string Nested(int depth) {
+  std::string text;
+  for (int i = 0; i < depth; ++i) text += "f(";
+  text += "a";
+  for (int i = 0; i < depth; ++i) text += ")";
+  return text;
+}
+
+// A literal nested 100,000 deep (from an extension or a skill-layer
+// string) overflowed the stack of the recursive reader.
+TEST(TermTest, RejectsTermsNestedBeyondTheBound) {
+  auto deep = ParseLiteral("~" + Nested(100000));
+  ASSERT_FALSE(deep.ok());
+  EXPECT_EQ(deep.error().code, ErrorCode::kSyntax);
+  EXPECT_NE(deep.error().message.find("nested at most 1000 levels"),
+            std::string::npos)
+      << deep.error().message.substr(0, 300);
+  EXPECT_LT(deep.error().message.size(), 300u);
+  EXPECT_FALSE(ParseTerm(Nested(1001)).ok());
+  auto at_bound = ParseTerm(Nested(1000));
+  ASSERT_TRUE(at_bound.ok()) << at_bound.error().message;
+  EXPECT_EQ(ToString(*at_bound), Nested(1000));
+}
+
 TEST(TermTest, FormatsAtomsAsWriteqDoes) {
   EXPECT_EQ(FormatAtom("home"), "home");
   EXPECT_EQ(FormatAtom("t1_start"), "t1_start");
