@@ -58,6 +58,10 @@ if(CATKIN_ENABLE_TESTING AND TARGET nmr_reasoning)
   nmr_add_gtest(reasoning_endurance_test
     SOURCES test/unit/reasoning/endurance_test.cpp
     LIBRARIES nmr_reasoning nmr_eval_support)
+  nmr_add_gtest(reasoning_eval_run_test
+    SOURCES test/unit/reasoning/eval_run_test.cpp
+            src/reasoning/eval_run.cpp
+    LIBRARIES nmr_reasoning nmr_eval_support)
   # A runaway evaluation must end in a resource error, not hang CI.
   set_tests_properties(
     _ctest_${PROJECT_NAME}_gtest_reasoning_bad_input_test

@@ -77,13 +77,25 @@ set_given(Which, Flag, Texts, Reply) :-
         Texts0 == Texts
     ->  length(Texts, N),
         Reply = ok(N)
-    ;   guarded(( maplist(observation_literal, Texts, Lits),
-                  given_variable(Which, Var),
-                  nb_setval(Var, given(Texts, Lits)),
-                  flag(Flag, K, K + 1),
-                  length(Lits, N)
-                ), N, Reply)
+    ;   catch(( maplist(observation_literal, Texts, Lits),
+                given_variable(Which, Var),
+                nb_setval(Var, given(Texts, Lits)),
+                flag(Flag, K, K + 1),
+                length(Lits, N),
+                Reply = ok(N)
+              ), E, given_error(E, Texts, Reply))
     ).
+
+%   given_error(+Error, +Texts, -Reply): a resource error is that of the
+%   literals as a whole, not of one of them.
+
+given_error(error(resource_error(What), _), Texts, error(resource, Msg)) :-
+    !,
+    length(Texts, N),
+    current_prolog_flag(stack_limit, Limit),
+    format(string(Msg), "Prolog ran out of a resource (~w) on ~D literals (stack limit ~D bytes): too many at once", [What, N, Limit]).
+given_error(E, _, Reply) :-
+    error_reply(E, Reply).
 
 %   observation_literal(+Text, -Literal): parse_literal/2, remembering the
 %   texts seen lately (observations change little from one cycle to the

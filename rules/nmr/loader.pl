@@ -128,28 +128,102 @@ theory_rule(Label, Kind, File, Line) :-
 %   Items holds rule(...) for each good term and err(Code, Msg) otherwise.
 
 read_file_terms(File, Content, Items) :-
-    catch(read_file_to_string(File, Content0, [encoding(utf8)]), E, true),
-    (   var(E),
-        long_number(Content0, Line)
-    ->  Content = Content0,
-        max_digits(Max),
+    (   unreadable(File, Why)
+    ->  format(string(Msg), "~w: cannot read the rule file: ~w", [File, Why]),
+        Content = "",
+        Items = [err(io, Msg)]
+    ;   catch(read_file_to_codes(File, Bytes, [encoding(octet)]), E, true),
+        (   nonvar(E)
+        ->  io_message(E, Why),
+            format(string(Msg), "~w: cannot read the rule file: ~w", [File, Why]),
+            Content = "",
+            Items = [err(io, Msg)]
+        ;   invalid_utf8(Bytes, 1, Line, Byte)
+        ->  format(string(Msg), "~w:~w: not UTF-8 text (byte 0x~|~`0t~16r~2+ starts no valid character); rule files are UTF-8", [File, Line, Byte]),
+            Content = "",
+            Items = [err(syntax, Msg)]
+        ;   utf8_codes(Codes, Bytes, []),
+            string_codes(Content, Codes),
+            file_items(File, Content, Items)
+        )
+    ).
+
+file_items(File, Content, Items) :-
+    (   long_number(Content, Line)
+    ->  max_digits(Max),
         format(string(Msg), "~w:~w: a number of more than ~D digits (the bound on integers); the file is not read further", [File, Line, Max]),
         Items = [err(syntax, Msg)]
-    ;   var(E)
-    ->  Content = Content0,
-        setup_call_cleanup(
+    ;   setup_call_cleanup(
             open_string(Content, Stream),
             read_terms(Stream, File, Content, Items),
             close(Stream))
-    ;   io_message(E, Why),
-        format(string(Msg), "~w: cannot read the rule file: ~w", [File, Why]),
-        Content = "",
-        Items = [err(io, Msg)]
     ).
 
-io_message(error(existence_error(_, _), _), "no such file") :- !.
-io_message(error(permission_error(_, _, _), _), "permission denied") :- !.
-io_message(E, Why) :- format(string(Why), "~q", [E]).
+%   unreadable(+File, -Why) is semidet: File cannot be read as a rule file.
+
+unreadable(File, Why) :-
+    (   exists_directory(File)
+    ->  Why = "a directory, not a file"
+    ;   \+ exists_file(File)
+    ->  Why = "no such file"
+    ;   \+ access_file(File, read)
+    ->  Why = "permission denied"
+    ).
+
+%   invalid_utf8(+Bytes, +Line0, -Line, -Byte) is semidet: Bytes is not
+%   UTF-8 (RFC 3629: no overlong forms, surrogates or code points beyond
+%   U+10FFFF); Byte, on line Line, starts the first bad sequence.  SWI's
+%   own decoder warns with a wrong line and passes such code points on to
+%   text that cannot hold them.
+
+invalid_utf8([B|Bs], Line0, Line, Byte) :-
+    (   B < 0x80
+    ->  ( B =:= 0'\n -> Line1 is Line0 + 1 ; Line1 = Line0 ),
+        invalid_utf8(Bs, Line1, Line, Byte)
+    ;   utf8_tail(B, Bs, Rest)
+    ->  invalid_utf8(Rest, Line0, Line, Byte)
+    ;   Line = Line0,
+        Byte = B
+    ).
+
+utf8_tail(B, Bs, Rest) :-
+    (   B >= 0xC2, B =< 0xDF
+    ->  Bs = [C1|Rest], cont(C1)
+    ;   B =:= 0xE0
+    ->  Bs = [C1, C2|Rest], C1 >= 0xA0, C1 =< 0xBF, cont(C2)
+    ;   B =:= 0xED
+    ->  Bs = [C1, C2|Rest], C1 >= 0x80, C1 =< 0x9F, cont(C2)
+    ;   B >= 0xE1, B =< 0xEF
+    ->  Bs = [C1, C2|Rest], cont(C1), cont(C2)
+    ;   B =:= 0xF0
+    ->  Bs = [C1, C2, C3|Rest], C1 >= 0x90, C1 =< 0xBF, cont(C2), cont(C3)
+    ;   B =:= 0xF4
+    ->  Bs = [C1, C2, C3|Rest], C1 >= 0x80, C1 =< 0x8F, cont(C2), cont(C3)
+    ;   B >= 0xF1, B =< 0xF3
+    ->  Bs = [C1, C2, C3|Rest], cont(C1), cont(C2), cont(C3)
+    ).
+
+cont(C) :- C >= 0x80, C =< 0xBF.
+
+%   utf8_codes(-Codes)// decodes valid UTF-8.
+
+utf8_codes([C|Cs]) -->
+    [B],
+    !,
+    (   { B < 0x80 }
+    ->  { C = B }
+    ;   { B < 0xE0 }
+    ->  [B1],
+        { C is (B /\ 0x1F) << 6 \/ (B1 /\ 0x3F) }
+    ;   { B < 0xF0 }
+    ->  [B1, B2],
+        { C is (B /\ 0x0F) << 12 \/ (B1 /\ 0x3F) << 6 \/ (B2 /\ 0x3F) }
+    ;   [B1, B2, B3],
+        { C is (B /\ 0x07) << 18 \/ (B1 /\ 0x3F) << 12 \/ (B2 /\ 0x3F) << 6
+             \/ (B3 /\ 0x3F) }
+    ),
+    utf8_codes(Cs).
+utf8_codes([]) --> [].
 
 read_terms(Stream, File, Content, Items) :-
     stream_property(Stream, position(Start)),

@@ -20,6 +20,8 @@
 #include <utility>
 #include <vector>
 
+#include "nmr_deliberation/common/utf8.h"
+
 namespace nmr_deliberation::reasoning {
 namespace {
 
@@ -216,6 +218,19 @@ bool PutStringList(term_t list, const std::vector<std::string>& items) {
   return true;
 }
 
+// An error for the first of `texts` that is not UTF-8.
+Expected<void> CheckUtf8(const std::vector<std::string>& texts) {
+  for (const std::string& text : texts) {
+    if (const auto offset = InvalidUtf8Offset(text)) {
+      constexpr std::size_t kShown = 60;
+      return Unexpected(ErrorCode::kSyntax,
+                        "literal \"" + text.substr(0, std::min(*offset, kShown)) +
+                            "...\": " + DescribeInvalidUtf8(text, *offset));
+    }
+  }
+  return {};
+}
+
 ErrorCode CodeOf(const std::string& name) {
   if (name == "syntax") return ErrorCode::kSyntax;
   if (name == "semantic") return ErrorCode::kSemantic;
@@ -230,6 +245,26 @@ Unexpected Malformed(const char* what) {
   return Unexpected(
       ErrorCode::kInternal,
       std::string("unexpected reply from the Prolog side to ") + what);
+}
+
+// Building the arguments of a request failed: a Prolog stack ran out
+// (the exception is pending and is cleared here, so that the next request
+// starts afresh), or the terms could not be built.
+Unexpected ArgumentsFailed(const char* what) {
+  if (term_t exception = PL_exception(0); exception != 0) {
+    const std::string text = TermText(exception);
+    PL_clear_exception();
+    if (text.find("resource_error") != std::string::npos) {
+      return Unexpected(ErrorCode::kResource,
+                        std::string("Prolog ran out of a resource building "
+                                    "the arguments of ") +
+                            what + ": " + text);
+    }
+    return Unexpected(ErrorCode::kProlog,
+                      std::string("building the arguments of ") + what +
+                          " raised " + text);
+  }
+  return Malformed(what);
 }
 
 bool ReadDerivation(term_t t, Derivation* out) {
@@ -393,7 +428,7 @@ class Engine::Impl {
     if (Expected<void> ok = CheckThread(); !ok) return Unexpected(ok.error());
     ForeignFrame frame;
     term_t args = PL_new_term_refs(2);
-    if (!PutStringList(args, files)) return Malformed("load");
+    if (!PutStringList(args, files)) return ArgumentsFailed("load");
     term_t reply = 0;
     if (Expected<void> ok = Call("nmr_engine", "api_load", 2, args, &reply);
         !ok) {
@@ -431,13 +466,16 @@ class Engine::Impl {
   Expected<ExtensionResult> ComputeExtension(
       const std::vector<Literal>& extra) {
     if (Expected<void> ok = CheckThread(); !ok) return Unexpected(ok.error());
+    if (Expected<void> ok = CheckUtf8(extra); !ok) {
+      return Unexpected(ok.error());
+    }
     const auto start = std::chrono::steady_clock::now();
     ForeignFrame frame;
     term_t args = PL_new_term_refs(4);
     if (!PutStringList(args, extra) ||
         !PL_put_int64(args + 1, static_serial_) ||
         !PL_put_int64(args + 2, options_.inference_limit)) {
-      return Malformed("extension");
+      return ArgumentsFailed("extension");
     }
     term_t reply = 0;
     if (Expected<void> ok =
@@ -509,6 +547,9 @@ class Engine::Impl {
 
   Expected<Derivation> Explain(const Literal& literal) {
     if (Expected<void> ok = CheckThread(); !ok) return Unexpected(ok.error());
+    if (Expected<void> ok = CheckUtf8({literal}); !ok) {
+      return Unexpected(ok.error());
+    }
     ForeignFrame frame;
     term_t args = PL_new_term_refs(3);
     if (!PL_put_chars(args, PL_STRING | REP_UTF8, literal.size(),
@@ -535,9 +576,12 @@ class Engine::Impl {
   Expected<void> SetGiven(const char* api,
                           const std::vector<Literal>& literals) {
     if (Expected<void> ok = CheckThread(); !ok) return ok;
+    if (Expected<void> ok = CheckUtf8(literals); !ok) return ok;
     ForeignFrame frame;
     term_t args = PL_new_term_refs(2);
-    if (!PutStringList(args, literals)) return Malformed("observations");
+    if (!PutStringList(args, literals)) {
+      return ArgumentsFailed("observations");
+    }
     term_t reply = 0;
     if (Expected<void> ok = Call("nmr_engine", api, 2, args, &reply); !ok) {
       return ok;

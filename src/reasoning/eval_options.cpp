@@ -7,6 +7,8 @@
 #include <sstream>
 #include <system_error>
 
+#include "nmr_deliberation/common/utf8.h"
+
 namespace nmr_deliberation::reasoning {
 namespace {
 
@@ -191,6 +193,10 @@ Expected<std::vector<ObservationLine>> ParseObservations(
       return Unexpected(ErrorCode::kSyntax,
                         file_name + ":" + std::to_string(number) + ": " + why);
     };
+    if (const auto offset = InvalidUtf8Offset(raw)) {
+      return error(DescribeInvalidUtf8(raw, *offset) +
+                   "; observation files are UTF-8");
+    }
     const std::optional<std::string> content = StripComment(raw);
     if (!content) return error("unclosed quote");
     std::string literal = Trim(*content);
@@ -220,6 +226,12 @@ Expected<std::vector<ObservationLine>> ParseObservations(
 
 Expected<std::vector<ObservationLine>> ReadObservationFile(
     const std::string& path) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) {
+    return Unexpected(ErrorCode::kIo,
+                      path + ": cannot read the observation file: a "
+                             "directory, not a file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     return Unexpected(ErrorCode::kIo,

@@ -29,7 +29,7 @@ std::string LocateObservationError(Engine& engine,
 
 }  // namespace
 
-int RunEval(const EvalOptions& options, const std::string& nmr_dir,
+int RunEval(const EvalOptions& options, const EngineOptions& engine_options,
             std::ostream& out, std::ostream& err) {
   EvalReport report;
   report.all = options.all;
@@ -48,11 +48,9 @@ int RunEval(const EvalOptions& options, const std::string& nmr_dir,
     report.observations.push_back(line.literal);
   }
 
-  EngineOptions engine_options;
-  engine_options.nmr_dir = nmr_dir;
   Expected<std::unique_ptr<Engine>> created = Engine::Create(engine_options);
   if (!created) {
-    err << "nmr_eval: cannot start the engine (" << nmr_dir
+    err << "nmr_eval: cannot start the engine (" << engine_options.nmr_dir
         << "): " << ToString(created.error()) << "\n";
     return Code(EvalExit::kEngineError);
   }
@@ -68,6 +66,13 @@ int RunEval(const EvalOptions& options, const std::string& nmr_dir,
   report.theory = *theory;
 
   Expected<void> observed = engine.SetObservations(report.observations);
+  if (!observed && observed.error().code == ErrorCode::kResource) {
+    // A bound of the engine ran out on the observations as a whole: no
+    // line is to blame.
+    err << "nmr_eval: " << options.observation_file.value_or("-") << ": "
+        << ToString(observed.error()) << "\n";
+    return Code(EvalExit::kEngineError);
+  }
   if (!observed) {
     err << "nmr_eval: "
         << LocateObservationError(engine, lines,

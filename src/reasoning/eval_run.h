@@ -7,11 +7,13 @@
 #include <string>
 
 #include "eval_options.h"
+#include "nmr_deliberation/reasoning/engine.h"
 
 namespace nmr_deliberation::reasoning {
 
-// Evaluates and prints; returns the exit code (EvalExit).
-int RunEval(const EvalOptions& options, const std::string& nmr_dir,
+// Evaluates with an Engine made with `engine_options` and prints; returns
+// the exit code (EvalExit).
+int RunEval(const EvalOptions& options, const EngineOptions& engine_options,
             std::ostream& out, std::ostream& err);
 
 }  // namespace nmr_deliberation::reasoning

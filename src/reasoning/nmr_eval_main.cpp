@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
     std::cout << reasoning::EvalUsage("nmr_eval");
     return static_cast<int>(EvalExit::kOk);
   }
-  const std::string nmr_dir =
+  nmr_deliberation::reasoning::EngineOptions engine_options;
+  engine_options.nmr_dir =
       reasoning::ResolveNmrDir(*options, "/proc/self/exe", NMR_DEFAULT_NMR_DIR);
-  return reasoning::RunEval(*options, nmr_dir, std::cout, std::cerr);
+  return reasoning::RunEval(*options, engine_options, std::cout, std::cerr);
 }

@@ -217,6 +217,32 @@ TEST_F(BadInputTest, TwoTermsInOneObservationAreAnError) {
   EXPECT_TRUE(TheEngine().SetObservations({"p.", "q(a) . "}).ok());
 }
 
+// Texts from the skill layer may hold any bytes: SWI-Prolog read a stray
+// byte as a Latin-1 character without a word.
+TEST_F(BadInputTest, LiteralsThatAreNotUtf8AreAnError) {
+  for (const std::string bad : {"p('\xff')", "p('\xed\xa0\x80')", "p(a\xc3)"}) {
+    const auto set = TheEngine().SetObservations({"ok", bad});
+    ASSERT_FALSE(set.ok()) << bad << " was accepted";
+    EXPECT_EQ(set.error().code, ErrorCode::kSyntax);
+    EXPECT_TRUE(Contains(set.error().message, "not UTF-8"))
+        << set.error().message;
+    EXPECT_FALSE(TheEngine().ComputeExtensionWith({bad}).ok());
+    EXPECT_FALSE(TheEngine().Explain(bad).ok());
+  }
+  ExpectGoodTheoryIntact();
+  EXPECT_TRUE(TheEngine().SetObservations({"p('\xc3\xa9t\xc3\xa9')"}).ok());
+}
+
+TEST_F(BadInputTest, DirectoryIsNotReportedAsMissing) {
+  const std::string folder =
+      std::filesystem::path(good_).parent_path().string();
+  const auto loaded = TheEngine().LoadTheory({folder});
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_TRUE(Contains(loaded.error().message, "a directory"))
+      << loaded.error().message;
+  ExpectGoodTheoryIntact();
+}
+
 std::string Repeat(const std::string& part, int n) {
   std::string out;
   for (int i = 0; i < n; ++i) out += part;

@@ -195,6 +195,103 @@ class NmrEvalTest(unittest.TestCase):
         self.assertIn("/nonexistent", err)
 
 
+def write(folder, name, data):
+    """Writes bytes (or text, as UTF-8) to folder/name; returns the path."""
+    path = os.path.join(folder, name)
+    with open(path, "wb") as out:
+        out.write(data if isinstance(data, bytes) else data.encode())
+    return path
+
+
+DEPTH = 20000  # crashed nmr_eval with SIGSEGV before the bound on nesting
+DEEP_TERMS = {
+    "f": "p(" + "f(" * DEPTH + "a" + ")" * DEPTH + ")",
+    "list": "p(" + "[" * DEPTH + "a" + "]" * DEPTH + ")",
+    "parens": "p(" + "(" * DEPTH + "a" + ")" * DEPTH + ")",
+    "prefix": "p(" + "- " * DEPTH + "a)",
+}
+
+
+class HostileInputTest(unittest.TestCase):
+    """Input that crashed nmr_eval, ran without bound or was accepted."""
+
+    def assert_error(self, args, code, where, *parts):
+        got, _, err = run(*args)
+        self.assertEqual(got, code, err[:500])
+        self.assertIn(where, err[:500])
+        for part in parts:
+            self.assertIn(part, err[:500])
+        self.assertLess(len(err), 2000, "the message repeats the input")
+
+    def test_deeply_nested_rule_exits_2_with_its_line(self):
+        with tempfile.TemporaryDirectory() as folder:
+            for shape, term in DEEP_TERMS.items():
+                rules = write(folder, shape + ".pl",
+                              "d_ok :: true :> p.\nw_deep :: %s -> q.\n" % term)
+                self.assert_error([rules], 2, rules + ":2:", "nest")
+
+    def test_deeply_nested_observation_exits_2_with_its_line(self):
+        with tempfile.TemporaryDirectory() as folder:
+            rules = write(folder, "ok.pl", "w_ok :: a -> b.\n")
+            for shape, term in DEEP_TERMS.items():
+                obs = write(folder, shape + ".obs", "a\n" + term + "\n")
+                self.assert_error(["--obs", obs, rules], 2, obs + ":2:",
+                                  "nest")
+
+    def test_long_integers_exit_2_with_their_line(self):
+        with tempfile.TemporaryDirectory() as folder:
+            digits = "7" * 1000000
+            rules = write(folder, "big.pl",
+                          "d_ok :: true :> p.\nw_big :: n(%s) -> q.\n" % digits)
+            self.assert_error([rules], 2, rules + ":2:", "1,000 digits")
+            ok = write(folder, "ok.pl", "w_ok :: a -> b.\n")
+            obs = write(folder, "big.obs", "a\nn(%s)\n" % digits)
+            self.assert_error(["--obs", obs, ok], 2, obs + ":2:",
+                              "1,000 digits")
+
+    def test_huge_power_exits_4_naming_the_rule(self):
+        with tempfile.TemporaryDirectory() as folder:
+            rules = write(folder, "pow.pl",
+                          "w_pow :: data(b, B), X is B ^ 1000000000, "
+                          "X > 0 -> big.\n")
+            obs = write(folder, "b.obs", "data(b, 7)\n")
+            self.assert_error(["--obs", obs, rules], 4, "rule w_pow",
+                              "1,000 digits")
+
+    def test_invalid_utf8_exits_2_with_its_line(self):
+        with tempfile.TemporaryDirectory() as folder:
+            # Beyond U+10FFFF, a surrogate, a stray byte, a cut sequence:
+            # the first two gave "Cannot represent due to 'code_point'"
+            # with no file, the others a warning with a wrong line.
+            for i, bad in enumerate([b"\xf4\x90\x80\x80", b"\xed\xa0\x80",
+                                     b"\xff", b"a\xc3"]):
+                rules = write(folder, "bad%d.pl" % i,
+                              b"d_ok :: true :> p.\n\n"
+                              b"w_bad :: p -> q('" + bad + b"').\n")
+                self.assert_error([rules], 2, rules + ":3:", "UTF-8")
+            ok = write(folder, "ok.pl", "w_ok :: a -> b.\n")
+            obs = write(folder, "bad.obs", b"a\np(\xff)\n")
+            self.assert_error(["--obs", obs, ok], 2, obs + ":2:", "UTF-8")
+            good = write(folder, "good.pl",
+                         "w_ok :: true -> q('\u00e9t\u00e9 \u20ac').\n")
+            code, out, err = run(good)
+            self.assertEqual(code, 0, err)
+            self.assertIn("q('\u00e9t\u00e9 \u20ac')", out)
+
+    def test_directories_are_not_read_as_empty_files(self):
+        with tempfile.TemporaryDirectory() as folder:
+            ok = write(folder, "ok.pl", "w_ok :: a -> b.\n")
+            self.assert_error([folder], 2, folder, "a directory")
+            self.assert_error(["--obs", folder, ok], 2, folder, "a directory")
+
+    def test_two_literals_on_one_line_exit_2(self):
+        with tempfile.TemporaryDirectory() as folder:
+            ok = write(folder, "ok.pl", "w_ok :: a -> b.\n")
+            obs = write(folder, "two.obs", "a\np. q\n")
+            self.assert_error(["--obs", obs, ok], 2, obs + ":2:",
+                              "text after the literal")
+
+
 if __name__ == "__main__":
     if len(sys.argv) != 3:
         sys.exit(__doc__)
