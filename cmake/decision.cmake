@@ -59,3 +59,16 @@ if(CATKIN_ENABLE_TESTING AND TARGET ffplan)
     NMR_FFPLAN="$<TARGET_FILE:ffplan>")
   add_dependencies(decision_auv_cycle_test ffplan)
 endif()
+
+# The fuzzer of the observation store and its literals, read by the engine
+# (cmake/fuzz.cmake).
+nmr_add_fuzz_target(observations
+  SOURCES test/fuzz/observation_fuzzer.cpp
+  LIBRARIES nmr_decision nmr_reasoning
+  DICT test/fuzz/observations.dict
+  MAX_LEN 16384
+  REGRESSION_RUNS 1000)
+if(TARGET fuzz_observations)
+  target_compile_definitions(fuzz_observations PRIVATE
+    NMR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+endif()

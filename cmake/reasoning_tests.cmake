@@ -82,3 +82,16 @@ if(TARGET nmr_reasoning)
   set_target_properties(nmr_bench_engine PROPERTIES RUNTIME_OUTPUT_DIRECTORY
     ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
+
+# The fuzzer of the rule reader and the engine (cmake/fuzz.cmake).
+nmr_add_fuzz_target(engine
+  SOURCES test/fuzz/engine_fuzzer.cpp
+  LIBRARIES nmr_reasoning
+  SEEDS test/data/theories rules
+  DICT test/fuzz/engine.dict
+  MAX_LEN 65536
+  REGRESSION_RUNS 500)
+if(TARGET fuzz_engine)
+  target_compile_definitions(fuzz_engine PRIVATE
+    NMR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+endif()

@@ -256,7 +256,10 @@ conflict_term(conflict(L, ByL, CL, ByCL, _), inconsistent(P, N)) :-
 
 derivation_term(d(L, Label, Kind, Ds), d(T, Label, Kind, Ts)) :-
     literal_text(L, T),
-    maplist(derivation_term, Ds, Ts).
+    (   Ds == cut
+    ->  Ts = cut
+    ;   maplist(derivation_term, Ds, Ts)
+    ).
 
 %   measured(+Limit, +Goal, +Result, -Reply): runs Goal once under the
 %   inference limit, mapping every exception to an error reply.

@@ -989,15 +989,40 @@ derivation(L, D) :-
     by_derivation(L, By, D).
 
 %!  by_derivation(+Literal, +By, -Derivation) is det.
+%
+%   Derivation is d(Literal, Label, Kind, Premises), Premises the
+%   derivations of the premises, or `cut` for a literal deeper than
+%   max_derivation_depth/1 levels or beyond max_derivation_steps/1 steps:
+%   the tree of a long chain of rules, or of premises shared many times,
+%   would grow beyond what a caller can read or print.
 
-by_derivation(L, by(Label, Kind, Prems), d(L, Label, Kind, Ds)) :-
-    maplist(premise_derivation, Prems, Ds).
+by_derivation(L, By, D) :-
+    max_derivation_depth(Depth),
+    max_derivation_steps(Steps),
+    by_derivation(L, By, Depth, Steps, _, D).
 
-premise_derivation(L, D) :-
-    (   fact_by(L, By)
-    ->  by_derivation(L, By, D)
-    ;   D = d(L, unknown, rule, [])
+max_derivation_depth(1000).
+max_derivation_steps(10000).
+
+by_derivation(L, by(Label, Kind, Prems), Depth, B0, B, d(L, Label, Kind, Ds)) :-
+    (   Prems == []
+    ->  Ds = [], B = B0
+    ;   Depth > 0,
+        B0 > 0
+    ->  Depth1 is Depth - 1,
+        premise_derivations(Prems, Depth1, B0, B, Ds)
+    ;   Ds = cut, B = B0
     ).
+
+premise_derivations([], _, B, B, []).
+premise_derivations([L|Ls], Depth, B0, B, [D|Ds]) :-
+    B1 is B0 - 1,
+    (   fact_by(L, By)
+    ->  by_derivation(L, By, Depth, B1, B2, D)
+    ;   D = d(L, unknown, rule, []),
+        B2 = B1
+    ),
+    premise_derivations(Ls, Depth, B2, B, Ds).
 
 %   The store.
 

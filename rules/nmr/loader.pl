@@ -384,6 +384,7 @@ classify(Label :: Rule, VarNames, Label, Kind, Body, Head) :-
     ;   throw(bad(Label, semantic,
                   "expected Label :: Body -> Head or Label :: Prerequisite :> Consequent"))
     ),
+    body_within_bound(Body, Label),
     range_restricted(Body, Head, VarNames, Label).
 classify(_ :> _, _, _, _, _, _) :-
     !,
@@ -417,6 +418,23 @@ comparison(G) :-
     compound(G),
     compound_name_arity(G, Op, 2),
     comparison_op(Op).
+
+%   body_within_bound(+Items, +Label): a body holds at most
+%   max_body_items/1 literals and comparisons.  Compiling a rule takes
+%   time and memory quadratic in its body (each body literal is a trigger
+%   with the rest of the body): a body of 1,000 literals took half a
+%   minute and 350 MB to load.
+
+body_within_bound(Items, Label) :-
+    max_body_items(Max),
+    length(Items, N),
+    (   N =< Max
+    ->  true
+    ;   format(string(Why), "a body of ~D literals and comparisons (the bound on bodies is ~D)", [N, Max]),
+        throw(bad(Label, semantic, Why))
+    ).
+
+max_body_items(64).
 
 %   body(+Term, +Label, -Items): Items is a list of lit(L) and cmp(G).
 

@@ -66,6 +66,10 @@ void FormatDerivationInto(const reasoning::Derivation& derivation, int depth,
   for (const auto& premise : derivation.premises) {
     FormatDerivationInto(premise, depth + 1, out);
   }
+  if (derivation.truncated) {
+    out += std::string(static_cast<std::size_t>(depth + 1) * 2, ' ');
+    out += "...\n";
+  }
 }
 
 }  // namespace

@@ -275,6 +275,10 @@ bool ReadDerivation(term_t t, Derivation* out) {
   out->by_default = Arg(t, 3) == "default";
   term_t premises = PL_new_term_ref();
   if (!PL_get_arg(4, t, premises)) return false;
+  if (IsFunctor(premises, "cut", 0)) {
+    out->truncated = true;
+    return true;
+  }
   return ForEach(premises, [out](term_t p) {
     Derivation d;
     if (!ReadDerivation(p, &d)) return false;

@@ -16,6 +16,11 @@ std::string Count(std::size_t n, const std::string& noun) {
   return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
 }
 
+// Where a derivation's premises are not given (Derivation::truncated).
+constexpr const char* kTruncated =
+    "... (premises not shown: derivations are cut 1,000 levels deep or "
+    "after 10,000 steps)";
+
 std::string Origin(const Derivation& d) {
   if (d.rule == "observation") return "observation";
   return std::string(d.by_default ? "default " : "W rule ") + d.rule;
@@ -26,6 +31,7 @@ void AppendTree(const Derivation& d, int indent, std::ostringstream& out) {
   for (const Derivation& premise : d.premises) {
     AppendTree(premise, indent + 2, out);
   }
+  if (d.truncated) out << std::string(indent + 2, ' ') << kTruncated << "\n";
 }
 
 void AppendExtension(const Extension& e, const std::string& title,
@@ -75,6 +81,7 @@ void JsonDerivation(const Derivation& d, std::ostringstream& out) {
   out << "{\"literal\": " << JsonString(d.literal)
       << ", \"rule\": " << JsonString(d.rule)
       << ", \"by_default\": " << (d.by_default ? "true" : "false")
+      << ", \"truncated\": " << (d.truncated ? "true" : "false")
       << ", \"premises\": [";
   for (std::size_t i = 0; i < d.premises.size(); ++i) {
     if (i > 0) out << ", ";

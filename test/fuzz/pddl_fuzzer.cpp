@@ -25,6 +25,7 @@
 #include <string_view>
 #include <vector>
 
+#include "macros.h"
 #include "nmr_deliberation/planning/grounding.h"
 #include "nmr_deliberation/planning/pddl.h"
 #include "nmr_deliberation/planning/validator.h"
@@ -34,6 +35,7 @@ extern "C" size_t LLVMFuzzerMutate(uint8_t* data, size_t size,
 
 namespace {
 
+using nmr_deliberation::fuzz::Expand;
 using nmr_deliberation::planning::Ground;
 using nmr_deliberation::planning::GroundingLimits;
 using nmr_deliberation::planning::ParseDomain;
@@ -42,44 +44,6 @@ using nmr_deliberation::planning::ParseProblem;
 using nmr_deliberation::planning::ToPddl;
 using nmr_deliberation::planning::ValidatePlan;
 using nmr_deliberation::planning::ValidationLimits;
-
-constexpr size_t kMaxExpanded = size_t{4} << 20;
-
-std::string Expand(std::string_view in) {
-  std::string out;
-  size_t i = 0;
-  while (i < in.size()) {
-    const char c = in[i];
-    if (c != '{') {
-      out += c;
-      ++i;
-      continue;
-    }
-    size_t j = i + 1;
-    long long n = 0;
-    while (j < in.size() && in[j] >= '0' && in[j] <= '9' && n < 10000000) {
-      n = n * 10 + (in[j] - '0');
-      ++j;
-    }
-    const size_t close = in.find('}', j);
-    if (j == i + 1 || j >= in.size() || (in[j] != '*' && in[j] != '#') ||
-        close == std::string_view::npos) {
-      out += c;
-      ++i;
-      continue;
-    }
-    const std::string_view text = in.substr(j + 1, close - j - 1);
-    for (long long k = 0; k < n && out.size() < kMaxExpanded; ++k) {
-      out += text;
-      if (in[j] == '#') {
-        out += std::to_string(k);
-        out += ' ';
-      }
-    }
-    i = close + 1;
-  }
-  return out;
-}
 
 // The part of `text` between the line `from` (or the start, if empty) and
 // the line `to` (or the end), "" if `from` is not there.

@@ -48,6 +48,9 @@ struct Derivation {
   std::string rule;  // rule or default label; "observation" for W_obs
   bool by_default = false;
   std::vector<Derivation> premises;
+  // The premises are not given: the derivation is cut 1,000 levels deep or
+  // after 10,000 steps (a long chain of rules, premises shared many times).
+  bool truncated = false;
 };
 
 struct Cost {

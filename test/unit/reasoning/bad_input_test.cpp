@@ -4,6 +4,7 @@
 // resource error, after which the engine still answers).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "engine_fixture.h"
@@ -364,6 +365,87 @@ TEST_F(BadInputTest, HugeArithmeticIsAResourceErrorNamingTheRule) {
   ASSERT_TRUE(result.ok()) << result.error().message;
   EXPECT_TRUE(result->extension.Contains("ok"));
   ASSERT_TRUE(TheEngine().SetObservations({}).ok());
+}
+
+// A body of 1,000 literals took half a minute and 350 MB to load (the
+// compiled triggers grow with the square of the body).
+TEST_F(BadInputTest, LongBodiesAreAnError) {
+  auto body = [](int n) {
+    std::string text;
+    for (int i = 0; i < n; ++i) {
+      text += (i > 0 ? ", a" : "a") + std::to_string(i);
+    }
+    return text;
+  };
+  ExpectLoadError("long_body.pl",
+                  "d_ok :: true :> p.\nw_long :: " + body(1000) + " -> c.\n",
+                  2, {"w_long", "a body of 1,000 literals and comparisons"});
+  const std::string at_bound =
+      WriteRuleFile("body_64.pl", "w_64 :: " + body(64) + " -> c.\n");
+  EXPECT_TRUE(TheEngine().LoadTheory({at_bound}).ok());
+}
+
+// The deepest chain of premises and the number of derivations in a tree.
+void Measure(const Derivation& d, int depth, int* deepest, int* nodes,
+             bool* truncated) {
+  *deepest = std::max(*deepest, depth);
+  ++*nodes;
+  *truncated = *truncated || d.truncated;
+  for (const Derivation& p : d.premises) {
+    Measure(p, depth + 1, deepest, nodes, truncated);
+  }
+}
+
+// A chain of 100,000 rules gave a derivation as deep, which the recursive
+// reader of the wrapper could not take (SIGSEGV); premises shared along a
+// chain made a tree exponentially large.
+TEST_F(BadInputTest, DerivationsAreCutDeepOrLarge) {
+  std::string chain = "w_0 :: true -> p0.\n";
+  for (int i = 0; i < 1500; ++i) {
+    chain += "w_" + std::to_string(i + 1) + " :: p" + std::to_string(i) +
+             " -> p" + std::to_string(i + 1) + ".\n";
+  }
+  chain += "w_bad :: p1500, x -> ~p0.\n";
+  ASSERT_TRUE(TheEngine().LoadTheory({WriteRuleFile("chain.pl", chain)}).ok());
+  auto why = TheEngine().Explain("p1500");
+  ASSERT_TRUE(why.ok()) << why.error().message;
+  int deepest = 0, nodes = 0;
+  bool truncated = false;
+  Measure(*why, 0, &deepest, &nodes, &truncated);
+  EXPECT_EQ(deepest, 1000);
+  EXPECT_TRUE(truncated);
+  // The same bound holds for the derivations of a conflict.
+  ASSERT_TRUE(TheEngine().SetObservations({"x"}).ok());
+  auto conflict = TheEngine().ComputeExtension();
+  ASSERT_TRUE(conflict.ok()) << conflict.error().message;
+  ASSERT_TRUE(conflict->inconsistency.has_value());
+  deepest = 0;
+  nodes = 0;
+  truncated = false;
+  Measure(conflict->inconsistency->negative, 0, &deepest, &nodes, &truncated);
+  EXPECT_LE(deepest, 1000);
+  EXPECT_TRUE(truncated);
+  ASSERT_TRUE(TheEngine().SetObservations({}).ok());
+
+  // p(i+1) <- p(i), q(i) and q(i) <- p(i): the tree of p40 has some 10^8
+  // nodes.
+  std::string shared = "w_0 :: true -> p0.\n";
+  for (int i = 0; i < 40; ++i) {
+    const std::string n = std::to_string(i);
+    const std::string next = std::to_string(i + 1);
+    shared += "w_p" + next + " :: p" + n + ", q" + n + " -> p" + next + ".\n";
+    shared += "w_q" + n + " :: p" + n + " -> q" + n + ".\n";
+  }
+  ASSERT_TRUE(
+      TheEngine().LoadTheory({WriteRuleFile("shared.pl", shared)}).ok());
+  auto wide = TheEngine().Explain("p40");
+  ASSERT_TRUE(wide.ok()) << wide.error().message;
+  deepest = 0;
+  nodes = 0;
+  truncated = false;
+  Measure(*wide, 0, &deepest, &nodes, &truncated);
+  EXPECT_LE(nodes, 10000 * 2 + 1);
+  EXPECT_TRUE(truncated);
 }
 
 TEST_F(BadInputTest, HugeArithmeticInARuleWithoutLiteralsFailsTheLoad) {

@@ -1,0 +1,237 @@
+// libFuzzer target: the rule reader and the engine, through the Engine API,
+// on a rule file, observations and a literal to explain read from one input.
+//
+// Input: the rule file's text, then optionally a line "%%% obs" and one
+// observation a line, then optionally a line "%%% why" and a literal. A rule
+// file of test/data or rules/ alone is a theory without observations. The
+// input is first expanded by the nesting macros of macros.h ({N*TEXT},
+// {N#NAME}); the custom mutator wraps a term of the input in N functors,
+// brackets or prefix operators, repeats it N times (long bodies), or
+// inserts a long number, the rest of the time it leaves the mutation to
+// libFuzzer.
+//
+// Each input is loaded, observed, its priority extension, an explanation
+// and up to 4 extensions computed; what must hold: no crash, no sanitizer
+// report, every load error names the file (a resource error names a rule),
+// no reply the wrapper cannot read (kInternal), and then the engine still
+// answers: a small theory loads and gives its extension.
+//
+// SWI-Prolog is embedded once, at the first input; its allocations live as
+// long as the process, so leak detection is off.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "macros.h"
+#include "nmr_deliberation/reasoning/engine.h"
+
+extern "C" size_t LLVMFuzzerMutate(uint8_t* data, size_t size,
+                                   size_t max_size);
+
+extern "C" const char* __asan_default_options() { return "detect_leaks=0"; }
+
+namespace {
+
+using nmr_deliberation::ErrorCode;
+using nmr_deliberation::fuzz::Expand;
+using nmr_deliberation::reasoning::Engine;
+using nmr_deliberation::reasoning::EngineOptions;
+
+// A folder of this process for the rule files.
+const std::string& Folder() {
+  static const std::string folder = [] {
+    std::string pattern = "/tmp/nmr_fuzz_engine.XXXXXX";
+    if (mkdtemp(pattern.data()) == nullptr) std::abort();
+    return pattern;
+  }();
+  return folder;
+}
+
+std::string Write(const std::string& name, std::string_view text) {
+  const std::string path = Folder() + "/" + name;
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  out.close();
+  if (!out) std::abort();
+  return path;
+}
+
+Engine& TheEngine() {
+  static std::unique_ptr<Engine> engine = [] {
+    EngineOptions options;
+    options.nmr_dir = NMR_SOURCE_DIR "/rules/nmr";
+    options.stack_limit_bytes = std::size_t{256} << 20;
+    // Small, so that a runaway theory ends soon.
+    options.inference_limit = 2'000'000;
+    auto created = Engine::Create(options);
+    if (!created) {
+      std::fprintf(stderr, "cannot create the engine: %s\n",
+                   created.error().message.c_str());
+      std::abort();
+    }
+    return std::move(created).value();
+  }();
+  return *engine;
+}
+
+// An error the wrapper could not make sense of is a fault of the engine.
+template <typename T>
+void CheckReadable(const T& result) {
+  if (!result.ok() && result.error().code == ErrorCode::kInternal) {
+    std::fprintf(stderr, "internal error: %s\n",
+                 result.error().message.c_str());
+    std::abort();
+  }
+}
+
+std::string_view Part(std::string_view text, std::string_view from,
+                      std::string_view to) {
+  std::size_t begin = 0;
+  if (!from.empty()) {
+    begin = text.find(from);
+    if (begin == std::string_view::npos) return {};
+    begin += from.size();
+  }
+  const std::size_t end = to.empty() ? text.size() : text.find(to, begin);
+  return text.substr(begin, end == std::string_view::npos ? text.size() - begin
+                                                          : end - begin);
+}
+
+std::vector<std::string> Lines(std::string_view text) {
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    if (end > start) lines.emplace_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+  return lines;
+}
+
+// The engine answers after whatever the input did.
+void CheckAlive(Engine& engine, const std::string& alive_rules) {
+  auto loaded = engine.LoadTheory({alive_rules});
+  auto observed = engine.SetObservations({"fuzz_alive"});
+  auto result = engine.ComputeExtension();
+  if (!loaded.ok() || !observed.ok() || !result.ok() ||
+      !result->extension.Contains("alive")) {
+    std::fprintf(stderr, "the engine no longer answers\n");
+    std::abort();
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  Engine& engine = TheEngine();
+  static const std::string alive_rules =
+      Write("alive.pl", "w_alive :: fuzz_alive -> alive.\n");
+  const std::string input =
+      Expand(std::string_view(reinterpret_cast<const char*>(data), size));
+  const std::string rules =
+      Write("rules.pl", Part(input, "", "\n%%% obs\n"));
+  const std::vector<std::string> observations =
+      Lines(Part(input, "\n%%% obs\n", "\n%%% why\n"));
+  const std::string why(Part(input, "\n%%% why\n", ""));
+
+  auto loaded = engine.LoadTheory({rules});
+  CheckReadable(loaded);
+  if (!loaded.ok() && loaded.error().code != ErrorCode::kResource &&
+      loaded.error().message.find(rules) == std::string::npos) {
+    std::fprintf(stderr, "a load error without its file: %s\n",
+                 loaded.error().message.c_str());
+    std::abort();
+  }
+  if (loaded.ok()) {
+    auto observed = engine.SetObservations(observations);
+    CheckReadable(observed);
+    auto extension = engine.ComputeExtension();
+    CheckReadable(extension);
+    if (extension.ok() && !extension->inconsistency) {
+      const auto& literals = extension->extension.literals;
+      auto explained =
+          engine.Explain(!why.empty() || literals.empty() ? why : literals[0]);
+      CheckReadable(explained);
+      auto with = engine.ComputeExtensionWith({why.empty() ? "p" : why});
+      CheckReadable(with);
+    }
+    auto all = engine.ComputeAllExtensions(4);
+    CheckReadable(all);
+  }
+  CheckAlive(engine, alive_rules);
+  return 0;
+}
+
+// Structure-aware mutation: half of the time libFuzzer's own, otherwise a
+// term of the input (from a name to its closing bracket) is wrapped in N
+// functors, lists, parentheses or prefix operators, repeated N times with
+// ", " between (a long body), or a long number is inserted.
+extern "C" size_t LLVMFuzzerCustomMutator(uint8_t* data, size_t size,
+                                          size_t max_size,
+                                          unsigned int seed) {
+  std::minstd_rand rng(seed);
+  if (rng() % 2 == 0 || size == 0) {
+    return LLVMFuzzerMutate(data, size, max_size);
+  }
+  const std::string in(reinterpret_cast<const char*>(data), size);
+  std::vector<std::size_t> opens;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    if (in[i] == '(' || in[i] == '[') opens.push_back(i);
+  }
+  static const char* const kCounts[] = {"2", "30", "999", "1001", "25000",
+                                        "400000"};
+  const std::string n = kCounts[rng() % 6];
+  std::string out;
+  const unsigned choice = opens.empty() ? 3 : rng() % 4;
+  if (choice == 3) {  // a long number somewhere
+    const std::size_t pos = rng() % (in.size() + 1);
+    static const char* const kDigits[] = {"7", "1_0", "9"};
+    out = in.substr(0, pos) + "{" + n + "*" + kDigits[rng() % 3] + "}" +
+          in.substr(pos);
+  } else {
+    const std::size_t open = opens[rng() % opens.size()];
+    const char close_char = in[open] == '(' ? ')' : ']';
+    std::size_t begin = open;
+    while (begin > 0 && (std::isalnum(static_cast<unsigned char>(
+                             in[begin - 1])) != 0 ||
+                         in[begin - 1] == '_')) {
+      --begin;
+    }
+    std::size_t end = open;
+    for (int depth = 0; end < in.size(); ++end) {
+      if (in[end] == in[open]) ++depth;
+      if (in[end] == close_char && --depth == 0) break;
+    }
+    if (end >= in.size()) end = in.size() - 1;
+    const std::string term = in.substr(begin, end + 1 - begin);
+    if (choice == 0) {  // nesting
+      static const char* const kOpen[] = {"f(", "[", "(", "- ", "~ ", "g(a, "};
+      static const char* const kClose[] = {")", "]", ")", "", "", ")"};
+      const unsigned k = rng() % 6;
+      out = in.substr(0, begin) + "{" + n + "*" + kOpen[k] + "}" + term +
+            "{" + n + "*" + kClose[k] + "}" + in.substr(end + 1);
+    } else if (choice == 1) {  // a long body
+      out = in.substr(0, begin) + term + "{" + n + "*, " + term + "}" +
+            in.substr(end + 1);
+    } else {  // a power, a shift
+      static const char* const kOps[] = {" ^ ", " ** ", " << ", " >> -"};
+      out = in.substr(0, begin) + "X is 7" + kOps[rng() % 4] + "{3*9}, " +
+            term + in.substr(end + 1);
+    }
+  }
+  if (out.size() > max_size) return LLVMFuzzerMutate(data, size, max_size);
+  std::copy(out.begin(), out.end(), data);
+  return out.size();
+}

@@ -1,0 +1,57 @@
+// The nesting macros of the fuzz targets' inputs: a few mutated bytes stand
+// for deep nesting and long bodies, which plain byte mutation does not
+// reach (20,000 nested formulas or terms):
+//   {N*TEXT}  TEXT N times, e.g. "{20000*(and }(p){20000*)}"
+//   {N#NAME}  "NAME0 NAME1 ... NAME<N-1> ", e.g. "(:objects {10000#o})"
+// (TEXT and NAME end at the first '}'; N is decimal; the expansion stops
+// growing at 4 MiB.)
+#ifndef NMR_DELIBERATION_TEST_FUZZ_MACROS_H_
+#define NMR_DELIBERATION_TEST_FUZZ_MACROS_H_
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace nmr_deliberation::fuzz {
+
+constexpr std::size_t kMaxExpanded = std::size_t{4} << 20;
+
+inline std::string Expand(std::string_view in) {
+  std::string out;
+  std::size_t i = 0;
+  while (i < in.size()) {
+    const char c = in[i];
+    if (c != '{') {
+      out += c;
+      ++i;
+      continue;
+    }
+    std::size_t j = i + 1;
+    long long n = 0;
+    while (j < in.size() && in[j] >= '0' && in[j] <= '9' && n < 10000000) {
+      n = n * 10 + (in[j] - '0');
+      ++j;
+    }
+    const std::size_t close = in.find('}', j);
+    if (j == i + 1 || j >= in.size() || (in[j] != '*' && in[j] != '#') ||
+        close == std::string_view::npos) {
+      out += c;
+      ++i;
+      continue;
+    }
+    const std::string_view text = in.substr(j + 1, close - j - 1);
+    for (long long k = 0; k < n && out.size() < kMaxExpanded; ++k) {
+      out += text;
+      if (in[j] == '#') {
+        out += std::to_string(k);
+        out += ' ';
+      }
+    }
+    i = close + 1;
+  }
+  return out;
+}
+
+}  // namespace nmr_deliberation::fuzz
+
+#endif  // NMR_DELIBERATION_TEST_FUZZ_MACROS_H_
