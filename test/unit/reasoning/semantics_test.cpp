@@ -1,7 +1,9 @@
-// The extension semantics of DESIGN.md on small theories written inline:
-// multiple extensions and the priority tie-break, blocking through the
+// The extension semantics of doc/rule_language.md on small theories written
+// inline: multiple extensions and the priority tie-break, blocking through the
 // closure, constraints, inconsistent W, variables and arithmetic.
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "engine_fixture.h"
 
@@ -222,8 +224,8 @@ w_dist    :: at(P), distance(P, Q, D), D > 100 -> far(Q).
 }
 
 // `is` binds a body variable that a later comparison reads; the variable
-// is not in the head, so the rule is range-restricted (DESIGN.md: only the
-// variables of a head or consequent must occur in a positive literal).
+// is not in the head, so the rule is range-restricted (doc/rule_language.md:
+// only the variables of a head or consequent must occur in a body literal).
 TEST_F(SemanticsTest, IsBindsAVariableForALaterComparison) {
   Load("is_binding", R"(
 w_reserve :: data(battery, B), R is B - 10, R >= 50 -> reserve.
@@ -265,12 +267,26 @@ w_home  :: ~localized -> goal(at(home)).
   EXPECT_EQ(missing.error().code, ErrorCode::kInvalidArgument);
 }
 
+// The cost follows the work: a longer chain of rules takes more
+// inferences, and the time is measured (a zero would mean it was not).
 TEST_F(SemanticsTest, CostIsReported) {
   Load("cost", "d_a :: true :> a.\nw_b :: a -> b.\n");
   Observe({});
-  const ExtensionResult result = Priority();
-  EXPECT_GT(result.cost.inferences, 0);
-  EXPECT_GE(result.cost.time_ms, 0.0);
+  const ExtensionResult small = Priority();
+  EXPECT_GT(small.cost.inferences, 0);
+  EXPECT_GT(small.cost.time_ms, 0.0);
+
+  std::string chain = "d_a :: true :> c0.\n";
+  for (int i = 1; i <= 200; ++i) {
+    chain += "w_" + std::to_string(i) + " :: c" + std::to_string(i - 1) +
+             " -> c" + std::to_string(i) + ".\n";
+  }
+  Load("cost_chain", chain);
+  Observe({});
+  const ExtensionResult large = Priority();
+  EXPECT_TRUE(large.extension.Contains("c200"));
+  EXPECT_GT(large.cost.inferences, small.cost.inferences + 200);
+  EXPECT_GT(large.cost.time_ms, 0.0);
 }
 
 }  // namespace
