@@ -16,8 +16,7 @@
 // no reply the wrapper cannot read (kInternal), and then the engine still
 // answers: a small theory loads and gives its extension.
 //
-// SWI-Prolog is embedded once, at the first input; its allocations live as
-// long as the process, so leak detection is off.
+// The engine is embedded_engine.h's.
 #include <unistd.h>
 
 #include <algorithm>
@@ -27,12 +26,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <memory>
 #include <random>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "embedded_engine.h"
 #include "macros.h"
 #include "nmr_deliberation/reasoning/engine.h"
 
@@ -45,8 +44,8 @@ namespace {
 
 using nmr_deliberation::ErrorCode;
 using nmr_deliberation::fuzz::Expand;
+using nmr_deliberation::fuzz::Part;
 using nmr_deliberation::reasoning::Engine;
-using nmr_deliberation::reasoning::EngineOptions;
 
 // A folder of this process for the rule files.
 const std::string& Folder() {
@@ -67,24 +66,6 @@ std::string Write(const std::string& name, std::string_view text) {
   return path;
 }
 
-Engine& TheEngine() {
-  static std::unique_ptr<Engine> engine = [] {
-    EngineOptions options;
-    options.nmr_dir = NMR_SOURCE_DIR "/rules/nmr";
-    options.stack_limit_bytes = std::size_t{256} << 20;
-    // Small, so that a runaway theory ends soon.
-    options.inference_limit = 2'000'000;
-    auto created = Engine::Create(options);
-    if (!created) {
-      std::fprintf(stderr, "cannot create the engine: %s\n",
-                   created.error().message.c_str());
-      std::abort();
-    }
-    return std::move(created).value();
-  }();
-  return *engine;
-}
-
 // An error the wrapper could not make sense of is a fault of the engine.
 template <typename T>
 void CheckReadable(const T& result) {
@@ -93,19 +74,6 @@ void CheckReadable(const T& result) {
                  result.error().message.c_str());
     std::abort();
   }
-}
-
-std::string_view Part(std::string_view text, std::string_view from,
-                      std::string_view to) {
-  std::size_t begin = 0;
-  if (!from.empty()) {
-    begin = text.find(from);
-    if (begin == std::string_view::npos) return {};
-    begin += from.size();
-  }
-  const std::size_t end = to.empty() ? text.size() : text.find(to, begin);
-  return text.substr(begin, end == std::string_view::npos ? text.size() - begin
-                                                          : end - begin);
 }
 
 std::vector<std::string> Lines(std::string_view text) {
@@ -135,7 +103,7 @@ void CheckAlive(Engine& engine, const std::string& alive_rules) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  Engine& engine = TheEngine();
+  Engine& engine = nmr_deliberation::fuzz::EmbeddedEngine();
   static const std::string alive_rules =
       Write("alive.pl", "w_alive :: fuzz_alive -> alive.\n");
   const std::string input =

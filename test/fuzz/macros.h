@@ -1,6 +1,6 @@
-// The nesting macros of the fuzz targets' inputs: a few mutated bytes stand
-// for deep nesting and long bodies, which plain byte mutation does not
-// reach (20,000 nested formulas or terms):
+// What the fuzz targets' inputs share. The nesting macros, with which a
+// few mutated bytes stand for deep nesting and long bodies, which plain
+// byte mutation does not reach (20,000 nested formulas or terms):
 //   {N*TEXT}  TEXT N times, e.g. "{20000*(and }(p){20000*)}"
 //   {N#NAME}  "NAME0 NAME1 ... NAME<N-1> ", e.g. "(:objects {10000#o})"
 // (TEXT and NAME end at the first '}'; N is decimal; the expansion stops
@@ -50,6 +50,22 @@ inline std::string Expand(std::string_view in) {
     i = close + 1;
   }
   return out;
+}
+
+// The part of `text` between the line `from` (or the start, if empty) and
+// the line `to` (or the end), "" if `from` is not there: the inputs hold
+// several files, separated by marker lines.
+inline std::string_view Part(std::string_view text, std::string_view from,
+                             std::string_view to) {
+  std::size_t begin = 0;
+  if (!from.empty()) {
+    begin = text.find(from);
+    if (begin == std::string_view::npos) return {};
+    begin += from.size();
+  }
+  const std::size_t end = to.empty() ? text.size() : text.find(to, begin);
+  return text.substr(begin, end == std::string_view::npos ? text.size() - begin
+                                                          : end - begin);
 }
 
 }  // namespace nmr_deliberation::fuzz

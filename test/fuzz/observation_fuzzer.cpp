@@ -23,12 +23,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <memory>
 #include <set>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "embedded_engine.h"
 #include "macros.h"
 #include "nmr_deliberation/common/utf8.h"
 #include "nmr_deliberation/decision/observation_store.h"
@@ -47,32 +47,27 @@ using nmr_deliberation::decision::SkillCall;
 using nmr_deliberation::decision::SkillState;
 using nmr_deliberation::fuzz::Expand;
 using nmr_deliberation::reasoning::Engine;
-using nmr_deliberation::reasoning::EngineOptions;
 
 [[noreturn]] void Fail(const char* what, const std::string& detail) {
   std::fprintf(stderr, "%s: %.300s\n", what, detail.c_str());
   std::abort();
 }
 
+// The engine, with a theory that copies the store's literals.
 Engine& TheEngine() {
-  static std::unique_ptr<Engine> engine = [] {
-    EngineOptions options;
-    options.nmr_dir = NMR_SOURCE_DIR "/rules/nmr";
-    options.stack_limit_bytes = std::size_t{256} << 20;
-    options.inference_limit = 2'000'000;
-    auto created = Engine::Create(options);
-    if (!created) Fail("cannot create the engine", created.error().message);
+  static Engine& engine = [] () -> Engine& {
+    Engine& e = nmr_deliberation::fuzz::EmbeddedEngine();
     std::string folder = "/tmp/nmr_fuzz_observations.XXXXXX";
     if (mkdtemp(folder.data()) == nullptr) std::abort();
     const std::string rules = folder + "/copy.pl";
     std::ofstream(rules) << "w_r :: resource(N, S) -> r(N, S).\n"
                             "w_s :: skill(C, S) -> s(C, S).\n"
                             "w_ok :: succeeded(C) -> ok(C).\n";
-    auto loaded = (*created)->LoadTheory({rules});
+    auto loaded = e.LoadTheory({rules});
     if (!loaded) Fail("cannot load the theory", loaded.error().message);
-    return std::move(created).value();
+    return e;
   }();
-  return *engine;
+  return engine;
 }
 
 std::vector<std::string> Split(std::string_view text, char separator) {

@@ -36,6 +36,7 @@ extern "C" size_t LLVMFuzzerMutate(uint8_t* data, size_t size,
 namespace {
 
 using nmr_deliberation::fuzz::Expand;
+using nmr_deliberation::fuzz::Part;
 using nmr_deliberation::planning::Ground;
 using nmr_deliberation::planning::GroundingLimits;
 using nmr_deliberation::planning::ParseDomain;
@@ -44,21 +45,6 @@ using nmr_deliberation::planning::ParseProblem;
 using nmr_deliberation::planning::ToPddl;
 using nmr_deliberation::planning::ValidatePlan;
 using nmr_deliberation::planning::ValidationLimits;
-
-// The part of `text` between the line `from` (or the start, if empty) and
-// the line `to` (or the end), "" if `from` is not there.
-std::string_view Part(std::string_view text, std::string_view from,
-                      std::string_view to) {
-  size_t begin = 0;
-  if (!from.empty()) {
-    begin = text.find(from);
-    if (begin == std::string_view::npos) return {};
-    begin += from.size();
-  }
-  const size_t end = to.empty() ? text.size() : text.find(to, begin);
-  return text.substr(begin, end == std::string_view::npos ? text.size() - begin
-                                                          : end - begin);
-}
 
 // Every error must name its file first ("FILE:LINE:COL: ..." or "FILE: ...").
 void CheckNamed(const std::string& message, const std::string& file) {
