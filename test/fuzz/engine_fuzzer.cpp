@@ -102,6 +102,13 @@ void CheckAlive(Engine& engine, const std::string& alive_rules) {
 
 }  // namespace
 
+// Prolog is started before the first input, so that its start is not
+// counted in that input's time.
+extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
+  nmr_deliberation::fuzz::EmbeddedEngine();
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   Engine& engine = nmr_deliberation::fuzz::EmbeddedEngine();
   static const std::string alive_rules =

@@ -127,6 +127,13 @@ void Apply(ObservationStore& store, const std::vector<std::string>& f) {
 
 }  // namespace
 
+// Prolog is started before the first input, so that its start is not
+// counted in that input's time.
+extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
+  TheEngine();
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   Engine& engine = TheEngine();
   const std::string input =
