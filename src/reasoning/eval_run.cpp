@@ -106,7 +106,7 @@ int RunEval(const EvalOptions& options, const EngineOptions& engine_options,
       report.extensions.push_back(one->extension);
       // Whether another extension exists, for the rule designer's note;
       // its cost is not part of the figures printed.
-      Expected<AllExtensionsResult> two = engine.ComputeAllExtensions(2);
+      Expected<AllExtensionsResult> two = engine.ComputeAllExtensions(1);
       if (two) {
         report.multiple = two->multiple;
       } else {

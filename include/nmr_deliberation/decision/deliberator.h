@@ -26,6 +26,9 @@ namespace nmr_deliberation::decision {
 struct DeliberatorOptions {
   // Resources and data older than this are absent from W_obs (seconds).
   Seconds max_observation_age = 3.0;
+  // A trigger with no status this long after it was sent is sent once
+  // more; with none this long after that, it is given up (seconds).
+  Seconds status_timeout = 3.0;
   // Hash of the loaded rule files, copied into every Decision.
   std::string rules_hash;
 };
@@ -93,11 +96,33 @@ class Deliberator {
   //  - fallback(Cause): W_obs + decision_failure(Cause); its first do_safe
   //    is the action; none leaves the action empty and says so.
   // An action equal to the latest skill while that one runs, after it
-  // succeeded, or while it has no status yet but was triggered at most
-  // max_observation_age ago, is outcome continue and sends nothing. Any
-  // other action (a different one, or the same after a failure or an
-  // interruption) is a new trigger, with an id larger than every id seen.
+  // succeeded, or while it has no status yet and is not given up, is
+  // outcome continue and sends nothing. Any other action (a different one,
+  // or the same after a failure or an interruption) is a new trigger, with
+  // an id larger than every id seen.
+  //
+  // A trigger without any status status_timeout after it was sent is sent
+  // once more, same id (unacknowledged "resent"; the skill layer ignores a
+  // repeated id, so a running skill goes on). Without a status
+  // status_timeout after that, it is given up (unacknowledged "given_up"):
+  // W_obs no longer says it runs and, unless the first extension holds a
+  // do_safe, the cycle is the fallback no_skill_status.
   Decision Cycle(Seconds now);
+
+  // Forgets the observations, the executions and the mission's completion,
+  // for a new mission with the same theory; the next trigger id is still
+  // larger than every id seen.
+  void Reset();
+
+  // The cycle `cycle` at `now` again, from a recorded W_obs instead of the
+  // store (nmr_replay): `observations` are the store's literals of that
+  // cycle (W_obs less the mission's facts, which are this Deliberator's).
+  // A resource(R,S) or data literal among them is a fresh reading; their
+  // skill(A,Status) is the latest skill (a trigger without a status yet is
+  // written as running). The decision is Cycle's, but the store is neither
+  // read nor changed and no trigger is recorded: trigger_id is 0.
+  Decision Replay(std::uint64_t cycle, Seconds now,
+                  const std::vector<std::string>& observations);
 
   // What Cycle would decide if the latest cycle's W_obs (the store's
   // literals and the mission's facts) had `add` and lacked `remove`. The
@@ -117,6 +142,16 @@ class Deliberator {
   // Evaluates `literal` against the theory and the latest cycle's W_obs.
   // kSyntax if it does not parse; kInvalidArgument before the first cycle.
   Expected<Explanation> Explain(const std::string& literal);
+  // The same against the latest cycle's W_obs (none if it was
+  // inconsistent) plus `extra`, e.g. {"next_action(dive)"}: the extension
+  // that verifies a step or the fallback's.
+  Expected<Explanation> ExplainWith(const std::string& literal,
+                                    const std::vector<std::string>& extra);
+
+  // Whether the theory has more than one extension under the latest
+  // cycle's W_obs (the priority order then chose the one acted on); false
+  // when W_obs is inconsistent. kInvalidArgument before the first cycle.
+  Expected<bool> SeveralExtensions();
 
  private:
   // The engine's static facts are the mission's, set at the first cycle;
@@ -127,13 +162,26 @@ class Deliberator {
   Expected<reasoning::ExtensionResult> Evaluate(
       const std::vector<std::string>& extra, Decision& decision);
   // Everything after the first extension: an engine failure or an
-  // inconsistency, the silent skill layer (`fresh` false), or Decide.
+  // inconsistency, the silent skill layer (`fresh` false), a trigger given
+  // up (`given_up` says which) without a safety action, or Decide.
   void DecideFrom(const Expected<reasoning::ExtensionResult>& first, bool fresh,
-                  Decision& decision);
+                  const std::string& given_up, Decision& decision);
   void Decide(const reasoning::Extension& extension, Decision& decision);
   // W_obs + decision_failure(Cause), W_obs as the engine holds it.
   void Fallback(FailureCause cause, const std::string& why, Decision& decision);
-  void TrackRunningSkill(Seconds now, Decision& decision);
+  // A cycle from `observations` (the store's part of W_obs), `fresh` (any
+  // resource or datum fresh), the latest skill and the trigger Cycle gave
+  // up on (`given_up`, empty if none); Cycle and Replay.
+  Decision Run(std::uint64_t cycle, Seconds now,
+               std::vector<std::string> observations, bool fresh,
+               const std::optional<SkillExecution>& latest, bool record,
+               const std::string& given_up);
+  // Outcome continue when the action repeats `latest` while it runs, after
+  // it succeeded or while it has no status yet; else, with `record`, a new
+  // trigger in the store.
+  void TrackRunningSkill(Seconds now,
+                         const std::optional<SkillExecution>& latest,
+                         bool record, Decision& decision);
 
   DeliberatorOptions options_;
   Mission mission_;

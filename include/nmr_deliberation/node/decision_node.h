@@ -3,13 +3,16 @@
 #ifndef NMR_DELIBERATION_NODE_DECISION_NODE_H_
 #define NMR_DELIBERATION_NODE_DECISION_NODE_H_
 
+#include <cstdint>
 #include <deque>
 #include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <ros/callback_queue.h>
@@ -19,6 +22,7 @@
 #include "nmr_deliberation/Explain.h"
 #include "nmr_deliberation/GetExtension.h"
 #include "nmr_deliberation/ReloadRules.h"
+#include "nmr_deliberation/Reset.h"
 #include "nmr_deliberation/ResourceStates.h"
 #include "nmr_deliberation/RollbackRules.h"
 #include "nmr_deliberation/SkillStatus.h"
@@ -62,8 +66,13 @@ class DecisionNode {
   bool OnGetExtension(GetExtension::Request& request,
                       GetExtension::Response& response);
   bool OnExplain(Explain::Request& request, Explain::Response& response);
+  bool OnReset(Reset::Request& request, Reset::Response& response);
   void Log(const decision::Decision& decision);
   void PublishDiagnostics(const decision::Decision& decision);
+  // At most once every kExtensionsCheckPeriod of ROS time: whether the
+  // theory has several extensions under the cycle's observations (WARN
+  // in the log and on /diagnostics when it has).
+  void CheckExtensions(const ros::Time& now);
 
   // The live theory (ServeLiveTheory).
   struct TheoryChangeResult {
@@ -95,6 +104,17 @@ class DecisionNode {
   std::optional<decision::TraceWriter> trace_;
   std::string node_name_;
   std::map<std::string, decision::StageStatistics> stages_;
+  // Unknown resource names and (name, state) pairs already warned about.
+  std::set<std::string> warned_names_;
+  std::set<std::pair<std::string, std::string>> warned_states_;
+  // Statuses ignored so far, for the throttled warnings.
+  std::uint64_t foreign_statuses_ = 0;
+  std::uint64_t unknown_status_values_ = 0;
+  // A cycle has run since the start or the latest ~reset.
+  bool cycled_ = false;
+  ros::Time extensions_checked_;
+  bool several_extensions_ = false;
+  std::string extensions_note_ = "not checked yet";
 
   ros::Subscriber resources_sub_;
   ros::Subscriber data_sub_;
@@ -104,6 +124,7 @@ class DecisionNode {
   ros::Publisher diagnostics_pub_;
   ros::ServiceServer get_extension_srv_;
   ros::ServiceServer explain_srv_;
+  ros::ServiceServer reset_srv_;
   ros::Timer timer_;
 
   reasoning::Engine* engine_ = nullptr;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "nmr_deliberation/decision/stage_statistics.h"
+#include "nmr_deliberation/decision/trace_reader.h"
 
 namespace nmr_deliberation::decision {
 namespace {
@@ -54,7 +55,8 @@ TEST(TraceWriterTest, OneJsonObjectWithTheMessageFieldNames) {
       "\"action_args\":[\"boat\",\"home\"],"
       "\"reason\":\"verified step 0 of 1\",\"fallback_cause\":\"\","
       "\"action_extension\":[\"do_safe(move_to(boat,home))\"],"
-      "\"trigger_id\":7,\"extension_ms\":0.25,\"planning_ms\":2,"
+      "\"trigger_id\":7,\"unacknowledged\":\"\",\"extension_ms\":0.25,"
+      "\"planning_ms\":2,"
       "\"verification_ms\":0.5,\"fallback_ms\":0,\"total_ms\":3,"
       "\"inferences\":1234,\"rules_hash\":\"abc\"}");
 }
@@ -115,7 +117,10 @@ TEST(TraceWriterTest, AppendsOneFlushedLinePerDecision) {
           .string();
   std::filesystem::remove(path);
   {
-    auto writer = TraceWriter::Open(path);
+    TraceSettings settings;
+    settings.domain = "/pkg/pddl/auv_domain.pddl";
+    settings.planner_mode = "session";
+    auto writer = TraceWriter::Open(path, settings);
     ASSERT_TRUE(writer.ok()) << writer.error().message;
     Decision d = Sample();
     ASSERT_TRUE(writer->Write(d).ok());
@@ -128,12 +133,19 @@ TEST(TraceWriterTest, AppendsOneFlushedLinePerDecision) {
     ASSERT_TRUE(std::getline(in, first));
     ASSERT_TRUE(std::getline(in, second));
     EXPECT_FALSE(std::getline(in, third));
-    EXPECT_EQ(first, ToJson(Sample()));
+    EXPECT_EQ(first, ToJson(Sample(), &settings));
+    // The settings come last, after Decision.msg's keys.
+    const std::string plain = ToJson(Sample());
+    EXPECT_EQ(first.substr(0, plain.size() - 1),
+              plain.substr(0, plain.size() - 1));
+    EXPECT_NE(first.find(",\"settings\":{\"rules_dir\":\"\",\"domain\":"
+                         "\"/pkg/pddl/auv_domain.pddl\""),
+              std::string::npos);
     EXPECT_NE(second.find(",\"cycle\":4,"), std::string::npos);
     EXPECT_NE(second.find("line\\nbreak"), std::string::npos);
   }
   std::filesystem::remove(path);
-  auto bad = TraceWriter::Open("/nonexistent/trace.jsonl");
+  auto bad = TraceWriter::Open("/nonexistent/trace.jsonl", {});
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error().code, ErrorCode::kIo);
   EXPECT_NE(bad.error().message.find("/nonexistent/trace.jsonl"),
@@ -153,6 +165,97 @@ TEST(StageStatisticsTest, LastMeanAndP99OverTheWindow) {
   StageStatistics big(200);
   for (int i = 1; i <= 200; ++i) big.Add(i);
   EXPECT_EQ(big.P99(), 198.0);
+}
+
+TEST(TraceReaderTest, ReadsBackWhatTheWriterWrote) {
+  TraceSettings settings;
+  settings.rules_dir = "/pkg/rules/auv";
+  settings.planner_command = "ffplan -o {domain} -f {problem}";
+  settings.planner_mode = "process";
+  settings.planner_timeout_s = 2.5;
+  Decision d = Sample();
+  d.inconsistent = true;
+  d.conflict = "a (r1) and ~a (r2)";
+  d.fallback_cause = "unsolvable";
+  d.fallback_ms = 0.125;
+  const std::string line = ToJson(d, &settings);
+  auto record = ParseTraceLine(line, "t.jsonl", 4);
+  ASSERT_TRUE(record.ok()) << record.error().message;
+  EXPECT_EQ(record->line, 4);
+  ASSERT_TRUE(record->settings.has_value());
+  EXPECT_EQ(ToJson(record->decision, &*record->settings), line);
+  // A line written before the settings were recorded has none.
+  auto old = ParseTraceLine(ToJson(d), "t.jsonl", 1);
+  ASSERT_TRUE(old.ok()) << old.error().message;
+  EXPECT_FALSE(old->settings.has_value());
+  EXPECT_EQ(ToJson(old->decision), ToJson(d));
+}
+
+TEST(TraceReaderTest, IgnoresUnknownKeysAndDefaultsOptionalOnes) {
+  auto record = ParseTraceLine(
+      R"({"cycle":2,"stamp":1.5,"observations":["a"],"outcome":"plan",)"
+      R"("action":"dive","rules_hash":"h","added_later":[1,2]})",
+      "t.jsonl", 1);
+  ASSERT_TRUE(record.ok()) << record.error().message;
+  EXPECT_EQ(record->decision.cycle, 2u);
+  EXPECT_EQ(record->decision.observations, std::vector<std::string>{"a"});
+  EXPECT_TRUE(record->decision.goals.empty());
+}
+
+TEST(TraceReaderTest, ErrorsNameFileLineAndField) {
+  auto not_json = ParseTraceLine("{\"cycle\": 3,", "t.jsonl", 7);
+  ASSERT_FALSE(not_json.ok());
+  EXPECT_EQ(not_json.error().code, ErrorCode::kSyntax);
+  EXPECT_EQ(not_json.error().message.rfind("t.jsonl:7: not JSON", 0), 0u)
+      << not_json.error().message;
+  auto list = ParseTraceLine("[1]", "t.jsonl", 2);
+  ASSERT_FALSE(list.ok());
+  EXPECT_EQ(list.error().message.rfind("t.jsonl:2: not a JSON object", 0), 0u);
+
+  const std::string line = ToJson(Sample());
+  std::string missing = line;
+  missing.replace(missing.find("\"outcome\""), 9, "\"outcomes\"");
+  auto no_outcome = ParseTraceLine(missing, "t.jsonl", 3);
+  ASSERT_FALSE(no_outcome.ok());
+  EXPECT_EQ(no_outcome.error().code, ErrorCode::kSemantic);
+  EXPECT_EQ(no_outcome.error().message, "t.jsonl:3: field outcome: missing");
+
+  std::string mistyped = line;
+  mistyped.replace(mistyped.find("\"cycle\":3"), 9, "\"cycle\":\"3\"");
+  auto bad_cycle = ParseTraceLine(mistyped, "t.jsonl", 5);
+  ASSERT_FALSE(bad_cycle.ok());
+  EXPECT_EQ(bad_cycle.error().message,
+            "t.jsonl:5: field cycle: expected a whole number");
+
+  std::string bad_blocked = line;
+  bad_blocked.replace(bad_blocked.find("\"label\":\"d_goal\","), 17, "");
+  auto blocked = ParseTraceLine(bad_blocked, "t.jsonl", 6);
+  ASSERT_FALSE(blocked.ok());
+  EXPECT_EQ(blocked.error().message,
+            "t.jsonl:6: blocked_defaults: field label: missing");
+}
+
+TEST(TraceReaderTest, ReadsATheoryChangeLine) {
+  TheoryChange change;
+  change.stamp = 40.5;
+  change.event = "reload";
+  change.ok = true;
+  change.old_hash = "a";
+  change.new_hash = "b";
+  change.rules_dir = "/r";
+  change.files = {"/r/10.pl"};
+  change.after_cycle = 12;
+  change.load_ms = 3.5;
+  auto record = ParseTraceLine(ToJson(change), "t.jsonl", 9);
+  ASSERT_TRUE(record.ok()) << record.error().message;
+  ASSERT_TRUE(record->theory_change.has_value());
+  EXPECT_EQ(ToJson(*record->theory_change), ToJson(change));
+  auto unknown = ParseTraceLine(R"({"kind":"note"})", "t.jsonl", 2);
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.error().message.rfind(
+                "t.jsonl:2: field kind: 'note' is no kind of trace line", 0),
+            0u)
+      << unknown.error().message;
 }
 
 }  // namespace
