@@ -61,6 +61,10 @@ if(CATKIN_ENABLE_TESTING AND TARGET nmr_reasoning)
   nmr_add_gtest(reasoning_endurance_test
     SOURCES test/unit/reasoning/endurance_test.cpp
     LIBRARIES nmr_reasoning nmr_eval_support)
+  nmr_add_gtest(reasoning_eval_run_test
+    SOURCES test/unit/reasoning/eval_run_test.cpp
+            src/reasoning/eval_run.cpp
+    LIBRARIES nmr_reasoning nmr_eval_support)
   # A runaway evaluation must end in a resource error, not hang CI.
   set_tests_properties(
     _ctest_${PROJECT_NAME}_gtest_reasoning_bad_input_test
@@ -97,4 +101,17 @@ if(TARGET nmr_reasoning)
   set_target_properties(nmr_bench_extensions PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY
     ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
+
+# The fuzzer of the rule reader and the engine (cmake/fuzz.cmake).
+nmr_add_fuzz_target(engine
+  SOURCES test/fuzz/engine_fuzzer.cpp
+  LIBRARIES nmr_reasoning
+  SEEDS test/data/theories rules
+  DICT test/fuzz/engine.dict
+  MAX_LEN 65536
+  REGRESSION_RUNS 500)
+if(TARGET fuzz_engine)
+  target_compile_definitions(fuzz_engine PRIVATE
+    NMR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()

@@ -4,6 +4,7 @@
 // resource error, after which the engine still answers).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "engine_fixture.h"
@@ -204,6 +205,258 @@ TEST_F(BadInputTest, BadObservationsAreRejected) {
   EXPECT_FALSE(TheEngine().SetObservations({"at(X)"}).ok());
   EXPECT_FALSE(TheEngine().SetObservations({"at(home"}).ok());
   EXPECT_FALSE(TheEngine().SetObservations({"a :- b"}).ok());
+}
+
+TEST_F(BadInputTest, TwoTermsInOneObservationAreAnError) {
+  // "p. q" was read as p, q dropped without a word.
+  const auto set = TheEngine().SetObservations({"p. q"});
+  ASSERT_FALSE(set.ok()) << "\"p. q\" was accepted";
+  EXPECT_EQ(set.error().code, ErrorCode::kSyntax);
+  EXPECT_TRUE(Contains(set.error().message, "text after the literal"))
+      << set.error().message;
+  // A final "." alone is still fine.
+  EXPECT_TRUE(TheEngine().SetObservations({"p.", "q(a) . "}).ok());
+}
+
+// Texts from the skill layer may hold any bytes: SWI-Prolog read a stray
+// byte as a Latin-1 character without a word.
+TEST_F(BadInputTest, LiteralsThatAreNotUtf8AreAnError) {
+  for (const std::string bad : {"p('\xff')", "p('\xed\xa0\x80')", "p(a\xc3)"}) {
+    const auto set = TheEngine().SetObservations({"ok", bad});
+    ASSERT_FALSE(set.ok()) << bad << " was accepted";
+    EXPECT_EQ(set.error().code, ErrorCode::kSyntax);
+    EXPECT_TRUE(Contains(set.error().message, "not UTF-8"))
+        << set.error().message;
+    EXPECT_FALSE(TheEngine().ComputeExtensionWith({bad}).ok());
+    EXPECT_FALSE(TheEngine().Explain(bad).ok());
+  }
+  ExpectGoodTheoryIntact();
+  EXPECT_TRUE(TheEngine().SetObservations({"p('\xc3\xa9t\xc3\xa9')"}).ok());
+}
+
+TEST_F(BadInputTest, DirectoryIsNotReportedAsMissing) {
+  const std::string folder =
+      std::filesystem::path(good_).parent_path().string();
+  const auto loaded = TheEngine().LoadTheory({folder});
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_TRUE(Contains(loaded.error().message, "a directory"))
+      << loaded.error().message;
+  ExpectGoodTheoryIntact();
+}
+
+std::string Repeat(const std::string& part, int n) {
+  std::string out;
+  for (int i = 0; i < n; ++i) out += part;
+  return out;
+}
+
+// Terms nested this deep crashed the process (SIGSEGV in the recursive
+// reader or writer of SWI-Prolog, whose C-stack guard was off).
+constexpr int kCrashingDepth = 20000;
+
+// Each shape of a term nested kCrashingDepth deep: compound arguments,
+// lists, parentheses, prefix operators.
+std::vector<std::pair<std::string, std::string>> DeepTerms(int depth) {
+  return {
+      {"f", "p(" + Repeat("f(", depth) + "a" + Repeat(")", depth) + ")"},
+      {"list", "p(" + Repeat("[", depth) + "a" + Repeat("]", depth) + ")"},
+      {"parens", "p(" + Repeat("(", depth) + "a" + Repeat(")", depth) + ")"},
+      {"prefix", "p(" + Repeat("- ", depth) + "a)"},
+  };
+}
+
+TEST_F(BadInputTest, DeeplyNestedRuleIsAnErrorWithItsLine) {
+  for (const auto& [shape, term] : DeepTerms(kCrashingDepth)) {
+    const Error e = ExpectLoadError("deep_" + shape + ".pl",
+                                    "d_ok :: true :> p.\n\n"
+                                    "w_deep :: " +
+                                        term + " -> q.\n",
+                                    3, {"nest"});
+    EXPECT_EQ(e.code, ErrorCode::kSyntax) << shape << ": " << e.message;
+  }
+  // The bound is 1000 levels: just beyond it is an error, at it a rule.
+  ExpectLoadError("deep_1001.pl",
+                  "w_deep :: true -> p(" + Repeat("f(", 1000) + "a" +
+                      Repeat(")", 1000) + ").\n",
+                  1, {"nested deeper than 1,000 levels"});
+  const std::string at_bound = WriteRuleFile(
+      "deep_1000.pl", "w_deep :: true -> p(" + Repeat("f(", 999) + "a" +
+                          Repeat(")", 999) + ").\n");
+  const auto loaded = TheEngine().LoadTheory({at_bound});
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  const auto result = TheEngine().ComputeExtension();
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  ASSERT_EQ(result->extension.literals.size(), 1u);
+  EXPECT_EQ(result->extension.literals[0].size(), 2u + 3 * 999 + 1 + 1);
+}
+
+TEST_F(BadInputTest, DeeplyNestedObservationIsAnErrorAndTheEngineAnswers) {
+  for (const auto& [shape, term] : DeepTerms(kCrashingDepth)) {
+    const auto set = TheEngine().SetObservations({"ok", term});
+    ASSERT_FALSE(set.ok()) << shape << " was accepted";
+    EXPECT_EQ(set.error().code, ErrorCode::kSyntax) << set.error().message;
+    EXPECT_TRUE(Contains(set.error().message, "nest")) << set.error().message;
+    // The message shows the start of the literal, not all of it.
+    EXPECT_LT(set.error().message.size(), 400u) << shape;
+    ExpectGoodTheoryIntact();
+  }
+  const auto why = TheEngine().Explain(DeepTerms(kCrashingDepth)[0].second);
+  EXPECT_FALSE(why.ok());
+  const auto with = TheEngine().ComputeExtensionWith(
+      {DeepTerms(kCrashingDepth)[1].second});
+  EXPECT_FALSE(with.ok());
+  ExpectGoodTheoryIntact();
+}
+
+TEST_F(BadInputTest, LongIntegersAreAnErrorWithTheirLine) {
+  // Reading an integer of 10^6 digits took minutes.
+  const std::string digits = Repeat("7", 1000000);
+  ExpectLoadError("long_integer.pl",
+                  "d_ok :: true :> p.\nw_big :: n(" + digits + ") -> q.\n",
+                  2, {"more than 1,000 digits"});
+  // Digit groups make one integer.
+  ExpectLoadError("grouped_integer.pl",
+                  "w_big :: n(" + Repeat("7", 600) + "_\n" +
+                      Repeat("7", 600) + ") -> q.\n",
+                  2, {"more than 1,000 digits"});
+  const auto set = TheEngine().SetObservations({"n(" + digits + ")"});
+  ASSERT_FALSE(set.ok());
+  EXPECT_TRUE(Contains(set.error().message, "more than 1,000 digits"))
+      << set.error().message;
+  EXPECT_TRUE(TheEngine().SetObservations({"n(" + Repeat("7", 1000) + ")"})
+                  .ok());
+}
+
+// Arithmetic is not counted by the inference limit: 7 ^ 1000000000 ran
+// for minutes and took a gigabyte.
+TEST_F(BadInputTest, HugeArithmeticIsAResourceErrorNamingTheRule) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"w_pow", "w_pow :: data(b, B), X is B ^ 1000000000, X > 0 -> big.\n"},
+      {"w_starstar",
+       "w_starstar :: data(b, B), B ** 1000000000 > 0 -> big.\n"},
+      {"w_shift", "w_shift :: data(b, B), X is B << 100000000, X > 0 -> big.\n"},
+      {"w_nested",
+       "w_nested :: data(b, B), X is 1 + (B ^ (B ^ 20)), X > 0 -> big.\n"},
+      // The result of `is` is bounded too, as it can be an operand next.
+      {"w_product",
+       "w_product :: data(b, B), X is B * 10 ^ 999 * 10, Y is X * X, "
+       "Y > 0 -> big.\n"},
+  };
+  for (const auto& [label, text] : cases) {
+    const std::string path = WriteRuleFile(label + ".pl", text);
+    ASSERT_TRUE(TheEngine().LoadTheory({path}).ok()) << label;
+    ASSERT_TRUE(TheEngine().SetObservations({"data(b, 7)"}).ok());
+    const auto result = TheEngine().ComputeExtension();
+    ASSERT_FALSE(result.ok()) << label << " was computed";
+    EXPECT_EQ(result.error().code, ErrorCode::kResource) << label;
+    EXPECT_TRUE(Contains(result.error().message, "rule " + label))
+        << result.error().message;
+    EXPECT_TRUE(Contains(result.error().message, "1,000 digits"))
+        << result.error().message;
+  }
+  // Within the bound, the same operators compute as before.
+  const std::string path = WriteRuleFile(
+      "small_pow.pl",
+      "w_pow :: data(b, B), X is B ^ 3 + (1 << 4) + 2 ** 2, X =:= 363 -> "
+      "ok.\n");
+  ASSERT_TRUE(TheEngine().LoadTheory({path}).ok());
+  ASSERT_TRUE(TheEngine().SetObservations({"data(b, 7)"}).ok());
+  const auto result = TheEngine().ComputeExtension();
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  EXPECT_TRUE(result->extension.Contains("ok"));
+  ASSERT_TRUE(TheEngine().SetObservations({}).ok());
+}
+
+// A body of 1,000 literals took half a minute and 350 MB to load (the
+// compiled triggers grow with the square of the body).
+TEST_F(BadInputTest, LongBodiesAreAnError) {
+  auto body = [](int n) {
+    std::string text;
+    for (int i = 0; i < n; ++i) {
+      text += (i > 0 ? ", a" : "a") + std::to_string(i);
+    }
+    return text;
+  };
+  ExpectLoadError("long_body.pl",
+                  "d_ok :: true :> p.\nw_long :: " + body(1000) + " -> c.\n",
+                  2, {"w_long", "a body of 1,000 literals and comparisons"});
+  const std::string at_bound =
+      WriteRuleFile("body_64.pl", "w_64 :: " + body(64) + " -> c.\n");
+  EXPECT_TRUE(TheEngine().LoadTheory({at_bound}).ok());
+}
+
+// The deepest chain of premises and the number of derivations in a tree.
+void Measure(const Derivation& d, int depth, int* deepest, int* nodes,
+             bool* truncated) {
+  *deepest = std::max(*deepest, depth);
+  ++*nodes;
+  *truncated = *truncated || d.truncated;
+  for (const Derivation& p : d.premises) {
+    Measure(p, depth + 1, deepest, nodes, truncated);
+  }
+}
+
+// A chain of 100,000 rules gave a derivation as deep, which the recursive
+// reader of the wrapper could not take (SIGSEGV); premises shared along a
+// chain made a tree exponentially large.
+TEST_F(BadInputTest, DerivationsAreCutDeepOrLarge) {
+  std::string chain = "w_0 :: true -> p0.\n";
+  for (int i = 0; i < 1500; ++i) {
+    chain += "w_" + std::to_string(i + 1) + " :: p" + std::to_string(i) +
+             " -> p" + std::to_string(i + 1) + ".\n";
+  }
+  chain += "w_bad :: p1500, x -> ~p0.\n";
+  ASSERT_TRUE(TheEngine().LoadTheory({WriteRuleFile("chain.pl", chain)}).ok());
+  auto why = TheEngine().Explain("p1500");
+  ASSERT_TRUE(why.ok()) << why.error().message;
+  int deepest = 0, nodes = 0;
+  bool truncated = false;
+  Measure(*why, 0, &deepest, &nodes, &truncated);
+  EXPECT_EQ(deepest, 1000);
+  EXPECT_TRUE(truncated);
+  // The same bound holds for the derivations of a conflict.
+  ASSERT_TRUE(TheEngine().SetObservations({"x"}).ok());
+  auto conflict = TheEngine().ComputeExtension();
+  ASSERT_TRUE(conflict.ok()) << conflict.error().message;
+  ASSERT_TRUE(conflict->inconsistency.has_value());
+  deepest = 0;
+  nodes = 0;
+  truncated = false;
+  Measure(conflict->inconsistency->negative, 0, &deepest, &nodes, &truncated);
+  EXPECT_LE(deepest, 1000);
+  EXPECT_TRUE(truncated);
+  ASSERT_TRUE(TheEngine().SetObservations({}).ok());
+
+  // p(i+1) <- p(i), q(i) and q(i) <- p(i): the tree of p40 has some 10^8
+  // nodes.
+  std::string shared = "w_0 :: true -> p0.\n";
+  for (int i = 0; i < 40; ++i) {
+    const std::string n = std::to_string(i);
+    const std::string next = std::to_string(i + 1);
+    shared += "w_p" + next + " :: p" + n + ", q" + n + " -> p" + next + ".\n";
+    shared += "w_q" + n + " :: p" + n + " -> q" + n + ".\n";
+  }
+  ASSERT_TRUE(
+      TheEngine().LoadTheory({WriteRuleFile("shared.pl", shared)}).ok());
+  auto wide = TheEngine().Explain("p40");
+  ASSERT_TRUE(wide.ok()) << wide.error().message;
+  deepest = 0;
+  nodes = 0;
+  truncated = false;
+  Measure(*wide, 0, &deepest, &nodes, &truncated);
+  EXPECT_LE(nodes, 10000 * 2 + 1);
+  EXPECT_TRUE(truncated);
+}
+
+TEST_F(BadInputTest, HugeArithmeticInARuleWithoutLiteralsFailsTheLoad) {
+  const std::string path = WriteRuleFile(
+      "load_pow.pl", "w_now :: X is 7 ^ 1000000000, X > 0 -> big.\n");
+  const auto loaded = TheEngine().LoadTheory({path});
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_EQ(loaded.error().code, ErrorCode::kResource);
+  EXPECT_TRUE(Contains(loaded.error().message, "rule w_now"))
+      << loaded.error().message;
+  ExpectGoodTheoryIntact();
 }
 
 }  // namespace
