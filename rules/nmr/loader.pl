@@ -106,6 +106,7 @@ they are (defaults).
 
 load_theory(Files, info(Files, NDefaults, NWRules, Hash)) :-
     read_files(Files, Contents, Rules, _),
+    maplist(constant_rule_bounded, Rules),
     atomic_list_concat(Contents, Concat),
     sha_hash(Concat, HashBytes, [algorithm(sha256), encoding(utf8)]),
     hash_atom(HashBytes, Hash),
@@ -155,22 +156,102 @@ theory_rule(Label, Kind, File, Line) :-
 %   and unbound for an error.
 
 read_file_terms(File, Content, Items) :-
-    catch(read_file_to_string(File, Content0, [encoding(utf8)]), E, true),
-    (   var(E)
-    ->  Content = Content0,
-        setup_call_cleanup(
+    (   unreadable(File, Why)
+    ->  format(string(Msg), "~w: cannot read the rule file: ~w", [File, Why]),
+        Content = "",
+        Items = [err(io, Msg)-_]
+    ;   catch(read_file_to_codes(File, Bytes, [encoding(octet)]), E, true),
+        (   nonvar(E)
+        ->  io_message(E, Why),
+            format(string(Msg), "~w: cannot read the rule file: ~w", [File, Why]),
+            Content = "",
+            Items = [err(io, Msg)-_]
+        ;   invalid_utf8(Bytes, 1, Line, Byte)
+        ->  format(string(Msg), "~w:~w: not UTF-8 text (byte 0x~|~`0t~16r~2+ starts no valid character); rule files are UTF-8", [File, Line, Byte]),
+            Content = "",
+            Items = [err(syntax, Msg)-_]
+        ;   utf8_codes(Codes, Bytes, []),
+            string_codes(Content, Codes),
+            file_items(File, Content, Items)
+        )
+    ).
+
+file_items(File, Content, Items) :-
+    (   long_number(Content, Line)
+    ->  max_digits(Max),
+        format(string(Msg), "~w:~w: a number of more than ~D digits (the bound on integers); the file is not read further", [File, Line, Max]),
+        Items = [err(syntax, Msg)-_]
+    ;   setup_call_cleanup(
             open_string(Content, Stream),
             read_terms(Stream, File, Content, Items),
             close(Stream))
-    ;   io_message(E, Why),
-        format(string(Msg), "~w: cannot read the rule file: ~w", [File, Why]),
-        Content = "",
-        Items = [err(io, Msg)-_]
     ).
 
-io_message(error(existence_error(_, _), _), "no such file") :- !.
-io_message(error(permission_error(_, _, _), _), "permission denied") :- !.
-io_message(E, Why) :- format(string(Why), "~q", [E]).
+%   unreadable(+File, -Why) is semidet: File cannot be read as a rule file.
+
+unreadable(File, Why) :-
+    (   exists_directory(File)
+    ->  Why = "a directory, not a file"
+    ;   \+ exists_file(File)
+    ->  Why = "no such file"
+    ;   \+ access_file(File, read)
+    ->  Why = "permission denied"
+    ).
+
+%   invalid_utf8(+Bytes, +Line0, -Line, -Byte) is semidet: Bytes is not
+%   UTF-8 (RFC 3629: no overlong forms, surrogates or code points beyond
+%   U+10FFFF); Byte, on line Line, starts the first bad sequence.  SWI's
+%   own decoder warns with a wrong line and passes such code points on to
+%   text that cannot hold them.
+
+invalid_utf8([B|Bs], Line0, Line, Byte) :-
+    (   B < 0x80
+    ->  ( B =:= 0'\n -> Line1 is Line0 + 1 ; Line1 = Line0 ),
+        invalid_utf8(Bs, Line1, Line, Byte)
+    ;   utf8_tail(B, Bs, Rest)
+    ->  invalid_utf8(Rest, Line0, Line, Byte)
+    ;   Line = Line0,
+        Byte = B
+    ).
+
+utf8_tail(B, Bs, Rest) :-
+    (   B >= 0xC2, B =< 0xDF
+    ->  Bs = [C1|Rest], cont(C1)
+    ;   B =:= 0xE0
+    ->  Bs = [C1, C2|Rest], C1 >= 0xA0, C1 =< 0xBF, cont(C2)
+    ;   B =:= 0xED
+    ->  Bs = [C1, C2|Rest], C1 >= 0x80, C1 =< 0x9F, cont(C2)
+    ;   B >= 0xE1, B =< 0xEF
+    ->  Bs = [C1, C2|Rest], cont(C1), cont(C2)
+    ;   B =:= 0xF0
+    ->  Bs = [C1, C2, C3|Rest], C1 >= 0x90, C1 =< 0xBF, cont(C2), cont(C3)
+    ;   B =:= 0xF4
+    ->  Bs = [C1, C2, C3|Rest], C1 >= 0x80, C1 =< 0x8F, cont(C2), cont(C3)
+    ;   B >= 0xF1, B =< 0xF3
+    ->  Bs = [C1, C2, C3|Rest], cont(C1), cont(C2), cont(C3)
+    ).
+
+cont(C) :- C >= 0x80, C =< 0xBF.
+
+%   utf8_codes(-Codes)// decodes valid UTF-8.
+
+utf8_codes([C|Cs]) -->
+    [B],
+    !,
+    (   { B < 0x80 }
+    ->  { C = B }
+    ;   { B < 0xE0 }
+    ->  [B1],
+        { C is (B /\ 0x1F) << 6 \/ (B1 /\ 0x3F) }
+    ;   { B < 0xF0 }
+    ->  [B1, B2],
+        { C is (B /\ 0x0F) << 12 \/ (B1 /\ 0x3F) << 6 \/ (B2 /\ 0x3F) }
+    ;   [B1, B2, B3],
+        { C is (B /\ 0x07) << 18 \/ (B1 /\ 0x3F) << 12 \/ (B2 /\ 0x3F) << 6
+             \/ (B3 /\ 0x3F) }
+    ),
+    utf8_codes(Cs).
+utf8_codes([]) --> [].
 
 read_terms(Stream, File, Content, Items) :-
     stream_property(Stream, position(Start)),
@@ -188,7 +269,12 @@ read_terms(Stream, File, Content, Items) :-
     ;   Term == end_of_file
     ->  Items = []
     ;   stream_position_data(line_count, Pos, Line),
-        check_term(Term, VarNames, File, Line, Item),
+        (   rule_nesting_within(Term)
+        ->  check_term(Term, VarNames, File, Line, Item)
+        ;   max_nesting(Max),
+            format(string(Msg), "~w:~w: a term nested deeper than ~D levels (the bound on terms)", [File, Line, Max]),
+            Item = err(syntax, Msg)
+        ),
         item_note(Item, Comments, Note),
         Items = [Item-Note|Rest],
         read_terms(Stream, File, Content, Rest)
@@ -208,8 +294,47 @@ syntax_error_item(error(syntax_error(What), Context), File, Content, Start,
                [File, Line, Label, What])
     ;   format(string(Msg), "~w:~w: syntax error: ~w", [File, Line, What])
     ).
+syntax_error_item(error(resource_error(c_stack), _), File, Content, Start,
+                  err(syntax, Msg)) :-
+    !,
+    term_start_line(Content, Start, Line),
+    max_nesting(Max),
+    format(string(Msg), "~w:~w: resource error: a term nested too deeply to read (the C stack ran out; terms nest at most ~D levels)", [File, Line, Max]).
 syntax_error_item(E, File, _, _, err(syntax, Msg)) :-
     format(string(Msg), "~w: cannot read: ~q", [File, E]).
+
+%   rule_nesting_within(+Term): each literal and comparison of Term, a
+%   rule or what was read in its place, nests at most max_nesting/1
+%   levels (nesting_within/2; the rule's connectives do not count).
+
+rule_nesting_within(Term) :-
+    (   compound(Term),
+        Term = (Label :: Rule)
+    ->  nesting_within(Label, _),
+        (   compound(Rule),
+            ( Rule = (Body :> Head) ; Rule = (Body -> Head) )
+        ->  nesting_within(Body, _),
+            nesting_within(Head, _)
+        ;   nesting_within(Rule, _)
+        )
+    ;   nesting_within(Term, _)
+    ).
+
+%   term_start_line(+Content, +Start, -Line): the line of the first
+%   character at or after offset Start that is not layout or comment.
+
+term_start_line(Content, Start, Line) :-
+    sub_string(Content, 0, Start, _, Before),
+    sub_string(Content, Start, _, 0, After),
+    string_codes(After, Codes),
+    phrase(layout, Codes, Rest),
+    length(Codes, N),
+    length(Rest, R),
+    Skipped is N - R,
+    sub_string(After, 0, Skipped, _, Layout),
+    string_concat(Before, Layout, Prefix),
+    split_string(Prefix, "\n", "", Lines),
+    length(Lines, Line).
 
 %   raw_label(+Text, -Label) is semidet: the label of a term that did not
 %   parse, when its text starts with "label ::".
@@ -293,6 +418,7 @@ classify(Label :: Rule, VarNames, Label, Kind, Body, Head) :-
     ;   throw(bad(Label, semantic,
                   "expected Label :: Body -> Head or Label :: Prerequisite :> Consequent"))
     ),
+    body_within_bound(Body, Label),
     range_restricted(Body, Head, VarNames, Label).
 classify(_ :> _, _, _, _, _, _) :-
     !,
@@ -326,6 +452,23 @@ comparison(G) :-
     compound(G),
     compound_name_arity(G, Op, 2),
     comparison_op(Op).
+
+%   body_within_bound(+Items, +Label): a body holds at most
+%   max_body_items/1 literals and comparisons.  Compiling a rule takes
+%   time and memory quadratic in its body (each body literal is a trigger
+%   with the rest of the body): a body of 1,000 literals took half a
+%   minute and 350 MB to load.
+
+body_within_bound(Items, Label) :-
+    max_body_items(Max),
+    length(Items, N),
+    (   N =< Max
+    ->  true
+    ;   format(string(Why), "a body of ~D literals and comparisons (the bound on bodies is ~D)", [N, Max]),
+        throw(bad(Label, semantic, Why))
+    ).
+
+max_body_items(64).
 
 %   body(+Term, +Label, -Items): Items is a list of lit(L) and cmp(G).
 
@@ -560,14 +703,15 @@ install_rule(rule(Kind, Label, File, Line, Body, Head), Trs, Tail, D0-W0, D-W) :
     (   Kind == w -> KIndex = 0 ; KIndex = D ),
     assertz(nmr_theory:rule_keys(Kind, KIndex, BodyKeys, HeadKey)),
     (   Lits == []
-    ->  (   maplist(holds_now, Cmps)
+    ->  (   maplist(holds_now(Label), Cmps)
         ->  assertz(Fact)
         ;   true
         ),
         Trs = Tail
     ;   findall(Key-trig(TKind, L, Rest, Head, Lits, Grows),
                 ( select(L, Lits, Others),
-                  schedule(L, Others, Cmps, Rest),
+                  schedule(L, Others, Cmps, Rest0),
+                  maplist(labelled(Label), Rest0, Rest),
                   literal_key(L, Key)
                 ),
                 Trs0),
@@ -833,8 +977,8 @@ goal_code(gnd(L), T, _, Goal) :-
     ).
 goal_code(idx(Slot, L), _, Ix, (SlotGoal, lists:member(L, Ls))) :-
     slot_goal(Slot, Ix, Ls, SlotGoal).
-goal_code(cmp(G), _, _, Goal) :-
-    comparison_code(G, Goal).
+goal_code(cmp(G, Label), _, _, Goal) :-
+    comparison_code(G, Label, Goal).
 
 %   slot_goal(+Slot, +Ix, -Ls, -Goal): Goal gives the list Ls of index slot
 %   Slot: an integer, or hashed(Base, First) for the slot of First's hash.
@@ -861,11 +1005,16 @@ bucket_goal(Base, First, Slot, Goal) :-
                  Slot is Base + H mod Buckets )
     ).
 
-%   comparison_code(+Comparison, -Goal): a comparison that raises an error
-%   (its arguments are not numbers) is false.  Comparing two numbers
-%   raises none, so that case is tested first.
+%   comparison_code(+Comparison, +Label, -Goal): a comparison of rule
+%   Label that raises an error (its arguments are not numbers) is false.
+%   Comparing two numbers raises none, so that case is tested first.
+%   Arithmetic is not counted by the inference limit, so its integers are
+%   bounded (max_digits/1 digits): the result of `is`, and the operands of
+%   the operators whose result can outgrow them by far (^, **, <<, >>),
+%   each evaluated first and checked by nmr_extension:power_guard/4.  A
+%   larger integer is a resource error naming the rule.
 
-comparison_code(G, Goal) :-
+comparison_code(G, Label, Goal) :-
     G =.. [Op, X, Y],
     (   ( Op == (==) ; Op == (\==) )
     ->  Goal = G
@@ -876,8 +1025,45 @@ comparison_code(G, Goal) :-
         maplist([V, number(V)]>>true, Vars, Tests),
         conj(Tests, Test),
         Goal = ( Test -> G ; catch(G, error(_, _), fail) )
-    ;   Goal = catch(G, error(_, _), fail)
+    ;   bounded_operands(X, Label, X1, Pre0, Pre1),
+        bounded_operands(Y, Label, Y1, Pre1, []),
+        (   Op == is
+        ->  max_digits(D),
+            Max is 10^D,
+            Check = ( integer(V), ( V >= Max ; V =< -Max )
+                    -> nmr_extension:integer_guard(Label)
+                    ;  true
+                    ),
+            append(Pre0, [V is Y1, Check, X1 = V], Goals)
+        ;   G1 =.. [Op, X1, Y1],
+            append(Pre0, [G1], Goals)
+        ),
+        conj(Goals, Body),
+        Goal = catch(Body, error(_, _), fail)
     ).
+
+%   bounded_operands(+Expr, +Label, -Expr1, -Pre0, ?Pre): Expr1 is Expr
+%   with the operands of each ^, **, << and >> evaluated beforehand (the
+%   goals Pre0-Pre) and checked.
+
+bounded_operands(E, _, E, Pre, Pre) :-
+    \+ compound(E),
+    !.
+bounded_operands(E, Label, E1, Pre0, Pre) :-
+    compound_name_arguments(E, Op, [A, B]),
+    memberchk(Op, [^, **, <<, >>]),
+    !,
+    bounded_operands(A, Label, A1, Pre0, Pre1),
+    bounded_operands(B, Label, B1, Pre1, Pre2),
+    Pre2 = [VA is A1, VB is B1, nmr_extension:power_guard(Op, VA, VB, Label)|Pre],
+    compound_name_arguments(E1, Op, [VA, VB]).
+bounded_operands(E, Label, E1, Pre0, Pre) :-
+    compound_name_arguments(E, Op, Args),
+    foldl(bounded_operand(Label), Args, Args1, Pre0, Pre),
+    compound_name_arguments(E1, Op, Args1).
+
+bounded_operand(Label, A, A1, Pre0, Pre) :-
+    bounded_operands(A, Label, A1, Pre0, Pre).
 
 simple_operand(X) :- var(X), !.
 simple_operand(X) :- number(X).
@@ -916,7 +1102,27 @@ body_parts([], [], []).
 body_parts([lit(L)|T], [L|Ls], Cs) :- body_parts(T, Ls, Cs).
 body_parts([cmp(G)|T], Ls, [G|Cs]) :- body_parts(T, Ls, Cs).
 
-holds_now(G) :- catch(G, error(_, _), fail), !.
+holds_now(Label, G) :-
+    comparison_code(G, Label, Goal),
+    once(Goal).
+
+%   constant_rule_bounded(+Rule): a rule without body literals, whose
+%   comparisons install/3 evaluates, stays within the bounds on
+%   arithmetic (else a resource error, thrown before the theory in force
+%   is replaced).
+
+constant_rule_bounded(rule(_, Label, _, _, Body, _)) :-
+    body_parts(Body, Lits, Cmps),
+    (   Lits == []
+    ->  ignore(maplist(holds_now(Label), Cmps))
+    ;   true
+    ).
+
+%   labelled(+Label, +Goal0, -Goal): a comparison of the rule Label
+%   carries the label, for the bounds on its arithmetic.
+
+labelled(Label, cmp(G), cmp(G, Label)) :- !.
+labelled(_, G, G).
 
 %   schedule(+Trigger, +Others, +Cmps, -Goals): the goals left once Trigger
 %   matched, each comparison placed as soon as its variables are bound.

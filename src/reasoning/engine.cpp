@@ -7,6 +7,8 @@
 #include "nmr_deliberation/reasoning/engine.h"
 
 #include <SWI-Prolog.h>
+#include <pthread.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -17,6 +19,8 @@
 #include <thread>
 #include <utility>
 #include <vector>
+
+#include "nmr_deliberation/common/utf8.h"
 
 namespace nmr_deliberation::reasoning {
 namespace {
@@ -46,6 +50,84 @@ class ForeignFrame {
   fid_t frame_;
   buf_mark_t strings_;
 };
+
+// SWI-Prolog guards its term reader and writer, which recurse on a term's
+// nesting, with a SIGSEGV handler on an alternate stack: an overflow of the
+// C stack inside them becomes resource_error(c_stack). Started with
+// --no-signals it installs no handler, and a term nested some 20,000 deep
+// in a rule file or an observation killed the process. So Prolog is started
+// with its signal handling, and every signal but SIGSEGV (and SIGUSR2, which
+// it claims either way to wake its threads) is handed back as the host had
+// it: SIGINT, SIGTERM, SIGPIPE and the rest stay the host's. SIGSEGV goes
+// to HandleSegv(), which gives it to Prolog's handler while the Prolog
+// thread is inside a Prolog call, and to the host's handler (the default,
+// or a sanitizer's) otherwise.
+struct sigaction g_prolog_segv;
+struct sigaction g_host_segv;
+pthread_t g_prolog_pthread;
+volatile sig_atomic_t g_in_prolog = 0;
+
+// Marks the Prolog thread as inside a Prolog call for its lifetime.
+class InProlog {
+ public:
+  InProlog() { ++g_in_prolog; }
+  ~InProlog() { --g_in_prolog; }
+  InProlog(const InProlog&) = delete;
+  InProlog& operator=(const InProlog&) = delete;
+};
+
+void CallHandler(const struct sigaction& action, int sig, siginfo_t* info,
+                 void* context) {
+  if ((action.sa_flags & SA_SIGINFO) != 0) {
+    action.sa_sigaction(sig, info, context);
+  } else if (action.sa_handler != SIG_DFL && action.sa_handler != SIG_IGN) {
+    action.sa_handler(sig);
+  } else {
+    // The fault happens again on return, and the default action ends the
+    // process.
+    signal(sig, SIG_DFL);
+  }
+}
+
+void HandleSegv(int sig, siginfo_t* info, void* context) {
+  if (g_in_prolog > 0 && pthread_equal(pthread_self(), g_prolog_pthread)) {
+    CallHandler(g_prolog_segv, sig, info, context);
+  } else {
+    CallHandler(g_host_segv, sig, info, context);
+  }
+}
+
+// The alternate stack HandleSegv() runs on, on the Prolog thread: larger
+// than the one Prolog sets up, for a sanitizer's report.
+constexpr std::size_t kSignalStackBytes = std::size_t{256} << 10;
+
+// PL_initialise(), keeping the host's signal dispositions but SIGSEGV's.
+bool InitialisePrologWithStackGuard(int argc, char** argv) {
+  std::vector<struct sigaction> host(NSIG);
+  for (int sig = 1; sig < NSIG; ++sig) sigaction(sig, nullptr, &host[sig]);
+  if (!PL_initialise(argc, argv)) return false;
+  for (int sig = 1; sig < NSIG; ++sig) {
+    if (sig == SIGSEGV || sig == SIGUSR2 || sig == SIGKILL || sig == SIGSTOP) {
+      continue;
+    }
+    sigaction(sig, &host[sig], nullptr);
+  }
+  g_host_segv = host[SIGSEGV];
+  sigaction(SIGSEGV, nullptr, &g_prolog_segv);
+  g_prolog_pthread = pthread_self();
+  static std::vector<char> signal_stack(kSignalStackBytes);
+  stack_t stack{};
+  stack.ss_sp = signal_stack.data();
+  stack.ss_size = signal_stack.size();
+  sigaltstack(&stack, nullptr);
+  struct sigaction segv {};
+  segv.sa_sigaction = HandleSegv;
+  segv.sa_flags = SA_SIGINFO | SA_ONSTACK;
+  sigemptyset(&segv.sa_mask);
+  sigaction(SIGSEGV, &segv, nullptr);
+  // As with --no-signals, collecting garbage stays on this thread.
+  return PL_set_prolog_flag("gc_thread", PL_BOOL, FALSE);
+}
 
 std::string ExecutablePath() {
   std::array<char, PATH_MAX> buffer{};
@@ -88,6 +170,7 @@ bool GetText(term_t t, std::string* out) {
 }
 
 std::string TermText(term_t t) {
+  InProlog in_prolog;
   char* s = nullptr;
   std::size_t len = 0;
   if (PL_get_nchars(t, &len, &s,
@@ -135,6 +218,19 @@ bool PutStringList(term_t list, const std::vector<std::string>& items) {
   return true;
 }
 
+// An error for the first of `texts` that is not UTF-8.
+Expected<void> CheckUtf8(const std::vector<std::string>& texts) {
+  for (const std::string& text : texts) {
+    if (const auto offset = InvalidUtf8Offset(text)) {
+      constexpr std::size_t kShown = 60;
+      return Unexpected(ErrorCode::kSyntax,
+                        "literal \"" + text.substr(0, std::min(*offset, kShown)) +
+                            "...\": " + DescribeInvalidUtf8(text, *offset));
+    }
+  }
+  return {};
+}
+
 ErrorCode CodeOf(const std::string& name) {
   if (name == "syntax") return ErrorCode::kSyntax;
   if (name == "semantic") return ErrorCode::kSemantic;
@@ -151,6 +247,26 @@ Unexpected Malformed(const char* what) {
       std::string("unexpected reply from the Prolog side to ") + what);
 }
 
+// Building the arguments of a request failed: a Prolog stack ran out
+// (the exception is pending and is cleared here, so that the next request
+// starts afresh), or the terms could not be built.
+Unexpected ArgumentsFailed(const char* what) {
+  if (term_t exception = PL_exception(0); exception != 0) {
+    const std::string text = TermText(exception);
+    PL_clear_exception();
+    if (text.find("resource_error") != std::string::npos) {
+      return Unexpected(ErrorCode::kResource,
+                        std::string("Prolog ran out of a resource building "
+                                    "the arguments of ") +
+                            what + ": " + text);
+    }
+    return Unexpected(ErrorCode::kProlog,
+                      std::string("building the arguments of ") + what +
+                          " raised " + text);
+  }
+  return Malformed(what);
+}
+
 bool ReadDerivation(term_t t, Derivation* out) {
   // d(Literal, Label, Kind, Premises)
   if (!IsFunctor(t, "d", 4)) return false;
@@ -159,6 +275,10 @@ bool ReadDerivation(term_t t, Derivation* out) {
   out->by_default = Arg(t, 3) == "default";
   term_t premises = PL_new_term_ref();
   if (!PL_get_arg(4, t, premises)) return false;
+  if (IsFunctor(premises, "cut", 0)) {
+    out->truncated = true;
+    return true;
+  }
   return ForEach(premises, [out](term_t p) {
     Derivation d;
     if (!ReadDerivation(p, &d)) return false;
@@ -294,12 +414,13 @@ class Engine::Impl {
                                 "k";
       // No init file and no packs: nothing but the engine's own modules runs.
       std::vector<std::string> args = {
-          ExecutablePath(), "-q", "--no-signals", "--no-tty",
-          "--no-packs",     "-f", "none",         stack};
+          ExecutablePath(), "-q", "--no-tty", "--no-packs", "-f", "none",
+          stack};
       std::vector<char*> argv;
       for (std::string& arg : args) argv.push_back(arg.data());
       argv.push_back(nullptr);
-      if (!PL_initialise(static_cast<int>(args.size()), argv.data())) {
+      if (!InitialisePrologWithStackGuard(static_cast<int>(args.size()),
+                                          argv.data())) {
         return Unexpected(ErrorCode::kProlog,
                           "SWI-Prolog could not be initialised");
       }
@@ -361,7 +482,7 @@ class Engine::Impl {
     if (Expected<void> ok = CheckThread(); !ok) return Unexpected(ok.error());
     ForeignFrame frame;
     term_t args = PL_new_term_refs(2);
-    if (!PutStringList(args, files)) return Malformed("load");
+    if (!PutStringList(args, files)) return ArgumentsFailed("load");
     term_t reply = 0;
     if (Expected<void> ok = Call("nmr_engine", "api_load", 2, args, &reply);
         !ok) {
@@ -399,13 +520,16 @@ class Engine::Impl {
   Expected<ExtensionResult> ComputeExtension(
       const std::vector<Literal>& extra) {
     if (Expected<void> ok = CheckThread(); !ok) return Unexpected(ok.error());
+    if (Expected<void> ok = CheckUtf8(extra); !ok) {
+      return Unexpected(ok.error());
+    }
     const auto start = std::chrono::steady_clock::now();
     ForeignFrame frame;
     term_t args = PL_new_term_refs(4);
     if (!PutStringList(args, extra) ||
         !PL_put_int64(args + 1, static_serial_) ||
         !PL_put_int64(args + 2, options_.inference_limit)) {
-      return Malformed("extension");
+      return ArgumentsFailed("extension");
     }
     term_t reply = 0;
     if (Expected<void> ok =
@@ -477,6 +601,9 @@ class Engine::Impl {
 
   Expected<Derivation> Explain(const Literal& literal) {
     if (Expected<void> ok = CheckThread(); !ok) return Unexpected(ok.error());
+    if (Expected<void> ok = CheckUtf8({literal}); !ok) {
+      return Unexpected(ok.error());
+    }
     ForeignFrame frame;
     term_t args = PL_new_term_refs(3);
     if (!PL_put_chars(args, PL_STRING | REP_UTF8, literal.size(),
@@ -579,9 +706,12 @@ class Engine::Impl {
   Expected<void> SetGiven(const char* api,
                           const std::vector<Literal>& literals) {
     if (Expected<void> ok = CheckThread(); !ok) return ok;
+    if (Expected<void> ok = CheckUtf8(literals); !ok) return ok;
     ForeignFrame frame;
     term_t args = PL_new_term_refs(2);
-    if (!PutStringList(args, literals)) return Malformed("observations");
+    if (!PutStringList(args, literals)) {
+      return ArgumentsFailed("observations");
+    }
     term_t reply = 0;
     if (Expected<void> ok = Call("nmr_engine", api, 2, args, &reply); !ok) {
       return ok;
@@ -629,7 +759,10 @@ class Engine::Impl {
     if (query == 0) {
       return Unexpected(ErrorCode::kProlog, "cannot open a Prolog query");
     }
-    const int ok = PL_next_solution(query);
+    const int ok = [query] {
+      InProlog in_prolog;
+      return PL_next_solution(query);
+    }();
     Expected<void> result;
     if (!ok) {
       if (term_t exception = PL_exception(query); exception != 0) {
