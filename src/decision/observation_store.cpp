@@ -118,6 +118,17 @@ void ObservationStore::RecordResent(std::uint64_t id, Seconds stamp) {
   if (found != executions_.end()) found->second.resent_at = stamp;
 }
 
+void ObservationStore::RecordSentAt(std::uint64_t id, Seconds stamp) {
+  const auto found = executions_.find(id);
+  if (found == executions_.end()) return;
+  SkillExecution& execution = found->second;
+  if (execution.resent_at) {
+    execution.resent_at = std::max(*execution.resent_at, stamp);
+  } else {
+    execution.triggered_at = std::max(execution.triggered_at, stamp);
+  }
+}
+
 void ObservationStore::GiveUp(std::uint64_t id) {
   const auto found = executions_.find(id);
   if (found != executions_.end()) found->second.given_up = true;

@@ -237,7 +237,12 @@ void DecisionNode::RunCycle() {
   const decision::Decision decision = deliberator_.Cycle(now.toSec());
   in_cycle_ = false;
   if (decision.trigger_id != 0) {
-    trigger_pub_.publish(ToTrigger(decision, now));
+    // A cycle that waited for the planner ends well after `now` (a safety
+    // action observed meanwhile): the status timeout counts from here.
+    const ros::Time sent = ros::Time::now();
+    deliberator_.observations().RecordSentAt(decision.trigger_id,
+                                             sent.toSec());
+    trigger_pub_.publish(ToTrigger(decision, sent));
   }
   decision_pub_.publish(ToMsg(decision));
   if (trace_) {

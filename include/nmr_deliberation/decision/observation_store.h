@@ -99,6 +99,11 @@ class ObservationStore {
   void RecordTrigger(std::uint64_t id, const SkillCall& call, Seconds stamp);
   // Trigger `id` was sent once more at `stamp`, having no status yet.
   void RecordResent(std::uint64_t id, Seconds stamp);
+  // Trigger `id` actually went out at `stamp`, later than the cycle's start
+  // it was recorded at when the cycle waited (for the planner): its send
+  // time, or that of sending it again, is `stamp`, from which the status
+  // timeout counts.
+  void RecordSentAt(std::uint64_t id, Seconds stamp);
   // Trigger `id` got no status after it was sent again: it no longer
   // counts as running.
   void GiveUp(std::uint64_t id);

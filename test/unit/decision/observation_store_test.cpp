@@ -152,6 +152,27 @@ TEST(ObservationStoreTest, KeepsTheLatestTriggersOnly) {
             (std::vector<std::string>{"skill(hold,running)", "failed(hold)"}));
 }
 
+// A trigger decided by a cycle that started at 2 s but waited for the
+// planner until 20 s: its status timeout counts from 20 s, when it went out.
+TEST(ObservationStoreTest, ATriggerCountsFromWhenItWasSent) {
+  ObservationStore store;
+  store.RecordTrigger(1, SkillCall{"shut_down", {}}, 2.0);
+  store.RecordSentAt(1, 20.0);
+  EXPECT_EQ(store.LatestSkill()->triggered_at, 20.0);
+  EXPECT_FALSE(store.LatestSkill()->resent_at.has_value());
+  store.RecordResent(1, 24.0);
+  store.RecordSentAt(1, 25.0);
+  EXPECT_EQ(store.LatestSkill()->triggered_at, 20.0);
+  EXPECT_EQ(*store.LatestSkill()->resent_at, 25.0);
+  // Never earlier than recorded, and nothing for an unknown id.
+  store.RecordSentAt(1, 3.0);
+  EXPECT_EQ(*store.LatestSkill()->resent_at, 25.0);
+  store.RecordSentAt(9, 30.0);
+  EXPECT_FALSE(store.UpdateSkillStatus(9, SkillCall{"hold", {}},
+                                       SkillState::kRunning, "") ==
+               StatusUse::kStored);
+}
+
 TEST(ObservationStoreTest, StatusesOfOtherTriggersAreIgnoredButRaiseTheNextId) {
   ObservationStore store;
   EXPECT_EQ(store.UpdateSkillStatus(41, SkillCall{"hold", {}},
