@@ -478,9 +478,19 @@ class MissionChecker {
 
   void OnTrigger(const nmr_deliberation::SkillTrigger& trigger) {
     const std::string term = SkillTerm(trigger.skill, trigger.args);
-    if (!triggered_.emplace(trigger.id, term).second) {
+    // A trigger without a status is sent once more with its id (the
+    // skill-layer contract's status timeout); an id sent for another
+    // skill, or a third time, is not this node's doing.
+    const auto [known, added] = triggered_.emplace(trigger.id, term);
+    const int sent = ++sent_count_[trigger.id];
+    if (!added && known->second != term) {
       violations_.push_back("trigger id " + std::to_string(trigger.id) +
-                            " sent twice on " + triggers_.getTopic());
+                            " sent for " + known->second + " and for " + term +
+                            " on " + triggers_.getTopic());
+    } else if (sent > 2) {
+      violations_.push_back("trigger id " + std::to_string(trigger.id) +
+                            " sent " + std::to_string(sent) + " times on " +
+                            triggers_.getTopic());
     }
   }
 
@@ -544,6 +554,7 @@ class MissionChecker {
   std::vector<std::string> violations_;
   std::map<uint64_t, std::string> decided_;    // trigger id -> skill term
   std::map<uint64_t, std::string> triggered_;  // trigger id -> skill term
+  std::map<uint64_t, int> sent_count_;         // trigger id -> times sent
   ros::Time start_;
   ros::Time last_clock_;
   uint64_t decision_count_ = 0;
