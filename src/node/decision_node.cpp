@@ -240,8 +240,7 @@ void DecisionNode::RunCycle() {
     // A cycle that waited for the planner ends well after `now` (a safety
     // action observed meanwhile): the status timeout counts from here.
     const ros::Time sent = ros::Time::now();
-    deliberator_.observations().RecordSentAt(decision.trigger_id,
-                                             sent.toSec());
+    deliberator_.observations().RecordSentAt(decision.trigger_id, sent.toSec());
     trigger_pub_.publish(ToTrigger(decision, sent));
   }
   decision_pub_.publish(ToMsg(decision));
@@ -332,11 +331,11 @@ void DecisionNode::PublishDiagnostics(const decision::Decision& decision,
   const double period_ms = 1000.0 / options_.rate_hz;
   status.level = static_cast<std::uint8_t>(health.level);
   status.message = health.message;
-  if (several_extensions_ &&
-      health.level == decision::HealthLevel::kOk) {
+  if (several_extensions_ && health.level == decision::HealthLevel::kOk) {
     status.level = diagnostic_msgs::DiagnosticStatus::WARN;
-    status.message += "; the theory has several extensions, the priority "
-                      "order chose one";
+    status.message +=
+        "; the theory has several extensions, the priority "
+        "order chose one";
   }
   auto add = [&status](const std::string& key, const std::string& value) {
     diagnostic_msgs::KeyValue kv;

@@ -28,10 +28,10 @@ struct Options {
   // ~contract: the skill-layer contract whose resources and states the node
   // accepts; empty: every resource and state.
   std::string contract;
-  int diagnostics_window = 60;            // ~diagnostics_window: cycles
-  double trace_max_mb = 100.0;            // ~trace_max_size: MB; 0: no limit
-  double clock_timeout_s = 3.0;           // ~clock_timeout: wall seconds
-  int fallback_error_cycles = 5;          // ~fallback_error_cycles
+  int diagnostics_window = 60;    // ~diagnostics_window: cycles
+  double trace_max_mb = 100.0;    // ~trace_max_size: MB; 0: no limit
+  double clock_timeout_s = 3.0;   // ~clock_timeout: wall seconds
+  int fallback_error_cycles = 5;  // ~fallback_error_cycles
   // ~watch_rules: reload the theory when a .pl file of rules_dir changes.
   bool watch_rules = false;
   // ~reload_check_cycles: a new theory is evaluated on the W_obs of this

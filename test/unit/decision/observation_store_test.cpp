@@ -169,8 +169,8 @@ TEST(ObservationStoreTest, ATriggerCountsFromWhenItWasSent) {
   EXPECT_EQ(*store.LatestSkill()->resent_at, 25.0);
   store.RecordSentAt(9, 30.0);
   EXPECT_FALSE(store.UpdateSkillStatus(9, SkillCall{"hold", {}},
-                                       SkillState::kRunning, "") ==
-               StatusUse::kStored);
+                                       SkillState::kRunning,
+                                       "") == StatusUse::kStored);
 }
 
 TEST(ObservationStoreTest, StatusesOfOtherTriggersAreIgnoredButRaiseTheNextId) {
