@@ -147,7 +147,10 @@ install(DIRECTORY include/${PROJECT_NAME}/
 install(DIRECTORY rules pddl config launch
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # The scripts the launch files run, and the report with its modules.
-catkin_install_python(PROGRAMS
+# Installed as they are (catkin_install_python would also put a relay of
+# each in the devel space, where rosrun then finds two of them: the relay
+# and the script in the package's scripts/).
+install(PROGRAMS
   scripts/mission_monitor
   scripts/start_after_subscribers
   scripts/mission_report

@@ -27,6 +27,8 @@
   <arg name="watch_rules" default=""/>
   <arg name="reload_check_cycles" default=""/>
   <arg name="reload_timeout" default=""/>
+  <arg name="status_timeout" default=""/>
+  <arg name="contract" default=""/>
   <arg name="output" default="screen"/>
   <!-- the machine (a <machine> tag of the including file) to run on; empty: this one -->
   <arg name="machine" default=""/>
@@ -49,5 +51,7 @@
     <param if="$(eval watch_rules != '')" name="watch_rules" value="$(arg watch_rules)" type="bool"/>
     <param if="$(eval reload_check_cycles != '')" name="reload_check_cycles" value="$(arg reload_check_cycles)" type="int"/>
     <param if="$(eval reload_timeout != '')" name="reload_timeout" value="$(arg reload_timeout)" type="double"/>
+    <param if="$(eval status_timeout != '')" name="status_timeout" value="$(arg status_timeout)" type="double"/>
+    <param if="$(eval contract != '')" name="contract" value="$(arg contract)" type="str"/>
   </node>
 </launch>

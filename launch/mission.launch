@@ -42,6 +42,8 @@
   <arg name="watch_rules" default=""/>
   <arg name="reload_check_cycles" default=""/>
   <arg name="reload_timeout" default=""/>
+  <arg name="status_timeout" default=""/>
+  <arg name="contract" default=""/>
   <arg name="monitor" default="false"/>
   <arg name="monitor_time_limit" default="900"/>
   <!-- false: the monitor's end does not end the launch (a fleet's vehicles) -->
@@ -82,6 +84,8 @@
     <arg name="watch_rules" value="$(arg watch_rules)"/>
     <arg name="reload_check_cycles" value="$(arg reload_check_cycles)"/>
     <arg name="reload_timeout" value="$(arg reload_timeout)"/>
+    <arg name="status_timeout" value="$(arg status_timeout)"/>
+    <arg name="contract" value="$(arg contract)"/>
     <arg name="output" value="$(arg output)"/>
   </include>
 

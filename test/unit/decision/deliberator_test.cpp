@@ -628,9 +628,11 @@ TEST_F(DeliberatorTest, ReplayDecidesAsTheCycleDid) {
   store().UpdateResource("temperature_sensor", "failure", 31.0);
   Observe(31.0, "boat");
   recorded.push_back(deliberator_->Cycle(31.0));  // safety
+  // At 30 s the fallback's hold has had no status for 15 s: it is sent
+  // again and goes on (continue).
   const std::vector<std::string> outcomes = {"plan",     "continue", "continue",
                                              "plan",     "override", "fallback",
-                                             "fallback", "safety"};
+                                             "continue", "safety"};
   ASSERT_EQ(recorded.size(), outcomes.size());
   const auto latest = store().LatestSkill();
   const std::uint64_t next_id = store().NextTriggerId();
