@@ -22,8 +22,6 @@
   <arg name="planner_mode" default=""/>
   <arg name="planner_timeout" default=""/>
   <arg name="max_observation_age" default=""/>
-  <arg name="status_timeout" default=""/>
-  <arg name="contract" default=""/>
   <arg name="trace_file" default=""/>
   <arg name="diagnostics_window" default=""/>
   <arg name="trace_max_size" default=""/>
@@ -32,6 +30,8 @@
   <arg name="watch_rules" default=""/>
   <arg name="reload_check_cycles" default=""/>
   <arg name="reload_timeout" default=""/>
+  <arg name="status_timeout" default=""/>
+  <arg name="contract" default=""/>
   <arg name="output" default="screen"/>
   <!-- the machine (a <machine> tag of the including file) to run on; empty: this one -->
   <arg name="machine" default=""/>
@@ -49,8 +49,6 @@
     <param if="$(eval planner_mode != '')" name="planner_mode" value="$(arg planner_mode)" type="str"/>
     <param if="$(eval planner_timeout != '')" name="planner_timeout" value="$(arg planner_timeout)" type="double"/>
     <param if="$(eval max_observation_age != '')" name="max_observation_age" value="$(arg max_observation_age)" type="double"/>
-    <param if="$(eval status_timeout != '')" name="status_timeout" value="$(arg status_timeout)" type="double"/>
-    <param if="$(eval contract != '')" name="contract" value="$(arg contract)" type="str"/>
     <param if="$(eval trace_file != '')" name="trace_file" value="$(arg trace_file)" type="str"/>
     <param if="$(eval diagnostics_window != '')" name="diagnostics_window" value="$(arg diagnostics_window)" type="int"/>
     <param if="$(eval trace_max_size != '')" name="trace_max_size" value="$(arg trace_max_size)" type="double"/>
@@ -59,5 +57,7 @@
     <param if="$(eval watch_rules != '')" name="watch_rules" value="$(arg watch_rules)" type="bool"/>
     <param if="$(eval reload_check_cycles != '')" name="reload_check_cycles" value="$(arg reload_check_cycles)" type="int"/>
     <param if="$(eval reload_timeout != '')" name="reload_timeout" value="$(arg reload_timeout)" type="double"/>
+    <param if="$(eval status_timeout != '')" name="status_timeout" value="$(arg status_timeout)" type="double"/>
+    <param if="$(eval contract != '')" name="contract" value="$(arg contract)" type="str"/>
   </node>
 </launch>

@@ -38,8 +38,6 @@
   <arg name="planner_mode" default=""/>
   <arg name="planner_timeout" default=""/>
   <arg name="max_observation_age" default=""/>
-  <arg name="status_timeout" default=""/>
-  <arg name="contract" default=""/>
   <arg name="diagnostics_window" default=""/>
   <arg name="trace_max_size" default=""/>
   <arg name="clock_timeout" default=""/>
@@ -47,6 +45,8 @@
   <arg name="watch_rules" default=""/>
   <arg name="reload_check_cycles" default=""/>
   <arg name="reload_timeout" default=""/>
+  <arg name="status_timeout" default=""/>
+  <arg name="contract" default=""/>
   <arg name="monitor" default="false"/>
   <arg name="monitor_time_limit" default="900"/>
   <!-- false: the monitor's end does not end the launch (a fleet's vehicles) -->
@@ -83,8 +83,6 @@
     <arg name="planner_mode" value="$(arg planner_mode)"/>
     <arg name="planner_timeout" value="$(arg planner_timeout)"/>
     <arg name="max_observation_age" value="$(arg max_observation_age)"/>
-    <arg name="status_timeout" value="$(arg status_timeout)"/>
-    <arg name="contract" value="$(arg contract)"/>
     <arg name="diagnostics_window" value="$(arg diagnostics_window)"/>
     <arg name="trace_max_size" value="$(arg trace_max_size)"/>
     <arg name="clock_timeout" value="$(arg clock_timeout)"/>
@@ -92,6 +90,8 @@
     <arg name="watch_rules" value="$(arg watch_rules)"/>
     <arg name="reload_check_cycles" value="$(arg reload_check_cycles)"/>
     <arg name="reload_timeout" value="$(arg reload_timeout)"/>
+    <arg name="status_timeout" value="$(arg status_timeout)"/>
+    <arg name="contract" value="$(arg contract)"/>
     <arg name="output" value="$(arg output)"/>
   </include>
 

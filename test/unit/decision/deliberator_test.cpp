@@ -724,18 +724,17 @@ TEST_F(DeliberatorTest, ReplayDecidesAsTheCycleDid) {
   store().UpdateResource("x", "on", 15.0);
   store().UpdateResource("y", "on", 15.0);
   Observe(15.0, "boat");
-  recorded.push_back(deliberator_->Cycle(15.0));  // inconsistent, hold
-  // Its hold failed: the fallback's hold is a new trigger, not a repeat of
-  // a pending one.
-  store().UpdateSkillStatus(4, {"hold", {}}, SkillState::kFailure, "");
+  recorded.push_back(deliberator_->Cycle(15.0));  // inconsistent
   recorded.push_back(deliberator_->Cycle(30.0));  // skill layer silent
   store().UpdateResource("y", "off", 31.0);
   store().UpdateResource("temperature_sensor", "failure", 31.0);
   Observe(31.0, "boat");
   recorded.push_back(deliberator_->Cycle(31.0));  // safety
+  // At 30 s the fallback's hold has had no status for 15 s: it is sent
+  // again and goes on (continue).
   const std::vector<std::string> outcomes = {"plan",     "continue", "continue",
                                              "plan",     "override", "fallback",
-                                             "fallback", "safety"};
+                                             "continue", "safety"};
   ASSERT_EQ(recorded.size(), outcomes.size());
   const auto latest = store().LatestSkill();
   const std::uint64_t next_id = store().NextTriggerId();
