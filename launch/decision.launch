@@ -24,6 +24,9 @@
   <arg name="max_observation_age" default=""/>
   <arg name="trace_file" default=""/>
   <arg name="diagnostics_window" default=""/>
+  <arg name="trace_max_size" default=""/>
+  <arg name="clock_timeout" default=""/>
+  <arg name="fallback_error_cycles" default=""/>
   <arg name="watch_rules" default=""/>
   <arg name="reload_check_cycles" default=""/>
   <arg name="reload_timeout" default=""/>
@@ -48,6 +51,9 @@
     <param if="$(eval max_observation_age != '')" name="max_observation_age" value="$(arg max_observation_age)" type="double"/>
     <param if="$(eval trace_file != '')" name="trace_file" value="$(arg trace_file)" type="str"/>
     <param if="$(eval diagnostics_window != '')" name="diagnostics_window" value="$(arg diagnostics_window)" type="int"/>
+    <param if="$(eval trace_max_size != '')" name="trace_max_size" value="$(arg trace_max_size)" type="double"/>
+    <param if="$(eval clock_timeout != '')" name="clock_timeout" value="$(arg clock_timeout)" type="double"/>
+    <param if="$(eval fallback_error_cycles != '')" name="fallback_error_cycles" value="$(arg fallback_error_cycles)" type="int"/>
     <param if="$(eval watch_rules != '')" name="watch_rules" value="$(arg watch_rules)" type="bool"/>
     <param if="$(eval reload_check_cycles != '')" name="reload_check_cycles" value="$(arg reload_check_cycles)" type="int"/>
     <param if="$(eval reload_timeout != '')" name="reload_timeout" value="$(arg reload_timeout)" type="double"/>

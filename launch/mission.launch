@@ -39,6 +39,9 @@
   <arg name="planner_timeout" default=""/>
   <arg name="max_observation_age" default=""/>
   <arg name="diagnostics_window" default=""/>
+  <arg name="trace_max_size" default=""/>
+  <arg name="clock_timeout" default=""/>
+  <arg name="fallback_error_cycles" default=""/>
   <arg name="watch_rules" default=""/>
   <arg name="reload_check_cycles" default=""/>
   <arg name="reload_timeout" default=""/>
@@ -81,6 +84,9 @@
     <arg name="planner_timeout" value="$(arg planner_timeout)"/>
     <arg name="max_observation_age" value="$(arg max_observation_age)"/>
     <arg name="diagnostics_window" value="$(arg diagnostics_window)"/>
+    <arg name="trace_max_size" value="$(arg trace_max_size)"/>
+    <arg name="clock_timeout" value="$(arg clock_timeout)"/>
+    <arg name="fallback_error_cycles" value="$(arg fallback_error_cycles)"/>
     <arg name="watch_rules" value="$(arg watch_rules)"/>
     <arg name="reload_check_cycles" value="$(arg reload_check_cycles)"/>
     <arg name="reload_timeout" value="$(arg reload_timeout)"/>

@@ -1,6 +1,7 @@
 #include "nmr_deliberation/decision/deliberator.h"
 
 #include <algorithm>
+#include <chrono>
 #include <set>
 #include <utility>
 
@@ -180,7 +181,11 @@ Decision Deliberator::Run(std::uint64_t cycle, Seconds now,
   decision.observations = last_observations_;
   decision.observations.insert(decision.observations.end(),
                                mission_facts_.begin(), mission_facts_.end());
+  // Only a cycle watches the observations while the planner runs (not a
+  // replay or a what-if, whose W_obs is not the store's).
+  watching_ = record;
   DecideFrom(first, fresh, given_up, decision);
+  watching_ = false;
 
   const bool complete = decision.outcome == outcome::kMissionComplete;
   decision.mission_complete_news = complete && !mission_complete_;
@@ -211,12 +216,7 @@ void Deliberator::DecideFrom(const Expected<reasoning::ExtensionResult>& first,
     }
   } else {
     const reasoning::Extension& extension = first->extension;
-    decision.extension = extension.literals;
-    for (const auto& applied : extension.applied) {
-      decision.applied_defaults.push_back(applied.label + ": " +
-                                          applied.consequent);
-    }
-    decision.blocked_defaults = extension.blocked;
+    RecordExtension(extension, decision);
     if (!fresh) {
       decision.goals = extension.Goals();
       Fallback(FailureCause::kSkillLayerSilent,
@@ -230,6 +230,73 @@ void Deliberator::DecideFrom(const Expected<reasoning::ExtensionResult>& first,
       Decide(extension, decision);
     }
   }
+}
+
+void Deliberator::RecordExtension(const reasoning::Extension& extension,
+                                  Decision& decision) {
+  decision.extension = extension.literals;
+  decision.applied_defaults.clear();
+  for (const auto& applied : extension.applied) {
+    decision.applied_defaults.push_back(applied.label + ": " +
+                                        applied.consequent);
+  }
+  decision.blocked_defaults = extension.blocked;
+}
+
+std::optional<Expected<planning::Plan>> Deliberator::SolveWatching(
+    const std::string& problem, Decision& decision) {
+  if (!poll_ || !watching_) {
+    // A what-if may plan while a dropped answer is still coming.
+    if (abandoned_.valid()) static_cast<void>(abandoned_.get());
+    return planner_.Solve(problem);
+  }
+  // Whether the engine holds other observations than the cycle's.
+  bool moved = false;
+  // Waits for `call`, watching the observations; false when they give a
+  // do_safe, `decision` then being that safety decision.
+  auto watch = [&](std::future<Expected<planning::Plan>>& call) {
+    while (call.wait_for(std::chrono::milliseconds(10)) !=
+           std::future_status::ready) {
+      if (!poll_()) continue;
+      std::vector<std::string> literals =
+          store_.Literals(decision.stamp, options_.max_observation_age);
+      if (literals == last_observations_) continue;
+      auto now = Observe(literals, decision);
+      moved = true;
+      if (now.ok() && !now->inconsistency &&
+          !now->extension.SafeActions().empty()) {
+        last_observations_ = std::move(literals);
+        decision.observations = last_observations_;
+        decision.observations.insert(decision.observations.end(),
+                                     mission_facts_.begin(),
+                                     mission_facts_.end());
+        RecordExtension(now->extension, decision);
+        Decide(now->extension, decision);
+        decision.reason +=
+            " (observed while the planner ran; its answer is dropped)";
+        return false;
+      }
+    }
+    return true;
+  };
+  // The planner serves one call at a time: an answer dropped earlier comes
+  // first.
+  if (abandoned_.valid()) {
+    if (!watch(abandoned_)) return std::nullopt;
+    static_cast<void>(abandoned_.get());  // a moot answer
+  }
+  std::future<Expected<planning::Plan>> answer = std::async(
+      std::launch::async, [this, problem] { return planner_.Solve(problem); });
+  if (!watch(answer)) {
+    abandoned_ = std::move(answer);
+    return std::nullopt;
+  }
+  if (moved) {
+    // Back to the cycle's W_obs, which the verification extends.
+    auto back = Observe(last_observations_, decision);
+    if (!back.ok()) return Expected<planning::Plan>(Unexpected(back.error()));
+  }
+  return answer.get();
 }
 
 void Deliberator::Decide(const reasoning::Extension& extension,
@@ -265,7 +332,19 @@ void Deliberator::Decide(const reasoning::Extension& extension,
              "no PDDL problem: " + problem.error().message, decision);
     return;
   }
-  auto plan = planner_.Solve(*problem);
+  auto answer = SolveWatching(*problem, decision);
+  if (!answer) {
+    // A safety action arrived while the planner ran: `decision` is it.
+    decision.planning_ms = clock_.NowMs() - planning_start;
+    return;
+  }
+  Expected<planning::Plan>& plan = *answer;
+  // The planner's answer is checked before any step of it is verified: a
+  // planner_command other than the package's ffplan may answer anything.
+  Expected<void> valid;
+  if (plan.ok() && !plan->steps.empty()) {
+    valid = problem_writer_.CheckPlan(*problem, *plan);
+  }
   decision.planning_ms = clock_.NowMs() - planning_start;
   if (!plan.ok()) {
     FailureCause cause = FailureCause::kPlannerFailed;
@@ -283,6 +362,14 @@ void Deliberator::Decide(const reasoning::Extension& extension,
   if (plan->steps.empty()) {
     Fallback(FailureCause::kPlannerFailed,
              "the planner returned the empty plan, but not every goal holds",
+             decision);
+    return;
+  }
+  if (!valid.ok()) {
+    Fallback(FailureCause::kPlannerFailed,
+             "the plan does not validate against the domain and the "
+             "problem: " +
+                 valid.error().message,
              decision);
     return;
   }

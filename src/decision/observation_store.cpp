@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "nmr_deliberation/decision/term.h"
 
@@ -68,7 +69,10 @@ StatusUse ObservationStore::UpdateSkillStatus(std::uint64_t id,
   // trigger: the skill layer would take that trigger for a repeat.
   max_id_ = std::max(max_id_, id);
   const auto found = executions_.find(id);
-  if (found == executions_.end()) return StatusUse::kNotSent;
+  if (found == executions_.end()) {
+    return id <= forgotten_max_id_ ? StatusUse::kForgotten
+                                   : StatusUse::kNotSent;
+  }
   SkillExecution& execution = found->second;
   if (!(execution.call == call)) return StatusUse::kOtherSkill;
   execution.state = state;
@@ -78,6 +82,15 @@ StatusUse ObservationStore::UpdateSkillStatus(std::uint64_t id,
   return StatusUse::kStored;
 }
 
+void ObservationStore::KeepLatestExecutions() {
+  // Only the latest execution is read; a few before it are kept for a
+  // status that arrives late. One entry per trigger grew without bound.
+  while (executions_.size() > kKeptExecutions) {
+    forgotten_max_id_ = std::max(forgotten_max_id_, executions_.begin()->first);
+    executions_.erase(executions_.begin());
+  }
+}
+
 void ObservationStore::RecordTrigger(std::uint64_t id, const SkillCall& call,
                                      Seconds stamp) {
   SkillExecution& execution = executions_[id];
@@ -85,11 +98,35 @@ void ObservationStore::RecordTrigger(std::uint64_t id, const SkillCall& call,
   execution.call = call;
   execution.triggered_at = stamp;
   max_id_ = std::max(max_id_, id);
+  KeepLatestExecutions();
+}
+
+void ObservationStore::ClockWentBack() {
+  received_resources_ = false;
+  received_data_ = false;
+  resources_.clear();
+  data_.clear();
+  for (auto& [id, execution] : executions_) {
+    execution.triggered_at = -std::numeric_limits<Seconds>::infinity();
+    // Not waited for any more, nor given up by a cycle.
+    if (!execution.state) execution.given_up = true;
+  }
 }
 
 void ObservationStore::RecordResent(std::uint64_t id, Seconds stamp) {
   const auto found = executions_.find(id);
   if (found != executions_.end()) found->second.resent_at = stamp;
+}
+
+void ObservationStore::RecordSentAt(std::uint64_t id, Seconds stamp) {
+  const auto found = executions_.find(id);
+  if (found == executions_.end()) return;
+  SkillExecution& execution = found->second;
+  if (execution.resent_at) {
+    execution.resent_at = std::max(*execution.resent_at, stamp);
+  } else {
+    execution.triggered_at = std::max(execution.triggered_at, stamp);
+  }
 }
 
 void ObservationStore::GiveUp(std::uint64_t id) {
@@ -106,6 +143,7 @@ void ObservationStore::Reset() {
   executions_.clear();
   succeeded_.clear();
   failed_.clear();
+  forgotten_max_id_ = 0;
 }
 
 bool ObservationStore::IsFresh(const Reading& reading, Seconds now,

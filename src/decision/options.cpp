@@ -102,6 +102,9 @@ const std::vector<std::string>& ParameterNames() {
                                                  "contract",
                                                  "trace_file",
                                                  "diagnostics_window",
+                                                 "trace_max_size",
+                                                 "clock_timeout",
+                                                 "fallback_error_cycles",
                                                  "watch_rules",
                                                  "reload_check_cycles",
                                                  "reload_timeout"};
@@ -183,6 +186,19 @@ Expected<void> Options::Validate() const {
                      "the folder of '" + trace_file + "' does not exist");
     }
   }
+  if (!std::isfinite(trace_max_mb) || trace_max_mb < 0.0) {
+    return Invalid("trace_max_size",
+                   "must be a number of MB >= 0 (0: no limit), got " +
+                       Number(trace_max_mb));
+  }
+  if (auto ok = Positive("clock_timeout", clock_timeout_s, "seconds"); !ok) {
+    return ok;
+  }
+  if (fallback_error_cycles < 1) {
+    return Invalid("fallback_error_cycles",
+                   "must be at least 1 cycle, got " +
+                       std::to_string(fallback_error_cycles));
+  }
   if (reload_check_cycles < 1) {
     return Invalid(
         "reload_check_cycles",
@@ -221,6 +237,7 @@ Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
   for (const auto& [name, value] : parameters) {
     if (name == "rate" || name == "planner_timeout" ||
         name == "max_observation_age" || name == "status_timeout" ||
+        name == "trace_max_size" || name == "clock_timeout" ||
         name == "reload_timeout") {
       auto number = AsDouble(name, value);
       if (!number.ok()) return Unexpected(number.error());
@@ -228,12 +245,18 @@ Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
        : name == "planner_timeout"     ? options.planner_timeout_s
        : name == "max_observation_age" ? options.max_observation_age_s
        : name == "status_timeout"      ? options.status_timeout_s
+       : name == "trace_max_size"      ? options.trace_max_mb
+       : name == "clock_timeout"       ? options.clock_timeout_s
                                        : options.reload_timeout_s) = *number;
-    } else if (name == "diagnostics_window" || name == "reload_check_cycles") {
+    } else if (name == "diagnostics_window" ||
+               name == "fallback_error_cycles" ||
+               name == "reload_check_cycles") {
       auto number = AsInt(name, value);
       if (!number.ok()) return Unexpected(number.error());
-      (name == "diagnostics_window" ? options.diagnostics_window
-                                    : options.reload_check_cycles) = *number;
+      (name == "diagnostics_window"      ? options.diagnostics_window
+       : name == "fallback_error_cycles" ? options.fallback_error_cycles
+                                         : options.reload_check_cycles) =
+          *number;
     } else if (name == "watch_rules") {
       auto flag = AsBool(name, value);
       if (!flag.ok()) return Unexpected(flag.error());

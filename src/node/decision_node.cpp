@@ -1,10 +1,12 @@
 #include "nmr_deliberation/node/decision_node.h"
 
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include <ros/callback_queue.h>
 
 #include <boost/make_shared.hpp>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <exception>
 #include <future>
 #include <memory>
@@ -50,14 +52,19 @@ std::string Fixed(double value) {
 // thread spins.
 class JobCallback : public ros::CallbackInterface {
  public:
-  explicit JobCallback(std::function<void()> job) : job_(std::move(job)) {}
+  // `busy` set: the queue keeps the job for later (the planner's wait
+  // delivers the global queue's callbacks in the middle of a cycle).
+  JobCallback(std::function<void()> job, const bool* busy)
+      : job_(std::move(job)), busy_(busy) {}
   CallResult call() override {
     job_();
     return Success;
   }
+  bool ready() override { return busy_ == nullptr || !*busy_; }
 
  private:
   std::function<void()> job_;
+  const bool* busy_;
 };
 
 // How long the folder must stay quiet before a watched change is reloaded.
@@ -80,7 +87,9 @@ DecisionNode::DecisionNode(ros::NodeHandle& node, ros::NodeHandle& private_node,
     : options_(options),
       deliberator_(deliberator),
       trace_(std::move(trace)),
-      node_name_(ros::this_node::getName()) {
+      node_name_(ros::this_node::getName()),
+      health_(1.0 / options.rate_hz, options.fallback_error_cycles),
+      clock_watch_(options.clock_timeout_s) {
   for (const char* stage : kStages) {
     stages_.emplace(stage, decision::StageStatistics(static_cast<std::size_t>(
                                options_.diagnostics_window)));
@@ -100,10 +109,78 @@ DecisionNode::DecisionNode(ros::NodeHandle& node, ros::NodeHandle& private_node,
       "get_extension", &DecisionNode::OnGetExtension, this);
   explain_srv_ =
       private_node.advertiseService("explain", &DecisionNode::OnExplain, this);
+  deliberator_.SetObservationPoll([this] { return DeliverObservations(); });
   reset_srv_ =
       private_node.advertiseService("reset", &DecisionNode::OnReset, this);
   timer_ = node.createTimer(ros::Duration(1.0 / options_.rate_hz),
                             &DecisionNode::OnTimer, this);
+  watchdog_ = node.createWallTimer(ros::WallDuration(options_.clock_timeout_s),
+                                   &DecisionNode::OnWatchdog, this);
+}
+
+bool DecisionNode::DeliverObservations() {
+  observations_arrived_ = false;
+  ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0));
+  return observations_arrived_;
+}
+
+void DecisionNode::OnWatchdog(const ros::WallTimerEvent&) {
+  try {
+    CheckClock(ros::Time::now().toSec());
+  } catch (const std::exception& e) {
+    ROS_ERROR_STREAM("clock watchdog failed: " << e.what());
+  }
+}
+
+bool DecisionNode::CheckClock(double now) {
+  const decision::ClockWatch::Reading reading =
+      clock_watch_.Check(now, ros::WallTime::now().toSec());
+  using Event = decision::ClockWatch::Event;
+  std::ostringstream text;
+  switch (reading.event) {
+    case Event::kNone:
+      return true;
+    case Event::kStalled: {
+      text << "ROS time has not advanced for " << Fixed(reading.stalled_for_s)
+           << " s of wall time (/clock stopped?): no decision cycle runs and "
+              "nothing is sent";
+      if (const auto latest = deliberator_.observations().LatestSkill()) {
+        text << "; the latest trigger (" << latest->id << ", "
+             << latest->call.ToTerm() << ") stays in force";
+      }
+      ROS_ERROR_STREAM(text.str());
+      PublishClockDiagnostics(text.str());
+      return false;
+    }
+    case Event::kResumed:
+      ROS_WARN_STREAM("ROS time advances again after "
+                      << Fixed(reading.stalled_for_s)
+                      << " s of wall time standing still");
+      return true;
+    case Event::kJumpedBack:
+      text << "ROS time went back by " << Fixed(reading.jumped_by_s)
+           << " s (simulator or bag restarted): the readings and trigger "
+              "times of the old timeline are dropped; waiting for the skill "
+              "layer";
+      ROS_ERROR_STREAM(text.str());
+      deliberator_.observations().ClockWentBack();
+      last_cycle_time_.reset();
+      PublishClockDiagnostics(text.str());
+      return true;
+  }
+  return true;
+}
+
+void DecisionNode::PublishClockDiagnostics(const std::string& message) {
+  diagnostic_msgs::DiagnosticStatus status;
+  status.name = node_name_ + ": decision cycle";
+  status.hardware_id = node_name_;
+  status.level = diagnostic_msgs::DiagnosticStatus::ERROR;
+  status.message = message;
+  diagnostic_msgs::DiagnosticArray array;
+  array.header.stamp = ros::Time::now();
+  array.status.push_back(status);
+  diagnostics_pub_.publish(array);
 }
 
 DecisionNode::~DecisionNode() {
@@ -115,17 +192,21 @@ void DecisionNode::OnTimer(const ros::TimerEvent&) {
   try {
     RunCycle();
   } catch (const std::exception& e) {
+    in_cycle_ = false;
     ROS_ERROR_STREAM("decision cycle failed: " << e.what());
   }
 }
 
 void DecisionNode::RunCycle() {
+  const ros::Time now = ros::Time::now();
+  if (!CheckClock(now.toSec())) return;
   // Until the skill layer has published both its resources and its data,
   // there is nothing to decide on: a node started before the skill layer
   // would otherwise act on the silent-skill-layer fallback for a vehicle it
   // knows nothing about, and one that has the data but not yet the
   // resources sees a vehicle without localisation and sends it home.
   if (!deliberator_.observations().HasReceived()) {
+    last_cycle_time_.reset();
     ROS_INFO_THROTTLE(5.0,
                       "waiting for the skill layer: nothing received yet on "
                       "%s or %s",
@@ -138,16 +219,29 @@ void DecisionNode::RunCycle() {
   // starts late, once sent again. Checked until the first cycle only: later,
   // a lost skill layer is the status timeout's and the silence's to handle.
   if (!cycled_ && trigger_pub_.getNumSubscribers() == 0) {
+    last_cycle_time_.reset();
     ROS_INFO_THROTTLE(5.0,
                       "waiting for the skill layer: no subscriber yet on "
-                      "/skill_layer/trigger");
+                      "%s",
+                      trigger_pub_.getTopic().c_str());
     return;
   }
   cycled_ = true;
-  const ros::Time now = ros::Time::now();
+  // A cycle that overran its period delays the next one: ROS's timer skips
+  // the periods it missed, it does not queue them.
+  const std::uint64_t missed =
+      last_cycle_time_ ? health_.MissedBetween(*last_cycle_time_, now.toSec())
+                       : 0;
+  last_cycle_time_ = now.toSec();
+  in_cycle_ = true;
   const decision::Decision decision = deliberator_.Cycle(now.toSec());
+  in_cycle_ = false;
   if (decision.trigger_id != 0) {
-    trigger_pub_.publish(ToTrigger(decision, now));
+    // A cycle that waited for the planner ends well after `now` (a safety
+    // action observed meanwhile): the status timeout counts from here.
+    const ros::Time sent = ros::Time::now();
+    deliberator_.observations().RecordSentAt(decision.trigger_id, sent.toSec());
+    trigger_pub_.publish(ToTrigger(decision, sent));
   }
   decision_pub_.publish(ToMsg(decision));
   if (trace_) {
@@ -155,9 +249,10 @@ void DecisionNode::RunCycle() {
       ROS_ERROR_STREAM_THROTTLE(10.0, written.error().message);
     }
   }
-  Log(decision);
+  const decision::Health health = health_.Judge(decision, missed);
+  Log(decision, health);
   CheckExtensions(now);
-  PublishDiagnostics(decision);
+  PublishDiagnostics(decision, health, missed);
   if (live_ != nullptr) {
     recent_observations_.push_back(decision.observations);
     while (recent_observations_.size() >
@@ -193,7 +288,8 @@ void DecisionNode::CheckExtensions(const ros::Time& now) {
   }
 }
 
-void DecisionNode::Log(const decision::Decision& decision) {
+void DecisionNode::Log(const decision::Decision& decision,
+                       const decision::Health& health) {
   const std::string line = decision::Summary(decision);
   if (decision.outcome == decision::outcome::kMissionComplete) {
     // Reported once; the cycles that follow while it stays complete go to
@@ -212,29 +308,34 @@ void DecisionNode::Log(const decision::Decision& decision) {
     ROS_ERROR_STREAM(line);
     return;
   }
+  // A fallback (a crashing or hanging planner, a silent skill layer...) is
+  // a warning, an error once it persists (~fallback_error_cycles).
+  if (!decision.fallback_cause.empty()) {
+    if (health.level == decision::HealthLevel::kError) {
+      ROS_ERROR_STREAM(line << " [" << health_.fallback_streak()
+                            << " fallback cycles in a row]");
+    } else {
+      ROS_WARN_STREAM(line);
+    }
+    return;
+  }
   ROS_INFO_STREAM(line);
 }
 
-void DecisionNode::PublishDiagnostics(const decision::Decision& decision) {
+void DecisionNode::PublishDiagnostics(const decision::Decision& decision,
+                                      const decision::Health& health,
+                                      std::uint64_t missed_periods) {
   diagnostic_msgs::DiagnosticStatus status;
   status.name = node_name_ + ": decision cycle";
   status.hardware_id = node_name_;
   const double period_ms = 1000.0 / options_.rate_hz;
-  if (decision.total_ms > period_ms) {
+  status.level = static_cast<std::uint8_t>(health.level);
+  status.message = health.message;
+  if (several_extensions_ && health.level == decision::HealthLevel::kOk) {
     status.level = diagnostic_msgs::DiagnosticStatus::WARN;
-    status.message = "cycle " + std::to_string(decision.cycle) + " took " +
-                     Fixed(decision.total_ms) + " ms, over its period of " +
-                     Fixed(period_ms) + " ms";
-  } else if (several_extensions_) {
-    status.level = diagnostic_msgs::DiagnosticStatus::WARN;
-    status.message = "cycle " + std::to_string(decision.cycle) + ": " +
-                     decision.outcome +
-                     "; the theory has several extensions, the priority "
-                     "order chose one";
-  } else {
-    status.level = diagnostic_msgs::DiagnosticStatus::OK;
-    status.message =
-        "cycle " + std::to_string(decision.cycle) + ": " + decision.outcome;
+    status.message +=
+        "; the theory has several extensions, the priority "
+        "order chose one";
   }
   auto add = [&status](const std::string& key, const std::string& value) {
     diagnostic_msgs::KeyValue kv;
@@ -245,6 +346,10 @@ void DecisionNode::PublishDiagnostics(const decision::Decision& decision) {
   add("cycle", std::to_string(decision.cycle));
   add("outcome", decision.outcome);
   add("period ms", Fixed(period_ms));
+  add("fallback cause", decision.fallback_cause);
+  add("fallback cycles in a row", std::to_string(health_.fallback_streak()));
+  add("missed periods before this cycle", std::to_string(missed_periods));
+  add("missed periods since start", std::to_string(health_.missed_periods()));
   for (const char* stage : kStages) {
     decision::StageStatistics& stats = stages_.at(stage);
     stats.Add(StageValue(decision, stage));
@@ -264,6 +369,7 @@ void DecisionNode::PublishDiagnostics(const decision::Decision& decision) {
 
 void DecisionNode::OnResources(const ResourceStates::ConstPtr& msg) {
   try {
+    observations_arrived_ = true;
     const auto refused =
         AddToStore(*msg, ros::Time::now(), deliberator_.observations());
     for (const RefusedResource& resource : refused) {
@@ -289,6 +395,7 @@ void DecisionNode::OnResources(const ResourceStates::ConstPtr& msg) {
 
 void DecisionNode::OnData(const DataValues::ConstPtr& msg) {
   try {
+    observations_arrived_ = true;
     AddToStore(*msg, ros::Time::now(), deliberator_.observations());
   } catch (const std::exception& e) {
     ROS_ERROR_STREAM("data message dropped: " << e.what());
@@ -297,6 +404,7 @@ void DecisionNode::OnData(const DataValues::ConstPtr& msg) {
 
 void DecisionNode::OnStatus(const SkillStatus::ConstPtr& msg) {
   try {
+    observations_arrived_ = true;
     const auto use = AddToStore(*msg, deliberator_.observations());
     if (!use) {
       ++unknown_status_values_;
@@ -314,6 +422,9 @@ void DecisionNode::OnStatus(const SkillStatus::ConstPtr& msg) {
                                 << (*use == decision::StatusUse::kNotSent
                                         ? "this node sent no trigger with "
                                           "that id"
+                                    : *use == decision::StatusUse::kForgotten
+                                        ? "older than the latest triggers "
+                                          "this node keeps"
                                         : "this node's trigger with that id "
                                           "is another skill")
                                 << " (" << foreign_statuses_
@@ -327,6 +438,11 @@ void DecisionNode::OnStatus(const SkillStatus::ConstPtr& msg) {
 
 bool DecisionNode::OnGetExtension(GetExtension::Request&,
                                   GetExtension::Response& response) {
+  if (in_cycle_) {
+    response.ok = false;
+    response.error = "a decision cycle is running; call again";
+    return true;
+  }
   try {
     const auto& last = deliberator_.last();
     if (!last) {
@@ -357,6 +473,11 @@ bool DecisionNode::OnGetExtension(GetExtension::Request&,
 
 bool DecisionNode::OnExplain(Explain::Request& request,
                              Explain::Response& response) {
+  if (in_cycle_) {
+    response.ok = false;
+    response.error = "a decision cycle is running; call again";
+    return true;
+  }
   try {
     auto explanation = deliberator_.Explain(request.literal);
     if (!explanation.ok()) {
@@ -409,15 +530,16 @@ void DecisionNode::ServeLiveTheory(ros::NodeHandle& private_node,
 bool DecisionNode::RunOnCycleThread(const std::function<void()>& job) {
   auto done = std::make_shared<std::promise<void>>();
   std::future<void> finished = done->get_future();
-  ros::getGlobalCallbackQueue()->addCallback(
-      boost::make_shared<JobCallback>([job, done] {
+  ros::getGlobalCallbackQueue()->addCallback(boost::make_shared<JobCallback>(
+      [job, done] {
         try {
           job();
         } catch (const std::exception& e) {
           ROS_ERROR_STREAM("live theory: " << e.what());
         }
         done->set_value();
-      }));
+      },
+      &in_cycle_));
   while (finished.wait_for(std::chrono::milliseconds(100)) !=
          std::future_status::ready) {
     if (!ros::ok()) return false;
@@ -690,6 +812,12 @@ void DecisionNode::OnWatchTimer(const ros::TimerEvent&) {
 }
 
 bool DecisionNode::OnReset(Reset::Request&, Reset::Response& response) {
+  if (in_cycle_) {
+    // Called from the planner's wait, in the middle of a cycle.
+    response.ok = false;
+    response.message = "a decision cycle is running; call again";
+    return true;
+  }
   try {
     deliberator_.Reset();
     cycled_ = false;
@@ -765,7 +893,9 @@ int RunDecisionNode() {
     recorded.planner_mode = options->planner_mode;
     recorded.planner_timeout_s = options->planner_timeout_s;
     recorded.max_observation_age_s = options->max_observation_age_s;
-    auto opened = decision::TraceWriter::Open(options->trace_file, recorded);
+    auto opened = decision::TraceWriter::Open(
+        options->trace_file, recorded,
+        static_cast<std::uint64_t>(std::llround(options->trace_max_mb * 1e6)));
     if (!opened.ok()) {
       ROS_ERROR_STREAM("~trace_file: " << opened.error().message);
       return 1;

@@ -7,6 +7,8 @@
 #define NMR_DELIBERATION_DECISION_DELIBERATOR_H_
 
 #include <cstdint>
+#include <functional>
+#include <future>
 #include <optional>
 #include <string>
 #include <utility>
@@ -84,7 +86,8 @@ class Deliberator {
   //  - Cl(W_obs) inconsistent: fallback inconsistent_observations, W_obs
   //    replaced by the mission's facts.
   //  - no fresh resource or datum: fallback skill_layer_silent.
-  //  - do_safe(A) in the extension: outcome safety, the first such A.
+  //  - do_safe(A) in the extension: outcome safety, the first such A,
+  //    sent before any planning (and during it: SetObservationPoll).
   //  - no goal, or every goal holds in the state: mission_complete, no
   //    trigger (mission_complete_news on the first such cycle in a row).
   //  - else the problem goes to the planner; a timeout, an unsolvable
@@ -108,6 +111,20 @@ class Deliberator {
   // W_obs no longer says it runs and, unless the first extension holds a
   // do_safe, the cycle is the fallback no_skill_status.
   Decision Cycle(Seconds now);
+
+  // Delivers what the skill layer sent since the last call into the store
+  // (the node runs its pending message callbacks) and says whether
+  // anything arrived.
+  using ObservationPoll = std::function<bool()>;
+  // With a poll, the planner runs on a thread of its own and the cycle
+  // calls `poll` every 10 ms of wall time until it answers. When something
+  // arrived, the first extension is computed again on the store's
+  // literals: one with a do_safe ends the cycle at once, outcome safety,
+  // and the planner's answer is dropped when it comes (the next planning
+  // cycle waits for it first, at most planner_timeout). A hanging planner
+  // thus never delays a safety action. Without a poll (the default) the
+  // planner runs on the calling thread.
+  void SetObservationPoll(ObservationPoll poll) { poll_ = std::move(poll); }
 
   // Forgets the observations, the executions and the mission's completion,
   // for a new mission with the same theory; the next trigger id is still
@@ -167,6 +184,14 @@ class Deliberator {
   void DecideFrom(const Expected<reasoning::ExtensionResult>& first, bool fresh,
                   const std::string& given_up, Decision& decision);
   void Decide(const reasoning::Extension& extension, Decision& decision);
+  // Copies the first extension's literals and defaults into `decision`.
+  static void RecordExtension(const reasoning::Extension& extension,
+                              Decision& decision);
+  // The planner's answer to `problem`; nullopt when observations that
+  // arrived meanwhile (poll_) give a do_safe, `decision` then being that
+  // safety decision.
+  std::optional<Expected<planning::Plan>> SolveWatching(
+      const std::string& problem, Decision& decision);
   // W_obs + decision_failure(Cause), W_obs as the engine holds it.
   void Fallback(FailureCause cause, const std::string& why, Decision& decision);
   // A cycle from `observations` (the store's part of W_obs), `fresh` (any
@@ -197,6 +222,11 @@ class Deliberator {
   // The store's literals of the latest cycle (W_obs less the mission's).
   std::vector<std::string> last_observations_;
   std::optional<Decision> last_;
+  ObservationPoll poll_;
+  // True while Cycle decides (SolveWatching watches then only).
+  bool watching_ = false;
+  // A planner call whose answer a safety action made moot.
+  std::future<Expected<planning::Plan>> abandoned_;
 };
 
 }  // namespace nmr_deliberation::decision

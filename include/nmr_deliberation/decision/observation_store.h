@@ -6,6 +6,7 @@
 #ifndef NMR_DELIBERATION_DECISION_OBSERVATION_STORE_H_
 #define NMR_DELIBERATION_DECISION_OBSERVATION_STORE_H_
 
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -56,6 +57,7 @@ enum class StatusUse {
   kStored,
   kNotSent,     // no trigger of this node has its id: ignored
   kOtherSkill,  // the id is this node's trigger of another skill: ignored
+  kForgotten,   // older than the triggers kept (the latest 8): ignored
 };
 
 // What UpdateResource() did with a reading.
@@ -97,12 +99,26 @@ class ObservationStore {
   void RecordTrigger(std::uint64_t id, const SkillCall& call, Seconds stamp);
   // Trigger `id` was sent once more at `stamp`, having no status yet.
   void RecordResent(std::uint64_t id, Seconds stamp);
+  // Trigger `id` actually went out at `stamp`, later than the cycle's start
+  // it was recorded at when the cycle waited (for the planner): its send
+  // time, or that of sending it again, is `stamp`, from which the status
+  // timeout counts.
+  void RecordSentAt(std::uint64_t id, Seconds stamp);
   // Trigger `id` got no status after it was sent again: it no longer
   // counts as running.
   void GiveUp(std::uint64_t id);
   // Forgets every observation and execution, for a new mission; ids go on
   // from the largest one seen.
   void Reset();
+
+  // The node's clock went backwards (a restarted simulator or bag): the
+  // readings and trigger times belong to the old timeline, and a reading
+  // stamped "in the future" would count as fresh for as long as the jump.
+  // Drops every resource and datum (HasReceived() is false until the skill
+  // layer speaks again) and the send time of every trigger (none is
+  // pending any more: one without a status counts as given up, without a
+  // fallback). was/2, succeeded/1, failed/1 and the ids stay.
+  void ClockWentBack();
 
   // The W_obs literals at time `now`, in a fixed order: resource(R,S) and
   // data(D,V...) for what is at most `max_age` old (sorted by name), was(R,S)
@@ -132,6 +148,10 @@ class ObservationStore {
     Seconds stamp = 0.0;
   };
   static bool IsFresh(const Reading& reading, Seconds now, Seconds max_age);
+  void KeepLatestExecutions();
+
+  // Executions kept, the latest ones (by id).
+  static constexpr std::size_t kKeptExecutions = 8;
 
   std::map<std::string, Reading> resources_;
   std::map<std::string, Reading> data_;
@@ -140,6 +160,8 @@ class ObservationStore {
   std::set<std::string> succeeded_;
   std::set<std::string> failed_;
   std::uint64_t max_id_ = 0;
+  // The largest id dropped by KeepLatestExecutions().
+  std::uint64_t forgotten_max_id_ = 0;
   KnownResources known_;
   bool received_resources_ = false;
   bool received_data_ = false;

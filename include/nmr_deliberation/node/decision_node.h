@@ -28,6 +28,7 @@
 #include "nmr_deliberation/SkillStatus.h"
 #include "nmr_deliberation/WhatIf.h"
 #include "nmr_deliberation/decision/deliberator.h"
+#include "nmr_deliberation/decision/health.h"
 #include "nmr_deliberation/decision/live_theory.h"
 #include "nmr_deliberation/decision/options.h"
 #include "nmr_deliberation/decision/stage_statistics.h"
@@ -67,12 +68,24 @@ class DecisionNode {
                       GetExtension::Response& response);
   bool OnExplain(Explain::Request& request, Explain::Response& response);
   bool OnReset(Reset::Request& request, Reset::Response& response);
-  void Log(const decision::Decision& decision);
-  void PublishDiagnostics(const decision::Decision& decision);
+  void Log(const decision::Decision& decision, const decision::Health& health);
+  void PublishDiagnostics(const decision::Decision& decision,
+                          const decision::Health& health,
+                          std::uint64_t missed_periods);
   // At most once every kExtensionsCheckPeriod of ROS time: whether the
   // theory has several extensions under the cycle's observations (WARN
   // in the log and on /diagnostics when it has).
   void CheckExtensions(const ros::Time& now);
+  // Every ~clock_timeout of wall time, whether ROS time moves or not.
+  void OnWatchdog(const ros::WallTimerEvent& event);
+  // Checks ROS time `now` against the wall clock: logs and reports a stall
+  // or a jump back, and after a jump back drops the old timeline. False
+  // while ROS time stands still.
+  bool CheckClock(double now);
+  void PublishClockDiagnostics(const std::string& message);
+  // The messages received since the last call, delivered (the planner's
+  // wait, decision::Deliberator::SetObservationPoll); true if any.
+  bool DeliverObservations();
 
   // The live theory (ServeLiveTheory).
   struct TheoryChangeResult {
@@ -104,6 +117,14 @@ class DecisionNode {
   std::optional<decision::TraceWriter> trace_;
   std::string node_name_;
   std::map<std::string, decision::StageStatistics> stages_;
+  decision::HealthMonitor health_;
+  decision::ClockWatch clock_watch_;
+  // ROS time of the latest cycle; unset before one and after a pause.
+  std::optional<double> last_cycle_time_;
+  bool observations_arrived_ = false;
+  // Set while a cycle runs: the services answer "busy" if called from
+  // inside it (the planner's wait delivers pending callbacks).
+  bool in_cycle_ = false;
   // Unknown resource names and (name, state) pairs already warned about.
   std::set<std::string> warned_names_;
   std::set<std::pair<std::string, std::string>> warned_states_;
@@ -126,6 +147,7 @@ class DecisionNode {
   ros::ServiceServer explain_srv_;
   ros::ServiceServer reset_srv_;
   ros::Timer timer_;
+  ros::WallTimer watchdog_;
 
   reasoning::Engine* engine_ = nullptr;
   decision::LiveTheory* live_ = nullptr;

@@ -7,9 +7,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
+#include <mutex>
 
 #include "nmr_deliberation/decision/live_theory.h"
 #include "nmr_deliberation/decision/options.h"
@@ -51,6 +54,7 @@ class FakePlanner : public Planner {
   explicit FakePlanner(FakeClock& clock) : clock_(clock) {}
   Expected<planning::Plan> Solve(const std::string& problem) override {
     problems.push_back(problem);
+    if (hang) return hang();
     clock_.Advance(250.0);
     if (!errors.empty()) {
       Error error = errors.front();
@@ -62,6 +66,8 @@ class FakePlanner : public Planner {
   planning::Plan plan;
   std::vector<Error> errors;
   std::vector<std::string> problems;
+  // When set, Solve() answers what it returns (and touches nothing else).
+  std::function<Expected<planning::Plan>()> hang;
 
  private:
   FakeClock& clock_;
@@ -94,6 +100,18 @@ f_hold    :: decision_failure(C) :> do_safe(hold).
 f_surface :: decision_failure(inconsistent_observations) :> do_safe(surface).
 )";
 
+// The planning model of the plans the fake planner answers.
+const char* kDomain = R"((define (domain test)
+  (:requirements :strips :typing)
+  (:types waypoint)
+  (:predicates (at ?w - waypoint))
+  (:action go
+    :parameters (?from ?to - waypoint)
+    :precondition (at ?from)
+    :effect (and (not (at ?from)) (at ?to)))
+  (:action rest :parameters () :precondition (and) :effect (and)))
+)";
+
 class DeliberatorTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -111,15 +129,13 @@ class DeliberatorTest : public ::testing::Test {
         "name: t\nwaypoints:\n  home: [0, 0, 0]\n  boat: [30, 40, 0]\n",
         "t.yaml");
     EXPECT_TRUE(mission.ok()) << mission.error().message;
-    DomainSignature domain;
-    domain.name = "test";
-    domain.predicates = {{"at", 1}};
-    domain.object_type = "waypoint";
+    auto domain = planning::ParseDomain(kDomain, "test.pddl");
+    EXPECT_TRUE(domain.ok()) << domain.error().message;
     DeliberatorOptions options;
     options.max_observation_age = 3.0;
     options.rules_hash = "h";
     return std::make_unique<Deliberator>(
-        options, *mission, ProblemWriter(domain, mission->Objects()),
+        options, *mission, ProblemWriter(*domain, mission->Objects()),
         SharedEngine(), planner_, clock_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -199,6 +215,62 @@ TEST_F(DeliberatorTest, SafetyActionSkipsThePlanner) {
   EXPECT_TRUE(planner_.problems.empty());
   EXPECT_EQ(d.planning_ms, 0.0);
   EXPECT_EQ(d.action_extension, d.extension);
+}
+
+// The planner hangs (until its timeout) while a sensor failure arrives:
+// the safety action is sent at once, not after the planner gives up.
+TEST_F(DeliberatorTest, ASafetyActionArrivingWhileThePlannerHangsIsNotDelayed) {
+  std::mutex mutex;
+  std::condition_variable changed;
+  bool planning = false;
+  bool released = false;
+  planner_.hang = [&] {
+    std::unique_lock<std::mutex> lock(mutex);
+    planning = true;
+    changed.notify_all();
+    // Its "timeout": long enough that nothing else ends the wait first.
+    changed.wait_for(lock, std::chrono::seconds(60), [&] { return released; });
+    return Expected<planning::Plan>(
+        Unexpected(ErrorCode::kTimeout, "killed at its timeout"));
+  };
+  int polls = 0;
+  deliberator_->SetObservationPoll([&] {
+    ++polls;
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      changed.wait(lock, [&] { return planning; });
+    }
+    // The message the node received while the planner ran.
+    store().UpdateResource("temperature_sensor", "failure", 10.5);
+    return true;
+  });
+  Observe(10.0, "boat");
+  const Decision d = deliberator_->Cycle(10.0);
+  {
+    std::unique_lock<std::mutex> lock(mutex);
+    EXPECT_FALSE(released);
+    released = true;
+    changed.notify_all();
+  }
+  EXPECT_EQ(d.outcome, outcome::kSafety) << Summary(d);
+  EXPECT_EQ(d.action, "shut_down");
+  EXPECT_NE(d.trigger_id, 0u);
+  EXPECT_NE(d.reason.find("observed while the planner ran"), std::string::npos)
+      << d.reason;
+  EXPECT_TRUE(Has(d.observations, "resource(temperature_sensor,failure)"));
+  EXPECT_EQ(polls, 1);
+  // The next cycle, still in danger, does not plan; once safe again it
+  // waits for the dropped answer, then plans afresh.
+  const Decision next = deliberator_->Cycle(11.0);
+  EXPECT_EQ(next.outcome, outcome::kContinue) << Summary(next);
+  EXPECT_EQ(planner_.problems.size(), 1u);
+  planner_.hang = nullptr;
+  deliberator_->SetObservationPoll([] { return false; });
+  store().UpdateResource("temperature_sensor", "ok", 12.0);
+  Observe(12.0, "boat");
+  const Decision safe = deliberator_->Cycle(12.0);
+  EXPECT_EQ(safe.outcome, outcome::kPlan) << Summary(safe);
+  EXPECT_EQ(planner_.problems.size(), 2u);
 }
 
 TEST_F(DeliberatorTest, VerificationCanOverrideThePlannedStep) {
@@ -462,6 +534,36 @@ TEST_F(DeliberatorTest, AnEmptyPlanWhileGoalsDoNotHoldIsAFailure) {
   EXPECT_EQ(d.outcome, outcome::kFallback);
   EXPECT_EQ(d.fallback_cause, "planner_failed");
   EXPECT_NE(d.reason.find("empty plan"), std::string::npos) << d.reason;
+}
+
+// A plan is validated against the domain and the problem before its first
+// step is verified: none of these reaches the verification.
+TEST_F(DeliberatorTest, APlanThatDoesNotValidateIsAPlannerFailure) {
+  const std::vector<std::pair<planning::Plan, std::string>> cases = {
+      {PlanOf({{"teleport", {"boat", "home"}}}),
+       "no action 'teleport' in the domain"},
+      {PlanOf({{"go", {"boat", "atlantis"}}}), "no object 'atlantis'"},
+      {PlanOf({{"go", {"home", "boat"}}}), "precondition not satisfied"},
+      {PlanOf({{"go", {"boat"}}}), "takes 2 argument(s), found 1"},
+      {PlanOf({{"rest", {}}}), "goal not satisfied"},
+  };
+  double t = 10.0;
+  for (const auto& [plan, why] : cases) {
+    planner_.plan = plan;
+    Observe(t, "boat");
+    const Decision d = deliberator_->Cycle(t);
+    t += 1.0;
+    // The hold sent at the first cycle goes on (continue) while pending.
+    EXPECT_TRUE(d.outcome == outcome::kFallback ||
+                d.outcome == outcome::kContinue)
+        << Summary(d);
+    EXPECT_EQ(d.fallback_cause, "planner_failed") << why;
+    EXPECT_EQ(d.action, "hold") << why;
+    EXPECT_NE(d.reason.find("does not validate"), std::string::npos)
+        << d.reason;
+    EXPECT_NE(d.reason.find(why), std::string::npos) << d.reason;
+    EXPECT_EQ(d.verification_ms, 0.0) << why;
+  }
 }
 
 TEST_F(DeliberatorTest, AGoalOutsideTheDomainIsAPlannerFailure) {

@@ -109,6 +109,70 @@ TEST(ObservationStoreTest, SkillTermsStatusesAndHistory) {
   EXPECT_EQ(store.NextTriggerId(), 3u);
 }
 
+// A simulator restarted at t = 0 after an hour: the old readings, stamped
+// "in the future", would stay fresh for an hour, and an unanswered trigger
+// would stay pending as long.
+TEST(ObservationStoreTest, ClockGoingBackDropsTheOldTimeline) {
+  ObservationStore store;
+  store.UpdateResource("gps", "captured", 3600.0);
+  store.UpdateDatum("battery", {80.0}, 3600.0);
+  store.RecordTrigger(7, SkillCall{"dive", {}}, 3600.0);
+  ASSERT_TRUE(store.HasFresh(5.0, 3.0));
+  ASSERT_TRUE(Has(store.Literals(5.0, 3.0), "skill(dive,running)"));
+  store.ClockWentBack();
+  EXPECT_TRUE(store.LatestSkill()->given_up);
+  EXPECT_FALSE(store.HasReceived());
+  EXPECT_FALSE(store.HasFresh(5.0, 3.0));
+  EXPECT_EQ(store.Literals(5.0, 3.0),
+            (std::vector<std::string>{"was(gps,captured)"}));
+  EXPECT_EQ(store.NextTriggerId(), 8u);
+  store.UpdateResource("gps", "not_captured", 5.0);
+  EXPECT_TRUE(Has(store.Literals(5.0, 3.0), "resource(gps,not_captured)"));
+}
+
+// Only the latest 8 triggers are kept: a late status of an older one is
+// told apart from one of an id never sent, and both are ignored.
+TEST(ObservationStoreTest, KeepsTheLatestTriggersOnly) {
+  ObservationStore store;
+  for (std::uint64_t id = 1; id <= 20; ++id) {
+    store.RecordTrigger(id, SkillCall{"hold", {}}, static_cast<double>(id));
+  }
+  EXPECT_EQ(store.UpdateSkillStatus(12, SkillCall{"hold", {}},
+                                    SkillState::kSuccess, ""),
+            StatusUse::kForgotten);
+  EXPECT_EQ(store.UpdateSkillStatus(13, SkillCall{"hold", {}},
+                                    SkillState::kFailure, ""),
+            StatusUse::kStored);
+  EXPECT_EQ(store.UpdateSkillStatus(21, SkillCall{"hold", {}},
+                                    SkillState::kRunning, ""),
+            StatusUse::kNotSent);
+  EXPECT_EQ(store.LatestSkill()->id, 20u);
+  EXPECT_EQ(store.NextTriggerId(), 22u);
+  EXPECT_EQ(store.Literals(20.0, 3.0),
+            (std::vector<std::string>{"skill(hold,running)", "failed(hold)"}));
+}
+
+// A trigger decided by a cycle that started at 2 s but waited for the
+// planner until 20 s: its status timeout counts from 20 s, when it went out.
+TEST(ObservationStoreTest, ATriggerCountsFromWhenItWasSent) {
+  ObservationStore store;
+  store.RecordTrigger(1, SkillCall{"shut_down", {}}, 2.0);
+  store.RecordSentAt(1, 20.0);
+  EXPECT_EQ(store.LatestSkill()->triggered_at, 20.0);
+  EXPECT_FALSE(store.LatestSkill()->resent_at.has_value());
+  store.RecordResent(1, 24.0);
+  store.RecordSentAt(1, 25.0);
+  EXPECT_EQ(store.LatestSkill()->triggered_at, 20.0);
+  EXPECT_EQ(*store.LatestSkill()->resent_at, 25.0);
+  // Never earlier than recorded, and nothing for an unknown id.
+  store.RecordSentAt(1, 3.0);
+  EXPECT_EQ(*store.LatestSkill()->resent_at, 25.0);
+  store.RecordSentAt(9, 30.0);
+  EXPECT_FALSE(store.UpdateSkillStatus(9, SkillCall{"hold", {}},
+                                       SkillState::kRunning,
+                                       "") == StatusUse::kStored);
+}
+
 TEST(ObservationStoreTest, StatusesOfOtherTriggersAreIgnoredButRaiseTheNextId) {
   ObservationStore store;
   EXPECT_EQ(store.UpdateSkillStatus(41, SkillCall{"hold", {}},

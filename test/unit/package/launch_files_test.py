@@ -79,8 +79,10 @@ class LaunchFilesTest(unittest.TestCase):
                 value = "7.5" if name in ("rate", "planner_timeout",
                                         "max_observation_age",
                                         "status_timeout",
+                                        "trace_max_size", "clock_timeout",
                                         ) else "/x/y"
-                if name in ("diagnostics_window", "reload_check_cycles"):
+                if name in ("diagnostics_window", "reload_check_cycles",
+                            "fallback_error_cycles"):
                     value = "7"
                 if name == "reload_timeout":
                     value = "7.5"

@@ -30,10 +30,10 @@ TEST(AuvTheory, LoadsEveryFileInNameOrder) {
   EXPECT_THAT(names, ElementsAre("10_observation.pl", "20_estimation.pl",
                                  "30_safety.pl", "40_goals.pl",
                                  "50_verification.pl", "60_fallback.pl"));
-  // The counts of rules/auv/README.md: 24 defaults; 74 W rules, of which
+  // The counts of rules/auv/README.md: 24 defaults; 75 W rules, of which
   // 12 are static facts.
   EXPECT_EQ(info.defaults, 24u);
-  EXPECT_EQ(info.w_rules, 74u);
+  EXPECT_EQ(info.w_rules, 75u);
 }
 
 // --- the paper's examples -------------------------------------------------
