@@ -176,6 +176,12 @@ read_file_terms(File, Content, Items) :-
         )
     ).
 
+%   io_message(+Error, -Why): what a failed read of a rule file says.
+
+io_message(error(existence_error(_, _), _), "no such file") :- !.
+io_message(error(permission_error(_, _, _), _), "permission denied") :- !.
+io_message(E, Why) :- format(string(Why), "~q", [E]).
+
 file_items(File, Content, Items) :-
     (   long_number(Content, Line)
     ->  max_digits(Max),
