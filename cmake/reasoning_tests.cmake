@@ -110,7 +110,10 @@ nmr_add_fuzz_target(engine
   SEEDS test/data/theories rules
   DICT test/fuzz/engine.dict
   MAX_LEN 65536
-  REGRESSION_RUNS 500)
+  # Each input loads a theory into SWI-Prolog under ASan, about one a
+  # second: the corpus and 150 mutations keep the regression run near three
+  # minutes, and reach the mutation that found io_message/2 missing.
+  REGRESSION_RUNS 150)
 if(TARGET fuzz_engine)
   target_compile_definitions(fuzz_engine PRIVATE
     NMR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
