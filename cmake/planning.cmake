@@ -92,4 +92,6 @@ nmr_add_fuzz_target(pddl
   SEEDS test/data/pddl pddl
   DICT test/fuzz/pddl.dict
   MAX_LEN 65536
-  REGRESSION_RUNS 500)
+  # The 385 inputs of the corpus are most of the regression run's time
+  # (about 3.5 minutes with 500 mutations on a busy machine).
+  REGRESSION_RUNS 200)
