@@ -16,8 +16,7 @@ using yaml_fields::ReadString;
 using yaml_fields::RequiredString;
 
 int LineOf(const YAML::Node& node) {
-  return node.IsDefined() && !node.Mark().is_null() ? node.Mark().line + 1
-                                                    : 0;
+  return node.IsDefined() && !node.Mark().is_null() ? node.Mark().line + 1 : 0;
 }
 
 // A list of distinct atoms under `field` (an empty list is allowed only
@@ -41,8 +40,7 @@ Expected<std::vector<std::string>> ReadAtomList(const std::string& source,
                         "'" + *text + "' is not a lower-case atom");
     }
     if (std::find(atoms.begin(), atoms.end(), *text) != atoms.end()) {
-      return FieldError(source, item, field,
-                        "'" + *text + "' is listed twice");
+      return FieldError(source, item, field, "'" + *text + "' is listed twice");
     }
     atoms.push_back(*text);
   }
@@ -100,8 +98,8 @@ Expected<std::vector<Resource>> ReadResources(const std::string& source,
                                field + ".states", resource.waypoints);
     if (!states) return Unexpected(states.error());
     resource.states = std::move(*states);
-    auto meaning = RequiredString(source, entry.second, "meaning",
-                                  field + ".meaning");
+    auto meaning =
+        RequiredString(source, entry.second, "meaning", field + ".meaning");
     if (!meaning) return Unexpected(meaning.error());
     resource.meaning = std::move(*meaning);
     resources.push_back(std::move(resource));
@@ -205,9 +203,9 @@ std::optional<Producer> ProducerFromName(std::string_view name) {
 }
 
 std::optional<Cases> CasesFromName(std::string_view name) {
-  for (Cases cases : {Cases::kFixed, Cases::kOnePerFirstArgument,
-                      Cases::kAtMostOne, Cases::kAnySubset,
-                      Cases::kOnePerRequest}) {
+  for (Cases cases :
+       {Cases::kFixed, Cases::kOnePerFirstArgument, Cases::kAtMostOne,
+        Cases::kAnySubset, Cases::kOnePerRequest}) {
     if (CasesName(cases) == name) return cases;
   }
   return std::nullopt;
@@ -227,10 +225,9 @@ Cases DefaultCases(Producer producer) {
 }
 
 std::optional<ArgKind> ArgKindFromName(std::string_view name) {
-  for (ArgKind kind :
-       {ArgKind::kResource, ArgKind::kState, ArgKind::kDatum, ArgKind::kNumber,
-        ArgKind::kSkill, ArgKind::kStatus, ArgKind::kWaypoint, ArgKind::kCause,
-        ArgKind::kAny}) {
+  for (ArgKind kind : {ArgKind::kResource, ArgKind::kState, ArgKind::kDatum,
+                       ArgKind::kNumber, ArgKind::kSkill, ArgKind::kStatus,
+                       ArgKind::kWaypoint, ArgKind::kCause, ArgKind::kAny}) {
     if (ArgKindName(kind) == name) return kind;
   }
   return std::nullopt;
@@ -265,9 +262,9 @@ Expected<std::vector<LiteralForm>> ReadLiterals(const std::string& source,
     if (!item.IsMap()) {
       return FieldError(source, item, field, "expected a mapping");
     }
-    if (auto ok = CheckKeys(source, item, field,
-                            {"form", "produced_by", "args", "cases",
-                             "meaning"});
+    if (auto ok =
+            CheckKeys(source, item, field,
+                      {"form", "produced_by", "args", "cases", "meaning"});
         !ok) {
       return Unexpected(ok.error());
     }
@@ -308,8 +305,8 @@ Expected<std::vector<LiteralForm>> ReadLiterals(const std::string& source,
     }
     const YAML::Node args = item["args"];
     if (!args.IsDefined() || !args.IsSequence()) {
-      return FieldError(source, args.IsDefined() ? args : item,
-                        field + ".args", "expected a list of argument kinds");
+      return FieldError(source, args.IsDefined() ? args : item, field + ".args",
+                        "expected a list of argument kinds");
     }
     for (const auto& arg : args) {
       auto text = ReadString(source, arg, field + ".args");
@@ -330,17 +327,15 @@ Expected<std::vector<LiteralForm>> ReadLiterals(const std::string& source,
       literal.args.push_back(*arg_kind);
     }
     if (literal.args.size() != signature->second) {
-      return FieldError(source, args, field + ".args",
-                        std::to_string(literal.args.size()) +
-                            " kinds for the " +
-                            std::to_string(signature->second) +
-                            " arguments of " + *form);
+      return FieldError(
+          source, args, field + ".args",
+          std::to_string(literal.args.size()) + " kinds for the " +
+              std::to_string(signature->second) + " arguments of " + *form);
     }
     for (const LiteralForm& other : literals) {
       if (other.name == literal.name && other.arity() == literal.arity()) {
         return FieldError(source, item["form"], field + ".form",
-                          literal.name + "/" +
-                              std::to_string(literal.arity()) +
+                          literal.name + "/" + std::to_string(literal.arity()) +
                               " is listed twice (first at line " +
                               std::to_string(other.line) + ")");
       }
@@ -364,10 +359,10 @@ const T* FindByName(const std::vector<T>& items, std::string_view name) {
 Expected<Contract> FromDocument(const YAML::Node& document,
                                 const std::string& source) {
   const YAML::Node* root = &document;
-  if (auto ok = CheckKeys(source, *root, "",
-                          {"name", "resources", "data", "skills",
-                           "skill_statuses", "decision_failure_causes",
-                           "literals"});
+  if (auto ok =
+          CheckKeys(source, *root, "",
+                    {"name", "resources", "data", "skills", "skill_statuses",
+                     "decision_failure_causes", "literals"});
       !ok) {
     return Unexpected(ok.error());
   }
@@ -389,8 +384,8 @@ Expected<Contract> FromDocument(const YAML::Node& document,
   auto skills = ReadSkills(source, (*root)["skills"]);
   if (!skills) return Unexpected(skills.error());
   contract.skills = std::move(*skills);
-  auto statuses = ReadAtomList(source, (*root)["skill_statuses"],
-                               "skill_statuses", false);
+  auto statuses =
+      ReadAtomList(source, (*root)["skill_statuses"], "skill_statuses", false);
   if (!statuses) return Unexpected(statuses.error());
   contract.skill_statuses = std::move(*statuses);
   auto causes = ReadAtomList(source, (*root)["decision_failure_causes"],

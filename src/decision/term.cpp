@@ -78,15 +78,14 @@ class Reader {
                                 : "'" + std::string(1, text_[pos_]) + "'";
     // A long text is shown by its start.
     constexpr std::size_t kShown = 60;
-    const std::string shown =
-        text_.size() <= kShown
-            ? std::string(text_)
-            : std::string(text_.substr(0, kShown)) + "... (" +
-                  std::to_string(text_.size()) + " characters)";
-    return Unexpected(ErrorCode::kSyntax, "column " + std::to_string(pos_ + 1) +
-                                              " of \"" + shown +
-                                              "\": expected " + expected +
-                                              ", found " + found);
+    const std::string shown = text_.size() <= kShown
+                                  ? std::string(text_)
+                                  : std::string(text_.substr(0, kShown)) +
+                                        "... (" + std::to_string(text_.size()) +
+                                        " characters)";
+    return Unexpected(ErrorCode::kSyntax,
+                      "column " + std::to_string(pos_ + 1) + " of \"" + shown +
+                          "\": expected " + expected + ", found " + found);
   }
 
   Expected<std::string> ReadQuoted() {

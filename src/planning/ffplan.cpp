@@ -57,8 +57,8 @@ char watchdog_message[160];
 size_t watchdog_message_size = 0;
 
 void OnWatchdog(int) {
-  ssize_t ignored = ::write(STDERR_FILENO, watchdog_message,
-                            watchdog_message_size);
+  ssize_t ignored =
+      ::write(STDERR_FILENO, watchdog_message, watchdog_message_size);
   (void)ignored;
   ::_exit(kExitTimeout);
 }
@@ -198,8 +198,8 @@ int Plan(const char* domain_file, const char* problem_file,
   GroundingLimits limits;
   limits.max_bytes = grounding_bytes;
   if (base_options.time_limit_seconds > 0) {
-    limits.time_limit_seconds = base_options.time_limit_seconds -
-                                Seconds(start, parsed);
+    limits.time_limit_seconds =
+        base_options.time_limit_seconds - Seconds(start, parsed);
     if (limits.time_limit_seconds <= 0) {
       PrintTimeLimit(base_options.time_limit_seconds, out);
       return kExitTimeout;
@@ -301,8 +301,8 @@ int Usage(std::FILE* err, const std::string& why) {
 
 }  // namespace
 
-int RunFfplan(int argc, const char* const* argv, std::FILE* out,
-              std::FILE* err, bool watchdog) {
+int RunFfplan(int argc, const char* const* argv, std::FILE* out, std::FILE* err,
+              bool watchdog) {
   try {
     const char* domain = nullptr;
     const char* problem = nullptr;

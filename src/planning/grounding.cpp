@@ -1208,10 +1208,9 @@ class Grounder {
     std::map<Conj, EffectSets> effects;
     Dnf top(1);
     if (!CollectEffects(eff, top, &effects)) {
-      return NormalFormError(ToString(domain_.actions[schema_].location) +
-                             ": the effect of '" +
-                             domain_.actions[schema_].name +
-                             "' has too large a normal form");
+      return NormalFormError(
+          ToString(domain_.actions[schema_].location) + ": the effect of '" +
+          domain_.actions[schema_].name + "' has too large a normal form");
     }
     for (Conj& p : pre_dnf) {
       GroundAction a;

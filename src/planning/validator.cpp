@@ -231,12 +231,11 @@ class Interpreter {
     if (stopped_) {
       check.valid = false;
       check.timed_out = true;
-      check.message =
-          std::string("validation stopped ") +
-          (check.failed_step == static_cast<int>(plan.size())
-               ? "at the goal"
-               : "at step " + std::to_string(check.failed_step)) +
-          ": time limit reached";
+      check.message = std::string("validation stopped ") +
+                      (check.failed_step == static_cast<int>(plan.size())
+                           ? "at the goal"
+                           : "at step " + std::to_string(check.failed_step)) +
+                      ": time limit reached";
     }
     return check;
   }
@@ -252,8 +251,7 @@ class Interpreter {
     return stopped_;
   }
 
-  PlanCheck Check(const Problem& problem,
-                  const std::vector<PlanAction>& plan) {
+  PlanCheck Check(const Problem& problem, const std::vector<PlanAction>& plan) {
     PlanCheck check;
     for (size_t i = 0; i < plan.size(); ++i) {
       const PlanAction& step = plan[i];
@@ -413,23 +411,27 @@ Expected<std::vector<PlanAction>> ParsePlan(std::string_view text,
     } else {
       if (line[0] != '(' && !StripNumber(line, false, &body)) {
         return Unexpected(ErrorCode::kSyntax,
-                          where + "expected a plan step '(ACTION ARG ...)', "
-                                  "found '" + std::string(line) + "'");
+                          where +
+                              "expected a plan step '(ACTION ARG ...)', "
+                              "found '" +
+                              std::string(line) + "'");
       }
       if (line[0] == '(') body = line;
       body = TrimSpace(body);
       if (body.empty() || body[0] != '(') {
         return Unexpected(ErrorCode::kSyntax,
-                          where + "expected a plan step '(ACTION ARG ...)' "
-                                  "after the step number");
+                          where +
+                              "expected a plan step '(ACTION ARG ...)' "
+                              "after the step number");
       }
     }
     if (!body.empty() && body[0] == '(') {
       const size_t close = body.find(')');
       if (body.find('(', 1) < close) {
         return Unexpected(ErrorCode::kSyntax,
-                          where + "expected names in the plan step, "
-                                  "found '('");
+                          where +
+                              "expected names in the plan step, "
+                              "found '('");
       }
       if (close == std::string_view::npos) {
         return Unexpected(ErrorCode::kSyntax,

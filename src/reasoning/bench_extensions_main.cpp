@@ -104,8 +104,7 @@ Theory Random(int rules, int pairs, unsigned seed) {
   };
   int d = 0, w = 0, pair = 0;
   while (d + w < rules) {
-    const bool is_default =
-        d < defaults && (w >= w_rules || random() % 2 == 0);
+    const bool is_default = d < defaults && (w >= w_rules || random() % 2 == 0);
     const int head = atoms++;
     if (is_default) {
       const std::string pre = random() % 3 == 0 ? "true" : name(earlier(head));
@@ -145,7 +144,8 @@ struct Child {
 Child Run(const std::vector<std::string>& args, const std::string& out_path,
           const std::string& err_path) {
   std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  for (const std::string& a : args)
+    argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
@@ -190,9 +190,8 @@ struct ClingoRun {
 ClingoRun Clingo(const std::string& program, int models,
                  const fs::path& scratch) {
   const std::string out = (scratch / "clingo.out").string();
-  const Child child =
-      Run({"clingo", std::to_string(models), program}, out,
-          (scratch / "clingo.err").string());
+  const Child child = Run({"clingo", std::to_string(models), program}, out,
+                          (scratch / "clingo.err").string());
   ClingoRun run;
   run.cpu_ms = child.cpu_ms;
   run.ok = child.status == 10 || child.status == 20 || child.status == 30;
@@ -267,8 +266,8 @@ bool Measure(Engine& engine, const Theory& theory, int max,
     row.error = true;
   } else {
     row.engine_multiple = second->multiple;
-    row.engine_count = std::to_string(all->extensions.size()) +
-                       (all->truncated ? "+" : "");
+    row.engine_count =
+        std::to_string(all->extensions.size()) + (all->truncated ? "+" : "");
   }
 
   // The same theory as an answer-set program.
@@ -340,12 +339,14 @@ int main(int argc, char** argv) {
   std::vector<Theory> theories;
   for (int n : quick ? std::vector<int>{100, 1000}
                      : std::vector<int>{100, 1000, 10000}) {
-    theories.push_back({"chain", std::to_string(n) + " rules",
+    theories.push_back({"chain",
+                        std::to_string(n) + " rules",
                         nmr_deliberation::reasoning::SyntheticTheory(n),
                         {},
                         nmr_deliberation::reasoning::SyntheticObservations()});
   }
-  for (int k : quick ? std::vector<int>{4, 8} : std::vector<int>{4, 8, 12, 16, 20}) {
+  for (int k :
+       quick ? std::vector<int>{4, 8} : std::vector<int>{4, 8, 12, 16, 20}) {
     theories.push_back(Diamonds(k));
   }
   for (int n : quick ? std::vector<int>{100, 1000}
@@ -396,10 +397,11 @@ int main(int argc, char** argv) {
       "all: at most %d extensions vs clingo's answer sets (N+: cut by the "
       "bound).\n",
       max);
-  std::printf("%-10s %-24s %6s %7s %7s | %8s %8s %5s | %8s %8s %5s | %8s %8s "
-              "%5s\n",
-              "family", "theory", "rules", "ext", "clingo", "first", "clingo",
-              "ratio", "second", "clingo", "ratio", "all", "clingo", "ratio");
+  std::printf(
+      "%-10s %-24s %6s %7s %7s | %8s %8s %5s | %8s %8s %5s | %8s %8s "
+      "%5s\n",
+      "family", "theory", "rules", "ext", "clingo", "first", "clingo", "ratio",
+      "second", "clingo", "ratio", "all", "clingo", "ratio");
   int disagreements = 0;
   for (const Theory& theory : theories) {
     Row row;

@@ -224,7 +224,8 @@ Expected<void> CheckUtf8(const std::vector<std::string>& texts) {
     if (const auto offset = InvalidUtf8Offset(text)) {
       constexpr std::size_t kShown = 60;
       return Unexpected(ErrorCode::kSyntax,
-                        "literal \"" + text.substr(0, std::min(*offset, kShown)) +
+                        "literal \"" +
+                            text.substr(0, std::min(*offset, kShown)) +
                             "...\": " + DescribeInvalidUtf8(text, *offset));
     }
   }
@@ -260,9 +261,9 @@ Unexpected ArgumentsFailed(const char* what) {
                                     "the arguments of ") +
                             what + ": " + text);
     }
-    return Unexpected(ErrorCode::kProlog,
-                      std::string("building the arguments of ") + what +
-                          " raised " + text);
+    return Unexpected(
+        ErrorCode::kProlog,
+        std::string("building the arguments of ") + what + " raised " + text);
   }
   return Malformed(what);
 }
@@ -381,9 +382,9 @@ bool ReadPropertyResult(term_t t, std::vector<PropertyResult>* out) {
           Counterexample c;
           term_t part = PL_new_term_ref();
           if (!IsFunctor(cx, "cx", 3) || !PL_get_arg(1, cx, part) ||
-              !AppendTexts(part, &c.observations) ||
-              !PL_get_arg(2, cx, part) || !AppendTexts(part, &c.extra) ||
-              !PL_get_arg(3, cx, part) || !AppendTexts(part, &c.offending)) {
+              !AppendTexts(part, &c.observations) || !PL_get_arg(2, cx, part) ||
+              !AppendTexts(part, &c.extra) || !PL_get_arg(3, cx, part) ||
+              !AppendTexts(part, &c.offending)) {
             return false;
           }
           result.counterexamples.push_back(std::move(c));
@@ -414,8 +415,8 @@ class Engine::Impl {
                                 "k";
       // No init file and no packs: nothing but the engine's own modules runs.
       std::vector<std::string> args = {
-          ExecutablePath(), "-q", "--no-tty", "--no-packs", "-f", "none",
-          stack};
+          ExecutablePath(), "-q", "--no-tty", "--no-packs", "-f",
+          "none",           stack};
       std::vector<char*> argv;
       for (std::string& arg : args) argv.push_back(arg.data());
       argv.push_back(nullptr);

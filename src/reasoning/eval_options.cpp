@@ -229,8 +229,9 @@ Expected<std::vector<ObservationLine>> ReadObservationFile(
   std::error_code ignored;
   if (std::filesystem::is_directory(path, ignored)) {
     return Unexpected(ErrorCode::kIo,
-                      path + ": cannot read the observation file: a "
-                             "directory, not a file");
+                      path +
+                          ": cannot read the observation file: a "
+                          "directory, not a file");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {

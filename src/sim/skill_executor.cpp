@@ -51,9 +51,9 @@ void Require(const Expected<void>& transition) {
 
 const std::vector<SkillExecutor::Signature>& SkillExecutor::Skills() {
   static const std::vector<Signature> skills = {
-      {"move_to", 2},  {"dive", 0},    {"surface", 0},     {"camera_on", 0},
+      {"move_to", 2},    {"dive", 0},        {"surface", 0}, {"camera_on", 0},
       {"camera_off", 0}, {"do_transect", 2}, {"go_home", 0}, {"go_boat", 0},
-      {"shut_down", 0}, {"hold", 0}};
+      {"shut_down", 0},  {"hold", 0}};
   return skills;
 }
 

@@ -73,9 +73,9 @@ Expected<Options> ParseArguments(const std::vector<std::string>& args) {
       char* end = nullptr;
       const unsigned long long n = std::strtoull(value->c_str(), &end, 10);
       if (value->empty() || *end != '\0' || n == 0) {
-        return Unexpected(ErrorCode::kInvalidArgument,
-                          "--max-cases needs a positive integer, got '" +
-                              *value + "'");
+        return Unexpected(
+            ErrorCode::kInvalidArgument,
+            "--max-cases needs a positive integer, got '" + *value + "'");
       }
       options.check.max_cases = n;
     } else if (!arg.empty() && arg[0] == '-') {
@@ -94,10 +94,9 @@ Expected<Options> ParseArguments(const std::vector<std::string>& args) {
   if (options.rule_files.empty()) {
     return Unexpected(ErrorCode::kInvalidArgument, "no rule file given");
   }
-  for (auto [value, name] :
-       {std::pair{&options.contract, "--contract"},
-        std::pair{&options.properties, "--properties"},
-        std::pair{&options.mission, "--mission"}}) {
+  for (auto [value, name] : {std::pair{&options.contract, "--contract"},
+                             std::pair{&options.properties, "--properties"},
+                             std::pair{&options.mission, "--mission"}}) {
     if (!*value) {
       return Unexpected(ErrorCode::kInvalidArgument,
                         std::string(name) + " FILE is required");
@@ -222,9 +221,9 @@ int RunCheck(const std::vector<std::string>& args,
   const auto start = std::chrono::steady_clock::now();
   auto results = engine.CheckProperties(
       options->rule_files, *options->properties, *space, options->check);
-  const double seconds = std::chrono::duration<double>(
-                             std::chrono::steady_clock::now() - start)
-                             .count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
   if (!results) {
     err << results.error().message << "\n";
     return static_cast<int>(is_load_error(results.error())
@@ -276,15 +275,13 @@ int RunCheck(const std::vector<std::string>& args,
       const auto& r = (*results)[i];
       out << (i ? "," : "") << "{\"label\":" << JsonString(r.label)
           << ",\"where\":" << JsonString(Where(r))
-          << ",\"verdict\":" << JsonString(r.verdict)
-          << ",\"cone\":" << r.cone << ",\"pruned\":" << r.pruned
-          << ",\"evaluated\":" << r.evaluated
+          << ",\"verdict\":" << JsonString(r.verdict) << ",\"cone\":" << r.cone
+          << ",\"pruned\":" << r.pruned << ",\"evaluated\":" << r.evaluated
           << ",\"violations\":" << r.violations;
       if (!r.why.empty()) out << ",\"why\":" << JsonString(r.why);
       out << ",\"counterexamples\":[";
       for (std::size_t k = 0; k < files[i].size(); ++k) {
-        out << (k ? "," : "") << "{\"observations\":"
-            << JsonString(files[i][k])
+        out << (k ? "," : "") << "{\"observations\":" << JsonString(files[i][k])
             << ",\"derivation\":" << JsonString(whys[i][k]) << "}";
       }
       out << "]}";
@@ -296,9 +293,10 @@ int RunCheck(const std::vector<std::string>& args,
   out << "Theory:";
   for (const auto& f : options->rule_files) out << " " << f;
   out << " (" << theory->defaults << " defaults, " << theory->w_rules
-      << " W rules)\nMission: " << mission->name << "; contract: "
-      << contract->name << "; space: "
-      << Count(results->empty() ? 0 : (*results)[0].space) << " cases\n\n";
+      << " W rules)\nMission: " << mission->name
+      << "; contract: " << contract->name
+      << "; space: " << Count(results->empty() ? 0 : (*results)[0].space)
+      << " cases\n\n";
   for (std::size_t i = 0; i < results->size(); ++i) {
     const auto& r = (*results)[i];
     out << r.label << " (" << Where(r) << "): " << r.verdict;
@@ -315,7 +313,8 @@ int RunCheck(const std::vector<std::string>& args,
       out << "  derivation (nmr_eval --why):\n" << whys[i][k];
     }
   }
-  out << "\n" << evaluated << " cases evaluated in " << std::fixed
+  out << "\n"
+      << evaluated << " cases evaluated in " << std::fixed
       << std::setprecision(1) << seconds << " s\n";
   return static_cast<int>(exit);
 }

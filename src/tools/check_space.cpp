@@ -47,7 +47,8 @@ std::vector<std::string> SkillTerms(const contract::Contract& contract,
       }
       partial = std::move(next);
     }
-    for (const auto& args : partial) terms.push_back(Compound(skill.name, args));
+    for (const auto& args : partial)
+      terms.push_back(Compound(skill.name, args));
   }
   return terms;
 }
@@ -73,7 +74,8 @@ Expected<std::vector<std::pair<std::string, std::string>>> Instances(
           break;
         case ArgKind::kState: {
           const contract::Resource* r = contract.FindResource(resource_of[i]);
-          for (const auto& s : r->states) values.emplace_back(FormatAtom(s), "");
+          for (const auto& s : r->states)
+            values.emplace_back(FormatAtom(s), "");
           if (r->waypoints) {
             for (const auto& w : mission.waypoints) {
               values.emplace_back(FormatAtom(w.name), "");
@@ -104,12 +106,11 @@ Expected<std::vector<std::pair<std::string, std::string>>> Instances(
         case ArgKind::kDatum:
         case ArgKind::kNumber:
         case ArgKind::kAny:
-          return Unexpected(
-              ErrorCode::kInvalidArgument,
-              contract.source + ":" + std::to_string(form.line) + ": " +
-                  form.form + ": an argument of kind " +
-                  std::string(contract::ArgKindName(kind)) +
-                  " cannot be enumerated as cases");
+          return Unexpected(ErrorCode::kInvalidArgument,
+                            contract.source + ":" + std::to_string(form.line) +
+                                ": " + form.form + ": an argument of kind " +
+                                std::string(contract::ArgKindName(kind)) +
+                                " cannot be enumerated as cases");
       }
       for (const auto& [text, resource] : values) {
         auto longer = partial[i];
@@ -147,8 +148,7 @@ Expected<std::vector<std::string>> CheckSpace(
   std::vector<std::string> cycle;
   for (const LiteralForm& form : contract.literals) {
     if (form.cases == Cases::kFixed) continue;
-    const bool numeric = !form.args.empty() &&
-                         form.args[0] == ArgKind::kDatum;
+    const bool numeric = !form.args.empty() && form.args[0] == ArgKind::kDatum;
     if (numeric) {
       // One slot per datum of the size the form carries.
       for (const contract::Datum& datum : contract.data) {

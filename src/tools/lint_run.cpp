@@ -35,8 +35,7 @@ Expected<LintOptions> ParseArguments(const std::vector<std::string>& args) {
     const std::string& arg = args[i];
     auto value = [&](std::optional<std::string>* into) -> Expected<void> {
       if (i + 1 >= args.size()) {
-        return Unexpected(ErrorCode::kInvalidArgument,
-                          arg + " needs a value");
+        return Unexpected(ErrorCode::kInvalidArgument, arg + " needs a value");
       }
       *into = args[++i];
       return {};
@@ -45,8 +44,7 @@ Expected<LintOptions> ParseArguments(const std::vector<std::string>& args) {
       options.json = true;
     } else if (arg == "--help" || arg == "-h") {
       options.help = true;
-    } else if (arg == "--contract" || arg == "--domain" ||
-               arg == "--nmr-dir") {
+    } else if (arg == "--contract" || arg == "--domain" || arg == "--nmr-dir") {
       auto* into = arg == "--contract" ? &options.contract
                    : arg == "--domain" ? &options.domain
                                        : &options.nmr_dir;

@@ -12,6 +12,5 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   const std::string nmr_dir = reasoning::ResolveNmrDir(
       reasoning::EvalOptions{}, "/proc/self/exe", NMR_DEFAULT_NMR_DIR);
-  return nmr_deliberation::tools::RunCheck(args, nmr_dir, std::cout,
-                                           std::cerr);
+  return nmr_deliberation::tools::RunCheck(args, nmr_dir, std::cout, std::cerr);
 }

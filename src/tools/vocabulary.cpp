@@ -40,8 +40,8 @@ std::vector<std::string> ContractVocabulary(
         Term("datum", {Atom(datum.name), std::to_string(datum.size())}));
   }
   for (const contract::Skill& skill : contract.skills) {
-    terms.push_back(Term("skill", {Atom(skill.name),
-                                   std::to_string(skill.parameters.size())}));
+    terms.push_back(Term(
+        "skill", {Atom(skill.name), std::to_string(skill.parameters.size())}));
   }
   for (const std::string& status : contract.skill_statuses) {
     terms.push_back(Term("status", {Atom(status)}));
@@ -55,9 +55,9 @@ std::vector<std::string> ContractVocabulary(
 std::vector<std::string> DomainVocabulary(const planning::Domain& domain) {
   std::vector<std::string> terms = {"domain"};
   for (const planning::Predicate& predicate : domain.predicates) {
-    terms.push_back(Term("domain_predicate",
-                         {Atom(predicate.name),
-                          std::to_string(predicate.parameters.size())}));
+    terms.push_back(Term(
+        "domain_predicate",
+        {Atom(predicate.name), std::to_string(predicate.parameters.size())}));
   }
   return terms;
 }

@@ -35,8 +35,7 @@
 #include "macros.h"
 #include "nmr_deliberation/reasoning/engine.h"
 
-extern "C" size_t LLVMFuzzerMutate(uint8_t* data, size_t size,
-                                   size_t max_size);
+extern "C" size_t LLVMFuzzerMutate(uint8_t* data, size_t size, size_t max_size);
 
 extern "C" const char* __asan_default_options() { return "detect_leaks=0"; }
 
@@ -115,8 +114,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       Write("alive.pl", "w_alive :: fuzz_alive -> alive.\n");
   const std::string input =
       Expand(std::string_view(reinterpret_cast<const char*>(data), size));
-  const std::string rules =
-      Write("rules.pl", Part(input, "", "\n%%% obs\n"));
+  const std::string rules = Write("rules.pl", Part(input, "", "\n%%% obs\n"));
   const std::vector<std::string> observations =
       Lines(Part(input, "\n%%% obs\n", "\n%%% why\n"));
   const std::string why(Part(input, "\n%%% why\n", ""));
@@ -154,8 +152,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 // functors, lists, parentheses or prefix operators, repeated N times with
 // ", " between (a long body), or a long number is inserted.
 extern "C" size_t LLVMFuzzerCustomMutator(uint8_t* data, size_t size,
-                                          size_t max_size,
-                                          unsigned int seed) {
+                                          size_t max_size, unsigned int seed) {
   std::minstd_rand rng(seed);
   if (rng() % 2 == 0 || size == 0) {
     return LLVMFuzzerMutate(data, size, max_size);
@@ -165,8 +162,8 @@ extern "C" size_t LLVMFuzzerCustomMutator(uint8_t* data, size_t size,
   for (std::size_t i = 0; i < in.size(); ++i) {
     if (in[i] == '(' || in[i] == '[') opens.push_back(i);
   }
-  static const char* const kCounts[] = {"2", "30", "999", "1001", "25000",
-                                        "400000"};
+  static const char* const kCounts[] = {"2",    "30",    "999",
+                                        "1001", "25000", "400000"};
   const std::string n = kCounts[rng() % 6];
   std::string out;
   const unsigned choice = opens.empty() ? 3 : rng() % 4;
@@ -179,9 +176,9 @@ extern "C" size_t LLVMFuzzerCustomMutator(uint8_t* data, size_t size,
     const std::size_t open = opens[rng() % opens.size()];
     const char close_char = in[open] == '(' ? ')' : ']';
     std::size_t begin = open;
-    while (begin > 0 && (std::isalnum(static_cast<unsigned char>(
-                             in[begin - 1])) != 0 ||
-                         in[begin - 1] == '_')) {
+    while (begin > 0 &&
+           (std::isalnum(static_cast<unsigned char>(in[begin - 1])) != 0 ||
+            in[begin - 1] == '_')) {
       --begin;
     }
     std::size_t end = open;
@@ -195,8 +192,8 @@ extern "C" size_t LLVMFuzzerCustomMutator(uint8_t* data, size_t size,
       static const char* const kOpen[] = {"f(", "[", "(", "- ", "~ ", "g(a, "};
       static const char* const kClose[] = {")", "]", ")", "", "", ")"};
       const unsigned k = rng() % 6;
-      out = in.substr(0, begin) + "{" + n + "*" + kOpen[k] + "}" + term +
-            "{" + n + "*" + kClose[k] + "}" + in.substr(end + 1);
+      out = in.substr(0, begin) + "{" + n + "*" + kOpen[k] + "}" + term + "{" +
+            n + "*" + kClose[k] + "}" + in.substr(end + 1);
     } else if (choice == 1) {  // a long body
       out = in.substr(0, begin) + term + "{" + n + "*, " + term + "}" +
             in.substr(end + 1);

@@ -64,8 +64,8 @@ inline std::string_view Part(std::string_view text, std::string_view from,
     begin += from.size();
   }
   const std::size_t end = to.empty() ? text.size() : text.find(to, begin);
-  return text.substr(begin, end == std::string_view::npos ? text.size() - begin
-                                                          : end - begin);
+  return text.substr(
+      begin, end == std::string_view::npos ? text.size() - begin : end - begin);
 }
 
 }  // namespace nmr_deliberation::fuzz

@@ -55,7 +55,7 @@ using nmr_deliberation::reasoning::Engine;
 
 // The engine, with a theory that copies the store's literals.
 Engine& TheEngine() {
-  static Engine& engine = [] () -> Engine& {
+  static Engine& engine = []() -> Engine& {
     Engine& e = nmr_deliberation::fuzz::EmbeddedEngine();
     std::string folder = "/tmp/nmr_fuzz_observations.XXXXXX";
     if (mkdtemp(folder.data()) == nullptr) std::abort();

@@ -30,8 +30,7 @@
 #include "nmr_deliberation/planning/pddl.h"
 #include "nmr_deliberation/planning/validator.h"
 
-extern "C" size_t LLVMFuzzerMutate(uint8_t* data, size_t size,
-                                   size_t max_size);
+extern "C" size_t LLVMFuzzerMutate(uint8_t* data, size_t size, size_t max_size);
 
 namespace {
 
@@ -56,8 +55,7 @@ void CheckNamed(const std::string& message, const std::string& file) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string input =
       Expand(std::string_view(reinterpret_cast<const char*>(data), size));
-  const std::string_view domain_text =
-      Part(input, "", "\n;;; problem\n");
+  const std::string_view domain_text = Part(input, "", "\n;;; problem\n");
   const std::string_view problem_text =
       Part(input, "\n;;; problem\n", "\n;;; plan\n");
   const std::string_view plan_text = Part(input, "\n;;; plan\n", "");
@@ -97,8 +95,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 // balanced list "(...)" of the input is wrapped in N connectives, repeated
 // N times, or a long list of names is inserted after an opening parenthesis.
 extern "C" size_t LLVMFuzzerCustomMutator(uint8_t* data, size_t size,
-                                          size_t max_size,
-                                          unsigned int seed) {
+                                          size_t max_size, unsigned int seed) {
   std::minstd_rand rng(seed);
   if (rng() % 2 == 0 || size == 0) {
     return LLVMFuzzerMutate(data, size, max_size);
@@ -121,7 +118,7 @@ extern "C" size_t LLVMFuzzerCustomMutator(uint8_t* data, size_t size,
                                         "1000", "1000", "25000", "400000"};
   const std::string n = kCounts[rng() % 8];
   static const char* const kWrappers[] = {
-      "(and ",         "(not ",        "(or ",         "(imply () ",
+      "(and ",         "(not ",         "(or ",         "(imply () ",
       "(forall (?v) ", "(exists (?v) ", "(when (and) ", "(",
   };
   std::string out;

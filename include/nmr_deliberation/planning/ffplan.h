@@ -37,8 +37,8 @@ inline constexpr size_t kDefaultGroundingMib = 4096;
 // (the process then writes "ff: time limit of T seconds reached, no plan
 // found" to stderr and exits 4, whatever it was doing); without it (a
 // caller that plans in its own process), parsing is not interrupted.
-int RunFfplan(int argc, const char* const* argv, std::FILE* out,
-              std::FILE* err, bool watchdog = false);
+int RunFfplan(int argc, const char* const* argv, std::FILE* out, std::FILE* err,
+              bool watchdog = false);
 
 }  // namespace nmr_deliberation::planning
 

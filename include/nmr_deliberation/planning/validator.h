@@ -25,8 +25,8 @@ struct PlanAction {
 };
 
 // Reads a plan: either FF's output, recognised by its "ff: ..." or "step
-// 0: PICK BALL1 ROOMA LEFT" lines (the numbered lines "        1: ..." are the steps,
-// every other line is ignored), or one "(action arg ...)" per line,
+// 0: PICK BALL1 ROOMA LEFT" lines (the numbered lines "        1: ..." are the
+// steps, every other line is ignored), or one "(action arg ...)" per line,
 // optionally numbered "0: (...)" (";" starts a comment). kSyntax naming
 // file and line for a malformed step and, outside FF's output, for any line
 // that is not blank, a comment or exactly one step.

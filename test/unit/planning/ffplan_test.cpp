@@ -330,8 +330,7 @@ TEST(FfplanTest, GroundingMemoryBound) {
   EXPECT_EQ(r.code, kExitInternal);
   EXPECT_TRUE(Has(r.err, problem + ": grounding needs more than 16 MiB"))
       << r.err;
-  EXPECT_EQ(Ffplan({"-o", domain, "-f", problem, "-M", "0"}).code,
-            kExitUsage);
+  EXPECT_EQ(Ffplan({"-o", domain, "-f", problem, "-M", "0"}).code, kExitUsage);
 }
 
 TEST(FfplanTest, ValidateNamesALineItCannotRead) {

@@ -69,9 +69,8 @@ TEST(HostileInputTest, DeepNestingIsASyntaxErrorWithItsLine) {
   EXPECT_TRUE(Has(e.message, "p.pddl:3:"));
   EXPECT_TRUE(Has(e.message, "lists nested deeper than 1000 levels"));
 
-  e = ProblemError(kLine,
-                   Walk(Repeat("(not ", 20001) + "(at p1)" +
-                        Repeat(")", 20001)));
+  e = ProblemError(
+      kLine, Walk(Repeat("(not ", 20001) + "(at p1)" + Repeat(")", 20001)));
   EXPECT_TRUE(Has(e.message, "p.pddl:3:")) << e.message;
 
   for (const char* part : {":precondition", ":effect"}) {
@@ -96,8 +95,7 @@ TEST(HostileInputTest, DeepNestingIsASyntaxErrorWithItsLine) {
 TEST(HostileInputTest, NestingAtTheLimitIsParsedGroundedAndValidated) {
   // "(define" and "(:goal" are levels 1 and 2: 997 connectives and the atom
   // make 1000.
-  const std::string goal =
-      Repeat("(or ", 997) + "(at p1)" + Repeat(")", 997);
+  const std::string goal = Repeat("(or ", 997) + "(at p1)" + Repeat(")", 997);
   auto d = ParseDomain(kLine, "d.pddl");
   ASSERT_TRUE(d.ok());
   auto p = ParseProblem(Walk(goal), "p.pddl", *d);
@@ -124,7 +122,8 @@ TEST(HostileInputTest, TooManyVariablesInScopeAreAnError) {
   EXPECT_EQ(e.message, "d.pddl:2:25: more than 256 variables in scope");
   // Nested quantifiers, one variable each.
   std::string goal;
-  for (int i = 0; i < 300; ++i) goal += "(forall (?y" + std::to_string(i) + ") ";
+  for (int i = 0; i < 300; ++i)
+    goal += "(forall (?y" + std::to_string(i) + ") ";
   goal += "(at p0)" + Repeat(")", 300);
   e = ProblemError(kLine, Walk(goal));
   EXPECT_TRUE(Has(e.message, "p.pddl:3:")) << e.message;
@@ -145,8 +144,8 @@ TEST(HostileInputTest, CyclicTypesAreAnError) {
   for (int i = 0; i < 5000; ++i) {
     chain += " t" + std::to_string(i) + " - t" + std::to_string(i + 1);
   }
-  EXPECT_TRUE(ParseDomain("(define (domain d) (:types" + chain + "))", "d")
-                  .ok());
+  EXPECT_TRUE(
+      ParseDomain("(define (domain d) (:types" + chain + "))", "d").ok());
 }
 
 TEST(HostileInputTest, DuplicateDeclarationsAreAnError) {
@@ -260,8 +259,8 @@ TEST(HostileInputTest, GroundingAndValidationStopAtTheirTimeLimit) {
   auto g = Ground(*d, *p, limits);
   ASSERT_FALSE(g.ok());
   EXPECT_EQ(g.error().code, ErrorCode::kTimeout);
-  EXPECT_TRUE(Has(g.error().message,
-                  "p.pddl: time limit reached while grounding"))
+  EXPECT_TRUE(
+      Has(g.error().message, "p.pddl: time limit reached while grounding"))
       << g.error().message;
 
   ValidationLimits validation;
@@ -269,7 +268,8 @@ TEST(HostileInputTest, GroundingAndValidationStopAtTheirTimeLimit) {
   const PlanCheck check = ValidatePlan(*d, *p, {}, validation);
   EXPECT_FALSE(check.valid);
   EXPECT_TRUE(check.timed_out);
-  EXPECT_EQ(check.message, "validation stopped at the goal: time limit reached");
+  EXPECT_EQ(check.message,
+            "validation stopped at the goal: time limit reached");
 }
 
 TEST(HostileInputTest, ValidationBoundsTheAtomsOfOneStep) {
@@ -289,7 +289,8 @@ TEST(HostileInputTest, ValidationBoundsTheAtomsOfOneStep) {
   PlanCheck check = ValidatePlan(*d, *p, *plan, limits);
   EXPECT_FALSE(check.valid);
   EXPECT_FALSE(check.timed_out);
-  EXPECT_EQ(check.message, "step 0 (a) (line 1): effects of more than 1000 atoms");
+  EXPECT_EQ(check.message,
+            "step 0 (a) (line 1): effects of more than 1000 atoms");
   // 8000 atoms are within the default bound.
   EXPECT_TRUE(ValidatePlan(*d, *p, *plan).valid);
 }

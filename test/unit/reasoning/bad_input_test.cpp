@@ -279,9 +279,9 @@ TEST_F(BadInputTest, DeeplyNestedRuleIsAnErrorWithItsLine) {
                   "w_deep :: true -> p(" + Repeat("f(", 1000) + "a" +
                       Repeat(")", 1000) + ").\n",
                   1, {"nested deeper than 1,000 levels"});
-  const std::string at_bound = WriteRuleFile(
-      "deep_1000.pl", "w_deep :: true -> p(" + Repeat("f(", 999) + "a" +
-                          Repeat(")", 999) + ").\n");
+  const std::string at_bound =
+      WriteRuleFile("deep_1000.pl", "w_deep :: true -> p(" + Repeat("f(", 999) +
+                                        "a" + Repeat(")", 999) + ").\n");
   const auto loaded = TheEngine().LoadTheory({at_bound});
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   const auto result = TheEngine().ComputeExtension();
@@ -302,8 +302,8 @@ TEST_F(BadInputTest, DeeplyNestedObservationIsAnErrorAndTheEngineAnswers) {
   }
   const auto why = TheEngine().Explain(DeepTerms(kCrashingDepth)[0].second);
   EXPECT_FALSE(why.ok());
-  const auto with = TheEngine().ComputeExtensionWith(
-      {DeepTerms(kCrashingDepth)[1].second});
+  const auto with =
+      TheEngine().ComputeExtensionWith({DeepTerms(kCrashingDepth)[1].second});
   EXPECT_FALSE(with.ok());
   ExpectGoodTheoryIntact();
 }
@@ -312,19 +312,19 @@ TEST_F(BadInputTest, LongIntegersAreAnErrorWithTheirLine) {
   // Reading an integer of 10^6 digits took minutes.
   const std::string digits = Repeat("7", 1000000);
   ExpectLoadError("long_integer.pl",
-                  "d_ok :: true :> p.\nw_big :: n(" + digits + ") -> q.\n",
-                  2, {"more than 1,000 digits"});
+                  "d_ok :: true :> p.\nw_big :: n(" + digits + ") -> q.\n", 2,
+                  {"more than 1,000 digits"});
   // Digit groups make one integer.
-  ExpectLoadError("grouped_integer.pl",
-                  "w_big :: n(" + Repeat("7", 600) + "_\n" +
-                      Repeat("7", 600) + ") -> q.\n",
-                  2, {"more than 1,000 digits"});
+  ExpectLoadError(
+      "grouped_integer.pl",
+      "w_big :: n(" + Repeat("7", 600) + "_\n" + Repeat("7", 600) + ") -> q.\n",
+      2, {"more than 1,000 digits"});
   const auto set = TheEngine().SetObservations({"n(" + digits + ")"});
   ASSERT_FALSE(set.ok());
   EXPECT_TRUE(Contains(set.error().message, "more than 1,000 digits"))
       << set.error().message;
-  EXPECT_TRUE(TheEngine().SetObservations({"n(" + Repeat("7", 1000) + ")"})
-                  .ok());
+  EXPECT_TRUE(
+      TheEngine().SetObservations({"n(" + Repeat("7", 1000) + ")"}).ok());
 }
 
 // Arithmetic is not counted by the inference limit: 7 ^ 1000000000 ran
@@ -332,9 +332,9 @@ TEST_F(BadInputTest, LongIntegersAreAnErrorWithTheirLine) {
 TEST_F(BadInputTest, HugeArithmeticIsAResourceErrorNamingTheRule) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"w_pow", "w_pow :: data(b, B), X is B ^ 1000000000, X > 0 -> big.\n"},
-      {"w_starstar",
-       "w_starstar :: data(b, B), B ** 1000000000 > 0 -> big.\n"},
-      {"w_shift", "w_shift :: data(b, B), X is B << 100000000, X > 0 -> big.\n"},
+      {"w_starstar", "w_starstar :: data(b, B), B ** 1000000000 > 0 -> big.\n"},
+      {"w_shift",
+       "w_shift :: data(b, B), X is B << 100000000, X > 0 -> big.\n"},
       {"w_nested",
        "w_nested :: data(b, B), X is 1 + (B ^ (B ^ 20)), X > 0 -> big.\n"},
       // The result of `is` is bounded too, as it can be an operand next.
@@ -378,8 +378,8 @@ TEST_F(BadInputTest, LongBodiesAreAnError) {
     return text;
   };
   ExpectLoadError("long_body.pl",
-                  "d_ok :: true :> p.\nw_long :: " + body(1000) + " -> c.\n",
-                  2, {"w_long", "a body of 1,000 literals and comparisons"});
+                  "d_ok :: true :> p.\nw_long :: " + body(1000) + " -> c.\n", 2,
+                  {"w_long", "a body of 1,000 literals and comparisons"});
   const std::string at_bound =
       WriteRuleFile("body_64.pl", "w_64 :: " + body(64) + " -> c.\n");
   EXPECT_TRUE(TheEngine().LoadTheory({at_bound}).ok());

@@ -252,7 +252,8 @@ Theory ConflictingTheory(std::mt19937& random) {
   while (static_cast<int>(theory.defaults.size()) < kMaxDefaults &&
          percent(random) < 90) {
     Default d;
-    if (percent(random) < 40) d.prerequisite = {RandomLiteral(random, theory.atoms)};
+    if (percent(random) < 40)
+      d.prerequisite = {RandomLiteral(random, theory.atoms)};
     d.consequent = 2 * atom(random) + sign(random);
     theory.defaults.push_back(d);
     if (static_cast<int>(theory.defaults.size()) < kMaxDefaults &&

@@ -31,9 +31,9 @@ TEST(EvalRunTest, TooManyObservationsAreAResourceErrorNotABadLine) {
   EXPECT_NE(err.str().find("resource"), std::string::npos) << err.str();
   const std::string blamed = *options.observation_file + ":";
   const std::size_t at = err.str().find(blamed);
-  EXPECT_FALSE(at != std::string::npos &&
-               std::isdigit(static_cast<unsigned char>(
-                   err.str()[at + blamed.size()])))
+  EXPECT_FALSE(
+      at != std::string::npos &&
+      std::isdigit(static_cast<unsigned char>(err.str()[at + blamed.size()])))
       << "a line was blamed: " << err.str();
 }
 

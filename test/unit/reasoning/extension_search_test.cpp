@@ -21,8 +21,7 @@ Engine& LimitedEngine() {
 // Loads `text` as the theory in force of the limited engine.
 Engine& Load(const std::string& name, const std::string& text) {
   Engine& engine = LimitedEngine();
-  const auto loaded =
-      engine.LoadTheory({testing::WriteRuleFile(name, text)});
+  const auto loaded = engine.LoadTheory({testing::WriteRuleFile(name, text)});
   EXPECT_TRUE(loaded.ok()) << loaded.error().message;
   return engine;
 }
@@ -88,7 +87,8 @@ TEST(ExtensionSearchTest, BlockingThroughARuleIsAChoice) {
   for (const Extension& e : all->extensions) {
     sets.insert(testing::AsSet(e.literals));
   }
-  EXPECT_EQ(sets, (std::set<std::set<std::string>>{{"e", "~c", "a"}, {"e", "~c", "b"}}));
+  EXPECT_EQ(sets, (std::set<std::set<std::string>>{{"e", "~c", "a"},
+                                                   {"e", "~c", "b"}}));
 }
 
 }  // namespace

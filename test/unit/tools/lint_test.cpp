@@ -2,11 +2,11 @@
 // check, one theory that triggers it and a corrected one that does not;
 // the shipped AUV theory lints clean, every remaining finding allowed by a
 // comment at its rule.
+#include <unistd.h>
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <unistd.h>
 #include <string>
 #include <vector>
 
@@ -47,10 +47,9 @@ class LintTest : public ::testing::Test {
 
   // The findings for one theory written to a file of its own.
   std::vector<LintFinding> Lint(const std::string& text) {
-    const fs::path file =
-        fs::temp_directory_path() /
-        ("nmr_lint_test_" + std::to_string(::getpid()) + "_" +
-         std::to_string(counter_++) + ".pl");
+    const fs::path file = fs::temp_directory_path() /
+                          ("nmr_lint_test_" + std::to_string(::getpid()) + "_" +
+                           std::to_string(counter_++) + ".pl");
     std::ofstream(file) << text;
     auto findings = engine_->Lint({file.string()}, vocabulary_);
     fs::remove(file);
@@ -168,10 +167,10 @@ TEST_F(LintTest, DefaultThatNeverApplies) {
 }
 
 TEST_F(LintTest, DefaultThatIsAlwaysBlocked) {
-  const auto findings =
-      Lint("d :: resource(camera, on), resource(gps, captured) :> "
-           "do_safe(hold).\n"
-           "w :: resource(camera, on) -> ~do_safe(hold).\n");
+  const auto findings = Lint(
+      "d :: resource(camera, on), resource(gps, captured) :> "
+      "do_safe(hold).\n"
+      "w :: resource(camera, on) -> ~do_safe(hold).\n");
   ASSERT_EQ(findings.size(), 1u);
   EXPECT_EQ(findings[0].check, "always_blocked");
   EXPECT_EQ(findings[0].label, "d");
