@@ -4,6 +4,15 @@ project(nmr_deliberation VERSION 0.1.0 LANGUAGES CXX)
 option(NMR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(NMR_FUZZ "Build the libFuzzer targets (clang++; cmake/fuzz.cmake)" OFF)
 
+# catkin snapshots the environment of the devel space when it is found
+# (catkin_generated/setup_cached.sh, which ctest runs every test under), and
+# it puts a folder on PYTHONPATH only if the folder exists then. On a first
+# configure the generated Python messages do not exist yet, so a Python test
+# node would not find nmr_deliberation.msg: create the folder first.
+if(NOT DEFINED CATKIN_DEVEL_PREFIX)
+  set(CATKIN_DEVEL_PREFIX ${CMAKE_BINARY_DIR}/devel)
+endif()
+file(MAKE_DIRECTORY ${CATKIN_DEVEL_PREFIX}/lib/python3/dist-packages)
 find_package(catkin REQUIRED COMPONENTS
   roscpp
   roslib
