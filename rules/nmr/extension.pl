@@ -888,8 +888,16 @@ all_extensions(S0, Max, found(States, More)) :-
     search_plan(S0, Plan),
     priority_first(S0, First),
     safe_first(S0, Plan, S1),
-    search(S1, Plan, [], [], Limit, 0-[], _-Found0),
-    reverse(Found0, Found1),
+    apply_safe(S1, Plan, S2),
+    (   components(S2, Groups)
+    ->  product_search(Groups, S2, Plan, Limit, Found1)
+    ;   search(S2, Plan, [], [], Limit, 0-[], _-Found0),
+        reverse(Found0, Found1)
+    ),
+    state_log(S2, Log2),
+    state_log(S1, Log1),
+    undo_to(Log2, Log1),
+    undo_refusals(S2, S1),
     with_first(First, Found1, Limit, Found),
     length(Found, N),
     (   N > Max
@@ -918,7 +926,9 @@ priority_first(S0, First) :-
 with_first(First, Found, Limit, [First|Others]) :-
     state_literals(First, L0),
     msort(L0, Key),
+    arg(3, First, Count),
     (   select(S, Found, Others),
+        arg(3, S, Count),
         state_literals(S, L),
         msort(L, Key)
     ->  true
@@ -1059,6 +1069,261 @@ still_blockable([Idx-Cand|T], Plan, Open) :-
     ;   fail
     ),
     still_blockable(T, Plan, Open1).
+
+%   Independent components.  Let S be the state the search starts from
+%   (Cl(W_obs) with the safe instances applied) and P the literals that
+%   could ever be derived above it: the closure of S under every W rule
+%   and every default instance, consistency ignored (every extension above
+%   S lies within P).  The ground graph links, for each rule instance over
+%   P, its head with its body literals not in S, and each literal of P
+%   beyond S with its complement; `false` is one node.  A rule instance
+%   that fires above S has its body literals beyond S and its head in one
+%   component, and a conflict pairs a literal with its complement, or
+%   derives `false`, within one: so whether an instance is applied or
+%   blocked depends only on the choices of its own component, and the
+%   extensions above S are exactly the unions of one extension above S of
+%   each component (the search run with only that component's instances
+%   queued).  k independent Nixon diamonds are k components of two
+%   extensions each: 2k final states are searched, not 2^k.
+
+%   components(+S, -Groups) is semidet: Groups, at least two, are the
+%   instances waiting in S's queue (Idx-Cand, in queue order), one list
+%   per component.  Fails when fewer than two instances are choices, or
+%   when P grows beyond max_possible_literals/1.
+
+components(S, Groups) :-
+    queued_in_order(S, Queued),
+    nb_getval(nmr_facts, T),
+    nb_getval(nmr_refused, R),
+    split_choices(Queued, T, R, Free, Clashing),
+    Free = [_, _|_],
+    state_literals(S, Lits),
+    catch(possible_graph(Lits, Free, Nodes), nmr_too_many_possible, fail),
+    maplist(choice_component(Nodes), Free, Keyed0),
+    number_components(Keyed0, 1, _),
+    keysort(Keyed0, Keyed),
+    group_pairs_by_key(Keyed, Grouped),
+    pairs_values(Grouped, [G1|Gs]),
+    Gs \== [],
+    append(Clashing, G1, G1a),
+    Groups = [G1a|Gs].
+
+%   queued_in_order(+S, -Queued): the instances of S's queue, Idx-Cand, in
+%   the order they are tried.
+
+queued_in_order(st(_, _, _, q(Sorted, Heap, Pending, _), _, _, _), Queued) :-
+    heap_to_list(Heap, Prioritised),
+    by_index(Prioritised, [], FromHeap),
+    reverse(Pending, Found),
+    append([Sorted, FromHeap, Found], Queued0),
+    keysort(Queued0, Queued).
+
+%   split_choices(+Queued, +T, +R, -Free, -Clashing): Free are the
+%   instances whose consequent and its complement are both underived,
+%   Clashing those whose complement is derived (blocked in every
+%   extension); those derived or refused are left out (the search skips
+%   them).
+
+split_choices([], _, _, [], []).
+split_choices([Idx-Cand|Qs], T, R, Free, Clashing) :-
+    Cand = cand(_, C, _),
+    (   candidate_status(Idx, C, T, R, Status)
+    ->  (   Status == free
+        ->  Free = [Idx-Cand|Free1], Clashing = Clashing1
+        ;   Free = Free1, Clashing = [Idx-Cand|Clashing1]
+        )
+    ;   Free = Free1, Clashing = Clashing1
+    ),
+    split_choices(Qs, T, R, Free1, Clashing1).
+
+choice_component(Nodes, Idx-Cand, V-(Idx-Cand)) :-
+    Cand = cand(_, C, _),
+    rb_lookup(C, V, Nodes).
+
+number_components([], N, N).
+number_components([V-_|Ks], N0, N) :-
+    (   var(V)
+    ->  V = N0,
+        N1 is N0 + 1
+    ;   N1 = N0
+    ),
+    number_components(Ks, N1, N).
+
+%   max_possible_literals(-Max): the bound on the literals of P beyond S;
+%   beyond it the search runs as one component.
+
+max_possible_literals(200000).
+
+:- thread_local possible_p/1, possible_n/1, possible_inst/2.
+
+%   possible_graph(+Lits, +Free, -Nodes): Nodes maps each literal of P
+%   beyond S (and `false`, when derived) to a variable, those of one
+%   component to the same one.  Lits are S's literals, Free the instances
+%   waiting, whose consequents seed P.
+
+possible_graph(Lits, Free, Nodes) :-
+    retractall(possible_p(_)),
+    retractall(possible_n(_)),
+    retractall(possible_inst(_, _)),
+    empty_nb_set(New),
+    maplist(assert_possible, Lits),
+    findall(C, member(_-cand(_, C, _), Free), Seeds),
+    max_possible_literals(Max),
+    possible_add(Seeds, New, S0, S0, 0, Max),
+    findall(L-_, gen_nb_set(New, L), Pairs0),
+    sort(1, @<, Pairs0, Pairs),
+    list_to_rbtree(Pairs, Nodes),
+    findall(Body-Head, possible_inst(Body, Head), Instances),
+    maplist(link_instance(Nodes), Instances),
+    maplist(link_complement(Nodes), Pairs),
+    retractall(possible_p(_)),
+    retractall(possible_n(_)),
+    retractall(possible_inst(_, _)).
+
+assert_possible(~(A)) :- !, assertz(possible_n(A)).
+assert_possible(A) :- assertz(possible_p(A)).
+
+possible(~(A)) :- !, possible_n(A).
+possible(A) :- possible_p(A).
+
+%   possible_add(+Lits, +New, ?Agenda, ?Tail, +N, +Max): adds the literals
+%   of Lits not in P yet to P (New holds those beyond S) and to the
+%   agenda, then fires the agenda's literals in turn.
+
+possible_add([], New, Q, QT, N, Max) :-
+    possible_fire(Q, QT, New, N, Max).
+possible_add([L|Ls], New, Q, QT, N, Max) :-
+    (   L \== false,
+        \+ possible(L)
+    ->  N1 is N + 1,
+        (   N1 > Max
+        ->  throw(nmr_too_many_possible)
+        ;   true
+        ),
+        assert_possible(L),
+        add_nb_set(L, New),
+        QT = [L|QT1],
+        possible_add(Ls, New, Q, QT1, N1, Max)
+    ;   L == false
+    ->  add_nb_set(false, New),
+        possible_add(Ls, New, Q, QT, N, Max)
+    ;   possible_add(Ls, New, Q, QT, N, Max)
+    ).
+
+possible_fire(Q, QT, New, N, Max) :-
+    (   Q == QT
+    ->  true
+    ;   Q = [L|Q1],
+        literal_key(L, Key),
+        findall(Head, possible_head(Key, L, Head), Heads),
+        possible_add(Heads, New, Q1, QT, N, Max)
+    ).
+
+%   possible_head(+Key, +L, -Head): the head of a rule instance over P
+%   with body literal L (beyond S); the instance is recorded.
+
+possible_head(Key, L, Head) :-
+    nmr_theory:ground_trigger(Key, L, Others, Test, Head, _),
+    maplist(possible, Others),
+    catch(nmr_theory:Test, _, fail),
+    ground(Head),
+    (   small_literal(Head)
+    ->  true
+    ;   throw(nmr_too_many_possible)
+    ),
+    assertz(possible_inst([L|Others], Head)).
+
+%   link_instance(+Nodes, +Body-Head): the body literals beyond S and
+%   the head share their component.
+
+%   (Unifying the literals' variables joins their components: not under
+%   forall/2, which would undo it.)
+
+link_instance(Nodes, Body-Head) :-
+    rb_lookup(Head, V, Nodes),
+    maplist(link_literal(Nodes, V), Body).
+
+link_literal(Nodes, V, L) :-
+    (   rb_lookup(L, W, Nodes)
+    ->  V = W
+    ;   true
+    ).
+
+link_complement(Nodes, L-V) :-
+    (   L = ~(A),
+        rb_lookup(A, W, Nodes)
+    ->  V = W
+    ;   true
+    ).
+
+%   product_search(+Groups, +S, +Plan, +Limit, -Found): the final states
+%   above S, at most Limit: the unions of one extension of each group
+%   (components/2), each group searched from S with only its instances
+%   queued.
+
+product_search(Groups, S, Plan, Limit, Found) :-
+    maplist(group_extensions(S, Plan, Limit), Groups, Deltas),
+    combine(Deltas, S, Limit, 0-[], _-Found0),
+    reverse(Found0, Found).
+
+group_extensions(S, Plan, Limit, Group, Deltas) :-
+    S = st(O, G, N, q(_, _, _, Seq), D, A, B),
+    reverse(Group, Pending),
+    empty_heap(Heap),
+    SG = st(O, G, N, q([], Heap, Pending, Seq), D, A, B),
+    search(SG, Plan, [], [], Limit, 0-[], _-Found0),
+    reverse(Found0, Found),
+    length(A, NA),
+    length(B, NB),
+    maplist(delta(N, NA, NB), Found, Deltas).
+
+%   delta(+N0, +NA0, +NB0, +Final, -Delta): what the final state adds to
+%   the state of N0 literals, NA0 applied and NB0 blocked instances it
+%   was searched from: d(K, Literals, Applied, Blocked), most recent
+%   first.
+
+delta(N0, NA0, NB0, st(O, _, N, _, _, A, B), d(K, Os, As, Bs)) :-
+    K is N - N0,
+    take(K, O, Os),
+    length(A, NA),
+    KA is NA - NA0,
+    take(KA, A, As),
+    length(B, NB),
+    KB is NB - NB0,
+    take(KB, B, Bs).
+
+take(K, L, Xs) :-
+    (   K =:= 0
+    ->  Xs = []
+    ;   L = [X|L1],
+        Xs = [X|Xs1],
+        K1 is K - 1,
+        take(K1, L1, Xs1)
+    ).
+
+%   combine(+Deltas, +S0, +Limit, +Acc0, -Acc): Acc is Count-States
+%   (most recent first) with S0 plus one delta of each group, for every
+%   combination until Limit states.  The states share S0's terms (no copy
+%   is made, as findall/3 would).
+
+combine([], S, _, N0-Acc0, N-[S|Acc0]) :-
+    N is N0 + 1.
+combine([Ds|Dss], S0, Limit, Acc0, Acc) :-
+    combine_each(Ds, Dss, S0, Limit, Acc0, Acc).
+
+combine_each([], _, _, _, Acc, Acc).
+combine_each([d(K, Os, As, Bs)|Ds], Dss, S0, Limit, Acc0, Acc) :-
+    (   Acc0 = N-_,
+        N >= Limit
+    ->  Acc = Acc0
+    ;   S0 = st(O0, G, N0, Q, D, A0, B0),
+        append(Os, O0, O),
+        N1 is N0 + K,
+        append(As, A0, A),
+        append(Bs, B0, B),
+        combine(Dss, st(O, G, N1, Q, D, A, B), Limit, Acc0, Acc1),
+        combine_each(Ds, Dss, S0, Limit, Acc1, Acc)
+    ).
 
 %   Conflict analysis.  Which instances need a choice is found on the
 %   keys of the literals (predicate, arity and sign; literal_key/2), from

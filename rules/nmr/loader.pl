@@ -91,6 +91,7 @@ they are (defaults).
     nmr_theory:index_n/5,
     nmr_theory:rule_at/4,
     nmr_theory:rule_keys/4,
+    nmr_theory:ground_trigger/6,
     nmr_theory:index_key/2,
     nmr_theory:index_slots/1.
 
@@ -673,6 +674,7 @@ install(Rules, NDefaults, NWRules) :-
     retractall(nmr_theory:index_n(_, _, _, _, _)),
     retractall(nmr_theory:rule_at(_, _, _, _)),
     retractall(nmr_theory:rule_keys(_, _, _, _)),
+    retractall(nmr_theory:ground_trigger(_, _, _, _, _, _)),
     retractall(nmr_theory:index_key(_, _)),
     retractall(nmr_theory:index_slots(_)),
     flag(nmr_index_slots, _, 0),
@@ -708,6 +710,7 @@ install_rule(rule(Kind, Label, File, Line, Body, Head), Trs, Tail, D0-W0, D-W) :
     literal_key(Head, HeadKey),
     (   Kind == w -> KIndex = 0 ; KIndex = D ),
     assertz(nmr_theory:rule_keys(Kind, KIndex, BodyKeys, HeadKey)),
+    assert_ground_triggers(Lits, Cmps, Label, Head, Kind),
     (   Lits == []
     ->  (   maplist(holds_now(Label), Cmps)
         ->  assertz(Fact)
@@ -723,6 +726,20 @@ install_rule(rule(Kind, Label, File, Line, Body, Head), Trs, Tail, D0-W0, D-W) :
                 Trs0),
         append(Trs0, Tail, Trs)
     ).
+
+%   assert_ground_triggers(+Lits, +Cmps, +Label, +Head, +Kind): a clause
+%   ground_trigger(Key, L, Others, Test, Head, Kind) for each body literal
+%   L of key Key, Others the other body literals and Test the rule's
+%   comparisons as one goal (of module nmr_theory).  The search for all
+%   extensions instantiates the rules over every literal that could be
+%   derived, consistency ignored, with these (nmr_extension).
+
+assert_ground_triggers(Lits, Cmps, Label, Head, Kind) :-
+    maplist([G, C]>>comparison_code(G, Label, C), Cmps, Codes),
+    conj(Codes, Test),
+    forall(select(L, Lits, Others),
+           ( literal_key(L, Key),
+             assertz(nmr_theory:ground_trigger(Key, L, Others, Test, Head, Kind)) )).
 
 %   compile_index_updates: a clause of index_p/5 (index_n/5) for each
 %   predicate whose positive (negative) literals are indexed.  It puts a
