@@ -1234,14 +1234,16 @@ possible_head(Key, L, Head) :-
     assertz(possible_inst([L|Others], Head)).
 
 %   link_instance(+Nodes, +Body-Head): the body literals beyond S and
-%   the head share their component.
+%   the head, when it is beyond S, share their component.
 
 %   (Unifying the literals' variables joins their components: not under
 %   forall/2, which would undo it.)
 
 link_instance(Nodes, Body-Head) :-
-    rb_lookup(Head, V, Nodes),
-    maplist(link_literal(Nodes, V), Body).
+    (   rb_lookup(Head, V, Nodes)
+    ->  maplist(link_literal(Nodes, V), Body)
+    ;   true                    % the head is in S: it adds nothing
+    ).
 
 link_literal(Nodes, V, L) :-
     (   rb_lookup(L, W, Nodes)
