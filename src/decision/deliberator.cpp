@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <set>
 #include <utility>
 
@@ -597,16 +598,30 @@ Expected<WhatIfAnswer> Deliberator::WhatIf(
   return answer;
 }
 
-Expected<bool> Deliberator::SeveralExtensions() {
+Expected<ExtensionsSummary> Deliberator::SummarizeExtensions(
+    std::size_t max_count) {
   if (!last_) {
     return Unexpected(ErrorCode::kInvalidArgument,
                       "no decision cycle has run yet");
   }
   auto set = engine_.SetObservations(last_observations_);
   if (!set.ok()) return Unexpected(set.error());
-  auto two = engine_.ComputeAllExtensions(1);
-  if (!two.ok()) return Unexpected(two.error());
-  return two->multiple;
+  auto all = engine_.ComputeAllExtensions(max_count);
+  if (!all.ok()) return Unexpected(all.error());
+  ExtensionsSummary summary;
+  summary.count = all->extensions.size();
+  summary.cut = all->truncated;
+  // A literal is disputed when some extension found lacks it.
+  std::map<std::string, std::size_t> held;
+  for (const reasoning::Extension& extension : all->extensions) {
+    const std::set<std::string> literals(extension.literals.begin(),
+                                         extension.literals.end());
+    for (const std::string& literal : literals) ++held[literal];
+  }
+  for (const auto& [literal, times] : held) {
+    if (times < summary.count) summary.disputed.push_back(literal);
+  }
+  return summary;
 }
 
 Expected<Explanation> Deliberator::Explain(const std::string& text) {

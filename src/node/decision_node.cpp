@@ -36,9 +36,31 @@ double StageValue(const decision::Decision& d, const std::string& stage) {
   return d.total_ms;
 }
 
-// How often the node looks for a second extension (ROS time): one
-// ComputeAllExtensions(1), a few milliseconds for rules/auv.
+// How often the node compares the extensions (ROS time): one
+// ComputeAllExtensions(kExtensionsCompared), a few milliseconds for
+// rules/auv.
 const ros::Duration kExtensionsCheckPeriod(10.0);
+// The extensions compared at each check, at most.
+constexpr std::size_t kExtensionsCompared = 16;
+// The disputed literals a note names, at most.
+constexpr std::size_t kDisputedNamed = 8;
+
+// The `extensions` value of /diagnostics: "one", or "3: the priority
+// order chose one; they differ on a, b" ("16+" when there are more).
+std::string ExtensionsNote(const decision::ExtensionsSummary& summary) {
+  if (!summary.several()) return summary.count == 0 ? "none" : "one";
+  std::string note = std::to_string(summary.count) + (summary.cut ? "+" : "") +
+                     ": the priority order chose one; they differ on ";
+  for (std::size_t i = 0;
+       i < summary.disputed.size() && i < kDisputedNamed; ++i) {
+    note += (i == 0 ? "" : ", ") + summary.disputed[i];
+  }
+  if (summary.disputed.size() > kDisputedNamed) {
+    note += " and " + std::to_string(summary.disputed.size() - kDisputedNamed) +
+            " more";
+  }
+  return note;
+}
 
 std::string Fixed(double value) {
   std::ostringstream out;
@@ -269,22 +291,23 @@ void DecisionNode::CheckExtensions(const ros::Time& now) {
     return;
   }
   extensions_checked_ = now;
-  const Expected<bool> several = deliberator_.SeveralExtensions();
-  if (!several) {
-    several_extensions_ = false;
-    extensions_note_ = "unknown: " + several.error().message;
-    ROS_WARN_STREAM(
-        "could not look for a second extension: " << several.error().message);
+  const Expected<decision::ExtensionsSummary> summary =
+      deliberator_.SummarizeExtensions(kExtensionsCompared);
+  if (!summary) {
+    extensions_note_ = "unknown: " + summary.error().message;
+    ROS_WARN_STREAM_THROTTLE(
+        60.0,
+        "could not look for a second extension: " << summary.error().message);
     return;
   }
-  several_extensions_ = *several;
-  extensions_note_ = *several ? "several: the priority order chose one" : "one";
-  if (*several) {
-    ROS_WARN_STREAM(
-        "the theory has several extensions under the current observations: "
-        "the priority order (file order of the defaults) chose the one acted "
-        "on (checked every "
-        << kExtensionsCheckPeriod.toSec() << " s)");
+  extensions_note_ = ExtensionsNote(*summary);
+  // Several extensions are a property of the theory (its priority order
+  // settles conflicts by design; doc/extensions.md), not a fault: INFO,
+  // once each time the literals they differ on change.
+  if (summary->disputed != extensions_disputed_) {
+    extensions_disputed_ = summary->disputed;
+    ROS_INFO_STREAM("extensions under the current observations: "
+                    << extensions_note_);
   }
 }
 
@@ -331,12 +354,6 @@ void DecisionNode::PublishDiagnostics(const decision::Decision& decision,
   const double period_ms = 1000.0 / options_.rate_hz;
   status.level = static_cast<std::uint8_t>(health.level);
   status.message = health.message;
-  if (several_extensions_ && health.level == decision::HealthLevel::kOk) {
-    status.level = diagnostic_msgs::DiagnosticStatus::WARN;
-    status.message +=
-        "; the theory has several extensions, the priority "
-        "order chose one";
-  }
   auto add = [&status](const std::string& key, const std::string& value) {
     diagnostic_msgs::KeyValue kv;
     kv.key = key;

@@ -66,6 +66,17 @@ struct WhatIfAnswer {
 // Multi-line text of a derivation, one literal per line, premises indented.
 std::string FormatDerivation(const reasoning::Derivation& derivation);
 
+// How many extensions the theory has under the latest cycle's W_obs and
+// the literals on which they differ (held by some of them, not all),
+// sorted: the choices the priority order settled.
+struct ExtensionsSummary {
+  std::size_t count = 0;  // at most the bound asked for
+  bool cut = false;       // more exist beyond `count`
+  std::vector<std::string> disputed;
+
+  bool several() const { return count > 1 || cut; }
+};
+
 class Deliberator {
  public:
   // `engine` holds the loaded theory; it, `planner` and `clock` must
@@ -165,10 +176,11 @@ class Deliberator {
   Expected<Explanation> ExplainWith(const std::string& literal,
                                     const std::vector<std::string>& extra);
 
-  // Whether the theory has more than one extension under the latest
-  // cycle's W_obs (the priority order then chose the one acted on); false
-  // when W_obs is inconsistent. kInvalidArgument before the first cycle.
-  Expected<bool> SeveralExtensions();
+  // The extensions of the theory under the latest cycle's W_obs, at most
+  // `max_count` of them (the priority order chose the one acted on when
+  // there are several): none when W_obs is inconsistent.
+  // kInvalidArgument before the first cycle.
+  Expected<ExtensionsSummary> SummarizeExtensions(std::size_t max_count);
 
  private:
   // The engine's static facts are the mission's, set at the first cycle;

@@ -72,9 +72,10 @@ class DecisionNode {
   void PublishDiagnostics(const decision::Decision& decision,
                           const decision::Health& health,
                           std::uint64_t missed_periods);
-  // At most once every kExtensionsCheckPeriod of ROS time: whether the
-  // theory has several extensions under the cycle's observations (WARN
-  // in the log and on /diagnostics when it has).
+  // At most once every kExtensionsCheckPeriod of ROS time: how many
+  // extensions the theory has under the cycle's observations and where
+  // they differ (the `extensions` value of /diagnostics; INFO in the log
+  // each time the literals they differ on change).
   void CheckExtensions(const ros::Time& now);
   // Every ~clock_timeout of wall time, whether ROS time moves or not.
   void OnWatchdog(const ros::WallTimerEvent& event);
@@ -134,7 +135,7 @@ class DecisionNode {
   // A cycle has run since the start or the latest ~reset.
   bool cycled_ = false;
   ros::Time extensions_checked_;
-  bool several_extensions_ = false;
+  std::vector<std::string> extensions_disputed_;
   std::string extensions_note_ = "not checked yet";
 
   ros::Subscriber resources_sub_;

@@ -813,26 +813,36 @@ TEST_F(DeliberatorTest, ExplainsInTheExtensionWithAddedLiterals) {
             "  decision_failure(inconsistent_observations)  <- observation\n");
 }
 
-// The node warns when the priority order chose among several extensions.
-TEST_F(DeliberatorTest, SaysWhetherTheTheoryHasSeveralExtensions) {
-  auto early = deliberator_->SeveralExtensions();
+// The node reports how many extensions there are and where they differ
+// when the priority order chose among several.
+TEST_F(DeliberatorTest, SummarizesTheExtensions) {
+  auto early = deliberator_->SummarizeExtensions(16);
   ASSERT_FALSE(early.ok());
   EXPECT_EQ(early.error().code, ErrorCode::kInvalidArgument);
 
   Observe(10.0, "boat");
   deliberator_->Cycle(10.0);
-  auto one = deliberator_->SeveralExtensions();
+  auto one = deliberator_->SummarizeExtensions(16);
   ASSERT_TRUE(one.ok()) << one.error().message;
-  EXPECT_FALSE(*one);
+  EXPECT_FALSE(one->several());
+  EXPECT_EQ(one->count, 1u);
+  EXPECT_TRUE(one->disputed.empty());
 
   LoadTheory(std::string(kTheory) + kFallback +
              "n_calm  :: at(boat) :> calm.\n"
              "n_rough :: at(boat) :> ~calm.\n");
   Observe(11.0, "boat");
   deliberator_->Cycle(11.0);
-  auto several = deliberator_->SeveralExtensions();
+  auto several = deliberator_->SummarizeExtensions(16);
   ASSERT_TRUE(several.ok()) << several.error().message;
-  EXPECT_TRUE(*several);
+  EXPECT_TRUE(several->several());
+  EXPECT_EQ(several->count, 2u);
+  EXPECT_FALSE(several->cut);
+  EXPECT_EQ(several->disputed, (std::vector<std::string>{"calm", "~calm"}));
+  auto bounded = deliberator_->SummarizeExtensions(1);
+  ASSERT_TRUE(bounded.ok()) << bounded.error().message;
+  EXPECT_TRUE(bounded->several());
+  EXPECT_TRUE(bounded->cut);
 }
 
 // --- what if ---------------------------------------------------------------

@@ -273,4 +273,52 @@ Theory ConflictingTheory(std::mt19937& random) {
   return theory;
 }
 
+Theory BlockTheory(std::mt19937& random) {
+  Theory theory;
+  const int blocks = std::uniform_int_distribution<int>(2, 4)(random);
+  const int width = kMaxAtoms / blocks;  // atoms per block
+  theory.atoms = blocks * width;
+  std::uniform_int_distribution<int> percent(0, 99);
+  std::uniform_int_distribution<int> sign(0, 1);
+  auto add_default = [&theory](std::vector<int> pre, int consequent) {
+    if (static_cast<int>(theory.defaults.size()) < kMaxDefaults) {
+      theory.defaults.push_back(Default{std::move(pre), consequent});
+    }
+  };
+  for (int b = 0; b < blocks; ++b) {
+    const int first = b * width;
+    const int last = first + width - 1;
+    // The chain p_first -> ... -> p_last, each link of either sign.
+    int literal = 2 * first;
+    for (int a = first; a < last; ++a) {
+      const int next = 2 * (a + 1) + sign(random);
+      theory.rules.push_back(WRule{{literal}, next});
+      literal = next;
+    }
+    // A default at the chain's start, one against its end (blocked by the
+    // chain, or blocking its start), sometimes a third on the start's
+    // opposite.
+    add_default({}, 2 * first);
+    add_default({}, literal ^ 1);
+    if (percent(random) < 40) add_default({}, 2 * first + 1);
+  }
+  // Now and then a bridge between two blocks: a rule or a constraint.
+  const int bridges = percent(random) < 50 ? 0 : 1 + percent(random) % 2;
+  std::uniform_int_distribution<int> block(0, blocks - 1);
+  for (int i = 0; i < bridges; ++i) {
+    const int from = block(random), to = block(random);
+    const int a = 2 * (from * width + percent(random) % width) + sign(random);
+    const int c = 2 * (to * width + percent(random) % width) + sign(random);
+    if (percent(random) < 50) {
+      theory.rules.push_back(WRule{{a}, c});
+    } else {
+      theory.rules.push_back(WRule{{a, c}, kFalse});
+    }
+  }
+  if (percent(random) < 20) {
+    theory.observations.push_back(RandomLiteral(random, theory.atoms));
+  }
+  return theory;
+}
+
 }  // namespace nmr_deliberation::reasoning::reference

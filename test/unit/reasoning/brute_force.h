@@ -88,6 +88,13 @@ Theory RandomTheory(std::mt19937& random, const GeneratorLimits& limits = {});
 // at most kMaxDefaults defaults.
 Theory ConflictingTheory(std::mt19937& random);
 
+// A random theory of two to four blocks over disjoint atoms, each a chain
+// of W rules along its atoms (blocking several rules deep) with opposite
+// defaults at its ends, and now and then a rule or a constraint that joins
+// two blocks: the search must split the independent blocks (up to 2^4
+// extensions or more) and keep the joined ones together.
+Theory BlockTheory(std::mt19937& random);
+
 }  // namespace nmr_deliberation::reasoning::reference
 
 #endif  // NMR_DELIBERATION_TEST_UNIT_REASONING_BRUTE_FORCE_H_

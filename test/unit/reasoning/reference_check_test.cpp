@@ -173,6 +173,19 @@ TEST(ReferenceCheckTest, ConflictingTheoriesHaveTheBruteForceExtensions) {
       counts.checked, counts.multiple, counts.most_extensions);
 }
 
+// Theories of independent blocks, some joined by a bridge: the search
+// enumerates independent components apart and combines their extensions,
+// which must give exactly the brute force's set.
+TEST(ReferenceCheckTest, BlockTheoriesHaveTheBruteForceExtensions) {
+  const Counts counts =
+      CheckRandomTheories(&ref::BlockTheory, kSeed + 3, kTheories / 2);
+  EXPECT_GT(counts.multiple, kTheories / 4);
+  EXPECT_GE(counts.most_extensions, 16);
+  std::printf(
+      "checked %d block theories: %d with several extensions, at most %d\n",
+      counts.checked, counts.multiple, counts.most_extensions);
+}
+
 // W_obs given in three parts: static facts, observations, and extra
 // literals to ComputeExtensionWith. Each part is closed before the next and
 // the first two are kept between computations; the extensions must be
