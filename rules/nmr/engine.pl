@@ -285,8 +285,24 @@ api_set_stack_limit(Bytes) :-
     catch(set_prolog_flag(stack_limit, Bytes), _, true).
 
 %   extension_term(+State, -Term): the reply for State, each list in one
-%   pass over the state's own (kept most recent first).
+%   pass over the state's own (kept most recent first).  A state combined
+%   from independent components (all_extensions/3) is written from its
+%   parts, each turned into text once for all the states that share it:
+%   the literals they all hold first, then each component's, the last
+%   one's first (each in derivation order).
 
+extension_term(S, extension(Texts, Applied, Blocked)) :-
+    arg(4, S, parts(root(Root, RootTerm), Chain)),
+    !,
+    (   var(RootTerm)
+    ->  extension_term(Root, RootTerm)
+    ;   true
+    ),
+    RootTerm = extension(RT, RA, RB),
+    chain_texts(Chain, Ts, As, Bs),
+    append(RT, Ts, Texts),
+    append(RA, As, Applied),
+    append(RB, Bs, Blocked).
 extension_term(S, extension(Texts, Applied, Blocked)) :-
     state_recent(S, K, Recent),
     first_texts_reversed(K, Recent, Texts),
@@ -294,6 +310,30 @@ extension_term(S, extension(Texts, Applied, Blocked)) :-
     applied_texts_reversed(As, [], Applied),
     state_blocked(S, Bs),
     maplist(blocked_text, Bs, Blocked).
+
+chain_texts([], [], [], []).
+chain_texts(c(Delta, Chain, Term), Texts, Applied, Blocked) :-
+    (   var(Term)
+    ->  delta_texts(Delta, DT, DA, DB),
+        chain_texts(Chain, CT, CA, CB),
+        append(DT, CT, Texts0),
+        append(DA, CA, Applied0),
+        append(DB, CB, Blocked0),
+        Term = t(Texts0, Applied0, Blocked0)
+    ;   true
+    ),
+    Term = t(Texts, Applied, Blocked).
+
+delta_texts(d(K, Os, As, Bs, Term), Texts, Applied, Blocked) :-
+    (   var(Term)
+    ->  first_texts_reversed(K, Os, Texts0),
+        applied_texts_reversed(As, [], Applied0),
+        reverse(Bs, InOrder),
+        maplist(blocked_text, InOrder, Blocked0),
+        Term = t(Texts0, Applied0, Blocked0)
+    ;   true
+    ),
+    Term = t(Texts, Applied, Blocked).
 
 applied_texts_reversed([], Applied, Applied).
 applied_texts_reversed([app(Label, C)|As], Acc, Applied) :-

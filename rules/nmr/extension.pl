@@ -867,7 +867,15 @@ blocker(conflict(L, by(LLabel, _, _), CL, by(CLabel, _, _), _), BLit, BRule) :-
 %   priority one first, stopping after Max + 1.  Result is
 %   found(States, More) with at most Max final states and More = true when
 %   another extension exists beyond them.  The final states hold their
-%   literals in Order (the store is back to State0's afterwards).
+%   literals in Order (the store is back to State0's afterwards).  A final
+%   state combined from independent components (below) holds, in place
+%   of its queue, parts(root(S, Free), Chain): the state S the
+%   components were searched from, and Chain, `[]` or c(Delta, Chain1,
+%   Free), what the last component adds to S (Delta = d(K, Literals,
+%   Applied, Blocked, Free), most recent first) above what Chain1 adds.
+%   Every state with the same choices in the first components shares
+%   their chain; its Free variables let a caller turn each part into text
+%   once for all of them (nmr_engine's replies).
 %
 %   An instance whose consequent no extension can block (search_plan/2)
 %   is applied without a choice, before any choice is made: every
@@ -1265,7 +1273,9 @@ link_complement(Nodes, L-V) :-
 
 product_search(Groups, S, Plan, Limit, Found) :-
     maplist(group_extensions(S, Plan, Limit), Groups, Deltas),
-    combine(Deltas, S, Limit, 0-[], _-Found0),
+    S = st(O, G, N, _, D, A, B),
+    combine(Deltas, st(O, G, N, parts(root(S, _), []), D, A, B), Limit,
+            0-[], _-Found0),
     reverse(Found0, Found).
 
 group_extensions(S, Plan, Limit, Group, Deltas) :-
@@ -1281,10 +1291,10 @@ group_extensions(S, Plan, Limit, Group, Deltas) :-
 
 %   delta(+N0, +NA0, +NB0, +Final, -Delta): what the final state adds to
 %   the state of N0 literals, NA0 applied and NB0 blocked instances it
-%   was searched from: d(K, Literals, Applied, Blocked), most recent
-%   first.
+%   was searched from: d(K, Literals, Applied, Blocked, _), most recent
+%   first (the last argument is left free; see all_extensions/3).
 
-delta(N0, NA0, NB0, st(O, _, N, _, _, A, B), d(K, Os, As, Bs)) :-
+delta(N0, NA0, NB0, st(O, _, N, _, _, A, B), d(K, Os, As, Bs, _)) :-
     K is N - N0,
     take(K, O, Os),
     length(A, NA),
@@ -1306,7 +1316,8 @@ take(K, L, Xs) :-
 %   combine(+Deltas, +S0, +Limit, +Acc0, -Acc): Acc is Count-States
 %   (most recent first) with S0 plus one delta of each group, for every
 %   combination until Limit states.  The states share S0's terms (no copy
-%   is made, as findall/3 would).
+%   is made, as findall/3 would); in place of its queue each holds
+%   parts(Root, Chain), Chain the deltas chosen (below).
 
 combine([], S, _, N0-Acc0, N-[S|Acc0]) :-
     N is N0 + 1.
@@ -1314,16 +1325,18 @@ combine([Ds|Dss], S0, Limit, Acc0, Acc) :-
     combine_each(Ds, Dss, S0, Limit, Acc0, Acc).
 
 combine_each([], _, _, _, Acc, Acc).
-combine_each([d(K, Os, As, Bs)|Ds], Dss, S0, Limit, Acc0, Acc) :-
+combine_each([Delta|Ds], Dss, S0, Limit, Acc0, Acc) :-
     (   Acc0 = N-_,
         N >= Limit
     ->  Acc = Acc0
-    ;   S0 = st(O0, G, N0, Q, D, A0, B0),
+    ;   Delta = d(K, Os, As, Bs, _),
+        S0 = st(O0, G, N0, parts(Root, Chain), D, A0, B0),
         append(Os, O0, O),
         N1 is N0 + K,
         append(As, A0, A),
         append(Bs, B0, B),
-        combine(Dss, st(O, G, N1, Q, D, A, B), Limit, Acc0, Acc1),
+        combine(Dss, st(O, G, N1, parts(Root, c(Delta, Chain, _)), D, A, B),
+                Limit, Acc0, Acc1),
         combine_each(Ds, Dss, S0, Limit, Acc1, Acc)
     ).
 
