@@ -51,8 +51,8 @@ std::string ExtensionsNote(const decision::ExtensionsSummary& summary) {
   if (!summary.several()) return summary.count == 0 ? "none" : "one";
   std::string note = std::to_string(summary.count) + (summary.cut ? "+" : "") +
                      ": the priority order chose one; they differ on ";
-  for (std::size_t i = 0;
-       i < summary.disputed.size() && i < kDisputedNamed; ++i) {
+  for (std::size_t i = 0; i < summary.disputed.size() && i < kDisputedNamed;
+       ++i) {
     note += (i == 0 ? "" : ", ") + summary.disputed[i];
   }
   if (summary.disputed.size() > kDisputedNamed) {
@@ -295,9 +295,8 @@ void DecisionNode::CheckExtensions(const ros::Time& now) {
       deliberator_.SummarizeExtensions(kExtensionsCompared);
   if (!summary) {
     extensions_note_ = "unknown: " + summary.error().message;
-    ROS_WARN_STREAM_THROTTLE(
-        60.0,
-        "could not look for a second extension: " << summary.error().message);
+    ROS_WARN_STREAM_THROTTLE(60.0, "could not look for a second extension: "
+                                       << summary.error().message);
     return;
   }
   extensions_note_ = ExtensionsNote(*summary);
@@ -306,8 +305,8 @@ void DecisionNode::CheckExtensions(const ros::Time& now) {
   // once each time the literals they differ on change.
   if (summary->disputed != extensions_disputed_) {
     extensions_disputed_ = summary->disputed;
-    ROS_INFO_STREAM("extensions under the current observations: "
-                    << extensions_note_);
+    ROS_INFO_STREAM(
+        "extensions under the current observations: " << extensions_note_);
   }
 }
 

@@ -12,8 +12,9 @@
 //   - deciding whether there is more than one extension
 //     (ComputeAllExtensions(1)) against clingo's second answer set
 //     (`clingo 2`),
-//   - every extension, at most N (ComputeAllExtensions(N), default 1000),
-//     against clingo enumerating N + 1 answer sets at most,
+//   - every extension, at most N (ComputeAllExtensions(N), default 1000;
+//     the second of two runs), against clingo enumerating N + 1 answer
+//     sets at most,
 // and prints the extensions each found ("N+" when the bound cut the list).
 // The engine's times are its thread's CPU time for the computation, from
 // the observations (the closure of W_obs included, the theory loaded
@@ -252,6 +253,14 @@ bool Measure(Engine& engine, const Theory& theory, int max,
   ok = observe() && ok;
   const auto second = engine.ComputeAllExtensions(1);
   row.e_second = ThreadCpuMs() - c0;
+  // Every extension twice, the second measured: the first reply of a
+  // size not seen before in the process grows the engine's stacks (and
+  // the C++ heap) to its size, once (with diamonds k=12, the first row of
+  // a thousand extensions, 73 ms measured against 15-18 ms at k=16 and
+  // k=20 after it). The decision node computes again and again.
+  ok = observe() && ok;
+  const auto warm = engine.ComputeAllExtensions(static_cast<std::size_t>(max));
+  ok = warm.ok() && ok;
   c0 = ThreadCpuMs();
   ok = observe() && ok;
   const auto all = engine.ComputeAllExtensions(static_cast<std::size_t>(max));
