@@ -72,6 +72,50 @@ TEST(ExtensionSearchTest, IndependentDiamondsHaveTwoToTheKExtensions) {
   EXPECT_TRUE(some->multiple);
 }
 
+// Twenty diamonds are twenty independent components of two extensions
+// each: the search visits 40 final states and combines them, where a
+// search of the whole took 2^20 branches (1,000 of them for the first
+// thousand extensions: 1.6 million inferences; 44,000 now).
+TEST(ExtensionSearchTest, IndependentComponentsAreSearchedApart) {
+  Engine& engine = Load("diamonds20.pl",
+                        "q :: quaker(X) :> pacifist(X).\n"
+                        "r :: republican(X) :> ~pacifist(X).\n"
+                        "w :: pacifist(X) -> dove(X).\n"
+                        "n :: ~pacifist(X) -> hawk(X).\n");
+  std::vector<std::string> observed;
+  for (int i = 0; i < 20; ++i) {
+    observed.push_back("quaker(o" + std::to_string(i) + ")");
+    observed.push_back("republican(o" + std::to_string(i) + ")");
+  }
+  ASSERT_TRUE(engine.SetObservations(observed).ok());
+  const auto all = engine.ComputeAllExtensions(1000);
+  ASSERT_TRUE(all.ok()) << all.error().message;
+  EXPECT_EQ(all->extensions.size(), 1000u);
+  EXPECT_TRUE(all->truncated);
+  EXPECT_LT(all->cost.inferences, 400'000);
+  std::set<std::set<std::string>> distinct;
+  for (const Extension& e : all->extensions) {
+    const std::set<std::string> literals = testing::AsSet(e.literals);
+    EXPECT_EQ(literals.size(), e.literals.size());  // no literal twice
+    EXPECT_EQ(literals.size(), 80u);  // 40 observed, 20 opinions, 20 birds
+    for (int i = 0; i < 20; ++i) {
+      const std::string o = "(o" + std::to_string(i) + ")";
+      EXPECT_NE(literals.count("pacifist" + o),
+                literals.count("~pacifist" + o));
+      EXPECT_EQ(literals.count("dove" + o), literals.count("pacifist" + o));
+      EXPECT_EQ(literals.count("hawk" + o), literals.count("~pacifist" + o));
+    }
+    distinct.insert(literals);
+  }
+  EXPECT_EQ(distinct.size(), 1000u);
+  // The priority extension first: every quaker a pacifist.
+  const std::set<std::string> first =
+      testing::AsSet(all->extensions.front().literals);
+  for (int i = 0; i < 20; ++i) {
+    EXPECT_EQ(first.count("pacifist(o" + std::to_string(i) + ")"), 1u);
+  }
+}
+
 // A default blocked only through a W rule that needs another default's
 // consequent: the analysis must leave it a choice.
 TEST(ExtensionSearchTest, BlockingThroughARuleIsAChoice) {
