@@ -75,7 +75,7 @@ TEST(ExtensionSearchTest, IndependentDiamondsHaveTwoToTheKExtensions) {
 // Twenty diamonds are twenty independent components of two extensions
 // each: the search visits 40 final states and combines them, where a
 // search of the whole took 2^20 branches (1,000 of them for the first
-// thousand extensions: 1.6 million inferences; 44,000 now).
+// thousand extensions: 2.2 million inferences; about 114,000 now).
 TEST(ExtensionSearchTest, IndependentComponentsAreSearchedApart) {
   Engine& engine = Load("diamonds20.pl",
                         "q :: quaker(X) :> pacifist(X).\n"
