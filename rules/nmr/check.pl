@@ -60,6 +60,7 @@ To keep the space small, for each property:
 :- use_module(syntax).
 :- use_module(loader).
 :- use_module(extension).
+:- use_module(engine_state).
 
 :- dynamic poss/1, inst/4, threshold/2.
 
@@ -758,11 +759,10 @@ evaluate(Which, SlotValues, Static, Kind, Allowances, MaxCx, Evaluated,
     ),
     pairs_values(ObsSV, ObsValues),
     nb_setval(nmr_check_counts, counts(0, 0, [])),
-    flag(nmr_static_key, SK, SK),
+    given_key(static, SK),
     forall(combination(Which, ObsValues, Obs0),
            ( exclude(==(absent), Obs0, Obs),
-             flag(nmr_observed_key, K, K + 1),
-             OK is K + 1,
+             next_given_key(observed, OK),
              forall(( member(C, CycleValues),
                       reachable(C, SK-Static, OK-Obs) ),
                     evaluate_case(SK-Static, OK-Obs, C, Kind, Allowances,
@@ -772,7 +772,7 @@ evaluate(Which, SlotValues, Static, Kind, Allowances, MaxCx, Evaluated,
     reverse(Cxs0, Cxs),
     % The observation level kept is the check's last case: the next
     % request of the caller sets its own observations.
-    flag(nmr_observed_key, K1, K1 + 1).
+    next_given_key(observed, _).
 
 %   reachable(+Cycle, +Static, +Observed): the cycle adds a literal only
 %   when the extension without it orders no do_safe (a do_safe is executed

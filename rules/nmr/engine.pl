@@ -28,26 +28,12 @@ literal_atom/2 in extensions).
 :- use_module(extension).
 :- use_module(lint).
 :- use_module(check).
+:- use_module(engine_state).
 
-%   given(Which, Texts, Literals): the static facts (Which = static) and
-%   the observations (Which = observed) in force, as the texts the caller
-%   gave and as literals, held in the global variable nmr_given_Which
-%   (nb_getval/2 hands them out without copying them).  The flags
-%   nmr_static_key and nmr_observed_key number their versions: the store
-%   keeps their closure (nmr_extension, closure_state/4) while the number
-%   stays the same.
-
-given(Which, Texts, Literals) :-
-    given_variable(Which, Var),
-    (   nb_current(Var, given(Texts0, Literals0))
-    ->  Texts = Texts0,
-        Literals = Literals0
-    ;   Texts = [],
-        Literals = []
-    ).
-
-given_variable(static, nmr_given_static).
-given_variable(observed, nmr_given_observed).
+%   The static facts and the observations in force are kept by
+%   nmr_engine_state (given/3, set_given/3), with keys numbering their
+%   versions (given_key/2): the store keeps their closure (nmr_extension,
+%   closure_state/4) while the key stays the same.
 
 %!  api_load(+Files:list, -Reply) is det.
 %
@@ -64,7 +50,7 @@ api_load(Files0, Reply) :-
 %   Reply is ok(N) or error(Code, Msg); on error they are unchanged.
 
 api_set_static_facts(Texts, Reply) :-
-    set_given(static, nmr_static_key, Texts, Reply).
+    replace_given(static, Texts, Reply).
 
 %!  api_set_observations(+Texts:list, -Reply) is det.
 %
@@ -74,24 +60,29 @@ api_set_static_facts(Texts, Reply) :-
 %   parsed again.
 
 api_set_observations(Texts, Reply) :-
-    set_given(observed, nmr_observed_key, Texts, Reply).
+    replace_given(observed, Texts, Reply).
 
-set_given(Which, Flag, Texts, Reply) :-
+%!  replace_given(+Which, +Texts:list, -Reply) is det.
+%
+%   api_set_static_facts/2 (Which = static) and api_set_observations/2
+%   (Which = observed).
+
+replace_given(Which, Texts, Reply) :-
     (   given(Which, Texts0, _),
         Texts0 == Texts
     ->  length(Texts, N),
         Reply = ok(N)
     ;   catch(( maplist(observation_literal, Texts, Lits),
-                given_variable(Which, Var),
-                nb_setval(Var, given(Texts, Lits)),
-                flag(Flag, K, K + 1),
+                set_given(Which, Texts, Lits),
                 length(Lits, N),
                 Reply = ok(N)
               ), E, given_error(E, Texts, Reply))
     ).
 
-%   given_error(+Error, +Texts, -Reply): a resource error is that of the
-%   literals as a whole, not of one of them.
+%!  given_error(+Error, +Texts:list, -Reply) is det.
+%
+%   A resource error is that of the literals as a whole, not of one of
+%   them.
 
 given_error(error(resource_error(What), _), Texts, error(resource, Msg)) :-
     !,
@@ -101,21 +92,22 @@ given_error(error(resource_error(What), _), Texts, error(resource, Msg)) :-
 given_error(E, _, Reply) :-
     error_reply(E, Reply).
 
-%   observation_literal(+Text, -Literal): parse_literal/2, remembering the
-%   texts seen lately (observations change little from one cycle to the
-%   next).
-
-:- dynamic parsed/2.
+%!  observation_literal(+Text, -Literal) is det.
+%
+%   parse_literal/2, remembering the texts seen lately (observations
+%   change little from one cycle to the next).
 
 observation_literal(Text, Literal) :-
     atom_string(Key, Text),
-    (   parsed(Key, Literal0)
+    (   parsed_literal(Key, Literal0)
     ->  Literal = Literal0
     ;   parse_literal(Text, Literal),
         remember_parsed(Key, Literal)
     ).
 
-%   remember_parsed(+Key, +Literal): a literal with a number in it (a
+%!  remember_parsed(+Key:atom, +Literal) is det.
+%
+%   A literal with a number in it (a
 %   datum's value: a position, a battery level) seldom comes back, and one
 %   such text a cycle filled the cache with entries of about 1 kB each
 %   (25 MB over the first 20,000, one long run's growth): it is not
@@ -128,22 +120,21 @@ remember_parsed(_, Literal) :-
     number(X),
     !.
 remember_parsed(Key, Literal) :-
-    flag(nmr_parsed, N, N + 1),
-    (   N >= 2000
-    ->  retractall(parsed(_, _)),
-        flag(nmr_parsed, _, 1)
-    ;   true
-    ),
-    assertz(parsed(Key, Literal)).
+    max_parsed(Max),
+    remember_parsed_literal(Key, Literal, Max).
 
-%   closure(+ExtraTexts, -Result): closure_state/4 of the static facts,
-%   the observations and the literals of ExtraTexts.
+max_parsed(2000).
+
+%!  closure(+ExtraTexts:list, -Result) is det.
+%
+%   closure_state/4 of the static facts, the observations and the
+%   literals of ExtraTexts.
 
 closure(ExtraTexts, Result) :-
     given(static, _, Static),
-    flag(nmr_static_key, SK, SK),
+    given_key(static, SK),
     given(observed, _, Observed),
-    flag(nmr_observed_key, OK, OK),
+    given_key(observed, OK),
     maplist(observation_literal, ExtraTexts, Extra),
     closure_state(SK-Static, OK-Observed, Extra, Result).
 

@@ -21,7 +21,7 @@ The theory in force is the one nmr_loader compiled into module nmr_theory.
 
 The literals derived so far are kept in the store:
 
-  - a trie (the global variable nmr_facts) whose keys are the atoms of the
+  - a trie (store_facts/1) whose keys are the atoms of the
     derived literals, P for both P and ~P (the store never holds both),
     with the value N for P and -N for ~P: one trie_lookup/3 tells whether
     a literal, its complement or neither is derived.  N (1, 2, ...)
@@ -34,13 +34,13 @@ The literals derived so far are kept in the store:
     release/1 for the bound on the entries kept).  trie_lookup/3 and
     trie_update/3 are C, and cost far less than asserting and erasing a
     clause;
-  - the derivations: argument N of a term in the global variable nmr_by
-    (b_setval/2) is by(Label, Kind, Premises), the first derivation of
+  - the derivations: argument N of a term (store_derivations/1, kept for
+    one computation) is by(Label, Kind, Premises), the first derivation of
     the literal numbered N, Kind one of observation, rule, default.  The
     term is set in place with setarg/3 and replaced by one twice as large
     when it is full;
   - the index, for the predicates some body literal scans: a term
-    ix(List1, ..., ListN), the global variable nmr_ix (b_setval/2), whose
+    ix(List1, ..., ListN) (store_index/1, kept for one computation), whose
     arguments (slots) list derived literals, most recent first: all those
     of a predicate and sign, or those of them whose first argument hashes
     to the slot (for a body literal whose first argument is bound when it
@@ -77,8 +77,8 @@ release/1 at its end):
     instance is the smaller head (flush_pending/2, pop_candidate/4).
   - Refused: the keys DefaultIndex-Consequent of the instances found
     blocked (or, in the search for all extensions, left out), most recent
-    first; they are entries of a second trie (the global variable
-    nmr_refused), and removed as literals are (release/1; each branch of
+    first; they are entries of a second trie
+    (store_refused/1), and removed as literals are (release/1; each branch of
     the search removes its own).  An instance whose consequent is
     derived, or that is refused, is never tried again.
   - Applied, Blocked: most recent first.
@@ -102,21 +102,12 @@ the defaults' instances it finds.
 :- use_module(library(ordsets)).
 :- use_module(library(nb_set)).
 :- use_module(syntax).
+:- use_module(engine_state).
 
-%   The trie of the store (the global variable nmr_facts, of the thread that
-%   computes): created at the first computation, replaced by a new one when
-%   a computation was cut short.
-
-facts_trie(T) :-
-    nb_getval(nmr_facts, T).
-
-new_facts_trie :-
-    trie_new(T),
-    nb_setval(nmr_facts, T),
-    trie_new(R),
-    nb_setval(nmr_refused, R),
-    nb_setval(nmr_level_static, none),
-    drop_kept_obs.
+%   The store's tries, its index, derivations, levels and floor are kept by
+%   nmr_engine_state (store_facts/1, store_index/1, ...): a new store is
+%   made at the first computation of a thread, and again when a
+%   computation was cut short (open_store/0).
 
 %!  initial_state(+Observations:list, -Result) is det.
 %
@@ -147,13 +138,13 @@ initial_state(Observations, Result) :-
 
 closure_state(SKey-SLits, OKey-OLits, Extra, Result) :-
     open_store,
-    flag(nmr_theory_generation, TG, TG),
+    theory_generation(TG),
     StaticKey = k(TG, SKey),
     (   restore_level(StaticKey, S1)
     ->  R1 = ok(S1)
-    ;   drop_level(nmr_level_obs),
-        drop_level(nmr_level_static),
-        b_setval(nmr_floor, floor(none, [])),
+    ;   drop_level(observed),
+        drop_level(static),
+        set_store_floor(none, []),
         empty_index(_),
         empty_derivations(_),
         findall(I-cand(Label, C, []), nmr_theory:d_start(I, Label, C), Starts),
@@ -171,7 +162,7 @@ closure_state(SKey-SLits, OKey-OLits, Extra, Result) :-
     ->  (   OKey \== none,
             restore_obs_level(ObsKey, S1, S2)
         ->  R2 = ok(S2)
-        ;   drop_level(nmr_level_obs),
+        ;   drop_level(observed),
             observed(OLits, OSeeds),
             add_and_close(OSeeds, S1, R2),
             (   OKey \== none,
@@ -206,8 +197,9 @@ observed(Literals, Seeds) :-
 %   computations: its literals stay in the trie, and what else it is made
 %   of is kept apart.
 %
-%   The static level is the global variable nmr_level_static, copied there
-%   by nb_setval/2: level(Key, State, Index, h(Derivations)), or `none`.
+%   The static level (static_level/1 of nmr_engine_state, a global
+%   variable copied there by nb_setval/2) is level(Key, State, Index,
+%   h(Derivations)).
 %   A computation restores its index and derivations without copying them
 %   (the derivations in a holder h/1 of its own, which a growth replaces):
 %   what it changes in them (setarg/3) is undone by the backtracking that
@@ -215,68 +207,70 @@ observed(Literals, Seeds) :-
 %
 %   The observation level is built on the static one and holds only what
 %   it adds to it, so that keeping and restoring it costs in proportion to
-%   the observations' closure, not to the static facts: kept_obs(Key,
-%   Ref), Ref a record (recorda/3) of obs_level(K, Order, Log, Pending,
-%   Slots, Derivations), its K literals' derivations (oldest first) and,
+%   the observations' closure, not to the static facts: a record
+%   (kept_obs_level/2 of nmr_engine_state, which tells why a record) of
+%   obs_level(K, Order, Log, Pending, Slots, Derivations), its K literals'
+%   derivations (oldest first) and,
 %   as lists whose tail is left open, the heads it puts on the static
 %   level's order, log and pending instances and on its index slots
 %   (Slot-Heads).  Restoring it binds each open tail to what the static
 %   level holds there (the bindings, as the changes to the index, are
 %   undone by the backtracking that ends the computation); their trie
-%   entries stayed.  A record, rather than a global variable: a global
-%   variable's value lives on the global stack, whose part below it then
-%   outlives the backtracking that ends each computation, for the garbage
-%   collector to reclaim; the observation level changes with the
-%   observations, at most every computation.
+%   entries stayed.
+%
+%   The floor (store_floor/2) is the highest level in force, `static`,
+%   `observed` or `none`, and its log, down to which release/1 undoes.  A
+%   level holds no refusal, since no default was tried in it.
 
-%   The global variable nmr_floor holds floor(Var, Log) for the highest
-%   level in force (Var = none when none is), down to whose log release/1
-%   undoes.  A level holds no refusal, since no default was tried in it.
-
-:- thread_local kept_obs/2.
+%!  restore_level(+Key, -State) is semidet.
+%
+%   State is the static level kept under Key, put back in force.
 
 restore_level(Key, State) :-
-    nb_current(nmr_level_static, level(Key0, State, Ix, h(A))),
+    static_level(level(Key0, State, Ix, h(A))),
     Key0 == Key,
-    b_setval(nmr_ix, Ix),
-    b_setval(nmr_by, h(A)),
+    set_store_index(Ix),
+    set_store_derivations(h(A)),
     arg(2, State, Log),
-    b_setval(nmr_floor, floor(nmr_level_static, Log)),
+    set_store_floor(static, Log),
     note_static(State).
 
-%   keep_level(+Key, +Result): keeps Result's state as the static level
-%   when it is consistent.  Its derivations are kept with room for as many
-%   as the theory needed so far (the flag nmr_by_size), so that a
-%   computation from it seldom grows them.
+%!  keep_level(+Key, +Result) is det.
+%
+%   Keeps Result's state as the static level when it is consistent.  Its
+%   derivations are kept with room for as many as the theory needed so
+%   far (derivations_room/1), so that a computation from it seldom grows
+%   them.
 
 keep_level(Key, Result) :-
     (   Result = ok(State)
-    ->  b_getval(nmr_ix, Ix),
-        b_getval(nmr_by, H0),
+    ->  store_index(Ix),
+        store_derivations(H0),
         roomy_derivations(H0, H),
-        b_setval(nmr_by, H),
-        nb_setval(nmr_level_static, level(Key, State, Ix, H)),
+        set_store_derivations(H),
+        set_static_level(level(Key, State, Ix, H)),
         arg(2, State, Log),
-        b_setval(nmr_floor, floor(nmr_level_static, Log)),
-        flag(nmr_static_serial, Serial, Serial + 1),
+        set_store_floor(static, Log),
+        new_static_serial,
         note_static(State)
     ;   true
     ).
 
-%   note_static(+State): the global variable nmr_static holds
-%   static(Serial, Count), Serial numbering the static levels computed so
-%   far and Count the literals of State, the static level (see
+%!  note_static(+State) is det.
+%
+%   Notes State as the static level of this computation
+%   (note_static_count/2): its number and its literal count (see
 %   state_new_literals/2).
 
 note_static(State) :-
-    flag(nmr_static_serial, Serial, Serial),
+    static_serial(Serial),
     arg(3, State, N),
-    b_setval(nmr_static, static(Serial, N)).
+    note_static_count(Serial, N).
 
 roomy_derivations(H0, H) :-
     arg(1, H0, A0),
     functor(A0, _, Size0),
-    flag(nmr_by_size, Wanted, Wanted),
+    derivations_room(Wanted),
     (   Size0 >= Wanted
     ->  H = H0
     ;   functor(A, by, Wanted),
@@ -299,15 +293,13 @@ keep_obs_level(Key, st(_, G1, N1, q(_, _, P1, _), _, _, _),
         open_heads_above(P2, P1, Pending, PT, _),
         msort(Added, Sorted),
         clumped(Sorted, Counts),
-        b_getval(nmr_ix, Ix),
+        store_index(Ix),
         slot_heads(Counts, Ix, Slots),
-        b_getval(nmr_by, h(A)),
+        store_derivations(h(A)),
         derivations_above(N1, N2, A, Bys),
-        drop_kept_obs,
-        recorda(nmr_level_obs,
-                obs_level(K, Order-OT, Log-GT, Pending-PT, Slots, Bys), Ref),
-        assertz(kept_obs(Key, Ref)),
-        b_setval(nmr_floor, floor(nmr_level_obs, G2))
+        keep_obs_level(Key,
+                       obs_level(K, Order-OT, Log-GT, Pending-PT, Slots, Bys)),
+        set_store_floor(observed, G2)
     ;   true
     ).
 
@@ -316,19 +308,18 @@ keep_obs_level(Key, st(_, G1, N1, q(_, _, P1, _), _, _, _),
 
 restore_obs_level(Key, st(O1, G1, N1, q(So, H, P1, Seq), D, A, B),
                   st(O2, G2, N2, q(So, H, P2, Seq), D, A, B)) :-
-    kept_obs(Key, Ref),
-    instance(Ref, obs_level(K, O2-O1, G2-G1, P2-P1, Slots, Bys)),
+    kept_obs_level(Key, obs_level(K, O2-O1, G2-G1, P2-P1, Slots, Bys)),
     N2 is N1 + K,
-    b_getval(nmr_ix, Ix),
+    store_index(Ix),
     restore_slots(Slots, Ix),
-    b_getval(nmr_by, By),
+    store_derivations(By),
     (   N2 > N1
     ->  put_by(By, N2, _),
         arg(1, By, Array),
         restore_derivations(Bys, N1, Array)
     ;   true
     ),
-    b_setval(nmr_floor, floor(nmr_level_obs, G2)).
+    set_store_floor(observed, G2).
 
 %   open_heads(+K, +List, -Heads, -Tail): Heads is the first K elements of
 %   List followed by the variable Tail.
@@ -397,29 +388,25 @@ restore_derivations([By|Bys], N0, A) :-
     setarg(N, A, By),
     restore_derivations(Bys, N, A).
 
-%   drop_kept_obs: forgets the observation level kept (its literals stay
-%   in the store: drop_level/1 removes them first).
+%!  drop_level(+Level) is det.
+%
+%   Removes the literals of Level (`observed` or `static`) from the store
+%   and forgets it (the observation level first: the static level is
+%   below it).
 
-drop_kept_obs :-
-    forall(retract(kept_obs(_, Ref)), erase(Ref)).
-
-%   drop_level(+Var): removes the literals of level Var from the store
-%   (the observation level first: the static level is below it).
-
-drop_level(nmr_level_obs) :-
-    (   kept_obs(_, Ref)
-    ->  instance(Ref, obs_level(_, _, Log-Below, _, _, _)),
-        facts_trie(T),
+drop_level(observed) :-
+    (   kept_obs_level(_, obs_level(_, _, Log-Below, _, _, _))
+    ->  store_facts(T),
         forget_to(Log, Below, T),
-        drop_kept_obs
+        drop_kept_obs_level
     ;   true
     ).
-drop_level(nmr_level_static) :-
-    (   nb_current(nmr_level_static, level(_, State, _, _))
+drop_level(static) :-
+    (   static_level(level(_, State, _, _))
     ->  arg(2, State, Log),
-        facts_trie(T),
+        store_facts(T),
         forget_to(Log, [], T),
-        nb_setval(nmr_level_static, none)
+        clear_static_level
     ;   true
     ).
 
@@ -438,13 +425,13 @@ forget_to(Log, Log0, T) :-
 %   computation cut short by an exception) is replaced by an empty one.
 
 open_store :-
-    (   nb_current(nmr_facts, _),
-        flag(nmr_store_in_use, 0, 1)
+    (   store_exists,
+        claim_store
     ->  true
-    ;   flag(nmr_store_in_use, _, 1),
-        new_facts_trie
+    ;   mark_store_in_use,
+        new_store
     ),
-    b_setval(nmr_static, static(-1, 0)).
+    note_static_count(-1, 0).
 
 %!  static_part(+Known, -Part) is det.
 %
@@ -454,10 +441,10 @@ open_store :-
 %   derivation order.
 
 static_part(Known, Part) :-
-    b_getval(nmr_static, static(Serial, _)),
+    noted_static(Serial, _),
     (   Serial == Known
     ->  Part = same
-    ;   nb_current(nmr_level_static, level(_, State, _, _))
+    ;   static_level(level(_, State, _, _))
     ->  state_literals(State, Literals),
         Part = static(Serial, Literals)
     ;   Part = static(Serial, [])
@@ -478,7 +465,7 @@ state_new_literals(State, Ls) :-
 %   K of Recent, most recent first.
 
 state_recent(st(O, _, N, _, _, _, _), K, O) :-
-    b_getval(nmr_static, static(_, NS)),
+    noted_static(_, NS),
     K is N - NS.
 
 take_reversed(K, O, Acc, Ls) :-
@@ -502,19 +489,19 @@ release(State) :-
     ->  unrefuse_to(Refusals, [])
     ;   arg(5, State, Log)
     ),
-    facts_trie(T),
-    b_getval(nmr_ix, Ix),
-    b_getval(nmr_floor, floor(_, Floor)),
+    store_facts(T),
+    store_index(Ix),
+    store_floor(_, Floor),
     undo_to(Log, Floor, T, Ix),
     roomy_levels,
     trie_property(T, value_count(Kept)),
     (   max_released(Max),
         Kept > Max
     ->  trie_destroy(T),
-        new_facts_trie
+        new_store
     ;   true
     ),
-    flag(nmr_store_in_use, _, 0).
+    mark_store_free.
 
 %   max_released(-Max): the released literals stay in the trie with the
 %   value 0 (they are not derived), so that the next computation, which
@@ -531,7 +518,7 @@ release(State) :-
 max_released(20000).
 
 %   roomy_levels: the static level's derivations get room for as many as
-%   the theory needed so far (the flag nmr_by_size, which a computation
+%   the theory needed so far (derivations_room/1, which a computation
 %   that grew them raised), so that the next computation from it does not
 %   grow them again; the level's own entries are copied, none beyond.
 %   Only its derivations are replaced (nb_setarg/3): the rest of the level
@@ -539,10 +526,10 @@ max_released(20000).
 %   backtracking that ends the computation takes off.
 
 roomy_levels :-
-    (   nb_current(nmr_level_static, Level),
+    (   static_level(Level),
         Level = level(_, State, _, h(A0)),
         functor(A0, _, Room),
-        flag(nmr_by_size, Wanted, Wanted),
+        derivations_room(Wanted),
         Room < Wanted
     ->  arg(3, State, N),
         functor(A, by, Wanted),
@@ -577,18 +564,18 @@ empty_index(Ix) :-
     length(Empties, N),
     maplist(=([]), Empties),
     Ix =.. [ix|Empties],
-    b_setval(nmr_ix, Ix).
+    set_store_index(Ix).
 
 %   empty_derivations(-H): the derivations of an empty store, h(Array),
-%   Array as large as the largest one needed so far (the flag
-%   nmr_by_size), which the same theory needs again.
+%   Array as large as the largest one needed so far
+%   (derivations_room/1), which the same theory needs again.
 
 empty_derivations(H) :-
-    flag(nmr_by_size, Size0, Size0),
+    derivations_room(Size0),
     Size is max(256, Size0),
     functor(A, by, Size),
     H = h(A),
-    b_setval(nmr_by, H).
+    set_store_derivations(H).
 
 %   put_by(+H, +N, +By): By is the derivation of literal N.  (setarg/3
 %   fails when N is beyond the array, which then grows.)  add_positive/8
@@ -602,7 +589,7 @@ put_by(H, N, By) :-
     ;   functor(A, _, Size),
         Size2 is Size * 2,
         functor(A2, by, Size2),
-        flag(nmr_by_size, _, Size2),
+        set_derivations_room(Size2),
         copy_args(Size, A, A2),
         setarg(1, H, A2),
         setarg(N, A2, By)
@@ -616,7 +603,7 @@ copy_args(I, A, A2) :-
     copy_args(I1, A, A2).
 
 by_of(N, By) :-
-    b_getval(nmr_by, h(A)),
+    store_derivations(h(A)),
     arg(N, A, By).
 
 %!  priority_extension(+State0, -State) is det.
@@ -628,10 +615,10 @@ by_of(N, By) :-
 %   blocked instance stays blocked, since states only grow.
 
 priority_extension(st(O, G, N, q(So, H, P, Seq), D, A, B), S) :-
-    nb_getval(nmr_facts, T),
-    nb_getval(nmr_refused, R),
-    b_getval(nmr_ix, Ix),
-    b_getval(nmr_by, By),
+    store_facts(T),
+    store_refused(R),
+    store_index(Ix),
+    store_derivations(By),
     apply_loop(So, H, P, Seq, O, G, N, D, A, B, T, R, Ix, By, S).
 
 %   apply_loop(+Sorted, +Heap, +Pending, +Seq, +O, +G, +N, +D, +A, +B, +T,
@@ -682,8 +669,8 @@ next_candidate(S0, Key, Cand, Status, S) :-
     flush_pending(Q00, Q0),
     pop_candidate(Q0, Idx, Cand0, Q1),
     Cand0 = cand(_, C0, _),
-    nb_getval(nmr_facts, T),
-    nb_getval(nmr_refused, R),
+    store_facts(T),
+    store_refused(R),
     (   candidate_status(Idx, C0, T, R, Status0)
     ->  Key = Idx-C0,
         Cand = Cand0,
@@ -816,7 +803,7 @@ add_blocked(Blk, st(O, G, N, Q, D, A, B),
             st(O, G, N, Q, D, A, [Blk|B])).
 
 refuse(Key, st(O, G, N, Q, D, A, B), st(O, G, N, Q, [Key|D], A, B)) :-
-    nb_getval(nmr_refused, R),
+    store_refused(R),
     trie_insert(R, Key, true).
 
 state_refusals(st(_, _, _, _, D, _, _), D).
@@ -827,7 +814,7 @@ state_refusals(st(_, _, _, _, D, _, _), D).
 unrefuse_to(D, D0) :-
     (   D == D0
     ->  true
-    ;   nb_getval(nmr_refused, R),
+    ;   store_refused(R),
         unrefuse_to(D, D0, R)
     ).
 
@@ -845,8 +832,8 @@ state_log(st(_, G, _, _, _, _, _), G).
 %   (a tail of Log).
 
 undo_to(Log, Log0) :-
-    facts_trie(T),
-    b_getval(nmr_ix, Ix),
+    store_facts(T),
+    store_index(Ix),
     undo_to(Log, Log0, T, Ix).
 
 %   blocker(+Conflict, -Literal, -RuleLabel): the literal that blocks a
@@ -986,8 +973,8 @@ safe_instance(Plan, Idx-_) :-
 
 apply_one_safe(Idx-Cand, S0, S) :-
     Cand = cand(_, C, _),
-    nb_getval(nmr_facts, T),
-    nb_getval(nmr_refused, R),
+    store_facts(T),
+    store_refused(R),
     (   candidate_status(Idx, C, T, R, Status)
     ->  try_consequent(Cand, Status, S0, Res),
         (   Res = ok(S)
@@ -1052,7 +1039,7 @@ still_blockable([Idx-Cand|T], Plan, Open) :-
     ->  Open = Open1
     ;   Plan = plan(_, Fixed),
         rb_lookup(NC, Js, Fixed),
-        nb_getval(nmr_refused, R),
+        store_refused(R),
         member(J, Js),
         \+ trie_lookup(R, J-NC, _)
     ->  Open = [Idx-Cand|Open1]
@@ -1241,12 +1228,11 @@ predecessors(Keys, Pred, Next) :-
 %   body key of, Cons the consequent keys of the defaults in order.
 
 conflict_graph(Graph) :-
-    flag(nmr_theory_generation, Gen, Gen),
-    (   nb_current(nmr_conflict_graph, graph(Gen0, Graph0)),
-        Gen0 == Gen
+    theory_generation(Gen),
+    (   cached_conflict_graph(Gen, Graph0)
     ->  Graph = Graph0
     ;   build_conflict_graph(Graph),
-        nb_setval(nmr_conflict_graph, graph(Gen, Graph))
+        cache_conflict_graph(Gen, Graph)
     ).
 
 build_conflict_graph(g(Rules, ByBody, Cons)) :-
@@ -1300,7 +1286,7 @@ all_blocked([Cand|T], S0, S) :-
 %   without refusals.
 
 consequent_status(C, Status) :-
-    nb_getval(nmr_facts, T),
+    store_facts(T),
     (   C = ~(K)
     ->  (   trie_lookup(T, K, V),
             V =\= 0
@@ -1396,18 +1382,18 @@ premise_derivations([L|Ls], Depth, B0, B, [D|Ds]) :-
 
 holds(~(A)) :-
     !,
-    nb_getval(nmr_facts, T),
+    store_facts(T),
     trie_lookup(T, A, V),
     V < 0.
 holds(A) :-
-    nb_getval(nmr_facts, T),
+    store_facts(T),
     trie_lookup(T, A, V),
     V > 0.
 
 %   fact_by(+Literal, -By) is semidet: the derivation of a derived literal.
 
 fact_by(L, By) :-
-    nb_getval(nmr_facts, T),
+    store_facts(T),
     (   L = ~(A)
     ->  trie_lookup(T, A, V),
         V < 0,
@@ -1425,7 +1411,7 @@ fact_by(L, By) :-
 %   0, never deleted.)
 
 store_size(N) :-
-    facts_trie(T),
+    store_facts(T),
     aggregate_all(count, (trie_gen(T, _, V), V =\= 0), N).
 
 %   add_and_close(+Pending, +S0, -Result): adds the literals L-By of
@@ -1434,9 +1420,9 @@ store_size(N) :-
 %   the store's log when the conflict was found.
 
 add_and_close(Items, st(O0, G0, N0, q(So, H, P0, Seq), D, A, B), Result) :-
-    nb_getval(nmr_facts, T),
-    b_getval(nmr_ix, Ix),
-    b_getval(nmr_by, By),
+    store_facts(T),
+    store_index(Ix),
+    store_derivations(By),
     news(Items, T, Ix, By, O0, G0, N0, Q, Q, P0, R),
     (   R = ok(O, G, N, P)
     ->  Result = ok(st(O, G, N, q(So, H, P, Seq), D, A, B))

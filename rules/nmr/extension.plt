@@ -3,6 +3,7 @@
 :- use_module(loader).
 :- use_module(extension).
 :- use_module(syntax).
+:- use_module(engine_state).
 
 theory(Text) :-
     tmp_file_stream(text, File, S),
@@ -260,7 +261,7 @@ test(level_keeps_grown_derivations) :-
     maplist([N, n(N)]>>true, Ns, Obs),
     closure_literals(1-[s(a)], 1-[], [], _),
     closure_literals(1-[s(a)], 2-[s(b)|Obs], [], _),
-    nb_getval(nmr_level_static, level(_, _, _, h(A))),
+    static_level(level(_, _, _, h(A))),
     functor(A, _, Room),
     Room >= 1200,
     closure_literals(1-[s(a)], 3-[t(c)], [], L),
@@ -273,8 +274,7 @@ test(observation_level_restored) :-
     theory("w :: a(X), b(Y) -> c(X, Y).\nw2 :: c(X, Y) -> e(Y, X).\n\
 d :: e(Y, X), ~f(X) :> g(X).\nd2 :: b(Y) :> h(Y).\n"),
     closure_literals(1-[a(1), b(2)], 1-[b(3), ~f(1)], [], L1),
-    nmr_extension:kept_obs(_, Ref),
-    instance(Ref, obs_level(K, _, _, _, _, _)),
+    kept_obs_level(_, obs_level(K, _, _, _, _, _)),
     K =:= 4,
     closure_literals(1-[a(1), b(2)], 1-[b(3), ~f(1)], [], L2),
     closure_literals(1-[a(1), b(2)], 1-[b(3), ~f(1)], [a(5)], L3),
@@ -297,7 +297,7 @@ test(large_observation_closure_not_kept) :-
     numlist(1, Half, Ns),
     maplist([N, n(N)]>>true, Ns, Obs),
     closure_literals(1-[], 1-Obs, [], L1),
-    \+ nmr_extension:kept_obs(_, _),
+    \+ kept_obs_level(_, _),
     nmr_extension:store_size(0),
     closure_literals(1-[], 1-Obs, [q], L2),
     nmr_extension:store_size(0),

@@ -78,6 +78,7 @@ they are (defaults).
 :- use_module(library(rbtrees)).
 :- use_module(library(pairs)).
 :- use_module(syntax).
+:- use_module(engine_state).
 
 :- dynamic
     nmr_theory:w_fact/2,
@@ -666,18 +667,15 @@ install(Rules, NDefaults, NWRules) :-
     retractall(nmr_theory:fire_chunk(_, _, _, _, _, _, _, _)),
     retractall(nmr_theory:scan(_, _)),
     retractall(nmr_theory:scan_list(_, _, _, _, _)),
-    flag(nmr_scan_id, _, 0),
-    flag(nmr_by_size, _, 0),
-    flag(nmr_theory_generation, G, G + 1),
+    new_theory_state,
     retractall(nmr_theory:index_p(_, _, _, _, _)),
     retractall(nmr_theory:index_n(_, _, _, _, _)),
     retractall(nmr_theory:rule_at(_, _, _, _)),
     retractall(nmr_theory:rule_keys(_, _, _, _)),
     retractall(nmr_theory:index_key(_, _)),
     retractall(nmr_theory:index_slots(_)),
-    flag(nmr_index_slots, _, 0),
     install_rules(Rules, Triggers, 0-0, NDefaults-NWRules),
-    flag(nmr_index_slots, NSlots, NSlots),
+    index_slots_used(NSlots),
     assertz(nmr_theory:index_slots(NSlots)),
     compile_index_updates,
     compile_triggers(Triggers).
@@ -920,8 +918,7 @@ one_scan(Rest, Pre, Slot, L, Post) :-
 
 scan_list_goal(Kind, Before, L, PostGoals, Guard, Item, Ls, A, B,
                nmr_theory:scan_list(Id, Ls, Vars, A, B)) :-
-    flag(nmr_scan_id, Id0, Id0 + 1),
-    Id is Id0 + 1,
+    next_scan_id(Id),
     term_variables(Before, VarList),
     Vars =.. [v|VarList],
     append([X = L|PostGoals], Guard, MatchGoals),
@@ -950,8 +947,7 @@ scan_list_goal(Kind, Before, L, PostGoals, Guard, Item, Ls, A, B,
 %   Item.
 
 scan_goal(Goals, Item, nmr_theory:scan(Id, Vars)) :-
-    flag(nmr_scan_id, Id0, Id0 + 1),
-    Id is Id0 + 1,
+    next_scan_id(Id),
     term_variables(Goals-Item, VarList),
     Vars =.. [v|VarList],
     conj(Goals, Body),
@@ -1190,8 +1186,7 @@ index_slot(Key, Slot) :-
         ->  hash_buckets(Width)
         ;   Width = 1
         ),
-        flag(nmr_index_slots, Used, Used + Width),
-        Slot is Used + 1,
+        allocate_index_slots(Width, Slot),
         assertz(nmr_theory:index_key(Key, Slot))
     ).
 

@@ -33,6 +33,8 @@ written by literal_text/2 reads back as the same term with parse_literal/2.
 :- op(1050, xfx, :>).
 :- op(900, fy, ~).
 
+:- use_module(engine_state).
+
 %!  nmr_read_options(-VarNames, -Options) is det.
 %
 %   Options for read_term/3 that read with the rule language's operators,
@@ -329,23 +331,12 @@ texts([L|Ls], Cache, [T|Ts]) :-
         texts(Ls, Cache1, Ts)
     ).
 
-%   The texts of the literals written lately, in a trie (the global
-%   variable nmr_texts, of the thread that writes): the same literals come
+%   The texts of the literals written lately, in a trie (text_cache/1 of
+%   nmr_engine_state, of the thread that writes): the same literals come
 %   back every decision cycle, and writing a term costs far more than
 %   finding it here.  The cache is replaced by an empty one when it holds
 %   max_cached_texts/1.  Only ground literals are cached (a trie holds
 %   variants, not instances).
-
-text_cache(Cache) :-
-    (   nb_current(nmr_texts, Cache0)
-    ->  Cache = Cache0
-    ;   new_text_cache,
-        nb_getval(nmr_texts, Cache)
-    ).
-
-new_text_cache :-
-    trie_new(Cache),
-    nb_setval(nmr_texts, Cache).
 
 %   As with the store's trie (max_released/1 in nmr_extension), a literal
 %   holding a number computed from the observations is new almost every
@@ -359,8 +350,7 @@ remember_text(Cache, Literal, Text) :-
     ->  trie_property(Cache, value_count(N)),
         max_cached_texts(Max),
         (   N >= Max
-        ->  new_text_cache,
-            nb_getval(nmr_texts, Cache1)
+        ->  new_text_cache(Cache1)
         ;   Cache1 = Cache
         ),
         trie_insert(Cache1, Literal, Text)
