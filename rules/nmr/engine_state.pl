@@ -42,7 +42,9 @@
             keep_obs_level/2,
             drop_kept_obs_level/0,
             cached_conflict_graph/2,
-            cache_conflict_graph/2
+            cache_conflict_graph/2,
+            % The accessors above, expanded in line where they are called
+            goal_expansion/2
           ]).
 
 /** <module> Every piece of mutable state the engine keeps between goals
@@ -91,7 +93,9 @@ The state, by owner:
   | conflict graph            | nb nmr_conflict_graph   | nmr_extension      | nmr_extension      |
 
 Every predicate here is a thin wrapper over the builtin it names; what
-the values mean is told where they are used.
+the values mean is told where they are used.  Those that wrap one builtin
+are expanded in line where they are called (goal_expansion/2, at the
+end), so that reading the state costs what the builtin costs.
 */
 
                  /*******************************
@@ -187,9 +191,10 @@ set_given(Which, Texts, Literals) :-
 %   The version of the static facts or of the observations: the store
 %   keeps their closure while it stays the same.
 
-given_key(Which, Key) :-
-    given_flag(Which, Flag),
-    flag(Flag, Key, Key).
+given_key(static, Key) :-
+    flag(nmr_static_key, Key, Key).
+given_key(observed, Key) :-
+    flag(nmr_observed_key, Key, Key).
 
 %!  next_given_key(+Which, -Key:integer) is det.
 %
@@ -353,7 +358,7 @@ set_store_floor(Level, Log) :-
 
 static_level(Level) :-
     nb_current(nmr_level_static, Level),
-    Level \== none.
+    Level = level(_, _, _, _).
 
 %!  set_static_level(+Level) is det.
 %
@@ -436,3 +441,49 @@ cached_conflict_graph(Gen, Graph) :-
 
 cache_conflict_graph(Gen, Graph) :-
     nb_setval(nmr_conflict_graph, graph(Gen, Graph)).
+
+                 /*******************************
+                 *      IN-LINE EXPANSION       *
+                 *******************************/
+
+%!  goal_expansion(+Goal, -Expansion) is semidet.
+%
+%   A call of an accessor that wraps one builtin (with a test or some
+%   arithmetic) is compiled as the body of its clause, in the module that
+%   calls it: the state is then read as cheaply as when each module read
+%   its own globals, and is still named only here.  Exported, so that it
+%   runs in every module that imports this one; only a call that matches
+%   exactly one clause is expanded.
+
+goal_expansion(Goal, Body) :-
+    callable(Goal),
+    functor(Goal, Name, Arity),
+    in_line(Name/Arity),
+    findall(Goal-Body0, clause(Goal, Body0), [Goal-Body]).
+
+in_line(theory_generation/1).
+in_line(next_scan_id/1).
+in_line(allocate_index_slots/2).
+in_line(index_slots_used/1).
+in_line(derivations_room/1).
+in_line(set_derivations_room/1).
+in_line(given_key/2).
+in_line(store_exists/0).
+in_line(store_facts/1).
+in_line(store_refused/1).
+in_line(claim_store/0).
+in_line(mark_store_in_use/0).
+in_line(mark_store_free/0).
+in_line(store_index/1).
+in_line(set_store_index/1).
+in_line(store_derivations/1).
+in_line(set_store_derivations/1).
+in_line(store_floor/2).
+in_line(set_store_floor/2).
+in_line(static_level/1).
+in_line(set_static_level/1).
+in_line(clear_static_level/0).
+in_line(new_static_serial/0).
+in_line(static_serial/1).
+in_line(note_static_count/2).
+in_line(noted_static/2).
