@@ -833,6 +833,15 @@ triggers_code([Trig0|Trigs], Args, T, Ix, W0, W, D0, D, Body) :-
         triggers_code(Trigs, Args, T, Ix, W1, W, D1, D, Rest)
     ).
 
+%!  trigger_code(+Trigger, +Args, ?T, ?Ix, ?W0, ?W, ?D0, ?D, -Code) is det.
+%
+%   The code of one trigger for a new literal whose arguments are Args:
+%   match the rest of the body, and give each instance found as an item
+%   of the W rules' list W0-W or of the defaults' D-D0 (trigger_output/9),
+%   leaving the other list as it is.  Without a scan the trigger has at
+%   most one instance (if-then-else); with one scan it walks that index
+%   slot (scan_list_goal/10); with more it collects them with findall/3.
+
 trigger_code(trig(Kind, Lit, Rest, Head, Prems, Grows), Args, T, Ix,
              W0, W, D0, D, Code) :-
     (   Lit = ~(Pat)
@@ -842,59 +851,49 @@ trigger_code(trig(Kind, Lit, Rest, Head, Prems, Grows), Args, T, Ix,
     Pat =.. [_|Pats],
     arg_checks(Pats, Args, Args, Checks),
     goals_code(Rest, T, Ix, Goals),
-    (   memberchk(idx(_, _), Rest)
-    ->  Det = false
-    ;   Det = true
-    ),
     (   Grows == yes
     ->  Guard = [nmr_extension:size_guard(yes, Head, Label)]
     ;   Guard = []
     ),
-    (   Kind = w(Label)
-    ->  Item = Head-by(Label, rule, Prems),
-        D = D0,
-        (   Det == true
-        ->  append(Guard, [W0 = [Item|W]], Then),
-            if_then(Checks, Goals, Then, W0 = W, Code)
-        ;   one_scan(Rest, Pre, Slot, L, Post)
-        ->  goals_code(Pre, T, Ix, PreGoals),
-            goals_code(Post, T, Ix, PostGoals),
-            scan_list_goal(w, Args-Checks-PreGoals-T, L, PostGoals, Guard,
-                           Item, Ls, W, W0, ScanGoal),
-            slot_goal(Slot, Ix, Ls, SlotGoal),
-            if_then(Checks, PreGoals, [SlotGoal, ScanGoal],
-                    W0 = W, Code)
-        ;   append(Goals, Guard, Found),
-            scan_goal(Found, Item, FoundGoal),
-            if_then(Checks, [],
-                    [ findall(Item, FoundGoal, Items),
-                      nmr_extension:rev_append(Items, W, W0)
-                    ],
-                    W0 = W, Code)
-        )
-    ;   Kind = d(Index, Label),
-        Item = Index-cand(Label, Head, Prems),
-        W = W0,
-        (   Det == true
-        ->  append(Guard, [D = [Item|D0]], Then),
-            if_then(Checks, Goals, Then, D = D0, Code)
-        ;   one_scan(Rest, Pre, Slot, L, Post)
-        ->  goals_code(Pre, T, Ix, PreGoals),
-            goals_code(Post, T, Ix, PostGoals),
-            scan_list_goal(d, Args-Checks-PreGoals-T, L, PostGoals, Guard,
-                           Item, Ls, D, D0, ScanGoal),
-            slot_goal(Slot, Ix, Ls, SlotGoal),
-            if_then(Checks, PreGoals, [SlotGoal, ScanGoal],
-                    D = D0, Code)
-        ;   append(Goals, Guard, Found),
-            scan_goal(Found, Item, FoundGoal),
-            if_then(Checks, [],
-                    [ findall(Item, FoundGoal, Items),
-                      lists:append(Items, D0, D)
-                    ],
-                    D = D0, Code)
-        )
+    trigger_output(Kind, Head, Prems, W0, W, D0, D, Label,
+                   output(ScanKind, Item, Out, In, ScanA-ScanB,
+                          Items-Collect)),
+    (   \+ memberchk(idx(_, _), Rest)
+    ->  append(Guard, [Out = [Item|In]], Then),
+        if_then(Checks, Goals, Then, Out = In, Code)
+    ;   one_scan(Rest, Pre, Slot, L, Post)
+    ->  goals_code(Pre, T, Ix, PreGoals),
+        goals_code(Post, T, Ix, PostGoals),
+        scan_list_goal(ScanKind, Args-Checks-PreGoals-T, L, PostGoals, Guard,
+                       Item, Ls, ScanA, ScanB, ScanGoal),
+        slot_goal(Slot, Ix, Ls, SlotGoal),
+        if_then(Checks, PreGoals, [SlotGoal, ScanGoal], Out = In, Code)
+    ;   append(Goals, Guard, Found),
+        scan_goal(Found, Item, FoundGoal),
+        if_then(Checks, [], [findall(Item, FoundGoal, Items), Collect],
+                Out = In, Code)
     ).
+
+%!  trigger_output(+Kind, +Head, +Prems, ?W0, ?W, ?D0, ?D, -Label,
+%!                 -Output) is det.
+%
+%   Where a trigger of a rule of Kind puts its instances: Output is
+%   output(ScanKind, Item, Out, In, A-B, Items-Collect), each instance an
+%   Item consed on In to give Out (the other list is passed on as it is),
+%   A and B the accumulator pair of scan_list_goal/10, and Collect the goal
+%   that adds the Items findall/3 found.  A W rule's instances (W0-W) come
+%   in derivation order: those found most recent first are reversed onto
+%   W; a default's (D-D0), most recent first, are put before D0 as they
+%   are.
+
+trigger_output(w(Label), Head, Prems, W0, W, D0, D, Label,
+               output(w, Head-by(Label, rule, Prems), W0, W, W-W0,
+                      Items-(nmr_extension:rev_append(Items, W, W0)))) :-
+    D = D0.
+trigger_output(d(Index, Label), Head, Prems, W0, W, D0, D, Label,
+               output(d, Index-cand(Label, Head, Prems), D, D0, D-D0,
+                      Items-(lists:append(Items, D0, D)))) :-
+    W = W0.
 
 %   one_scan(+Rest, -Pre, -Slot, -L, -Post): Rest has one index scan
 %   idx(Slot, L), between the goals Pre and Post.
