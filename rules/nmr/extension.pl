@@ -59,14 +59,16 @@ initial_state/2 empties the store first, so a computation cut short by an
 exception leaves nothing behind that matters.
 
 The state is a term threaded through the computation (and handed to
-release/1 at its end):
+release/1 at its end), read and built through named accessors
+(state_log/2, state_count/2, add_applied/4, ...; the section `The state'
+below):
 
-    st(Order, Log, Count, Cands, Refused, Applied, Blocked)
+    st(Order, Log, Count, Queue, Refusals, Applied, Blocked)
 
   - Order: the literals, most recent first.
   - Log: the keys and index slots added to, most recent first.
   - Count: the number of literals, the number of the last derivation.
-  - Cands: q(Sorted, Heap, Pending, Seq), the instances whose
+  - Queue: q(Sorted, Heap, Pending, Seq), the instances whose
     prerequisite held when they were found, waiting to be tried in the
     order of their default's position, then of the order they were found.
     New instances are consed on Pending as DefaultIndex-cand(Label,
@@ -75,7 +77,7 @@ release/1 at its end):
     cheap), others go to the pairing heap Heap (library(heaps)) with the
     priority DefaultIndex << 32 + Seq (Seq counts them); the next
     instance is the smaller head (flush_pending/2, pop_candidate/4).
-  - Refused: the keys DefaultIndex-Consequent of the instances found
+  - Refusals: the keys DefaultIndex-Consequent of the instances found
     blocked (or, in the search for all extensions, left out), most recent
     first; they are entries of a second trie
     (store_refused/1), and removed as literals are (release/1; each branch of
@@ -103,6 +105,125 @@ the defaults' instances it finds.
 :- use_module(library(nb_set)).
 :- use_module(syntax).
 :- use_module(engine_state).
+
+                 /*******************************
+                 *          THE STATE           *
+                 *******************************/
+
+%   The state st(Order, Log, Count, Queue, Refusals, Applied, Blocked) (see
+%   the module's comment) is read and built through the predicates below;
+%   the loops that step through many states (apply_loop/9, news/11) match
+%   it in their heads instead, to spare a call per step.
+
+%!  new_state(+Pending:list, -State) is det.
+%
+%   The state of an empty store whose queue holds the instances Pending
+%   (DefaultIndex-cand(Label, Consequent, Premises), most recent first).
+
+new_state(Pending, st([], [], 0, q([], Heap, Pending, 0), [], [], [])) :-
+    empty_heap(Heap).
+
+%!  state_order(+State, -Order:list) is det.
+%
+%   The literals of State, most recent first.
+
+state_order(st(Order, _, _, _, _, _, _), Order).
+
+%!  state_log(+State, -Log:list) is det.
+%
+%   The keys and index slots State added to the store, most recent first.
+
+state_log(st(_, Log, _, _, _, _, _), Log).
+
+%!  state_count(+State, -Count:integer) is det.
+%
+%   The number of literals of State (the number of the last derivation).
+
+state_count(st(_, _, Count, _, _, _, _), Count).
+
+%!  state_queue(+State, -Queue) is det.
+%
+%   The waiting instances, q(Sorted, Heap, Pending, Seq).
+
+state_queue(st(_, _, _, Queue, _, _, _), Queue).
+
+%!  state_refusals(+State, -Refusals:list) is det.
+%
+%   The keys DefaultIndex-Consequent of the refused instances, most recent
+%   first.
+
+state_refusals(st(_, _, _, _, Refusals, _, _), Refusals).
+
+%!  state_literals(+State, -Literals:list) is det.
+%
+%   The literals of State in the order they were derived.
+
+state_literals(State, Literals) :-
+    state_order(State, Order),
+    reverse(Order, Literals).
+
+%!  state_applied(+State, -Applied:list) is det.
+%
+%   app(Label, Consequent) for each applied instance, in order.
+
+state_applied(State, Applied) :-
+    state_applied_recent(State, Recent),
+    reverse(Recent, Applied).
+
+%!  state_applied_recent(+State, -Applied:list) is det.
+%
+%   As state_applied/2, most recent first.
+
+state_applied_recent(st(_, _, _, _, _, Applied, _), Applied).
+
+%!  state_blocked(+State, -Blocked:list) is det.
+%
+%   blk(Label, Consequent, BlockingLiteral, BlockingRule) for each blocked
+%   instance, in the order they were tried.
+
+state_blocked(State, Blocked) :-
+    state_blocked_recent(State, Recent),
+    reverse(Recent, Blocked).
+
+%!  state_blocked_recent(+State, -Blocked:list) is det.
+%
+%   As state_blocked/2, most recent first.
+
+state_blocked_recent(st(_, _, _, _, _, _, Blocked), Blocked).
+
+%!  add_applied(+Label, +Consequent, +State0, -State) is det.
+%!  add_blocked(+Blk, +State0, -State) is det.
+%
+%   State0 with one more applied (app(Label, Consequent)) or blocked
+%   (Blk) instance.
+
+add_applied(Label, C, st(Order, Log, Count, Queue, Refusals, Applied, Blocked),
+            st(Order, Log, Count, Queue, Refusals, [app(Label, C)|Applied],
+               Blocked)).
+
+add_blocked(Blk, st(Order, Log, Count, Queue, Refusals, Applied, Blocked),
+            st(Order, Log, Count, Queue, Refusals, Applied, [Blk|Blocked])).
+
+%!  refuse(+Key, +State0, -State) is det.
+%
+%   State0 with the instance Key (DefaultIndex-Consequent) refused, in
+%   the state and in the store's trie of refusals.
+
+refuse(Key, st(Order, Log, Count, Queue, Refusals, Applied, Blocked),
+       st(Order, Log, Count, Queue, [Key|Refusals], Applied, Blocked)) :-
+    store_refused(RefusedTrie),
+    trie_insert(RefusedTrie, Key, true).
+
+%!  conflict_log(+Conflict, -Log:list) is det.
+%
+%   The store's log when the closure found Conflict, conflict(L, ByL, CL,
+%   ByCL, Log).
+
+conflict_log(conflict(_, _, _, _, Log), Log).
+
+                 /*******************************
+                 *          THE STORE           *
+                 *******************************/
 
 %   The store's tries, its index, derivations, levels and floor are kept by
 %   nmr_engine_state (store_facts/1, store_index/1, ...): a new store is
@@ -149,8 +270,7 @@ closure_state(SKey-SLits, OKey-OLits, Extra, Result) :-
         empty_derivations(_),
         findall(I-cand(Label, C, []), nmr_theory:d_start(I, Label, C), Starts),
         reverse(Starts, Pending),
-        empty_heap(Heap),
-        S0 = st([], [], 0, q([], Heap, Pending, 0), [], [], []),
+        new_state(Pending, S0),
         observed(SLits, Obs),
         findall(F-by(Label, rule, []), nmr_theory:w_fact(F, Label), Facts),
         append(Obs, Facts, Seeds),
@@ -231,7 +351,7 @@ restore_level(Key, State) :-
     Key0 == Key,
     set_store_index(Ix),
     set_store_derivations(h(A)),
-    arg(2, State, Log),
+    state_log(State, Log),
     set_store_floor(static, Log),
     note_static(State).
 
@@ -249,7 +369,7 @@ keep_level(Key, Result) :-
         roomy_derivations(H0, H),
         set_store_derivations(H),
         set_static_level(level(Key, State, Ix, H)),
-        arg(2, State, Log),
+        state_log(State, Log),
         set_store_floor(static, Log),
         new_static_serial,
         note_static(State)
@@ -264,7 +384,7 @@ keep_level(Key, Result) :-
 
 note_static(State) :-
     static_serial(Serial),
-    arg(3, State, N),
+    state_count(State, N),
     note_static_count(Serial, N).
 
 roomy_derivations(H0, H) :-
@@ -283,43 +403,48 @@ roomy_derivations(H0, H) :-
 %   observations, adds to S1, the static level, as the observation level,
 %   when it adds at most max_kept_literals/1 literals.
 
-keep_obs_level(Key, st(_, G1, N1, q(_, _, P1, _), _, _, _),
-               st(O2, G2, N2, q(_, _, P2, _), _, _, _)) :-
-    K is N2 - N1,
+keep_obs_level(Key, st(_, Log1, Count1, q(_, _, Pending1, _), _, _, _),
+               st(Order2, Log2, Count2, q(_, _, Pending2, _), _, _, _)) :-
+    K is Count2 - Count1,
     (   max_kept_literals(Max),
         K =< Max
-    ->  open_heads(K, O2, Order, OT),
-        open_heads_above(G2, G1, Log, GT, Added),
-        open_heads_above(P2, P1, Pending, PT, _),
+    ->  open_heads(K, Order2, Order, OrderTail),
+        open_heads_above(Log2, Log1, Log, LogTail, Added),
+        open_heads_above(Pending2, Pending1, Pending, PendingTail, _),
         msort(Added, Sorted),
         clumped(Sorted, Counts),
         store_index(Ix),
         slot_heads(Counts, Ix, Slots),
         store_derivations(h(A)),
-        derivations_above(N1, N2, A, Bys),
+        derivations_above(Count1, Count2, A, Bys),
         keep_obs_level(Key,
-                       obs_level(K, Order-OT, Log-GT, Pending-PT, Slots, Bys)),
-        set_store_floor(observed, G2)
+                       obs_level(K, Order-OrderTail, Log-LogTail,
+                                 Pending-PendingTail, Slots, Bys)),
+        set_store_floor(observed, Log2)
     ;   true
     ).
 
 %   restore_obs_level(+Key, +S1, -S2): S2 is the observation level kept
 %   under Key put back on S1, the static level it was built on.
 
-restore_obs_level(Key, st(O1, G1, N1, q(So, H, P1, Seq), D, A, B),
-                  st(O2, G2, N2, q(So, H, P2, Seq), D, A, B)) :-
-    kept_obs_level(Key, obs_level(K, O2-O1, G2-G1, P2-P1, Slots, Bys)),
-    N2 is N1 + K,
+restore_obs_level(Key,
+                  st(Order1, Log1, Count1, q(Sorted, Heap, Pending1, Seq),
+                     Refusals, Applied, Blocked),
+                  st(Order2, Log2, Count2, q(Sorted, Heap, Pending2, Seq),
+                     Refusals, Applied, Blocked)) :-
+    kept_obs_level(Key, obs_level(K, Order2-Order1, Log2-Log1,
+                                  Pending2-Pending1, Slots, Bys)),
+    Count2 is Count1 + K,
     store_index(Ix),
     restore_slots(Slots, Ix),
     store_derivations(By),
-    (   N2 > N1
-    ->  put_by(By, N2, _),
+    (   Count2 > Count1
+    ->  put_by(By, Count2, _),
         arg(1, By, Array),
-        restore_derivations(Bys, N1, Array)
+        restore_derivations(Bys, Count1, Array)
     ;   true
     ),
-    set_store_floor(observed, G2).
+    set_store_floor(observed, Log2).
 
 %   open_heads(+K, +List, -Heads, -Tail): Heads is the first K elements of
 %   List followed by the variable Tail.
@@ -403,7 +528,7 @@ drop_level(observed) :-
     ).
 drop_level(static) :-
     (   static_level(level(_, State, _, _))
-    ->  arg(2, State, Log),
+    ->  state_log(State, Log),
         store_facts(T),
         forget_to(Log, [], T),
         clear_static_level
@@ -464,9 +589,9 @@ state_new_literals(State, Ls) :-
 %   The literals of State beyond those of its static level are the first
 %   K of Recent, most recent first.
 
-state_recent(st(O, _, N, _, _, _, _), K, O) :-
+state_recent(st(Order, _, Count, _, _, _, _), K, Order) :-
     noted_static(_, NS),
-    K is N - NS.
+    K is Count - NS.
 
 take_reversed(K, O, Acc, Ls) :-
     (   K =:= 0
@@ -487,7 +612,7 @@ take_reversed(K, O, Acc, Ls) :-
 release(State) :-
     (   State = st(_, Log, _, _, Refusals, _, _)
     ->  unrefuse_to(Refusals, [])
-    ;   arg(5, State, Log)
+    ;   conflict_log(State, Log)
     ),
     store_facts(T),
     store_index(Ix),
@@ -531,7 +656,7 @@ roomy_levels :-
         functor(A0, _, Room),
         derivations_room(Wanted),
         Room < Wanted
-    ->  arg(3, State, N),
+    ->  state_count(State, N),
         functor(A, by, Wanted),
         copy_args(N, A0, A),
         nb_setarg(4, Level, h(A))
@@ -614,49 +739,68 @@ by_of(N, By) :-
 %   closure with its consequent is consistent, and blocked otherwise; a
 %   blocked instance stays blocked, since states only grow.
 
-priority_extension(st(O, G, N, q(So, H, P, Seq), D, A, B), S) :-
-    store_facts(T),
-    store_refused(R),
-    store_index(Ix),
-    store_derivations(By),
-    apply_loop(So, H, P, Seq, O, G, N, D, A, B, T, R, Ix, By, S).
+priority_extension(st(Order, Log, Count, q(Sorted, Heap, Pending, Seq),
+                       Refusals, Applied, Blocked), State) :-
+    store_facts(Facts),
+    store_refused(RefusedTrie),
+    store_index(Index),
+    store_derivations(Derivations),
+    apply_loop(q(Sorted, Heap, Pending, Seq), Order, Log, Count,
+               Refusals, Applied, Blocked,
+               store(Facts, RefusedTrie, Index, Derivations), State).
 
-%   apply_loop(+Sorted, +Heap, +Pending, +Seq, +O, +G, +N, +D, +A, +B, +T,
-%              +R, +Ix, +By, -S): the state's arguments spread out (the
+%!  apply_loop(+Queue, +Order, +Log, +Count, +Refusals, +Applied, +Blocked,
+%!             +Store, -State) is det.
+%
+%   The loop of priority_extension/2, on the fields of the state st/7
+%   spread out as arguments, so that a step rebuilds no state term: the
 %   same steps as next_candidate/5, try_consequent/4 and blocked_state/5,
-%   without a state term rebuilt at each).
+%   which the search for all extensions takes on the state term.  Queue
+%   is the state's q(Sorted, Heap, Pending, Seq); Store is store(Facts,
+%   RefusedTrie, Index, Derivations), the handles of the store
+%   (store_facts/1, store_refused/1, store_index/1, store_derivations/1),
+%   the same at every step.  State is the final state, its queue empty.
 
-apply_loop(So0, H0, P0, Seq0, O, G, N, D, A, B, T, R, Ix, By, S) :-
-    (   P0 == []
-    ->  So1 = So0, H1 = H0, Seq1 = Seq0
-    ;   flush_pending(q(So0, H0, P0, Seq0), q(So1, H1, _, Seq1))
+apply_loop(q(Sorted0, Heap0, Pending, Seq0), Order, Log, Count,
+           Refusals, Applied, Blocked, Store, State) :-
+    (   Pending == []
+    ->  Sorted1 = Sorted0, Heap1 = Heap0, Seq = Seq0
+    ;   flush_pending(q(Sorted0, Heap0, Pending, Seq0),
+                      q(Sorted1, Heap1, _, Seq))
     ),
-    (   pop_sorted_or_heap(So1, H1, Idx, Cand, So2, H2)
+    (   pop_sorted_or_heap(Sorted1, Heap1, Idx, Cand, Sorted, Heap)
     ->  Cand = cand(Label, C, Prems),
-        (   candidate_status(Idx, C, T, R, Status)
+        Store = store(Facts, RefusedTrie, Index, Derivations),
+        (   candidate_status(Idx, C, Facts, RefusedTrie, Status)
         ->  (   Status == free
-            ->  fresh(C, by(Label, default, Prems), T, Ix, By, O, G, N, Res),
-                (   Res = ok(O1, G1, N1, P1)
-                ->  apply_loop(So2, H2, P1, Seq1, O1, G1, N1, D,
-                               [app(Label, C)|A], B, T, R, Ix, By, S)
-                ;   arg(5, Res, Log),
-                    undo_to(Log, G, T, Ix),
-                    blocker(Res, BLit, BRule),
+            ->  fresh(C, by(Label, default, Prems), Facts, Index, Derivations,
+                      Order, Log, Count, Result),
+                (   Result = ok(Order1, Log1, Count1, Pending1)
+                ->  apply_loop(q(Sorted, Heap, Pending1, Seq),
+                               Order1, Log1, Count1, Refusals,
+                               [app(Label, C)|Applied], Blocked, Store, State)
+                ;   Result = conflict(_, _, _, _, ConflictLog),
+                    undo_to(ConflictLog, Log, Facts, Index),
+                    blocker(Result, BLit, BRule),
                     Key = Idx-C,
-                    trie_insert(R, Key, true),
-                    apply_loop(So2, H2, [], Seq1, O, G, N, [Key|D], A,
-                               [blk(Label, C, BLit, BRule)|B],
-                               T, R, Ix, By, S)
+                    trie_insert(RefusedTrie, Key, true),
+                    apply_loop(q(Sorted, Heap, [], Seq), Order, Log, Count,
+                               [Key|Refusals], Applied,
+                               [blk(Label, C, BLit, BRule)|Blocked],
+                               Store, State)
                 )
             ;   Status = clash(CL, by(CLabel, _, _)),
                 Key = Idx-C,
-                trie_insert(R, Key, true),
-                apply_loop(So2, H2, [], Seq1, O, G, N, [Key|D], A,
-                           [blk(Label, C, CL, CLabel)|B], T, R, Ix, By, S)
+                trie_insert(RefusedTrie, Key, true),
+                apply_loop(q(Sorted, Heap, [], Seq), Order, Log, Count,
+                           [Key|Refusals], Applied,
+                           [blk(Label, C, CL, CLabel)|Blocked], Store, State)
             )
-        ;   apply_loop(So2, H2, [], Seq1, O, G, N, D, A, B, T, R, Ix, By, S)
+        ;   apply_loop(q(Sorted, Heap, [], Seq), Order, Log, Count,
+                       Refusals, Applied, Blocked, Store, State)
         )
-    ;   S = st(O, G, N, q(So1, H1, [], Seq1), D, A, B)
+    ;   State = st(Order, Log, Count, q(Sorted1, Heap1, [], Seq), Refusals,
+                   Applied, Blocked)
     ).
 
 %   next_candidate(+S0, -Key, -Cand, -Status, -S): pops the lowest waiting
@@ -772,14 +916,14 @@ pop_sorted_or_heap(Sorted, Heap, Idx, Cand, Sorted1, Heap1) :-
 try_consequent(cand(Label, C, Prems), Status, S0, Result) :-
     By = by(Label, default, Prems),
     (   Status = clash(CL, CBy)
-    ->  arg(2, S0, Log),
+    ->  state_log(S0, Log),
         Result = conflict(C, By, CL, CBy, Log)
     ;   add_and_close([C-By], S0, R),
         (   R = ok(S1)
         ->  add_applied(Label, C, S1, S),
             Result = ok(S)
-        ;   arg(5, R, Log),
-            arg(2, S0, Log0),
+        ;   conflict_log(R, Log),
+            state_log(S0, Log0),
             undo_to(Log, Log0),
             Result = R
         )
@@ -795,18 +939,6 @@ blocked_state(Key, Cand, Conflict, S0, S) :-
 record_blocked(cand(Label, C, _), Conflict, S0, S) :-
     blocker(Conflict, BLit, BRule),
     add_blocked(blk(Label, C, BLit, BRule), S0, S).
-
-add_applied(Label, C, st(O, G, N, Q, D, A, B),
-            st(O, G, N, Q, D, [app(Label, C)|A], B)).
-
-add_blocked(Blk, st(O, G, N, Q, D, A, B),
-            st(O, G, N, Q, D, A, [Blk|B])).
-
-refuse(Key, st(O, G, N, Q, D, A, B), st(O, G, N, Q, [Key|D], A, B)) :-
-    store_refused(R),
-    trie_insert(R, Key, true).
-
-state_refusals(st(_, _, _, _, D, _, _), D).
 
 %   unrefuse_to(+Refusals, +Refusals0): removes the refusals of Refusals
 %   made after Refusals0 (a tail of it).
@@ -825,8 +957,6 @@ unrefuse_to(D, D0, R) :-
         trie_delete(R, Key, _),
         unrefuse_to(D1, D0, R)
     ).
-
-state_log(st(_, G, _, _, _, _, _), G).
 
 %   undo_to(+Log, +Log0): removes from the store what was added after Log0
 %   (a tail of Log).
@@ -1305,31 +1435,6 @@ consequent_status(C, Status) :-
         )
     ).
 
-%!  state_literals(+State, -Literals) is det.
-%
-%   The literals of State in the order they were derived.
-
-state_literals(st(O, _, _, _, _, _, _), Ls) :- reverse(O, Ls).
-
-%!  state_applied(+State, -Applied) is det.
-%
-%   app(Label, Consequent) for each applied instance, in order.
-
-state_applied(st(_, _, _, _, _, A, _), As) :- reverse(A, As).
-
-%!  state_applied_recent(+State, -Applied) is det.
-%
-%   As state_applied/2, most recent first.
-
-state_applied_recent(st(_, _, _, _, _, A, _), A).
-
-%!  state_blocked(+State, -Blocked) is det.
-%
-%   blk(Label, Consequent, BlockingLiteral, BlockingRule) for each blocked
-%   instance, in the order they were tried.
-
-state_blocked(st(_, _, _, _, _, _, B), Bs) :- reverse(B, Bs).
-
 %!  derivation(+Literal, -Derivation) is semidet.
 %
 %   Derivation is d(Literal, Label, Kind, Premises) for a literal of the
@@ -1419,13 +1524,15 @@ store_size(N) :-
 %   applicable.  Result is ok(S) or conflict(L, ByL, CL, ByCL, Log), Log
 %   the store's log when the conflict was found.
 
-add_and_close(Items, st(O0, G0, N0, q(So, H, P0, Seq), D, A, B), Result) :-
+add_and_close(Items, st(Order0, Log0, Count0, q(Sorted, Heap, Pending0, Seq),
+                        Refusals, Applied, Blocked), Result) :-
     store_facts(T),
     store_index(Ix),
     store_derivations(By),
-    news(Items, T, Ix, By, O0, G0, N0, Q, Q, P0, R),
-    (   R = ok(O, G, N, P)
-    ->  Result = ok(st(O, G, N, q(So, H, P, Seq), D, A, B))
+    news(Items, T, Ix, By, Order0, Log0, Count0, Agenda, Agenda, Pending0, R),
+    (   R = ok(Order, Log, Count, Pending)
+    ->  Result = ok(st(Order, Log, Count, q(Sorted, Heap, Pending, Seq),
+                       Refusals, Applied, Blocked))
     ;   Result = R
     ).
 
