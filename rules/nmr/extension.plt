@@ -395,4 +395,210 @@ test(hashed_scans_match_full_scans) :-
            )),
     set_random(seed(random)).
 
+%   priority_extension/2 runs apply_loop/9, which takes in line the steps
+%   the search for all extensions takes on the state term
+%   (next_candidate/5, try_consequent/4, blocked_state/5).  With a plan
+%   that classes every default `open` (none applied ahead of its turn),
+%   the search tries the instances in the priority order and its first
+%   final state is the priority extension: the same literals in the same
+%   order, the same applied and blocked instances.  With the theory's own
+%   plan (search_plan/2), which applies the safe instances first, the
+%   first final state may be another extension (d3's y first lets d1's p
+%   win over d2's ~p below), and the priority extension is one of those
+%   the search finds.  Checked on the shipped rules with the AUV cases of
+%   test/data, on the test theories with the observation files, and on
+%   random theories.
+
+nmr_root(Root) :-
+    source_file(nmr_extension:initial_state(_, _), File),
+    file_directory_name(File, Nmr),
+    atomic_list_concat([Nmr, '/../..'], Root0),
+    absolute_file_name(Root0, Root).
+
+root_files(Pattern, Files) :-
+    nmr_root(Root),
+    atomic_list_concat([Root, '/', Pattern], Full),
+    expand_file_name(Full, Files0),
+    msort(Files0, Files).
+
+%   observation_file(+File, -Literals) is semidet: the literals of an
+%   observation file, one a line, `%` comments; fails when one does not
+%   parse (a file of malformed input).
+
+observation_file(File, Literals) :-
+    read_file_to_string(File, Text, []),
+    split_string(Text, "\n", " \t\r", Lines),
+    exclude([L]>>( L == "" ; sub_string(L, 0, 1, _, "%") ), Lines, Texts),
+    catch(maplist(parse_literal, Texts, Literals), nmr_error(_, _), fail).
+
+%   extension_fields(+Observations, -Fields): the priority extension's
+%   literals, applied and blocked instances, or `inconsistent`.
+
+extension_fields(Obs, Fields) :-
+    findall(F, ( closure_state(none-[], none-Obs, [], R),
+                 (   R = ok(S0)
+                 ->  priority_extension(S0, S),
+                     state_fields(S, F),
+                     release(S)
+                 ;   F = inconsistent,
+                     release(R)
+                 ) ),
+            [Fields]).
+
+state_fields(S, fields(Lits, Applied, Blocked)) :-
+    state_literals(S, Lits),
+    state_applied(S, Applied),
+    state_blocked(S, Blocked).
+
+%   open_plan(-Plan): a search plan under which every default is `open`.
+
+open_plan(plan(Kinds, Fixed)) :-
+    (   aggregate_all(max(I), nmr_theory:rule_keys(default, I, _, _), N)
+    ->  true
+    ;   N = 0
+    ),
+    length(Opens, N),
+    maplist(=(open), Opens),
+    Kinds =.. [kinds|Opens],
+    rb_empty(Fixed).
+
+%   search_first_fields(+Observations, -Fields): the fields of the first
+%   final state of the search under the open plan.
+
+search_first_fields(Obs, Fields) :-
+    findall(F, ( closure_state(none-[], none-Obs, [], R),
+                 (   R = ok(S0)
+                 ->  open_plan(Plan),
+                     nmr_extension:search(S0, Plan, [], [], 1, 0-[], _-[S]),
+                     state_fields(S, F),
+                     release(S0)
+                 ;   F = inconsistent,
+                     release(R)
+                 ) ),
+            [Fields]).
+
+%   priority_among_found(+Observations) is semidet: the search under the
+%   theory's plan finds the priority extension (when it finds them all,
+%   within 64).
+
+priority_among_found(Obs) :-
+    findall(Found, ( closure_state(none-[], none-Obs, [], R),
+                     (   R = ok(S0)
+                     ->  nmr_extension:priority_first(S0, S),
+                         state_literals(S, L0),
+                         msort(L0, Key),
+                         nmr_extension:search_plan(S0, Plan),
+                         nmr_extension:safe_first(S0, Plan, S1),
+                         nmr_extension:search(S1, Plan, [], [], 65, 0-[], N-States),
+                         (   N > 64
+                         ->  Found = true
+                         ;   member(E, States),
+                             state_literals(E, L),
+                             msort(L, Key)
+                         ->  Found = true
+                         ;   Found = false
+                         ),
+                         release(S0)
+                     ;   Found = true,
+                         release(R)
+                     ) ),
+            [true]).
+
+same_first_extension(Obs) :-
+    extension_fields(Obs, Priority),
+    search_first_fields(Obs, First),
+    assertion(Priority == First),
+    priority_among_found(Obs).
+
+test(safe_instance_first_changes_the_search_first) :-
+    theory("d1 :: y :> p.\nd2 :: true :> ~p.\nd3 :: true :> y.\n"),
+    extension_fields([], fields(Lits, _, _)),
+    msort(Lits, Sorted),
+    Sorted == [y, ~(p)],
+    same_first_extension([]).
+
+test(search_first_is_priority_on_shipped_rules) :-
+    root_files('rules/auv/*.pl', Rules),
+    Rules = [_|_],
+    load_theory(Rules, _),
+    root_files('test/data/auv/two_transects.facts', [FactsFile]),
+    observation_file(FactsFile, Facts),
+    root_files('test/data/auv/*.obs', Cases),
+    Cases = [_|_],
+    same_first_extension([]),
+    forall(( member(Case, Cases),
+             observation_file(Case, Obs0) ),
+           ( append(Facts, Obs0, Obs),
+             same_first_extension(Obs) )).
+
+test(search_first_is_priority_on_test_theories) :-
+    root_files('test/data/theories/*.pl', Theories),
+    root_files('test/data/theories/paper_size/*.pl', PaperSize),
+    root_files('test/data/observations/*.obs', ObsFiles),
+    findall(Obs, ( member(F, ObsFiles), observation_file(F, Obs) ), Cases),
+    Theories = [_|_], PaperSize = [_|_], Cases = [_|_],
+    forall(member(Files, [PaperSize|Theories]),
+           ( (   is_list(Files) -> Fs = Files ; Fs = [Files] ),
+             load_theory(Fs, _),
+             forall(member(Obs, [[]|Cases]), same_first_extension(Obs)) )).
+
+%   Random theories over a few propositions and one-argument predicates,
+%   with defaults whose consequents conflict through W rules and
+%   constraints.
+
+random_atom(A) :-
+    random_member(P, [a, b, c, d, e, f, g]),
+    random_between(0, 2, K),
+    (   K =:= 0
+    ->  A = P
+    ;   random_member(X, [k1, k2]),
+        A =.. [P, X]
+    ).
+
+random_lit(L) :-
+    random_atom(A),
+    (   maybe(0.35) -> L = ~(A) ; L = A ).
+
+random_body(Body) :-
+    random_between(0, 2, N),
+    length(Ls, N),
+    maplist(random_lit, Ls),
+    (   Ls == []
+    ->  Body = "true"
+    ;   maplist([L, T]>>literal_text(L, T), Ls, Ts),
+        atomic_list_concat(Ts, ', ', Body)
+    ).
+
+random_rule(I, Text) :-
+    random_body(Body),
+    (   maybe(0.55)
+    ->  random_lit(H), literal_text(H, HT),
+        format(string(Text), "d~w :: ~w :> ~w.~n", [I, Body, HT])
+    ;   Body \== "true",
+        maybe(0.15)
+    ->  format(string(Text), "c~w :: ~w -> false.~n", [I, Body])
+    ;   random_lit(H), literal_text(H, HT),
+        format(string(Text), "w~w :: ~w -> ~w.~n", [I, Body, HT])
+    ).
+
+random_theory(Text) :-
+    random_between(2, 12, N),
+    numlist(1, N, Is),
+    maplist(random_rule, Is, Rules),
+    atomic_list_concat(Rules, Text).
+
+test(search_first_is_priority_on_random_theories) :-
+    set_random(seed(17)),
+    forall(between(1, 300, _),
+           ( random_theory(Text),
+             (   catch(theory(Text), nmr_error(_, _), fail)
+             ->  random_between(0, 3, NO),
+                 length(Obs0, NO),
+                 maplist(random_lit, Obs0),
+                 sort(Obs0, Obs),
+                 same_first_extension(Obs)
+             ;   true
+             ) )),
+    set_random(seed(random)).
+
 :- end_tests(nmr_extension).
