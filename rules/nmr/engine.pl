@@ -164,9 +164,11 @@ extension_reply(ExtraTexts, Serial, with(Static, Result)) :-
     ),
     static_reply(Serial, Static).
 
-%   static_reply(+Serial, -Static): `same` when the static level in force
-%   is numbered Serial, else static(Serial1, Texts) with its number and
-%   its literals, in derivation order, which every extension begins with.
+%!  static_reply(+Serial, -Static).
+%
+%   `same` when the static level in force is numbered Serial, else
+%   static(Serial1, Texts) with its number and its literals, in derivation
+%   order, which every extension begins with.
 
 static_reply(Serial, Static) :-
     static_part(Serial, Part),
@@ -275,8 +277,10 @@ counterexample_term(cx(Obs, Extra, Offending), cx(TO, TE, TF)) :-
 api_set_stack_limit(Bytes) :-
     catch(set_prolog_flag(stack_limit, Bytes), _, true).
 
-%   extension_term(+State, -Term): the reply for State, each list in one
-%   pass over the state's own (kept most recent first).
+%!  extension_term(+State, -Term).
+%
+%   The reply for State, each list in one pass over the state's own (kept
+%   most recent first).
 
 extension_term(S, extension(Texts, Applied, Blocked)) :-
     state_recent(S, K, Recent),
@@ -316,8 +320,10 @@ derivation_term(d(L, Label, Kind, Ds), d(T, Label, Kind, Ts)) :-
     ;   maplist(derivation_term, Ds, Ts)
     ).
 
-%   measured(+Limit, +Goal, +Result, -Reply): runs Goal once under the
-%   inference limit, mapping every exception to an error reply.
+%!  measured(+Limit, +Goal, +Result, -Reply).
+%
+%   Runs Goal once under the inference limit, mapping every exception to an
+%   error reply.
 
 measured(Limit, Goal, Result, Reply) :-
     statistics(inferences, I0),

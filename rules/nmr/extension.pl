@@ -300,15 +300,21 @@ closure_state(SKey-SLits, OKey-OLits, Extra, Result) :-
     ;   Result = R1
     ).
 
-%   max_kept_literals(-Max): the closure of the observations is kept when
-%   it adds at most Max literals to the static level.  Keeping copies them
-%   (recorda/3), and restoring copies them back: beyond about a thousand
-%   literals that costs as much as closing the observations again
-%   (nmr_bench_engine, the synthetic theory of 1,000 rules, about 1,200
-%   literals in that closure: 3.3-3.4 ms per extension without keeping
-%   it, 6.3-6.5 ms with it).
+%!  max_kept_literals(-Max).
+%
+%   The closure of the observations is kept when it adds at most Max
+%   literals to the static level.  Keeping copies them (recorda/3), and
+%   restoring copies them back: beyond about a thousand literals that costs
+%   as much as closing the observations again (nmr_bench_engine, the
+%   synthetic theory of 1,000 rules, about 1,200 literals in that closure:
+%   3.3-3.4 ms per extension without keeping it, 6.3-6.5 ms with it).
 
 max_kept_literals(1000).
+
+%!  observed(+Literals:list, -Seeds:list) is det.
+%
+%   Seeds are the Literals as observations, L-by(observation, observation,
+%   []).
 
 observed(Literals, Seeds) :-
     findall(L-by(observation, observation, []), member(L, Literals), Seeds).
@@ -387,6 +393,11 @@ note_static(State) :-
     state_count(State, N),
     note_static_count(Serial, N).
 
+%!  roomy_derivations(+H0, -H) is det.
+%
+%   H is the derivations H0, in an array with room for as many as the
+%   theory needed so far (derivations_room/1).
+
 roomy_derivations(H0, H) :-
     arg(1, H0, A0),
     functor(A0, _, Size0),
@@ -399,9 +410,11 @@ roomy_derivations(H0, H) :-
     ).
 
 
-%   keep_obs_level(+Key, +S1, +S2): keeps what S2, the closure of the
-%   observations, adds to S1, the static level, as the observation level,
-%   when it adds at most max_kept_literals/1 literals.
+%!  keep_obs_level(+Key, +S1, +S2).
+%
+%   Keeps what S2, the closure of the observations, adds to S1, the static
+%   level, as the observation level, when it adds at most
+%   max_kept_literals/1 literals.
 
 keep_obs_level(Key, st(_, Log1, Count1, q(_, _, Pending1, _), _, _, _),
                st(Order2, Log2, Count2, q(_, _, Pending2, _), _, _, _)) :-
@@ -424,8 +437,10 @@ keep_obs_level(Key, st(_, Log1, Count1, q(_, _, Pending1, _), _, _, _),
     ;   true
     ).
 
-%   restore_obs_level(+Key, +S1, -S2): S2 is the observation level kept
-%   under Key put back on S1, the static level it was built on.
+%!  restore_obs_level(+Key, +S1, -S2).
+%
+%   S2 is the observation level kept under Key put back on S1, the static
+%   level it was built on.
 
 restore_obs_level(Key,
                   st(Order1, Log1, Count1, q(Sorted, Heap, Pending1, Seq),
@@ -446,8 +461,9 @@ restore_obs_level(Key,
     ),
     set_store_floor(observed, Log2).
 
-%   open_heads(+K, +List, -Heads, -Tail): Heads is the first K elements of
-%   List followed by the variable Tail.
+%!  open_heads(+K, +List, -Heads, -Tail).
+%
+%   Heads is the first K elements of List followed by the variable Tail.
 
 open_heads(K, List, Heads, Tail) :-
     (   K =:= 0
@@ -458,10 +474,11 @@ open_heads(K, List, Heads, Tail) :-
         open_heads(K1, List1, Heads1, Tail)
     ).
 
-%   open_heads_above(+List, +Below, -Heads, -Tail, -Integers): List is the
-%   elements of Heads followed by Below (the very term Below); Heads ends
-%   in the variable Tail.  Integers are those of its elements that are
-%   integers (index slots, in a log).
+%!  open_heads_above(+List, +Below, -Heads, -Tail, -Integers).
+%
+%   List is the elements of Heads followed by Below (the very term Below);
+%   Heads ends in the variable Tail.  Integers are those of its elements
+%   that are integers (index slots, in a log).
 
 open_heads_above(List, Below, Heads, Tail, Integers) :-
     (   same_term(List, Below)
@@ -476,9 +493,10 @@ open_heads_above(List, Below, Heads, Tail, Integers) :-
         open_heads_above(List1, Below, Heads1, Tail, Integers1)
     ).
 
-%   slot_heads(+Counts, +Ix, -Slots): Slot-(Heads-Tail) for each
-%   Slot-Count of Counts, Heads the first Count literals of that index
-%   slot, ending in the variable Tail.
+%!  slot_heads(+Counts, +Ix, -Slots).
+%
+%   Slot-(Heads-Tail) for each Slot-Count of Counts, Heads the first Count
+%   literals of that index slot, ending in the variable Tail.
 
 slot_heads([], _, []).
 slot_heads([Slot-Count|Counts], Ix, [Slot-(Heads-Tail)|Slots]) :-
@@ -486,14 +504,20 @@ slot_heads([Slot-Count|Counts], Ix, [Slot-(Heads-Tail)|Slots]) :-
     open_heads(Count, Ls, Heads, Tail),
     slot_heads(Counts, Ix, Slots).
 
+%!  restore_slots(+Slots, +Ix) is det.
+%
+%   Puts back on the index Ix the heads of each Slot-(Heads-Tail) of
+%   Slots (slot_heads/3), binding Tail to what the slot holds.
+
 restore_slots([], _).
 restore_slots([Slot-(Heads-Tail)|Slots], Ix) :-
     arg(Slot, Ix, Tail),
     setarg(Slot, Ix, Heads),
     restore_slots(Slots, Ix).
 
-%   derivations_above(+N1, +N2, +A, -Bys): the derivations N1+1..N2 of the
-%   array A, oldest first.
+%!  derivations_above(+N1, +N2, +A, -Bys).
+%
+%   The derivations N1+1..N2 of the array A, oldest first.
 
 derivations_above(N1, N2, A, Bys) :-
     (   N1 =:= N2
@@ -504,8 +528,9 @@ derivations_above(N1, N2, A, Bys) :-
         derivations_above(N, N2, A, Bys1)
     ).
 
-%   restore_derivations(+Bys, +N0, +A): puts Bys in the array A (which has
-%   room for them) from N0+1 on.
+%!  restore_derivations(+Bys, +N0, +A).
+%
+%   Puts Bys in the array A (which has room for them) from N0+1 on.
 
 restore_derivations([], _, _).
 restore_derivations([By|Bys], N0, A) :-
@@ -535,6 +560,12 @@ drop_level(static) :-
     ;   true
     ).
 
+%!  forget_to(+Log, +Log0, +Trie) is det.
+%
+%   Sets to 0 the trie entries of the keys Log added after Log0 (its
+%   tail); the index slots are left, as the level's index is dropped with
+%   it.
+
 forget_to(Log, Log0, T) :-
     (   Log == Log0
     ->  true
@@ -546,8 +577,10 @@ forget_to(Log, Log0, T) :-
         forget_to(Log1, Log0, T)
     ).
 
-%   open_store: marks the store in use; a store still marked (a
-%   computation cut short by an exception) is replaced by an empty one.
+%!  open_store.
+%
+%   Marks the store in use; a store still marked (a computation cut short by
+%   an exception) is replaced by an empty one.
 
 open_store :-
     (   store_exists,
@@ -593,6 +626,10 @@ state_recent(st(Order, _, Count, _, _, _, _), K, Order) :-
     noted_static(_, NS),
     K is Count - NS.
 
+%!  take_reversed(+K, +List, +Acc, -Ls) is det.
+%
+%   Ls is the first K elements of List, reversed, followed by Acc.
+
 take_reversed(K, O, Acc, Ls) :-
     (   K =:= 0
     ->  Ls = Acc
@@ -628,27 +665,31 @@ release(State) :-
     ),
     mark_store_free.
 
-%   max_released(-Max): the released literals stay in the trie with the
-%   value 0 (they are not derived), so that the next computation, which
-%   mostly derives the same literals, updates their entries instead of
-%   inserting them again; past Max entries the trie is replaced by an empty
-%   one (and the levels kept in it are dropped).  A literal with a number
-%   computed from the observations (an estimate from a position or a
-%   battery level) is new almost every cycle, so the trie grows by a few
-%   entries a cycle until Max: 200,000 took a long mission about 60,000
-%   cycles and tens of MB.  20,000 holds every literal that comes back
-%   (a few thousand for the largest missions of scripts/bench_mission) and
-%   bounds the trie to a few MB (scripts/soak).
+%!  max_released(-Max).
+%
+%   The released literals stay in the trie with the value 0 (they are not
+%   derived), so that the next computation, which mostly derives the same
+%   literals, updates their entries instead of inserting them again; past
+%   Max entries the trie is replaced by an empty one (and the levels kept in
+%   it are dropped).  A literal with a number computed from the observations
+%   (an estimate from a position or a battery level) is new almost every
+%   cycle, so the trie grows by a few entries a cycle until Max: 200,000
+%   took a long mission about 60,000 cycles and tens of MB. 20,000 holds
+%   every literal that comes back (a few thousand for the largest missions
+%   of scripts/bench_mission) and bounds the trie to a few MB
+%   (scripts/soak).
 
 max_released(20000).
 
-%   roomy_levels: the static level's derivations get room for as many as
-%   the theory needed so far (derivations_room/1, which a computation
-%   that grew them raised), so that the next computation from it does not
-%   grow them again; the level's own entries are copied, none beyond.
-%   Only its derivations are replaced (nb_setarg/3): the rest of the level
-%   still holds what this computation put on its index, which the
-%   backtracking that ends the computation takes off.
+%!  roomy_levels.
+%
+%   The static level's derivations get room for as many as the theory needed
+%   so far (derivations_room/1, which a computation that grew them raised),
+%   so that the next computation from it does not grow them again; the
+%   level's own entries are copied, none beyond.  Only its derivations are
+%   replaced (nb_setarg/3): the rest of the level still holds what this
+%   computation put on its index, which the backtracking that ends the
+%   computation takes off.
 
 roomy_levels :-
     (   static_level(Level),
@@ -663,8 +704,10 @@ roomy_levels :-
     ;   true
     ).
 
-%   undo_to(+Log, +Log0, +Trie, +Index): removes the additions of Log made
-%   after Log0 (a tail of it), most recent first.
+%!  undo_to(+Log, +Log0, +Trie, +Index).
+%
+%   Removes the additions of Log made after Log0 (a tail of it), most recent
+%   first.
 
 undo_to(Log, Log0, T, Ix) :-
     (   Log == Log0
@@ -678,8 +721,10 @@ undo_to(Log, Log0, T, Ix) :-
         undo_to(Log1, Log0, T, Ix)
     ).
 
-%   empty_index(-Ix): the index of an empty store, one empty list per
-%   slot.  Backtracking before it (the end of a request) discards it.
+%!  empty_index(-Ix).
+%
+%   The index of an empty store, one empty list per slot.  Backtracking
+%   before it (the end of a request) discards it.
 
 empty_index(Ix) :-
     (   nmr_theory:index_slots(N)
@@ -691,9 +736,11 @@ empty_index(Ix) :-
     Ix =.. [ix|Empties],
     set_store_index(Ix).
 
-%   empty_derivations(-H): the derivations of an empty store, h(Array),
-%   Array as large as the largest one needed so far
-%   (derivations_room/1), which the same theory needs again.
+%!  empty_derivations(-H).
+%
+%   The derivations of an empty store, h(Array), Array as large as the
+%   largest one needed so far (derivations_room/1), which the same theory
+%   needs again.
 
 empty_derivations(H) :-
     derivations_room(Size0),
@@ -702,10 +749,11 @@ empty_derivations(H) :-
     H = h(A),
     set_store_derivations(H).
 
-%   put_by(+H, +N, +By): By is the derivation of literal N.  (setarg/3
-%   fails when N is beyond the array, which then grows.)  add_positive/8
-%   and add_negative/9 run the first two goals in line and call put_by/3
-%   only when the array is full.
+%!  put_by(+H, +N, +By).
+%
+%   By is the derivation of literal N. (setarg/3 fails when N is beyond the
+%   array, which then grows.) add_positive/8 and add_negative/9 run the
+%   first two goals in line and call put_by/3 only when the array is full.
 
 put_by(H, N, By) :-
     arg(1, H, A),
@@ -720,12 +768,20 @@ put_by(H, N, By) :-
         setarg(N, A2, By)
     ).
 
+%!  copy_args(+I, +A, +A2) is det.
+%
+%   Arguments 1..I of A2 are those of A.
+
 copy_args(0, _, _) :- !.
 copy_args(I, A, A2) :-
     arg(I, A, X),
     arg(I, A2, X),
     I1 is I - 1,
     copy_args(I1, A, A2).
+
+%!  by_of(+N, -By) is det.
+%
+%   By is the derivation of literal N.
 
 by_of(N, By) :-
     store_derivations(h(A)),
@@ -803,10 +859,11 @@ apply_loop(q(Sorted0, Heap0, Pending, Seq0), Order, Log, Count,
                    Applied, Blocked)
     ).
 
-%   next_candidate(+S0, -Key, -Cand, -Status, -S): pops the lowest waiting
-%   instance whose consequent is not derived and that is not refused.
-%   Status is `free` when the complement of the consequent is not derived
-%   either, else clash(Complement, ItsDerivation).
+%!  next_candidate(+S0, -Key, -Cand, -Status, -S).
+%
+%   Pops the lowest waiting instance whose consequent is not derived and
+%   that is not refused.  Status is `free` when the complement of the
+%   consequent is not derived either, else clash(Complement, ItsDerivation).
 
 next_candidate(S0, Key, Cand, Status, S) :-
     S0 = st(O, G, N, Q00, D, A, B),
@@ -823,8 +880,10 @@ next_candidate(S0, Key, Cand, Status, S) :-
     ;   next_candidate(st(O, G, N, Q1, D, A, B), Key, Cand, Status, S)
     ).
 
-%   candidate_status(+Idx, +C, +T, +R, -Status) is semidet: fails when C
-%   is derived (in the trie T) or Idx-C refused (in the trie R).
+%!  candidate_status(+Idx, +C, +T, +R, -Status) is semidet.
+%
+%   Fails when C is derived (in the trie T) or Idx-C refused (in the trie
+%   R).
 
 candidate_status(Idx, C, T, R, Status) :-
     (   C = ~(K)
@@ -849,14 +908,15 @@ candidate_status(Idx, C, T, R, Status) :-
         )
     ).
 
-%   flush_pending(+Q0, -Q): Q0 with its pending instances (in the order
-%   they were found) moved to the sorted list or the heap.  A large batch
-%   arriving when the sorted list is empty becomes that list, with what
-%   the heap held, sorted by default index (keysort/2 is stable, so the
-%   instances of one default stay in the order they were found, the
-%   heap's first): every instance in the heap was then found after every
-%   instance in the sorted list.  Other batches go to the heap, with the
-%   priority DefaultIndex << 32 + Seq.
+%!  flush_pending(+Q0, -Q).
+%
+%   Q0 with its pending instances (in the order they were found) moved to
+%   the sorted list or the heap.  A large batch arriving when the sorted
+%   list is empty becomes that list, with what the heap held, sorted by
+%   default index (keysort/2 is stable, so the instances of one default stay
+%   in the order they were found, the heap's first): every instance in the
+%   heap was then found after every instance in the sorted list.  Other
+%   batches go to the heap, with the priority DefaultIndex << 32 + Seq.
 
 flush_pending(Q, Q) :-
     arg(3, Q, []),
@@ -874,10 +934,19 @@ flush_pending(q(Sorted0, Heap0, Pending, Seq0), q(Sorted, Heap, [], Seq)) :-
         heap_add_all(Batch, Seq0, Seq, Heap0, Heap)
     ).
 
+%!  by_index(+Prioritised, +Tail, -Indexed) is det.
+%
+%   The heap's Priority-Cand pairs as DefaultIndex-Cand, followed by Tail.
+
 by_index([], Tail, Tail).
 by_index([P-Cand|Ps], Tail, [Idx-Cand|Is]) :-
     Idx is P >> 32,
     by_index(Ps, Tail, Is).
+
+%!  heap_add_all(+Batch, +Seq0, -Seq, +Heap0, -Heap) is det.
+%
+%   Adds each Idx-Cand of Batch to the heap with the priority Idx << 32
+%   \/ Seq, Seq counting up from Seq0.
 
 heap_add_all([], Seq, Seq, Heap, Heap).
 heap_add_all([Idx-Cand|T], Seq0, Seq, Heap0, Heap) :-
@@ -886,12 +955,20 @@ heap_add_all([Idx-Cand|T], Seq0, Seq, Heap0, Heap) :-
     add_to_heap(Heap0, Priority, Cand, Heap1),
     heap_add_all(T, Seq1, Seq, Heap1, Heap).
 
-%   pop_candidate(+Q0, -Idx, -Cand, -Q): the instance of the lowest
-%   default index, the first found among those of that default (the
-%   sorted list's first on a tie, as the heap's are found later).
+%!  pop_candidate(+Q0, -Idx, -Cand, -Q).
+%
+%   The instance of the lowest default index, the first found among those of
+%   that default (the sorted list's first on a tie, as the heap's are found
+%   later).
 
 pop_candidate(q(Sorted, Heap, [], Seq), Idx, Cand, q(Sorted1, Heap1, [], Seq)) :-
     pop_sorted_or_heap(Sorted, Heap, Idx, Cand, Sorted1, Heap1).
+
+%!  pop_sorted_or_heap(+Sorted, +Heap, -Idx, -Cand, -Sorted1, -Heap1)
+%!      is semidet.
+%
+%   pop_candidate/4 on the queue's sorted list and heap; fails when both
+%   are empty.
 
 pop_sorted_or_heap(Sorted, Heap, Idx, Cand, Sorted1, Heap1) :-
     (   Sorted = [Idx0-Cand0|Rest]
@@ -908,10 +985,10 @@ pop_sorted_or_heap(Sorted, Heap, Idx, Cand, Sorted1, Heap1) :-
         Sorted1 = []
     ).
 
-%   try_consequent(+Cand, +Status, +S0, -Result) is det.
-%   Adds the instance's consequent and closes.  Result is ok(S), S
-%   recording it applied, or the conflict, the store then being back to
-%   that of S0.
+%!  try_consequent(+Cand, +Status, +S0, -Result) is det.
+%
+%   Adds the instance's consequent and closes.  Result is ok(S), S recording
+%   it applied, or the conflict, the store then being back to that of S0.
 
 try_consequent(cand(Label, C, Prems), Status, S0, Result) :-
     By = by(Label, default, Prems),
@@ -929,19 +1006,27 @@ try_consequent(cand(Label, C, Prems), Status, S0, Result) :-
         )
     ).
 
-%   blocked_state(+Key, +Cand, +Conflict, +S0, -S): S0 with the instance
-%   blocked (and refused) after try_consequent/4 found Conflict.
+%!  blocked_state(+Key, +Cand, +Conflict, +S0, -S).
+%
+%   S0 with the instance blocked (and refused) after try_consequent/4 found
+%   Conflict.
 
 blocked_state(Key, Cand, Conflict, S0, S) :-
     record_blocked(Cand, Conflict, S0, S1),
     refuse(Key, S1, S).
 
+%!  record_blocked(+Cand, +Conflict, +S0, -S) is det.
+%
+%   S0 with the instance recorded as blocked by what blocker/3 finds in
+%   Conflict.
+
 record_blocked(cand(Label, C, _), Conflict, S0, S) :-
     blocker(Conflict, BLit, BRule),
     add_blocked(blk(Label, C, BLit, BRule), S0, S).
 
-%   unrefuse_to(+Refusals, +Refusals0): removes the refusals of Refusals
-%   made after Refusals0 (a tail of it).
+%!  unrefuse_to(+Refusals, +Refusals0).
+%
+%   Removes the refusals of Refusals made after Refusals0 (a tail of it).
 
 unrefuse_to(D, D0) :-
     (   D == D0
@@ -949,6 +1034,10 @@ unrefuse_to(D, D0) :-
     ;   store_refused(R),
         unrefuse_to(D, D0, R)
     ).
+
+%!  unrefuse_to(+Refusals, +Refusals0, +RefusedTrie) is det.
+%
+%   unrefuse_to/2 on the trie of refusals RefusedTrie.
 
 unrefuse_to(D, D0, R) :-
     (   D == D0
@@ -958,18 +1047,20 @@ unrefuse_to(D, D0, R) :-
         unrefuse_to(D1, D0, R)
     ).
 
-%   undo_to(+Log, +Log0): removes from the store what was added after Log0
-%   (a tail of Log).
+%!  undo_to(+Log, +Log0).
+%
+%   Removes from the store what was added after Log0 (a tail of Log).
 
 undo_to(Log, Log0) :-
     store_facts(T),
     store_index(Ix),
     undo_to(Log, Log0, T, Ix).
 
-%   blocker(+Conflict, -Literal, -RuleLabel): the literal that blocks a
-%   consequent, called once the attempt is undone: the derived literal it
-%   contradicts when that one is still derived (it was there before the
-%   attempt), else the literal the attempt derived.
+%!  blocker(+Conflict, -Literal, -RuleLabel).
+%
+%   The literal that blocks a consequent, called once the attempt is undone:
+%   the derived literal it contradicts when that one is still derived (it
+%   was there before the attempt), else the literal the attempt derived.
 
 blocker(conflict(false, by(Label, _, _), none, none, _), false, Label) :- !.
 blocker(conflict(L, by(LLabel, _, _), CL, by(CLabel, _, _), _), BLit, BRule) :-
@@ -1458,8 +1549,16 @@ by_derivation(L, By, D) :-
     max_derivation_steps(Steps),
     by_derivation(L, By, Depth, Steps, _, D).
 
+%!  max_derivation_depth(-Depth) is det.
+%!  max_derivation_steps(-Steps) is det.
+
 max_derivation_depth(1000).
 max_derivation_steps(10000).
+
+%!  by_derivation(+L, +By, +Depth, +Steps0, -Steps, -Derivation) is det.
+%
+%   by_derivation/3 within Depth levels and Steps0 steps, Steps those
+%   left.
 
 by_derivation(L, by(Label, Kind, Prems), Depth, B0, B, d(L, Label, Kind, Ds)) :-
     (   Prems == []
@@ -1470,6 +1569,11 @@ by_derivation(L, by(Label, Kind, Prems), Depth, B0, B, d(L, Label, Kind, Ds)) :-
         premise_derivations(Prems, Depth1, B0, B, Ds)
     ;   Ds = cut, B = B0
     ).
+
+%!  premise_derivations(+Premises, +Depth, +Steps0, -Steps, -Ds) is det.
+%
+%   The derivations of Premises, each from the store (a premise no longer
+%   derived is d(L, unknown, rule, [])).
 
 premise_derivations([], _, B, B, []).
 premise_derivations([L|Ls], Depth, B0, B, [D|Ds]) :-
@@ -1483,7 +1587,9 @@ premise_derivations([L|Ls], Depth, B0, B, [D|Ds]) :-
 
 %   The store.
 
-%   holds(+Literal) is semidet: Literal is derived.
+%!  holds(+Literal) is semidet.
+%
+%   Literal is derived.
 
 holds(~(A)) :-
     !,
@@ -1495,7 +1601,9 @@ holds(A) :-
     trie_lookup(T, A, V),
     V > 0.
 
-%   fact_by(+Literal, -By) is semidet: the derivation of a derived literal.
+%!  fact_by(+Literal, -By) is semidet.
+%
+%   The derivation of a derived literal.
 
 fact_by(L, By) :-
     store_facts(T),
@@ -1519,10 +1627,11 @@ store_size(N) :-
     store_facts(T),
     aggregate_all(count, (trie_gen(T, _, V), V =\= 0), N).
 
-%   add_and_close(+Pending, +S0, -Result): adds the literals L-By of
-%   Pending and closes under the W rules, queueing the defaults they make
-%   applicable.  Result is ok(S) or conflict(L, ByL, CL, ByCL, Log), Log
-%   the store's log when the conflict was found.
+%!  add_and_close(+Pending, +S0, -Result).
+%
+%   Adds the literals L-By of Pending and closes under the W rules, queueing
+%   the defaults they make applicable.  Result is ok(S) or conflict(L, ByL,
+%   CL, ByCL, Log), Log the store's log when the conflict was found.
 
 add_and_close(Items, st(Order0, Log0, Count0, q(Sorted, Heap, Pending0, Seq),
                         Refusals, Applied, Blocked), Result) :-
@@ -1536,10 +1645,11 @@ add_and_close(Items, st(Order0, Log0, Count0, q(Sorted, Heap, Pending0, Seq),
     ;   Result = R
     ).
 
-%   news(+Items, +T, +Ix, +H, +O0, +G0, +N0, +Q, ?QT, +P0, -Result): adds
-%   each L-By of Items that is not derived yet, appending it to the agenda
-%   Q-QT, then closes (close_queue/10).  Result is ok(O, G, N, P) (order,
-%   log, count, pending instances) or the conflict.
+%!  news(+Items, +T, +Ix, +H, +O0, +G0, +N0, +Q, ?QT, +P0, -Result).
+%
+%   Adds each L-By of Items that is not derived yet, appending it to the
+%   agenda Q-QT, then closes (close_queue/10).  Result is ok(O, G, N, P)
+%   (order, log, count, pending instances) or the conflict.
 
 news([], T, Ix, H, O, G, N, Q, QT, P, R) :-
     close_queue(Q, QT, T, Ix, H, O, G, N, P, R).
@@ -1573,9 +1683,10 @@ news([L-By|Xs], T, Ix, H, O0, G0, N0, Q, QT, P, R) :-
         news(Xs, T, Ix, H, [L|O0], G, N, Q, QT1, P, R)
     ).
 
-%   fresh(+L, +By, +T, +Ix, +H, +O0, +G0, +N0, -Result): news/11 for the
-%   one literal L (not `false`), which is known to be neither derived nor
-%   contradicted (candidate_status/5 just looked it up).
+%!  fresh(+L, +By, +T, +Ix, +H, +O0, +G0, +N0, -Result).
+%
+%   News/11 for the one literal L (not `false`), which is known to be
+%   neither derived nor contradicted (candidate_status/5 just looked it up).
 
 fresh(L, By, T, Ix, H, O0, G0, N0, R) :-
     N is N0 + 1,
@@ -1585,11 +1696,12 @@ fresh(L, By, T, Ix, H, O0, G0, N0, R) :-
     ),
     close_queue([L|Q], Q, T, Ix, H, [L|O0], G, N, [], R).
 
-%   add_positive(+L, +N, +By, +T, +Ix, +H, +G0, -G) and
-%   add_negative(+L, +A, +N, +By, +T, +Ix, +H, +G0, -G): store the new
-%   literal L (L = ~A) as number N derived by By, in the trie, the
-%   derivations and its index slot, G being the log G0 with what they
-%   added.
+%!  add_positive(+L, +N, +By, +T, +Ix, +H, +G0, -G) is det.
+%!  add_negative(+L, +A, +N, +By, +T, +Ix, +H, +G0, -G) is det.
+%
+%   Store the new literal L (L = ~A) as number N derived by By, in the
+%   trie, the derivations and its index slot, G being the log G0 with what
+%   they added.
 
 add_positive(L, N, By, T, Ix, H, G0, G) :-
     trie_update(T, L, N),
@@ -1616,10 +1728,11 @@ add_negative(L, A, N, By, T, Ix, H, G0, G) :-
     ;   G = [A|G0]
     ).
 
-%   close_queue(+Q, ?QT, +T, +Ix, +H, +O, +G, +N, +P, -Result): fires the
-%   literals of the agenda Q-QT in turn.  A literal that no body mentions
-%   has no clause of fire_p/7 or fire_n/7 (a clause for every other literal
-%   would leave a choice point at each call).
+%!  close_queue(+Q, ?QT, +T, +Ix, +H, +O, +G, +N, +P, -Result).
+%
+%   Fires the literals of the agenda Q-QT in turn.  A literal that no body
+%   mentions has no clause of fire_p/7 or fire_n/7 (a clause for every other
+%   literal would leave a choice point at each call).
 
 close_queue(Q, QT, T, Ix, H, O, G, N, P, R) :-
     (   Q == QT
@@ -1637,18 +1750,21 @@ close_queue(Q, QT, T, Ix, H, O, G, N, P, R) :-
         news(News, T, Ix, H, O, G, N, Q1, QT, P1, R)
     ).
 
-%   rev_append(+Xs, +Tail, -List): List is the reverse of Xs, then Tail.
+%!  rev_append(+Xs, +Tail, -List).
+%
+%   List is the reverse of Xs, then Tail.
 
 rev_append([], L, L).
 rev_append([X|Xs], L0, L) :-
     rev_append(Xs, [X|L0], L).
 
-%   size_guard(+Grows, +Literal, +Label): a rule whose head builds compound
-%   arguments may derive ever larger literals (p(X) -> p(s(X))); comparing
-%   and hashing them would cost time out of proportion with the inference
-%   count, so a literal of more than max_literal_size/1 nodes (counted as
-%   a tree) is a resource error.  Other rules only pass on terms that
-%   already occur (nmr_loader).
+%!  size_guard(+Grows, +Literal, +Label).
+%
+%   A rule whose head builds compound arguments may derive ever larger
+%   literals (p(X) -> p(s(X))); comparing and hashing them would cost time
+%   out of proportion with the inference count, so a literal of more than
+%   max_literal_size/1 nodes (counted as a tree) is a resource error.  Other
+%   rules only pass on terms that already occur (nmr_loader).
 
 size_guard(no, _, _).
 size_guard(yes, L, Label) :-
@@ -1657,11 +1773,22 @@ size_guard(yes, L, Label) :-
     ;   too_large(L, Label)
     ).
 
+%!  max_literal_size(-Nodes) is det.
+
 max_literal_size(1000).
+
+%!  small_literal(+L) is semidet.
+%
+%   L has at most max_literal_size/1 nodes.
 
 small_literal(L) :-
     max_literal_size(Max),
     size_within(L, Max, _).
+
+%!  size_within(+T, +B0, -B) is semidet.
+%!  args_within(+I, +Arity, +T, +B0, -B) is semidet.
+%
+%   T (its arguments from I on) has fewer than B0 nodes, B0 - B of them.
 
 size_within(T, B0, B) :-
     B0 > 0,
@@ -1681,8 +1808,10 @@ args_within(I, Arity, T, B0, B) :-
         args_within(I2, Arity, T, B1, B)
     ).
 
-%   integer_guard(+Label): the rule Label computed an integer of more
-%   than max_digits/1 digits (see nmr_loader, comparison_code/3).
+%!  integer_guard(+Label).
+%
+%   The rule Label computed an integer of more than max_digits/1 digits (see
+%   nmr_loader, comparison_code/3).
 
 integer_guard(Label) :-
     max_digits(D),
@@ -1691,8 +1820,10 @@ integer_guard(Label) :-
            [Label, D]),
     throw(nmr_error(resource, Msg)).
 
-%   power_guard(+Op, +A, +B, +Label): A Op B (Op one of ^, **, <<, >>)
-%   is an integer of at most max_digits/1 digits, or not an integer.
+%!  power_guard(+Op, +A, +B, +Label).
+%
+%   A Op B (Op one of ^, **, <<, >>) is an integer of at most max_digits/1
+%   digits, or not an integer.
 
 power_guard(Op, A, B, Label) :-
     (   integer(A), integer(B),
@@ -1706,6 +1837,10 @@ power_guard(Op, A, B, Label) :-
     ;   true
     ).
 
+%!  result_bits(+Op, +A, +B, -Bits) is semidet.
+%
+%   About the bits of A Op B; fails when it cannot be large.
+
 result_bits(Op, A, B, Bits) :-
     (   ( Op == (^) ; Op == (**) )
     ->  B > 1,
@@ -1718,6 +1853,11 @@ result_bits(Op, A, B, Bits) :-
     ->  A =\= 0,
         Bits is -B + msb(abs(A))
     ).
+
+%!  too_large(+L, +Label) is det.
+%
+%   Throws the resource error of a literal L of more than
+%   max_literal_size/1 nodes derived by rule Label.
 
 too_large(L, Label) :-
     max_literal_size(Max),

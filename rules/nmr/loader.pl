@@ -177,7 +177,9 @@ read_file_terms(File, Content, Items) :-
         )
     ).
 
-%   io_message(+Error, -Why): what a failed read of a rule file says.
+%!  io_message(+Error, -Why).
+%
+%   What a failed read of a rule file says.
 
 io_message(error(existence_error(_, _), _), "no such file") :- !.
 io_message(error(permission_error(_, _, _), _), "permission denied") :- !.
@@ -194,7 +196,9 @@ file_items(File, Content, Items) :-
             close(Stream))
     ).
 
-%   unreadable(+File, -Why) is semidet: File cannot be read as a rule file.
+%!  unreadable(+File, -Why) is semidet.
+%
+%   File cannot be read as a rule file.
 
 unreadable(File, Why) :-
     (   exists_directory(File)
@@ -205,11 +209,12 @@ unreadable(File, Why) :-
     ->  Why = "permission denied"
     ).
 
-%   invalid_utf8(+Bytes, +Line0, -Line, -Byte) is semidet: Bytes is not
-%   UTF-8 (RFC 3629: no overlong forms, surrogates or code points beyond
-%   U+10FFFF); Byte, on line Line, starts the first bad sequence.  SWI's
-%   own decoder warns with a wrong line and passes such code points on to
-%   text that cannot hold them.
+%!  invalid_utf8(+Bytes, +Line0, -Line, -Byte) is semidet.
+%
+%   Bytes is not UTF-8 (RFC 3629: no overlong forms, surrogates or code
+%   points beyond U+10FFFF); Byte, on line Line, starts the first bad
+%   sequence.  SWI's own decoder warns with a wrong line and passes such
+%   code points on to text that cannot hold them.
 
 invalid_utf8([B|Bs], Line0, Line, Byte) :-
     (   B < 0x80
@@ -310,9 +315,11 @@ syntax_error_item(error(resource_error(c_stack), _), File, Content, Start,
 syntax_error_item(E, File, _, _, err(syntax, Msg)) :-
     format(string(Msg), "~w: cannot read: ~q", [File, E]).
 
-%   rule_nesting_within(+Term): each literal and comparison of Term, a
-%   rule or what was read in its place, nests at most max_nesting/1
-%   levels (nesting_within/2; the rule's connectives do not count).
+%!  rule_nesting_within(+Term).
+%
+%   Each literal and comparison of Term, a rule or what was read in its
+%   place, nests at most max_nesting/1 levels (nesting_within/2; the rule's
+%   connectives do not count).
 
 rule_nesting_within(Term) :-
     (   compound(Term),
@@ -327,8 +334,10 @@ rule_nesting_within(Term) :-
     ;   nesting_within(Term, _)
     ).
 
-%   term_start_line(+Content, +Start, -Line): the line of the first
-%   character at or after offset Start that is not layout or comment.
+%!  term_start_line(+Content, +Start, -Line).
+%
+%   The line of the first character at or after offset Start that is not
+%   layout or comment.
 
 term_start_line(Content, Start, Line) :-
     sub_string(Content, 0, Start, _, Before),
@@ -343,8 +352,10 @@ term_start_line(Content, Start, Line) :-
     split_string(Prefix, "\n", "", Lines),
     length(Lines, Line).
 
-%   raw_label(+Text, -Label) is semidet: the label of a term that did not
-%   parse, when its text starts with "label ::".
+%!  raw_label(+Text, -Label) is semidet.
+%
+%   The label of a term that did not parse, when its text starts with "label
+%   ::".
 
 raw_label(Text, Label) :-
     string_codes(Text, Codes),
@@ -460,11 +471,12 @@ comparison(G) :-
     compound_name_arity(G, Op, 2),
     comparison_op(Op).
 
-%   body_within_bound(+Items, +Label): a body holds at most
-%   max_body_items/1 literals and comparisons.  Compiling a rule takes
-%   time and memory quadratic in its body (each body literal is a trigger
-%   with the rest of the body): a body of 1,000 literals took half a
-%   minute and 350 MB to load.
+%!  body_within_bound(+Items, +Label).
+%
+%   A body holds at most max_body_items/1 literals and comparisons.
+%   Compiling a rule takes time and memory quadratic in its body (each body
+%   literal is a trigger with the rest of the body): a body of 1,000
+%   literals took half a minute and 350 MB to load.
 
 body_within_bound(Items, Label) :-
     max_body_items(Max),
@@ -477,7 +489,9 @@ body_within_bound(Items, Label) :-
 
 max_body_items(64).
 
-%   body(+Term, +Label, -Items): Items is a list of lit(L) and cmp(G).
+%!  body(+Term, +Label, -Items).
+%
+%   Items is a list of lit(L) and cmp(G).
 
 body(T, Label, Items) :-
     phrase(body_items(T, Label), Items).
@@ -609,9 +623,10 @@ range_restricted(Body, Head, VarNames, Label) :-
     ;   true
     ).
 
-%   unbound_comparison_var(+Cmps, +Bound, -G, -V): V is a variable of
-%   comparison G bound neither by a body literal nor by an earlier
-%   `V is Expr` (whose Expr is bound).
+%!  unbound_comparison_var(+Cmps, +Bound, -G, -V).
+%
+%   V is a variable of comparison G bound neither by a body literal nor by
+%   an earlier `V is Expr` (whose Expr is bound).
 
 unbound_comparison_var([G|Gs], Bound, BadG, BadV) :-
     (   binds(G, Bound, V)
@@ -622,8 +637,10 @@ unbound_comparison_var([G|Gs], Bound, BadG, BadV) :-
     ;   unbound_comparison_var(Gs, Bound, BadG, BadV)
     ).
 
-%   binds(+Cmp, +Bound, -V): Cmp is `V is Expr` with V a fresh variable and
-%   Expr's variables all bound.
+%!  binds(+Cmp, +Bound, -V).
+%
+%   Cmp is `V is Expr` with V a fresh variable and Expr's variables all
+%   bound.
 
 binds(V is Expr, Bound, V) :-
     var(V),
@@ -657,7 +674,9 @@ dup_scan([Label-(File:Line)|T], Seen, Errors) :-
         dup_scan(T, Seen1, Errors)
     ).
 
-%   install(+Rules, -NDefaults, -NWRules): replaces the theory in force.
+%!  install(+Rules, -NDefaults, -NWRules).
+%
+%   Replaces the theory in force.
 
 install(Rules, NDefaults, NWRules) :-
     retractall(nmr_theory:w_fact(_, _)),
@@ -685,8 +704,9 @@ install_rules([Rule|Rules], Triggers, Counts0, Counts) :-
     install_rule(Rule, Triggers, Tail, Counts0, Counts1),
     install_rules(Rules, Tail, Counts1, Counts).
 
-%   install_rule(+Rule, -Triggers, ?Tail, +Counts0, -Counts): asserts
-%   what Rule holds unconditionally and gives its triggers,
+%!  install_rule(+Rule, -Triggers, ?Tail, +Counts0, -Counts).
+%
+%   Asserts what Rule holds unconditionally and gives its triggers,
 %   Key-trig(Kind, Literal, Rest, Head, Premises, Grows) with Kind w(Label)
 %   or d(Index, Label), in body order.
 
@@ -722,9 +742,11 @@ install_rule(rule(Kind, Label, File, Line, Body, Head), Trs, Tail, D0-W0, D-W) :
         append(Trs0, Tail, Trs)
     ).
 
-%   compile_index_updates: a clause of index_p/5 (index_n/5) for each
-%   predicate whose positive (negative) literals are indexed.  It puts a
-%   new literal on its index slots and adds them to the log.
+%!  compile_index_updates.
+%
+%   A clause of index_p/5 (index_n/5) for each predicate whose positive
+%   (negative) literals are indexed.  It puts a new literal on its index
+%   slots and adds them to the log.
 
 compile_index_updates :-
     findall(Key, ( nmr_theory:index_key(K, _),
@@ -756,13 +778,14 @@ slot_update(Atom, L, Ix, K-Slot0, Goal, G0, [Slot|G0]) :-
             Goals),
     conj(Goals, Goal).
 
-%   compile_triggers(+Triggers): the clauses of fire_p/7, fire_n/7 and
-%   fire_chunk/8, one clause per predicate and sign that a body literal
-%   names, its triggers in rule order (keysort/2 is stable).  They are
-%   compiled with the flag optimise, so that a comparison of two numbers
-%   is a virtual machine instruction rather than a call (comparisons are
-%   only reached that way when both sides are numbers; see
-%   comparison_code/2).
+%!  compile_triggers(+Triggers).
+%
+%   The clauses of fire_p/7, fire_n/7 and fire_chunk/8, one clause per
+%   predicate and sign that a body literal names, its triggers in rule order
+%   (keysort/2 is stable).  They are compiled with the flag optimise, so
+%   that a comparison of two numbers is a virtual machine instruction rather
+%   than a call (comparisons are only reached that way when both sides are
+%   numbers; see comparison_code/2).
 
 compile_triggers(Triggers) :-
     keysort(Triggers, Sorted),
@@ -819,9 +842,10 @@ chain([call(Id, Lit)|Cs], T, Ix, W0, W, D0, D, Body) :-
         chain(Cs, T, Ix, W1, W, D1, D, Rest)
     ).
 
-%   triggers_code(+Trigs, +Args, ?T, ?Ix, ?W0, ?W, ?D0, ?D, -Body): the
-%   code of the triggers, in order, for a new literal whose arguments are
-%   Args (bound when it runs).
+%!  triggers_code(+Trigs, +Args, ?T, ?Ix, ?W0, ?W, ?D0, ?D, -Body).
+%
+%   The code of the triggers, in order, for a new literal whose arguments
+%   are Args (bound when it runs).
 
 triggers_code([], _, _, _, W, W, D, D, true).
 triggers_code([Trig0|Trigs], Args, T, Ix, W0, W, D0, D, Body) :-
@@ -895,8 +919,9 @@ trigger_output(d(Index, Label), Head, Prems, W0, W, D0, D, Label,
                       Items-(lists:append(Items, D0, D)))) :-
     W = W0.
 
-%   one_scan(+Rest, -Pre, -Slot, -L, -Post): Rest has one index scan
-%   idx(Slot, L), between the goals Pre and Post.
+%!  one_scan(+Rest, -Pre, -Slot, -L, -Post).
+%
+%   Rest has one index scan idx(Slot, L), between the goals Pre and Post.
 
 one_scan(Rest, Pre, Slot, L, Post) :-
     append(Pre, [idx(Slot, L)|Post], Rest),
@@ -940,10 +965,11 @@ scan_list_goal(Kind, Before, L, PostGoals, Guard, Item, Ls, A, B,
     ),
     assertz(nmr_theory:Clause).
 
-%   scan_goal(+Goals, +Item, -Goal): Goal runs Goals as a clause of
-%   nmr_theory:scan/2 of its own (a conjunction given to findall/3 would
-%   be compiled again at each call), passed every variable of Goals and
-%   Item.
+%!  scan_goal(+Goals, +Item, -Goal).
+%
+%   Goal runs Goals as a clause of nmr_theory:scan/2 of its own (a
+%   conjunction given to findall/3 would be compiled again at each call),
+%   passed every variable of Goals and Item.
 
 scan_goal(Goals, Item, nmr_theory:scan(Id, Vars)) :-
     next_scan_id(Id),
@@ -952,9 +978,10 @@ scan_goal(Goals, Item, nmr_theory:scan(Id, Vars)) :-
     conj(Goals, Body),
     assertz(nmr_theory:(scan(Id, Vars) :- Body)).
 
-%   arg_checks(+Pats, +Args, +AllArgs, -Checks): binds each argument
-%   pattern that is a variable met for the first time to the new
-%   literal's argument; the others become tests (Arg = Pattern).
+%!  arg_checks(+Pats, +Args, +AllArgs, -Checks).
+%
+%   Binds each argument pattern that is a variable met for the first time to
+%   the new literal's argument; the others become tests (Arg = Pattern).
 
 arg_checks([], [], _, []).
 arg_checks([P|Ps], [A|As], All, Checks) :-
@@ -981,8 +1008,10 @@ goal_code(idx(Slot, L), _, Ix, (SlotGoal, lists:member(L, Ls))) :-
 goal_code(cmp(G, Label), _, _, Goal) :-
     comparison_code(G, Label, Goal).
 
-%   slot_goal(+Slot, +Ix, -Ls, -Goal): Goal gives the list Ls of index slot
-%   Slot: an integer, or hashed(Base, First) for the slot of First's hash.
+%!  slot_goal(+Slot, +Ix, -Ls, -Goal).
+%
+%   Goal gives the list Ls of index slot Slot: an integer, or hashed(Base,
+%   First) for the slot of First's hash.
 
 slot_goal(Slot, Ix, Ls, arg(Slot, Ix, Ls)) :-
     integer(Slot),
@@ -992,9 +1021,10 @@ slot_goal(hashed(Base, First), Ix, Ls, Goal) :-
     exclude(==(true), [Bucket, arg(Slot, Ix, Ls)], Goals),
     conj(Goals, Goal).
 
-%   bucket_goal(+Base, +First, -Slot, -Goal): Goal binds Slot to the slot
-%   of First's hash among the hash_buckets/1 slots from Base; it is `true`,
-%   Slot computed here, when First is ground.
+%!  bucket_goal(+Base, +First, -Slot, -Goal).
+%
+%   Goal binds Slot to the slot of First's hash among the hash_buckets/1
+%   slots from Base; it is `true`, Slot computed here, when First is ground.
 
 bucket_goal(Base, First, Slot, Goal) :-
     hash_buckets(Buckets),
@@ -1006,14 +1036,16 @@ bucket_goal(Base, First, Slot, Goal) :-
                  Slot is Base + H mod Buckets )
     ).
 
-%   comparison_code(+Comparison, +Label, -Goal): a comparison of rule
-%   Label that raises an error (its arguments are not numbers) is false.
-%   Comparing two numbers raises none, so that case is tested first.
-%   Arithmetic is not counted by the inference limit, so its integers are
-%   bounded (max_digits/1 digits): the result of `is`, and the operands of
-%   the operators whose result can outgrow them by far (^, **, <<, >>),
-%   each evaluated first and checked by nmr_extension:power_guard/4.  A
-%   larger integer is a resource error naming the rule.
+%!  comparison_code(+Comparison, +Label, -Goal).
+%
+%   A comparison of rule Label that raises an error (its arguments are not
+%   numbers) is false.  Comparing two numbers raises none, so that case is
+%   tested first.  Arithmetic is not counted by the inference limit, so its
+%   integers are bounded (max_digits/1 digits): the result of `is`, and the
+%   operands of the operators whose result can outgrow them by far (^, **,
+%   <<, >>), each evaluated first and checked by
+%   nmr_extension:power_guard/4.  A larger integer is a resource error
+%   naming the rule.
 
 comparison_code(G, Label, Goal) :-
     G =.. [Op, X, Y],
@@ -1043,9 +1075,10 @@ comparison_code(G, Label, Goal) :-
         Goal = catch(Body, error(_, _), fail)
     ).
 
-%   bounded_operands(+Expr, +Label, -Expr1, -Pre0, ?Pre): Expr1 is Expr
-%   with the operands of each ^, **, << and >> evaluated beforehand (the
-%   goals Pre0-Pre) and checked.
+%!  bounded_operands(+Expr, +Label, -Expr1, -Pre0, ?Pre).
+%
+%   Expr1 is Expr with the operands of each ^, **, << and >> evaluated
+%   beforehand (the goals Pre0-Pre) and checked.
 
 bounded_operands(E, _, E, Pre, Pre) :-
     \+ compound(E),
@@ -1083,7 +1116,9 @@ conj([], true).
 conj([G], G) :- !.
 conj([G|Gs], (G, C)) :- conj(Gs, C).
 
-%   grows(+Head, -Grows): yes when an argument of Head is compound.
+%!  grows(+Head, -Grows).
+%
+%   Yes when an argument of Head is compound.
 
 grows(Head, Grows) :-
     (   Head = ~(A)
@@ -1107,10 +1142,11 @@ holds_now(Label, G) :-
     comparison_code(G, Label, Goal),
     once(Goal).
 
-%   constant_rule_bounded(+Rule): a rule without body literals, whose
-%   comparisons install/3 evaluates, stays within the bounds on
-%   arithmetic (else a resource error, thrown before the theory in force
-%   is replaced).
+%!  constant_rule_bounded(+Rule).
+%
+%   A rule without body literals, whose comparisons install/3 evaluates,
+%   stays within the bounds on arithmetic (else a resource error, thrown
+%   before the theory in force is replaced).
 
 constant_rule_bounded(rule(_, Label, _, _, Body, _)) :-
     body_parts(Body, Lits, Cmps),
@@ -1119,14 +1155,18 @@ constant_rule_bounded(rule(_, Label, _, _, Body, _)) :-
     ;   true
     ).
 
-%   labelled(+Label, +Goal0, -Goal): a comparison of the rule Label
-%   carries the label, for the bounds on its arithmetic.
+%!  labelled(+Label, +Goal0, -Goal).
+%
+%   A comparison of the rule Label carries the label, for the bounds on its
+%   arithmetic.
 
 labelled(Label, cmp(G), cmp(G, Label)) :- !.
 labelled(_, G, G).
 
-%   schedule(+Trigger, +Others, +Cmps, -Goals): the goals left once Trigger
-%   matched, each comparison placed as soon as its variables are bound.
+%!  schedule(+Trigger, +Others, +Cmps, -Goals).
+%
+%   The goals left once Trigger matched, each comparison placed as soon as
+%   its variables are bound.
 
 schedule(Trigger, Others, Cmps, Goals) :-
     term_variables(Trigger, Bound0),
@@ -1135,10 +1175,11 @@ schedule(Trigger, Others, Cmps, Goals) :-
     schedule_(Others, Bound0, Later, Tail),
     lookups(Goals0, Bound0, Goals).
 
-%   lookups(+Goals0, +Bound, -Goals): each lit(L) becomes gnd(L) when L is
-%   ground once the goals before it matched, else idx(Slot, L): a scan of
-%   the derived literals of L's predicate and sign, which are then indexed
-%   in slot Slot.
+%!  lookups(+Goals0, +Bound, -Goals).
+%
+%   Each lit(L) becomes gnd(L) when L is ground once the goals before it
+%   matched, else idx(Slot, L): a scan of the derived literals of L's
+%   predicate and sign, which are then indexed in slot Slot.
 
 lookups([], _, []).
 lookups([cmp(G)|Gs0], Bound0, [cmp(G)|Gs]) :-
@@ -1159,8 +1200,10 @@ lookups([lit(L)|Gs0], Bound0, [G|Gs]) :-
     term_variables(Vs-Bound0, Bound),
     lookups(Gs0, Bound, Gs).
 
-%   first_bound(+L, +Bound, -First) is semidet: First is the first
-%   argument of L's atom, all of whose variables are in Bound.
+%!  first_bound(+L, +Bound, -First) is semidet.
+%
+%   First is the first argument of L's atom, all of whose variables are in
+%   Bound.
 
 first_bound(L, Bound, First) :-
     (   L = ~(A)
@@ -1172,11 +1215,13 @@ first_bound(L, Bound, First) :-
     term_variables(First, Vs),
     forall(member(V, Vs), memberchk_eq(V, Bound)).
 
-%   index_slot(+Key, -Slot): the index slot of Key (p(Name, Arity) or
-%   n(Name, Arity): a list of the derived literals of that predicate and
-%   sign), or the first of the hash_buckets/1 slots of hashed(Key) (the
-%   same literals, each in the slot of its first argument's hash), given
-%   the next free slots when it has none yet.
+%!  index_slot(+Key, -Slot).
+%
+%   The index slot of Key (p(Name, Arity) or n(Name, Arity): a list of the
+%   derived literals of that predicate and sign), or the first of the
+%   hash_buckets/1 slots of hashed(Key) (the same literals, each in the slot
+%   of its first argument's hash), given the next free slots when it has
+%   none yet.
 
 index_slot(Key, Slot) :-
     (   nmr_theory:index_key(Key, Slot)
@@ -1189,10 +1234,12 @@ index_slot(Key, Slot) :-
         assertz(nmr_theory:index_key(Key, Slot))
     ).
 
-%   hash_buckets(-N): a body literal whose first argument is bound when it
-%   is reached, and that is not ground then, scans only the derived
-%   literals whose first argument hashes (term_hash/2) to the same of N
-%   slots, rather than all those of its predicate and sign.
+%!  hash_buckets(-N).
+%
+%   A body literal whose first argument is bound when it is reached, and
+%   that is not ground then, scans only the derived literals whose first
+%   argument hashes (term_hash/2) to the same of N slots, rather than all
+%   those of its predicate and sign.
 
 hash_buckets(64).
 
@@ -1204,10 +1251,11 @@ schedule_([L|Ls], Bound0, Cmps, [lit(L)|Goals]) :-
     append(Now, Tail, Goals),
     schedule_(Ls, Bound, Later, Tail).
 
-%   ready(+Cmps, +Bound, -Now, -Later): the comparisons that can run once
-%   the variables Bound are bound, in body order (an `is` that binds a
-%   variable lets the comparisons after it that read it run too), and the
-%   others.
+%!  ready(+Cmps, +Bound, -Now, -Later).
+%
+%   The comparisons that can run once the variables Bound are bound, in body
+%   order (an `is` that binds a variable lets the comparisons after it that
+%   read it run too), and the others.
 
 ready(Cmps, Bound, Now, Later) :-
     ready_(Cmps, Bound, Now, Later).

@@ -92,10 +92,11 @@ parse_literal(Text, Literal) :-
         throw(nmr_error(invalid_argument, Msg))
     ).
 
-%   read_literal_text(+Text, -Term, -Rest): Term is read from Text as
-%   term_string/3 reads it (a final "." is optional); Rest is what follows
-%   it, blanks and a final "." removed: "" unless Text holds more than one
-%   term ("p. q" is not read as p).
+%!  read_literal_text(+Text, -Term, -Rest).
+%
+%   Term is read from Text as term_string/3 reads it (a final "." is
+%   optional); Rest is what follows it, blanks and a final "." removed: ""
+%   unless Text holds more than one term ("p. q" is not read as p).
 
 read_literal_text(Text, Term, Rest) :-
     nmr_read_options(_, Options),
