@@ -107,13 +107,12 @@ observation_literal(Text, Literal) :-
 
 %!  remember_parsed(+Key:atom, +Literal) is det.
 %
-%   A literal with a number in it (a
-%   datum's value: a position, a battery level) seldom comes back, and one
-%   such text a cycle filled the cache with entries of about 1 kB each
-%   (25 MB over the first 20,000, one long run's growth): it is not
-%   remembered.  What is remembered is the vocabulary of resource states,
-%   skills and goals, a few hundred texts; past 2,000 the cache starts
-%   afresh.
+%   A literal with a number in it (a datum's value: a position, a battery
+%   level) seldom comes back, and one such text a cycle filled the cache
+%   with entries of about 1 kB each (25 MB over the first 20,000, one long
+%   run's growth): it is not remembered.  What is remembered is the
+%   vocabulary of resource states, skills and goals, a few hundred texts;
+%   past max_parsed/1 (2,000) the cache starts afresh.
 
 remember_parsed(_, Literal) :-
     sub_term(X, Literal),
