@@ -123,12 +123,6 @@ the defaults' instances it finds.
 new_state(Pending, st([], [], 0, q([], Heap, Pending, 0), [], [], [])) :-
     empty_heap(Heap).
 
-%!  state_order(+State, -Order:list) is det.
-%
-%   The literals of State, most recent first.
-
-state_order(st(Order, _, _, _, _, _, _), Order).
-
 %!  state_log(+State, -Log:list) is det.
 %
 %   The keys and index slots State added to the store, most recent first.
@@ -141,12 +135,6 @@ state_log(st(_, Log, _, _, _, _, _), Log).
 
 state_count(st(_, _, Count, _, _, _, _), Count).
 
-%!  state_queue(+State, -Queue) is det.
-%
-%   The waiting instances, q(Sorted, Heap, Pending, Seq).
-
-state_queue(st(_, _, _, Queue, _, _, _), Queue).
-
 %!  state_refusals(+State, -Refusals:list) is det.
 %
 %   The keys DefaultIndex-Consequent of the refused instances, most recent
@@ -158,16 +146,14 @@ state_refusals(st(_, _, _, _, Refusals, _, _), Refusals).
 %
 %   The literals of State in the order they were derived.
 
-state_literals(State, Literals) :-
-    state_order(State, Order),
+state_literals(st(Order, _, _, _, _, _, _), Literals) :-
     reverse(Order, Literals).
 
 %!  state_applied(+State, -Applied:list) is det.
 %
 %   app(Label, Consequent) for each applied instance, in order.
 
-state_applied(State, Applied) :-
-    state_applied_recent(State, Recent),
+state_applied(st(_, _, _, _, _, Recent, _), Applied) :-
     reverse(Recent, Applied).
 
 %!  state_applied_recent(+State, -Applied:list) is det.
@@ -181,15 +167,8 @@ state_applied_recent(st(_, _, _, _, _, Applied, _), Applied).
 %   blk(Label, Consequent, BlockingLiteral, BlockingRule) for each blocked
 %   instance, in the order they were tried.
 
-state_blocked(State, Blocked) :-
-    state_blocked_recent(State, Recent),
+state_blocked(st(_, _, _, _, _, _, Recent), Blocked) :-
     reverse(Recent, Blocked).
-
-%!  state_blocked_recent(+State, -Blocked:list) is det.
-%
-%   As state_blocked/2, most recent first.
-
-state_blocked_recent(st(_, _, _, _, _, _, Blocked), Blocked).
 
 %!  add_applied(+Label, +Consequent, +State0, -State) is det.
 %!  add_blocked(+Blk, +State0, -State) is det.
