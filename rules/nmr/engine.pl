@@ -122,6 +122,10 @@ remember_parsed(Key, Literal) :-
     max_parsed(Max),
     remember_parsed_literal(Key, Literal, Max).
 
+%!  max_parsed(-Max) is det.
+%
+%   The most observation texts remembered parsed.
+
 max_parsed(2000).
 
 %!  closure(+ExtraTexts:list, -Result) is det.
@@ -151,6 +155,10 @@ closure(ExtraTexts, Result) :-
 api_extension(ExtraTexts, Serial, Limit, Reply) :-
     measured(Limit, extension_reply(ExtraTexts, Serial, Result), Result,
              Reply).
+
+%!  extension_reply(+ExtraTexts:list, +StaticSerial, -Result) is det.
+%
+%   The Result of api_extension/4, before it is measured.
 
 extension_reply(ExtraTexts, Serial, with(Static, Result)) :-
     closure(ExtraTexts, R),
@@ -189,6 +197,10 @@ api_all_extensions(Max, _, _, error(invalid_argument, Msg)) :-
 api_all_extensions(Max, Serial, Limit, Reply) :-
     measured(Limit, all_reply(Max, Serial, Result), Result, Reply).
 
+%!  all_reply(+Max, +StaticSerial, -Result) is det.
+%
+%   The Result of api_all_extensions/4, before it is measured.
+
 all_reply(Max, Serial, with(Static, Result)) :-
     closure([], R),
     (   R = ok(S0)
@@ -208,6 +220,12 @@ all_reply(Max, Serial, with(Static, Result)) :-
 
 api_explain(Text, Limit, Reply) :-
     measured(Limit, explain_reply(Text, Result), Result, Reply).
+
+%!  explain_reply(+Text, -Result) is det.
+%
+%   The Result of api_explain/3, before it is measured; throws
+%   nmr_error(invalid_argument, Msg) when Text is not in the priority
+%   extension or W_obs is inconsistent.
 
 explain_reply(Text, Result) :-
     parse_literal(Text, L),
@@ -257,6 +275,11 @@ api_check(Files0, PropertyFile0, Texts, Options, Reply) :-
               maplist(check_result_term, Report0, Report) ),
             Report, Reply).
 
+%!  check_result_term(+Result, -Term) is det.
+%
+%   A result of check_theory/5 as api_check/5 replies it: counts as
+%   floats, counterexamples as texts.
+
 check_result_term(result(Label, File, Line, counts(T, C, P, E), Verdict0),
                   result(Label, File, Line, counts(TF, CF, PF, E), Verdict)) :-
     TF is float(T), CF is float(C), PF is float(P),
@@ -265,6 +288,10 @@ check_result_term(result(Label, File, Line, counts(T, C, P, E), Verdict0),
         Verdict = fails(N, Cxs)
     ;   Verdict = Verdict0
     ).
+
+%!  counterexample_term(+Cx, -Term) is det.
+%
+%   A counterexample with its literals as texts.
 
 counterexample_term(cx(Obs, Extra, Offending), cx(TO, TE, TF)) :-
     maplist(literal_text, Obs, TO),
@@ -289,14 +316,29 @@ extension_term(S, extension(Texts, Applied, Blocked)) :-
     state_blocked(S, Bs),
     maplist(blocked_text, Bs, Blocked).
 
+%!  applied_texts_reversed(+Recent, +Acc, -Applied) is det.
+%
+%   The applied instances Recent (most recent first) in order, their
+%   consequents as atoms, followed by Acc.
+
 applied_texts_reversed([], Applied, Applied).
 applied_texts_reversed([app(Label, C)|As], Acc, Applied) :-
     literal_atom(C, T),
     applied_texts_reversed(As, [app(Label, T)|Acc], Applied).
 
+%!  blocked_text(+Blk, -Term) is det.
+%
+%   A blocked instance with its literals as atoms.
+
 blocked_text(blk(Label, C, BL, BR), blk(Label, T, BT, BR)) :-
     literal_atom(C, T),
     literal_atom(BL, BT).
+
+%!  conflict_term(+Conflict, -Term) is det.
+%
+%   The reply for an inconsistent W_obs: inconsistent(Pos, Neg), the
+%   derivations of the positive and the negative literal of the conflict
+%   (Neg = none for `false`).
 
 conflict_term(conflict(L, ByL, CL, ByCL, _), inconsistent(P, N)) :-
     !,
@@ -311,6 +353,10 @@ conflict_term(conflict(L, ByL, CL, ByCL, _), inconsistent(P, N)) :-
         ;   P = TL, N = TCL
         )
     ).
+
+%!  derivation_term(+Derivation, -Term) is det.
+%
+%   A derivation with its literals as texts.
 
 derivation_term(d(L, Label, Kind, Ds), d(T, Label, Kind, Ts)) :-
     literal_text(L, T),
@@ -336,6 +382,11 @@ measured(Limit, Goal, Result, Reply) :-
         Reply = error(resource, Msg)
     ;   Reply = ok(Result, Inferences)
     ).
+
+%!  guarded(:Goal, +Value, -Reply) is det.
+%
+%   Reply is ok(Value) after Goal succeeds once, else the error reply of
+%   the exception it raised.
 
 guarded(Goal, Value, Reply) :-
     catch(( once(Goal), Reply = ok(Value) ), E, error_reply(E, Reply)).
