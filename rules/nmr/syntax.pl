@@ -156,6 +156,13 @@ nesting_within(Term, Depth) :-
     max_nesting(Max),
     nesting(Term, Max, Depth).
 
+%!  nesting(+Term, +Max, -Depth) is semidet.
+%!  args_nesting(+I, +Arity, +Term, +Max, +Depth0, -Depth) is semidet.
+%
+%   Depth is how deep Term (its arguments from I on, the deepest so far
+%   Depth0) nests, at most Max levels; a list's elements and a
+%   conjunction's goals count as one level.
+
 nesting(T, Max, D) :-
     (   compound(T)
     ->  Max > 0,
@@ -195,8 +202,11 @@ long_number(Text, Line) :-
     split_string(Text, "\n", "", Lines),
     long_number_line(Lines, Max, 1, 0, 0, Line).
 
-%   The lines are walked one at a time, as code lists: string_code/3 is
-%   not constant time.  Run is the length of the run of digits so far,
+%!  long_number_line(+Lines, +Max, +N, +Run0, +Prev0, -Line) is semidet.
+%
+%   The first of Lines (line N on) on which a run of digits grows beyond
+%   Max.  The lines are walked one at a time, as code lists: string_code/3
+%   is not constant time.  Run is the length of the run of digits so far,
 %   Prev the code before (a newline between lines).
 
 long_number_line([L|Ls], Max, N, Run0, Prev0, Line) :-
@@ -207,8 +217,10 @@ long_number_line([L|Ls], Max, N, Run0, Prev0, Line) :-
     ;   Line = N
     ).
 
-%   digit_runs(+Codes, +Max, +Run0, +Prev0, -Run, -Prev) fails when a run
-%   grows beyond Max; Run and Prev are those after the line's newline.
+%!  digit_runs(+Codes, +Max, +Run0, +Prev0, -Run, -Prev) is semidet.
+%
+%   Fails when a run grows beyond Max; Run and Prev are those after the
+%   line's newline.
 
 digit_runs([], _, Run0, Prev0, Run, Prev) :-
     (   Prev0 == 0'_
@@ -255,11 +267,19 @@ literal(Term) :-
     ;   atom_literal(Term)
     ).
 
+%!  atom_literal(@Term) is semidet.
+%
+%   Term is an atom or compound usable as a positive literal.
+
 atom_literal(A) :-
     callable(A),
     \+ connective(A),
     A \== true,
     A \== false.
+
+%!  connective(@Term) is semidet.
+%
+%   Term's principal functor is one of the language's connectives.
 
 connective(_ :: _).
 connective(_ :> _).
@@ -309,6 +329,10 @@ first_texts_reversed(N, Literals, Texts) :-
     text_cache(Cache),
     texts_reversed(N, Literals, Cache, [], Texts).
 
+%!  texts_reversed(+N, +Literals, +Cache, +Acc, -Texts) is det.
+%
+%   first_texts_reversed/3 with the text cache Cache, followed by Acc.
+
 texts_reversed(N, Ls, Cache, Acc, Texts) :-
     (   N =:= 0
     ->  Texts = Acc
@@ -321,6 +345,11 @@ texts_reversed(N, Ls, Cache, Acc, Texts) :-
             texts_reversed(N1, Ls1, Cache1, [T|Acc], Texts)
         )
     ).
+
+%!  texts(+Literals, +Cache, -Texts) is det.
+%
+%   literal_texts/2 with the text cache Cache (written texts may replace
+%   it: text_cache/1 gives the one in force).
 
 texts([], _, []).
 texts([L|Ls], Cache, [T|Ts]) :-
@@ -339,12 +368,19 @@ texts([L|Ls], Cache, [T|Ts]) :-
 %   max_cached_texts/1.  Only ground literals are cached (a trie holds
 %   variants, not instances).
 
+%!  max_cached_texts(-Max) is det.
+%
 %   As with the store's trie (max_released/1 in nmr_extension), a literal
 %   holding a number computed from the observations is new almost every
 %   cycle: the bound is what keeps the cache (and the atoms it holds) to a
 %   few MB over a long run, and 20,000 is far above the texts that recur.
 
 max_cached_texts(20000).
+
+%!  remember_text(+Cache, +Literal, +Text) is det.
+%
+%   Keeps Text as the text of Literal when it is ground, in Cache or, when
+%   Cache holds max_cached_texts/1, in a new one.
 
 remember_text(Cache, Literal, Text) :-
     (   ground(Literal)
