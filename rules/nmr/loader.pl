@@ -699,6 +699,10 @@ install(Rules, NDefaults, NWRules) :-
     compile_index_updates,
     compile_triggers(Triggers).
 
+%!  install_rules(+Rules, -Triggers, +Counts0, -Counts) is det.
+%
+%   install_rule/5 for each rule, in order; Counts is Defaults-WRules.
+
 install_rules([], [], Counts, Counts).
 install_rules([Rule|Rules], Triggers, Counts0, Counts) :-
     install_rule(Rule, Triggers, Tail, Counts0, Counts1),
@@ -754,6 +758,10 @@ compile_index_updates :-
     sort(Keys0, Keys),
     maplist(compile_index_update, Keys).
 
+%!  compile_index_update(+Key) is det.
+%
+%   The clause of index_p/5 or index_n/5 for the literals of Key.
+
 compile_index_update(Key) :-
     Key =.. [Sign, Name, Arity],
     functor(Atom, Name, Arity),
@@ -766,6 +774,11 @@ compile_index_update(Key) :-
     ;   Head = index_n(Atom, L, Ix, G0, G)
     ),
     assertz(nmr_theory:(Head :- Body)).
+
+%!  slot_update(+Atom, +L, +Ix, +KeySlot, -Goal, +G0, -G) is det.
+%
+%   Goal puts L on the index slot of KeySlot (for a hashed key, the slot
+%   of Atom's first argument), G the log G0 with that slot.
 
 slot_update(Atom, L, Ix, K-Slot0, Goal, G0, [Slot|G0]) :-
     (   K = hashed(_)
@@ -796,7 +809,17 @@ compile_triggers(Triggers) :-
         foldl(compile_group, Groups, 1, _),
         set_prolog_flag(optimise, Optimise)).
 
+%!  max_chunk(-Max) is det.
+%
+%   The most triggers compiled into one clause.
+
 max_chunk(64).
+
+%!  compile_group(+Key-Trigs, +Chunk0, -Chunk) is det.
+%
+%   The clause of fire_p/7 or fire_n/7 for the triggers Trigs of Key, in
+%   chunks of fire_chunk/8 numbered from Chunk0 when there are more than
+%   max_chunk/1.
 
 compile_group(Key-Trigs, Chunk0, Chunk) :-
     Key =.. [Sign, Name, Arity],
@@ -817,6 +840,10 @@ compile_group(Key-Trigs, Chunk0, Chunk) :-
     ),
     assertz(Clause).
 
+%!  chunks(+List, +Max, -Chunks) is det.
+%
+%   List cut into lists of Max elements, the last one shorter.
+
 chunks(List, Max, Chunks) :-
     length(Chunk, Max),
     (   append(Chunk, Rest, List),
@@ -826,12 +853,22 @@ chunks(List, Max, Chunks) :-
     ;   Chunks = [List]
     ).
 
+%!  compile_chunk(+Lit, +Trigs, -Call, +Id, -Id1) is det.
+%
+%   The clause fire_chunk(Id, ...) of the triggers Trigs, Call what the
+%   clause of fire_p/7 or fire_n/7 runs for it.
+
 compile_chunk(Lit0, Trigs, call(Id, Lit0), Id, Id1) :-
     copy_term(Lit0, Lit),
     Lit =.. [_|Args],
     triggers_code(Trigs, Args, T, Ix, W0, W, D0, D, Body),
     assertz(nmr_theory:(fire_chunk(Id, Lit, T, Ix, W0, W, D0, D) :- Body)),
     Id1 is Id + 1.
+
+%!  chain(+Calls, ?T, ?Ix, ?W0, ?W, ?D0, ?D, -Body) is det.
+%
+%   Body runs the chunks of Calls in turn, threading the instances'
+%   lists through them.
 
 chain([], _, _, W, W, D, D, true).
 chain([call(Id, Lit)|Cs], T, Ix, W0, W, D0, D, Body) :-
@@ -929,9 +966,10 @@ one_scan(Rest, Pre, Slot, L, Post) :-
     \+ memberchk(idx(_, _), Post),
     !.
 
-%   scan_list_goal(+Kind, +Before, +L, +PostGoals, +Guard, +Item, ?Ls, ?A,
-%                  ?B, -Goal): Goal walks the index slot Ls (most recent
-%   first) with a clause of nmr_theory:scan_list/5 of its own: each
+%!  scan_list_goal(+Kind, +Before, +L, +PostGoals, +Guard, +Item, ?Ls, ?A,
+%!                 ?B, -Goal) is det.
+%
+%   Goal walks the index slot Ls (most recent first) with a clause of nmr_theory:scan_list/5 of its own: each
 %   literal that matches L and passes PostGoals (which, with no scan,
 %   succeed at most once) gives an Item.  A W rule's instances must come
 %   in derivation order: they are consed on an accumulator that starts
@@ -992,6 +1030,12 @@ arg_checks([P|Ps], [A|As], All, Checks) :-
     ;   Checks = [A = P|Checks1]
     ),
     arg_checks(Ps, As, All, Checks1).
+
+%!  goals_code(+Goals, ?T, ?Ix, -Codes) is det.
+%!  goal_code(+Goal, ?T, ?Ix, -Code) is det.
+%
+%   The code of the goals gnd(L), idx(Slot, L) and cmp(G, Label) of a
+%   body's rest, on the trie T and the index Ix.
 
 goals_code([], _, _, []).
 goals_code([G|Gs], T, Ix, [Code|Codes]) :-
@@ -1104,6 +1148,11 @@ simple_operand(X) :- number(X).
 
 %   if_then(+Conds, +Goals, +Then, +Else, -Code)
 
+%!  if_then(+Conds, +Goals, +Then, +Else, -Code) is det.
+%
+%   Code is (Conds, Goals -> Then ; Else), or Then when there is no
+%   condition.
+
 if_then([], [], Then, _, Code) :-
     !,
     conj(Then, Code).
@@ -1111,6 +1160,8 @@ if_then(Conds, Goals, Then, Else, (If -> ThenGoal ; Else)) :-
     append(Conds, Goals, IfGoals),
     conj(IfGoals, If),
     conj(Then, ThenGoal).
+
+%!  conj(+Goals, -Conjunction) is det.
 
 conj([], true).
 conj([G], G) :- !.
