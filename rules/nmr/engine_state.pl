@@ -453,13 +453,18 @@ cache_conflict_graph(Gen, Graph) :-
 %   calls it: the state is then read as cheaply as when each module read
 %   its own globals, and is still named only here.  Exported, so that it
 %   runs in every module that imports this one; only a call that matches
-%   exactly one clause is expanded.
+%   exactly one clause is expanded.  A body that calls a predicate of this
+%   module runs as a goal of this module (Module:Body).
 
-goal_expansion(Goal, Body) :-
+goal_expansion(Goal, Expansion) :-
     callable(Goal),
     functor(Goal, Name, Arity),
-    in_line(Name/Arity),
-    findall(Goal-Body0, clause(Goal, Body0), [Goal-Body]).
+    (   in_line(Name/Arity)
+    ->  findall(Goal-Body0, clause(Goal, Body0), [Goal-Expansion])
+    ;   in_line_here(Name/Arity)
+    ->  findall(Goal-Body0, clause(Goal, Body0), [Goal-Body]),
+        Expansion = nmr_engine_state:Body
+    ).
 
 in_line(theory_generation/1).
 in_line(next_scan_id/1).
@@ -487,3 +492,10 @@ in_line(new_static_serial/0).
 in_line(static_serial/1).
 in_line(note_static_count/2).
 in_line(noted_static/2).
+
+%   Those that call a predicate of this module (the observation level's
+%   table): expanded as a goal of this module.
+
+in_line_here(kept_obs_level/2).
+in_line_here(keep_obs_level/2).
+in_line_here(drop_kept_obs_level/0).
