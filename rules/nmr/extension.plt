@@ -510,7 +510,7 @@ same_first_extension(Obs) :-
     assertion(Priority == First),
     priority_among_found(Obs).
 
-test(safe_instance_first_changes_the_search_first) :-
+test(priority_found_though_a_safe_instance_goes_first) :-
     theory("d1 :: y :> p.\nd2 :: true :> ~p.\nd3 :: true :> y.\n"),
     extension_fields([], fields(Lits, _, _)),
     msort(Lits, Sorted),
