@@ -815,9 +815,10 @@ compile_triggers(Triggers) :-
 
 max_chunk(64).
 
-%!  compile_group(+Key-Trigs, +Chunk0, -Chunk) is det.
+%!  compile_group(+Group, +Chunk0, -Chunk) is det.
 %
-%   The clause of fire_p/7 or fire_n/7 for the triggers Trigs of Key, in
+%   Group is Key-Trigs: the clause of fire_p/7 or fire_n/7 for the
+%   triggers Trigs of Key, in
 %   chunks of fire_chunk/8 numbered from Chunk0 when there are more than
 %   max_chunk/1.
 
