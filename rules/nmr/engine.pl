@@ -349,8 +349,4 @@ error_reply(error(resource_error(What), _), error(resource, Msg)) :-
     !,
     format(string(Msg), "Prolog ran out of a resource (~w): does the theory derive without end?", [What]).
 error_reply(E, error(prolog, Msg)) :-
-    catch(message_text(E, Msg), _, format(string(Msg), "~q", [E])).
-
-message_text(E, Msg) :-
-    '$messages':translate_message(E, Lines, []),
-    with_output_to(string(Msg), print_message_lines(current_output, '', Lines)).
+    catch(message_to_string(E, Msg), _, format(string(Msg), "~q", [E])).

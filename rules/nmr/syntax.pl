@@ -230,14 +230,7 @@ syntax_message(error(syntax_error(What), _), Why) :-
     !,
     format(string(Why), "~w", [What]).
 syntax_message(E, Why) :-
-    message_to_codes(E, Why).
-
-message_to_codes(E, Text) :-
-    catch(( message_to_codes_(E, Text) ), _, format(string(Text), "~q", [E])).
-
-message_to_codes_(E, Text) :-
-    '$messages':translate_message(E, Lines, []),
-    with_output_to(string(Text), print_message_lines(current_output, '', Lines)).
+    catch(message_to_string(E, Why), _, format(string(Why), "~q", [E])).
 
 %!  literal(@Term) is semidet.
 %

@@ -33,4 +33,8 @@ test(complement) :-
     complement(p, ~(p)),
     complement(~(p), p).
 
+test(other_error_as_printed,
+     Why == "Type error: `integer' expected, found `a' (an atom)") :-
+    nmr_syntax:syntax_message(error(type_error(integer, a), _), Why).
+
 :- end_tests(nmr_syntax).

@@ -195,6 +195,14 @@ bool IsFunctor(term_t t, const char* name, int arity) {
          std::string(PL_atom_chars(atom)) == name;
 }
 
+// error(resource_error(What), _): a Prolog stack, the C stack or memory ran
+// out.
+bool IsResourceError(term_t exception) {
+  term_t formal = PL_new_term_ref();
+  return IsFunctor(exception, "error", 2) && PL_get_arg(1, exception, formal) &&
+         IsFunctor(formal, "resource_error", 1);
+}
+
 // Calls each element of a Prolog list.
 template <typename F>
 bool ForEach(term_t list, F&& f) {
@@ -254,8 +262,9 @@ Unexpected Malformed(const char* what) {
 Unexpected ArgumentsFailed(const char* what) {
   if (term_t exception = PL_exception(0); exception != 0) {
     const std::string text = TermText(exception);
+    const bool resource = IsResourceError(exception);
     PL_clear_exception();
-    if (text.find("resource_error") != std::string::npos) {
+    if (resource) {
       return Unexpected(ErrorCode::kResource,
                         std::string("Prolog ran out of a resource building "
                                     "the arguments of ") +
@@ -769,7 +778,7 @@ class Engine::Impl {
       if (term_t exception = PL_exception(query); exception != 0) {
         term_t copy = PL_copy_term_ref(exception);
         std::string text = TermText(copy);
-        const bool resource = text.find("resource_error") != std::string::npos;
+        const bool resource = IsResourceError(copy);
         PL_clear_exception();
         result =
             Unexpected(resource ? ErrorCode::kResource : ErrorCode::kProlog,

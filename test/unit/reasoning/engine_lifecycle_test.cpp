@@ -35,6 +35,27 @@ TEST(EngineLifecycleTest, BadOptionsAreRefused) {
   EXPECT_EQ(engine.error().code, ErrorCode::kInvalidArgument);
 }
 
+// A Prolog error is a resource error by its term, not by its text: an
+// engine module that is no module raises domain_error(module_header,
+// resource_error), which was taken for one.
+TEST(EngineLifecycleTest, ErrorNamingAResourceErrorIsNoResourceError) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "nmr_lifecycle_test_header";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "engine.pl") << "resource_error.\n";
+  EngineOptions options = Options();
+  options.nmr_dir = dir.string();
+  Expected<std::unique_ptr<Engine>> engine = Engine::Create(options);
+  std::filesystem::remove_all(dir);
+  ASSERT_FALSE(engine.ok());
+  EXPECT_EQ(engine.error().code, ErrorCode::kProlog)
+      << ToString(engine.error());
+  EXPECT_NE(engine.error().message.find("module_header"), std::string::npos)
+      << engine.error().message;
+  // The engine's own modules still load.
+  EXPECT_TRUE(Engine::Create(Options()).ok());
+}
+
 TEST(EngineLifecycleTest, RecreatedEngineStartsEmpty) {
   const std::string file =
       (std::filesystem::temp_directory_path() / "nmr_lifecycle_test.pl")
