@@ -21,6 +21,11 @@ namespace {
 
 constexpr int kInf = FfHeuristic::kInfinity;
 
+// How a phase of the search ended: with a plan, without one (enforced
+// hill-climbing then hands over to best-first search; best-first search
+// has explored every state), or when the time was up.
+enum class PhaseEnd { kPlan, kFailed, kTimeUp };
+
 // Every state once: bitsets in one array, an open-addressing hash table of
 // their indices.
 class StatePool {
@@ -158,12 +163,12 @@ class Searcher {
 
   SearchResult Run() {
     if (options_.hill_climbing) {
-      const int outcome = HillClimbing();
-      if (outcome == 1) {
+      const PhaseEnd outcome = HillClimbing();
+      if (outcome == PhaseEnd::kPlan) {
         result_.outcome = SearchOutcome::kPlan;
         return result_;
       }
-      if (outcome == 2) {
+      if (outcome == PhaseEnd::kTimeUp) {
         result_.outcome = SearchOutcome::kTimeout;
         return result_;
       }
@@ -172,12 +177,13 @@ class Searcher {
       Trace("switching to Best-first Search now.\n");
       result_.plan.clear();
     }
-    const int outcome = options_.best_first == BestFirstKind::kWeightedAStar
-                            ? WeightedAStar()
-                            : GreedyHelpful();
-    result_.outcome = outcome == 1   ? SearchOutcome::kPlan
-                      : outcome == 2 ? SearchOutcome::kTimeout
-                                     : SearchOutcome::kUnsolvable;
+    const PhaseEnd outcome =
+        options_.best_first == BestFirstKind::kWeightedAStar ? WeightedAStar()
+                                                             : GreedyHelpful();
+    result_.outcome = outcome == PhaseEnd::kPlan ? SearchOutcome::kPlan
+                      : outcome == PhaseEnd::kTimeUp
+                          ? SearchOutcome::kTimeout
+                          : SearchOutcome::kUnsolvable;
     return result_;
   }
 
@@ -297,8 +303,7 @@ class Searcher {
     return std::make_unique<StatePool>(words_);
   }
 
-  // 1 plan, 0 failed, 2 time up.
-  int HillClimbing() {
+  PhaseEnd HillClimbing() {
     StatePool pool(words_);
     int current = pool.Insert(init_.data()).first;
     plan_states_.assign(1, current);
@@ -308,26 +313,26 @@ class Searcher {
         options_.goal_agenda ? GoalAgenda(task_)
                              : std::vector<std::vector<int>>{task_.goal};
     std::vector<int> goal;
-    int outcome = 1;
+    PhaseEnd outcome = PhaseEnd::kPlan;
     for (const std::vector<int>& entry : agenda) {
       goal.insert(goal.end(), entry.begin(), entry.end());
       std::sort(goal.begin(), goal.end());
       heuristic_.SetGoal(goal);
       outcome = ClimbTo(&pool, &current);
-      if (outcome != 1) break;
+      if (outcome != PhaseEnd::kPlan) break;
     }
     heuristic_.SetGoal(task_.goal);
     return outcome;
   }
 
   // Hill-climbs from *current to a state satisfying the heuristic's goal.
-  int ClimbTo(StatePool* pool_ptr, int* current_ptr) {
+  PhaseEnd ClimbTo(StatePool* pool_ptr, int* current_ptr) {
     StatePool& pool = *pool_ptr;
     int& current = *current_ptr;
     std::vector<int> helpful;
     int h = Evaluate(pool.Get(current), &helpful);
-    if (h == kInf) return 0;
-    if (h == 0) return 1;
+    if (h == kInf) return PhaseEnd::kFailed;
+    if (h == 0) return PhaseEnd::kPlan;
     Trace("\n\nCueing down from goal distance: %4d into depth ", h);
     struct Node {
       int state, parent, action, depth;
@@ -352,7 +357,8 @@ class Searcher {
       for (size_t q = 0; q < nodes.size() && found < 0; ++q) {
         if (options_.plateau_limit > 0 &&
             result_.evaluated_states - plateau_start > options_.plateau_limit) {
-          return 0;  // a plateau this wide: leave it to best-first search
+          return PhaseEnd::kFailed;  // a plateau this wide: leave it to
+                                     // best-first search
         }
         const Node node = nodes[q];
         if (node.depth + 1 > printed_depth) {
@@ -360,7 +366,7 @@ class Searcher {
           Trace("[%d]", printed_depth);
         }
         for (size_t k = node.helpful_begin; k < node.helpful_end; ++k) {
-          if (TimeUp()) return 2;
+          if (TimeUp()) return PhaseEnd::kTimeUp;
           const int action = helpful_data[k];
           Apply(pool.Get(node.state), action);
           const auto [id, fresh] = pool.Insert(buffer_.data());
@@ -391,7 +397,7 @@ class Searcher {
           }
         }
       }
-      if (found < 0) return 0;
+      if (found < 0) return PhaseEnd::kFailed;
       AppendPath(nodes, found);
       result_.max_depth =
           std::max(result_.max_depth, static_cast<int>(result_.plan.size()));
@@ -401,7 +407,7 @@ class Searcher {
                      helpful_data.begin() + nodes[found].helpful_end);
       Trace("\n                                %4d            ", h);
     }
-    return 1;
+    return PhaseEnd::kPlan;
   }
 
   // Appends to the plan the path of the breadth-first search from its root
@@ -471,15 +477,15 @@ class Searcher {
   }
 
   // FF 2.3's best-first search: f = g + 5 h, eager evaluation.
-  int WeightedAStar() {
+  PhaseEnd WeightedAStar() {
     StatePool pool(words_);
     const std::unique_ptr<StatePool> canonical = CanonicalPool();
     std::vector<Parent> parents;
     buffer_ = init_;
     const int root = Register(&pool, canonical.get(), &parents, Parent{}).first;
     int h = Evaluate(pool.Get(root), nullptr);
-    if (h == kInf) return 0;
-    if (h == 0) return 1;
+    if (h == kInf) return PhaseEnd::kFailed;
+    if (h == 0) return PhaseEnd::kPlan;
     int best = h;
     Trace("\nadvancing to distance : %4d", h);
     BucketQueue<int> open;
@@ -492,7 +498,7 @@ class Searcher {
         symmetry_->PruneSymmetricActions(pool.Get(s), {&applicable});
       }
       for (int a : applicable) {
-        if (TimeUp()) return 2;
+        if (TimeUp()) return PhaseEnd::kTimeUp;
         Apply(pool.Get(s), a);
         const auto [id, fresh] = Register(&pool, canonical.get(), &parents,
                                           Parent{s, a, parents[s].depth + 1});
@@ -503,7 +509,7 @@ class Searcher {
         if (sh == 0) {
           ExtractPlan(parents, id);
           Trace("\n");
-          return 1;
+          return PhaseEnd::kPlan;
         }
         if (sh < best) {
           best = sh;
@@ -513,12 +519,12 @@ class Searcher {
       }
     }
     Trace("\n");
-    return 0;
+    return PhaseEnd::kFailed;
   }
 
   // Greedy best-first search, deferred evaluation, helpful-action queue.
   // Helpful actions in the order the relaxed plan found their subgoals.
-  int GreedyHelpful() {
+  PhaseEnd GreedyHelpful() {
     heuristic_.set_latest_subgoals_first(false);
     StatePool pool(words_);
     const std::unique_ptr<StatePool> canonical = CanonicalPool();
@@ -532,8 +538,8 @@ class Searcher {
     const int root = Register(&pool, canonical.get(), &parents, Parent{}).first;
     std::vector<int> helpful, applicable;
     int h = Evaluate(pool.Get(root), &helpful);
-    if (h == kInf) return 0;
-    if (h == 0) return 1;
+    if (h == kInf) return PhaseEnd::kFailed;
+    if (h == 0) return PhaseEnd::kPlan;
     int best = h;
     Trace("\nadvancing to distance : %4d", h);
     auto expand = [&](int s, int sh) {
@@ -546,7 +552,7 @@ class Searcher {
     };
     expand(root, h);
     while (!regular.empty() || !preferred.empty()) {
-      if (TimeUp()) return 2;
+      if (TimeUp()) return PhaseEnd::kTimeUp;
       const bool use_preferred =
           !preferred.empty() &&
           (regular.empty() || preferred_priority <= regular_priority);
@@ -563,7 +569,7 @@ class Searcher {
       if (sh == 0) {
         ExtractPlan(parents, id);
         Trace("\n");
-        return 1;
+        return PhaseEnd::kPlan;
       }
       if (sh < best) {
         best = sh;
@@ -573,7 +579,7 @@ class Searcher {
       expand(id, sh);
     }
     Trace("\n");
-    return 0;
+    return PhaseEnd::kFailed;
   }
 
   const Task& task_;
