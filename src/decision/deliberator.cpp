@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "nmr_deliberation/decision/term.h"
+#include "nmr_deliberation/reasoning/derivation_text.h"
 
 namespace nmr_deliberation::decision {
 namespace {
@@ -58,32 +59,7 @@ bool GoalHolds(const std::string& goal, const std::set<std::string>& state) {
   return state.count(ToString(literal->atom)) > 0;
 }
 
-void FormatDerivationInto(const reasoning::Derivation& derivation, int depth,
-                          std::string& out) {
-  out += std::string(static_cast<std::size_t>(depth) * 2, ' ');
-  out += derivation.literal + "  <- ";
-  if (derivation.rule == "observation") {
-    out += "observation";
-  } else {
-    out += (derivation.by_default ? "default " : "rule ") + derivation.rule;
-  }
-  out += "\n";
-  for (const auto& premise : derivation.premises) {
-    FormatDerivationInto(premise, depth + 1, out);
-  }
-  if (derivation.truncated) {
-    out += std::string(static_cast<std::size_t>(depth + 1) * 2, ' ');
-    out += "...\n";
-  }
-}
-
 }  // namespace
-
-std::string FormatDerivation(const reasoning::Derivation& derivation) {
-  std::string out;
-  FormatDerivationInto(derivation, 0, out);
-  return out;
-}
 
 Deliberator::Deliberator(DeliberatorOptions options, Mission mission,
                          ProblemWriter problem_writer,
@@ -645,7 +621,7 @@ Expected<Explanation> Deliberator::ExplainWith(
   auto derivation = engine_.Explain(explanation.literal);
   if (derivation.ok()) {
     explanation.holds = true;
-    explanation.text = FormatDerivation(*derivation);
+    explanation.text = reasoning::FormatDerivation(*derivation);
     return explanation;
   }
   if (derivation.error().code != ErrorCode::kInvalidArgument) {
@@ -669,7 +645,7 @@ Expected<Explanation> Deliberator::ExplainWith(
   auto against = engine_.Explain(complement_text);
   if (against.ok()) {
     reasons.push_back("its complement is in the extension:\n" +
-                      FormatDerivation(*against));
+                      reasoning::FormatDerivation(*against));
   }
   if (reasons.empty()) {
     reasons.push_back(

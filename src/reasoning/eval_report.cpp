@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "nmr_deliberation/reasoning/derivation_text.h"
+
 namespace nmr_deliberation::reasoning {
 namespace {
 
@@ -14,24 +16,6 @@ std::string Milliseconds(double ms) {
 
 std::string Count(std::size_t n, const std::string& noun) {
   return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
-}
-
-// Where a derivation's premises are not given (Derivation::truncated).
-constexpr const char* kTruncated =
-    "... (premises not shown: derivations are cut 1,000 levels deep or "
-    "after 10,000 steps)";
-
-std::string Origin(const Derivation& d) {
-  if (d.rule == "observation") return "observation";
-  return std::string(d.by_default ? "default " : "W rule ") + d.rule;
-}
-
-void AppendTree(const Derivation& d, int indent, std::ostringstream& out) {
-  out << std::string(indent, ' ') << d.literal << "   <- " << Origin(d) << "\n";
-  for (const Derivation& premise : d.premises) {
-    AppendTree(premise, indent + 2, out);
-  }
-  if (d.truncated) out << std::string(indent + 2, ' ') << kTruncated << "\n";
 }
 
 void AppendExtension(const Extension& e, const std::string& title,
@@ -56,13 +40,13 @@ void AppendConflict(const Conflict& conflict, std::ostringstream& out) {
   if (conflict.negative.literal.empty()) {
     out << "Inconsistent observations: Cl(W_obs) derives "
         << conflict.positive.literal << "\n";
-    AppendTree(conflict.positive, 2, out);
+    out << FormatDerivation(conflict.positive, 2);
   } else {
     out << "Inconsistent observations: Cl(W_obs) holds both "
         << conflict.positive.literal << " and " << conflict.negative.literal
         << "\n";
-    AppendTree(conflict.positive, 2, out);
-    AppendTree(conflict.negative, 2, out);
+    out << FormatDerivation(conflict.positive, 2);
+    out << FormatDerivation(conflict.negative, 2);
   }
   out << "No extension exists under these observations.\n";
 }
@@ -112,12 +96,6 @@ void JsonExtension(const Extension& e, std::ostringstream& out) {
 }
 
 }  // namespace
-
-std::string FormatDerivation(const Derivation& derivation, int indent) {
-  std::ostringstream out;
-  AppendTree(derivation, indent, out);
-  return out.str();
-}
 
 std::string FormatText(const EvalReport& report) {
   std::ostringstream out;

@@ -38,9 +38,6 @@ std::string FormatText(const EvalReport& report);
 // The report as one JSON object (keys documented in doc/nmr_eval.md).
 std::string FormatJson(const EvalReport& report);
 
-// A derivation as an indented tree, one literal per line.
-std::string FormatDerivation(const Derivation& derivation, int indent);
-
 // `text` as a JSON string literal, quotes included.
 std::string JsonString(std::string_view text);
 

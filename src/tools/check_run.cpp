@@ -12,6 +12,7 @@
 #include "eval_report.h"
 #include "nmr_deliberation/contract/contract.h"
 #include "nmr_deliberation/decision/mission.h"
+#include "nmr_deliberation/reasoning/derivation_text.h"
 #include "nmr_deliberation/reasoning/engine.h"
 
 namespace nmr_deliberation::tools {

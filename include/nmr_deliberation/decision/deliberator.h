@@ -63,9 +63,6 @@ struct WhatIfAnswer {
   std::vector<std::string> no_longer_blocked;
 };
 
-// Multi-line text of a derivation, one literal per line, premises indented.
-std::string FormatDerivation(const reasoning::Derivation& derivation);
-
 class Deliberator {
  public:
   // `engine` holds the loaded theory; it, `planner` and `clock` must

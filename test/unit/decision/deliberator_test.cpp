@@ -667,9 +667,9 @@ TEST_F(DeliberatorTest, ExplainsWhatIsAndIsNotInTheExtension) {
   ASSERT_TRUE(holds.ok()) << holds.error().message;
   EXPECT_TRUE(holds->holds);
   EXPECT_EQ(holds->literal, "at(boat)");
-  EXPECT_NE(holds->text.find("at(boat)  <- rule o_at"), std::string::npos)
+  EXPECT_NE(holds->text.find("at(boat)   <- W rule o_at"), std::string::npos)
       << holds->text;
-  EXPECT_NE(holds->text.find("resource(place,boat)  <- observation"),
+  EXPECT_NE(holds->text.find("resource(place,boat)   <- observation"),
             std::string::npos)
       << holds->text;
 
@@ -788,14 +788,14 @@ TEST_F(DeliberatorTest, ExplainsInTheExtensionWithAddedLiterals) {
   ASSERT_TRUE(with.ok()) << with.error().message;
   EXPECT_TRUE(with->holds);
   EXPECT_EQ(with->text,
-            "do_safe(hold)  <- default f_hold\n"
-            "  decision_failure(unsolvable)  <- observation\n");
+            "do_safe(hold)   <- default f_hold\n"
+            "  decision_failure(unsolvable)   <- observation\n");
   auto blocked = deliberator_->ExplainWith(
       "do_safe(go(boat,home))", {"next_action(go(boat,home))", "low_battery"});
   ASSERT_TRUE(blocked.ok()) << blocked.error().message;
   EXPECT_FALSE(blocked->holds);
   EXPECT_NE(blocked->text.find("its complement is in the extension:\n"
-                               "~do_safe(go(boat,home))  <- rule v_not_a"),
+                               "~do_safe(go(boat,home))   <- W rule v_not_a"),
             std::string::npos)
       << blocked->text;
 
@@ -809,8 +809,8 @@ TEST_F(DeliberatorTest, ExplainsInTheExtensionWithAddedLiterals) {
   // Without the store's clashing literals the fallback's extension exists.
   EXPECT_TRUE(after->holds);
   EXPECT_EQ(after->text,
-            "do_safe(surface)  <- default f_surface\n"
-            "  decision_failure(inconsistent_observations)  <- observation\n");
+            "do_safe(surface)   <- default f_surface\n"
+            "  decision_failure(inconsistent_observations)   <- observation\n");
 }
 
 // The node warns when the priority order chose among several extensions.

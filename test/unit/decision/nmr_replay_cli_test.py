@@ -130,8 +130,8 @@ class NmrReplayTest(unittest.TestCase):
             first = diff["first_literal"]
             self.assertEqual(first["literal"], "do_safe(shut_down)")
             self.assertEqual(first["change"], "added")
-            self.assertIn("rule s_t2_stop", first["explanation"])
-            self.assertIn(T2_RUNNING + "  <- observation",
+            self.assertIn("W rule s_t2_stop", first["explanation"])
+            self.assertIn(T2_RUNNING + "   <- observation",
                           first["explanation"])
 
     def test_a_dropped_goal_default_shows_the_goals_and_the_literal(self):
@@ -195,8 +195,9 @@ class NmrReplayTest(unittest.TestCase):
             self.assertEqual(first["change"], "added")
             self.assertEqual(first["extension"], "extension with " + step)
             self.assertEqual(first["explanation"],
-                             "~do_safe(do_transect(t2_start,t2_end))  <- "
-                             "rule v_no_t2\n  " + step + "  <- observation\n")
+                             "~do_safe(do_transect(t2_start,t2_end))   <- "
+                             "W rule v_no_t2\n  " + step +
+                             "   <- observation\n")
 
     def test_a_line_that_is_not_json_is_named(self):
         lines = [json.dumps(r) for r in records()]
