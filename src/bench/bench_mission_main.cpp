@@ -317,7 +317,8 @@ int Run(const Args& args) {
   auto mode = decision::ResolvePlannerMode(args.planner_mode, planner_argv,
                                            args.ffplan);
   if (!mode.ok()) return Fail(mode.error().message);
-  std::cerr << "nmr_bench_mission: planner mode " << *mode << "\n";
+  std::cerr << "nmr_bench_mission: planner mode "
+            << decision::PlannerModeName(*mode) << "\n";
   const std::unique_ptr<decision::Planner> node_planner = decision::MakePlanner(
       *mode, planner_argv, args.domain,
       std::chrono::milliseconds(
@@ -386,8 +387,8 @@ int Run(const Args& args) {
       }
     }
     out << Csv(args.point) << ',' << d.cycle << ',' << Number(d.stamp) << ','
-        << d.outcome << ',' << Csv(decision::ActionTerm(d)) << ','
-        << Number(d.extension_ms) << ','
+        << decision::OutcomeName(d.outcome) << ','
+        << Csv(decision::ActionTerm(d)) << ',' << Number(d.extension_ms) << ','
         << (planner_calls > 0 ? Number(d.planning_ms) : "") << ','
         << (std::isfinite(verification_cpu) ? Number(d.verification_ms) : "")
         << ',' << Number(d.fallback_ms) << ',' << Number(d.total_ms) << ','
@@ -396,7 +397,7 @@ int Run(const Args& args) {
         << (planner_calls > 0 ? Number(planner_child) : "") << ','
         << d.inferences << '\n';
 
-    if (d.outcome == decision::outcome::kMissionComplete) {
+    if (d.outcome == decision::Outcome::kMissionComplete) {
       if (++complete_cycles >= args.after_complete) break;
     }
   }

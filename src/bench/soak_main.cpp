@@ -325,7 +325,7 @@ int Run(const Args& args) {
       ++window.triggers;
     }
     window.total_ms.push_back(d.total_ms);
-    ++window.outcomes[d.outcome];
+    ++window.outcomes[decision::OutcomeName(d.outcome)];
     last_summary = Summary(d);
     if (d.planning_ms > 0.0) ++window.planned;
 

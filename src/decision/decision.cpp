@@ -1,6 +1,7 @@
 #include "nmr_deliberation/decision/decision.h"
 
 #include <cstdio>
+#include <ostream>
 
 #include "nmr_deliberation/decision/term.h"
 
@@ -23,6 +24,37 @@ std::string Join(const std::vector<std::string>& items,
     out += items[i];
   }
   return out;
+}
+
+const char* OutcomeName(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::kSafety:
+      return "safety";
+    case Outcome::kPlan:
+      return "plan";
+    case Outcome::kOverride:
+      return "override";
+    case Outcome::kFallback:
+      return "fallback";
+    case Outcome::kContinue:
+      return "continue";
+    case Outcome::kMissionComplete:
+      return "mission_complete";
+  }
+  return "unknown";
+}
+
+std::optional<Outcome> OutcomeFromName(std::string_view name) {
+  for (Outcome outcome :
+       {Outcome::kSafety, Outcome::kPlan, Outcome::kOverride,
+        Outcome::kFallback, Outcome::kContinue, Outcome::kMissionComplete}) {
+    if (name == OutcomeName(outcome)) return outcome;
+  }
+  return std::nullopt;
+}
+
+std::ostream& operator<<(std::ostream& out, Outcome outcome) {
+  return out << OutcomeName(outcome);
 }
 
 const char* FailureCauseName(FailureCause cause) {
@@ -52,7 +84,7 @@ std::string ActionTerm(const Decision& decision) {
 
 std::string Summary(const Decision& decision) {
   std::string line = "[cycle " + std::to_string(decision.cycle) + "] " +
-                     decision.outcome + ": ";
+                     OutcomeName(decision.outcome) + ": ";
   const std::string action = ActionTerm(decision);
   line += action.empty() ? "no action" : action;
   if (!decision.reason.empty()) line += " (" + decision.reason + ")";

@@ -63,7 +63,7 @@ bool GoalHolds(const std::string& goal, const std::set<std::string>& state) {
 
 Deliberator::Deliberator(DeliberatorOptions options, Mission mission,
                          ProblemWriter problem_writer,
-                         reasoning::Engine& engine, Planner& planner,
+                         reasoning::Reasoner& engine, Planner& planner,
                          Clock& clock)
     : options_(std::move(options)),
       mission_(std::move(mission)),
@@ -163,7 +163,7 @@ Decision Deliberator::Run(std::uint64_t cycle, Seconds now,
   DecideFrom(first, fresh, given_up, decision);
   watching_ = false;
 
-  const bool complete = decision.outcome == outcome::kMissionComplete;
+  const bool complete = decision.outcome == Outcome::kMissionComplete;
   decision.mission_complete_news = complete && !mission_complete_;
   mission_complete_ = complete;
   TrackRunningSkill(now, latest, record, decision);
@@ -175,16 +175,19 @@ Decision Deliberator::Run(std::uint64_t cycle, Seconds now,
 void Deliberator::DecideFrom(const Expected<reasoning::ExtensionResult>& first,
                              bool fresh, const std::string& given_up,
                              Decision& decision) {
+  // No extension to act on: a fallback without an action.
+  auto engine_failed = [&decision](const Error& error) {
+    decision.outcome = Outcome::kFallback;
+    decision.reason = "the reasoning engine failed: " + ToString(error);
+  };
   if (!first.ok()) {
-    decision.outcome = outcome::kFallback;
-    decision.reason = "the reasoning engine failed: " + ToString(first.error());
+    engine_failed(first.error());
   } else if (first->inconsistency) {
     decision.inconsistent = true;
     decision.conflict = ConflictText(*first->inconsistency);
     // The fallback reasons from the mission's facts alone.
     if (auto cleared = engine_.SetObservations({}); !cleared.ok()) {
-      decision.reason =
-          "the reasoning engine failed: " + ToString(cleared.error());
+      engine_failed(cleared.error());
     } else {
       Fallback(FailureCause::kInconsistentObservations,
                "the observations are inconsistent: " + decision.conflict,
@@ -280,7 +283,7 @@ void Deliberator::Decide(const reasoning::Extension& extension,
   const std::vector<std::string> safe = extension.SafeActions();
   decision.goals = extension.Goals();
   if (!safe.empty()) {
-    decision.outcome = outcome::kSafety;
+    decision.outcome = Outcome::kSafety;
     decision.action = safe.front();
     decision.reason =
         "do_safe(" + safe.front() + ") by " + SourceOf(extension, safe.front());
@@ -294,7 +297,7 @@ void Deliberator::Decide(const reasoning::Extension& extension,
       decision.goals.begin(), decision.goals.end(),
       [&](const std::string& g) { return GoalHolds(g, state_set); });
   if (decision.goals.empty() || all_hold) {
-    decision.outcome = outcome::kMissionComplete;
+    decision.outcome = Outcome::kMissionComplete;
     decision.reason = decision.goals.empty() ? "no goal in the extension"
                                              : "every goal holds in the state";
     return;
@@ -373,10 +376,10 @@ void Deliberator::Decide(const reasoning::Extension& extension,
   decision.action_extension = verified->extension.literals;
   const std::string of_n = " of " + std::to_string(plan->steps.size());
   if (chosen == a0) {
-    decision.outcome = outcome::kPlan;
+    decision.outcome = Outcome::kPlan;
     decision.reason = "verified step 0" + of_n;
   } else {
-    decision.outcome = outcome::kOverride;
+    decision.outcome = Outcome::kOverride;
     decision.reason = "plan step 0" + of_n + " " + a0 +
                       " replaced by do_safe(" + chosen + ") by " +
                       SourceOf(verified->extension, chosen);
@@ -386,7 +389,7 @@ void Deliberator::Decide(const reasoning::Extension& extension,
 void Deliberator::Fallback(FailureCause cause, const std::string& why,
                            Decision& decision) {
   const std::string cause_name = FailureCauseName(cause);
-  decision.outcome = outcome::kFallback;
+  decision.outcome = Outcome::kFallback;
   decision.fallback_cause = cause_name;
   const double start = clock_.NowMs();
   auto result = Evaluate({"decision_failure(" + cause_name + ")"}, decision);
@@ -434,11 +437,11 @@ void Deliberator::TrackRunningSkill(Seconds now,
     if (running || succeeded || pending) {
       const char* how = running ? "running" : succeeded ? "succeeded" : "sent";
       // A replayed W_obs names the skill but not its trigger's id.
-      decision.reason = decision.outcome + " (" + decision.reason + "), " +
-                        how +
+      decision.reason = std::string(OutcomeName(decision.outcome)) + " (" +
+                        decision.reason + "), " + how +
                         (record ? " as trigger " + std::to_string(latest->id)
                                 : std::string(" as the latest skill"));
-      decision.outcome = outcome::kContinue;
+      decision.outcome = Outcome::kContinue;
       if (pending && !latest->resent_at &&
           now - latest->triggered_at > options_.status_timeout) {
         // The trigger or its statuses may have been lost: once more, with

@@ -60,7 +60,7 @@ Health HealthMonitor::Judge(const Decision& decision,
                     " period(s) missed before it (skipped, not queued)");
   }
   if (parts.empty()) {
-    health.message = prefix + decision.outcome;
+    health.message = prefix + OutcomeName(decision.outcome);
     return health;
   }
   health.message = prefix;

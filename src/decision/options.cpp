@@ -234,6 +234,7 @@ Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
   }
 
   Options options = defaults;
+  std::string planner_mode;  // "": ResolvePlannerMode's default
   for (const auto& [name, value] : parameters) {
     if (name == "rate" || name == "planner_timeout" ||
         name == "max_observation_age" || name == "status_timeout" ||
@@ -269,15 +270,15 @@ Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
       if (name == "domain") options.domain = *text;
       if (name == "mission") options.mission = *text;
       if (name == "planner_command") options.planner_command = *text;
-      if (name == "planner_mode") options.planner_mode = *text;
+      if (name == "planner_mode") planner_mode = *text;
       if (name == "trace_file") options.trace_file = *text;
       if (name == "contract") options.contract = *text;
     }
   }
   options.planner_argv = SplitCommand(options.planner_command, ffplan_path);
   if (auto valid = options.Validate(); !valid) return Unexpected(valid.error());
-  auto mode = ResolvePlannerMode(options.planner_mode, options.planner_argv,
-                                 ffplan_path);
+  auto mode =
+      ResolvePlannerMode(planner_mode, options.planner_argv, ffplan_path);
   if (!mode.ok()) return Unexpected(mode.error());
   options.planner_mode = *mode;
   return options;

@@ -4,6 +4,16 @@
 
 namespace nmr_deliberation::decision {
 
+const char* PlannerModeName(PlannerMode mode) {
+  switch (mode) {
+    case PlannerMode::kSession:
+      return "session";
+    case PlannerMode::kProcess:
+      return "process";
+  }
+  return "unknown";
+}
+
 ProcessPlanner::ProcessPlanner(std::vector<std::string> command,
                                std::string domain_file,
                                std::chrono::milliseconds timeout)

@@ -36,8 +36,9 @@ Unexpected UsageError(const std::string& message) {
 }
 
 std::string OutcomeText(const Decision& decision) {
-  if (decision.fallback_cause.empty()) return decision.outcome;
-  return decision.outcome + "(" + decision.fallback_cause + ")";
+  const std::string outcome = OutcomeName(decision.outcome);
+  if (decision.fallback_cause.empty()) return outcome;
+  return outcome + "(" + decision.fallback_cause + ")";
 }
 
 // The first do_safe(A) of the cycle's extension: A, or "".
@@ -600,10 +601,10 @@ int RunReplay(const ReplayOptions& options, const std::string& nmr_default,
   header << "\nreplayed with " << rules_dir << " (theory "
          << Short(theory->hash) << (same_theory ? ", the same" : ", another")
          << ")"
-         << (options.keep_plans
-                 ? ", the recorded plans"
-                 : ", planning with '" + command + "' (" + *mode +
-                       ", timeout " + FormatNumber(timeout_s) + " s)")
+         << (options.keep_plans ? ", the recorded plans"
+                                : ", planning with '" + command + "' (" +
+                                      PlannerModeName(*mode) + ", timeout " +
+                                      FormatNumber(timeout_s) + " s)")
          << ", domain " << domain << "\n"
          << "compared per cycle: outcome (with the fallback cause), action, "
             "safety action (the extension's first do_safe), goals\n";

@@ -26,7 +26,7 @@ std::string FfplanServePath(const std::string& ffplan_path) {
   return folder.empty() ? "ffplan_serve" : (folder / "ffplan_serve").string();
 }
 
-Expected<std::string> ResolvePlannerMode(
+Expected<PlannerMode> ResolvePlannerMode(
     const std::string& mode, const std::vector<std::string>& planner_argv,
     const std::string& ffplan_path) {
   if (mode != "" && mode != "session" && mode != "process") {
@@ -35,14 +35,14 @@ Expected<std::string> ResolvePlannerMode(
                       "got \"" +
                           mode + "\"");
   }
-  if (mode == "process") return std::string("process");
+  if (mode == "process") return PlannerMode::kProcess;
   const bool ffplan = !planner_argv.empty() && planner_argv[0] == ffplan_path;
   const std::string server = FfplanServePath(ffplan_path);
   // Without a folder, ffplan_serve is looked up on PATH when it starts.
   const bool server_ok = server.find('/') == std::string::npos ||
                          ::access(server.c_str(), X_OK) == 0;
   if (mode == "") {
-    return std::string(ffplan && server_ok ? "session" : "process");
+    return ffplan && server_ok ? PlannerMode::kSession : PlannerMode::kProcess;
   }
   if (!ffplan) {
     return Unexpected(ErrorCode::kInvalidArgument,
@@ -55,13 +55,13 @@ Expected<std::string> ResolvePlannerMode(
                       "~planner_mode: \"session\" needs '" + server +
                           "', which is not an executable file");
   }
-  return std::string("session");
+  return PlannerMode::kSession;
 }
 
 std::unique_ptr<Planner> MakePlanner(
-    const std::string& mode, const std::vector<std::string>& planner_argv,
+    PlannerMode mode, const std::vector<std::string>& planner_argv,
     const std::string& domain_file, std::chrono::milliseconds timeout) {
-  if (mode == "session" && !planner_argv.empty()) {
+  if (mode == PlannerMode::kSession && !planner_argv.empty()) {
     return std::make_unique<SessionPlanner>(
         std::vector<std::string>{FfplanServePath(planner_argv[0])},
         std::vector<std::string>(planner_argv.begin() + 1, planner_argv.end()),

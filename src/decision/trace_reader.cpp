@@ -154,7 +154,15 @@ Expected<TraceRecord> ParseTraceLine(std::string_view text,
   }
   read.Strings("goals", false, d.goals);
   read.Strings("plan", false, d.plan);
-  read.String("outcome", true, d.outcome);
+  std::string outcome;
+  read.String("outcome", true, outcome);
+  if (read.error().empty()) {
+    if (auto known = OutcomeFromName(outcome)) {
+      d.outcome = *known;
+    } else {
+      read.Fail("outcome", "unknown outcome \"" + outcome + "\"");
+    }
+  }
   read.String("action", true, d.action);
   read.Strings("action_args", false, d.action_args);
   read.String("reason", false, d.reason);

@@ -126,7 +126,7 @@ std::string ToJson(const Decision& decision, const TraceSettings* settings) {
   json.Raw("blocked_defaults", blocked + "]");
   json.Strings("goals", decision.goals);
   json.Strings("plan", decision.plan);
-  json.String("outcome", decision.outcome);
+  json.String("outcome", OutcomeName(decision.outcome));
   json.String("action", decision.action);
   json.Strings("action_args", decision.action_args);
   json.String("reason", decision.reason);

@@ -291,7 +291,7 @@ void DecisionNode::CheckExtensions(const ros::Time& now) {
 void DecisionNode::Log(const decision::Decision& decision,
                        const decision::Health& health) {
   const std::string line = decision::Summary(decision);
-  if (decision.outcome == decision::outcome::kMissionComplete) {
+  if (decision.outcome == decision::Outcome::kMissionComplete) {
     // Reported once; the cycles that follow while it stays complete go to
     // DEBUG.
     if (decision.mission_complete_news) {
@@ -303,7 +303,7 @@ void DecisionNode::Log(const decision::Decision& decision,
     }
     return;
   }
-  if (decision.outcome == decision::outcome::kFallback &&
+  if (decision.outcome == decision::Outcome::kFallback &&
       decision.action.empty()) {
     ROS_ERROR_STREAM(line);
     return;
@@ -344,7 +344,7 @@ void DecisionNode::PublishDiagnostics(const decision::Decision& decision,
     status.values.push_back(kv);
   };
   add("cycle", std::to_string(decision.cycle));
-  add("outcome", decision.outcome);
+  add("outcome", decision::OutcomeName(decision.outcome));
   add("period ms", Fixed(period_ms));
   add("fallback cause", decision.fallback_cause);
   add("fallback cycles in a row", std::to_string(health_.fallback_streak()));
@@ -461,7 +461,7 @@ bool DecisionNode::OnGetExtension(GetExtension::Request&,
       response.blocked_defaults.push_back(ToMsg(blocked));
     }
     response.goals = last->goals;
-    response.outcome = last->outcome;
+    response.outcome = decision::OutcomeName(last->outcome);
     response.action = last->action;
     response.action_args = last->action_args;
   } catch (const std::exception& e) {
@@ -787,7 +787,7 @@ bool DecisionNode::OnWhatIf(WhatIf::Request& request,
     response.safety_action = answer->safety_action;
     response.goals = d.goals;
     response.plan = d.plan;
-    response.outcome = d.outcome;
+    response.outcome = decision::OutcomeName(d.outcome);
     response.action = d.action;
     response.action_args = d.action_args;
     response.reason = d.reason;
@@ -890,7 +890,7 @@ int RunDecisionNode() {
     recorded.domain = options->domain;
     recorded.mission = options->mission;
     recorded.planner_command = options->planner_command;
-    recorded.planner_mode = options->planner_mode;
+    recorded.planner_mode = decision::PlannerModeName(options->planner_mode);
     recorded.planner_timeout_s = options->planner_timeout_s;
     recorded.max_observation_age_s = options->max_observation_age_s;
     auto opened = decision::TraceWriter::Open(
@@ -928,9 +928,11 @@ int RunDecisionNode() {
   ROS_INFO_STREAM("mission " << mission->name << ": "
                              << mission->waypoints.size() << " waypoints, "
                              << mission->transects.size() << " transects");
-  ROS_INFO_STREAM("planner: " << command << " (" << options->planner_mode
-                              << " mode, timeout " << options->planner_timeout_s
-                              << " s); cycle at " << options->rate_hz << " Hz");
+  ROS_INFO_STREAM("planner: "
+                  << command << " ("
+                  << decision::PlannerModeName(options->planner_mode)
+                  << " mode, timeout " << options->planner_timeout_s
+                  << " s); cycle at " << options->rate_hz << " Hz");
   ROS_INFO_STREAM("skill-layer contract: "
                   << (options->contract.empty()
                           ? std::string("none, every resource accepted")

@@ -75,7 +75,7 @@ nmr_deliberation::Decision ToMsg(const decision::Decision& d) {
   }
   msg.goals = d.goals;
   msg.plan = d.plan;
-  msg.outcome = d.outcome;
+  msg.outcome = decision::OutcomeName(d.outcome);
   msg.action = d.action;
   msg.action_args = d.action_args;
   msg.reason = d.reason;

@@ -4,6 +4,7 @@
 #define NMR_DELIBERATION_DECISION_DECISION_H_
 
 #include <cstdint>
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -13,15 +14,22 @@
 
 namespace nmr_deliberation::decision {
 
-// The values of Decision.msg's OUTCOME_ constants.
-namespace outcome {
-inline constexpr const char* kSafety = "safety";
-inline constexpr const char* kPlan = "plan";
-inline constexpr const char* kOverride = "override";
-inline constexpr const char* kFallback = "fallback";
-inline constexpr const char* kContinue = "continue";
-inline constexpr const char* kMissionComplete = "mission_complete";
-}  // namespace outcome
+// What a cycle decided (Deliberator::Cycle). Decision.msg's OUTCOME_
+// constants and the trace's "outcome" are OutcomeName() of it.
+enum class Outcome {
+  kSafety,
+  kPlan,
+  kOverride,
+  kFallback,
+  kContinue,
+  kMissionComplete,
+};
+// "safety", "plan", "override", "fallback", "continue", "mission_complete".
+const char* OutcomeName(Outcome outcome);
+// The Outcome whose OutcomeName is `name`; nullopt for any other text.
+std::optional<Outcome> OutcomeFromName(std::string_view name);
+// OutcomeName(outcome), for test failure messages and logs.
+std::ostream& operator<<(std::ostream& out, Outcome outcome);
 
 // Why a cycle could not decide (doc/skill_layer_contract.md:
 // decision_failure(Cause)).
@@ -48,7 +56,8 @@ struct Decision {
   std::vector<reasoning::BlockedDefault> blocked_defaults;
   std::vector<std::string> goals;
   std::vector<std::string> plan;  // "(action arg ...)"
-  std::string outcome;
+  // A record no step has filled in yet is a fallback with no action.
+  Outcome outcome = Outcome::kFallback;
   std::string action;
   std::vector<std::string> action_args;
   std::string reason;

@@ -69,7 +69,7 @@ class Deliberator {
   // outlive the Deliberator, which uses the engine from the calling thread
   // and sets its static facts and observations.
   Deliberator(DeliberatorOptions options, Mission mission,
-              ProblemWriter problem_writer, reasoning::Engine& engine,
+              ProblemWriter problem_writer, reasoning::Reasoner& engine,
               Planner& planner, Clock& clock);
 
   ObservationStore& observations() { return store_; }
@@ -209,7 +209,7 @@ class Deliberator {
   Mission mission_;
   std::vector<std::string> mission_facts_;
   ProblemWriter problem_writer_;
-  reasoning::Engine& engine_;
+  reasoning::Reasoner& engine_;
   Planner& planner_;
   Clock& clock_;
   ObservationStore store_;

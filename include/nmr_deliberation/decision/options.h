@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "nmr_deliberation/common/expected.h"
+#include "nmr_deliberation/decision/planner.h"
 
 namespace nmr_deliberation::decision {
 
@@ -38,8 +39,8 @@ struct Options {
   // many latest cycles before it replaces the one in force.
   int reload_check_cycles = 5;
   double reload_timeout_s = 10.0;  // ~reload_timeout: per evaluation, wall
-  // ~planner_mode, resolved: "session" or "process" (ResolvePlannerMode).
-  std::string planner_mode;
+  // ~planner_mode, resolved (ResolvePlannerMode).
+  PlannerMode planner_mode = PlannerMode::kProcess;
 
   // kInvalidArgument naming the parameter (e.g. "~rate: must be > 0, got
   // -1") for a value out of range, a missing file or folder, a rules_dir

@@ -12,6 +12,13 @@
 
 namespace nmr_deliberation::decision {
 
+// How the cycle runs its planner (the node's ~planner_mode; see
+// ResolvePlannerMode): ffplan_serve kept running (SessionPlanner), or a
+// fresh process per cycle (ProcessPlanner).
+enum class PlannerMode { kSession, kProcess };
+// "session" or "process": the parameter's and the trace's word.
+const char* PlannerModeName(PlannerMode mode);
+
 class Planner {
  public:
   virtual ~Planner() = default;

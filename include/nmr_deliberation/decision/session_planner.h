@@ -33,16 +33,16 @@ class SessionPlanner : public Planner {
   std::chrono::milliseconds timeout_;
 };
 
-// How the cycle runs its planner (the node's ~planner_mode).
+// The PlannerMode that the node's ~planner_mode text asks for:
 //   "session"  ffplan_serve, next to the package's ffplan, kept running
 //              (SessionPlanner); only for the package's ffplan.
 //   "process"  a fresh process per cycle (ProcessPlanner); any planner.
 //   ""         the default: "session" when `planner_argv[0]` is
 //              `ffplan_path` (the package's ffplan) and ffplan_serve is an
 //              executable next to it, "process" otherwise.
-// Returns "session" or "process"; kInvalidArgument naming ~planner_mode for
-// another word, or for "session" with another planner or no ffplan_serve.
-Expected<std::string> ResolvePlannerMode(
+// kInvalidArgument naming ~planner_mode for another word, or for "session"
+// with another planner or no ffplan_serve.
+Expected<PlannerMode> ResolvePlannerMode(
     const std::string& mode, const std::vector<std::string>& planner_argv,
     const std::string& ffplan_path);
 
@@ -50,10 +50,10 @@ Expected<std::string> ResolvePlannerMode(
 // when `ffplan_path` has no folder).
 std::string FfplanServePath(const std::string& ffplan_path);
 
-// The planner of a resolved `mode`: with "session", ffplan_serve next to
+// The planner of `mode`: with kSession, ffplan_serve next to
 // planner_argv[0], sent planner_argv[1..] with every request.
 std::unique_ptr<Planner> MakePlanner(
-    const std::string& mode, const std::vector<std::string>& planner_argv,
+    PlannerMode mode, const std::vector<std::string>& planner_argv,
     const std::string& domain_file, std::chrono::milliseconds timeout);
 
 }  // namespace nmr_deliberation::decision

@@ -137,15 +137,33 @@ struct PropertyResult {
   std::vector<Counterexample> counterexamples;
 };
 
+// What the decision cycle asks of a loaded theory (decision::Deliberator):
+// W_obs in, extensions and derivations out. Engine is the one
+// implementation; a test wraps it to make one call fail.
+class Reasoner {
+ public:
+  virtual ~Reasoner() = default;
+  virtual Expected<void> SetStaticFacts(
+      const std::vector<Literal>& literals) = 0;
+  virtual Expected<void> SetObservations(
+      const std::vector<Literal>& literals) = 0;
+  virtual Expected<ExtensionResult> ComputeExtension() = 0;
+  virtual Expected<ExtensionResult> ComputeExtensionWith(
+      const std::vector<Literal>& extra) = 0;
+  virtual Expected<AllExtensionsResult> ComputeAllExtensions(
+      std::size_t max_count) = 0;
+  virtual Expected<Derivation> Explain(const Literal& literal) = 0;
+};
+
 // Owns the process's embedded SWI-Prolog. At most one Engine exists per
 // process, and it must be used from the thread that created it.
-class Engine {
+class Engine final : public Reasoner {
   struct Passkey {};  // only Create can make one
 
  public:
   static Expected<std::unique_ptr<Engine>> Create(const EngineOptions& options);
   explicit Engine(Passkey);  // use Create
-  ~Engine();
+  ~Engine() override;
   Engine(const Engine&) = delete;
   Engine& operator=(const Engine&) = delete;
 
@@ -159,25 +177,26 @@ class Engine {
   // cycle to the next (a mission's facts). Their closure under the W rules,
   // with the theory's own facts, is computed once and kept until they or
   // the theory change.
-  Expected<void> SetStaticFacts(const std::vector<Literal>& literals);
+  Expected<void> SetStaticFacts(const std::vector<Literal>& literals) override;
   // Replaces the observations. The closure of W_obs is kept, built on that
   // of the static facts, until the observations change.
-  Expected<void> SetObservations(const std::vector<Literal>& literals);
+  Expected<void> SetObservations(const std::vector<Literal>& literals) override;
 
   // The extension of W_obs. Its literals begin with the closure of the
   // static facts; then come those of the observations, then the rest, each
   // part in derivation order.
-  Expected<ExtensionResult> ComputeExtension();
+  Expected<ExtensionResult> ComputeExtension() override;
   // The extension of W_obs plus `extra`, W_obs unchanged: the closure kept
   // for W_obs is extended with `extra`, not computed again (the check of a
   // plan's first action, a fallback).
   Expected<ExtensionResult> ComputeExtensionWith(
-      const std::vector<Literal>& extra);
-  Expected<AllExtensionsResult> ComputeAllExtensions(std::size_t max_count);
+      const std::vector<Literal>& extra) override;
+  Expected<AllExtensionsResult> ComputeAllExtensions(
+      std::size_t max_count) override;
 
   // The derivation of a literal of the priority extension under the current
   // observations; an error of kind kInvalidArgument if it is not in it.
-  Expected<Derivation> Explain(const Literal& literal);
+  Expected<Derivation> Explain(const Literal& literal) override;
 
   // The designers' static checks of rule files (rules/nmr/lint.pl), which
   // are read as LoadTheory reads them (with its errors) but not loaded: the

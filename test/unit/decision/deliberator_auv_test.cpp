@@ -87,7 +87,7 @@ std::string AuvCycleTest::hash_;
 TEST_F(AuvCycleTest, TheMissionStartsWithAMoveToATransect) {
   ObserveStart(1.0);
   const Decision d = deliberator_->Cycle(1.0);
-  EXPECT_EQ(d.outcome, outcome::kPlan) << Summary(d);
+  EXPECT_EQ(d.outcome, Outcome::kPlan) << Summary(d);
   // Both transects are goals; the order is the planner's (doc/decision_node.md:
   // the rule files, not the node, choose among goals).
   ASSERT_EQ(d.action, "move_to") << Summary(d);
@@ -108,7 +108,7 @@ TEST_F(AuvCycleTest, TheMissionStartsWithAMoveToATransect) {
       1, SkillCall{d.action, d.action_args}, SkillState::kRunning, "");
   ObserveStart(2.0);
   const Decision next = deliberator_->Cycle(2.0);
-  EXPECT_EQ(next.outcome, outcome::kContinue) << Summary(next);
+  EXPECT_EQ(next.outcome, Outcome::kContinue) << Summary(next);
   EXPECT_EQ(next.trigger_id, 0u);
   EXPECT_EQ(ActionTerm(next), ActionTerm(d));
 }
@@ -117,7 +117,7 @@ TEST_F(AuvCycleTest, WaterIngressShutsDownAtOnce) {
   ObserveStart(1.0);
   deliberator_->observations().UpdateResource("water_ingress", "detected", 1.0);
   const Decision d = deliberator_->Cycle(1.0);
-  EXPECT_EQ(d.outcome, outcome::kSafety) << Summary(d);
+  EXPECT_EQ(d.outcome, Outcome::kSafety) << Summary(d);
   EXPECT_EQ(ActionTerm(d), "shut_down");
   EXPECT_TRUE(d.plan.empty());
 }
@@ -140,7 +140,7 @@ TEST_F(AuvCycleTest, AnotherPlannersInvalidPlanIsAPlannerFailure) {
       ObserveStart(deliberator->observations(), t);
       const Decision d = deliberator->Cycle(t);
       // The fallback, then the same fallback action running on.
-      EXPECT_EQ(d.outcome, t == 1.0 ? outcome::kFallback : outcome::kContinue)
+      EXPECT_EQ(d.outcome, t == 1.0 ? Outcome::kFallback : Outcome::kContinue)
           << Summary(d);
       EXPECT_EQ(d.fallback_cause, "planner_failed") << Summary(d);
       EXPECT_NE(d.reason.find(why), std::string::npos) << d.reason;
@@ -173,7 +173,7 @@ TEST_F(AuvCycleTest, ARefusedStepIsNotSentEveryCycle) {
       deliberator_->observations().UpdateSkillStatus(
           d.trigger_id, call, SkillState::kFailure, "refused: motors busy");
     } else {
-      EXPECT_EQ(d.outcome, outcome::kFallback) << Summary(d);
+      EXPECT_EQ(d.outcome, Outcome::kFallback) << Summary(d);
       EXPECT_EQ(d.fallback_cause, "no_verified_action") << Summary(d);
       EXPECT_NE(d.reason.find("next_action(move_to(home,"), std::string::npos)
           << d.reason;

@@ -169,7 +169,7 @@ TEST_F(DeliberatorTest, PlanStepVerifiedAndTriggered) {
   const Decision d = deliberator_->Cycle(10.5);
   EXPECT_EQ(d.cycle, 1u);
   EXPECT_EQ(d.stamp, 10.5);
-  EXPECT_EQ(d.outcome, outcome::kPlan);
+  EXPECT_EQ(d.outcome, Outcome::kPlan);
   EXPECT_EQ(d.action, "go");
   EXPECT_EQ(d.action_args, (std::vector<std::string>{"boat", "home"}));
   EXPECT_EQ(d.reason, "verified step 0 of 2");
@@ -207,7 +207,7 @@ TEST_F(DeliberatorTest, SafetyActionSkipsThePlanner) {
   Observe(10.0, "boat");
   store().UpdateResource("temperature_sensor", "failure", 10.0);
   const Decision d = deliberator_->Cycle(10.0);
-  EXPECT_EQ(d.outcome, outcome::kSafety);
+  EXPECT_EQ(d.outcome, Outcome::kSafety);
   EXPECT_EQ(d.action, "shut_down");
   EXPECT_TRUE(d.action_args.empty());
   EXPECT_EQ(d.reason, "do_safe(shut_down) by default d_shut");
@@ -252,7 +252,7 @@ TEST_F(DeliberatorTest, ASafetyActionArrivingWhileThePlannerHangsIsNotDelayed) {
     released = true;
     changed.notify_all();
   }
-  EXPECT_EQ(d.outcome, outcome::kSafety) << Summary(d);
+  EXPECT_EQ(d.outcome, Outcome::kSafety) << Summary(d);
   EXPECT_EQ(d.action, "shut_down");
   EXPECT_NE(d.trigger_id, 0u);
   EXPECT_NE(d.reason.find("observed while the planner ran"), std::string::npos)
@@ -262,21 +262,21 @@ TEST_F(DeliberatorTest, ASafetyActionArrivingWhileThePlannerHangsIsNotDelayed) {
   // The next cycle, still in danger, does not plan; once safe again it
   // waits for the dropped answer, then plans afresh.
   const Decision next = deliberator_->Cycle(11.0);
-  EXPECT_EQ(next.outcome, outcome::kContinue) << Summary(next);
+  EXPECT_EQ(next.outcome, Outcome::kContinue) << Summary(next);
   EXPECT_EQ(planner_.problems.size(), 1u);
   planner_.hang = nullptr;
   deliberator_->SetObservationPoll([] { return false; });
   store().UpdateResource("temperature_sensor", "ok", 12.0);
   Observe(12.0, "boat");
   const Decision safe = deliberator_->Cycle(12.0);
-  EXPECT_EQ(safe.outcome, outcome::kPlan) << Summary(safe);
+  EXPECT_EQ(safe.outcome, Outcome::kPlan) << Summary(safe);
   EXPECT_EQ(planner_.problems.size(), 2u);
 }
 
 TEST_F(DeliberatorTest, VerificationCanOverrideThePlannedStep) {
   Observe(10.0, "boat", 12.0);
   const Decision d = deliberator_->Cycle(10.0);
-  EXPECT_EQ(d.outcome, outcome::kOverride);
+  EXPECT_EQ(d.outcome, Outcome::kOverride);
   EXPECT_EQ(d.action, "go_boat");
   EXPECT_EQ(d.reason,
             "plan step 0 of 2 go(boat,home) replaced by do_safe(go_boat) by a "
@@ -288,19 +288,19 @@ TEST_F(DeliberatorTest, VerificationCanOverrideThePlannedStep) {
 TEST_F(DeliberatorTest, MissionCompleteIsNewsOnceAndResumes) {
   Observe(10.0, "home");
   Decision d = deliberator_->Cycle(10.0);
-  EXPECT_EQ(d.outcome, outcome::kMissionComplete);
+  EXPECT_EQ(d.outcome, Outcome::kMissionComplete);
   EXPECT_EQ(d.reason, "every goal holds in the state");
   EXPECT_TRUE(d.mission_complete_news);
   EXPECT_EQ(d.trigger_id, 0u);
   EXPECT_TRUE(d.action.empty());
   EXPECT_TRUE(planner_.problems.empty());
   d = deliberator_->Cycle(11.0);
-  EXPECT_EQ(d.outcome, outcome::kMissionComplete);
+  EXPECT_EQ(d.outcome, Outcome::kMissionComplete);
   EXPECT_FALSE(d.mission_complete_news);
   // Away from home again: planning resumes, and a later completion is news.
   Observe(12.0, "boat");
   d = deliberator_->Cycle(12.0);
-  EXPECT_EQ(d.outcome, outcome::kPlan);
+  EXPECT_EQ(d.outcome, Outcome::kPlan);
   Observe(13.0, "home");
   d = deliberator_->Cycle(13.0);
   EXPECT_TRUE(d.mission_complete_news);
@@ -312,7 +312,7 @@ TEST_F(DeliberatorTest, NoGoalIsMissionComplete) {
   store().UpdateSkillStatus(4, SkillCall{"go", {"boat", "home"}},
                             SkillState::kSuccess, "");
   const Decision d = deliberator_->Cycle(10.0);
-  EXPECT_EQ(d.outcome, outcome::kMissionComplete);
+  EXPECT_EQ(d.outcome, Outcome::kMissionComplete);
   EXPECT_EQ(d.reason, "no goal in the extension");
   EXPECT_TRUE(d.goals.empty());
 }
@@ -324,14 +324,14 @@ TEST_F(DeliberatorTest, RunningSkillContinuesAndAnotherDecisionInterrupts) {
   // No status yet, within max_observation_age: not sent again.
   Observe(11.0, "boat");
   d = deliberator_->Cycle(11.0);
-  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.outcome, Outcome::kContinue);
   EXPECT_EQ(d.trigger_id, 0u);
   EXPECT_EQ(d.reason, "plan (verified step 0 of 2), sent as trigger 1");
   store().UpdateSkillStatus(1, SkillCall{"go", {"boat", "home"}},
                             SkillState::kRunning, "");
   Observe(20.0, "boat");
   d = deliberator_->Cycle(20.0);
-  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.outcome, Outcome::kContinue);
   EXPECT_EQ(d.action, "go");
   EXPECT_EQ(d.trigger_id, 0u);
   EXPECT_EQ(d.reason, "plan (verified step 0 of 2), running as trigger 1");
@@ -340,7 +340,7 @@ TEST_F(DeliberatorTest, RunningSkillContinuesAndAnotherDecisionInterrupts) {
   store().UpdateResource("temperature_sensor", "failure", 21.0);
   Observe(21.0, "boat");
   d = deliberator_->Cycle(21.0);
-  EXPECT_EQ(d.outcome, outcome::kSafety);
+  EXPECT_EQ(d.outcome, Outcome::kSafety);
   EXPECT_EQ(d.trigger_id, 2u);
   EXPECT_EQ(d.action, "shut_down");
 }
@@ -352,7 +352,7 @@ TEST_F(DeliberatorTest, FinishedSkillsAreSentAgain) {
                             SkillState::kInterrupted, "");
   Observe(14.0, "boat");
   Decision d = deliberator_->Cycle(14.0);
-  EXPECT_EQ(d.outcome, outcome::kPlan);
+  EXPECT_EQ(d.outcome, Outcome::kPlan);
   EXPECT_EQ(d.trigger_id, 2u);
   store().UpdateSkillStatus(2, SkillCall{"go", {"boat", "home"}},
                             SkillState::kFailure, "motors");
@@ -372,13 +372,13 @@ TEST_F(DeliberatorTest, ATriggerWithoutStatusIsSentOnceMoreThenGivenUp) {
   // No status for 3 s (status_timeout): still taken as running.
   Observe(13.0, "boat");
   Decision d = deliberator_->Cycle(13.0);
-  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.outcome, Outcome::kContinue);
   EXPECT_EQ(d.trigger_id, 0u);
   EXPECT_TRUE(Has(d.observations, "skill(go(boat,home),running)"));
   // Past it: the same trigger, same id, once more.
   Observe(14.0, "boat");
   d = deliberator_->Cycle(14.0);
-  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.outcome, Outcome::kContinue);
   EXPECT_EQ(d.trigger_id, 1u);
   EXPECT_EQ(d.unacknowledged, "resent");
   EXPECT_EQ(d.reason,
@@ -387,14 +387,14 @@ TEST_F(DeliberatorTest, ATriggerWithoutStatusIsSentOnceMoreThenGivenUp) {
   EXPECT_TRUE(Has(d.observations, "skill(go(boat,home),running)"));
   Observe(17.0, "boat");
   d = deliberator_->Cycle(17.0);
-  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.outcome, Outcome::kContinue);
   EXPECT_EQ(d.trigger_id, 0u);
   EXPECT_EQ(d.unacknowledged, "");
   // No status 3 s after that either: given up, the fallback of its own
   // cause, and W_obs no longer says it runs.
   Observe(17.5, "boat");
   d = deliberator_->Cycle(17.5);
-  EXPECT_EQ(d.outcome, outcome::kFallback);
+  EXPECT_EQ(d.outcome, Outcome::kFallback);
   EXPECT_EQ(d.fallback_cause, "no_skill_status");
   EXPECT_EQ(d.unacknowledged, "given_up");
   EXPECT_EQ(d.action, "hold");
@@ -409,7 +409,7 @@ TEST_F(DeliberatorTest, ATriggerWithoutStatusIsSentOnceMoreThenGivenUp) {
   store().UpdateSkillStatus(2, SkillCall{"hold", {}}, SkillState::kRunning, "");
   Observe(18.5, "boat");
   d = deliberator_->Cycle(18.5);
-  EXPECT_EQ(d.outcome, outcome::kPlan);
+  EXPECT_EQ(d.outcome, Outcome::kPlan);
   EXPECT_EQ(d.trigger_id, 3u);
   EXPECT_EQ(d.unacknowledged, "");
 }
@@ -423,7 +423,7 @@ TEST_F(DeliberatorTest, AStatusAfterTheResendEndsTheWait) {
                             SkillState::kRunning, "");
   Observe(30.0, "boat");
   const Decision d = deliberator_->Cycle(30.0);
-  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.outcome, Outcome::kContinue);
   EXPECT_EQ(d.trigger_id, 0u);
   EXPECT_EQ(d.unacknowledged, "");
 }
@@ -443,7 +443,7 @@ TEST_F(DeliberatorTest, StatusesOfTriggersNeverSentAreIgnored) {
             StatusUse::kOtherSkill);
   Observe(11.0, "boat");
   const Decision d = deliberator_->Cycle(11.0);
-  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.outcome, Outcome::kContinue);
   EXPECT_EQ(d.trigger_id, 0u);
   EXPECT_TRUE(Has(d.observations, "skill(go(boat,home),running)"));
   EXPECT_FALSE(Has(d.observations, "succeeded(go(boat,home))"));
@@ -460,17 +460,17 @@ TEST_F(DeliberatorTest, ResetStartsANewMission) {
                             SkillState::kSuccess, "");
   Observe(11.0, "home");
   Decision d = deliberator_->Cycle(11.0);
-  ASSERT_EQ(d.outcome, outcome::kMissionComplete);
+  ASSERT_EQ(d.outcome, Outcome::kMissionComplete);
   ASSERT_TRUE(d.mission_complete_news);
   // A new mission from the boat: without a reset, succeeded(go(boat,home))
   // keeps the goal away for ever.
   Observe(12.0, "boat");
-  ASSERT_EQ(deliberator_->Cycle(12.0).outcome, outcome::kMissionComplete);
+  ASSERT_EQ(deliberator_->Cycle(12.0).outcome, Outcome::kMissionComplete);
   deliberator_->Reset();
   EXPECT_FALSE(store().HasReceived());
   Observe(13.0, "boat");
   d = deliberator_->Cycle(13.0);
-  EXPECT_EQ(d.outcome, outcome::kPlan);
+  EXPECT_EQ(d.outcome, Outcome::kPlan);
   EXPECT_FALSE(Has(d.observations, "succeeded(go(boat,home))"));
   EXPECT_FALSE(Has(d.observations, "was(place,home)"));
   // Ids go on: the skill layer must not take it for a repeat of trigger 1.
@@ -479,7 +479,7 @@ TEST_F(DeliberatorTest, ResetStartsANewMission) {
                             SkillState::kSuccess, "");
   Observe(14.0, "home");
   d = deliberator_->Cycle(14.0);
-  EXPECT_EQ(d.outcome, outcome::kMissionComplete);
+  EXPECT_EQ(d.outcome, Outcome::kMissionComplete);
   EXPECT_TRUE(d.mission_complete_news);
 }
 
@@ -492,7 +492,7 @@ TEST_F(DeliberatorTest, ASucceededSkillDecidedAgainIsNotRepeated) {
   store().UpdateResource("temperature_sensor", "failure", 11.0);
   Observe(11.0, "boat");
   const Decision d = deliberator_->Cycle(11.0);
-  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.outcome, Outcome::kContinue);
   EXPECT_EQ(d.trigger_id, 0u);
   EXPECT_EQ(d.reason,
             "safety (do_safe(shut_down) by default d_shut), succeeded as "
@@ -512,7 +512,7 @@ TEST_F(DeliberatorTest, PlannerErrorsMapToTheirCauses) {
     const Decision d = deliberator_->Cycle(t);
     t += 1.0;
     // The same fallback action as the cycle before: it goes on.
-    EXPECT_EQ(d.outcome, d.cycle == 1 ? outcome::kFallback : outcome::kContinue)
+    EXPECT_EQ(d.outcome, d.cycle == 1 ? Outcome::kFallback : Outcome::kContinue)
         << cause;
     EXPECT_EQ(d.fallback_cause, cause);
     EXPECT_EQ(d.action, "hold") << cause;
@@ -531,7 +531,7 @@ TEST_F(DeliberatorTest, AnEmptyPlanWhileGoalsDoNotHoldIsAFailure) {
   planner_.plan = PlanOf({});
   Observe(10.0, "boat");
   const Decision d = deliberator_->Cycle(10.0);
-  EXPECT_EQ(d.outcome, outcome::kFallback);
+  EXPECT_EQ(d.outcome, Outcome::kFallback);
   EXPECT_EQ(d.fallback_cause, "planner_failed");
   EXPECT_NE(d.reason.find("empty plan"), std::string::npos) << d.reason;
 }
@@ -554,8 +554,8 @@ TEST_F(DeliberatorTest, APlanThatDoesNotValidateIsAPlannerFailure) {
     const Decision d = deliberator_->Cycle(t);
     t += 1.0;
     // The hold sent at the first cycle goes on (continue) while pending.
-    EXPECT_TRUE(d.outcome == outcome::kFallback ||
-                d.outcome == outcome::kContinue)
+    EXPECT_TRUE(d.outcome == Outcome::kFallback ||
+                d.outcome == Outcome::kContinue)
         << Summary(d);
     EXPECT_EQ(d.fallback_cause, "planner_failed") << why;
     EXPECT_EQ(d.action, "hold") << why;
@@ -571,7 +571,7 @@ TEST_F(DeliberatorTest, AGoalOutsideTheDomainIsAPlannerFailure) {
              "g_film :: true :> goal(filmed(fish)).\n");
   Observe(10.0, "boat");
   const Decision d = deliberator_->Cycle(10.0);
-  EXPECT_EQ(d.outcome, outcome::kFallback);
+  EXPECT_EQ(d.outcome, Outcome::kFallback);
   EXPECT_EQ(d.fallback_cause, "planner_failed");
   EXPECT_NE(d.reason.find("'filmed' is not a predicate of domain test"),
             std::string::npos)
@@ -583,7 +583,7 @@ TEST_F(DeliberatorTest, NoVerifiedActionFallsBack) {
   Observe(10.0, "boat");
   store().UpdateResource("motors", "failure", 10.0);
   const Decision d = deliberator_->Cycle(10.0);
-  EXPECT_EQ(d.outcome, outcome::kFallback);
+  EXPECT_EQ(d.outcome, Outcome::kFallback);
   EXPECT_EQ(d.fallback_cause, "no_verified_action");
   EXPECT_EQ(d.action, "hold");
   EXPECT_EQ(d.plan.size(), 2u);
@@ -600,7 +600,7 @@ TEST_F(DeliberatorTest, InconsistentObservationsFallBackOnMissionFacts) {
   EXPECT_TRUE(d.inconsistent);
   EXPECT_TRUE(d.extension.empty());
   EXPECT_NE(d.conflict.find("p (o_x)"), std::string::npos) << d.conflict;
-  EXPECT_EQ(d.outcome, outcome::kFallback);
+  EXPECT_EQ(d.outcome, Outcome::kFallback);
   EXPECT_EQ(d.fallback_cause, "inconsistent_observations");
   // f_hold comes before f_surface in file order: the first do_safe.
   EXPECT_EQ(d.action, "hold");
@@ -608,6 +608,71 @@ TEST_F(DeliberatorTest, InconsistentObservationsFallBackOnMissionFacts) {
       Has(d.action_extension, "decision_failure(inconsistent_observations)"));
   EXPECT_TRUE(Has(d.action_extension, "waypoint(home)"));
   EXPECT_FALSE(Has(d.action_extension, "resource(place,boat)"));
+  EXPECT_TRUE(planner_.problems.empty());
+}
+
+// The engine, except that clearing the observations (SetObservations of
+// none) fails once `fail_clearing` is set.
+class ClearingFails : public reasoning::Reasoner {
+ public:
+  explicit ClearingFails(reasoning::Reasoner& engine) : engine_(engine) {}
+  Expected<void> SetStaticFacts(
+      const std::vector<reasoning::Literal>& literals) override {
+    return engine_.SetStaticFacts(literals);
+  }
+  Expected<void> SetObservations(
+      const std::vector<reasoning::Literal>& literals) override {
+    if (fail_clearing && literals.empty()) {
+      return Unexpected(ErrorCode::kResource, "out of stack");
+    }
+    return engine_.SetObservations(literals);
+  }
+  Expected<reasoning::ExtensionResult> ComputeExtension() override {
+    return engine_.ComputeExtension();
+  }
+  Expected<reasoning::ExtensionResult> ComputeExtensionWith(
+      const std::vector<reasoning::Literal>& extra) override {
+    return engine_.ComputeExtensionWith(extra);
+  }
+  Expected<reasoning::AllExtensionsResult> ComputeAllExtensions(
+      std::size_t max_count) override {
+    return engine_.ComputeAllExtensions(max_count);
+  }
+  Expected<reasoning::Derivation> Explain(
+      const reasoning::Literal& literal) override {
+    return engine_.Explain(literal);
+  }
+  bool fail_clearing = false;
+
+ private:
+  reasoning::Reasoner& engine_;
+};
+
+// When the observations are inconsistent and the engine then fails to
+// clear them for the fallback, the cycle is a fallback with no action and
+// the engine's error: its outcome was left empty.
+TEST_F(DeliberatorTest, InconsistentObservationsThatCannotBeClearedFallBack) {
+  auto mission = ParseMission(
+      "name: t\nwaypoints:\n  home: [0, 0, 0]\n  boat: [30, 40, 0]\n",
+      "t.yaml");
+  ASSERT_TRUE(mission.ok()) << mission.error().message;
+  auto domain = planning::ParseDomain(kDomain, "test.pddl");
+  ASSERT_TRUE(domain.ok()) << domain.error().message;
+  ClearingFails engine(SharedEngine());
+  engine.fail_clearing = true;
+  Deliberator deliberator({}, *mission,
+                          ProblemWriter(*domain, mission->Objects()), engine,
+                          planner_, clock_);
+  deliberator.observations().UpdateResource("place", "boat", 10.0);
+  deliberator.observations().UpdateResource("x", "on", 10.0);
+  deliberator.observations().UpdateResource("y", "on", 10.0);
+  const Decision d = deliberator.Cycle(10.0);
+  EXPECT_TRUE(d.inconsistent);
+  EXPECT_NE(d.conflict.find("p (o_x)"), std::string::npos) << d.conflict;
+  EXPECT_EQ(d.outcome, Outcome::kFallback) << Summary(d);
+  EXPECT_EQ(d.reason, "the reasoning engine failed: resource: out of stack");
+  EXPECT_TRUE(d.action.empty());
+  EXPECT_EQ(d.trigger_id, 0u);
   EXPECT_TRUE(planner_.problems.empty());
 }
 
@@ -630,7 +695,7 @@ TEST_F(DeliberatorTest, CycleAfterAnInconsistentOneSeesTheObservations) {
 TEST_F(DeliberatorTest, SilentSkillLayerFallsBack) {
   Observe(10.0, "boat");
   const Decision d = deliberator_->Cycle(13.5);  // 3.5 s old: stale
-  EXPECT_EQ(d.outcome, outcome::kFallback);
+  EXPECT_EQ(d.outcome, Outcome::kFallback);
   EXPECT_EQ(d.fallback_cause, "skill_layer_silent");
   EXPECT_EQ(d.action, "hold");
   EXPECT_FALSE(Has(d.observations, "resource(place,boat)"));
@@ -646,7 +711,7 @@ TEST_F(DeliberatorTest, NoFallbackRuleLeavesTheActionEmpty) {
   planner_.errors = {Error{ErrorCode::kTimeout, "after 1000 ms"}};
   Observe(10.0, "boat");
   const Decision d = deliberator_->Cycle(10.0);
-  EXPECT_EQ(d.outcome, outcome::kFallback);
+  EXPECT_EQ(d.outcome, Outcome::kFallback);
   EXPECT_EQ(d.fallback_cause, "planner_timeout");
   EXPECT_TRUE(d.action.empty());
   EXPECT_EQ(d.trigger_id, 0u);
@@ -690,7 +755,7 @@ TEST_F(DeliberatorTest, ExplainsABlockedDefault) {
   store().UpdateSkillStatus(3, SkillCall{"go", {"boat", "home"}},
                             SkillState::kSuccess, "");
   const Decision d = deliberator_->Cycle(10.0);
-  ASSERT_EQ(d.outcome, outcome::kMissionComplete);
+  ASSERT_EQ(d.outcome, Outcome::kMissionComplete);
   auto blocked = deliberator_->Explain("goal(at(home))");
   ASSERT_TRUE(blocked.ok()) << blocked.error().message;
   EXPECT_FALSE(blocked->holds);
@@ -732,9 +797,10 @@ TEST_F(DeliberatorTest, ReplayDecidesAsTheCycleDid) {
   recorded.push_back(deliberator_->Cycle(31.0));  // safety
   // At 30 s the fallback's hold has had no status for 15 s: it is sent
   // again and goes on (continue).
-  const std::vector<std::string> outcomes = {"plan",     "continue", "continue",
-                                             "plan",     "override", "fallback",
-                                             "continue", "safety"};
+  const std::vector<Outcome> outcomes = {Outcome::kPlan,     Outcome::kContinue,
+                                         Outcome::kContinue, Outcome::kPlan,
+                                         Outcome::kOverride, Outcome::kFallback,
+                                         Outcome::kContinue, Outcome::kSafety};
   ASSERT_EQ(recorded.size(), outcomes.size());
   const auto latest = store().LatestSkill();
   const std::uint64_t next_id = store().NextTriggerId();
@@ -758,7 +824,7 @@ TEST_F(DeliberatorTest, ReplayDecidesAsTheCycleDid) {
     EXPECT_EQ(now.extension, old.extension) << i;
     EXPECT_EQ(now.action_extension, old.action_extension) << i;
     EXPECT_EQ(now.trigger_id, 0u) << i;
-    if (old.outcome != outcome::kContinue) {
+    if (old.outcome != Outcome::kContinue) {
       EXPECT_EQ(now.reason, old.reason) << i;
     }
   }
@@ -847,7 +913,7 @@ TEST_F(DeliberatorTest, WhatIfDecidesWithoutActing) {
 
   Observe(10.0, "boat");
   const Decision before = deliberator_->Cycle(10.0);
-  ASSERT_EQ(before.outcome, outcome::kPlan);
+  ASSERT_EQ(before.outcome, Outcome::kPlan);
   const std::size_t problems = planner_.problems.size();
 
   // A mission fact removed as well: the static facts must come back too.
@@ -856,7 +922,7 @@ TEST_F(DeliberatorTest, WhatIfDecidesWithoutActing) {
                            {"resource(place,boat)", "waypoint(boat)"});
   ASSERT_TRUE(answer.ok()) << answer.error().message;
   const Decision& d = answer->decision;
-  EXPECT_EQ(d.outcome, outcome::kSafety);
+  EXPECT_EQ(d.outcome, Outcome::kSafety);
   EXPECT_EQ(d.action, "shut_down");
   EXPECT_EQ(answer->safety_action, "shut_down");
   EXPECT_EQ(d.trigger_id, 0u);
@@ -875,11 +941,11 @@ TEST_F(DeliberatorTest, WhatIfDecidesWithoutActing) {
   // Nothing of the node's state moved: the latest record, the store and
   // the trigger ids.
   ASSERT_TRUE(deliberator_->last().has_value());
-  EXPECT_EQ(deliberator_->last()->outcome, outcome::kPlan);
+  EXPECT_EQ(deliberator_->last()->outcome, Outcome::kPlan);
   EXPECT_EQ(store().LatestSkill()->id, before.trigger_id);
   const Decision next = deliberator_->Cycle(11.0);
   const Decision expected = twin.Cycle(11.0);
-  EXPECT_EQ(next.outcome, outcome::kContinue);
+  EXPECT_EQ(next.outcome, Outcome::kContinue);
   EXPECT_EQ(next.outcome, expected.outcome);
   EXPECT_EQ(next.reason, expected.reason);
   EXPECT_EQ(next.extension, expected.extension);
@@ -890,12 +956,12 @@ TEST_F(DeliberatorTest, WhatIfDecidesWithoutActing) {
 TEST_F(DeliberatorTest, WhatIfPlansAndNormalisesLiterals) {
   Observe(10.0, "boat");
   store().UpdateResource("temperature_sensor", "failure", 10.0);
-  ASSERT_EQ(deliberator_->Cycle(10.0).outcome, outcome::kSafety);
+  ASSERT_EQ(deliberator_->Cycle(10.0).outcome, Outcome::kSafety);
   // Written with blanks: removed all the same.
   auto answer = deliberator_->WhatIf({}, {"resource( temperature_sensor , "
                                           "failure )"});
   ASSERT_TRUE(answer.ok()) << answer.error().message;
-  EXPECT_EQ(answer->decision.outcome, outcome::kPlan);
+  EXPECT_EQ(answer->decision.outcome, Outcome::kPlan);
   EXPECT_EQ(answer->decision.action, "go");
   EXPECT_EQ(answer->decision.action_args,
             (std::vector<std::string>{"boat", "home"}));
@@ -905,7 +971,7 @@ TEST_F(DeliberatorTest, WhatIfPlansAndNormalisesLiterals) {
   EXPECT_TRUE(Has(answer->removed, "do_safe(shut_down)"));
   EXPECT_TRUE(Has(answer->no_longer_applied, "d_shut: do_safe(shut_down)"));
   // The next cycle still sees the failure.
-  EXPECT_EQ(deliberator_->Cycle(11.0).outcome, outcome::kContinue);
+  EXPECT_EQ(deliberator_->Cycle(11.0).outcome, Outcome::kContinue);
   EXPECT_EQ(deliberator_->last()->action, "shut_down");
 }
 
@@ -979,7 +1045,7 @@ TEST_F(LiveTheoryTest, ReloadChangesTheNextCycleAndKeepsTheStore) {
   Observe(10.0, "boat");
   store().UpdateResource("camera", "on", 10.0);
   const Decision before = deliberator_->Cycle(10.0);
-  ASSERT_EQ(before.outcome, outcome::kPlan);
+  ASSERT_EQ(before.outcome, Outcome::kPlan);
   const std::string old_hash = live_.current_hash();
   EXPECT_EQ(before.rules_hash, old_hash);
 
@@ -994,7 +1060,7 @@ TEST_F(LiveTheoryTest, ReloadChangesTheNextCycleAndKeepsTheStore) {
   EXPECT_EQ(live_.current()->source_files.size(), 3u);
 
   const Decision after = deliberator_->Cycle(11.0);
-  EXPECT_EQ(after.outcome, outcome::kSafety);
+  EXPECT_EQ(after.outcome, Outcome::kSafety);
   EXPECT_EQ(after.action, "hold");
   EXPECT_EQ(after.rules_hash, live_.current_hash());
   // The store went on: the trigger ids and what was ever seen.
@@ -1006,7 +1072,7 @@ TEST_F(LiveTheoryTest, ReloadChangesTheNextCycleAndKeepsTheStore) {
   ASSERT_TRUE(back.ok()) << back.error().message;
   EXPECT_EQ(back->hash, old_hash);
   deliberator_->SetRulesHash(back->hash);
-  EXPECT_EQ(deliberator_->Cycle(12.0).outcome, outcome::kPlan);
+  EXPECT_EQ(deliberator_->Cycle(12.0).outcome, Outcome::kPlan);
   auto forward = live_.Rollback(SharedEngine());
   ASSERT_TRUE(forward.ok()) << forward.error().message;
   EXPECT_EQ(forward->hash, check.hash);
@@ -1039,7 +1105,7 @@ TEST_F(LiveTheoryTest, ARejectedTheoryLeavesTheOneInForce) {
 
   // The cycle goes on with the theory in force.
   const Decision after = deliberator_->Cycle(11.0);
-  EXPECT_EQ(after.outcome, outcome::kContinue);
+  EXPECT_EQ(after.outcome, Outcome::kContinue);
   EXPECT_EQ(after.rules_hash, hash);
   auto none = live_.Rollback(SharedEngine());
   ASSERT_FALSE(none.ok());

@@ -5,8 +5,8 @@
 namespace nmr_deliberation::decision {
 namespace {
 
-Decision Cycle(std::uint64_t n, const std::string& outcome,
-               const std::string& cause = "", double total_ms = 10.0) {
+Decision Cycle(std::uint64_t n, Outcome outcome, const std::string& cause = "",
+               double total_ms = 10.0) {
   Decision d;
   d.cycle = n;
   d.outcome = outcome;
@@ -25,47 +25,47 @@ bool Has(const std::string& text, const std::string& part) {
 // continue": a fallback is WARN with its cause, ERROR when it persists.
 TEST(HealthMonitorTest, FallbacksWarnThenErrorWhenTheyPersist) {
   HealthMonitor monitor(1.0, 3);
-  Health h = monitor.Judge(Cycle(1, outcome::kPlan), 0);
+  Health h = monitor.Judge(Cycle(1, Outcome::kPlan), 0);
   EXPECT_EQ(h.level, HealthLevel::kOk);
   EXPECT_EQ(h.message, "cycle 1: plan");
 
-  h = monitor.Judge(Cycle(2, outcome::kFallback, "planner_failed"), 0);
+  h = monitor.Judge(Cycle(2, Outcome::kFallback, "planner_failed"), 0);
   EXPECT_EQ(h.level, HealthLevel::kWarn);
   EXPECT_TRUE(Has(h.message,
                   "cycle 2: fallback planner_failed: "
                   "planner_failed: planner: the planner crashed"))
       << h.message;
   // The fallback action running on is still a cycle that did not decide.
-  h = monitor.Judge(Cycle(3, outcome::kContinue, "planner_failed"), 0);
+  h = monitor.Judge(Cycle(3, Outcome::kContinue, "planner_failed"), 0);
   EXPECT_EQ(h.level, HealthLevel::kWarn);
   EXPECT_TRUE(Has(h.message, "(2 cycles in a row)")) << h.message;
-  h = monitor.Judge(Cycle(4, outcome::kContinue, "planner_timeout"), 0);
+  h = monitor.Judge(Cycle(4, Outcome::kContinue, "planner_timeout"), 0);
   EXPECT_EQ(h.level, HealthLevel::kError);
   EXPECT_TRUE(Has(h.message, "fallback planner_timeout (3 cycles in a row)"))
       << h.message;
   EXPECT_EQ(monitor.fallback_streak(), 3);
 
-  h = monitor.Judge(Cycle(5, outcome::kContinue), 0);
+  h = monitor.Judge(Cycle(5, Outcome::kContinue), 0);
   EXPECT_EQ(h.level, HealthLevel::kOk);
   EXPECT_EQ(monitor.fallback_streak(), 0);
-  h = monitor.Judge(Cycle(6, outcome::kFallback, "unsolvable"), 0);
+  h = monitor.Judge(Cycle(6, Outcome::kFallback, "unsolvable"), 0);
   EXPECT_EQ(h.level, HealthLevel::kWarn);
 }
 
 TEST(HealthMonitorTest, OverlongCyclesAndMissedPeriodsWarn) {
   HealthMonitor monitor(0.5, 5);
-  Health h = monitor.Judge(Cycle(1, outcome::kPlan, "", 700.0), 0);
+  Health h = monitor.Judge(Cycle(1, Outcome::kPlan, "", 700.0), 0);
   EXPECT_EQ(h.level, HealthLevel::kWarn);
   EXPECT_EQ(h.message, "cycle 1: took 700.0 ms, over its period of 500.0 ms");
-  h = monitor.Judge(Cycle(2, outcome::kPlan), 3);
+  h = monitor.Judge(Cycle(2, Outcome::kPlan), 3);
   EXPECT_EQ(h.level, HealthLevel::kWarn);
   EXPECT_EQ(h.message,
             "cycle 2: 3 period(s) missed before it (skipped, not queued)");
-  monitor.Judge(Cycle(3, outcome::kPlan), 2);
+  monitor.Judge(Cycle(3, Outcome::kPlan), 2);
   EXPECT_EQ(monitor.missed_periods(), 5u);
   // A fallback that persists and is late: ERROR, both said.
   HealthMonitor strict(1.0, 1);
-  h = strict.Judge(Cycle(1, outcome::kFallback, "planner_timeout", 1500.0), 1);
+  h = strict.Judge(Cycle(1, Outcome::kFallback, "planner_timeout", 1500.0), 1);
   EXPECT_EQ(h.level, HealthLevel::kError);
   EXPECT_TRUE(Has(h.message, "fallback planner_timeout: ")) << h.message;
   EXPECT_TRUE(Has(h.message, "; took 1500.0 ms")) << h.message;

@@ -94,18 +94,21 @@ TEST(PlannerModeTest, DefaultIsSessionForThePackagesFfplanOnly) {
                                             "{problem}"};
   const std::vector<std::string> other = {"/usr/bin/ff", "-o", "{domain}", "-f",
                                           "{problem}"};
-  EXPECT_EQ(*ResolvePlannerMode("", package, ffplan), "session");
-  EXPECT_EQ(*ResolvePlannerMode("session", package, ffplan), "session");
-  EXPECT_EQ(*ResolvePlannerMode("process", package, ffplan), "process");
-  EXPECT_EQ(*ResolvePlannerMode("", other, ffplan), "process");
-  EXPECT_EQ(*ResolvePlannerMode("process", other, ffplan), "process");
-  const Expected<std::string> wrong =
+  EXPECT_EQ(*ResolvePlannerMode("", package, ffplan), PlannerMode::kSession);
+  EXPECT_EQ(*ResolvePlannerMode("session", package, ffplan),
+            PlannerMode::kSession);
+  EXPECT_EQ(*ResolvePlannerMode("process", package, ffplan),
+            PlannerMode::kProcess);
+  EXPECT_EQ(*ResolvePlannerMode("", other, ffplan), PlannerMode::kProcess);
+  EXPECT_EQ(*ResolvePlannerMode("process", other, ffplan),
+            PlannerMode::kProcess);
+  const Expected<PlannerMode> wrong =
       ResolvePlannerMode("session", other, ffplan);
   ASSERT_FALSE(wrong);
   EXPECT_EQ(wrong.error().code, ErrorCode::kInvalidArgument);
   EXPECT_THAT(wrong.error().message, HasSubstr("~planner_mode"));
   EXPECT_THAT(wrong.error().message, HasSubstr("/usr/bin/ff"));
-  const Expected<std::string> word =
+  const Expected<PlannerMode> word =
       ResolvePlannerMode("fast", package, ffplan);
   ASSERT_FALSE(word);
   EXPECT_THAT(word.error().message, HasSubstr("\"fast\""));
@@ -115,8 +118,8 @@ TEST(PlannerModeTest, DefaultIsSessionForThePackagesFfplanOnly) {
   fs::remove(dir / "ffplan_serve");
   // No server next to ffplan: the default is a process per cycle, and
   // "session" is refused.
-  EXPECT_EQ(*ResolvePlannerMode("", package, ffplan), "process");
-  const Expected<std::string> missing =
+  EXPECT_EQ(*ResolvePlannerMode("", package, ffplan), PlannerMode::kProcess);
+  const Expected<PlannerMode> missing =
       ResolvePlannerMode("session", package, ffplan);
   ASSERT_FALSE(missing);
   EXPECT_THAT(missing.error().message, HasSubstr("ffplan_serve"));
@@ -127,12 +130,12 @@ TEST(PlannerModeTest, MakePlannerBuildsTheResolvedKind) {
   const std::vector<std::string> argv = {"/opt/x/ffplan", "-o", "{domain}",
                                          "-f", "{problem}"};
   const std::unique_ptr<Planner> session =
-      MakePlanner("session", argv, "d.pddl", milliseconds(1000));
+      MakePlanner(PlannerMode::kSession, argv, "d.pddl", milliseconds(1000));
   const auto* as_session = dynamic_cast<const SessionPlanner*>(session.get());
   ASSERT_NE(as_session, nullptr);
   EXPECT_EQ(as_session->session().starts(), 0);  // started at the first Solve
   const std::unique_ptr<Planner> process =
-      MakePlanner("process", argv, "d.pddl", milliseconds(1000));
+      MakePlanner(PlannerMode::kProcess, argv, "d.pddl", milliseconds(1000));
   EXPECT_NE(dynamic_cast<const ProcessPlanner*>(process.get()), nullptr);
 }
 
@@ -140,9 +143,10 @@ TEST(PlannerModeTest, MakePlannerBuildsTheResolvedKind) {
 TEST(PlannerModeTest, SessionFromTheNodesCommandPlans) {
   // The node's default command, with ffplan resolved to the built one.
   const fs::path ffplan = fs::path(NMR_FFPLAN_SERVE).parent_path() / "ffplan";
-  const std::unique_ptr<Planner> planner = MakePlanner(
-      "session", {ffplan.string(), "-o", "{domain}", "-f", "{problem}"},
-      (kData / "domain.pddl").string(), milliseconds(20000));
+  const std::unique_ptr<Planner> planner =
+      MakePlanner(PlannerMode::kSession,
+                  {ffplan.string(), "-o", "{domain}", "-f", "{problem}"},
+                  (kData / "domain.pddl").string(), milliseconds(20000));
   const Expected<planning::Plan> plan =
       planner->Solve(ReadFile(kData / "plan.pddl"));
   ASSERT_TRUE(plan) << ToString(plan.error());
@@ -173,16 +177,16 @@ TEST(PlannerModeTest, NodeParameterIsResolvedAndChecked) {
 
   auto by_default = OptionsFromParameters({}, defaults, ffplan);
   ASSERT_TRUE(by_default.ok()) << by_default.error().message;
-  EXPECT_EQ(by_default->planner_mode, "session");
+  EXPECT_EQ(by_default->planner_mode, PlannerMode::kSession);
   auto process = OptionsFromParameters(
       {{"planner_mode", std::string("process")}}, defaults, ffplan);
   ASSERT_TRUE(process.ok()) << process.error().message;
-  EXPECT_EQ(process->planner_mode, "process");
+  EXPECT_EQ(process->planner_mode, PlannerMode::kProcess);
   auto other = OptionsFromParameters(
       {{"planner_command", std::string("/bin/true {problem}")}}, defaults,
       ffplan);
   ASSERT_TRUE(other.ok()) << other.error().message;
-  EXPECT_EQ(other->planner_mode, "process");
+  EXPECT_EQ(other->planner_mode, PlannerMode::kProcess);
   auto refused = OptionsFromParameters(
       {{"planner_command", std::string("/bin/true {problem}")},
        {"planner_mode", std::string("session")}},

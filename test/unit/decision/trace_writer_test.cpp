@@ -26,7 +26,7 @@ Decision Sample() {
   d.blocked_defaults = {{"d_goal", "goal(at(boat))", "~goal(at(boat))", "w_g"}};
   d.goals = {"at(home)"};
   d.plan = {"(move_to boat home)"};
-  d.outcome = "plan";
+  d.outcome = Outcome::kPlan;
   d.action = "move_to";
   d.action_args = {"boat", "home"};
   d.reason = "verified step 0 of 1";
@@ -271,6 +271,16 @@ TEST(TraceReaderTest, ErrorsNameFileLineAndField) {
   ASSERT_FALSE(blocked.ok());
   EXPECT_EQ(blocked.error().message,
             "t.jsonl:6: blocked_defaults: field label: missing");
+
+  // The outcome is one of Decision.msg's OUTCOME_ words.
+  std::string bad_outcome = line;
+  bad_outcome.replace(bad_outcome.find("\"outcome\":\"plan\""), 16,
+                      "\"outcome\":\"planned\"");
+  auto outcome = ParseTraceLine(bad_outcome, "t.jsonl", 7);
+  ASSERT_FALSE(outcome.ok());
+  EXPECT_EQ(outcome.error().code, ErrorCode::kSemantic);
+  EXPECT_EQ(outcome.error().message,
+            "t.jsonl:7: field outcome: unknown outcome \"planned\"");
 }
 
 TEST(TraceReaderTest, ReadsATheoryChangeLine) {

@@ -65,7 +65,7 @@ TEST(MsgConversionTest, DecisionAndTrigger) {
   d.stamp = 42.25;
   d.observations = {"resource(place,home)"};
   d.blocked_defaults = {{"d", "c", "~c", "w"}};
-  d.outcome = decision::outcome::kPlan;
+  d.outcome = decision::Outcome::kPlan;
   d.action = "move_to";
   d.action_args = {"home", "t1_start"};
   d.fallback_cause = "";
@@ -96,16 +96,23 @@ TEST(MsgConversionTest, DecisionAndTrigger) {
 }
 
 TEST(MsgConversionTest, TheCoreOutcomesAreTheMessageConstants) {
-  EXPECT_EQ(nmr_deliberation::Decision::OUTCOME_SAFETY,
-            decision::outcome::kSafety);
-  EXPECT_EQ(nmr_deliberation::Decision::OUTCOME_OVERRIDE,
-            decision::outcome::kOverride);
-  EXPECT_EQ(nmr_deliberation::Decision::OUTCOME_FALLBACK,
-            decision::outcome::kFallback);
-  EXPECT_EQ(nmr_deliberation::Decision::OUTCOME_CONTINUE,
-            decision::outcome::kContinue);
-  EXPECT_EQ(nmr_deliberation::Decision::OUTCOME_MISSION_COMPLETE,
-            decision::outcome::kMissionComplete);
+  const std::vector<std::pair<decision::Outcome, std::string>> outcomes = {
+      {decision::Outcome::kSafety, nmr_deliberation::Decision::OUTCOME_SAFETY},
+      {decision::Outcome::kPlan, nmr_deliberation::Decision::OUTCOME_PLAN},
+      {decision::Outcome::kOverride,
+       nmr_deliberation::Decision::OUTCOME_OVERRIDE},
+      {decision::Outcome::kFallback,
+       nmr_deliberation::Decision::OUTCOME_FALLBACK},
+      {decision::Outcome::kContinue,
+       nmr_deliberation::Decision::OUTCOME_CONTINUE},
+      {decision::Outcome::kMissionComplete,
+       nmr_deliberation::Decision::OUTCOME_MISSION_COMPLETE}};
+  for (const auto& [outcome, constant] : outcomes) {
+    EXPECT_EQ(decision::OutcomeName(outcome), constant);
+    EXPECT_EQ(decision::OutcomeFromName(constant), outcome) << constant;
+  }
+  EXPECT_FALSE(decision::OutcomeFromName("").has_value());
+  EXPECT_FALSE(decision::OutcomeFromName("Plan").has_value());
 }
 
 TEST(ParametersTest, ThePackageDefaultsAndTheShippedConfigAreValid) {
