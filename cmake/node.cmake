@@ -50,4 +50,8 @@ if(CATKIN_ENABLE_TESTING)
   nmr_add_gtest(node_msg_conversion_test
     SOURCES test/unit/node/msg_conversion_test.cpp
     LIBRARIES nmr_decision_node)
+  # The decision node's service answers, without a master.
+  nmr_add_gtest(node_decision_node_test
+    SOURCES test/unit/node/decision_node_test.cpp
+    LIBRARIES nmr_decision_node)
 endif()

@@ -20,6 +20,7 @@
 #include "nmr_deliberation/decision/session_planner.h"
 #include "nmr_deliberation/node/msg_conversion.h"
 #include "nmr_deliberation/node/parameters.h"
+#include "nmr_deliberation/node/service_answer.h"
 #include "nmr_deliberation/reasoning/engine.h"
 
 namespace nmr_deliberation::node {
@@ -438,62 +439,27 @@ void DecisionNode::OnStatus(const SkillStatus::ConstPtr& msg) {
 
 bool DecisionNode::OnGetExtension(GetExtension::Request&,
                                   GetExtension::Response& response) {
-  if (in_cycle_) {
-    response.ok = false;
-    response.error = "a decision cycle is running; call again";
-    return true;
-  }
-  try {
+  return AnswerService(response, [&] {
+    if (in_cycle_) return Refuse(response, kCycleRunning);
     const auto& last = deliberator_.last();
-    if (!last) {
-      response.ok = false;
-      response.error = "no decision cycle has run yet";
-      return true;
-    }
-    response.ok = true;
-    response.cycle = last->cycle;
-    response.inconsistent = last->inconsistent;
-    response.conflict = last->conflict;
-    response.observations = last->observations;
-    response.extension = last->extension;
-    response.applied_defaults = last->applied_defaults;
-    for (const auto& blocked : last->blocked_defaults) {
-      response.blocked_defaults.push_back(ToMsg(blocked));
-    }
-    response.goals = last->goals;
-    response.outcome = decision::OutcomeName(last->outcome);
-    response.action = last->action;
-    response.action_args = last->action_args;
-  } catch (const std::exception& e) {
-    response.ok = false;
-    response.error = e.what();
-  }
-  return true;
+    if (!last) return Refuse(response, "no decision cycle has run yet");
+    FillResponse(*last, response);
+  });
 }
 
 bool DecisionNode::OnExplain(Explain::Request& request,
                              Explain::Response& response) {
-  if (in_cycle_) {
-    response.ok = false;
-    response.error = "a decision cycle is running; call again";
-    return true;
-  }
-  try {
+  return AnswerService(response, [&] {
+    if (in_cycle_) return Refuse(response, kCycleRunning);
     auto explanation = deliberator_.Explain(request.literal);
     if (!explanation.ok()) {
-      response.ok = false;
-      response.error = ToString(explanation.error());
-      return true;
+      return Refuse(response, ToString(explanation.error()));
     }
     response.ok = true;
     response.literal_read = explanation->literal;
     response.holds = explanation->holds;
     response.explanation = explanation->text;
-  } catch (const std::exception& e) {
-    response.ok = false;
-    response.error = e.what();
-  }
-  return true;
+  });
 }
 
 void DecisionNode::ServeLiveTheory(ros::NodeHandle& private_node,
@@ -660,7 +626,7 @@ void DecisionNode::PublishRulesDiagnostics() {
 
 bool DecisionNode::OnReloadRules(ReloadRules::Request& request,
                                  ReloadRules::Response& response) {
-  try {
+  return AnswerService(response, [&] {
     std::lock_guard<std::mutex> lock(change_mutex_);
     const std::string dir =
         request.rules_dir.empty() ? options_.rules_dir : request.rules_dir;
@@ -671,16 +637,12 @@ bool DecisionNode::OnReloadRules(ReloadRules::Request& request,
     response.files = result.files;
     response.errors = result.errors;
     response.checked_cycles = result.checked_cycles;
-  } catch (const std::exception& e) {
-    response.ok = false;
-    response.errors.push_back(e.what());
-  }
-  return true;
+  });
 }
 
 bool DecisionNode::OnRollbackRules(RollbackRules::Request&,
                                    RollbackRules::Response& response) {
-  try {
+  return AnswerService(response, [&] {
     std::lock_guard<std::mutex> lock(change_mutex_);
     const bool ran = RunOnCycleThread([&] {
       decision::TheoryChange change;
@@ -708,20 +670,13 @@ bool DecisionNode::OnRollbackRules(RollbackRules::Request&,
       response.hash = change.new_hash;
       RecordTheoryChange(change);
     });
-    if (!ran) {
-      response.ok = false;
-      response.error = "the node is shutting down";
-    }
-  } catch (const std::exception& e) {
-    response.ok = false;
-    response.error = e.what();
-  }
-  return true;
+    if (!ran) Refuse(response, "the node is shutting down");
+  });
 }
 
 bool DecisionNode::OnWhatIf(WhatIf::Request& request,
                             WhatIf::Response& response) {
-  try {
+  return AnswerService(response, [&] {
     std::lock_guard<std::mutex> lock(change_mutex_);
     std::optional<decision::RuleSnapshot> aside;
     if (!request.rules_dir.empty()) {
@@ -734,14 +689,11 @@ bool DecisionNode::OnWhatIf(WhatIf::Request& request,
         }
       });
       auto snapshot = live_->Snapshot(request.rules_dir);
-      if (!snapshot.ok()) {
-        response.error = snapshot.error().message;
-        return true;
-      }
+      if (!snapshot.ok()) return Refuse(response, snapshot.error().message);
       const decision::TheoryCheck check = live_->Check(*snapshot, latest);
       if (!check.ok) {
-        response.error = request.rules_dir + ": " + FirstOf(check.errors);
-        return true;
+        return Refuse(response,
+                      request.rules_dir + ": " + FirstOf(check.errors));
       }
       aside = std::move(snapshot).value();
     }
@@ -766,37 +718,9 @@ bool DecisionNode::OnWhatIf(WhatIf::Request& request,
                          << restored.error().message);
       }
     });
-    if (!answer.ok()) {
-      response.ok = false;
-      response.error = ToString(answer.error());
-      return true;
-    }
-    const decision::Decision& d = answer->decision;
-    response.ok = true;
-    response.rules_hash = d.rules_hash;
-    response.cycle = d.cycle;
-    response.observations = d.observations;
-    response.inconsistent = d.inconsistent;
-    response.conflict = d.conflict;
-    response.added = answer->added;
-    response.removed = answer->removed;
-    response.now_applied = answer->now_applied;
-    response.no_longer_applied = answer->no_longer_applied;
-    response.now_blocked = answer->now_blocked;
-    response.no_longer_blocked = answer->no_longer_blocked;
-    response.safety_action = answer->safety_action;
-    response.goals = d.goals;
-    response.plan = d.plan;
-    response.outcome = decision::OutcomeName(d.outcome);
-    response.action = d.action;
-    response.action_args = d.action_args;
-    response.reason = d.reason;
-    response.fallback_cause = d.fallback_cause;
-  } catch (const std::exception& e) {
-    response.ok = false;
-    response.error = e.what();
-  }
-  return true;
+    if (!answer.ok()) return Refuse(response, ToString(answer.error()));
+    FillResponse(*answer, response);
+  });
 }
 
 void DecisionNode::OnWatchTimer(const ros::TimerEvent&) {
@@ -812,13 +736,9 @@ void DecisionNode::OnWatchTimer(const ros::TimerEvent&) {
 }
 
 bool DecisionNode::OnReset(Reset::Request&, Reset::Response& response) {
-  if (in_cycle_) {
+  return AnswerService(response, [&] {
     // Called from the planner's wait, in the middle of a cycle.
-    response.ok = false;
-    response.message = "a decision cycle is running; call again";
-    return true;
-  }
-  try {
+    if (in_cycle_) return Refuse(response, kCycleRunning);
     deliberator_.Reset();
     cycled_ = false;
     response.ok = true;
@@ -827,11 +747,7 @@ bool DecisionNode::OnReset(Reset::Request&, Reset::Response& response) {
         "is " +
         std::to_string(deliberator_.observations().NextTriggerId());
     ROS_INFO_STREAM("reset for a new mission: " << response.message);
-  } catch (const std::exception& e) {
-    response.ok = false;
-    response.message = e.what();
-  }
-  return true;
+  });
 }
 
 int RunDecisionNode() {

@@ -103,4 +103,47 @@ SkillTrigger ToTrigger(const decision::Decision& decision,
   return msg;
 }
 
+void FillResponse(const decision::Decision& decision,
+                  GetExtension::Response& response) {
+  response.ok = true;
+  response.cycle = decision.cycle;
+  response.inconsistent = decision.inconsistent;
+  response.conflict = decision.conflict;
+  response.observations = decision.observations;
+  response.extension = decision.extension;
+  response.applied_defaults = decision.applied_defaults;
+  for (const auto& blocked : decision.blocked_defaults) {
+    response.blocked_defaults.push_back(ToMsg(blocked));
+  }
+  response.goals = decision.goals;
+  response.outcome = decision::OutcomeName(decision.outcome);
+  response.action = decision.action;
+  response.action_args = decision.action_args;
+}
+
+void FillResponse(const decision::WhatIfAnswer& answer,
+                  WhatIf::Response& response) {
+  const decision::Decision& d = answer.decision;
+  response.ok = true;
+  response.rules_hash = d.rules_hash;
+  response.cycle = d.cycle;
+  response.observations = d.observations;
+  response.inconsistent = d.inconsistent;
+  response.conflict = d.conflict;
+  response.added = answer.added;
+  response.removed = answer.removed;
+  response.now_applied = answer.now_applied;
+  response.no_longer_applied = answer.no_longer_applied;
+  response.now_blocked = answer.now_blocked;
+  response.no_longer_blocked = answer.no_longer_blocked;
+  response.safety_action = answer.safety_action;
+  response.goals = d.goals;
+  response.plan = d.plan;
+  response.outcome = decision::OutcomeName(d.outcome);
+  response.action = d.action;
+  response.action_args = d.action_args;
+  response.reason = d.reason;
+  response.fallback_cause = d.fallback_cause;
+}
+
 }  // namespace nmr_deliberation::node

@@ -12,10 +12,13 @@
 #include "nmr_deliberation/BlockedDefault.h"
 #include "nmr_deliberation/DataValues.h"
 #include "nmr_deliberation/Decision.h"
+#include "nmr_deliberation/GetExtension.h"
 #include "nmr_deliberation/ResourceStates.h"
 #include "nmr_deliberation/SkillStatus.h"
 #include "nmr_deliberation/SkillTrigger.h"
+#include "nmr_deliberation/WhatIf.h"
 #include "nmr_deliberation/decision/decision.h"
+#include "nmr_deliberation/decision/deliberator.h"
 #include "nmr_deliberation/decision/observation_store.h"
 
 namespace nmr_deliberation::node {
@@ -49,6 +52,13 @@ BlockedDefault ToMsg(const reasoning::BlockedDefault& blocked);
 nmr_deliberation::Decision ToMsg(const decision::Decision& decision);
 SkillTrigger ToTrigger(const decision::Decision& decision,
                        const ros::Time& stamp);
+
+// ~get_extension's answer on the latest cycle's record (ok = true).
+void FillResponse(const decision::Decision& decision,
+                  GetExtension::Response& response);
+// ~what_if's answer (ok = true).
+void FillResponse(const decision::WhatIfAnswer& answer,
+                  WhatIf::Response& response);
 
 }  // namespace nmr_deliberation::node
 
