@@ -61,14 +61,6 @@ if(CATKIN_ENABLE_TESTING)
     NMR_EVAL="$<TARGET_FILE:nmr_eval>" NMR_LINT="$<TARGET_FILE:nmr_lint>")
   add_dependencies(decision_deliberator_test nmr_eval nmr_lint)
 endif()
-if(CATKIN_ENABLE_TESTING AND TARGET ffplan)
-  nmr_add_gtest(decision_auv_cycle_test
-    SOURCES test/unit/decision/deliberator_auv_test.cpp
-    LIBRARIES nmr_decision)
-  target_compile_definitions(decision_auv_cycle_test PRIVATE
-    NMR_FFPLAN="$<TARGET_FILE:ffplan>")
-  add_dependencies(decision_auv_cycle_test ffplan)
-endif()
 
 # The fuzzer of the observation store and its literals, read by the engine
 # (cmake/fuzz.cmake).

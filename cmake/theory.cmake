@@ -12,7 +12,8 @@ if(CATKIN_ENABLE_TESTING AND TARGET nmr_reasoning)
     LIBRARIES nmr_reasoning nmr_decision GTest::gmock)
 endif()
 
-# The theory with the domain and the package's planner, cycle by cycle.
+# The theory with the domain and the package's planner, cycle by cycle, and
+# decision::Deliberator running the same cycle.
 if(CATKIN_ENABLE_TESTING AND TARGET nmr_reasoning AND TARGET ffplan)
   nmr_add_gtest(auv_cycle_test
     SOURCES test/unit/theory/auv_cycle_test.cpp

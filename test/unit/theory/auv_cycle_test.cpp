@@ -4,18 +4,22 @@
 // ProblemWriter, solved by ffplan, and the plan's first step verified with
 // next_action. Stages of the paper's simulated run (Fig. 2) and faults end
 // to end, the domain's actions against the skills, and the sample problems
-// of test/data/auv/ (each exactly what the cycle writes for its case).
+// of test/data/auv/ (each exactly what the cycle writes for its case). Then
+// the same with decision::Deliberator itself running the cycle.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "auv_fixture.h"
+#include "nmr_deliberation/decision/deliberator.h"
 #include "nmr_deliberation/decision/problem_writer.h"
 #include "nmr_deliberation/planning/pddl.h"
 #include "nmr_deliberation/planning/planner_client.h"
@@ -394,6 +398,173 @@ TEST(AuvSamples, UndeclaredPredicateIsRejected) {
   ASSERT_FALSE(plan.ok());
   EXPECT_EQ(plan.error().code, ErrorCode::kPlannerFailed)
       << ToString(plan.error());
+}
+
+// --- the Deliberator on the shipped theory, mission and domain ---------------
+
+// The cycle itself (decision::Deliberator) with the real ffplan: the first
+// cycles of the mission, a safety action, faults of the planner and of the
+// skill layer.
+class AuvDeliberatorTest : public ::testing::Test {
+ protected:
+  void SetUp() override { deliberator_ = MakeDeliberator(planner_); }
+  // The next test starts from W_obs without the mission's facts, as the
+  // other suites of this file expect.
+  void TearDown() override {
+    ASSERT_TRUE(Theory().engine->SetStaticFacts({}).ok());
+  }
+
+  // A Deliberator on the shipped theory, mission and domain with `planner`.
+  std::unique_ptr<decision::Deliberator> MakeDeliberator(
+      decision::Planner& planner) {
+    auto writer = decision::ProblemWriter::FromDomainFile(
+        kDomainFile, TwoTransects().Objects());
+    EXPECT_TRUE(writer.ok()) << writer.error().message;
+    decision::DeliberatorOptions options;
+    options.rules_hash = Theory().info.hash;
+    return std::make_unique<decision::Deliberator>(
+        options, TwoTransects(), *writer, *Theory().engine, planner, clock_);
+  }
+
+  // The vehicle at home, at the surface, everything healthy.
+  void ObserveStart(double t, double battery = 100.0) {
+    ObserveStart(deliberator_->observations(), t, battery);
+  }
+  static void ObserveStart(decision::ObservationStore& store, double t,
+                           double battery = 100.0) {
+    for (const auto& [name, state] : NominalResources()) {
+      store.UpdateResource(name, state, t);
+    }
+    store.UpdateDatum("position", {0.0, 0.0, 0.0}, t);
+    store.UpdateDatum("battery", {battery}, t);
+    store.UpdateDatum("localization_precision", {0.5}, t);
+  }
+
+  decision::SteadyClock clock_;
+  decision::ProcessPlanner planner_{FfplanCommand(), kDomainFile,
+                                    std::chrono::milliseconds(5000)};
+  std::unique_ptr<decision::Deliberator> deliberator_;
+};
+
+TEST_F(AuvDeliberatorTest, TheMissionStartsWithAMoveToATransect) {
+  ObserveStart(1.0);
+  const decision::Decision d = deliberator_->Cycle(1.0);
+  EXPECT_EQ(d.outcome, decision::Outcome::kPlan) << decision::Summary(d);
+  // Both transects are goals; the order is the planner's (doc/decision_node.md:
+  // the rule files, not the node, choose among goals).
+  ASSERT_EQ(d.action, "move_to") << decision::Summary(d);
+  ASSERT_EQ(d.action_args.size(), 2u);
+  EXPECT_EQ(d.action_args[0], "home");
+  EXPECT_TRUE(d.action_args[1] == "t1_start" || d.action_args[1] == "t2_start")
+      << decision::Summary(d);
+  EXPECT_EQ(d.trigger_id, 1u);
+  ASSERT_FALSE(d.plan.empty());
+  EXPECT_EQ(d.plan.front(), "(move_to home " + d.action_args[1] + ")");
+  EXPECT_NE(std::find(d.goals.begin(), d.goals.end(),
+                      "transect_done(t1_start,t1_end)"),
+            d.goals.end())
+      << decision::Summary(d);
+  EXPECT_EQ(d.rules_hash, Theory().info.hash);
+  // Next cycle, the move runs: nothing new is sent.
+  deliberator_->observations().UpdateSkillStatus(
+      1, decision::SkillCall{d.action, d.action_args},
+      decision::SkillState::kRunning, "");
+  ObserveStart(2.0);
+  const decision::Decision next = deliberator_->Cycle(2.0);
+  EXPECT_EQ(next.outcome, decision::Outcome::kContinue)
+      << decision::Summary(next);
+  EXPECT_EQ(next.trigger_id, 0u);
+  EXPECT_EQ(decision::ActionTerm(next), decision::ActionTerm(d));
+}
+
+TEST_F(AuvDeliberatorTest, WaterIngressShutsDownAtOnce) {
+  ObserveStart(1.0);
+  deliberator_->observations().UpdateResource("water_ingress", "detected", 1.0);
+  const decision::Decision d = deliberator_->Cycle(1.0);
+  EXPECT_EQ(d.outcome, decision::Outcome::kSafety) << decision::Summary(d);
+  EXPECT_EQ(decision::ActionTerm(d), "shut_down");
+  EXPECT_TRUE(d.plan.empty());
+}
+
+// planner_command may name any planner: its answer is validated against
+// the domain and the problem written before its first step is verified. An
+// unknown action or object is the fallback planner_failed, never a trigger
+// the skill layer would refuse.
+TEST_F(AuvDeliberatorTest, AnotherPlannersInvalidPlanIsAPlannerFailure) {
+  const std::vector<std::pair<std::string, std::string>> answers = {
+      {"TELEPORT HOME T1_START", "no action 'teleport' in the domain"},
+      {"MOVE_TO HOME ATLANTIS", "no object 'atlantis'"}};
+  for (const auto& [step, why] : answers) {
+    decision::ProcessPlanner fake(
+        {NMR_SOURCE_DIR "/test/data/fake_planners/prints_given_plan.sh", step,
+         "-o", "{domain}", "-f", "{problem}"},
+        kDomainFile, std::chrono::milliseconds(5000));
+    auto deliberator = MakeDeliberator(fake);
+    for (double t = 1.0; t <= 3.0; t += 1.0) {
+      ObserveStart(deliberator->observations(), t);
+      const decision::Decision d = deliberator->Cycle(t);
+      // The fallback, then the same fallback action running on.
+      EXPECT_EQ(d.outcome, t == 1.0 ? decision::Outcome::kFallback
+                                    : decision::Outcome::kContinue)
+          << decision::Summary(d);
+      EXPECT_EQ(d.fallback_cause, "planner_failed") << decision::Summary(d);
+      EXPECT_NE(d.reason.find(why), std::string::npos) << d.reason;
+      // At the surface the fallback holds; it is sent once, then runs.
+      EXPECT_EQ(decision::ActionTerm(d), "hold") << decision::Summary(d);
+      if (d.trigger_id != 0) {
+        deliberator->observations().UpdateSkillStatus(
+            d.trigger_id, decision::SkillCall{d.action, d.action_args},
+            decision::SkillState::kRunning, "");
+      }
+      EXPECT_EQ(d.trigger_id != 0, t == 1.0) << decision::Summary(d);
+    }
+  }
+}
+
+// A planned step the skill layer refuses at once is not sent again: the
+// theory does not verify a step that failed (v_failed), so the planner's
+// answer, the same every cycle, becomes the fallback, sent once.
+TEST_F(AuvDeliberatorTest, ARefusedStepIsNotSentEveryCycle) {
+  int move_triggers = 0;
+  int triggers = 0;
+  for (double t = 1.0; t <= 6.0; t += 1.0) {
+    ObserveStart(t);
+    const decision::Decision d = deliberator_->Cycle(t);
+    if (d.trigger_id == 0) continue;
+    ++triggers;
+    const decision::SkillCall call{d.action, d.action_args};
+    if (d.action == "move_to") {
+      ++move_triggers;
+      deliberator_->observations().UpdateSkillStatus(
+          d.trigger_id, call, decision::SkillState::kFailure,
+          "refused: motors busy");
+    } else {
+      EXPECT_EQ(d.outcome, decision::Outcome::kFallback)
+          << decision::Summary(d);
+      EXPECT_EQ(d.fallback_cause, "no_verified_action") << decision::Summary(d);
+      EXPECT_NE(d.reason.find("next_action(move_to(home,"), std::string::npos)
+          << d.reason;
+      deliberator_->observations().UpdateSkillStatus(
+          d.trigger_id, call, decision::SkillState::kRunning, "");
+    }
+  }
+  EXPECT_EQ(move_triggers, 1);
+  EXPECT_EQ(triggers, 2);
+}
+
+TEST_F(AuvDeliberatorTest, EveryFallbackCauseHasAnAction) {
+  for (const char* cause :
+       {"planner_failed", "planner_timeout", "unsolvable", "no_verified_action",
+        "skill_layer_silent", "no_skill_status"}) {
+    ObserveStart(1.0);
+    auto set = Theory().engine->SetObservations(
+        {"resource(vertical_mode,surface)", "resource(place,home)",
+         "waypoint(home)", std::string("decision_failure(") + cause + ")"});
+    ASSERT_TRUE(set.ok());
+    auto result = Theory().engine->ComputeExtension();
+    ASSERT_TRUE(result.ok()) << result.error().message;
+    EXPECT_FALSE(result->extension.SafeActions().empty()) << cause;
+  }
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "nmr_deliberation/decision/mission.h"
@@ -71,6 +72,25 @@ inline const decision::Mission& TwoTransects() {
     return *loaded;
   }();
   return mission;
+}
+
+// The resource states of a nominal vehicle at home at the surface, in the
+// contract's order.
+inline const std::vector<std::pair<std::string, std::string>>&
+NominalResources() {
+  static const std::vector<std::pair<std::string, std::string>> resources = {
+      {"gps", "captured"},
+      {"usbl", "not_captured"},
+      {"localization", "precise"},
+      {"camera", "off"},
+      {"vertical_mode", "surface"},
+      {"motors", "idle"},
+      {"temperature_sensor", "ok"},
+      {"pressure_sensor", "ok"},
+      {"leak_sensor", "ok"},
+      {"water_ingress", "dry"},
+      {"place", "home"}};
+  return resources;
 }
 
 // One observation case: the resource states the skill layer publishes (a
@@ -135,17 +155,8 @@ class Obs {
   }
 
  private:
-  std::map<std::string, std::string> resources_{{"gps", "captured"},
-                                                {"usbl", "not_captured"},
-                                                {"localization", "precise"},
-                                                {"camera", "off"},
-                                                {"vertical_mode", "surface"},
-                                                {"motors", "idle"},
-                                                {"temperature_sensor", "ok"},
-                                                {"pressure_sensor", "ok"},
-                                                {"leak_sensor", "ok"},
-                                                {"water_ingress", "dry"},
-                                                {"place", "home"}};
+  std::map<std::string, std::string> resources_{NominalResources().begin(),
+                                                NominalResources().end()};
   double battery_ = 100.0;
   bool has_battery_ = true;
   std::vector<std::string> extra_{"was(gps,captured)"};
