@@ -48,9 +48,10 @@ if(CATKIN_ENABLE_TESTING AND TARGET nmr_reasoning)
   nmr_add_gtest(reasoning_bad_input_test
     SOURCES test/unit/reasoning/bad_input_test.cpp
     LIBRARIES nmr_reasoning)
+  # nmr_decision: the decision_failure causes the node reports.
   nmr_add_gtest(reasoning_shipped_rules_test
     SOURCES test/unit/reasoning/shipped_rules_test.cpp
-    LIBRARIES nmr_reasoning)
+    LIBRARIES nmr_reasoning nmr_decision)
   nmr_add_gtest(reasoning_reference_check_test
     SOURCES test/unit/reasoning/reference_check_test.cpp
             test/unit/reasoning/brute_force.cpp

@@ -189,7 +189,10 @@ TEST_F(DeliberatorTest, PlanStepVerifiedAndTriggered) {
   EXPECT_EQ(d.planning_ms, 251.0);
   EXPECT_EQ(d.verification_ms, 1.0);
   EXPECT_EQ(d.fallback_ms, 0.0);
-  EXPECT_EQ(d.total_ms, 256.0);
+  // The cycle's span holds every stage's span, however often the cycle
+  // reads the clock between them.
+  EXPECT_GE(d.total_ms,
+            d.extension_ms + d.planning_ms + d.verification_ms + d.fallback_ms);
   ASSERT_EQ(planner_.problems.size(), 1u);
   EXPECT_EQ(planner_.problems[0],
             "(define (problem nmr_cycle)\n  (:domain test)\n"

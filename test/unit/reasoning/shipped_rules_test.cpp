@@ -1,6 +1,11 @@
-// Every rule file shipped in rules/ loads cleanly: each folder's .pl files
-// together, in sorted order (rules/nmr, the engine's own code, excepted),
-// and so does every valid theory of test/data/theories/. New files are
+// Every rule file shipped in rules/ loads and behaves: each folder's .pl
+// files together, in sorted order (rules/nmr, the engine's own code,
+// excepted), and so does every valid theory of test/data/theories/. The
+// extension of the empty W_obs is a consistent one in which every applied
+// default's consequent holds and every blocked default's blocking literal
+// holds and its consequent does not; a shipped theory (not a properties/
+// folder of nmr_check), which the decision node loads, has a fallback
+// do_safe for every decision_failure cause the node reports. New files are
 // covered without editing this test.
 #include <gtest/gtest.h>
 
@@ -9,6 +14,8 @@
 #include <map>
 
 #include "engine_fixture.h"
+#include "nmr_deliberation/decision/decision.h"
+#include "nmr_deliberation/reasoning/derivation_text.h"
 
 namespace nmr_deliberation::reasoning {
 namespace {
@@ -36,8 +43,13 @@ std::map<std::string, std::vector<std::string>> RuleFolders(
   return folders;
 }
 
-void ExpectLoadsAndEvaluates(const std::string& folder,
-                             const std::vector<std::string>& files) {
+Literal ComplementOf(const Literal& literal) {
+  return literal.rfind('~', 0) == 0 ? literal.substr(1) : "~" + literal;
+}
+
+// Loads `files` as one theory and checks its extension of the empty W_obs.
+void ExpectLoadsAndBehaves(const std::string& folder,
+                           const std::vector<std::string>& files) {
   Engine& engine = SharedEngine();
   const auto loaded = engine.LoadTheory(files);
   ASSERT_TRUE(loaded.ok()) << folder << ": " << loaded.error().message;
@@ -45,20 +57,68 @@ void ExpectLoadsAndEvaluates(const std::string& folder,
   EXPECT_GT(loaded->defaults + loaded->w_rules, 0u) << folder;
   ASSERT_TRUE(engine.SetObservations({}).ok());
   const auto result = engine.ComputeExtension();
-  EXPECT_TRUE(result.ok()) << folder << ": " << result.error().message;
+  ASSERT_TRUE(result.ok()) << folder << ": " << result.error().message;
+  ASSERT_FALSE(result->inconsistency.has_value())
+      << folder << ": " << FormatDerivation(result->inconsistency->positive)
+      << FormatDerivation(result->inconsistency->negative);
+  const Extension& extension = result->extension;
+  for (const Literal& literal : extension.literals) {
+    EXPECT_FALSE(extension.Contains(ComplementOf(literal)))
+        << folder << ": " << literal << " and its complement";
+  }
+  for (const AppliedDefault& applied : extension.applied) {
+    EXPECT_TRUE(extension.Contains(applied.consequent))
+        << folder << ": " << applied.label << " applied, " << applied.consequent
+        << " not in the extension";
+  }
+  for (const BlockedDefault& blocked : extension.blocked) {
+    EXPECT_TRUE(extension.Contains(blocked.blocking_literal))
+        << folder << ": " << blocked.label << " blocked by "
+        << blocked.blocking_literal << ", which is not in the extension";
+    EXPECT_FALSE(extension.Contains(blocked.consequent))
+        << folder << ": " << blocked.label << " blocked, yet "
+        << blocked.consequent << " holds";
+  }
 }
 
-TEST(ShippedRulesTest, EveryRuleFolderLoads) {
+// With decision_failure(Cause) for each cause the node reports, the first
+// extension has a do_safe: the fallback the node sends.
+void ExpectFallbackForEveryCause(const std::string& folder) {
+  Engine& engine = SharedEngine();
+  for (decision::FailureCause cause :
+       {decision::FailureCause::kPlannerFailed,
+        decision::FailureCause::kPlannerTimeout,
+        decision::FailureCause::kUnsolvable,
+        decision::FailureCause::kInconsistentObservations,
+        decision::FailureCause::kNoVerifiedAction,
+        decision::FailureCause::kSkillLayerSilent,
+        decision::FailureCause::kNoSkillStatus}) {
+    const std::string failure =
+        std::string("decision_failure(") + FailureCauseName(cause) + ")";
+    ASSERT_TRUE(engine.SetObservations({failure}).ok());
+    const auto result = engine.ComputeExtensionWith({});
+    ASSERT_TRUE(result.ok()) << folder << ": " << result.error().message;
+    EXPECT_FALSE(result->extension.SafeActions().empty())
+        << folder << ": no do_safe with " << failure;
+  }
+  ASSERT_TRUE(engine.SetObservations({}).ok());
+}
+
+TEST(ShippedRulesTest, EveryRuleFolderLoadsAndBehaves) {
   const fs::path root = NMR_SOURCE_DIR "/rules";
   const auto folders = RuleFolders(root, {root / "nmr"});
   ASSERT_FALSE(folders.empty()) << "no rule file found under " << root;
   for (const auto& [folder, files] : folders) {
     SCOPED_TRACE(folder);
-    ExpectLoadsAndEvaluates(folder, files);
+    ExpectLoadsAndBehaves(folder, files);
+    // A properties/ folder holds nmr_check's property files, no theory.
+    if (fs::path(folder).filename() != "properties") {
+      ExpectFallbackForEveryCause(folder);
+    }
   }
 }
 
-TEST(ShippedRulesTest, EveryTestTheoryLoads) {
+TEST(ShippedRulesTest, EveryTestTheoryLoadsAndBehaves) {
   const fs::path root = NMR_SOURCE_DIR "/test/data/theories";
   const auto folders = RuleFolders(root, {root / "malformed"});
   ASSERT_FALSE(folders.empty());
@@ -69,11 +129,11 @@ TEST(ShippedRulesTest, EveryTestTheoryLoads) {
     if (fs::path(folder) == root) {
       for (const std::string& file : files) {
         SCOPED_TRACE(file);
-        ExpectLoadsAndEvaluates(file, {file});
+        ExpectLoadsAndBehaves(file, {file});
       }
     } else {
       SCOPED_TRACE(folder);
-      ExpectLoadsAndEvaluates(folder, files);
+      ExpectLoadsAndBehaves(folder, files);
     }
     files_seen += files.size();
   }
