@@ -40,6 +40,7 @@
 #include <utility>
 #include <vector>
 
+#include "nmr_deliberation/common/arguments.h"
 #include "nmr_deliberation/decision/clock.h"
 #include "nmr_deliberation/decision/deliberator.h"
 #include "nmr_deliberation/decision/mission.h"
@@ -163,47 +164,33 @@ std::optional<Args> ParseArgs(int argc, char** argv) {
   args.nmr_dir = source + "/rules/nmr";
   args.domain = source + "/pddl/auv_domain.pddl";
 #endif
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "-h" || flag == "--help") {
-      Usage(std::cout);
-      std::exit(0);
-    }
-    if (i + 1 >= argc) {
-      std::cerr << "nmr_bench_mission: " << flag << " needs a value\n";
-      return std::nullopt;
-    }
-    const std::string value = argv[++i];
-    if (flag == "--mission") {
-      args.mission = value;
-    } else if (flag == "--scenario") {
-      args.scenario = value;
-    } else if (flag == "--vehicle") {
-      args.vehicle = value;
-    } else if (flag == "--rules-dir") {
-      args.rules_dir = value;
-    } else if (flag == "--nmr-dir") {
-      args.nmr_dir = value;
-    } else if (flag == "--domain") {
-      args.domain = value;
-    } else if (flag == "--ffplan") {
-      args.ffplan = value;
-    } else if (flag == "--point") {
-      args.point = value;
-    } else if (flag == "--out") {
-      args.out = value;
-    } else if (flag == "--max-cycles") {
-      args.max_cycles = std::atoi(value.c_str());
-    } else if (flag == "--after-complete") {
-      args.after_complete = std::atoi(value.c_str());
-    } else if (flag == "--planner-timeout") {
-      args.planner_timeout_s = std::atof(value.c_str());
-    } else if (flag == "--planner-mode") {
-      args.planner_mode = value;
-    } else {
-      std::cerr << "nmr_bench_mission: unknown option " << flag << "\n";
-      return std::nullopt;
-    }
+  bool help = false;
+  auto operands = ArgumentParser()
+                      .Flag("--help", &help, "-h")
+                      .Value("--mission", &args.mission)
+                      .Value("--scenario", &args.scenario)
+                      .Value("--vehicle", &args.vehicle)
+                      .Value("--rules-dir", &args.rules_dir)
+                      .Value("--nmr-dir", &args.nmr_dir)
+                      .Value("--domain", &args.domain)
+                      .Value("--ffplan", &args.ffplan)
+                      .Value("--point", &args.point)
+                      .Value("--out", &args.out)
+                      .Integer("--max-cycles", &args.max_cycles)
+                      .Integer("--after-complete", &args.after_complete)
+                      .Number("--planner-timeout", &args.planner_timeout_s)
+                      .Value("--planner-mode", &args.planner_mode)
+                      .Parse(std::vector<std::string>(argv + 1, argv + argc));
+  if (help) {
+    Usage(std::cout);
+    std::exit(0);
+  }
+  if (!operands || !operands->empty()) {
+    std::cerr << "nmr_bench_mission: "
+              << (operands ? "unexpected operand '" + operands->front() + "'"
+                           : operands.error().message)
+              << "\n";
+    return std::nullopt;
   }
   if (args.mission.empty() || args.ffplan.empty() || args.max_cycles < 1 ||
       args.after_complete < 1 || !(args.planner_timeout_s > 0.0)) {

@@ -44,6 +44,7 @@
 #include <utility>
 #include <vector>
 
+#include "nmr_deliberation/common/arguments.h"
 #include "nmr_deliberation/decision/clock.h"
 #include "nmr_deliberation/decision/deliberator.h"
 #include "nmr_deliberation/decision/mission.h"
@@ -86,43 +87,31 @@ std::optional<Args> ParseArgs(int argc, char** argv) {
   args.nmr_dir = source + "/rules/nmr";
   args.domain = source + "/pddl/auv_domain.pddl";
 #endif
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "-h" || flag == "--help") {
-      Usage(std::cout);
-      std::exit(0);
-    }
-    if (i + 1 >= argc) {
-      std::cerr << "nmr_soak: " << flag << " needs a value\n";
-      return std::nullopt;
-    }
-    const std::string value = argv[++i];
-    if (flag == "--ffplan") {
-      args.ffplan = value;
-    } else if (flag == "--mission") {
-      args.mission = value;
-    } else if (flag == "--rules-dir") {
-      args.rules_dir = value;
-    } else if (flag == "--nmr-dir") {
-      args.nmr_dir = value;
-    } else if (flag == "--domain") {
-      args.domain = value;
-    } else if (flag == "--out") {
-      args.out = value;
-    } else if (flag == "--cycles") {
-      args.cycles = std::atol(value.c_str());
-    } else if (flag == "--warmup") {
-      args.warmup = std::atol(value.c_str());
-    } else if (flag == "--sample-every") {
-      args.sample_every = std::atol(value.c_str());
-    } else if (flag == "--max-growth-kb") {
-      args.max_growth_kb = std::atol(value.c_str());
-    } else if (flag == "--seed") {
-      args.seed = static_cast<unsigned>(std::atol(value.c_str()));
-    } else {
-      std::cerr << "nmr_soak: unknown option " << flag << "\n";
-      return std::nullopt;
-    }
+  bool help = false;
+  auto operands = ArgumentParser()
+                      .Flag("--help", &help, "-h")
+                      .Value("--ffplan", &args.ffplan)
+                      .Value("--mission", &args.mission)
+                      .Value("--rules-dir", &args.rules_dir)
+                      .Value("--nmr-dir", &args.nmr_dir)
+                      .Value("--domain", &args.domain)
+                      .Value("--out", &args.out)
+                      .Integer("--cycles", &args.cycles)
+                      .Integer("--warmup", &args.warmup)
+                      .Integer("--sample-every", &args.sample_every)
+                      .Integer("--max-growth-kb", &args.max_growth_kb)
+                      .Integer("--seed", &args.seed)
+                      .Parse(std::vector<std::string>(argv + 1, argv + argc));
+  if (help) {
+    Usage(std::cout);
+    std::exit(0);
+  }
+  if (!operands || !operands->empty()) {
+    std::cerr << "nmr_soak: "
+              << (operands ? "unexpected operand '" + operands->front() + "'"
+                           : operands.error().message)
+              << "\n";
+    return std::nullopt;
   }
   if (args.warmup < 0) args.warmup = std::max(1000L, args.cycles * 2 / 5);
   if (args.ffplan.empty() || args.cycles < 1 || args.sample_every < 1 ||

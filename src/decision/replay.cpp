@@ -12,6 +12,7 @@
 #include <sstream>
 #include <utility>
 
+#include "nmr_deliberation/common/arguments.h"
 #include "nmr_deliberation/decision/clock.h"
 #include "nmr_deliberation/decision/deliberator.h"
 #include "nmr_deliberation/decision/mission.h"
@@ -336,54 +337,22 @@ std::string AddedLiteral(const Decision& decision) {
 Expected<ReplayOptions> ParseReplayArguments(
     const std::vector<std::string>& args) {
   ReplayOptions options;
-  bool only_files = false;
-  std::vector<std::string> traces;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    auto value = [&](const char* option) -> Expected<std::string> {
-      if (i + 1 >= args.size()) {
-        return UsageError(std::string(option) + " needs a value");
-      }
-      return args[++i];
-    };
-    auto set = [&](const char* option, std::string& field) -> Expected<void> {
-      Expected<std::string> v = value(option);
-      if (!v) return Unexpected(v.error());
-      if (!field.empty())
-        return UsageError(std::string(option) + " given twice");
-      field = *v;
-      return {};
-    };
-    Expected<void> ok;
-    if (only_files || arg.empty() || arg[0] != '-' || arg == "-") {
-      traces.push_back(arg);
-    } else if (arg == "--") {
-      only_files = true;
-    } else if (arg == "--json") {
-      options.json = true;
-    } else if (arg == "--keep-plans") {
-      options.keep_plans = true;
-    } else if (arg == "--help" || arg == "-h") {
-      options.help = true;
-    } else if (arg == "--rules") {
-      ok = set("--rules", options.rules_dir);
-    } else if (arg == "--nmr-dir") {
-      ok = set("--nmr-dir", options.nmr_dir);
-    } else if (arg == "--domain") {
-      ok = set("--domain", options.domain);
-    } else if (arg == "--ffplan") {
-      ok = set("--ffplan", options.ffplan);
-    } else {
-      return UsageError("unknown option '" + arg + "'");
-    }
-    if (!ok) return Unexpected(ok.error());
-  }
+  auto traces = ArgumentParser()
+                    .Flag("--json", &options.json)
+                    .Flag("--keep-plans", &options.keep_plans)
+                    .Flag("--help", &options.help, "-h")
+                    .Value("--rules", &options.rules_dir)
+                    .Value("--nmr-dir", &options.nmr_dir)
+                    .Value("--domain", &options.domain)
+                    .Value("--ffplan", &options.ffplan)
+                    .Parse(args);
+  if (!traces) return Unexpected(traces.error());
   if (options.help) return options;
-  if (traces.empty()) return UsageError("no trace file given");
-  if (traces.size() > 1) {
-    return UsageError("one trace file, not " + std::to_string(traces.size()));
+  if (traces->empty()) return UsageError("no trace file given");
+  if (traces->size() > 1) {
+    return UsageError("one trace file, not " + std::to_string(traces->size()));
   }
-  options.trace = traces.front();
+  options.trace = traces->front();
   return options;
 }
 

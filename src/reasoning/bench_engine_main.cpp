@@ -44,6 +44,7 @@
 
 #include "bench_theories.h"
 #include "eval_options.h"
+#include "nmr_deliberation/common/arguments.h"
 #include "nmr_deliberation/reasoning/engine.h"
 
 namespace {
@@ -274,25 +275,29 @@ int main(int argc, char** argv) {
   double seconds = 2.0;
   int pause_ms = 0;
   std::vector<int> sizes = {100, 1000, 2500, 5000, 10000};
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--nmr-dir" && i + 1 < argc) {
-      nmr_dir = argv[++i];
-    } else if (arg == "--seconds" && i + 1 < argc) {
-      seconds = std::atof(argv[++i]);
-    } else if (arg == "--pause-ms" && i + 1 < argc) {
-      pause_ms = std::atoi(argv[++i]);
-    } else if (arg == "--sizes" && i + 1 < argc) {
-      sizes.clear();
-      std::stringstream list(argv[++i]);
-      for (std::string item; std::getline(list, item, ',');) {
-        sizes.push_back(std::atoi(item.c_str()));
-      }
-    } else {
-      std::cerr << "usage: nmr_bench_engine [--nmr-dir DIR] [--seconds S] "
-                   "[--sizes N,N,...] [--pause-ms P]\n";
-      return 1;
-    }
+  auto operands =
+      nmr_deliberation::ArgumentParser()
+          .Value("--nmr-dir", &nmr_dir)
+          .Number("--seconds", &seconds)
+          .Integer("--pause-ms", &pause_ms)
+          .Value("--sizes",
+                 [&sizes](const std::string& list)
+                     -> nmr_deliberation::Expected<void> {
+                   sizes.clear();
+                   std::stringstream items(list);
+                   for (std::string item; std::getline(items, item, ',');) {
+                     sizes.push_back(std::atoi(item.c_str()));
+                   }
+                   return {};
+                 })
+          .Parse(std::vector<std::string>(argv + 1, argv + argc));
+  if (!operands || !operands->empty()) {
+    std::cerr << "nmr_bench_engine: "
+              << (operands ? "unexpected operand '" + operands->front() + "'"
+                           : operands.error().message)
+              << "\nusage: nmr_bench_engine [--nmr-dir DIR] [--seconds S] "
+                 "[--sizes N,N,...] [--pause-ms P]\n";
+    return 1;
   }
   std::string folder_pattern =
       (fs::temp_directory_path() / "nmr_bench_engine.XXXXXX").string();

@@ -46,6 +46,7 @@
 
 #include "bench_theories.h"
 #include "eval_options.h"
+#include "nmr_deliberation/common/arguments.h"
 #include "nmr_deliberation/reasoning/engine.h"
 
 extern char** environ;
@@ -309,22 +310,17 @@ int main(int argc, char** argv) {
   std::string nmr_dir = NMR_SOURCE_DIR "/rules/nmr";
   int max = 1000;
   bool quick = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--nmr-dir" && i + 1 < argc) {
-      nmr_dir = argv[++i];
-    } else if (arg == "--max" && i + 1 < argc) {
-      max = std::atoi(argv[++i]);
-    } else if (arg == "--quick") {
-      quick = true;
-    } else {
-      std::cerr << "usage: nmr_bench_extensions [--nmr-dir DIR] [--max N] "
-                   "[--quick]\n";
-      return 1;
-    }
-  }
-  if (max < 1) {
-    std::cerr << "nmr_bench_extensions: --max needs a positive integer\n";
+  auto operands = nmr_deliberation::ArgumentParser()
+                      .Value("--nmr-dir", &nmr_dir)
+                      .PositiveInteger("--max", &max)
+                      .Flag("--quick", &quick)
+                      .Parse(std::vector<std::string>(argv + 1, argv + argc));
+  if (!operands || !operands->empty()) {
+    std::cerr << "nmr_bench_extensions: "
+              << (operands ? "unexpected operand '" + operands->front() + "'"
+                           : operands.error().message)
+              << "\nusage: nmr_bench_extensions [--nmr-dir DIR] [--max N] "
+                 "[--quick]\n";
     return 1;
   }
   std::string folder_pattern =

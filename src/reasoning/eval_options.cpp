@@ -1,12 +1,13 @@
 #include "eval_options.h"
 
 #include <cctype>
-#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <system_error>
+#include <utility>
 
+#include "nmr_deliberation/common/arguments.h"
 #include "nmr_deliberation/common/utf8.h"
 
 namespace nmr_deliberation::reasoning {
@@ -83,58 +84,17 @@ std::optional<std::string> BracketProblem(std::string_view literal) {
 
 Expected<EvalOptions> ParseEvalArguments(const std::vector<std::string>& args) {
   EvalOptions options;
-  bool only_files = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    auto value = [&](const char* option) -> Expected<std::string> {
-      if (i + 1 >= args.size()) {
-        return UsageError(std::string(option) + " needs a value");
-      }
-      return args[++i];
-    };
-    if (only_files || arg.empty() || arg[0] != '-' || arg == "-") {
-      options.rule_files.push_back(arg);
-    } else if (arg == "--") {
-      only_files = true;
-    } else if (arg == "--all") {
-      options.all = true;
-    } else if (arg == "--json") {
-      options.json = true;
-    } else if (arg == "--help" || arg == "-h") {
-      options.help = true;
-    } else if (arg == "--why") {
-      Expected<std::string> v = value("--why");
-      if (!v) return Unexpected(v.error());
-      options.why = *v;
-    } else if (arg == "--obs") {
-      Expected<std::string> v = value("--obs");
-      if (!v) return Unexpected(v.error());
-      if (options.observation_file) {
-        return UsageError("--obs given twice");
-      }
-      options.observation_file = *v;
-    } else if (arg == "--nmr-dir") {
-      Expected<std::string> v = value("--nmr-dir");
-      if (!v) return Unexpected(v.error());
-      options.nmr_dir = *v;
-    } else if (arg == "--max") {
-      Expected<std::string> v = value("--max");
-      if (!v) return Unexpected(v.error());
-      std::size_t used = 0;
-      long long n = 0;
-      try {
-        n = std::stoll(*v, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != v->size() || n < 1) {
-        return UsageError("--max needs a positive integer, not '" + *v + "'");
-      }
-      options.max_extensions = static_cast<std::size_t>(n);
-    } else {
-      return UsageError("unknown option '" + arg + "'");
-    }
-  }
+  auto rule_files = ArgumentParser()
+                        .Flag("--all", &options.all)
+                        .Flag("--json", &options.json)
+                        .Flag("--help", &options.help, "-h")
+                        .Value("--why", &options.why)
+                        .Value("--obs", &options.observation_file)
+                        .Value("--nmr-dir", &options.nmr_dir)
+                        .PositiveInteger("--max", &options.max_extensions)
+                        .Parse(args);
+  if (!rule_files) return Unexpected(rule_files.error());
+  options.rule_files = std::move(*rule_files);
   if (!options.help && options.rule_files.empty()) {
     return UsageError("no rule file given");
   }

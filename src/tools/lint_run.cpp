@@ -2,8 +2,10 @@
 
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include "eval_report.h"
+#include "nmr_deliberation/common/arguments.h"
 #include "nmr_deliberation/contract/contract.h"
 #include "nmr_deliberation/planning/pddl.h"
 #include "nmr_deliberation/reasoning/engine.h"
@@ -31,31 +33,15 @@ constexpr const char* kUsage =
 
 Expected<LintOptions> ParseArguments(const std::vector<std::string>& args) {
   LintOptions options;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    auto value = [&](std::optional<std::string>* into) -> Expected<void> {
-      if (i + 1 >= args.size()) {
-        return Unexpected(ErrorCode::kInvalidArgument, arg + " needs a value");
-      }
-      *into = args[++i];
-      return {};
-    };
-    if (arg == "--json") {
-      options.json = true;
-    } else if (arg == "--help" || arg == "-h") {
-      options.help = true;
-    } else if (arg == "--contract" || arg == "--domain" || arg == "--nmr-dir") {
-      auto* into = arg == "--contract" ? &options.contract
-                   : arg == "--domain" ? &options.domain
-                                       : &options.nmr_dir;
-      if (auto ok = value(into); !ok) return Unexpected(ok.error());
-    } else if (!arg.empty() && arg[0] == '-') {
-      return Unexpected(ErrorCode::kInvalidArgument,
-                        "unknown option '" + arg + "'");
-    } else {
-      options.rule_files.push_back(arg);
-    }
-  }
+  auto rule_files = ArgumentParser()
+                        .Flag("--json", &options.json)
+                        .Flag("--help", &options.help, "-h")
+                        .Value("--contract", &options.contract)
+                        .Value("--domain", &options.domain)
+                        .Value("--nmr-dir", &options.nmr_dir)
+                        .Parse(args);
+  if (!rule_files) return Unexpected(rule_files.error());
+  options.rule_files = std::move(*rule_files);
   if (options.rule_files.empty() && !options.help) {
     return Unexpected(ErrorCode::kInvalidArgument, "no rule file given");
   }
