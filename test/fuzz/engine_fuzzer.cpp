@@ -42,8 +42,11 @@ extern "C" const char* __asan_default_options() { return "detect_leaks=0"; }
 namespace {
 
 using nmr_deliberation::ErrorCode;
+using nmr_deliberation::fuzz::Closing;
 using nmr_deliberation::fuzz::Expand;
+using nmr_deliberation::fuzz::Openings;
 using nmr_deliberation::fuzz::Part;
+using nmr_deliberation::fuzz::Split;
 using nmr_deliberation::reasoning::Engine;
 
 // A folder of this process for the rule files.
@@ -75,15 +78,10 @@ void CheckReadable(const T& result) {
   }
 }
 
+// The non-empty lines of `text`.
 std::vector<std::string> Lines(std::string_view text) {
-  std::vector<std::string> lines;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    if (end > start) lines.emplace_back(text.substr(start, end - start));
-    start = end + 1;
-  }
+  std::vector<std::string> lines = Split(text, '\n');
+  lines.erase(std::remove(lines.begin(), lines.end(), ""), lines.end());
   return lines;
 }
 
@@ -158,10 +156,7 @@ extern "C" size_t LLVMFuzzerCustomMutator(uint8_t* data, size_t size,
     return LLVMFuzzerMutate(data, size, max_size);
   }
   const std::string in(reinterpret_cast<const char*>(data), size);
-  std::vector<std::size_t> opens;
-  for (std::size_t i = 0; i < in.size(); ++i) {
-    if (in[i] == '(' || in[i] == '[') opens.push_back(i);
-  }
+  const std::vector<std::size_t> opens = Openings(in, "([");
   static const char* const kCounts[] = {"2",    "30",    "999",
                                         "1001", "25000", "400000"};
   const std::string n = kCounts[rng() % 6];
@@ -174,19 +169,13 @@ extern "C" size_t LLVMFuzzerCustomMutator(uint8_t* data, size_t size,
           in.substr(pos);
   } else {
     const std::size_t open = opens[rng() % opens.size()];
-    const char close_char = in[open] == '(' ? ')' : ']';
     std::size_t begin = open;
     while (begin > 0 &&
            (std::isalnum(static_cast<unsigned char>(in[begin - 1])) != 0 ||
             in[begin - 1] == '_')) {
       --begin;
     }
-    std::size_t end = open;
-    for (int depth = 0; end < in.size(); ++end) {
-      if (in[end] == in[open]) ++depth;
-      if (in[end] == close_char && --depth == 0) break;
-    }
-    if (end >= in.size()) end = in.size() - 1;
+    const std::size_t end = Closing(in, open);
     const std::string term = in.substr(begin, end + 1 - begin);
     if (choice == 0) {  // nesting
       static const char* const kOpen[] = {"f(", "[", "(", "- ", "~ ", "g(a, "};

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace nmr_deliberation::fuzz {
 
@@ -66,6 +67,42 @@ inline std::string_view Part(std::string_view text, std::string_view from,
   const std::size_t end = to.empty() ? text.size() : text.find(to, begin);
   return text.substr(
       begin, end == std::string_view::npos ? text.size() - begin : end - begin);
+}
+
+// The parts of `text` between the separators, empty ones included.
+inline std::vector<std::string> Split(std::string_view text, char separator) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = text.find(separator, start);
+    parts.emplace_back(text.substr(start, end == std::string_view::npos
+                                              ? std::string_view::npos
+                                              : end - start));
+    if (end == std::string_view::npos) return parts;
+    start = end + 1;
+  }
+}
+
+// For the structure-aware mutators: where the brackets of `kinds` ("([")
+// open in `text`, and where the one opening at `open` closes (the last
+// index if it does not).
+inline std::vector<std::size_t> Openings(std::string_view text,
+                                         std::string_view kinds) {
+  std::vector<std::size_t> openings;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (kinds.find(text[i]) != std::string_view::npos) openings.push_back(i);
+  }
+  return openings;
+}
+
+inline std::size_t Closing(std::string_view text, std::size_t open) {
+  const char close = text[open] == '[' ? ']' : ')';
+  std::size_t end = open;
+  for (int depth = 0; end < text.size(); ++end) {
+    if (text[end] == text[open]) ++depth;
+    if (text[end] == close && --depth == 0) break;
+  }
+  return end >= text.size() ? text.size() - 1 : end;
 }
 
 }  // namespace nmr_deliberation::fuzz

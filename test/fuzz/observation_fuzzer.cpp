@@ -46,6 +46,7 @@ using nmr_deliberation::decision::ParseLiteral;
 using nmr_deliberation::decision::SkillCall;
 using nmr_deliberation::decision::SkillState;
 using nmr_deliberation::fuzz::Expand;
+using nmr_deliberation::fuzz::Split;
 using nmr_deliberation::reasoning::Engine;
 
 [[noreturn]] void Fail(const char* what, const std::string& detail) {
@@ -68,19 +69,6 @@ Engine& TheEngine() {
     return e;
   }();
   return engine;
-}
-
-std::vector<std::string> Split(std::string_view text, char separator) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t end = text.find(separator, start);
-    parts.emplace_back(text.substr(start, end == std::string_view::npos
-                                              ? std::string_view::npos
-                                              : end - start));
-    if (end == std::string_view::npos) return parts;
-    start = end + 1;
-  }
 }
 
 SkillCall CallOf(const std::vector<std::string>& f, std::size_t from,

@@ -34,7 +34,9 @@ extern "C" size_t LLVMFuzzerMutate(uint8_t* data, size_t size, size_t max_size);
 
 namespace {
 
+using nmr_deliberation::fuzz::Closing;
 using nmr_deliberation::fuzz::Expand;
+using nmr_deliberation::fuzz::Openings;
 using nmr_deliberation::fuzz::Part;
 using nmr_deliberation::planning::Ground;
 using nmr_deliberation::planning::GroundingLimits;
@@ -101,18 +103,10 @@ extern "C" size_t LLVMFuzzerCustomMutator(uint8_t* data, size_t size,
     return LLVMFuzzerMutate(data, size, max_size);
   }
   const std::string in(reinterpret_cast<const char*>(data), size);
-  std::vector<size_t> opens;
-  for (size_t i = 0; i < in.size(); ++i) {
-    if (in[i] == '(') opens.push_back(i);
-  }
+  const std::vector<size_t> opens = Openings(in, "(");
   if (opens.empty()) return LLVMFuzzerMutate(data, size, max_size);
   const size_t begin = opens[rng() % opens.size()];
-  size_t end = begin;
-  for (int depth = 0; end < in.size(); ++end) {
-    if (in[end] == '(') ++depth;
-    if (in[end] == ')' && --depth == 0) break;
-  }
-  if (end >= in.size()) end = in.size() - 1;
+  const size_t end = Closing(in, begin);
   // Mostly small counts: the large ones make slow inputs.
   static const char* const kCounts[] = {"2",    "2",    "30",    "30",
                                         "1000", "1000", "25000", "400000"};
