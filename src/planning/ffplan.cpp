@@ -12,9 +12,11 @@
 #include <cstdlib>
 #include <exception>
 #include <new>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "nmr_deliberation/common/arguments.h"
 #include "nmr_deliberation/planning/grounding.h"
 #include "nmr_deliberation/planning/pddl.h"
 #include "nmr_deliberation/planning/search.h"
@@ -294,6 +296,52 @@ int Plan(const char* domain_file, const char* problem_file,
   return code;
 }
 
+// The values of -t, -M, -P and -B; an error names the option.
+Expected<void> UsageError(const char* why) {
+  return Unexpected(ErrorCode::kInvalidArgument, why);
+}
+
+Expected<void> ReadSeconds(const std::string& v, double* into) {
+  char* end = nullptr;
+  const double t = std::strtod(v.c_str(), &end);
+  if (end == v.c_str() || *end != '\0' || !(t > 0)) {
+    return UsageError("-t needs a positive number of seconds");
+  }
+  *into = t;
+  return {};
+}
+
+Expected<void> ReadMib(const std::string& v, size_t* into) {
+  char* end = nullptr;
+  const long long n = std::strtoll(v.c_str(), &end, 10);
+  if (end == v.c_str() || *end != '\0' || n <= 0 || n > (1LL << 40)) {
+    return UsageError("-M needs a positive number of MiB");
+  }
+  *into = static_cast<size_t>(n);
+  return {};
+}
+
+Expected<void> ReadStates(const std::string& v, long long* into) {
+  char* end = nullptr;
+  const long long n = std::strtoll(v.c_str(), &end, 10);
+  if (end == v.c_str() || *end != '\0' || n < 0) {
+    return UsageError("-P needs a number of states (0: no limit)");
+  }
+  *into = n;
+  return {};
+}
+
+Expected<void> ReadBestFirst(const std::string& v, BestFirstKind* into) {
+  if (v == "greedy") {
+    *into = BestFirstKind::kGreedyHelpful;
+  } else if (v == "wastar") {
+    *into = BestFirstKind::kWeightedAStar;
+  } else {
+    return UsageError("-B needs 'greedy' or 'wastar'");
+  }
+  return {};
+}
+
 int Usage(std::FILE* err, const std::string& why) {
   std::fprintf(err, "ffplan: %s\n%s", why.c_str(), kUsage);
   return kExitUsage;
@@ -304,98 +352,76 @@ int Usage(std::FILE* err, const std::string& why) {
 int RunFfplan(int argc, const char* const* argv, std::FILE* out, std::FILE* err,
               bool watchdog) {
   try {
-    const char* domain = nullptr;
-    const char* problem = nullptr;
-    const char* const* validate = nullptr;
+    std::optional<std::string> domain;
+    std::optional<std::string> problem;
+    bool validate = false;
+    bool help = false;
+    bool no_hill_climbing = false;
+    bool no_goal_agenda = false;
+    bool no_added_goal_deletion = false;
+    bool no_symmetry_pruning = false;
     SearchOptions options;
     size_t grounding_mib = kDefaultGroundingMib;
-    for (int i = 1; i < argc; ++i) {
-      const std::string arg = argv[i];
-      auto value = [&](const char* what) -> const char* {
-        if (i + 1 >= argc) return nullptr;
-        (void)what;
-        return argv[++i];
-      };
-      if (arg == "--validate") {
-        if (argc - i - 1 != 3) {
-          return Usage(err, "--validate takes DOMAIN PROBLEM PLANFILE");
-        }
-        validate = argv + i + 1;
-        i += 3;
-      } else if (arg == "-o") {
-        if ((domain = value("domain")) == nullptr) {
-          return Usage(err, "-o needs a file");
-        }
-      } else if (arg == "-f") {
-        if ((problem = value("problem")) == nullptr) {
-          return Usage(err, "-f needs a file");
-        }
-      } else if (arg == "-E") {
-        options.hill_climbing = false;
-      } else if (arg == "-A") {
-        options.goal_agenda = false;
-      } else if (arg == "-G") {
-        options.added_goal_deletion = false;
-      } else if (arg == "-S") {
-        options.symmetry_pruning = false;
-      } else if (arg == "-t") {
-        const char* v = value("seconds");
-        char* end = nullptr;
-        const double t = v == nullptr ? 0 : std::strtod(v, &end);
-        if (v == nullptr || end == v || *end != '\0' || !(t > 0)) {
-          return Usage(err, "-t needs a positive number of seconds");
-        }
-        options.time_limit_seconds = t;
-      } else if (arg == "-M") {
-        const char* v = value("mib");
-        char* end = nullptr;
-        const long long n = v == nullptr ? -1 : std::strtoll(v, &end, 10);
-        if (v == nullptr || end == v || *end != '\0' || n <= 0 ||
-            n > (1LL << 40)) {
-          return Usage(err, "-M needs a positive number of MiB");
-        }
-        grounding_mib = static_cast<size_t>(n);
-      } else if (arg == "-P") {
-        const char* v = value("states");
-        char* end = nullptr;
-        const long long n = v == nullptr ? -1 : std::strtoll(v, &end, 10);
-        if (v == nullptr || end == v || *end != '\0' || n < 0) {
-          return Usage(err, "-P needs a number of states (0: no limit)");
-        }
-        options.plateau_limit = n;
-      } else if (arg == "-B") {
-        const char* v = value("kind");
-        if (v != nullptr && std::string(v) == "greedy") {
-          options.best_first = BestFirstKind::kGreedyHelpful;
-        } else if (v != nullptr && std::string(v) == "wastar") {
-          options.best_first = BestFirstKind::kWeightedAStar;
-        } else {
-          return Usage(err, "-B needs 'greedy' or 'wastar'");
-        }
-      } else if (arg == "-h" || arg == "--help") {
-        std::fprintf(out, "%s", kUsage);
-        return kExitPlan;
-      } else {
-        return Usage(err, "unknown argument '" + arg + "'");
-      }
+    auto operands =
+        ArgumentParser()
+            .Flag("--validate", &validate)
+            .Value("-o", &domain)
+            .Value("-f", &problem)
+            .Flag("-E", &no_hill_climbing)
+            .Flag("-A", &no_goal_agenda)
+            .Flag("-G", &no_added_goal_deletion)
+            .Flag("-S", &no_symmetry_pruning)
+            .Flag("-h", &help, "--help")
+            .Value("-t",
+                   [&](const std::string& v) {
+                     return ReadSeconds(v, &options.time_limit_seconds);
+                   })
+            .Value("-M",
+                   [&](const std::string& v) {
+                     return ReadMib(v, &grounding_mib);
+                   })
+            .Value("-P",
+                   [&](const std::string& v) {
+                     return ReadStates(v, &options.plateau_limit);
+                   })
+            .Value("-B",
+                   [&](const std::string& v) {
+                     return ReadBestFirst(v, &options.best_first);
+                   })
+            .Parse(std::vector<std::string>(argv + 1, argv + argc));
+    if (!operands) return Usage(err, operands.error().message);
+    if (help) {
+      std::fprintf(out, "%s", kUsage);
+      return kExitPlan;
     }
-    if (validate != nullptr && (domain != nullptr || problem != nullptr)) {
+    if (no_hill_climbing) options.hill_climbing = false;
+    if (no_goal_agenda) options.goal_agenda = false;
+    if (no_added_goal_deletion) options.added_goal_deletion = false;
+    if (no_symmetry_pruning) options.symmetry_pruning = false;
+    if (validate && operands->size() != 3) {
+      return Usage(err, "--validate takes DOMAIN PROBLEM PLANFILE");
+    }
+    if (!validate && !operands->empty()) {
+      return Usage(err, "unknown argument '" + operands->front() + "'");
+    }
+    if (validate && (domain || problem)) {
       return Usage(err, "--validate takes its files, not -o or -f");
     }
-    if (validate == nullptr && (domain == nullptr || problem == nullptr)) {
+    if (!validate && (!domain || !problem)) {
       return Usage(err, "both -o DOMAIN and -f PROBLEM are needed");
     }
     if (watchdog && options.time_limit_seconds > 0) {
       ArmWatchdog(options.time_limit_seconds);
     }
-    if (validate != nullptr) {
-      const int code = Validate(validate[0], validate[1], validate[2],
+    if (validate) {
+      const int code = Validate((*operands)[0].c_str(), (*operands)[1].c_str(),
+                                (*operands)[2].c_str(),
                                 options.time_limit_seconds, out, err);
       std::fflush(out);
       return code;
     }
-    const int code =
-        Plan(domain, problem, options, grounding_mib << 20, out, err);
+    const int code = Plan(domain->c_str(), problem->c_str(), options,
+                          grounding_mib << 20, out, err);
     std::fflush(out);
     return code;
   } catch (const std::bad_alloc&) {
