@@ -7,9 +7,11 @@
 #include <iomanip>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include "check_space.h"
 #include "eval_report.h"
+#include "nmr_deliberation/common/arguments.h"
 #include "nmr_deliberation/contract/contract.h"
 #include "nmr_deliberation/decision/mission.h"
 #include "nmr_deliberation/reasoning/engine.h"
@@ -44,52 +46,19 @@ constexpr const char* kUsage =
 
 Expected<Options> ParseArguments(const std::vector<std::string>& args) {
   Options options;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    auto next = [&]() -> Expected<std::string> {
-      if (i + 1 >= args.size()) {
-        return Unexpected(ErrorCode::kInvalidArgument, arg + " needs a value");
-      }
-      return args[++i];
-    };
-    std::optional<std::string>* into = nullptr;
-    if (arg == "--json") {
-      options.json = true;
-    } else if (arg == "--help" || arg == "-h") {
-      options.help = true;
-    } else if (arg == "--contract") {
-      into = &options.contract;
-    } else if (arg == "--properties") {
-      into = &options.properties;
-    } else if (arg == "--mission") {
-      into = &options.mission;
-    } else if (arg == "--nmr-dir") {
-      into = &options.nmr_dir;
-    } else if (arg == "--counterexamples") {
-      into = &options.counterexample_dir;
-    } else if (arg == "--max-cases") {
-      auto value = next();
-      if (!value) return Unexpected(value.error());
-      char* end = nullptr;
-      const unsigned long long n = std::strtoull(value->c_str(), &end, 10);
-      if (value->empty() || *end != '\0' || n == 0) {
-        return Unexpected(
-            ErrorCode::kInvalidArgument,
-            "--max-cases needs a positive integer, got '" + *value + "'");
-      }
-      options.check.max_cases = n;
-    } else if (!arg.empty() && arg[0] == '-') {
-      return Unexpected(ErrorCode::kInvalidArgument,
-                        "unknown option '" + arg + "'");
-    } else {
-      options.rule_files.push_back(arg);
-    }
-    if (into != nullptr) {
-      auto value = next();
-      if (!value) return Unexpected(value.error());
-      *into = *value;
-    }
-  }
+  auto rule_files =
+      ArgumentParser()
+          .Flag("--json", &options.json)
+          .Flag("--help", &options.help, "-h")
+          .Value("--contract", &options.contract)
+          .Value("--properties", &options.properties)
+          .Value("--mission", &options.mission)
+          .Value("--nmr-dir", &options.nmr_dir)
+          .Value("--counterexamples", &options.counterexample_dir)
+          .PositiveInteger("--max-cases", &options.check.max_cases)
+          .Parse(args);
+  if (!rule_files) return Unexpected(rule_files.error());
+  options.rule_files = std::move(*rule_files);
   if (options.help) return options;
   if (options.rule_files.empty()) {
     return Unexpected(ErrorCode::kInvalidArgument, "no rule file given");
