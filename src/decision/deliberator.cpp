@@ -579,6 +579,7 @@ Expected<WhatIfAnswer> Deliberator::WhatIf(
   };
   auto blocked_texts = [](const std::vector<reasoning::BlockedDefault>& all) {
     std::vector<std::string> out;
+    out.reserve(all.size());
     for (const auto& blocked : all) {
       out.push_back(blocked.label + ": " + blocked.consequent);
     }

@@ -2,6 +2,7 @@
 // files and prints the decisions that change (doc/replay.md).
 #include <unistd.h>
 
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -10,7 +11,9 @@
 #include "eval_options.h"
 #include "replay.h"
 
-int main(int argc, char** argv) {
+// An exception that escapes (out of memory, say) is reported, not left to
+// std::terminate.
+int main(int argc, char** argv) try {
   namespace decision = nmr_deliberation::decision;
   using decision::ReplayExit;
   const std::vector<std::string> args(argv + 1, argv + argc);
@@ -43,4 +46,7 @@ int main(int argc, char** argv) {
                              (package / "rules" / "auv").string(),
                              (package / "pddl" / "auv_domain.pddl").string(),
                              ffplan, std::cout, std::cerr);
+} catch (const std::exception& e) {
+  std::cerr << "nmr_replay: internal error: " << e.what() << "\n";
+  return static_cast<int>(nmr_deliberation::decision::ReplayExit::kFailed);
 }

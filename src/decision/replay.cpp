@@ -423,6 +423,9 @@ std::string DecisiveLiteral(const Decision& recorded,
   return goal.empty() ? "" : "goal(" + goal + ")";
 }
 
+// Cognitive complexity 68: the set-up and the comparison of each cycle in one
+// function.
+// NOLINTNEXTLINE(readability-function-cognitive-complexity)
 int RunReplay(const ReplayOptions& options, const std::string& nmr_default,
               const std::string& rules_default,
               const std::string& domain_default,

@@ -70,8 +70,11 @@ void NewChunk() {
   if (m == MAP_FAILED) throw std::bad_alloc();
   char* begin = static_cast<char*>(m);
   char* end = begin + 2 * kChunk;
-  char* aligned = reinterpret_cast<char*>(
-      (reinterpret_cast<std::uintptr_t>(begin) + kChunk - 1) & ~(kChunk - 1));
+  // Rounded up by pointer arithmetic (an integer cast back to a pointer
+  // hides where it points from the optimiser).
+  const std::uintptr_t misalignment =
+      reinterpret_cast<std::uintptr_t>(begin) & (kChunk - 1);
+  char* aligned = misalignment == 0 ? begin : begin + (kChunk - misalignment);
   if (aligned > begin) munmap(begin, aligned - begin);
   if (aligned + kChunk < end) munmap(aligned + kChunk, end - aligned - kChunk);
   madvise(aligned, kChunk, MADV_HUGEPAGE);  // advice: failure is harmless

@@ -213,6 +213,8 @@ class Grounder {
     }
   }
 
+  // Cognitive complexity 51: every phase in turn, to be split with them.
+  // NOLINTNEXTLINE(readability-function-cognitive-complexity)
   Expected<GroundingResult> Run() {
     if (auto r = SetUpObjects(); !r) return Unexpected(r.error());
     SetUpPredicates();
@@ -592,7 +594,7 @@ class Grounder {
     if (field == 0) return "(goal-reached)";
     const int predicate = static_cast<int>(field) - 1;
     const size_t arity = domain_.predicates[predicate].parameters.size();
-    size_t length = predicate_names_[predicate].size() + 2 + (pos >= 0) * 6;
+    size_t length = predicate_names_[predicate].size() + 2 + (pos >= 0 ? 6 : 0);
     for (size_t i = 0; i < arity; ++i) {
       length += 1 + objects_[KeyField(key, i + 1) - 1].size();
     }
@@ -691,6 +693,9 @@ class Grounder {
 
   // The formula (negated if `neg`) under the current slots, in DNF over
   // fluent literals. {} is FALSE, {{}} is TRUE.
+  // Cognitive complexity 77: one case per connective, to be split with the
+  // normalisation phase.
+  // NOLINTNEXTLINE(readability-function-cognitive-complexity)
   bool ToDnf(const CFormula& f, bool neg, Dnf* out) {
     out->clear();
     switch (f.kind) {
@@ -917,6 +922,9 @@ class Grounder {
     return true;
   }
 
+  // Cognitive complexity 79: name resolution and normalisation of a schema, to
+  // be split by phase.
+  // NOLINTNEXTLINE(readability-function-cognitive-complexity)
   Expected<void> PrepareSchema(int schema, Schema* out) {
     const Action& action = domain_.actions[schema];
     std::vector<std::pair<std::string, int>> scope;
@@ -1293,6 +1301,9 @@ class Grounder {
     }
   }
 
+  // Cognitive complexity 106: pruning and renumbering in one pass, to be split
+  // with the grounding phases.
+  // NOLINTNEXTLINE(readability-function-cognitive-complexity)
   void Finish(const std::vector<int>& init) {
     const size_t nf = fact_positive_.size();
     const size_t na = actions_.size();

@@ -190,6 +190,9 @@ int FfHeuristic::Run(int frontier_size, std::vector<int>* helpful) {
   return Extract(level, helpful);
 }
 
+// Cognitive complexity 61: FF's relaxed-plan extraction, layer by layer, in one
+// loop nest.
+// NOLINTNEXTLINE(readability-function-cognitive-complexity)
 int FfHeuristic::Extract(int max_level, std::vector<int>* helpful) {
   ++stamp_;
   if (buckets_.size() < static_cast<size_t>(max_level) + 1) {

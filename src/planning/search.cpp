@@ -344,7 +344,7 @@ class Searcher {
       helpful_data = helpful;
       nodes.push_back(Node{current, -1, -1, 0, 0, helpful.size()});
       if (visited.size() < static_cast<size_t>(pool.size())) {
-        visited.resize(pool.size() * 2, 0);
+        visited.resize(static_cast<size_t>(pool.size()) * 2, 0);
       }
       visited[current] = epoch;
       int found = -1, found_h = kInf, printed_depth = 0;
@@ -600,6 +600,9 @@ class Searcher {
 
 }  // namespace
 
+// Cognitive complexity 87: FF's goal orderings and the agenda built from them
+// in one function.
+// NOLINTNEXTLINE(readability-function-cognitive-complexity)
 std::vector<std::vector<int>> GoalAgenda(const Task& task) {
   const std::vector<int>& goal = task.goal;
   const size_t n = goal.size();

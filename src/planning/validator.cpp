@@ -101,6 +101,7 @@ class Interpreter {
   std::vector<std::string> Args(const std::vector<Term>& terms,
                                 const Env& env) const {
     std::vector<std::string> out;
+    out.reserve(terms.size());
     for (const Term& t : terms) out.push_back(Resolve(t, env));
     return out;
   }

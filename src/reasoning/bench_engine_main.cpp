@@ -35,6 +35,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -270,7 +271,7 @@ bool MeasureInChild(const Job& job, const std::string& nmr_dir, double seconds,
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   std::string nmr_dir = NMR_SOURCE_DIR "/rules/nmr";
   double seconds = 2.0;
   int pause_ms = 0;
@@ -373,4 +374,7 @@ int main(int argc, char** argv) {
   std::error_code ec;
   fs::remove_all(scratch, ec);
   return status;
+} catch (const std::exception& e) {
+  std::cerr << "nmr_bench_engine: internal error: " << e.what() << "\n";
+  return 4;
 }

@@ -418,6 +418,7 @@ class Engine::Impl {
           ExecutablePath(), "-q", "--no-tty", "--no-packs", "-f",
           "none",           stack};
       std::vector<char*> argv;
+      argv.reserve(args.size() + 1);
       for (std::string& arg : args) argv.push_back(arg.data());
       argv.push_back(nullptr);
       if (!InitialisePrologWithStackGuard(static_cast<int>(args.size()),

@@ -82,7 +82,7 @@ bool Matches(const std::string& pattern, const SkillCall& call) {
 
 Expected<AuvSimulator> AuvSimulator::Create(Mission mission,
                                             VehicleConfig config,
-                                            Scenario scenario) {
+                                            const Scenario& scenario) {
   const std::string scenario_name =
       scenario.source.empty() ? "scenario" : scenario.source;
   const std::string place = scenario.initial.place.value_or("home");
@@ -135,12 +135,11 @@ Expected<AuvSimulator> AuvSimulator::Create(Mission mission,
   AuvState state{Vehicle(position), Resources(names, place, mode),
                  scenario.initial.battery.value_or(config.battery_initial),
                  config.initial_precision, false};
-  return AuvSimulator(std::move(mission), config, std::move(scenario),
-                      std::move(state));
+  return AuvSimulator(std::move(mission), config, scenario, std::move(state));
 }
 
 AuvSimulator::AuvSimulator(Mission mission, VehicleConfig config,
-                           Scenario scenario, AuvState state)
+                           const Scenario& scenario, AuvState state)
     : mission_(std::move(mission)), config_(config), state_(std::move(state)) {
   for (const Fault& fault : scenario.faults) {
     faults_.push_back(ScheduledFault{fault, fault.at, false});

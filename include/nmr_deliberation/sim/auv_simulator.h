@@ -62,7 +62,7 @@ class AuvSimulator {
   // waypoints farther apart than twice place_tolerance) and places the
   // vehicle. Faults due at time 0 apply before the first sensor reading.
   static Expected<AuvSimulator> Create(Mission mission, VehicleConfig config,
-                                       Scenario scenario);
+                                       const Scenario& scenario);
 
   // Handles a trigger at the current time (see SkillExecutor::Trigger).
   void Trigger(const SkillCall& call);
@@ -111,7 +111,7 @@ class AuvSimulator {
     bool applied = false;
   };
 
-  AuvSimulator(Mission mission, VehicleConfig config, Scenario scenario,
+  AuvSimulator(Mission mission, VehicleConfig config, const Scenario& scenario,
                AuvState state);
 
   bool Active(FaultKind kind, double now) const;
