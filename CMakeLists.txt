@@ -3,6 +3,9 @@ project(nmr_deliberation VERSION 0.1.0 LANGUAGES CXX)
 
 option(NMR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(NMR_FUZZ "Build the libFuzzer targets (clang++; cmake/fuzz.cmake)" OFF)
+# compile_commands.json in the build folder, for scripts/tidy (clang-tidy)
+# and editors.
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # catkin snapshots the environment of the devel space when it is found
 # (catkin_generated/setup_cached.sh, which ctest runs every test under), and
