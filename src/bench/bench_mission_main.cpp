@@ -165,31 +165,28 @@ std::optional<Args> ParseArgs(int argc, char** argv) {
   args.domain = source + "/pddl/auv_domain.pddl";
 #endif
   bool help = false;
-  auto operands = ArgumentParser()
-                      .Flag("--help", &help, "-h")
-                      .Value("--mission", &args.mission)
-                      .Value("--scenario", &args.scenario)
-                      .Value("--vehicle", &args.vehicle)
-                      .Value("--rules-dir", &args.rules_dir)
-                      .Value("--nmr-dir", &args.nmr_dir)
-                      .Value("--domain", &args.domain)
-                      .Value("--ffplan", &args.ffplan)
-                      .Value("--point", &args.point)
-                      .Value("--out", &args.out)
-                      .Integer("--max-cycles", &args.max_cycles)
-                      .Integer("--after-complete", &args.after_complete)
-                      .Number("--planner-timeout", &args.planner_timeout_s)
-                      .Value("--planner-mode", &args.planner_mode)
-                      .Parse(std::vector<std::string>(argv + 1, argv + argc));
+  auto parsed = ArgumentParser()
+                    .Flag("--help", &help, "-h")
+                    .Value("--mission", &args.mission)
+                    .Value("--scenario", &args.scenario)
+                    .Value("--vehicle", &args.vehicle)
+                    .Value("--rules-dir", &args.rules_dir)
+                    .Value("--nmr-dir", &args.nmr_dir)
+                    .Value("--domain", &args.domain)
+                    .Value("--ffplan", &args.ffplan)
+                    .Value("--point", &args.point)
+                    .Value("--out", &args.out)
+                    .Integer("--max-cycles", &args.max_cycles)
+                    .Integer("--after-complete", &args.after_complete)
+                    .Number("--planner-timeout", &args.planner_timeout_s)
+                    .Value("--planner-mode", &args.planner_mode)
+                    .ParseOptionsOnly(argc, argv);
   if (help) {
     Usage(std::cout);
     std::exit(0);
   }
-  if (!operands || !operands->empty()) {
-    std::cerr << "nmr_bench_mission: "
-              << (operands ? "unexpected operand '" + operands->front() + "'"
-                           : operands.error().message)
-              << "\n";
+  if (!parsed) {
+    std::cerr << "nmr_bench_mission: " << parsed.error().message << "\n";
     return std::nullopt;
   }
   if (args.mission.empty() || args.ffplan.empty() || args.max_cycles < 1 ||

@@ -88,29 +88,26 @@ std::optional<Args> ParseArgs(int argc, char** argv) {
   args.domain = source + "/pddl/auv_domain.pddl";
 #endif
   bool help = false;
-  auto operands = ArgumentParser()
-                      .Flag("--help", &help, "-h")
-                      .Value("--ffplan", &args.ffplan)
-                      .Value("--mission", &args.mission)
-                      .Value("--rules-dir", &args.rules_dir)
-                      .Value("--nmr-dir", &args.nmr_dir)
-                      .Value("--domain", &args.domain)
-                      .Value("--out", &args.out)
-                      .Integer("--cycles", &args.cycles)
-                      .Integer("--warmup", &args.warmup)
-                      .Integer("--sample-every", &args.sample_every)
-                      .Integer("--max-growth-kb", &args.max_growth_kb)
-                      .Integer("--seed", &args.seed)
-                      .Parse(std::vector<std::string>(argv + 1, argv + argc));
+  auto parsed = ArgumentParser()
+                    .Flag("--help", &help, "-h")
+                    .Value("--ffplan", &args.ffplan)
+                    .Value("--mission", &args.mission)
+                    .Value("--rules-dir", &args.rules_dir)
+                    .Value("--nmr-dir", &args.nmr_dir)
+                    .Value("--domain", &args.domain)
+                    .Value("--out", &args.out)
+                    .Integer("--cycles", &args.cycles)
+                    .Integer("--warmup", &args.warmup)
+                    .Integer("--sample-every", &args.sample_every)
+                    .Integer("--max-growth-kb", &args.max_growth_kb)
+                    .Integer("--seed", &args.seed)
+                    .ParseOptionsOnly(argc, argv);
   if (help) {
     Usage(std::cout);
     std::exit(0);
   }
-  if (!operands || !operands->empty()) {
-    std::cerr << "nmr_soak: "
-              << (operands ? "unexpected operand '" + operands->front() + "'"
-                           : operands.error().message)
-              << "\n";
+  if (!parsed) {
+    std::cerr << "nmr_soak: " << parsed.error().message << "\n";
     return std::nullopt;
   }
   if (args.warmup < 0) args.warmup = std::max(1000L, args.cycles * 2 / 5);

@@ -276,7 +276,7 @@ int main(int argc, char** argv) try {
   double seconds = 2.0;
   int pause_ms = 0;
   std::vector<int> sizes = {100, 1000, 2500, 5000, 10000};
-  auto operands =
+  auto parsed =
       nmr_deliberation::ArgumentParser()
           .Value("--nmr-dir", &nmr_dir)
           .Number("--seconds", &seconds)
@@ -291,11 +291,9 @@ int main(int argc, char** argv) try {
                    }
                    return {};
                  })
-          .Parse(std::vector<std::string>(argv + 1, argv + argc));
-  if (!operands || !operands->empty()) {
-    std::cerr << "nmr_bench_engine: "
-              << (operands ? "unexpected operand '" + operands->front() + "'"
-                           : operands.error().message)
+          .ParseOptionsOnly(argc, argv);
+  if (!parsed) {
+    std::cerr << "nmr_bench_engine: " << parsed.error().message
               << "\nusage: nmr_bench_engine [--nmr-dir DIR] [--seconds S] "
                  "[--sizes N,N,...] [--pause-ms P]\n";
     return 1;

@@ -310,15 +310,13 @@ int main(int argc, char** argv) {
   std::string nmr_dir = NMR_SOURCE_DIR "/rules/nmr";
   int max = 1000;
   bool quick = false;
-  auto operands = nmr_deliberation::ArgumentParser()
-                      .Value("--nmr-dir", &nmr_dir)
-                      .PositiveInteger("--max", &max)
-                      .Flag("--quick", &quick)
-                      .Parse(std::vector<std::string>(argv + 1, argv + argc));
-  if (!operands || !operands->empty()) {
-    std::cerr << "nmr_bench_extensions: "
-              << (operands ? "unexpected operand '" + operands->front() + "'"
-                           : operands.error().message)
+  auto parsed = nmr_deliberation::ArgumentParser()
+                    .Value("--nmr-dir", &nmr_dir)
+                    .PositiveInteger("--max", &max)
+                    .Flag("--quick", &quick)
+                    .ParseOptionsOnly(argc, argv);
+  if (!parsed) {
+    std::cerr << "nmr_bench_extensions: " << parsed.error().message
               << "\nusage: nmr_bench_extensions [--nmr-dir DIR] [--max N] "
                  "[--quick]\n";
     return 1;

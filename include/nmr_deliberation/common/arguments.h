@@ -87,6 +87,17 @@ class ArgumentParser {
         });
   }
 
+  // A program without operands: an operand is an error that names it.
+  Expected<void> ParseOptionsOnly(int argc, const char* const* argv) const {
+    auto operands = Parse(std::vector<std::string>(argv + 1, argv + argc));
+    if (!operands) return Unexpected(operands.error());
+    if (!operands->empty()) {
+      return Unexpected(ErrorCode::kInvalidArgument,
+                        "unexpected operand '" + operands->front() + "'");
+    }
+    return {};
+  }
+
   // Reads `args` (argv[1], argv[2], ...); returns the operands.
   Expected<std::vector<std::string>> Parse(
       const std::vector<std::string>& args) const {

@@ -82,6 +82,17 @@ TEST(ArgumentParserTest, ErrorsNameTheOption) {
   }
 }
 
+TEST(ArgumentParserTest, AProgramWithoutOperandsNamesTheOperand) {
+  Options options;
+  const char* ok[] = {"prog", "--json", "--max", "3"};
+  EXPECT_TRUE(ParserFor(options).ParseOptionsOnly(4, ok).ok());
+  EXPECT_EQ(options.max, 3u);
+  const char* extra[] = {"prog", "--json", "stray"};
+  const auto parsed = ParserFor(options).ParseOptionsOnly(3, extra);
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_EQ(parsed.error().message, "unexpected operand 'stray'");
+}
+
 TEST(ArgumentParserTest, AReaderErrorIsTheMessage) {
   double seconds = 0;
   ArgumentParser parser;
