@@ -250,8 +250,6 @@ std::optional<std::pair<std::string, std::size_t>> FormSignature(
   return std::make_pair(name, arity);
 }
 
-// Cognitive complexity 52: one check per field of a literal form.
-// NOLINTNEXTLINE(readability-function-cognitive-complexity)
 Expected<std::vector<LiteralForm>> ReadLiterals(const std::string& source,
                                                 const YAML::Node& node) {
   if (!node.IsDefined() || !node.IsSequence() || node.size() == 0) {

@@ -215,6 +215,8 @@ Expected<void> Options::Validate() const {
   return {};
 }
 
+// Cognitive complexity 98: one check per parameter of the decision node.
+// NOLINTNEXTLINE(readability-function-cognitive-complexity)
 Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
                                         const Options& defaults,
                                         const std::string& ffplan_path) {

@@ -170,6 +170,7 @@ Expected<pid_t> SpawnInOwnGroup(const std::vector<std::string>& argv_in,
   std::error_code ec;
   if (!search_path) program = fs::absolute(program, ec).string();
   std::vector<char*> argv;
+  argv.reserve(argv_strings.size() + 1);
   for (std::string& arg : argv_strings) argv.push_back(arg.data());
   argv.push_back(nullptr);
 

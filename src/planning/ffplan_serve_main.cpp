@@ -87,6 +87,7 @@ int main() {
     std::vector<std::string> args = SplitTabs(line);
     args.insert(args.begin(), "ffplan");
     std::vector<const char*> argv;
+    argv.reserve(args.size() + 1);
     for (const std::string& arg : args) argv.push_back(arg.c_str());
     argv.push_back(nullptr);
 

@@ -213,8 +213,6 @@ class Grounder {
     }
   }
 
-  // Cognitive complexity 51: every phase in turn, to be split with them.
-  // NOLINTNEXTLINE(readability-function-cognitive-complexity)
   Expected<GroundingResult> Run() {
     if (auto r = SetUpObjects(); !r) return Unexpected(r.error());
     SetUpPredicates();

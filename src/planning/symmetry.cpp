@@ -574,7 +574,7 @@ void ObjectSymmetry::PruneSymmetricActions(
       uint64_t* key = &action_keys_[kept * stride];
       std::fill(key, key + stride, 0);
       const GroundAction& a = task_.actions[action];
-      key[0] = static_cast<uint64_t>(a.schema + 2);
+      key[0] = static_cast<uint64_t>(a.schema) + 2;
       for (size_t i = 0; i < a.args.size(); ++i) {
         const int o = a.args[i];
         if (class_of_[o] >= 0 && tied_[o]) {

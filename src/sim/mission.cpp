@@ -12,8 +12,6 @@ using yaml_fields::IsAtom;
 using yaml_fields::ReadNumber;
 using yaml_fields::ReadString;
 
-// Cognitive complexity 52: one check per field of the mission file.
-// NOLINTNEXTLINE(readability-function-cognitive-complexity)
 Expected<Mission> MissionFromYaml(const YAML::Node& root,
                                   const std::string& source) {
   if (auto keys =

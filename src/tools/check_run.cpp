@@ -136,6 +136,8 @@ std::string Where(const PropertyResult& r) {
 
 }  // namespace
 
+// Cognitive complexity 65: loading, checking and reporting in one function.
+// NOLINTNEXTLINE(readability-function-cognitive-complexity)
 int RunCheck(const std::vector<std::string>& args,
              const std::string& nmr_dir_default, std::ostream& out,
              std::ostream& err) {

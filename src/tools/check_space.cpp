@@ -123,6 +123,7 @@ Expected<std::vector<std::pair<std::string, std::string>>> Instances(
     resource_of = std::move(next_resource);
   }
   std::vector<std::pair<std::string, std::string>> instances;
+  instances.reserve(partial.size());
   for (const auto& args : partial) {
     instances.emplace_back(args.empty() ? "" : args[0],
                            Compound(form.name, args));

@@ -224,6 +224,7 @@ TEST(SymmetryTest, ActionsWithSymmetricSuccessorsArePrunedOnePerOrbit) {
   ASSERT_EQ(actions.size(), 6u + 4u) << Names(t, actions);  // move a a too
   symmetry.PruneSymmetricActions(bits.data(), {&actions});
   std::vector<std::string> kept;
+  kept.reserve(actions.size());
   for (int a : actions) kept.push_back(t.ActionPddl(a));
   std::sort(kept.begin(), kept.end());
   ASSERT_EQ(kept.size(), 4u) << Names(t, actions);

@@ -202,6 +202,7 @@ Split RandomSplit(const ref::Theory& theory, std::mt19937& random) {
 
 std::vector<std::string> Names(const std::vector<int>& literals) {
   std::vector<std::string> names;
+  names.reserve(literals.size());
   for (int l : literals) names.push_back(ref::LiteralName(l));
   return names;
 }
