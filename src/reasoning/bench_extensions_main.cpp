@@ -35,6 +35,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -145,6 +146,7 @@ struct Child {
 Child Run(const std::vector<std::string>& args, const std::string& out_path,
           const std::string& err_path) {
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (const std::string& a : args)
     argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -306,7 +308,7 @@ bool Measure(Engine& engine, const Theory& theory, int max,
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   std::string nmr_dir = NMR_SOURCE_DIR "/rules/nmr";
   int max = 1000;
   bool quick = false;
@@ -416,4 +418,7 @@ int main(int argc, char** argv) {
   std::error_code ec;
   fs::remove_all(scratch, ec);
   return disagreements == 0 ? 0 : 3;
+} catch (const std::exception& e) {
+  std::cerr << "nmr_bench_extensions: internal error: " << e.what() << "\n";
+  return 4;
 }
