@@ -44,6 +44,8 @@ std::string RemoveSpaces(std::string text) {
   return text;
 }
 
+// Cognitive complexity 62: one check per field of each kind of fault.
+// NOLINTNEXTLINE(readability-function-cognitive-complexity)
 Expected<Fault> FaultFromYaml(const YAML::Node& node, const std::string& source,
                               const std::string& field) {
   if (!node.IsMap()) {

@@ -44,7 +44,7 @@ std::string Folder() {
 }
 
 std::string Write(const std::string& name, const std::string& text) {
-  const std::string path = Folder() + "/" + name;
+  std::string path = Folder() + "/" + name;
   std::ofstream(path) << text;
   return path;
 }
