@@ -3,6 +3,9 @@ project(nmr_deliberation VERSION 0.1.0 LANGUAGES CXX)
 
 option(NMR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(NMR_FUZZ "Build the libFuzzer targets (clang++; cmake/fuzz.cmake)" OFF)
+# compile_commands.json in the build folder, for scripts/tidy (clang-tidy)
+# and editors.
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # catkin snapshots the environment of the devel space when it is found
 # (catkin_generated/setup_cached.sh, which ctest runs every test under), and
@@ -128,6 +131,9 @@ include(cmake/replay.cmake)
 if(CATKIN_ENABLE_TESTING)
   nmr_add_gtest(common_expected_test SANITIZE
     SOURCES test/unit/common/expected_test.cpp
+    LIBRARIES nmr_common)
+  nmr_add_gtest(common_arguments_test SANITIZE
+    SOURCES test/unit/common/arguments_test.cpp
     LIBRARIES nmr_common)
   # Every relative link of README.md and doc/ names a file and heading
   # that exist.
