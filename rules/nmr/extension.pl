@@ -21,7 +21,7 @@ The theory in force is the one nmr_loader compiled into module nmr_theory.
 
 The literals derived so far are kept in the store:
 
-  - a trie (the global variable nmr_facts) whose keys are the atoms of the
+  - a trie (store_facts/1) whose keys are the atoms of the
     derived literals, P for both P and ~P (the store never holds both),
     with the value N for P and -N for ~P: one trie_lookup/3 tells whether
     a literal, its complement or neither is derived.  N (1, 2, ...)
@@ -34,13 +34,13 @@ The literals derived so far are kept in the store:
     release/1 for the bound on the entries kept).  trie_lookup/3 and
     trie_update/3 are C, and cost far less than asserting and erasing a
     clause;
-  - the derivations: argument N of a term in the global variable nmr_by
-    (b_setval/2) is by(Label, Kind, Premises), the first derivation of
+  - the derivations: argument N of a term (store_derivations/1, kept for
+    one computation) is by(Label, Kind, Premises), the first derivation of
     the literal numbered N, Kind one of observation, rule, default.  The
     term is set in place with setarg/3 and replaced by one twice as large
     when it is full;
   - the index, for the predicates some body literal scans: a term
-    ix(List1, ..., ListN), the global variable nmr_ix (b_setval/2), whose
+    ix(List1, ..., ListN) (store_index/1, kept for one computation), whose
     arguments (slots) list derived literals, most recent first: all those
     of a predicate and sign, or those of them whose first argument hashes
     to the slot (for a body literal whose first argument is bound when it
@@ -59,14 +59,16 @@ initial_state/2 empties the store first, so a computation cut short by an
 exception leaves nothing behind that matters.
 
 The state is a term threaded through the computation (and handed to
-release/1 at its end):
+release/1 at its end), read and built through named accessors
+(state_log/2, state_count/2, add_applied/4, ...; the section `The state'
+below):
 
-    st(Order, Log, Count, Cands, Refused, Applied, Blocked)
+    st(Order, Log, Count, Queue, Refusals, Applied, Blocked)
 
   - Order: the literals, most recent first.
   - Log: the keys and index slots added to, most recent first.
   - Count: the number of literals, the number of the last derivation.
-  - Cands: q(Sorted, Heap, Pending, Seq), the instances whose
+  - Queue: q(Sorted, Heap, Pending, Seq), the instances whose
     prerequisite held when they were found, waiting to be tried in the
     order of their default's position, then of the order they were found.
     New instances are consed on Pending as DefaultIndex-cand(Label,
@@ -75,10 +77,10 @@ release/1 at its end):
     cheap), others go to the pairing heap Heap (library(heaps)) with the
     priority DefaultIndex << 32 + Seq (Seq counts them); the next
     instance is the smaller head (flush_pending/2, pop_candidate/4).
-  - Refused: the keys DefaultIndex-Consequent of the instances found
+  - Refusals: the keys DefaultIndex-Consequent of the instances found
     blocked (or, in the search for all extensions, left out), most recent
-    first; they are entries of a second trie (the global variable
-    nmr_refused), and removed as literals are (release/1; each branch of
+    first; they are entries of a second trie
+    (store_refused/1), and removed as literals are (release/1; each branch of
     the search removes its own).  An instance whose consequent is
     derived, or that is refused, is never tried again.
   - Applied, Blocked: most recent first.
@@ -102,21 +104,110 @@ the defaults' instances it finds.
 :- use_module(library(ordsets)).
 :- use_module(library(nb_set)).
 :- use_module(syntax).
+:- use_module(engine_state).
 
-%   The trie of the store (the global variable nmr_facts, of the thread that
-%   computes): created at the first computation, replaced by a new one when
-%   a computation was cut short.
+                 /*******************************
+                 *          THE STATE           *
+                 *******************************/
 
-facts_trie(T) :-
-    nb_getval(nmr_facts, T).
+%   The state st(Order, Log, Count, Queue, Refusals, Applied, Blocked) (see
+%   the module's comment) is read and built through the predicates below;
+%   the loops that step through many states (apply_loop/9, news/11) match
+%   it in their heads instead, to spare a call per step.
 
-new_facts_trie :-
-    trie_new(T),
-    nb_setval(nmr_facts, T),
-    trie_new(R),
-    nb_setval(nmr_refused, R),
-    nb_setval(nmr_level_static, none),
-    drop_kept_obs.
+%!  new_state(+Pending:list, -State) is det.
+%
+%   The state of an empty store whose queue holds the instances Pending
+%   (DefaultIndex-cand(Label, Consequent, Premises), most recent first).
+
+new_state(Pending, st([], [], 0, q([], Heap, Pending, 0), [], [], [])) :-
+    empty_heap(Heap).
+
+%!  state_log(+State, -Log:list) is det.
+%
+%   The keys and index slots State added to the store, most recent first.
+
+state_log(st(_, Log, _, _, _, _, _), Log).
+
+%!  state_count(+State, -Count:integer) is det.
+%
+%   The number of literals of State (the number of the last derivation).
+
+state_count(st(_, _, Count, _, _, _, _), Count).
+
+%!  state_refusals(+State, -Refusals:list) is det.
+%
+%   The keys DefaultIndex-Consequent of the refused instances, most recent
+%   first.
+
+state_refusals(st(_, _, _, _, Refusals, _, _), Refusals).
+
+%!  state_literals(+State, -Literals:list) is det.
+%
+%   The literals of State in the order they were derived.
+
+state_literals(st(Order, _, _, _, _, _, _), Literals) :-
+    reverse(Order, Literals).
+
+%!  state_applied(+State, -Applied:list) is det.
+%
+%   app(Label, Consequent) for each applied instance, in order.
+
+state_applied(st(_, _, _, _, _, Recent, _), Applied) :-
+    reverse(Recent, Applied).
+
+%!  state_applied_recent(+State, -Applied:list) is det.
+%
+%   As state_applied/2, most recent first.
+
+state_applied_recent(st(_, _, _, _, _, Applied, _), Applied).
+
+%!  state_blocked(+State, -Blocked:list) is det.
+%
+%   blk(Label, Consequent, BlockingLiteral, BlockingRule) for each blocked
+%   instance, in the order they were tried.
+
+state_blocked(st(_, _, _, _, _, _, Recent), Blocked) :-
+    reverse(Recent, Blocked).
+
+%!  add_applied(+Label, +Consequent, +State0, -State) is det.
+%!  add_blocked(+Blk, +State0, -State) is det.
+%
+%   State0 with one more applied (app(Label, Consequent)) or blocked
+%   (Blk) instance.
+
+add_applied(Label, C, st(Order, Log, Count, Queue, Refusals, Applied, Blocked),
+            st(Order, Log, Count, Queue, Refusals, [app(Label, C)|Applied],
+               Blocked)).
+
+add_blocked(Blk, st(Order, Log, Count, Queue, Refusals, Applied, Blocked),
+            st(Order, Log, Count, Queue, Refusals, Applied, [Blk|Blocked])).
+
+%!  refuse(+Key, +State0, -State) is det.
+%
+%   State0 with the instance Key (DefaultIndex-Consequent) refused, in
+%   the state and in the store's trie of refusals.
+
+refuse(Key, st(Order, Log, Count, Queue, Refusals, Applied, Blocked),
+       st(Order, Log, Count, Queue, [Key|Refusals], Applied, Blocked)) :-
+    store_refused(RefusedTrie),
+    trie_insert(RefusedTrie, Key, true).
+
+%!  conflict_log(+Conflict, -Log:list) is det.
+%
+%   The store's log when the closure found Conflict, conflict(L, ByL, CL,
+%   ByCL, Log).
+
+conflict_log(conflict(_, _, _, _, Log), Log).
+
+                 /*******************************
+                 *          THE STORE           *
+                 *******************************/
+
+%   The store's tries, its index, derivations, levels and floor are kept by
+%   nmr_engine_state (store_facts/1, store_index/1, ...): a new store is
+%   made at the first computation of a thread, and again when a
+%   computation was cut short (open_store/0).
 
 %!  initial_state(+Observations:list, -Result) is det.
 %
@@ -147,19 +238,18 @@ initial_state(Observations, Result) :-
 
 closure_state(SKey-SLits, OKey-OLits, Extra, Result) :-
     open_store,
-    flag(nmr_theory_generation, TG, TG),
+    theory_generation(TG),
     StaticKey = k(TG, SKey),
     (   restore_level(StaticKey, S1)
     ->  R1 = ok(S1)
-    ;   drop_level(nmr_level_obs),
-        drop_level(nmr_level_static),
-        b_setval(nmr_floor, floor(none, [])),
+    ;   drop_level(observed),
+        drop_level(static),
+        set_store_floor(none, []),
         empty_index(_),
         empty_derivations(_),
         findall(I-cand(Label, C, []), nmr_theory:d_start(I, Label, C), Starts),
         reverse(Starts, Pending),
-        empty_heap(Heap),
-        S0 = st([], [], 0, q([], Heap, Pending, 0), [], [], []),
+        new_state(Pending, S0),
         observed(SLits, Obs),
         findall(F-by(Label, rule, []), nmr_theory:w_fact(F, Label), Facts),
         append(Obs, Facts, Seeds),
@@ -171,7 +261,7 @@ closure_state(SKey-SLits, OKey-OLits, Extra, Result) :-
     ->  (   OKey \== none,
             restore_obs_level(ObsKey, S1, S2)
         ->  R2 = ok(S2)
-        ;   drop_level(nmr_level_obs),
+        ;   drop_level(observed),
             observed(OLits, OSeeds),
             add_and_close(OSeeds, S1, R2),
             (   OKey \== none,
@@ -189,15 +279,21 @@ closure_state(SKey-SLits, OKey-OLits, Extra, Result) :-
     ;   Result = R1
     ).
 
-%   max_kept_literals(-Max): the closure of the observations is kept when
-%   it adds at most Max literals to the static level.  Keeping copies them
-%   (recorda/3), and restoring copies them back: beyond about a thousand
-%   literals that costs as much as closing the observations again
-%   (nmr_bench_engine, the synthetic theory of 1,000 rules, about 1,200
-%   literals in that closure: 3.3-3.4 ms per extension without keeping
-%   it, 6.3-6.5 ms with it).
+%!  max_kept_literals(-Max).
+%
+%   The closure of the observations is kept when it adds at most Max
+%   literals to the static level.  Keeping copies them (recorda/3), and
+%   restoring copies them back: beyond about a thousand literals that costs
+%   as much as closing the observations again (nmr_bench_engine, the
+%   synthetic theory of 1,000 rules, about 1,200 literals in that closure:
+%   3.3-3.4 ms per extension without keeping it, 6.3-6.5 ms with it).
 
 max_kept_literals(1000).
+
+%!  observed(+Literals:list, -Seeds:list) is det.
+%
+%   Seeds are the Literals as observations, L-by(observation, observation,
+%   []).
 
 observed(Literals, Seeds) :-
     findall(L-by(observation, observation, []), member(L, Literals), Seeds).
@@ -206,8 +302,9 @@ observed(Literals, Seeds) :-
 %   computations: its literals stay in the trie, and what else it is made
 %   of is kept apart.
 %
-%   The static level is the global variable nmr_level_static, copied there
-%   by nb_setval/2: level(Key, State, Index, h(Derivations)), or `none`.
+%   The static level (static_level/1 of nmr_engine_state, a global
+%   variable copied there by nb_setval/2) is level(Key, State, Index,
+%   h(Derivations)).
 %   A computation restores its index and derivations without copying them
 %   (the derivations in a holder h/1 of its own, which a growth replaces):
 %   what it changes in them (setarg/3) is undone by the backtracking that
@@ -215,68 +312,75 @@ observed(Literals, Seeds) :-
 %
 %   The observation level is built on the static one and holds only what
 %   it adds to it, so that keeping and restoring it costs in proportion to
-%   the observations' closure, not to the static facts: kept_obs(Key,
-%   Ref), Ref a record (recorda/3) of obs_level(K, Order, Log, Pending,
-%   Slots, Derivations), its K literals' derivations (oldest first) and,
+%   the observations' closure, not to the static facts: a record
+%   (kept_obs_level/2 of nmr_engine_state, which tells why a record) of
+%   obs_level(K, Order, Log, Pending, Slots, Derivations), its K literals'
+%   derivations (oldest first) and,
 %   as lists whose tail is left open, the heads it puts on the static
 %   level's order, log and pending instances and on its index slots
 %   (Slot-Heads).  Restoring it binds each open tail to what the static
 %   level holds there (the bindings, as the changes to the index, are
 %   undone by the backtracking that ends the computation); their trie
-%   entries stayed.  A record, rather than a global variable: a global
-%   variable's value lives on the global stack, whose part below it then
-%   outlives the backtracking that ends each computation, for the garbage
-%   collector to reclaim; the observation level changes with the
-%   observations, at most every computation.
+%   entries stayed.
+%
+%   The floor (store_floor/2) is the highest level in force, `static`,
+%   `observed` or `none`, and its log, down to which release/1 undoes.  A
+%   level holds no refusal, since no default was tried in it.
 
-%   The global variable nmr_floor holds floor(Var, Log) for the highest
-%   level in force (Var = none when none is), down to whose log release/1
-%   undoes.  A level holds no refusal, since no default was tried in it.
-
-:- thread_local kept_obs/2.
+%!  restore_level(+Key, -State) is semidet.
+%
+%   State is the static level kept under Key, put back in force.
 
 restore_level(Key, State) :-
-    nb_current(nmr_level_static, level(Key0, State, Ix, h(A))),
+    static_level(level(Key0, State, Ix, h(A))),
     Key0 == Key,
-    b_setval(nmr_ix, Ix),
-    b_setval(nmr_by, h(A)),
-    arg(2, State, Log),
-    b_setval(nmr_floor, floor(nmr_level_static, Log)),
+    set_store_index(Ix),
+    set_store_derivations(h(A)),
+    state_log(State, Log),
+    set_store_floor(static, Log),
     note_static(State).
 
-%   keep_level(+Key, +Result): keeps Result's state as the static level
-%   when it is consistent.  Its derivations are kept with room for as many
-%   as the theory needed so far (the flag nmr_by_size), so that a
-%   computation from it seldom grows them.
+%!  keep_level(+Key, +Result) is det.
+%
+%   Keeps Result's state as the static level when it is consistent.  Its
+%   derivations are kept with room for as many as the theory needed so
+%   far (derivations_room/1), so that a computation from it seldom grows
+%   them.
 
 keep_level(Key, Result) :-
     (   Result = ok(State)
-    ->  b_getval(nmr_ix, Ix),
-        b_getval(nmr_by, H0),
+    ->  store_index(Ix),
+        store_derivations(H0),
         roomy_derivations(H0, H),
-        b_setval(nmr_by, H),
-        nb_setval(nmr_level_static, level(Key, State, Ix, H)),
-        arg(2, State, Log),
-        b_setval(nmr_floor, floor(nmr_level_static, Log)),
-        flag(nmr_static_serial, Serial, Serial + 1),
+        set_store_derivations(H),
+        set_static_level(level(Key, State, Ix, H)),
+        state_log(State, Log),
+        set_store_floor(static, Log),
+        new_static_serial,
         note_static(State)
     ;   true
     ).
 
-%   note_static(+State): the global variable nmr_static holds
-%   static(Serial, Count), Serial numbering the static levels computed so
-%   far and Count the literals of State, the static level (see
+%!  note_static(+State) is det.
+%
+%   Notes State as the static level of this computation
+%   (note_static_count/2): its number and its literal count (see
 %   state_new_literals/2).
 
 note_static(State) :-
-    flag(nmr_static_serial, Serial, Serial),
-    arg(3, State, N),
-    b_setval(nmr_static, static(Serial, N)).
+    static_serial(Serial),
+    state_count(State, N),
+    note_static_count(Serial, N).
+
+%!  roomy_derivations(+H0, -H) is det.
+%
+%   H is the derivations H0, in an array with room for as many as the
+%   theory needed so far (derivations_room/1).
 
 roomy_derivations(H0, H) :-
     arg(1, H0, A0),
     functor(A0, _, Size0),
-    flag(nmr_by_size, Wanted, Wanted),
+    derivations_room(Wanted),
     (   Size0 >= Wanted
     ->  H = H0
     ;   functor(A, by, Wanted),
@@ -285,53 +389,60 @@ roomy_derivations(H0, H) :-
     ).
 
 
-%   keep_obs_level(+Key, +S1, +S2): keeps what S2, the closure of the
-%   observations, adds to S1, the static level, as the observation level,
-%   when it adds at most max_kept_literals/1 literals.
+%!  keep_obs_level(+Key, +S1, +S2).
+%
+%   Keeps what S2, the closure of the observations, adds to S1, the static
+%   level, as the observation level, when it adds at most
+%   max_kept_literals/1 literals.
 
-keep_obs_level(Key, st(_, G1, N1, q(_, _, P1, _), _, _, _),
-               st(O2, G2, N2, q(_, _, P2, _), _, _, _)) :-
-    K is N2 - N1,
+keep_obs_level(Key, st(_, Log1, Count1, q(_, _, Pending1, _), _, _, _),
+               st(Order2, Log2, Count2, q(_, _, Pending2, _), _, _, _)) :-
+    K is Count2 - Count1,
     (   max_kept_literals(Max),
         K =< Max
-    ->  open_heads(K, O2, Order, OT),
-        open_heads_above(G2, G1, Log, GT, Added),
-        open_heads_above(P2, P1, Pending, PT, _),
+    ->  open_heads(K, Order2, Order, OrderTail),
+        open_heads_above(Log2, Log1, Log, LogTail, Added),
+        open_heads_above(Pending2, Pending1, Pending, PendingTail, _),
         msort(Added, Sorted),
         clumped(Sorted, Counts),
-        b_getval(nmr_ix, Ix),
+        store_index(Ix),
         slot_heads(Counts, Ix, Slots),
-        b_getval(nmr_by, h(A)),
-        derivations_above(N1, N2, A, Bys),
-        drop_kept_obs,
-        recorda(nmr_level_obs,
-                obs_level(K, Order-OT, Log-GT, Pending-PT, Slots, Bys), Ref),
-        assertz(kept_obs(Key, Ref)),
-        b_setval(nmr_floor, floor(nmr_level_obs, G2))
+        store_derivations(h(A)),
+        derivations_above(Count1, Count2, A, Bys),
+        keep_obs_level(Key,
+                       obs_level(K, Order-OrderTail, Log-LogTail,
+                                 Pending-PendingTail, Slots, Bys)),
+        set_store_floor(observed, Log2)
     ;   true
     ).
 
-%   restore_obs_level(+Key, +S1, -S2): S2 is the observation level kept
-%   under Key put back on S1, the static level it was built on.
+%!  restore_obs_level(+Key, +S1, -S2).
+%
+%   S2 is the observation level kept under Key put back on S1, the static
+%   level it was built on.
 
-restore_obs_level(Key, st(O1, G1, N1, q(So, H, P1, Seq), D, A, B),
-                  st(O2, G2, N2, q(So, H, P2, Seq), D, A, B)) :-
-    kept_obs(Key, Ref),
-    instance(Ref, obs_level(K, O2-O1, G2-G1, P2-P1, Slots, Bys)),
-    N2 is N1 + K,
-    b_getval(nmr_ix, Ix),
+restore_obs_level(Key,
+                  st(Order1, Log1, Count1, q(Sorted, Heap, Pending1, Seq),
+                     Refusals, Applied, Blocked),
+                  st(Order2, Log2, Count2, q(Sorted, Heap, Pending2, Seq),
+                     Refusals, Applied, Blocked)) :-
+    kept_obs_level(Key, obs_level(K, Order2-Order1, Log2-Log1,
+                                  Pending2-Pending1, Slots, Bys)),
+    Count2 is Count1 + K,
+    store_index(Ix),
     restore_slots(Slots, Ix),
-    b_getval(nmr_by, By),
-    (   N2 > N1
-    ->  put_by(By, N2, _),
+    store_derivations(By),
+    (   Count2 > Count1
+    ->  put_by(By, Count2, _),
         arg(1, By, Array),
-        restore_derivations(Bys, N1, Array)
+        restore_derivations(Bys, Count1, Array)
     ;   true
     ),
-    b_setval(nmr_floor, floor(nmr_level_obs, G2)).
+    set_store_floor(observed, Log2).
 
-%   open_heads(+K, +List, -Heads, -Tail): Heads is the first K elements of
-%   List followed by the variable Tail.
+%!  open_heads(+K, +List, -Heads, -Tail).
+%
+%   Heads is the first K elements of List followed by the variable Tail.
 
 open_heads(K, List, Heads, Tail) :-
     (   K =:= 0
@@ -342,10 +453,11 @@ open_heads(K, List, Heads, Tail) :-
         open_heads(K1, List1, Heads1, Tail)
     ).
 
-%   open_heads_above(+List, +Below, -Heads, -Tail, -Integers): List is the
-%   elements of Heads followed by Below (the very term Below); Heads ends
-%   in the variable Tail.  Integers are those of its elements that are
-%   integers (index slots, in a log).
+%!  open_heads_above(+List, +Below, -Heads, -Tail, -Integers).
+%
+%   List is the elements of Heads followed by Below (the very term Below);
+%   Heads ends in the variable Tail.  Integers are those of its elements
+%   that are integers (index slots, in a log).
 
 open_heads_above(List, Below, Heads, Tail, Integers) :-
     (   same_term(List, Below)
@@ -360,9 +472,10 @@ open_heads_above(List, Below, Heads, Tail, Integers) :-
         open_heads_above(List1, Below, Heads1, Tail, Integers1)
     ).
 
-%   slot_heads(+Counts, +Ix, -Slots): Slot-(Heads-Tail) for each
-%   Slot-Count of Counts, Heads the first Count literals of that index
-%   slot, ending in the variable Tail.
+%!  slot_heads(+Counts, +Ix, -Slots).
+%
+%   Slot-(Heads-Tail) for each Slot-Count of Counts, Heads the first Count
+%   literals of that index slot, ending in the variable Tail.
 
 slot_heads([], _, []).
 slot_heads([Slot-Count|Counts], Ix, [Slot-(Heads-Tail)|Slots]) :-
@@ -370,14 +483,20 @@ slot_heads([Slot-Count|Counts], Ix, [Slot-(Heads-Tail)|Slots]) :-
     open_heads(Count, Ls, Heads, Tail),
     slot_heads(Counts, Ix, Slots).
 
+%!  restore_slots(+Slots, +Ix) is det.
+%
+%   Puts back on the index Ix the heads of each Slot-(Heads-Tail) of
+%   Slots (slot_heads/3), binding Tail to what the slot holds.
+
 restore_slots([], _).
 restore_slots([Slot-(Heads-Tail)|Slots], Ix) :-
     arg(Slot, Ix, Tail),
     setarg(Slot, Ix, Heads),
     restore_slots(Slots, Ix).
 
-%   derivations_above(+N1, +N2, +A, -Bys): the derivations N1+1..N2 of the
-%   array A, oldest first.
+%!  derivations_above(+N1, +N2, +A, -Bys).
+%
+%   The derivations N1+1..N2 of the array A, oldest first.
 
 derivations_above(N1, N2, A, Bys) :-
     (   N1 =:= N2
@@ -388,8 +507,9 @@ derivations_above(N1, N2, A, Bys) :-
         derivations_above(N, N2, A, Bys1)
     ).
 
-%   restore_derivations(+Bys, +N0, +A): puts Bys in the array A (which has
-%   room for them) from N0+1 on.
+%!  restore_derivations(+Bys, +N0, +A).
+%
+%   Puts Bys in the array A (which has room for them) from N0+1 on.
 
 restore_derivations([], _, _).
 restore_derivations([By|Bys], N0, A) :-
@@ -397,31 +517,33 @@ restore_derivations([By|Bys], N0, A) :-
     setarg(N, A, By),
     restore_derivations(Bys, N, A).
 
-%   drop_kept_obs: forgets the observation level kept (its literals stay
-%   in the store: drop_level/1 removes them first).
+%!  drop_level(+Level) is det.
+%
+%   Removes the literals of Level (`observed` or `static`) from the store
+%   and forgets it (the observation level first: the static level is
+%   below it).
 
-drop_kept_obs :-
-    forall(retract(kept_obs(_, Ref)), erase(Ref)).
-
-%   drop_level(+Var): removes the literals of level Var from the store
-%   (the observation level first: the static level is below it).
-
-drop_level(nmr_level_obs) :-
-    (   kept_obs(_, Ref)
-    ->  instance(Ref, obs_level(_, _, Log-Below, _, _, _)),
-        facts_trie(T),
+drop_level(observed) :-
+    (   kept_obs_level(_, obs_level(_, _, Log-Below, _, _, _))
+    ->  store_facts(T),
         forget_to(Log, Below, T),
-        drop_kept_obs
+        drop_kept_obs_level
     ;   true
     ).
-drop_level(nmr_level_static) :-
-    (   nb_current(nmr_level_static, level(_, State, _, _))
-    ->  arg(2, State, Log),
-        facts_trie(T),
+drop_level(static) :-
+    (   static_level(level(_, State, _, _))
+    ->  state_log(State, Log),
+        store_facts(T),
         forget_to(Log, [], T),
-        nb_setval(nmr_level_static, none)
+        clear_static_level
     ;   true
     ).
+
+%!  forget_to(+Log, +Log0, +Trie) is det.
+%
+%   Sets to 0 the trie entries of the keys Log added after Log0 (its
+%   tail); the index slots are left, as the level's index is dropped with
+%   it.
 
 forget_to(Log, Log0, T) :-
     (   Log == Log0
@@ -434,17 +556,19 @@ forget_to(Log, Log0, T) :-
         forget_to(Log1, Log0, T)
     ).
 
-%   open_store: marks the store in use; a store still marked (a
-%   computation cut short by an exception) is replaced by an empty one.
+%!  open_store.
+%
+%   Marks the store in use; a store still marked (a computation cut short by
+%   an exception) is replaced by an empty one.
 
 open_store :-
-    (   nb_current(nmr_facts, _),
-        flag(nmr_store_in_use, 0, 1)
+    (   store_exists,
+        claim_store
     ->  true
-    ;   flag(nmr_store_in_use, _, 1),
-        new_facts_trie
+    ;   mark_store_in_use,
+        new_store
     ),
-    b_setval(nmr_static, static(-1, 0)).
+    note_static_count(-1, 0).
 
 %!  static_part(+Known, -Part) is det.
 %
@@ -454,10 +578,10 @@ open_store :-
 %   derivation order.
 
 static_part(Known, Part) :-
-    b_getval(nmr_static, static(Serial, _)),
+    noted_static(Serial, _),
     (   Serial == Known
     ->  Part = same
-    ;   nb_current(nmr_level_static, level(_, State, _, _))
+    ;   static_level(level(_, State, _, _))
     ->  state_literals(State, Literals),
         Part = static(Serial, Literals)
     ;   Part = static(Serial, [])
@@ -477,9 +601,13 @@ state_new_literals(State, Ls) :-
 %   The literals of State beyond those of its static level are the first
 %   K of Recent, most recent first.
 
-state_recent(st(O, _, N, _, _, _, _), K, O) :-
-    b_getval(nmr_static, static(_, NS)),
-    K is N - NS.
+state_recent(st(Order, _, Count, _, _, _, _), K, Order) :-
+    noted_static(_, NS),
+    K is Count - NS.
+
+%!  take_reversed(+K, +List, +Acc, -Ls) is det.
+%
+%   Ls is the first K elements of List, reversed, followed by Acc.
 
 take_reversed(K, O, Acc, Ls) :-
     (   K =:= 0
@@ -500,59 +628,65 @@ take_reversed(K, O, Acc, Ls) :-
 release(State) :-
     (   State = st(_, Log, _, _, Refusals, _, _)
     ->  unrefuse_to(Refusals, [])
-    ;   arg(5, State, Log)
+    ;   conflict_log(State, Log)
     ),
-    facts_trie(T),
-    b_getval(nmr_ix, Ix),
-    b_getval(nmr_floor, floor(_, Floor)),
+    store_facts(T),
+    store_index(Ix),
+    store_floor(_, Floor),
     undo_to(Log, Floor, T, Ix),
     roomy_levels,
     trie_property(T, value_count(Kept)),
     (   max_released(Max),
         Kept > Max
     ->  trie_destroy(T),
-        new_facts_trie
+        new_store
     ;   true
     ),
-    flag(nmr_store_in_use, _, 0).
+    mark_store_free.
 
-%   max_released(-Max): the released literals stay in the trie with the
-%   value 0 (they are not derived), so that the next computation, which
-%   mostly derives the same literals, updates their entries instead of
-%   inserting them again; past Max entries the trie is replaced by an empty
-%   one (and the levels kept in it are dropped).  A literal with a number
-%   computed from the observations (an estimate from a position or a
-%   battery level) is new almost every cycle, so the trie grows by a few
-%   entries a cycle until Max: 200,000 took a long mission about 60,000
-%   cycles and tens of MB.  20,000 holds every literal that comes back
-%   (a few thousand for the largest missions of scripts/bench_mission) and
-%   bounds the trie to a few MB (scripts/soak).
+%!  max_released(-Max).
+%
+%   The released literals stay in the trie with the value 0 (they are not
+%   derived), so that the next computation, which mostly derives the same
+%   literals, updates their entries instead of inserting them again; past
+%   Max entries the trie is replaced by an empty one (and the levels kept in
+%   it are dropped).  A literal with a number computed from the observations
+%   (an estimate from a position or a battery level) is new almost every
+%   cycle, so the trie grows by a few entries a cycle until Max: 200,000
+%   took a long mission about 60,000 cycles and tens of MB. 20,000 holds
+%   every literal that comes back (a few thousand for the largest missions
+%   of scripts/bench_mission) and bounds the trie to a few MB
+%   (scripts/soak).
 
 max_released(20000).
 
-%   roomy_levels: the static level's derivations get room for as many as
-%   the theory needed so far (the flag nmr_by_size, which a computation
-%   that grew them raised), so that the next computation from it does not
-%   grow them again; the level's own entries are copied, none beyond.
-%   Only its derivations are replaced (nb_setarg/3): the rest of the level
-%   still holds what this computation put on its index, which the
-%   backtracking that ends the computation takes off.
+%!  roomy_levels.
+%
+%   The static level's derivations get room for as many as the theory needed
+%   so far (derivations_room/1, which a computation that grew them raised),
+%   so that the next computation from it does not grow them again; the
+%   level's own entries are copied, none beyond.  Only its derivations are
+%   replaced (nb_setarg/3): the rest of the level still holds what this
+%   computation put on its index, which the backtracking that ends the
+%   computation takes off.
 
 roomy_levels :-
-    (   nb_current(nmr_level_static, Level),
+    (   static_level(Level),
         Level = level(_, State, _, h(A0)),
         functor(A0, _, Room),
-        flag(nmr_by_size, Wanted, Wanted),
+        derivations_room(Wanted),
         Room < Wanted
-    ->  arg(3, State, N),
+    ->  state_count(State, N),
         functor(A, by, Wanted),
         copy_args(N, A0, A),
         nb_setarg(4, Level, h(A))
     ;   true
     ).
 
-%   undo_to(+Log, +Log0, +Trie, +Index): removes the additions of Log made
-%   after Log0 (a tail of it), most recent first.
+%!  undo_to(+Log, +Log0, +Trie, +Index).
+%
+%   Removes the additions of Log made after Log0 (a tail of it), most recent
+%   first.
 
 undo_to(Log, Log0, T, Ix) :-
     (   Log == Log0
@@ -566,8 +700,10 @@ undo_to(Log, Log0, T, Ix) :-
         undo_to(Log1, Log0, T, Ix)
     ).
 
-%   empty_index(-Ix): the index of an empty store, one empty list per
-%   slot.  Backtracking before it (the end of a request) discards it.
+%!  empty_index(-Ix).
+%
+%   The index of an empty store, one empty list per slot.  Backtracking
+%   before it (the end of a request) discards it.
 
 empty_index(Ix) :-
     (   nmr_theory:index_slots(N)
@@ -577,23 +713,26 @@ empty_index(Ix) :-
     length(Empties, N),
     maplist(=([]), Empties),
     Ix =.. [ix|Empties],
-    b_setval(nmr_ix, Ix).
+    set_store_index(Ix).
 
-%   empty_derivations(-H): the derivations of an empty store, h(Array),
-%   Array as large as the largest one needed so far (the flag
-%   nmr_by_size), which the same theory needs again.
+%!  empty_derivations(-H).
+%
+%   The derivations of an empty store, h(Array), Array as large as the
+%   largest one needed so far (derivations_room/1), which the same theory
+%   needs again.
 
 empty_derivations(H) :-
-    flag(nmr_by_size, Size0, Size0),
+    derivations_room(Size0),
     Size is max(256, Size0),
     functor(A, by, Size),
     H = h(A),
-    b_setval(nmr_by, H).
+    set_store_derivations(H).
 
-%   put_by(+H, +N, +By): By is the derivation of literal N.  (setarg/3
-%   fails when N is beyond the array, which then grows.)  add_positive/8
-%   and add_negative/9 run the first two goals in line and call put_by/3
-%   only when the array is full.
+%!  put_by(+H, +N, +By).
+%
+%   By is the derivation of literal N. (setarg/3 fails when N is beyond the
+%   array, which then grows.) add_positive/8 and add_negative/9 run the
+%   first two goals in line and call put_by/3 only when the array is full.
 
 put_by(H, N, By) :-
     arg(1, H, A),
@@ -602,11 +741,15 @@ put_by(H, N, By) :-
     ;   functor(A, _, Size),
         Size2 is Size * 2,
         functor(A2, by, Size2),
-        flag(nmr_by_size, _, Size2),
+        set_derivations_room(Size2),
         copy_args(Size, A, A2),
         setarg(1, H, A2),
         setarg(N, A2, By)
     ).
+
+%!  copy_args(+I, +A, +A2) is det.
+%
+%   Arguments 1..I of A2 are those of A.
 
 copy_args(0, _, _) :- !.
 copy_args(I, A, A2) :-
@@ -615,8 +758,12 @@ copy_args(I, A, A2) :-
     I1 is I - 1,
     copy_args(I1, A, A2).
 
+%!  by_of(+N, -By) is det.
+%
+%   By is the derivation of literal N.
+
 by_of(N, By) :-
-    b_getval(nmr_by, h(A)),
+    store_derivations(h(A)),
     arg(N, A, By).
 
 %!  priority_extension(+State0, -State) is det.
@@ -627,63 +774,83 @@ by_of(N, By) :-
 %   closure with its consequent is consistent, and blocked otherwise; a
 %   blocked instance stays blocked, since states only grow.
 
-priority_extension(st(O, G, N, q(So, H, P, Seq), D, A, B), S) :-
-    nb_getval(nmr_facts, T),
-    nb_getval(nmr_refused, R),
-    b_getval(nmr_ix, Ix),
-    b_getval(nmr_by, By),
-    apply_loop(So, H, P, Seq, O, G, N, D, A, B, T, R, Ix, By, S).
+priority_extension(st(Order, Log, Count, q(Sorted, Heap, Pending, Seq),
+                       Refusals, Applied, Blocked), State) :-
+    store_facts(Facts),
+    store_refused(RefusedTrie),
+    store_index(Index),
+    store_derivations(Derivations),
+    apply_loop(q(Sorted, Heap, Pending, Seq), Order, Log, Count,
+               Refusals, Applied, Blocked,
+               store(Facts, RefusedTrie, Index, Derivations), State).
 
-%   apply_loop(+Sorted, +Heap, +Pending, +Seq, +O, +G, +N, +D, +A, +B, +T,
-%              +R, +Ix, +By, -S): the state's arguments spread out (the
+%!  apply_loop(+Queue, +Order, +Log, +Count, +Refusals, +Applied, +Blocked,
+%!             +Store, -State) is det.
+%
+%   The loop of priority_extension/2, on the fields of the state st/7
+%   spread out as arguments, so that a step rebuilds no state term: the
 %   same steps as next_candidate/5, try_consequent/4 and blocked_state/5,
-%   without a state term rebuilt at each).
+%   which the search for all extensions takes on the state term.  Queue
+%   is the state's q(Sorted, Heap, Pending, Seq); Store is store(Facts,
+%   RefusedTrie, Index, Derivations), the handles of the store
+%   (store_facts/1, store_refused/1, store_index/1, store_derivations/1),
+%   the same at every step.  State is the final state, its queue empty.
 
-apply_loop(So0, H0, P0, Seq0, O, G, N, D, A, B, T, R, Ix, By, S) :-
-    (   P0 == []
-    ->  So1 = So0, H1 = H0, Seq1 = Seq0
-    ;   flush_pending(q(So0, H0, P0, Seq0), q(So1, H1, _, Seq1))
+apply_loop(q(Sorted0, Heap0, Pending, Seq0), Order, Log, Count,
+           Refusals, Applied, Blocked, Store, State) :-
+    (   Pending == []
+    ->  Sorted1 = Sorted0, Heap1 = Heap0, Seq = Seq0
+    ;   flush_pending(q(Sorted0, Heap0, Pending, Seq0),
+                      q(Sorted1, Heap1, _, Seq))
     ),
-    (   pop_sorted_or_heap(So1, H1, Idx, Cand, So2, H2)
+    (   pop_sorted_or_heap(Sorted1, Heap1, Idx, Cand, Sorted, Heap)
     ->  Cand = cand(Label, C, Prems),
-        (   candidate_status(Idx, C, T, R, Status)
+        Store = store(Facts, RefusedTrie, Index, Derivations),
+        (   candidate_status(Idx, C, Facts, RefusedTrie, Status)
         ->  (   Status == free
-            ->  fresh(C, by(Label, default, Prems), T, Ix, By, O, G, N, Res),
-                (   Res = ok(O1, G1, N1, P1)
-                ->  apply_loop(So2, H2, P1, Seq1, O1, G1, N1, D,
-                               [app(Label, C)|A], B, T, R, Ix, By, S)
-                ;   arg(5, Res, Log),
-                    undo_to(Log, G, T, Ix),
-                    blocker(Res, BLit, BRule),
+            ->  fresh(C, by(Label, default, Prems), Facts, Index, Derivations,
+                      Order, Log, Count, Result),
+                (   Result = ok(Order1, Log1, Count1, Pending1)
+                ->  apply_loop(q(Sorted, Heap, Pending1, Seq),
+                               Order1, Log1, Count1, Refusals,
+                               [app(Label, C)|Applied], Blocked, Store, State)
+                ;   Result = conflict(_, _, _, _, ConflictLog),
+                    undo_to(ConflictLog, Log, Facts, Index),
+                    blocker(Result, BLit, BRule),
                     Key = Idx-C,
-                    trie_insert(R, Key, true),
-                    apply_loop(So2, H2, [], Seq1, O, G, N, [Key|D], A,
-                               [blk(Label, C, BLit, BRule)|B],
-                               T, R, Ix, By, S)
+                    trie_insert(RefusedTrie, Key, true),
+                    apply_loop(q(Sorted, Heap, [], Seq), Order, Log, Count,
+                               [Key|Refusals], Applied,
+                               [blk(Label, C, BLit, BRule)|Blocked],
+                               Store, State)
                 )
             ;   Status = clash(CL, by(CLabel, _, _)),
                 Key = Idx-C,
-                trie_insert(R, Key, true),
-                apply_loop(So2, H2, [], Seq1, O, G, N, [Key|D], A,
-                           [blk(Label, C, CL, CLabel)|B], T, R, Ix, By, S)
+                trie_insert(RefusedTrie, Key, true),
+                apply_loop(q(Sorted, Heap, [], Seq), Order, Log, Count,
+                           [Key|Refusals], Applied,
+                           [blk(Label, C, CL, CLabel)|Blocked], Store, State)
             )
-        ;   apply_loop(So2, H2, [], Seq1, O, G, N, D, A, B, T, R, Ix, By, S)
+        ;   apply_loop(q(Sorted, Heap, [], Seq), Order, Log, Count,
+                       Refusals, Applied, Blocked, Store, State)
         )
-    ;   S = st(O, G, N, q(So1, H1, [], Seq1), D, A, B)
+    ;   State = st(Order, Log, Count, q(Sorted1, Heap1, [], Seq), Refusals,
+                   Applied, Blocked)
     ).
 
-%   next_candidate(+S0, -Key, -Cand, -Status, -S): pops the lowest waiting
-%   instance whose consequent is not derived and that is not refused.
-%   Status is `free` when the complement of the consequent is not derived
-%   either, else clash(Complement, ItsDerivation).
+%!  next_candidate(+S0, -Key, -Cand, -Status, -S).
+%
+%   Pops the lowest waiting instance whose consequent is not derived and
+%   that is not refused.  Status is `free` when the complement of the
+%   consequent is not derived either, else clash(Complement, ItsDerivation).
 
 next_candidate(S0, Key, Cand, Status, S) :-
     S0 = st(O, G, N, Q00, D, A, B),
     flush_pending(Q00, Q0),
     pop_candidate(Q0, Idx, Cand0, Q1),
     Cand0 = cand(_, C0, _),
-    nb_getval(nmr_facts, T),
-    nb_getval(nmr_refused, R),
+    store_facts(T),
+    store_refused(R),
     (   candidate_status(Idx, C0, T, R, Status0)
     ->  Key = Idx-C0,
         Cand = Cand0,
@@ -692,8 +859,10 @@ next_candidate(S0, Key, Cand, Status, S) :-
     ;   next_candidate(st(O, G, N, Q1, D, A, B), Key, Cand, Status, S)
     ).
 
-%   candidate_status(+Idx, +C, +T, +R, -Status) is semidet: fails when C
-%   is derived (in the trie T) or Idx-C refused (in the trie R).
+%!  candidate_status(+Idx, +C, +T, +R, -Status) is semidet.
+%
+%   Fails when C is derived (in the trie T) or Idx-C refused (in the trie
+%   R).
 
 candidate_status(Idx, C, T, R, Status) :-
     (   C = ~(K)
@@ -718,14 +887,15 @@ candidate_status(Idx, C, T, R, Status) :-
         )
     ).
 
-%   flush_pending(+Q0, -Q): Q0 with its pending instances (in the order
-%   they were found) moved to the sorted list or the heap.  A large batch
-%   arriving when the sorted list is empty becomes that list, with what
-%   the heap held, sorted by default index (keysort/2 is stable, so the
-%   instances of one default stay in the order they were found, the
-%   heap's first): every instance in the heap was then found after every
-%   instance in the sorted list.  Other batches go to the heap, with the
-%   priority DefaultIndex << 32 + Seq.
+%!  flush_pending(+Q0, -Q).
+%
+%   Q0 with its pending instances (in the order they were found) moved to
+%   the sorted list or the heap.  A large batch arriving when the sorted
+%   list is empty becomes that list, with what the heap held, sorted by
+%   default index (keysort/2 is stable, so the instances of one default stay
+%   in the order they were found, the heap's first): every instance in the
+%   heap was then found after every instance in the sorted list.  Other
+%   batches go to the heap, with the priority DefaultIndex << 32 + Seq.
 
 flush_pending(Q, Q) :-
     arg(3, Q, []),
@@ -743,10 +913,19 @@ flush_pending(q(Sorted0, Heap0, Pending, Seq0), q(Sorted, Heap, [], Seq)) :-
         heap_add_all(Batch, Seq0, Seq, Heap0, Heap)
     ).
 
+%!  by_index(+Prioritised, +Tail, -Indexed) is det.
+%
+%   The heap's Priority-Cand pairs as DefaultIndex-Cand, followed by Tail.
+
 by_index([], Tail, Tail).
 by_index([P-Cand|Ps], Tail, [Idx-Cand|Is]) :-
     Idx is P >> 32,
     by_index(Ps, Tail, Is).
+
+%!  heap_add_all(+Batch, +Seq0, -Seq, +Heap0, -Heap) is det.
+%
+%   Adds each Idx-Cand of Batch to the heap with the priority Idx << 32
+%   \/ Seq, Seq counting up from Seq0.
 
 heap_add_all([], Seq, Seq, Heap, Heap).
 heap_add_all([Idx-Cand|T], Seq0, Seq, Heap0, Heap) :-
@@ -755,12 +934,20 @@ heap_add_all([Idx-Cand|T], Seq0, Seq, Heap0, Heap) :-
     add_to_heap(Heap0, Priority, Cand, Heap1),
     heap_add_all(T, Seq1, Seq, Heap1, Heap).
 
-%   pop_candidate(+Q0, -Idx, -Cand, -Q): the instance of the lowest
-%   default index, the first found among those of that default (the
-%   sorted list's first on a tie, as the heap's are found later).
+%!  pop_candidate(+Q0, -Idx, -Cand, -Q).
+%
+%   The instance of the lowest default index, the first found among those of
+%   that default (the sorted list's first on a tie, as the heap's are found
+%   later).
 
 pop_candidate(q(Sorted, Heap, [], Seq), Idx, Cand, q(Sorted1, Heap1, [], Seq)) :-
     pop_sorted_or_heap(Sorted, Heap, Idx, Cand, Sorted1, Heap1).
+
+%!  pop_sorted_or_heap(+Sorted, +Heap, -Idx, -Cand, -Sorted1, -Heap1)
+%!      is semidet.
+%
+%   pop_candidate/4 on the queue's sorted list and heap; fails when both
+%   are empty.
 
 pop_sorted_or_heap(Sorted, Heap, Idx, Cand, Sorted1, Heap1) :-
     (   Sorted = [Idx0-Cand0|Rest]
@@ -777,59 +964,59 @@ pop_sorted_or_heap(Sorted, Heap, Idx, Cand, Sorted1, Heap1) :-
         Sorted1 = []
     ).
 
-%   try_consequent(+Cand, +Status, +S0, -Result) is det.
-%   Adds the instance's consequent and closes.  Result is ok(S), S
-%   recording it applied, or the conflict, the store then being back to
-%   that of S0.
+%!  try_consequent(+Cand, +Status, +S0, -Result) is det.
+%
+%   Adds the instance's consequent and closes.  Result is ok(S), S recording
+%   it applied, or the conflict, the store then being back to that of S0.
 
 try_consequent(cand(Label, C, Prems), Status, S0, Result) :-
     By = by(Label, default, Prems),
     (   Status = clash(CL, CBy)
-    ->  arg(2, S0, Log),
+    ->  state_log(S0, Log),
         Result = conflict(C, By, CL, CBy, Log)
     ;   add_and_close([C-By], S0, R),
         (   R = ok(S1)
         ->  add_applied(Label, C, S1, S),
             Result = ok(S)
-        ;   arg(5, R, Log),
-            arg(2, S0, Log0),
+        ;   conflict_log(R, Log),
+            state_log(S0, Log0),
             undo_to(Log, Log0),
             Result = R
         )
     ).
 
-%   blocked_state(+Key, +Cand, +Conflict, +S0, -S): S0 with the instance
-%   blocked (and refused) after try_consequent/4 found Conflict.
+%!  blocked_state(+Key, +Cand, +Conflict, +S0, -S).
+%
+%   S0 with the instance blocked (and refused) after try_consequent/4 found
+%   Conflict.
 
 blocked_state(Key, Cand, Conflict, S0, S) :-
     record_blocked(Cand, Conflict, S0, S1),
     refuse(Key, S1, S).
 
+%!  record_blocked(+Cand, +Conflict, +S0, -S) is det.
+%
+%   S0 with the instance recorded as blocked by what blocker/3 finds in
+%   Conflict.
+
 record_blocked(cand(Label, C, _), Conflict, S0, S) :-
     blocker(Conflict, BLit, BRule),
     add_blocked(blk(Label, C, BLit, BRule), S0, S).
 
-add_applied(Label, C, st(O, G, N, Q, D, A, B),
-            st(O, G, N, Q, D, [app(Label, C)|A], B)).
-
-add_blocked(Blk, st(O, G, N, Q, D, A, B),
-            st(O, G, N, Q, D, A, [Blk|B])).
-
-refuse(Key, st(O, G, N, Q, D, A, B), st(O, G, N, Q, [Key|D], A, B)) :-
-    nb_getval(nmr_refused, R),
-    trie_insert(R, Key, true).
-
-state_refusals(st(_, _, _, _, D, _, _), D).
-
-%   unrefuse_to(+Refusals, +Refusals0): removes the refusals of Refusals
-%   made after Refusals0 (a tail of it).
+%!  unrefuse_to(+Refusals, +Refusals0).
+%
+%   Removes the refusals of Refusals made after Refusals0 (a tail of it).
 
 unrefuse_to(D, D0) :-
     (   D == D0
     ->  true
-    ;   nb_getval(nmr_refused, R),
+    ;   store_refused(R),
         unrefuse_to(D, D0, R)
     ).
+
+%!  unrefuse_to(+Refusals, +Refusals0, +RefusedTrie) is det.
+%
+%   unrefuse_to/2 on the trie of refusals RefusedTrie.
 
 unrefuse_to(D, D0, R) :-
     (   D == D0
@@ -839,20 +1026,20 @@ unrefuse_to(D, D0, R) :-
         unrefuse_to(D1, D0, R)
     ).
 
-state_log(st(_, G, _, _, _, _, _), G).
-
-%   undo_to(+Log, +Log0): removes from the store what was added after Log0
-%   (a tail of Log).
+%!  undo_to(+Log, +Log0).
+%
+%   Removes from the store what was added after Log0 (a tail of Log).
 
 undo_to(Log, Log0) :-
-    facts_trie(T),
-    b_getval(nmr_ix, Ix),
+    store_facts(T),
+    store_index(Ix),
     undo_to(Log, Log0, T, Ix).
 
-%   blocker(+Conflict, -Literal, -RuleLabel): the literal that blocks a
-%   consequent, called once the attempt is undone: the derived literal it
-%   contradicts when that one is still derived (it was there before the
-%   attempt), else the literal the attempt derived.
+%!  blocker(+Conflict, -Literal, -RuleLabel).
+%
+%   The literal that blocks a consequent, called once the attempt is undone:
+%   the derived literal it contradicts when that one is still derived (it
+%   was there before the attempt), else the literal the attempt derived.
 
 blocker(conflict(false, by(Label, _, _), none, none, _), false, Label) :- !.
 blocker(conflict(L, by(LLabel, _, _), CL, by(CLabel, _, _), _), BLit, BRule) :-
@@ -1004,8 +1191,8 @@ safe_instance(Plan, Idx-_) :-
 
 apply_one_safe(Idx-Cand, S0, S) :-
     Cand = cand(_, C, _),
-    nb_getval(nmr_facts, T),
-    nb_getval(nmr_refused, R),
+    store_facts(T),
+    store_refused(R),
     (   candidate_status(Idx, C, T, R, Status)
     ->  try_consequent(Cand, Status, S0, Res),
         (   Res = ok(S)
@@ -1070,7 +1257,7 @@ still_blockable([Idx-Cand|T], Plan, Open) :-
     ->  Open = Open1
     ;   Plan = plan(_, Fixed),
         rb_lookup(NC, Js, Fixed),
-        nb_getval(nmr_refused, R),
+        store_refused(R),
         member(J, Js),
         \+ trie_lookup(R, J-NC, _)
     ->  Open = [Idx-Cand|Open1]
@@ -1101,8 +1288,8 @@ still_blockable([Idx-Cand|T], Plan, Open) :-
 
 components(S, Groups) :-
     queued_in_order(S, Queued),
-    nb_getval(nmr_facts, T),
-    nb_getval(nmr_refused, R),
+    store_facts(T),
+    store_refused(R),
     split_choices(Queued, T, R, Free, Clashing),
     Free = [_, _|_],
     state_literals(S, Lits),
@@ -1161,6 +1348,11 @@ number_components([V-_|Ks], N0, N) :-
 %   beyond it the search runs as one component.
 
 max_possible_literals(200000).
+
+%   The tables of one grounding (P's literals, positive and negative, and
+%   the rule instances over P): scratch of one goal, emptied before and
+%   after it, kept here as nmr_check keeps the tables of one check (no
+%   state outlives the goal; see nmr_engine_state).
 
 :- thread_local possible_p/1, possible_n/1, possible_inst/2.
 
@@ -1521,12 +1713,11 @@ predecessors(Keys, Pred, Next) :-
 %   body key of, Cons the consequent keys of the defaults in order.
 
 conflict_graph(Graph) :-
-    flag(nmr_theory_generation, Gen, Gen),
-    (   nb_current(nmr_conflict_graph, graph(Gen0, Graph0)),
-        Gen0 == Gen
+    theory_generation(Gen),
+    (   cached_conflict_graph(Gen, Graph0)
     ->  Graph = Graph0
     ;   build_conflict_graph(Graph),
-        nb_setval(nmr_conflict_graph, graph(Gen, Graph))
+        cache_conflict_graph(Gen, Graph)
     ).
 
 build_conflict_graph(g(Rules, ByBody, Cons)) :-
@@ -1580,7 +1771,7 @@ all_blocked([Cand|T], S0, S) :-
 %   without refusals.
 
 consequent_status(C, Status) :-
-    nb_getval(nmr_facts, T),
+    store_facts(T),
     (   C = ~(K)
     ->  (   trie_lookup(T, K, V),
             V =\= 0
@@ -1598,31 +1789,6 @@ consequent_status(C, Status) :-
         ;   Status = free
         )
     ).
-
-%!  state_literals(+State, -Literals) is det.
-%
-%   The literals of State in the order they were derived.
-
-state_literals(st(O, _, _, _, _, _, _), Ls) :- reverse(O, Ls).
-
-%!  state_applied(+State, -Applied) is det.
-%
-%   app(Label, Consequent) for each applied instance, in order.
-
-state_applied(st(_, _, _, _, _, A, _), As) :- reverse(A, As).
-
-%!  state_applied_recent(+State, -Applied) is det.
-%
-%   As state_applied/2, most recent first.
-
-state_applied_recent(st(_, _, _, _, _, A, _), A).
-
-%!  state_blocked(+State, -Blocked) is det.
-%
-%   blk(Label, Consequent, BlockingLiteral, BlockingRule) for each blocked
-%   instance, in the order they were tried.
-
-state_blocked(st(_, _, _, _, _, _, B), Bs) :- reverse(B, Bs).
 
 %!  derivation(+Literal, -Derivation) is semidet.
 %
@@ -1647,8 +1813,16 @@ by_derivation(L, By, D) :-
     max_derivation_steps(Steps),
     by_derivation(L, By, Depth, Steps, _, D).
 
+%!  max_derivation_depth(-Depth) is det.
+%!  max_derivation_steps(-Steps) is det.
+
 max_derivation_depth(1000).
 max_derivation_steps(10000).
+
+%!  by_derivation(+L, +By, +Depth, +Steps0, -Steps, -Derivation) is det.
+%
+%   by_derivation/3 within Depth levels and Steps0 steps, Steps those
+%   left.
 
 by_derivation(L, by(Label, Kind, Prems), Depth, B0, B, d(L, Label, Kind, Ds)) :-
     (   Prems == []
@@ -1659,6 +1833,11 @@ by_derivation(L, by(Label, Kind, Prems), Depth, B0, B, d(L, Label, Kind, Ds)) :-
         premise_derivations(Prems, Depth1, B0, B, Ds)
     ;   Ds = cut, B = B0
     ).
+
+%!  premise_derivations(+Premises, +Depth, +Steps0, -Steps, -Ds) is det.
+%
+%   The derivations of Premises, each from the store (a premise no longer
+%   derived is d(L, unknown, rule, [])).
 
 premise_derivations([], _, B, B, []).
 premise_derivations([L|Ls], Depth, B0, B, [D|Ds]) :-
@@ -1672,22 +1851,26 @@ premise_derivations([L|Ls], Depth, B0, B, [D|Ds]) :-
 
 %   The store.
 
-%   holds(+Literal) is semidet: Literal is derived.
+%!  holds(+Literal) is semidet.
+%
+%   Literal is derived.
 
 holds(~(A)) :-
     !,
-    nb_getval(nmr_facts, T),
+    store_facts(T),
     trie_lookup(T, A, V),
     V < 0.
 holds(A) :-
-    nb_getval(nmr_facts, T),
+    store_facts(T),
     trie_lookup(T, A, V),
     V > 0.
 
-%   fact_by(+Literal, -By) is semidet: the derivation of a derived literal.
+%!  fact_by(+Literal, -By) is semidet.
+%
+%   The derivation of a derived literal.
 
 fact_by(L, By) :-
-    nb_getval(nmr_facts, T),
+    store_facts(T),
     (   L = ~(A)
     ->  trie_lookup(T, A, V),
         V < 0,
@@ -1705,28 +1888,32 @@ fact_by(L, By) :-
 %   0, never deleted.)
 
 store_size(N) :-
-    facts_trie(T),
+    store_facts(T),
     aggregate_all(count, (trie_gen(T, _, V), V =\= 0), N).
 
-%   add_and_close(+Pending, +S0, -Result): adds the literals L-By of
-%   Pending and closes under the W rules, queueing the defaults they make
-%   applicable.  Result is ok(S) or conflict(L, ByL, CL, ByCL, Log), Log
-%   the store's log when the conflict was found.
+%!  add_and_close(+Pending, +S0, -Result).
+%
+%   Adds the literals L-By of Pending and closes under the W rules, queueing
+%   the defaults they make applicable.  Result is ok(S) or conflict(L, ByL,
+%   CL, ByCL, Log), Log the store's log when the conflict was found.
 
-add_and_close(Items, st(O0, G0, N0, q(So, H, P0, Seq), D, A, B), Result) :-
-    nb_getval(nmr_facts, T),
-    b_getval(nmr_ix, Ix),
-    b_getval(nmr_by, By),
-    news(Items, T, Ix, By, O0, G0, N0, Q, Q, P0, R),
-    (   R = ok(O, G, N, P)
-    ->  Result = ok(st(O, G, N, q(So, H, P, Seq), D, A, B))
+add_and_close(Items, st(Order0, Log0, Count0, q(Sorted, Heap, Pending0, Seq),
+                        Refusals, Applied, Blocked), Result) :-
+    store_facts(T),
+    store_index(Ix),
+    store_derivations(By),
+    news(Items, T, Ix, By, Order0, Log0, Count0, Agenda, Agenda, Pending0, R),
+    (   R = ok(Order, Log, Count, Pending)
+    ->  Result = ok(st(Order, Log, Count, q(Sorted, Heap, Pending, Seq),
+                       Refusals, Applied, Blocked))
     ;   Result = R
     ).
 
-%   news(+Items, +T, +Ix, +H, +O0, +G0, +N0, +Q, ?QT, +P0, -Result): adds
-%   each L-By of Items that is not derived yet, appending it to the agenda
-%   Q-QT, then closes (close_queue/10).  Result is ok(O, G, N, P) (order,
-%   log, count, pending instances) or the conflict.
+%!  news(+Items, +T, +Ix, +H, +O0, +G0, +N0, +Q, ?QT, +P0, -Result).
+%
+%   Adds each L-By of Items that is not derived yet, appending it to the
+%   agenda Q-QT, then closes (close_queue/10).  Result is ok(O, G, N, P)
+%   (order, log, count, pending instances) or the conflict.
 
 news([], T, Ix, H, O, G, N, Q, QT, P, R) :-
     close_queue(Q, QT, T, Ix, H, O, G, N, P, R).
@@ -1760,9 +1947,10 @@ news([L-By|Xs], T, Ix, H, O0, G0, N0, Q, QT, P, R) :-
         news(Xs, T, Ix, H, [L|O0], G, N, Q, QT1, P, R)
     ).
 
-%   fresh(+L, +By, +T, +Ix, +H, +O0, +G0, +N0, -Result): news/11 for the
-%   one literal L (not `false`), which is known to be neither derived nor
-%   contradicted (candidate_status/5 just looked it up).
+%!  fresh(+L, +By, +T, +Ix, +H, +O0, +G0, +N0, -Result).
+%
+%   News/11 for the one literal L (not `false`), which is known to be
+%   neither derived nor contradicted (candidate_status/5 just looked it up).
 
 fresh(L, By, T, Ix, H, O0, G0, N0, R) :-
     N is N0 + 1,
@@ -1772,11 +1960,12 @@ fresh(L, By, T, Ix, H, O0, G0, N0, R) :-
     ),
     close_queue([L|Q], Q, T, Ix, H, [L|O0], G, N, [], R).
 
-%   add_positive(+L, +N, +By, +T, +Ix, +H, +G0, -G) and
-%   add_negative(+L, +A, +N, +By, +T, +Ix, +H, +G0, -G): store the new
-%   literal L (L = ~A) as number N derived by By, in the trie, the
-%   derivations and its index slot, G being the log G0 with what they
-%   added.
+%!  add_positive(+L, +N, +By, +T, +Ix, +H, +G0, -G) is det.
+%!  add_negative(+L, +A, +N, +By, +T, +Ix, +H, +G0, -G) is det.
+%
+%   Store the new literal L (L = ~A) as number N derived by By, in the
+%   trie, the derivations and its index slot, G being the log G0 with what
+%   they added.
 
 add_positive(L, N, By, T, Ix, H, G0, G) :-
     trie_update(T, L, N),
@@ -1803,10 +1992,11 @@ add_negative(L, A, N, By, T, Ix, H, G0, G) :-
     ;   G = [A|G0]
     ).
 
-%   close_queue(+Q, ?QT, +T, +Ix, +H, +O, +G, +N, +P, -Result): fires the
-%   literals of the agenda Q-QT in turn.  A literal that no body mentions
-%   has no clause of fire_p/7 or fire_n/7 (a clause for every other literal
-%   would leave a choice point at each call).
+%!  close_queue(+Q, ?QT, +T, +Ix, +H, +O, +G, +N, +P, -Result).
+%
+%   Fires the literals of the agenda Q-QT in turn.  A literal that no body
+%   mentions has no clause of fire_p/7 or fire_n/7 (a clause for every other
+%   literal would leave a choice point at each call).
 
 close_queue(Q, QT, T, Ix, H, O, G, N, P, R) :-
     (   Q == QT
@@ -1824,18 +2014,21 @@ close_queue(Q, QT, T, Ix, H, O, G, N, P, R) :-
         news(News, T, Ix, H, O, G, N, Q1, QT, P1, R)
     ).
 
-%   rev_append(+Xs, +Tail, -List): List is the reverse of Xs, then Tail.
+%!  rev_append(+Xs, +Tail, -List).
+%
+%   List is the reverse of Xs, then Tail.
 
 rev_append([], L, L).
 rev_append([X|Xs], L0, L) :-
     rev_append(Xs, [X|L0], L).
 
-%   size_guard(+Grows, +Literal, +Label): a rule whose head builds compound
-%   arguments may derive ever larger literals (p(X) -> p(s(X))); comparing
-%   and hashing them would cost time out of proportion with the inference
-%   count, so a literal of more than max_literal_size/1 nodes (counted as
-%   a tree) is a resource error.  Other rules only pass on terms that
-%   already occur (nmr_loader).
+%!  size_guard(+Grows, +Literal, +Label).
+%
+%   A rule whose head builds compound arguments may derive ever larger
+%   literals (p(X) -> p(s(X))); comparing and hashing them would cost time
+%   out of proportion with the inference count, so a literal of more than
+%   max_literal_size/1 nodes (counted as a tree) is a resource error.  Other
+%   rules only pass on terms that already occur (nmr_loader).
 
 size_guard(no, _, _).
 size_guard(yes, L, Label) :-
@@ -1844,11 +2037,22 @@ size_guard(yes, L, Label) :-
     ;   too_large(L, Label)
     ).
 
+%!  max_literal_size(-Nodes) is det.
+
 max_literal_size(1000).
+
+%!  small_literal(+L) is semidet.
+%
+%   L has at most max_literal_size/1 nodes.
 
 small_literal(L) :-
     max_literal_size(Max),
     size_within(L, Max, _).
+
+%!  size_within(+T, +B0, -B) is semidet.
+%!  args_within(+I, +Arity, +T, +B0, -B) is semidet.
+%
+%   T (its arguments from I on) has fewer than B0 nodes, B0 - B of them.
 
 size_within(T, B0, B) :-
     B0 > 0,
@@ -1868,8 +2072,10 @@ args_within(I, Arity, T, B0, B) :-
         args_within(I2, Arity, T, B1, B)
     ).
 
-%   integer_guard(+Label): the rule Label computed an integer of more
-%   than max_digits/1 digits (see nmr_loader, comparison_code/3).
+%!  integer_guard(+Label).
+%
+%   The rule Label computed an integer of more than max_digits/1 digits (see
+%   nmr_loader, comparison_code/3).
 
 integer_guard(Label) :-
     max_digits(D),
@@ -1878,8 +2084,10 @@ integer_guard(Label) :-
            [Label, D]),
     throw(nmr_error(resource, Msg)).
 
-%   power_guard(+Op, +A, +B, +Label): A Op B (Op one of ^, **, <<, >>)
-%   is an integer of at most max_digits/1 digits, or not an integer.
+%!  power_guard(+Op, +A, +B, +Label).
+%
+%   A Op B (Op one of ^, **, <<, >>) is an integer of at most max_digits/1
+%   digits, or not an integer.
 
 power_guard(Op, A, B, Label) :-
     (   integer(A), integer(B),
@@ -1893,6 +2101,10 @@ power_guard(Op, A, B, Label) :-
     ;   true
     ).
 
+%!  result_bits(+Op, +A, +B, -Bits) is semidet.
+%
+%   About the bits of A Op B; fails when it cannot be large.
+
 result_bits(Op, A, B, Bits) :-
     (   ( Op == (^) ; Op == (**) )
     ->  B > 1,
@@ -1905,6 +2117,11 @@ result_bits(Op, A, B, Bits) :-
     ->  A =\= 0,
         Bits is -B + msb(abs(A))
     ).
+
+%!  too_large(+L, +Label) is det.
+%
+%   Throws the resource error of a literal L of more than
+%   max_literal_size/1 nodes derived by rule Label.
 
 too_large(L, Label) :-
     max_literal_size(Max),

@@ -33,6 +33,8 @@ written by literal_text/2 reads back as the same term with parse_literal/2.
 :- op(1050, xfx, :>).
 :- op(900, fy, ~).
 
+:- use_module(engine_state).
+
 %!  nmr_read_options(-VarNames, -Options) is det.
 %
 %   Options for read_term/3 that read with the rule language's operators,
@@ -90,10 +92,11 @@ parse_literal(Text, Literal) :-
         throw(nmr_error(invalid_argument, Msg))
     ).
 
-%   read_literal_text(+Text, -Term, -Rest): Term is read from Text as
-%   term_string/3 reads it (a final "." is optional); Rest is what follows
-%   it, blanks and a final "." removed: "" unless Text holds more than one
-%   term ("p. q" is not read as p).
+%!  read_literal_text(+Text, -Term, -Rest).
+%
+%   Term is read from Text as term_string/3 reads it (a final "." is
+%   optional); Rest is what follows it, blanks and a final "." removed: ""
+%   unless Text holds more than one term ("p. q" is not read as p).
 
 read_literal_text(Text, Term, Rest) :-
     nmr_read_options(_, Options),
@@ -153,6 +156,13 @@ nesting_within(Term, Depth) :-
     max_nesting(Max),
     nesting(Term, Max, Depth).
 
+%!  nesting(+Term, +Max, -Depth) is semidet.
+%!  args_nesting(+I, +Arity, +Term, +Max, +Depth0, -Depth) is semidet.
+%
+%   Depth is how deep Term (its arguments from I on, the deepest so far
+%   Depth0) nests, at most Max levels; a list's elements and a
+%   conjunction's goals count as one level.
+
 nesting(T, Max, D) :-
     (   compound(T)
     ->  Max > 0,
@@ -192,8 +202,11 @@ long_number(Text, Line) :-
     split_string(Text, "\n", "", Lines),
     long_number_line(Lines, Max, 1, 0, 0, Line).
 
-%   The lines are walked one at a time, as code lists: string_code/3 is
-%   not constant time.  Run is the length of the run of digits so far,
+%!  long_number_line(+Lines, +Max, +N, +Run0, +Prev0, -Line) is semidet.
+%
+%   The first of Lines (line N on) on which a run of digits grows beyond
+%   Max.  The lines are walked one at a time, as code lists: string_code/3
+%   is not constant time.  Run is the length of the run of digits so far,
 %   Prev the code before (a newline between lines).
 
 long_number_line([L|Ls], Max, N, Run0, Prev0, Line) :-
@@ -204,8 +217,10 @@ long_number_line([L|Ls], Max, N, Run0, Prev0, Line) :-
     ;   Line = N
     ).
 
-%   digit_runs(+Codes, +Max, +Run0, +Prev0, -Run, -Prev) fails when a run
-%   grows beyond Max; Run and Prev are those after the line's newline.
+%!  digit_runs(+Codes, +Max, +Run0, +Prev0, -Run, -Prev) is semidet.
+%
+%   Fails when a run grows beyond Max; Run and Prev are those after the
+%   line's newline.
 
 digit_runs([], _, Run0, Prev0, Run, Prev) :-
     (   Prev0 == 0'_
@@ -230,14 +245,7 @@ syntax_message(error(syntax_error(What), _), Why) :-
     !,
     format(string(Why), "~w", [What]).
 syntax_message(E, Why) :-
-    message_to_codes(E, Why).
-
-message_to_codes(E, Text) :-
-    catch(( message_to_codes_(E, Text) ), _, format(string(Text), "~q", [E])).
-
-message_to_codes_(E, Text) :-
-    '$messages':translate_message(E, Lines, []),
-    with_output_to(string(Text), print_message_lines(current_output, '', Lines)).
+    catch(message_to_string(E, Why), _, format(string(Why), "~q", [E])).
 
 %!  literal(@Term) is semidet.
 %
@@ -252,11 +260,19 @@ literal(Term) :-
     ;   atom_literal(Term)
     ).
 
+%!  atom_literal(@Term) is semidet.
+%
+%   Term is an atom or compound usable as a positive literal.
+
 atom_literal(A) :-
     callable(A),
     \+ connective(A),
     A \== true,
     A \== false.
+
+%!  connective(@Term) is semidet.
+%
+%   Term's principal functor is one of the language's connectives.
 
 connective(_ :: _).
 connective(_ :> _).
@@ -306,6 +322,10 @@ first_texts_reversed(N, Literals, Texts) :-
     text_cache(Cache),
     texts_reversed(N, Literals, Cache, [], Texts).
 
+%!  texts_reversed(+N, +Literals, +Cache, +Acc, -Texts) is det.
+%
+%   first_texts_reversed/3 with the text cache Cache, followed by Acc.
+
 texts_reversed(N, Ls, Cache, Acc, Texts) :-
     (   N =:= 0
     ->  Texts = Acc
@@ -319,6 +339,11 @@ texts_reversed(N, Ls, Cache, Acc, Texts) :-
         )
     ).
 
+%!  texts(+Literals, +Cache, -Texts) is det.
+%
+%   literal_texts/2 with the text cache Cache (written texts may replace
+%   it: text_cache/1 gives the one in force).
+
 texts([], _, []).
 texts([L|Ls], Cache, [T|Ts]) :-
     (   trie_lookup(Cache, L, T0)
@@ -329,24 +354,15 @@ texts([L|Ls], Cache, [T|Ts]) :-
         texts(Ls, Cache1, Ts)
     ).
 
-%   The texts of the literals written lately, in a trie (the global
-%   variable nmr_texts, of the thread that writes): the same literals come
+%   The texts of the literals written lately, in a trie (text_cache/1 of
+%   nmr_engine_state, of the thread that writes): the same literals come
 %   back every decision cycle, and writing a term costs far more than
 %   finding it here.  The cache is replaced by an empty one when it holds
 %   max_cached_texts/1.  Only ground literals are cached (a trie holds
 %   variants, not instances).
 
-text_cache(Cache) :-
-    (   nb_current(nmr_texts, Cache0)
-    ->  Cache = Cache0
-    ;   new_text_cache,
-        nb_getval(nmr_texts, Cache)
-    ).
-
-new_text_cache :-
-    trie_new(Cache),
-    nb_setval(nmr_texts, Cache).
-
+%!  max_cached_texts(-Max) is det.
+%
 %   As with the store's trie (max_released/1 in nmr_extension), a literal
 %   holding a number computed from the observations is new almost every
 %   cycle: the bound is what keeps the cache (and the atoms it holds) to a
@@ -354,13 +370,17 @@ new_text_cache :-
 
 max_cached_texts(20000).
 
+%!  remember_text(+Cache, +Literal, +Text) is det.
+%
+%   Keeps Text as the text of Literal when it is ground, in Cache or, when
+%   Cache holds max_cached_texts/1, in a new one.
+
 remember_text(Cache, Literal, Text) :-
     (   ground(Literal)
     ->  trie_property(Cache, value_count(N)),
         max_cached_texts(Max),
         (   N >= Max
-        ->  new_text_cache,
-            nb_getval(nmr_texts, Cache1)
+        ->  new_text_cache(Cache1)
         ;   Cache1 = Cache
         ),
         trie_insert(Cache1, Literal, Text)

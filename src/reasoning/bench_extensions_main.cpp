@@ -36,6 +36,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -47,6 +48,7 @@
 
 #include "bench_theories.h"
 #include "eval_options.h"
+#include "nmr_deliberation/common/arguments.h"
 #include "nmr_deliberation/reasoning/engine.h"
 
 extern char** environ;
@@ -145,6 +147,7 @@ struct Child {
 Child Run(const std::vector<std::string>& args, const std::string& out_path,
           const std::string& err_path) {
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (const std::string& a : args)
     argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -314,26 +317,19 @@ bool Measure(Engine& engine, const Theory& theory, int max,
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   std::string nmr_dir = NMR_SOURCE_DIR "/rules/nmr";
   int max = 1000;
   bool quick = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--nmr-dir" && i + 1 < argc) {
-      nmr_dir = argv[++i];
-    } else if (arg == "--max" && i + 1 < argc) {
-      max = std::atoi(argv[++i]);
-    } else if (arg == "--quick") {
-      quick = true;
-    } else {
-      std::cerr << "usage: nmr_bench_extensions [--nmr-dir DIR] [--max N] "
-                   "[--quick]\n";
-      return 1;
-    }
-  }
-  if (max < 1) {
-    std::cerr << "nmr_bench_extensions: --max needs a positive integer\n";
+  auto parsed = nmr_deliberation::ArgumentParser()
+                    .Value("--nmr-dir", &nmr_dir)
+                    .PositiveInteger("--max", &max)
+                    .Flag("--quick", &quick)
+                    .ParseOptionsOnly(argc, argv);
+  if (!parsed) {
+    std::cerr << "nmr_bench_extensions: " << parsed.error().message
+              << "\nusage: nmr_bench_extensions [--nmr-dir DIR] [--max N] "
+                 "[--quick]\n";
     return 1;
   }
   std::string folder_pattern =
@@ -431,4 +427,7 @@ int main(int argc, char** argv) {
   std::error_code ec;
   fs::remove_all(scratch, ec);
   return disagreements == 0 ? 0 : 3;
+} catch (const std::exception& e) {
+  std::cerr << "nmr_bench_extensions: internal error: " << e.what() << "\n";
+  return 4;
 }

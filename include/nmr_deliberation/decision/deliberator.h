@@ -63,9 +63,6 @@ struct WhatIfAnswer {
   std::vector<std::string> no_longer_blocked;
 };
 
-// Multi-line text of a derivation, one literal per line, premises indented.
-std::string FormatDerivation(const reasoning::Derivation& derivation);
-
 // How many extensions the theory has under the latest cycle's W_obs and
 // the literals on which they differ (held by some of them, not all),
 // sorted: the choices the priority order settled.
@@ -83,7 +80,7 @@ class Deliberator {
   // outlive the Deliberator, which uses the engine from the calling thread
   // and sets its static facts and observations.
   Deliberator(DeliberatorOptions options, Mission mission,
-              ProblemWriter problem_writer, reasoning::Engine& engine,
+              ProblemWriter problem_writer, reasoning::Reasoner& engine,
               Planner& planner, Clock& clock);
 
   ObservationStore& observations() { return store_; }
@@ -224,7 +221,7 @@ class Deliberator {
   Mission mission_;
   std::vector<std::string> mission_facts_;
   ProblemWriter problem_writer_;
-  reasoning::Engine& engine_;
+  reasoning::Reasoner& engine_;
   Planner& planner_;
   Clock& clock_;
   ObservationStore store_;
