@@ -26,6 +26,16 @@ Engine& Load(const std::string& name, const std::string& text) {
   return engine;
 }
 
+// quaker(o<i>) and republican(o<i>) for i < k: k Nixon diamonds.
+std::vector<std::string> DiamondObservations(int k) {
+  std::vector<std::string> observed;
+  for (int i = 0; i < k; ++i) {
+    observed.push_back("quaker(o" + std::to_string(i) + ")");
+    observed.push_back("republican(o" + std::to_string(i) + ")");
+  }
+  return observed;
+}
+
 TEST(ExtensionSearchTest, UnblockableDefaultsNeedNoChoice) {
   // The chain of the engine benchmark (bench_theories.h), 100 stages.
   Engine& engine = Load("chain.pl", SyntheticTheory(400));
@@ -49,12 +59,7 @@ TEST(ExtensionSearchTest, IndependentDiamondsHaveTwoToTheKExtensions) {
                         "q :: quaker(X) :> pacifist(X).\n"
                         "r :: republican(X) :> ~pacifist(X).\n"
                         "w :: pacifist(X) -> dove(X).\n");
-  std::vector<std::string> observed;
-  for (int i = 0; i < 10; ++i) {
-    observed.push_back("quaker(o" + std::to_string(i) + ")");
-    observed.push_back("republican(o" + std::to_string(i) + ")");
-  }
-  ASSERT_TRUE(engine.SetObservations(observed).ok());
+  ASSERT_TRUE(engine.SetObservations(DiamondObservations(10)).ok());
   const auto all = engine.ComputeAllExtensions(5000);
   ASSERT_TRUE(all.ok()) << all.error().message;
   EXPECT_EQ(all->extensions.size(), 1024u);
@@ -82,12 +87,7 @@ TEST(ExtensionSearchTest, IndependentComponentsAreSearchedApart) {
                         "r :: republican(X) :> ~pacifist(X).\n"
                         "w :: pacifist(X) -> dove(X).\n"
                         "n :: ~pacifist(X) -> hawk(X).\n");
-  std::vector<std::string> observed;
-  for (int i = 0; i < 20; ++i) {
-    observed.push_back("quaker(o" + std::to_string(i) + ")");
-    observed.push_back("republican(o" + std::to_string(i) + ")");
-  }
-  ASSERT_TRUE(engine.SetObservations(observed).ok());
+  ASSERT_TRUE(engine.SetObservations(DiamondObservations(20)).ok());
   const auto all = engine.ComputeAllExtensions(1000);
   ASSERT_TRUE(all.ok()) << all.error().message;
   EXPECT_EQ(all->extensions.size(), 1000u);
