@@ -35,10 +35,12 @@ struct Options {
 constexpr const char* kUsage =
     "usage: nmr_check [--json] --contract FILE --properties FILE "
     "--mission FILE\n"
-    "                 [--max-cases N] [--counterexamples DIR] "
-    "[--nmr-dir DIR] RULEFILE...\n"
+    "                 [--all-extensions] [--brute-force] [--max-cases N]\n"
+    "                 [--counterexamples DIR] [--nmr-dir DIR] RULEFILE...\n"
     "Decides each property (Label :: Body -> Head) and the built-in checks\n"
-    "over every observation the skill layer can send.\n"
+    "over every observation the skill layer can send, in the priority\n"
+    "extension (--all-extensions: in every extension). --brute-force\n"
+    "evaluates every case, without pruning (small spaces only).\n"
     "exit: 0 all hold, 1 one fails, 2 one is undecided, 3 bad command line,\n"
     "      4 a file does not load, 5 the engine failed\n";
 
@@ -55,6 +57,10 @@ Expected<Options> ParseArguments(const std::vector<std::string>& args) {
     std::optional<std::string>* into = nullptr;
     if (arg == "--json") {
       options.json = true;
+    } else if (arg == "--all-extensions") {
+      options.check.all_extensions = true;
+    } else if (arg == "--brute-force") {
+      options.check.brute_force = true;
     } else if (arg == "--help" || arg == "-h") {
       options.help = true;
     } else if (arg == "--contract") {
