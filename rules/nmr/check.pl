@@ -119,7 +119,8 @@ cleanup :-
     retractall(inst(_, _, _, _)),
     retractall(threshold(_, _)),
     retractall(req(_, _)),
-    retractall(reach_memo(_, _)).
+    retractall(reach_memo(_, _)),
+    retractall(closure_cache(_, _)).
 
 %   --- the properties file ---------------------------------------------
 
@@ -162,16 +163,25 @@ possible_closure(Rules, Static, Space, Fixed) :-
     saturate(Rules).
 
 slot_seed(one(Id, Ls), Fixed, L) :-
-    (   Fixed = (Id=V)
+    (   fixed_value(Fixed, Id, V)
     ->  V \== absent, L = V
     ;   member(L, Ls)
     ).
 slot_seed(any(Id, L), Fixed, L) :-
-    Fixed \== (Id=absent).
+    \+ fixed_value(Fixed, Id, absent).
 slot_seed(number(Id, Form, Vars, _, _), Fixed, L) :-
-    Fixed \== (Id=absent),
+    \+ fixed_value(Fixed, Id, absent),
     copy_term(Form-Vars, L-Vs),
     number_placeholders(Vs, Id, 1).
+
+%   fixed_value(+Fixed, +Id, -V): slot Id is fixed to V (`all`, Id=V or a
+%   list of them).
+
+fixed_value(Id=V, Id, V) :- !.
+fixed_value(Fixed, Id, V) :-
+    is_list(Fixed),
+    memberchk(Id=V0, Fixed),
+    V = V0.
 
 number_placeholders([], _, _).
 number_placeholders(['$n'(Id, I)|Vs], Id, I) :-
@@ -263,6 +273,9 @@ property_atoms(user(Body, Head), Atoms) :-
 property_atoms(at_most_one, Atoms) :-
     findall(A, ( possible_instance(do_safe(X)), A = do_safe(X) ), As),
     sort(As, Atoms).
+property_atoms(fallback(C), Atoms) :-
+    findall(A, ( possible_instance(do_safe(X)), A = do_safe(X) ), As0),
+    sort([decision_failure(C)|As0], Atoms).
 property_atoms(fallback, Atoms) :-
     findall(A, ( possible_instance(do_safe(X)), A = do_safe(X) ), As0),
     findall(A, ( possible_instance(decision_failure(X)),
@@ -513,12 +526,39 @@ decide_all(Rules, Static, Space, Allowances, Options, Props, Report) :-
     ),
     nb_setval(nmr_check_cycle, Cycle),
     reach_cone(Rules, Static, Space, Cycle, Reach),
-    findall(Label-b(0, 0, 0, [], []), member(p(Label, _, _, _), Open),
+    % The fallback check is one property per cause: each then needs the
+    % branch of its own decision_failure literal only.
+    foldl(split_fallback(Cycle), Open, [], Open1r),
+    reverse(Open1r, Open1),
+    findall(Label-b(0, 0, 0, [], []), member(p(Label, _, _, _), Open1),
             Acc0),
     list_to_assoc(Acc0, A0),
     foldl(decide_branch(Rules, Static, Space, ObsSpace, Reach, Allowances,
-                        Options, Open), [absent|Cycle], A0, A),
+                        Options, Open1), [absent|Cycle], A0, A1),
+    merge_fallback(A1, A),
     maplist(property_report(Total, Proved, A, Options), Props, Report).
+
+split_fallback(Cycle, P, Acc0, Acc) :-
+    (   P = p(fallback, F, L, fallback)
+    ->  findall(p(fallback-C, F, L, fallback(C)),
+                member(decision_failure(C), Cycle), Ps),
+        reverse(Ps, RPs),
+        append(RPs, Acc0, Acc)
+    ;   Acc = [P|Acc0]
+    ).
+
+merge_fallback(A0, A) :-
+    assoc_to_list(A0, Pairs),
+    partition([K-_]>>(K = fallback-_), Pairs, Fs, Others),
+    (   Fs == []
+    ->  A = A0
+    ;   foldl([_-b(C, E, V, X, U), b(C0, E0, V0, X0, U0),
+               b(C1, E1, V1, X1, U1)]>>( C1 is C0 + C, E1 is E0 + E,
+                                        V1 is V0 + V, append(X, X0, X1),
+                                        append(U, U0, U1) ),
+              Fs, b(0, 0, 0, [], []), Merged),
+        list_to_assoc([fallback-Merged|Others], A)
+    ).
 
 property_report(Total, Proved, _, _, p(Label, File, Line, _),
                 result(Label, File, Line, counts(Total, Total, Total, 0),
@@ -562,60 +602,159 @@ closure_tables :-
 
 decide_branch(Rules, Static, Space, ObsSpace, Reach, Allowances, Options,
               Open, C, A0, A) :-
-    possible_closure(Rules, Static, Space, cycle=C),
-    closure_tables,
+    use_closure(Rules, Static, Space, [cycle=C]),
     (   nb_getval(nmr_check_all_extensions, true)
     ->  nb_setval(nmr_check_cone_mode, all_extensions)
     ;   nb_setval(nmr_check_cone_mode, priority)
     ),
-    foldl(property_branch(Static, ObsSpace, Reach, Allowances, Options, C),
-          Open, A0, A).
+    foldl(property_branch(Rules, Static, Space, ObsSpace, Reach, Allowances,
+                          Options, C),
+          Open, A0, A),
+    retractall(closure_cache(_, _)).
 
 %   property_branch(..., +C, +Property, +A0, -A): the cases of the branch
 %   C for one property.  A branch whose literal is outside the property's
 %   cone is settled by the branch `absent`: each of its cases derives the
 %   property's literals as the same case without the cycle's literal.
 
-property_branch(Static, ObsSpace, Reach, Allowances, Options, C,
-                p(Label, _, _, Kind), A0, A) :-
+property_branch(Rules, Static, Space, ObsSpace, Reach, Allowances, Options,
+                C, p(Label, _, _, Kind), A0, A) :-
     get_assoc(Label, A0, b(Cone0, E0, V0, Cx0, U0)),
+    property_atoms(Kind, Atoms),
+    cone(Kind, Atoms, Cone1),
+    required_literals(Kind, Required),
+    (   Kind = fallback(FC),
+        C \== decision_failure(FC)
+    ->  A = A0
+    ;   C \== absent,
+        \+ in_cone(Cone1, C)
+    ->  A = A0
+    ;   \+ cycle_allowed(Required, C)
+    ->  A = A0
+    ;   nb_setval(nmr_check_counts, counts(E0, V0, Cx0)),
+        nb_setval(nmr_check_more, U0),
+        nb_setval(nmr_check_cone_count, Cone0),
+        (   Kind == consistency
+        ->  % Cl(W_obs) is closed under the W rules alone: a literal only
+            % a default derives is not in it.
+            include([r(K, _, _, _, _, _)]>>(K \== default), Rules, Rules1),
+            Fixed = [w_only, cycle=C],
+            use_closure(Rules1, Static, Space, Fixed)
+        ;   Rules1 = Rules,
+            Fixed = [cycle=C]
+        ),
+        Ctx = ctx(Rules1, Static, Space, ObsSpace, Reach, Allowances, Options),
+        decide_node(Ctx, C, Fixed, Kind),
+        use_closure(Rules, Static, Space, [cycle=C]),
+        nb_getval(nmr_check_counts, counts(E, V, Cx)),
+        nb_getval(nmr_check_more, U),
+        nb_getval(nmr_check_cone_count, Cone2),
+        put_assoc(Label, A0, b(Cone2, E, V, Cx, U), A)
+    ).
+
+%   decide_node(+Ctx, +C, +Fixed, +Kind): the cases of the subspace where
+%   the slots of Fixed have their values, with the possible closure of
+%   that subspace in force.  When more than split_bound/1 cases are left,
+%   the slot of most classes is fixed to each of its classes in turn, each
+%   with its own possible closure, cone and classes (fixing the place
+%   leaves only the travels that start there, and so on); else the cases
+%   are evaluated.
+
+decide_node(Ctx, C, Fixed, Kind) :-
+    Ctx = ctx(Rules, Static, Space, ObsSpace, Reach, Allowances, Options),
     property_atoms(Kind, Atoms),
     cone(Kind, Atoms, Cone1),
     (   C == absent
     ->  Cone = Cone1
-    ;   in_cone(Cone1, C)
-    ->  union_cone(Cone1, Reach, Cone)
-    ;   Cone = none
+    ;   union_cone(Cone1, Reach, Cone)
     ),
     required_literals(Kind, Required),
-    (   Cone == none
-    ->  A = A0
-    ;   \+ cycle_allowed(Required, C)
-    ->  A = A0
-    ;   merge_any(Cone, Atoms, ObsSpace, Space1),
-        maplist(slot_values(Cone, Atoms), Space1, Values0),
-        product_of(Values0, ConeCount),
-        maplist(required_slot(Required, Cone, Atoms), Space1, Values0,
-                Values),
-        pairs_keys_values(SlotValues, Space1, Values),
-        product_of(Values, Evaluate),
-        Cone2 is Cone0 + ConeCount,
-        option_value(Options, max_cases, 2000000, Max),
-        option_value(Options, max_counterexamples, 3, MaxCx),
+    merge_any(Cone, Atoms, ObsSpace, Space1),
+    maplist(slot_values(Cone, Atoms), Space1, Values0),
+    maplist(required_slot(Required, Cone, Atoms), Space1, Values0, Values1),
+    maplist(fixed_slot(Fixed, Required), Space1, Values0, Values00),
+    maplist(fixed_slot(Fixed, Required), Space1, Values1, Values),
+    product_of(Values00, ConeCount),
+    pairs_keys_values(SlotValues, Space1, Values),
+    product_of(Values, Evaluate),
+    split_bound(Split),
+    option_value(Options, max_cases, 2000000, Max),
+    (   Evaluate > Split,
+        split_slot(SlotValues, Fixed, Id, Vs)
+    ->  forall(member(V, Vs),
+               ( Fixed1 = [Id=V|Fixed],
+                 use_closure(Rules, Static, Space, Fixed1),
+                 decide_node(Ctx, C, Fixed1, Kind) )),
+        use_closure(Rules, Static, Space, Fixed)
+    ;   nb_getval(nmr_check_cone_count, N0),
+        N is N0 + ConeCount,
+        nb_setval(nmr_check_cone_count, N),
         (   Evaluate > Max
         ->  largest_slots(SlotValues, Largest),
-            format(atom(W), "branch ~w: ~D cases left after pruning, above the bound of ~D (--max-cases); the largest slots: ~w",
-                   [C, Evaluate, Max, Largest]),
-            A1 = b(Cone2, E0, V0, Cx0, [W|U0])
-        ;   nb_setval(nmr_check_counts, counts(E0, V0, Cx0)),
-            nb_setval(nmr_check_more, U0),
+            format(atom(W), "~w: ~D cases left after pruning, above the bound of ~D (--max-cases); the largest slots: ~w",
+                   [Fixed, Evaluate, Max, Largest]),
+            nb_getval(nmr_check_more, U0),
+            nb_setval(nmr_check_more, [W|U0])
+        ;   option_value(Options, max_counterexamples, 3, MaxCx),
             evaluate_branch(C, SlotValues, Reach, Static, Kind, Allowances,
-                            MaxCx),
-            nb_getval(nmr_check_counts, counts(E, V, Cx)),
-            nb_getval(nmr_check_more, U),
-            A1 = b(Cone2, E, V, Cx, U)
-        ),
-        put_assoc(Label, A0, A1, A)
+                            MaxCx)
+        )
+    ).
+
+split_bound(20000).
+
+%   fixed_slot(+Fixed, +Required, +Slot, +Values0, -Values): a slot of
+%   Fixed takes its value only (none when a required literal excludes it).
+
+fixed_slot(Fixed, Required, Slot, Values0, Values) :-
+    slot_id(Slot, Id),
+    (   fixed_value(Fixed, Id, V)
+    ->  (   slot_literal(Slot, L), memberchk(L, Required), L \== V
+        ->  Values = []
+        ;   Values = [V]
+        )
+    ;   Values = Values0
+    ).
+
+%   split_slot(+SlotValues, +Fixed, -Id, -Values): the slot not yet fixed
+%   with the most values (at least two), not a number.
+
+split_slot(SlotValues, Fixed, Id, Vs) :-
+    findall(N-(Id0-Vs0), ( member(Slot-Vs0, SlotValues),
+                           Slot \= number(_, _, _, _, _),
+                           slot_id(Slot, Id0),
+                           \+ fixed_value(Fixed, Id0, _),
+                           length(Vs0, N), N > 1 ), Pairs),
+    Pairs \== [],
+    keysort(Pairs, Sorted),
+    last(Sorted, _-(Id-Vs)).
+
+%   use_closure(+Rules, +Static, +Space, +Fixed): the possible closure of
+%   the subspace Fixed in force, with its tables, computed once and kept.
+
+:- dynamic closure_cache/2.
+
+use_closure(Rules, Static, Space, Fixed) :-
+    msort(Fixed, Key),
+    (   closure_cache(Key, snap(P, I, T, N, R, S))
+    ->  retractall(poss(_)), retractall(inst(_, _, _, _)),
+        retractall(threshold(_, _)), retractall(needs(_, _)),
+        retractall(req(_, _)),
+        forall(member(X, P), assertz(poss(X))),
+        forall(member(inst(A1, A2, A3, A4), I), assertz(inst(A1, A2, A3, A4))),
+        forall(member(threshold(A1, A2), T), assertz(threshold(A1, A2))),
+        forall(member(needs(A1, A2), N), assertz(needs(A1, A2))),
+        forall(member(req(A1, A2), R), assertz(req(A1, A2))),
+        nb_setval(nmr_check_seeds, S)
+    ;   possible_closure(Rules, Static, Space, Fixed),
+        closure_tables,
+        findall(X, poss(X), P),
+        findall(inst(A1, A2, A3, A4), inst(A1, A2, A3, A4), I),
+        findall(threshold(A1, A2), threshold(A1, A2), T),
+        findall(needs(A1, A2), needs(A1, A2), N),
+        findall(req(A1, A2), req(A1, A2), R),
+        nb_getval(nmr_check_seeds, S),
+        assertz(closure_cache(Key, snap(P, I, T, N, R, S)))
     ).
 
 %   cycle_allowed(+Required, +C): the literals every derivation of the
@@ -914,6 +1053,7 @@ premises(user(Body, _), Alts) :-
                     findall(L, member(lit(L), Body), Lits) ), Alts0),
     sort(Alts0, Alts).
 premises(at_most_one, []).
+premises(fallback(C), [[decision_failure(C)]]).
 premises(fallback, Alts) :-
     findall([decision_failure(C)], poss(decision_failure(C)), Alts).
 premises(consistency, []).
@@ -1109,6 +1249,12 @@ violations(at_most_one, Lits, Offending) :-
     findall(do_safe(A), member(do_safe(A), Lits), Safe),
     (   Safe = [_, _|_]
     ->  Offending = [Safe]
+    ;   Offending = []
+    ).
+violations(fallback(C), Lits, Offending) :-
+    (   memberchk(decision_failure(C), Lits),
+        \+ member(do_safe(_), Lits)
+    ->  Offending = [[decision_failure(C)]]
     ;   Offending = []
     ).
 violations(fallback, Lits, Offending) :-
