@@ -166,8 +166,13 @@ class NmrCheckTest(unittest.TestCase):
             handle.write(broken)
         cx_dir = tempfile.mkdtemp()
         self.addCleanup(shutil.rmtree, cx_dir)
+        # p_water alone: the other properties do not read s_water's
+        # conclusion differently, and the run stays short.
+        properties = self.write(
+            "p_water :: resource(water_ingress, detected) -> "
+            "do_safe(shut_down).\n")
         code, out, err = check("--counterexamples", cx_dir,
-                               rules=auv_rules(folder))
+                               rules=auv_rules(folder), properties=properties)
         self.assertEqual(code, 1, err)
         water = results(out)["p_water"]
         self.assertEqual(water["verdict"], "fails")
