@@ -651,8 +651,9 @@ class Engine::Impl {
         !PL_cons_list(args + 3, option2, args + 3)) {
       return Malformed("check");
     }
-    for (auto [flag, name] : {std::pair{options.all_extensions, "all_extensions"},
-                              std::pair{options.brute_force, "brute_force"}}) {
+    for (auto [flag, name] :
+         {std::pair{options.all_extensions, "all_extensions"},
+          std::pair{options.brute_force, "brute_force"}}) {
       if (!flag) continue;
       term_t on = PL_new_term_ref();
       functor_t f = PL_new_functor(PL_new_atom(name), 1);
