@@ -42,6 +42,14 @@ enum class FailureCause {
   kSkillLayerSilent,
   kNoSkillStatus,
 };
+// Every FailureCause, in the order of the skill-layer contract's
+// decision_failure_causes.
+inline constexpr FailureCause kFailureCauses[] = {
+    FailureCause::kPlannerFailed,    FailureCause::kPlannerTimeout,
+    FailureCause::kUnsolvable,       FailureCause::kInconsistentObservations,
+    FailureCause::kNoVerifiedAction, FailureCause::kSkillLayerSilent,
+    FailureCause::kNoSkillStatus,
+};
 // "planner_failed", "planner_timeout", ...: the atom Cause.
 const char* FailureCauseName(FailureCause cause);
 

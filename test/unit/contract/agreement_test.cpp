@@ -192,13 +192,7 @@ TEST(ContractAgreementTest, DomainActionsAreTheSkills) {
 TEST(ContractAgreementTest, DecisionFailureCauses) {
   const contract::Contract contract = Shipped();
   std::vector<std::string> causes;
-  for (auto cause : {decision::FailureCause::kPlannerFailed,
-                     decision::FailureCause::kPlannerTimeout,
-                     decision::FailureCause::kUnsolvable,
-                     decision::FailureCause::kInconsistentObservations,
-                     decision::FailureCause::kNoVerifiedAction,
-                     decision::FailureCause::kSkillLayerSilent,
-                     decision::FailureCause::kNoSkillStatus}) {
+  for (decision::FailureCause cause : decision::kFailureCauses) {
     causes.emplace_back(decision::FailureCauseName(cause));
   }
   EXPECT_EQ(causes, contract.decision_failure_causes);

@@ -85,14 +85,7 @@ void ExpectLoadsAndBehaves(const std::string& folder,
 // extension has a do_safe: the fallback the node sends.
 void ExpectFallbackForEveryCause(const std::string& folder) {
   Engine& engine = SharedEngine();
-  for (decision::FailureCause cause :
-       {decision::FailureCause::kPlannerFailed,
-        decision::FailureCause::kPlannerTimeout,
-        decision::FailureCause::kUnsolvable,
-        decision::FailureCause::kInconsistentObservations,
-        decision::FailureCause::kNoVerifiedAction,
-        decision::FailureCause::kSkillLayerSilent,
-        decision::FailureCause::kNoSkillStatus}) {
+  for (decision::FailureCause cause : decision::kFailureCauses) {
     const std::string failure =
         std::string("decision_failure(") + FailureCauseName(cause) + ")";
     ASSERT_TRUE(engine.SetObservations({failure}).ok());
