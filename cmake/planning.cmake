@@ -9,6 +9,12 @@
 add_library(nmr_planning_objects OBJECT
   src/planning/pddl_parser.cpp
   src/planning/grounding.cpp
+  src/planning/grounding/budget.cpp
+  src/planning/grounding/facts.cpp
+  src/planning/grounding/finish.cpp
+  src/planning/grounding/instantiate.cpp
+  src/planning/grounding/normal_form.cpp
+  src/planning/grounding/normalise.cpp
   src/planning/heuristic.cpp
   src/planning/search.cpp
   src/planning/symmetry.cpp
