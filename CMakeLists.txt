@@ -52,7 +52,11 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES nmr_contract nmr_reasoning nmr_planning nmr_decision nmr_sim
+  # Every library installed (cmake/*.cmake), so that a package depending on
+  # this one links what it includes.
+  LIBRARIES nmr_contract nmr_reasoning nmr_pddl nmr_planning
+            nmr_planner_client nmr_planner_session nmr_decision nmr_sim
+            nmr_decision_node nmr_auv_sim_node
   CATKIN_DEPENDS roscpp roslib std_msgs diagnostic_msgs rosgraph_msgs
                  message_runtime
   # include/nmr_deliberation/sim/*.h include <Eigen/Core>
@@ -113,11 +117,11 @@ include(cmake/fuzz.cmake)
 include(cmake/contract.cmake)
 include(cmake/reasoning.cmake)
 include(cmake/reasoning_tests.cmake)
+include(cmake/pddl.cmake)
 include(cmake/planning.cmake)
 include(cmake/planning_client.cmake)
 include(cmake/theory.cmake)
 include(cmake/decision.cmake)
-include(cmake/planner_session.cmake)
 include(cmake/sim.cmake)
 include(cmake/node.cmake)
 include(cmake/mission.cmake)

@@ -27,10 +27,10 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 # The contract against the simulator, the PDDL domain and the decision
-# cycle's failure causes. nmr_sim, nmr_planning and nmr_decision are defined
+# cycle's failure causes. nmr_sim, nmr_pddl and nmr_decision are defined
 # in later files; a link to them resolves at generation time.
 if(CATKIN_ENABLE_TESTING)
   nmr_add_gtest(contract_agreement_test
     SOURCES test/unit/contract/agreement_test.cpp
-    LIBRARIES nmr_contract nmr_sim nmr_planning nmr_decision)
+    LIBRARIES nmr_contract nmr_sim nmr_pddl nmr_decision)
 endif()

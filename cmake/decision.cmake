@@ -1,4 +1,7 @@
-# Decision layer: the deliberation cycle (ROS-free).
+# Decision layer: the deliberation cycle (ROS-free). It reads the domain and
+# checks plans with nmr_pddl and runs the planner as a child process
+# (nmr_planner_client, nmr_planner_session): the grounding and search of
+# nmr_planning are not linked.
 add_library(nmr_decision
   src/decision/clock.cpp
   src/decision/decision.cpp
@@ -10,6 +13,7 @@ add_library(nmr_decision
   src/decision/options.cpp
   src/decision/planner.cpp
   src/decision/problem_writer.cpp
+  src/decision/session_planner.cpp
   src/decision/stage_statistics.cpp
   src/decision/term.cpp
   src/decision/trace_reader.cpp
@@ -19,7 +23,8 @@ target_include_directories(nmr_decision PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(nmr_decision
-  PUBLIC nmr_common nmr_reasoning nmr_planning nmr_planner_client
+  PUBLIC nmr_common nmr_reasoning nmr_pddl nmr_planner_client
+         nmr_planner_session
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 nmr_target_defaults(nmr_decision)
 set_target_properties(nmr_decision PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -49,6 +54,14 @@ if(CATKIN_ENABLE_TESTING)
   nmr_add_gtest(decision_trace_writer_test SANITIZE
     SOURCES test/unit/decision/trace_writer_test.cpp
     LIBRARIES nmr_decision)
+  nmr_add_gtest(decision_session_planner_test SANITIZE
+    SOURCES test/unit/decision/session_planner_test.cpp
+    LIBRARIES nmr_decision GTest::gmock)
+  if(TARGET ffplan_serve)
+    add_dependencies(decision_session_planner_test ffplan ffplan_serve)
+    target_compile_definitions(decision_session_planner_test PRIVATE
+      NMR_FFPLAN_SERVE="$<TARGET_FILE:ffplan_serve>")
+  endif()
 endif()
 
 # The cycle against the embedded engine (no sanitizers: SWI-Prolog inside).

@@ -1,5 +1,5 @@
-# Planning layer: PDDL parser, grounding, FF search, ffplan, planner client
-# (ROS-free).
+# The planner (ROS-free): grounding, FF search, ffplan and ffplan_serve, on
+# top of nmr_pddl (cmake/pddl.cmake).
 #
 # The sources are compiled once, into an object library that both the shared
 # library nmr_planning and the ffplan executable use: ffplan then needs no
@@ -7,7 +7,6 @@
 # loader, no relocations), which keeps its start-up short (most planning
 # problems take milliseconds; a static start costs about 0.7 ms less here).
 add_library(nmr_planning_objects OBJECT
-  src/planning/pddl_parser.cpp
   src/planning/grounding.cpp
   src/planning/grounding/budget.cpp
   src/planning/grounding/facts.cpp
@@ -18,7 +17,6 @@ add_library(nmr_planning_objects OBJECT
   src/planning/heuristic.cpp
   src/planning/search.cpp
   src/planning/symmetry.cpp
-  src/planning/validator.cpp
   src/planning/ffplan.cpp
 )
 target_include_directories(nmr_planning_objects PUBLIC
@@ -32,11 +30,12 @@ add_library(nmr_planning $<TARGET_OBJECTS:nmr_planning_objects>)
 target_include_directories(nmr_planning PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(nmr_planning PUBLIC nmr_common)
+target_link_libraries(nmr_planning PUBLIC nmr_common nmr_pddl)
 nmr_target_defaults(nmr_planning)
 
 add_executable(ffplan src/planning/ffplan_main.cpp
   src/planning/ffplan_allocator.cpp
+  $<TARGET_OBJECTS:nmr_pddl_objects>
   $<TARGET_OBJECTS:nmr_planning_objects>)
 target_include_directories(ffplan PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -54,8 +53,19 @@ install(TARGETS nmr_planning
 install(TARGETS ffplan
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
+# ffplan kept running between problems: one problem per request on
+# stdin/stdout (its client is PlannerSession, cmake/planning_client.cmake).
+add_executable(ffplan_serve src/planning/ffplan_serve_main.cpp
+  src/planning/ffplan_allocator.cpp)
+target_link_libraries(ffplan_serve PRIVATE nmr_planning)
+nmr_target_defaults(ffplan_serve)
+set_target_properties(ffplan_serve PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+  ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS ffplan_serve
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
 if(CATKIN_ENABLE_TESTING)
-  foreach(test pddl_parser grounding search symmetry ffplan hostile_input)
+  foreach(test grounding search symmetry ffplan hostile_input)
     nmr_add_gtest(planning_${test}_test SANITIZE
       SOURCES test/unit/planning/${test}_test.cpp
       LIBRARIES nmr_planning)

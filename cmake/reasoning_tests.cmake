@@ -1,5 +1,5 @@
-# Tests and benchmark of the reasoning engine, and nmr_eval, the theory
-# evaluator for rule designers.
+# Tests of the reasoning engine, and nmr_eval, the theory evaluator for rule
+# designers (the engine's benchmarks are cmake/bench.cmake's).
 
 # nmr_eval's command line, observation file and report formats: no Prolog.
 add_library(nmr_eval_support STATIC
@@ -58,6 +58,9 @@ if(CATKIN_ENABLE_TESTING AND TARGET nmr_reasoning)
   nmr_add_gtest(reasoning_extension_search_test
     SOURCES test/unit/reasoning/extension_search_test.cpp
     LIBRARIES nmr_reasoning nmr_eval_support)
+  # The chain theory of the engine benchmark (src/bench/bench_theories.h).
+  target_include_directories(reasoning_extension_search_test PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/bench)
   nmr_add_gtest(reasoning_endurance_test
     SOURCES test/unit/reasoning/endurance_test.cpp
     LIBRARIES nmr_reasoning nmr_eval_support)
@@ -80,27 +83,6 @@ if(CATKIN_ENABLE_TESTING AND TARGET nmr_reasoning)
             $<TARGET_FILE:nmr_eval> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(reasoning_asp_differential PROPERTIES
     SKIP_RETURN_CODE 77 TIMEOUT 600)
-endif()
-
-# The engine benchmark (a program that prints figures, not a test).
-if(TARGET nmr_reasoning)
-  add_executable(nmr_bench_engine src/reasoning/bench_engine_main.cpp)
-  target_link_libraries(nmr_bench_engine PRIVATE nmr_eval_support nmr_reasoning)
-  target_compile_definitions(nmr_bench_engine PRIVATE
-    NMR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-  nmr_target_defaults(nmr_bench_engine)
-  set_target_properties(nmr_bench_engine PROPERTIES RUNTIME_OUTPUT_DIRECTORY
-    ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
-  # The search for extensions against clingo (scripts/bench_extensions).
-  add_executable(nmr_bench_extensions src/reasoning/bench_extensions_main.cpp)
-  target_link_libraries(nmr_bench_extensions PRIVATE nmr_eval_support
-    nmr_reasoning)
-  target_compile_definitions(nmr_bench_extensions PRIVATE
-    NMR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-  nmr_target_defaults(nmr_bench_extensions)
-  set_target_properties(nmr_bench_extensions PROPERTIES
-    RUNTIME_OUTPUT_DIRECTORY
-    ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
 # The fuzzer of the rule reader and the engine (cmake/fuzz.cmake).

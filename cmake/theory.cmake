@@ -16,7 +16,7 @@ endif()
 if(CATKIN_ENABLE_TESTING AND TARGET nmr_reasoning AND TARGET ffplan)
   nmr_add_gtest(auv_cycle_test
     SOURCES test/unit/theory/auv_cycle_test.cpp
-    LIBRARIES nmr_reasoning nmr_decision nmr_planning GTest::gmock)
+    LIBRARIES nmr_reasoning nmr_decision GTest::gmock)
   add_dependencies(auv_cycle_test ffplan)
   target_compile_definitions(auv_cycle_test PRIVATE
     NMR_FFPLAN="$<TARGET_FILE:ffplan>")

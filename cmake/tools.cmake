@@ -1,6 +1,6 @@
 # The rule designers' tools (doc/rule_designers.md): nmr_lint, nmr_check.
 # ROS-free; they read the skill-layer contract (nmr_contract), the planning
-# domain (nmr_planning) and run the engine (nmr_reasoning).
+# domain (nmr_pddl) and run the engine (nmr_reasoning).
 add_library(nmr_tools_support STATIC
   src/tools/check_run.cpp
   src/tools/check_space.cpp
@@ -10,7 +10,7 @@ add_library(nmr_tools_support STATIC
 target_include_directories(nmr_tools_support PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/src/tools)
 target_link_libraries(nmr_tools_support PUBLIC
-  nmr_eval_support nmr_contract nmr_planning nmr_reasoning nmr_decision)
+  nmr_eval_support nmr_contract nmr_pddl nmr_reasoning nmr_decision)
 nmr_target_defaults(nmr_tools_support)
 
 add_executable(nmr_lint src/tools/nmr_lint_main.cpp)

@@ -123,13 +123,8 @@ Expected<void> ProblemWriter::CheckPlan(const std::string& problem_pddl,
   auto problem =
       planning::ParseProblem(problem_pddl, "the cycle's problem", *model_);
   if (!problem.ok()) return Unexpected(problem.error());
-  std::vector<planning::PlanAction> steps;
-  steps.reserve(plan.steps.size());
-  for (const planning::PlanStep& step : plan.steps) {
-    steps.push_back(planning::PlanAction{step.action, step.args, 0});
-  }
   const planning::PlanCheck check =
-      planning::ValidatePlan(*model_, *problem, steps);
+      planning::ValidatePlan(*model_, *problem, plan.steps);
   if (!check.valid) return Unexpected(ErrorCode::kSemantic, check.message);
   return {};
 }

@@ -84,10 +84,9 @@ std::optional<LiteralChange> FirstChange(const std::vector<std::string>& old,
 Expected<planning::Plan> RecordedPlan(const std::vector<std::string>& steps) {
   auto parsed = planning::ParsePlan(Join(steps, "\n"), "the recorded plan");
   if (!parsed.ok()) return Unexpected(parsed.error());
-  planning::Plan plan;
-  for (auto& action : *parsed) {
-    plan.steps.push_back({std::move(action.name), std::move(action.args)});
-  }
+  planning::Plan plan{std::move(*parsed)};
+  // As a planner's answer: the steps come from no file.
+  for (planning::PlanStep& step : plan.steps) step.line = 0;
   return plan;
 }
 

@@ -172,9 +172,9 @@ void PrintTimeLimit(double seconds, std::FILE* out) {
                seconds);
 }
 
-int Plan(const char* domain_file, const char* problem_file,
-         const SearchOptions& base_options, size_t grounding_bytes,
-         std::FILE* out, std::FILE* err) {
+int PlanProblem(const char* domain_file, const char* problem_file,
+                const SearchOptions& base_options, size_t grounding_bytes,
+                std::FILE* out, std::FILE* err) {
   const Clock::time_point start = Clock::now();
   std::fprintf(out, "\nff: parsing domain file\n");
   auto domain = ParseDomainFile(domain_file);
@@ -395,7 +395,7 @@ int RunFfplan(int argc, const char* const* argv, std::FILE* out, std::FILE* err,
       return code;
     }
     const int code =
-        Plan(domain, problem, options, grounding_mib << 20, out, err);
+        PlanProblem(domain, problem, options, grounding_mib << 20, out, err);
     std::fflush(out);
     return code;
   } catch (const std::bad_alloc&) {

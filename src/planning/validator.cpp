@@ -11,29 +11,11 @@
 #include <utility>
 #include <vector>
 
+#include "nmr_deliberation/planning/pddl_writer.h"
+
 namespace nmr_deliberation::planning {
 
 namespace {
-
-std::string Lower(std::string s) {
-  for (char& c : s) {
-    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  return s;
-}
-
-std::vector<std::string> Words(std::string_view s) {
-  std::vector<std::string> out;
-  size_t i = 0;
-  while (i < s.size()) {
-    while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
-    size_t j = i;
-    while (j < s.size() && !std::isspace(static_cast<unsigned char>(s[j]))) ++j;
-    if (j > i) out.push_back(Lower(std::string(s.substr(i, j - i))));
-    i = j;
-  }
-  return out;
-}
 
 using Env = std::vector<std::pair<std::string, std::string>>;
 
@@ -226,7 +208,7 @@ class Interpreter {
     }
   }
 
-  PlanCheck Run(const Problem& problem, const std::vector<PlanAction>& plan) {
+  PlanCheck Run(const Problem& problem, const std::vector<PlanStep>& plan) {
     PlanCheck check = Check(problem, plan);
     if (stopped_) {
       check.valid = false;
@@ -251,24 +233,24 @@ class Interpreter {
     return stopped_;
   }
 
-  PlanCheck Check(const Problem& problem, const std::vector<PlanAction>& plan) {
+  PlanCheck Check(const Problem& problem, const std::vector<PlanStep>& plan) {
     PlanCheck check;
     for (size_t i = 0; i < plan.size(); ++i) {
-      const PlanAction& step = plan[i];
-      std::string text = "(" + step.name;
+      const PlanStep& step = plan[i];
+      std::string text = "(" + step.action;
       for (const std::string& a : step.args) text += " " + a;
       text += ")";
       const std::string where =
           "step " + std::to_string(i) + " " + text +
           (step.line > 0 ? " (line " + std::to_string(step.line) + ")" : "");
       check.failed_step = static_cast<int>(i);
-      const Action* action = domain_.FindAction(step.name);
+      const Action* action = domain_.FindAction(step.action);
       if (action == nullptr) {
-        check.message = where + ": no action '" + step.name + "' in the domain";
+        check.message = where + ": no action '" + step.action + "' in the domain";
         return check;
       }
       if (action->parameters.size() != step.args.size()) {
-        check.message = where + ": action '" + step.name + "' takes " +
+        check.message = where + ": action '" + step.action + "' takes " +
                         std::to_string(action->parameters.size()) +
                         " argument(s), found " +
                         std::to_string(step.args.size());
@@ -335,132 +317,8 @@ class Interpreter {
 
 }  // namespace
 
-namespace {
-
-std::string_view TrimSpace(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) {
-    s.remove_prefix(1);
-  }
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) {
-    s.remove_suffix(1);
-  }
-  return s;
-}
-
-// After "step" (any case) and spaces, or at the start: "N:" with N decimal;
-// what follows in *rest; false if the line is not numbered.
-bool StripNumber(std::string_view line, bool allow_step,
-                 std::string_view* rest) {
-  if (allow_step && line.size() >= 4 &&
-      Lower(std::string(line.substr(0, 4))) == "step") {
-    line = TrimSpace(line.substr(4));
-  }
-  size_t k = 0;
-  while (k < line.size() && std::isdigit(static_cast<unsigned char>(line[k]))) {
-    ++k;
-  }
-  if (k == 0 || k >= line.size() || line[k] != ':') return false;
-  *rest = line.substr(k + 1);
-  return true;
-}
-
-// A line only FF's output has: "ff: ..." or "step    0: ...".
-bool IsFfLine(std::string_view line) {
-  line = TrimSpace(line);
-  if (line.substr(0, 3) == "ff:") return true;
-  std::string_view rest;
-  return line.size() >= 4 && Lower(std::string(line.substr(0, 4))) == "step" &&
-         StripNumber(line, true, &rest);
-}
-
-}  // namespace
-
-Expected<std::vector<PlanAction>> ParsePlan(std::string_view text,
-                                            const std::string& file) {
-  // FF's output is recognised by its "ff: ..." or "step    0: ..." lines;
-  // there, the numbered lines are the steps and every other line is FF's
-  // talk. Anywhere else, each line that is not blank or a comment must be one
-  // step "(ACTION ARG ...)", optionally numbered "N: (...)".
-  bool ff_output = false;
-  for (size_t pos = 0; pos < text.size() && !ff_output;) {
-    size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    ff_output = IsFfLine(text.substr(pos, end - pos));
-    pos = end + 1;
-  }
-  std::vector<PlanAction> plan;
-  int line_number = 0;
-  size_t pos = 0;
-  while (pos <= text.size()) {
-    size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++line_number;
-    const std::string where = file + ":" + std::to_string(line_number) + ": ";
-    if (const size_t c = line.find(';'); c != std::string_view::npos) {
-      line = line.substr(0, c);
-    }
-    line = TrimSpace(line);
-    if (line.empty()) continue;
-    std::string_view body;
-    if (ff_output) {
-      // FF: "step    0: A B", "        1: A B"
-      if (!StripNumber(line, true, &body)) continue;
-      body = TrimSpace(body);
-    } else {
-      if (line[0] != '(' && !StripNumber(line, false, &body)) {
-        return Unexpected(ErrorCode::kSyntax,
-                          where +
-                              "expected a plan step '(ACTION ARG ...)', "
-                              "found '" +
-                              std::string(line) + "'");
-      }
-      if (line[0] == '(') body = line;
-      body = TrimSpace(body);
-      if (body.empty() || body[0] != '(') {
-        return Unexpected(ErrorCode::kSyntax,
-                          where +
-                              "expected a plan step '(ACTION ARG ...)' "
-                              "after the step number");
-      }
-    }
-    if (!body.empty() && body[0] == '(') {
-      const size_t close = body.find(')');
-      if (body.find('(', 1) < close) {
-        return Unexpected(ErrorCode::kSyntax,
-                          where +
-                              "expected names in the plan step, "
-                              "found '('");
-      }
-      if (close == std::string_view::npos) {
-        return Unexpected(ErrorCode::kSyntax,
-                          where + "expected ')' closing the plan step");
-      }
-      const std::string_view after = TrimSpace(body.substr(close + 1));
-      if (!after.empty()) {
-        return Unexpected(ErrorCode::kSyntax,
-                          where + "expected one plan step a line, found '" +
-                              std::string(after) + "' after it");
-      }
-      body = body.substr(1, close - 1);
-    }
-    std::vector<std::string> words = Words(body);
-    if (words.empty()) {
-      return Unexpected(ErrorCode::kSyntax,
-                        where + "expected an action name in the plan step");
-    }
-    PlanAction step;
-    step.name = words[0];
-    step.args.assign(words.begin() + 1, words.end());
-    step.line = line_number;
-    plan.push_back(std::move(step));
-  }
-  return plan;
-}
-
 PlanCheck ValidatePlan(const Domain& domain, const Problem& problem,
-                       const std::vector<PlanAction>& plan,
+                       const std::vector<PlanStep>& plan,
                        const ValidationLimits& limits) {
   Interpreter interpreter(domain, problem, limits);
   return interpreter.Run(problem, plan);

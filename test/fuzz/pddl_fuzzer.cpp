@@ -28,6 +28,7 @@
 #include "macros.h"
 #include "nmr_deliberation/planning/grounding.h"
 #include "nmr_deliberation/planning/pddl.h"
+#include "nmr_deliberation/planning/pddl_writer.h"
 #include "nmr_deliberation/planning/validator.h"
 
 extern "C" size_t LLVMFuzzerMutate(uint8_t* data, size_t size, size_t max_size);

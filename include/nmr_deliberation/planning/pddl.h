@@ -166,9 +166,6 @@ Expected<std::string> ReadTextFile(const std::string& path);
 // objects (a name declared in both appears once, with the union of types).
 std::vector<TypedName> AllObjects(const Domain& domain, const Problem& problem);
 
-// PDDL text of a formula, e.g. "(on a b)" or "(not (= ?x ?y))".
-std::string ToPddl(const Formula& formula);
-
 }  // namespace nmr_deliberation::planning
 
 #endif  // NMR_DELIBERATION_PLANNING_PDDL_H_

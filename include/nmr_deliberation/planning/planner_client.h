@@ -10,17 +10,9 @@
 #include <vector>
 
 #include "nmr_deliberation/common/expected.h"
+#include "nmr_deliberation/planning/plan.h"
 
 namespace nmr_deliberation::planning {
-
-struct PlanStep {
-  std::string action;             // lower case, e.g. "move_to"
-  std::vector<std::string> args;  // lower case, e.g. {"home", "t1_start"}
-};
-
-struct Plan {
-  std::vector<PlanStep> steps;  // empty: the goal already holds
-};
 
 // Reads what FF 2.3 (or ffplan) printed on stdout. The answer is judged by
 // the text alone, as FF's exit code does not separate success from failure

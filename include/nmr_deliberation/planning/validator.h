@@ -15,23 +15,9 @@
 
 #include "nmr_deliberation/common/expected.h"
 #include "nmr_deliberation/planning/pddl.h"
+#include "nmr_deliberation/planning/plan.h"
 
 namespace nmr_deliberation::planning {
-
-struct PlanAction {
-  std::string name;               // lower case
-  std::vector<std::string> args;  // lower case
-  int line = 0;                   // in the plan file, 0 if none
-};
-
-// Reads a plan: either FF's output, recognised by its "ff: ..." or "step
-// 0: PICK BALL1 ROOMA LEFT" lines (the numbered lines "        1: ..." are the
-// steps, every other line is ignored), or one "(action arg ...)" per line,
-// optionally numbered "0: (...)" (";" starts a comment). kSyntax naming
-// file and line for a malformed step and, outside FF's output, for any line
-// that is not blank, a comment or exactly one step.
-Expected<std::vector<PlanAction>> ParsePlan(std::string_view text,
-                                            const std::string& file);
 
 struct PlanCheck {
   bool valid = false;
@@ -52,7 +38,7 @@ struct ValidationLimits {
 };
 
 PlanCheck ValidatePlan(const Domain& domain, const Problem& problem,
-                       const std::vector<PlanAction>& plan,
+                       const std::vector<PlanStep>& plan,
                        const ValidationLimits& limits = {});
 
 }  // namespace nmr_deliberation::planning

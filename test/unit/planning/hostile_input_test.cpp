@@ -8,6 +8,7 @@
 
 #include "nmr_deliberation/planning/grounding.h"
 #include "nmr_deliberation/planning/pddl.h"
+#include "nmr_deliberation/planning/pddl_writer.h"
 #include "nmr_deliberation/planning/validator.h"
 
 namespace nmr_deliberation::planning {

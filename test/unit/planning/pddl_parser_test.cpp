@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "nmr_deliberation/planning/pddl.h"
+#include "nmr_deliberation/planning/pddl_writer.h"
 
 namespace nmr_deliberation::planning {
 namespace {

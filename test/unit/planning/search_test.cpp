@@ -41,12 +41,12 @@ Solved SolveParsed(const Expected<Domain>& d, const Expected<Problem>& p,
   s.task = std::move(g->task);
   s.result = Search(s.task, options);
   if (s.result.outcome == SearchOutcome::kPlan) {
-    std::vector<PlanAction> plan;
+    std::vector<PlanStep> plan;
     for (int a : s.result.plan) {
       if (s.task.IsArtificial(a)) continue;
       const GroundAction& ga = s.task.actions[a];
-      PlanAction step;
-      step.name = s.task.schema_names[ga.schema];
+      PlanStep step;
+      step.action = s.task.schema_names[ga.schema];
       for (int o : ga.args) step.args.push_back(s.task.objects[o]);
       plan.push_back(step);
       s.steps.push_back(s.task.ActionPddl(a));
