@@ -55,7 +55,7 @@ TEST(ValidatorTest, ReadsFfOutputAndChecksIt) {
   auto plan = ParsePlan(*text, "found_plan.txt");
   ASSERT_TRUE(plan.ok());
   ASSERT_EQ(plan->size(), 11u);
-  EXPECT_EQ((*plan)[0].name, "pick");
+  EXPECT_EQ((*plan)[0].action, "pick");
   EXPECT_EQ((*plan)[0].args,
             (std::vector<std::string>{"ball4", "rooma", "left"}));
   EXPECT_EQ((*plan)[10].line, 34);

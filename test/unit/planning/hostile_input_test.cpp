@@ -210,7 +210,7 @@ TEST(HostileInputTest, PlanLinesThatAreNotOneStepAreAnError) {
   plan = ParsePlan("0: (move p0 p1) ; first\n1: (MOVE p1 p2)\n", "plan");
   ASSERT_TRUE(plan.ok()) << plan.error().message;
   ASSERT_EQ(plan->size(), 2u);
-  EXPECT_EQ((*plan)[1].name, "move");
+  EXPECT_EQ((*plan)[1].action, "move");
   EXPECT_EQ((*plan)[1].line, 2);
   // In FF's output, FF's other lines are no steps.
   plan = ParsePlan(
