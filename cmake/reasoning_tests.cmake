@@ -2,11 +2,13 @@
 # designers (the engine's benchmarks are cmake/bench.cmake's).
 
 # nmr_eval's command line, observation file and report formats: no Prolog.
+# The designers' tools, nmr_replay and the benchmarks share them; the folder
+# they export holds these files alone, not the rest of src/reasoning.
 add_library(nmr_eval_support STATIC
-  src/reasoning/eval_options.cpp
-  src/reasoning/eval_report.cpp)
+  src/reasoning/eval_support/eval_options.cpp
+  src/reasoning/eval_support/eval_report.cpp)
 target_include_directories(nmr_eval_support PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/reasoning)
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/reasoning/eval_support)
 target_link_libraries(nmr_eval_support PUBLIC nmr_common)
 nmr_target_defaults(nmr_eval_support)
 
@@ -68,6 +70,9 @@ if(CATKIN_ENABLE_TESTING AND TARGET nmr_reasoning)
     SOURCES test/unit/reasoning/eval_run_test.cpp
             src/reasoning/eval_run.cpp
     LIBRARIES nmr_reasoning nmr_eval_support)
+  # eval_run.h, nmr_eval's own.
+  target_include_directories(reasoning_eval_run_test PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/reasoning)
   # A runaway evaluation must end in a resource error, not hang CI.
   set_tests_properties(
     _ctest_${PROJECT_NAME}_gtest_reasoning_bad_input_test

@@ -1,9 +1,8 @@
 # nmr_replay, the decision replay for rule designers (doc/replay.md): the
 # cycles of a decision trace run again with other rule files.
 if(TARGET nmr_decision AND TARGET nmr_eval_support)
+  # replay.h sits next to its two users: no include folder to export.
   add_library(nmr_replay_support STATIC src/decision/replay.cpp)
-  target_include_directories(nmr_replay_support PUBLIC
-    ${CMAKE_CURRENT_SOURCE_DIR}/src/decision)
   target_link_libraries(nmr_replay_support
     PUBLIC nmr_decision PRIVATE nlohmann_json::nlohmann_json)
   nmr_target_defaults(nmr_replay_support)

@@ -1,7 +1,7 @@
 // The bounds of one grounding (GroundingLimits): a wall-clock deadline and
 // an estimate of the bytes the ground actions and facts hold.
-#ifndef NMR_DELIBERATION_PLANNING_GROUNDING_BUDGET_H_
-#define NMR_DELIBERATION_PLANNING_GROUNDING_BUDGET_H_
+#ifndef NMR_DELIBERATION_SRC_PLANNING_GROUNDING_BUDGET_H_
+#define NMR_DELIBERATION_SRC_PLANNING_GROUNDING_BUDGET_H_
 
 #include <chrono>
 #include <cstddef>
@@ -75,4 +75,4 @@ class Budget {
 
 }  // namespace nmr_deliberation::planning::grounding
 
-#endif  // NMR_DELIBERATION_PLANNING_GROUNDING_BUDGET_H_
+#endif  // NMR_DELIBERATION_SRC_PLANNING_GROUNDING_BUDGET_H_

@@ -1,8 +1,8 @@
 // The facts of a grounding as they are created: positive atoms, their
 // negations (facts of their own) and the artificial goal, numbered in the
 // order they first appear.
-#ifndef NMR_DELIBERATION_PLANNING_GROUNDING_FACTS_H_
-#define NMR_DELIBERATION_PLANNING_GROUNDING_FACTS_H_
+#ifndef NMR_DELIBERATION_SRC_PLANNING_GROUNDING_FACTS_H_
+#define NMR_DELIBERATION_SRC_PLANNING_GROUNDING_FACTS_H_
 
 #include <cstddef>
 #include <string>
@@ -65,4 +65,4 @@ class FactTable {
 
 }  // namespace nmr_deliberation::planning::grounding
 
-#endif  // NMR_DELIBERATION_PLANNING_GROUNDING_FACTS_H_
+#endif  // NMR_DELIBERATION_SRC_PLANNING_GROUNDING_FACTS_H_

@@ -3,8 +3,8 @@
 // actions (conditional effects included), then what cannot matter removed
 // (unreachable actions and effects, facts that always hold or that nothing
 // needs) and the facts that remain renumbered densely, in their order.
-#ifndef NMR_DELIBERATION_PLANNING_GROUNDING_FINISH_H_
-#define NMR_DELIBERATION_PLANNING_GROUNDING_FINISH_H_
+#ifndef NMR_DELIBERATION_SRC_PLANNING_GROUNDING_FINISH_H_
+#define NMR_DELIBERATION_SRC_PLANNING_GROUNDING_FINISH_H_
 
 #include <vector>
 
@@ -35,4 +35,4 @@ void Finish(const Domain& domain, const FactTable& facts,
 
 }  // namespace nmr_deliberation::planning::grounding
 
-#endif  // NMR_DELIBERATION_PLANNING_GROUNDING_FINISH_H_
+#endif  // NMR_DELIBERATION_SRC_PLANNING_GROUNDING_FINISH_H_

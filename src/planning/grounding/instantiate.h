@@ -4,8 +4,8 @@
 // among those the initial state and the actions grounded so far can make
 // true; its precondition and effects are then brought to normal form (one
 // ground action per disjunct). Then the goal, in normal form too.
-#ifndef NMR_DELIBERATION_PLANNING_GROUNDING_INSTANTIATE_H_
-#define NMR_DELIBERATION_PLANNING_GROUNDING_INSTANTIATE_H_
+#ifndef NMR_DELIBERATION_SRC_PLANNING_GROUNDING_INSTANTIATE_H_
+#define NMR_DELIBERATION_SRC_PLANNING_GROUNDING_INSTANTIATE_H_
 
 #include <cstddef>
 #include <memory>
@@ -88,4 +88,4 @@ class Instantiator {
 
 }  // namespace nmr_deliberation::planning::grounding
 
-#endif  // NMR_DELIBERATION_PLANNING_GROUNDING_INSTANTIATE_H_
+#endif  // NMR_DELIBERATION_SRC_PLANNING_GROUNDING_INSTANTIATE_H_

@@ -1,8 +1,8 @@
 // Atoms and bindings as fixed-size keys, the open-addressing map the
 // grounding phases look them up in, and the index of which objects complete
 // a partial atom.
-#ifndef NMR_DELIBERATION_PLANNING_GROUNDING_KEYS_H_
-#define NMR_DELIBERATION_PLANNING_GROUNDING_KEYS_H_
+#ifndef NMR_DELIBERATION_SRC_PLANNING_GROUNDING_KEYS_H_
+#define NMR_DELIBERATION_SRC_PLANNING_GROUNDING_KEYS_H_
 
 #include <algorithm>
 #include <cstddef>
@@ -162,4 +162,4 @@ class AtomIndex {
 
 }  // namespace nmr_deliberation::planning::grounding
 
-#endif  // NMR_DELIBERATION_PLANNING_GROUNDING_KEYS_H_
+#endif  // NMR_DELIBERATION_SRC_PLANNING_GROUNDING_KEYS_H_

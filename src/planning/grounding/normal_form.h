@@ -2,8 +2,8 @@
 // fluent facts: static atoms and equalities are evaluated away, atoms never
 // added and not initially true are FALSE, quantifiers are expanded over
 // their objects, a negated fluent is the fact of its negation.
-#ifndef NMR_DELIBERATION_PLANNING_GROUNDING_NORMAL_FORM_H_
-#define NMR_DELIBERATION_PLANNING_GROUNDING_NORMAL_FORM_H_
+#ifndef NMR_DELIBERATION_SRC_PLANNING_GROUNDING_NORMAL_FORM_H_
+#define NMR_DELIBERATION_SRC_PLANNING_GROUNDING_NORMAL_FORM_H_
 
 #include <algorithm>
 #include <cstddef>
@@ -153,4 +153,4 @@ class NormalForms {
 
 }  // namespace nmr_deliberation::planning::grounding
 
-#endif  // NMR_DELIBERATION_PLANNING_GROUNDING_NORMAL_FORM_H_
+#endif  // NMR_DELIBERATION_SRC_PLANNING_GROUNDING_NORMAL_FORM_H_

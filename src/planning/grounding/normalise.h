@@ -3,8 +3,8 @@
 // subtypes'), predicates are classed as static (no effect changes them) or
 // added (some effect adds them), and every formula and effect of the actions
 // and the goal is compiled with its terms and quantifier domains resolved.
-#ifndef NMR_DELIBERATION_PLANNING_GROUNDING_NORMALISE_H_
-#define NMR_DELIBERATION_PLANNING_GROUNDING_NORMALISE_H_
+#ifndef NMR_DELIBERATION_SRC_PLANNING_GROUNDING_NORMALISE_H_
+#define NMR_DELIBERATION_SRC_PLANNING_GROUNDING_NORMALISE_H_
 
 #include <cstddef>
 #include <string>
@@ -77,4 +77,4 @@ Expected<NormalTask> Normalise(const Domain& domain, const Problem& problem);
 
 }  // namespace nmr_deliberation::planning::grounding
 
-#endif  // NMR_DELIBERATION_PLANNING_GROUNDING_NORMALISE_H_
+#endif  // NMR_DELIBERATION_SRC_PLANNING_GROUNDING_NORMALISE_H_

@@ -1,7 +1,7 @@
 // What nmr_eval prints: the evaluation of a theory as text for a rule
 // designer, or as one JSON object (doc/nmr_eval.md).
-#ifndef NMR_DELIBERATION_SRC_REASONING_EVAL_REPORT_H_
-#define NMR_DELIBERATION_SRC_REASONING_EVAL_REPORT_H_
+#ifndef NMR_DELIBERATION_SRC_REASONING_EVAL_SUPPORT_EVAL_REPORT_H_
+#define NMR_DELIBERATION_SRC_REASONING_EVAL_SUPPORT_EVAL_REPORT_H_
 
 #include <optional>
 #include <string>
@@ -46,4 +46,4 @@ std::string JsonString(std::string_view text);
 
 }  // namespace nmr_deliberation::reasoning
 
-#endif  // NMR_DELIBERATION_SRC_REASONING_EVAL_REPORT_H_
+#endif  // NMR_DELIBERATION_SRC_REASONING_EVAL_SUPPORT_EVAL_REPORT_H_

@@ -1,7 +1,7 @@
 // Command line and observation file of nmr_eval, the theory evaluator
 // (doc/nmr_eval.md).
-#ifndef NMR_DELIBERATION_SRC_REASONING_EVAL_OPTIONS_H_
-#define NMR_DELIBERATION_SRC_REASONING_EVAL_OPTIONS_H_
+#ifndef NMR_DELIBERATION_SRC_REASONING_EVAL_SUPPORT_EVAL_OPTIONS_H_
+#define NMR_DELIBERATION_SRC_REASONING_EVAL_SUPPORT_EVAL_OPTIONS_H_
 
 #include <cstddef>
 #include <optional>
@@ -61,4 +61,4 @@ Expected<std::vector<ObservationLine>> ReadObservationFile(
 
 }  // namespace nmr_deliberation::reasoning
 
-#endif  // NMR_DELIBERATION_SRC_REASONING_EVAL_OPTIONS_H_
+#endif  // NMR_DELIBERATION_SRC_REASONING_EVAL_SUPPORT_EVAL_OPTIONS_H_
