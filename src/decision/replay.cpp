@@ -12,6 +12,7 @@
 #include <sstream>
 #include <utility>
 
+#include "nmr_deliberation/common/arguments.h"
 #include "nmr_deliberation/decision/clock.h"
 #include "nmr_deliberation/decision/deliberator.h"
 #include "nmr_deliberation/decision/mission.h"
@@ -36,8 +37,9 @@ Unexpected UsageError(const std::string& message) {
 }
 
 std::string OutcomeText(const Decision& decision) {
-  if (decision.fallback_cause.empty()) return decision.outcome;
-  return decision.outcome + "(" + decision.fallback_cause + ")";
+  const std::string outcome = OutcomeName(decision.outcome);
+  if (decision.fallback_cause.empty()) return outcome;
+  return outcome + "(" + decision.fallback_cause + ")";
 }
 
 // The first do_safe(A) of the cycle's extension: A, or "".
@@ -335,54 +337,22 @@ std::string AddedLiteral(const Decision& decision) {
 Expected<ReplayOptions> ParseReplayArguments(
     const std::vector<std::string>& args) {
   ReplayOptions options;
-  bool only_files = false;
-  std::vector<std::string> traces;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    auto value = [&](const char* option) -> Expected<std::string> {
-      if (i + 1 >= args.size()) {
-        return UsageError(std::string(option) + " needs a value");
-      }
-      return args[++i];
-    };
-    auto set = [&](const char* option, std::string& field) -> Expected<void> {
-      Expected<std::string> v = value(option);
-      if (!v) return Unexpected(v.error());
-      if (!field.empty())
-        return UsageError(std::string(option) + " given twice");
-      field = *v;
-      return {};
-    };
-    Expected<void> ok;
-    if (only_files || arg.empty() || arg[0] != '-' || arg == "-") {
-      traces.push_back(arg);
-    } else if (arg == "--") {
-      only_files = true;
-    } else if (arg == "--json") {
-      options.json = true;
-    } else if (arg == "--keep-plans") {
-      options.keep_plans = true;
-    } else if (arg == "--help" || arg == "-h") {
-      options.help = true;
-    } else if (arg == "--rules") {
-      ok = set("--rules", options.rules_dir);
-    } else if (arg == "--nmr-dir") {
-      ok = set("--nmr-dir", options.nmr_dir);
-    } else if (arg == "--domain") {
-      ok = set("--domain", options.domain);
-    } else if (arg == "--ffplan") {
-      ok = set("--ffplan", options.ffplan);
-    } else {
-      return UsageError("unknown option '" + arg + "'");
-    }
-    if (!ok) return Unexpected(ok.error());
-  }
+  auto traces = ArgumentParser()
+                    .Flag("--json", &options.json)
+                    .Flag("--keep-plans", &options.keep_plans)
+                    .Flag("--help", &options.help, "-h")
+                    .Value("--rules", &options.rules_dir)
+                    .Value("--nmr-dir", &options.nmr_dir)
+                    .Value("--domain", &options.domain)
+                    .Value("--ffplan", &options.ffplan)
+                    .Parse(args);
+  if (!traces) return Unexpected(traces.error());
   if (options.help) return options;
-  if (traces.empty()) return UsageError("no trace file given");
-  if (traces.size() > 1) {
-    return UsageError("one trace file, not " + std::to_string(traces.size()));
+  if (traces->empty()) return UsageError("no trace file given");
+  if (traces->size() > 1) {
+    return UsageError("one trace file, not " + std::to_string(traces->size()));
   }
-  options.trace = traces.front();
+  options.trace = traces->front();
   return options;
 }
 
@@ -453,6 +423,9 @@ std::string DecisiveLiteral(const Decision& recorded,
   return goal.empty() ? "" : "goal(" + goal + ")";
 }
 
+// Cognitive complexity 68: the set-up and the comparison of each cycle in one
+// function.
+// NOLINTNEXTLINE(readability-function-cognitive-complexity)
 int RunReplay(const ReplayOptions& options, const std::string& nmr_default,
               const std::string& rules_default,
               const std::string& domain_default,
@@ -599,10 +572,10 @@ int RunReplay(const ReplayOptions& options, const std::string& nmr_default,
   header << "\nreplayed with " << rules_dir << " (theory "
          << Short(theory->hash) << (same_theory ? ", the same" : ", another")
          << ")"
-         << (options.keep_plans
-                 ? ", the recorded plans"
-                 : ", planning with '" + command + "' (" + *mode +
-                       ", timeout " + FormatNumber(timeout_s) + " s)")
+         << (options.keep_plans ? ", the recorded plans"
+                                : ", planning with '" + command + "' (" +
+                                      PlannerModeName(*mode) + ", timeout " +
+                                      FormatNumber(timeout_s) + " s)")
          << ", domain " << domain << "\n"
          << "compared per cycle: outcome (with the fallback cause), action, "
             "safety action (the extension's first do_safe), goals\n";

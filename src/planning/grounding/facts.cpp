@@ -12,7 +12,7 @@ std::string FactTable::Name(int fact, const Names& names) const {
   if (field == 0) return "(goal-reached)";
   const int predicate = static_cast<int>(field) - 1;
   const size_t arity = names.arity[predicate];
-  size_t length = names.predicates[predicate].size() + 2 + (pos >= 0) * 6;
+  size_t length = names.predicates[predicate].size() + 2 + (pos >= 0 ? 6 : 0);
   for (size_t i = 0; i < arity; ++i) {
     length += 1 + names.objects[KeyField(key, i + 1) - 1].size();
   }
