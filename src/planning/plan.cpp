@@ -69,7 +69,7 @@ bool IsFfLine(std::string_view line) {
 }  // namespace
 
 Expected<std::vector<PlanStep>> ParsePlan(std::string_view text,
-                                            const std::string& file) {
+                                          const std::string& file) {
   // FF's output is recognised by its "ff: ..." or "step    0: ..." lines;
   // there, the numbered lines are the steps and every other line is FF's
   // talk. Anywhere else, each line that is not blank or a comment must be one

@@ -247,7 +247,8 @@ class Interpreter {
       check.failed_step = static_cast<int>(i);
       const Action* action = domain_.FindAction(step.action);
       if (action == nullptr) {
-        check.message = where + ": no action '" + step.action + "' in the domain";
+        check.message =
+            where + ": no action '" + step.action + "' in the domain";
         return check;
       }
       if (action->parameters.size() != step.args.size()) {

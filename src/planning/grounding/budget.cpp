@@ -5,8 +5,7 @@
 namespace nmr_deliberation::planning::grounding {
 
 Budget::Budget(const GroundingLimits& limits, const std::string& file,
-               const FactTable& facts,
-               const std::vector<GroundAction>& actions)
+               const FactTable& facts, const std::vector<GroundAction>& actions)
     : limits_(limits), file_(file), facts_(facts), actions_(actions) {
   if (limits.time_limit_seconds > 0) {
     deadline_ = Clock::now() +
@@ -27,20 +26,20 @@ size_t Budget::Bytes(const GroundAction& a) {
 }
 
 bool Budget::OutOfMemory() {
-  error_ = Unexpected(
-      ErrorCode::kResource,
-      file_ + ": grounding needs more than " +
-          std::to_string(limits_.max_bytes >> 20) + " MiB of memory (" +
-          std::to_string(actions_.size()) + " ground actions, " +
-          std::to_string(facts_.size()) + " facts so far)");
+  error_ = Unexpected(ErrorCode::kResource,
+                      file_ + ": grounding needs more than " +
+                          std::to_string(limits_.max_bytes >> 20) +
+                          " MiB of memory (" + std::to_string(actions_.size()) +
+                          " ground actions, " + std::to_string(facts_.size()) +
+                          " facts so far)");
   return true;
 }
 
 bool Budget::OutOfTime() {
-  error_ = Unexpected(
-      ErrorCode::kTimeout,
-      file_ + ": time limit reached while grounding (" +
-          std::to_string(actions_.size()) + " ground actions so far)");
+  error_ = Unexpected(ErrorCode::kTimeout,
+                      file_ + ": time limit reached while grounding (" +
+                          std::to_string(actions_.size()) +
+                          " ground actions so far)");
   return true;
 }
 

@@ -15,8 +15,8 @@ namespace {
 // needing each fact (users_begin), the effects whose condition needs it
 // (cond_begin); effect ids are effect_begin[a] + e.
 struct RelaxedGraph {
-  std::vector<int> pre_count;     // per action, preconditions not reached
-  std::vector<int> effect_begin;  // per action, its first effect id
+  std::vector<int> pre_count;      // per action, preconditions not reached
+  std::vector<int> effect_begin;   // per action, its first effect id
   std::vector<int> effect_action;  // per effect id, its action
   std::vector<int> cond_count;     // per effect id, conditions not reached
   std::vector<int> users_begin, users;
@@ -47,8 +47,7 @@ void CountUsers(const std::vector<GroundAction>& actions, size_t facts,
   }
 }
 
-RelaxedGraph MakeGraph(const std::vector<GroundAction>& actions,
-                       size_t facts) {
+RelaxedGraph MakeGraph(const std::vector<GroundAction>& actions, size_t facts) {
   RelaxedGraph g;
   CountUsers(actions, facts, &g);
   const size_t na = actions.size();
@@ -200,8 +199,7 @@ void Remap(const std::vector<int>& new_id, std::vector<int>* v) {
 // The applicable actions renumbered into `task`, without the effects left
 // empty and the actions left with no effect.
 void RenumberActions(const std::vector<int>& new_id,
-                     const std::vector<char>& applicable,
-                     int reachable_actions,
+                     const std::vector<char>& applicable, int reachable_actions,
                      std::vector<GroundAction>* actions, Task* task) {
   task->actions.reserve(reachable_actions);
   for (size_t a = 0; a < actions->size(); ++a) {
@@ -256,8 +254,8 @@ void MaintainNegations(const FactTable& facts,
   }
 }
 
-std::vector<int> InitialFacts(const NormalTask& task,
-                              const KeyMap& init_atoms, FactTable* facts) {
+std::vector<int> InitialFacts(const NormalTask& task, const KeyMap& init_atoms,
+                              FactTable* facts) {
   std::vector<int> init;
   for (const auto& [predicate, args] : task.init) {
     if (task.names.is_static[predicate]) continue;
@@ -293,8 +291,7 @@ void Finish(const Domain& domain, const FactTable& facts,
   result->stats.reachable_facts = reachable_facts;
   result->stats.reachable_actions = reachable_actions;
 
-  const std::vector<int> new_id =
-      KeptFacts(reachability, *actions, init, goal);
+  const std::vector<int> new_id = KeptFacts(reachability, *actions, init, goal);
   Task& task = result->task;
   task.facts.reserve(std::count_if(new_id.begin(), new_id.end(),
                                    [](int id) { return id >= 0; }));
@@ -303,8 +300,8 @@ void Finish(const Domain& domain, const FactTable& facts,
       task.facts.push_back(facts.Name(static_cast<int>(f), *names));
     }
   }
-  RenumberActions(new_id, reachability.applicable, reachable_actions,
-                  actions, &task);
+  RenumberActions(new_id, reachability.applicable, reachable_actions, actions,
+                  &task);
   for (int f : init) {
     if (new_id[f] >= 0) task.init.push_back(new_id[f]);
   }

@@ -22,8 +22,8 @@ void MaintainNegations(const FactTable& facts,
 
 // The facts of the initial state, sorted: its atoms that are not static,
 // and the negations of the atoms that are not in it.
-std::vector<int> InitialFacts(const NormalTask& task,
-                              const KeyMap& init_atoms, FactTable* facts);
+std::vector<int> InitialFacts(const NormalTask& task, const KeyMap& init_atoms,
+                              FactTable* facts);
 
 // The task searched, into `result` (its task and the reachable and
 // relevant counts of its stats), or kGoalFalse when a goal fact is not

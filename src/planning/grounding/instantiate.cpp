@@ -179,8 +179,8 @@ struct Instantiator::Schema {
 };
 
 Instantiator::Instantiator(const Domain& domain, const NormalTask& task,
-                           FactTable* facts,
-                           std::vector<GroundAction>* actions, Budget* budget)
+                           FactTable* facts, std::vector<GroundAction>* actions,
+                           Budget* budget)
     : domain_(domain),
       task_(task),
       names_(task.names),
@@ -290,9 +290,8 @@ void Instantiator::Prepare(int schema, Schema* out) {
     std::vector<uint64_t>& bits = out->domain_bits.emplace_back(words_, 0);
     for (int o : domain) bits[o >> 6] |= uint64_t{1} << (o & 63);
   }
-  out->simple =
-      ConjunctionLiterals(compiled.pre, false, &out->pre_literals) &&
-      EffectLiterals(compiled.eff, &out->effect_literals);
+  out->simple = ConjunctionLiterals(compiled.pre, false, &out->pre_literals) &&
+                EffectLiterals(compiled.eff, &out->effect_literals);
   for (const auto& [f, neg] : out->pre_literals) {
     LiteralMode mode = LiteralMode::kEvaluate;
     if (f->kind == FormulaKind::kEquals ||

@@ -86,8 +86,7 @@ class NormalForms {
   // -1 unknown (a fluent).
   int KnownValue(const CFormula& f) {
     if (f.kind == FormulaKind::kEquals) {
-      return binding_.Object(f.terms[0]) == binding_.Object(f.terms[1]) ? 1
-                                                                         : 0;
+      return binding_.Object(f.terms[0]) == binding_.Object(f.terms[1]) ? 1 : 0;
     }
     if (names_.is_static[f.predicate]) return InitiallyTrue(f) ? 1 : 0;
     if (!names_.added[f.predicate]) {

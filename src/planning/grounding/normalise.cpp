@@ -49,8 +49,7 @@ class TypeTree {
 };
 
 // Numbers the objects and files each under every type it has.
-void NumberObjects(const Domain& domain, const Problem& problem,
-                   Names* names) {
+void NumberObjects(const Domain& domain, const Problem& problem, Names* names) {
   const TypeTree tree(domain);
   for (const TypedName& o : AllObjects(domain, problem)) {
     const int id = static_cast<int>(names->objects.size());
@@ -79,8 +78,7 @@ void MarkFluents(const Effect& e, Names* names) {
 
 void NumberPredicates(const Domain& domain, Names* names) {
   for (const Predicate& p : domain.predicates) {
-    names->predicate_index[p.name] =
-        static_cast<int>(names->predicates.size());
+    names->predicate_index[p.name] = static_cast<int>(names->predicates.size());
     names->predicates.push_back(p.name);
     names->arity.push_back(p.parameters.size());
   }
@@ -93,10 +91,9 @@ void NumberPredicates(const Domain& domain, Names* names) {
 Expected<void> CheckKeyBounds(const Domain& domain, const Problem& problem,
                               const Names& names) {
   if (names.objects.size() >= 65535 || names.predicates.size() >= 65535) {
-    return Unexpected(ErrorCode::kResource,
-                      problem.file +
-                          ": more than 65534 objects or "
-                          "predicates");
+    return Unexpected(ErrorCode::kResource, problem.file +
+                                                ": more than 65534 objects or "
+                                                "predicates");
   }
   for (const Predicate& p : domain.predicates) {
     if (p.parameters.size() + 1 > kMaxKeyNumbers) {

@@ -57,8 +57,8 @@ struct CompiledSchema {
   CFormula pre;
   CEffect eff;
   std::vector<std::vector<int>> domains;  // per parameter, its objects
-  size_t slots = 0;     // parameters and quantified variables, plus one
-  bool empty = false;   // a parameter type without objects
+  size_t slots = 0;    // parameters and quantified variables, plus one
+  bool empty = false;  // a parameter type without objects
 };
 
 struct NormalTask {
