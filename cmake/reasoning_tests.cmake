@@ -1,12 +1,14 @@
-# Tests and benchmark of the reasoning engine, and nmr_eval, the theory
-# evaluator for rule designers.
+# Tests of the reasoning engine, and nmr_eval, the theory evaluator for rule
+# designers (the engine's benchmarks are cmake/bench.cmake's).
 
 # nmr_eval's command line, observation file and report formats: no Prolog.
+# The designers' tools, nmr_replay and the benchmarks share them; the folder
+# they export holds these files alone, not the rest of src/reasoning.
 add_library(nmr_eval_support STATIC
-  src/reasoning/eval_options.cpp
-  src/reasoning/eval_report.cpp)
+  src/reasoning/eval_support/eval_options.cpp
+  src/reasoning/eval_support/eval_report.cpp)
 target_include_directories(nmr_eval_support PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/reasoning)
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/reasoning/eval_support)
 target_link_libraries(nmr_eval_support PUBLIC nmr_common)
 nmr_target_defaults(nmr_eval_support)
 
@@ -59,6 +61,9 @@ if(CATKIN_ENABLE_TESTING AND TARGET nmr_reasoning)
   nmr_add_gtest(reasoning_extension_search_test
     SOURCES test/unit/reasoning/extension_search_test.cpp
     LIBRARIES nmr_reasoning nmr_eval_support)
+  # The chain theory of the engine benchmark (src/bench/bench_theories.h).
+  target_include_directories(reasoning_extension_search_test PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/bench)
   nmr_add_gtest(reasoning_endurance_test
     SOURCES test/unit/reasoning/endurance_test.cpp
     LIBRARIES nmr_reasoning nmr_eval_support)
@@ -66,6 +71,9 @@ if(CATKIN_ENABLE_TESTING AND TARGET nmr_reasoning)
     SOURCES test/unit/reasoning/eval_run_test.cpp
             src/reasoning/eval_run.cpp
     LIBRARIES nmr_reasoning nmr_eval_support)
+  # eval_run.h, nmr_eval's own.
+  target_include_directories(reasoning_eval_run_test PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/reasoning)
   # A runaway evaluation must end in a resource error, not hang CI.
   set_tests_properties(
     _ctest_${PROJECT_NAME}_gtest_reasoning_bad_input_test
@@ -81,27 +89,6 @@ if(CATKIN_ENABLE_TESTING AND TARGET nmr_reasoning)
             $<TARGET_FILE:nmr_eval> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(reasoning_asp_differential PROPERTIES
     SKIP_RETURN_CODE 77 TIMEOUT 600)
-endif()
-
-# The engine benchmark (a program that prints figures, not a test).
-if(TARGET nmr_reasoning)
-  add_executable(nmr_bench_engine src/reasoning/bench_engine_main.cpp)
-  target_link_libraries(nmr_bench_engine PRIVATE nmr_eval_support nmr_reasoning)
-  target_compile_definitions(nmr_bench_engine PRIVATE
-    NMR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-  nmr_target_defaults(nmr_bench_engine)
-  set_target_properties(nmr_bench_engine PROPERTIES RUNTIME_OUTPUT_DIRECTORY
-    ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
-  # The search for extensions against clingo (scripts/bench_extensions).
-  add_executable(nmr_bench_extensions src/reasoning/bench_extensions_main.cpp)
-  target_link_libraries(nmr_bench_extensions PRIVATE nmr_eval_support
-    nmr_reasoning)
-  target_compile_definitions(nmr_bench_extensions PRIVATE
-    NMR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-  nmr_target_defaults(nmr_bench_extensions)
-  set_target_properties(nmr_bench_extensions PROPERTIES
-    RUNTIME_OUTPUT_DIRECTORY
-    ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
 # The fuzzer of the rule reader and the engine (cmake/fuzz.cmake).
