@@ -135,6 +135,12 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND /usr/bin/python3 -B
             ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/docs/links_test.py
             ${CMAKE_CURRENT_SOURCE_DIR})
+  # README.md, doc/, config/ and launch/ name the skill layer's topics
+  # relative, as the nodes use them.
+  add_test(NAME docs_topic_names_test
+    COMMAND /usr/bin/python3 -B
+            ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/docs/topic_names_test.py
+            ${CMAKE_CURRENT_SOURCE_DIR})
   # package.xml, the find_package calls, the scripts' imports and
   # scripts/debian-packages.txt name the same dependencies.
   add_test(NAME package_dependencies_test

@@ -9,7 +9,10 @@
 # optional; an unknown key is an error naming the file and line.
 name: auv
 
-# Finite-state machines, published on /skill_layer/resources. A resource
+# Topic names are relative to the nodes' namespace (doc/fleet.md): in
+# namespace /auv1, skill_layer/resources is /auv1/skill_layer/resources.
+
+# Finite-state machines, published on skill_layer/resources. A resource
 # with `waypoints: true` also takes each waypoint name of the mission.
 resources:
   gps:
@@ -47,7 +50,7 @@ resources:
     waypoints: true
     meaning: the waypoint the vehicle is at, or in_transit between two
 
-# Numbers, published on /skill_layer/data. `components` (optional) names the
+# Numbers, published on skill_layer/data. `components` (optional) names the
 # numbers of a datum with several (data/4 for three); a datum without is one
 # number (data/2). `min` and `max` (optional) bound every component.
 data:
@@ -68,7 +71,7 @@ data:
     max: 100000
     meaning: estimated position error
 
-# Skills the skill layer runs on /skill_layer/trigger; the PDDL domain has
+# Skills the skill layer runs on skill_layer/trigger; the PDDL domain has
 # one action of the same name and parameter count per skill. Each parameter
 # is a waypoint of the mission.
 skills:
@@ -103,7 +106,7 @@ skills:
     parameters: []
     meaning: keep station until interrupted (never succeeds by itself)
 
-# Statuses of a triggered skill on /skill_layer/status, as skill/2 writes them.
+# Statuses of a triggered skill on skill_layer/status, as skill/2 writes them.
 skill_statuses: [running, success, failure, interrupted]
 
 # The causes decision_failure/1 carries.
