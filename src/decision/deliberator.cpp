@@ -325,14 +325,14 @@ void Deliberator::Decide(const reasoning::Extension& extension,
   }
 
   const double planning_start = clock_.NowMs();
-  auto problem = problem_writer_.Write(state, decision.goals);
+  auto problem = problem_writer_.Build(state, decision.goals);
   if (!problem.ok()) {
     decision.planning_ms = clock_.NowMs() - planning_start;
     Fallback(FailureCause::kPlannerFailed,
              "no PDDL problem: " + problem.error().message, decision);
     return;
   }
-  auto answer = SolveWatching(*problem, decision);
+  auto answer = SolveWatching(problem->pddl, decision);
   if (!answer) {
     // A safety action arrived while the planner ran: `decision` is it.
     decision.planning_ms = clock_.NowMs() - planning_start;
@@ -343,7 +343,7 @@ void Deliberator::Decide(const reasoning::Extension& extension,
   // planner_command other than the package's ffplan may answer anything.
   Expected<void> valid;
   if (plan.ok() && !plan->steps.empty()) {
-    valid = problem_writer_.CheckPlan(*problem, *plan);
+    valid = problem_writer_.CheckPlan(problem->model, *plan);
   }
   decision.planning_ms = clock_.NowMs() - planning_start;
   if (!plan.ok()) {

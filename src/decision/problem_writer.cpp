@@ -11,11 +11,11 @@ namespace {
 
 constexpr const char* kProblemName = "nmr_cycle";
 
-// "(pred a b)" when `atom` is a predicate of `domain` applied to known
-// names; the reason it is not otherwise.
-Expected<std::string> ToPddlAtom(const Term& atom,
-                                 const DomainSignature& domain,
-                                 const std::set<std::string>& names) {
+// `atom` as a ground atom when it is a predicate of `domain` applied to
+// known names (the names as given); the reason it is not otherwise.
+Expected<planning::GroundAtom> ToGroundAtom(
+    const Term& atom, const DomainSignature& domain,
+    const std::set<std::string>& names) {
   if (atom.kind == Term::Kind::kNumber) {
     return Unexpected(ErrorCode::kSemantic, "a number is not an atom");
   }
@@ -32,7 +32,7 @@ Expected<std::string> ToPddlAtom(const Term& atom,
                           domain.name + ", not " +
                           std::to_string(atom.arity()));
   }
-  std::string out = "(" + atom.name;
+  planning::GroundAtom out{atom.name, {}, {}};
   for (const Term& arg : atom.args) {
     if (!arg.is_atom() || names.count(arg.name) == 0) {
       return Unexpected(ErrorCode::kSemantic,
@@ -40,9 +40,33 @@ Expected<std::string> ToPddlAtom(const Term& atom,
                             "' is not an object of the mission or a "
                             "constant of the domain");
     }
-    out += " " + arg.name;
+    out.args.push_back(arg.name);
   }
+  return out;
+}
+
+// "(pred a b)".
+std::string PddlText(const planning::GroundAtom& atom) {
+  std::string out = "(" + atom.predicate;
+  for (const std::string& arg : atom.args) out += " " + arg;
   return out + ")";
+}
+
+// A name as the PDDL reader folds it (PDDL is case-insensitive).
+std::string PddlName(std::string name) {
+  for (char& c : name) {
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  }
+  return name;
+}
+
+// `atom` as the PDDL reader reads its text.
+planning::GroundAtom Folded(const planning::GroundAtom& atom) {
+  planning::GroundAtom folded{PddlName(atom.predicate), {}, {}};
+  for (const std::string& arg : atom.args) {
+    folded.args.push_back(PddlName(arg));
+  }
+  return folded;
 }
 
 }  // namespace
@@ -78,58 +102,96 @@ Expected<ProblemWriter> ProblemWriter::FromDomainFile(
   return ProblemWriter(std::move(domain).value(), std::move(objects));
 }
 
-Expected<std::string> ProblemWriter::Write(
+Expected<CycleProblem> ProblemWriter::Build(
     const std::vector<std::string>& state,
     const std::vector<std::string>& goals) const {
-  std::string text = "(define (problem " + std::string(kProblemName) + ")\n";
+  CycleProblem problem;
+  planning::Problem& model = problem.model;
+  model.name = kProblemName;
+  model.domain_name = domain_.name;
+  model.file = "the cycle's problem";
+  std::string& text = problem.pddl;
+  text = "(define (problem " + std::string(kProblemName) + ")\n";
   text += "  (:domain " + domain_.name + ")\n";
   text += "  (:objects";
+  const std::string type =
+      domain_.object_type.empty() ? "object" : domain_.object_type;
   for (const auto& object : objects_) {
     // A domain constant of the same name is declared by the domain already.
-    if (domain_.constants.count(object) == 0) text += " " + object;
+    if (domain_.constants.count(object) != 0) continue;
+    text += " " + object;
+    model.objects.push_back(planning::TypedName{PddlName(object), {type}, {}});
   }
   if (!domain_.object_type.empty()) text += " - " + domain_.object_type;
   text += ")\n  (:init";
-  std::vector<std::string> init;
+  std::vector<planning::GroundAtom> init;
   for (const auto& literal_text : state) {
     auto literal = ParseLiteral(literal_text);
     if (!literal.ok() || literal->negated) continue;
-    auto atom = ToPddlAtom(literal->atom, domain_, names_);
+    auto atom = ToGroundAtom(literal->atom, domain_, names_);
     if (!atom.ok()) continue;
-    if (std::find(init.begin(), init.end(), *atom) != init.end()) continue;
-    init.push_back(*atom);
+    const bool seen = std::any_of(
+        init.begin(), init.end(), [&](const planning::GroundAtom& a) {
+          return a.predicate == atom->predicate && a.args == atom->args;
+        });
+    if (!seen) init.push_back(std::move(atom).value());
   }
-  for (const auto& atom : init) text += "\n    " + atom;
+  for (const auto& atom : init) {
+    text += "\n    " + PddlText(atom);
+    model.init.push_back(Folded(atom));
+  }
   text += ")\n  (:goal (and";
+  model.goal.kind = planning::FormulaKind::kAnd;
   for (const auto& goal_text : goals) {
     auto literal = ParseLiteral(goal_text);
     if (!literal.ok()) {
       return Unexpected(ErrorCode::kSemantic,
                         "goal " + goal_text + ": " + literal.error().message);
     }
-    auto atom = ToPddlAtom(literal->atom, domain_, names_);
+    auto atom = ToGroundAtom(literal->atom, domain_, names_);
     if (!atom.ok()) {
       return Unexpected(ErrorCode::kSemantic,
                         "goal " + goal_text + ": " + atom.error().message);
     }
-    text += "\n    " + (literal->negated ? "(not " + *atom + ")" : *atom);
+    const std::string atom_text = PddlText(*atom);
+    text +=
+        "\n    " + (literal->negated ? "(not " + atom_text + ")" : atom_text);
+    const planning::GroundAtom folded = Folded(*atom);
+    planning::Formula goal;
+    goal.kind = planning::FormulaKind::kAtom;
+    goal.predicate = folded.predicate;
+    for (const std::string& arg : folded.args) {
+      goal.terms.push_back(planning::Term{arg});
+    }
+    if (literal->negated) {
+      planning::Formula negation;
+      negation.kind = planning::FormulaKind::kNot;
+      negation.children.push_back(std::move(goal));
+      goal = std::move(negation);
+    }
+    model.goal.children.push_back(std::move(goal));
   }
   text += ")))\n";
-  return text;
+  return problem;
 }
 
-Expected<void> ProblemWriter::CheckPlan(const std::string& problem_pddl,
-                                        const planning::Plan& plan) const {
-  auto problem =
-      planning::ParseProblem(problem_pddl, "the cycle's problem", *model_);
+Expected<std::string> ProblemWriter::Write(
+    const std::vector<std::string>& state,
+    const std::vector<std::string>& goals) const {
+  auto problem = Build(state, goals);
   if (!problem.ok()) return Unexpected(problem.error());
+  return std::move(problem->pddl);
+}
+
+Expected<void> ProblemWriter::CheckPlan(const planning::Problem& problem,
+                                        const planning::Plan& plan) const {
   std::vector<planning::PlanAction> steps;
   steps.reserve(plan.steps.size());
   for (const planning::PlanStep& step : plan.steps) {
     steps.push_back(planning::PlanAction{step.action, step.args, 0});
   }
   const planning::PlanCheck check =
-      planning::ValidatePlan(*model_, *problem, steps);
+      planning::ValidatePlan(*model_, problem, steps);
   if (!check.valid) return Unexpected(ErrorCode::kSemantic, check.message);
   return {};
 }

@@ -30,6 +30,16 @@ struct DomainSignature {
 // else empty.
 DomainSignature SignatureOf(const planning::Domain& domain);
 
+// One cycle's problem twice: the text the planner reads, and the same
+// problem as the planning library's model (what planning::ParseProblem reads
+// from the text: names in lower case, objects typed as in :objects), built
+// from the same atoms, so that a plan is checked without reading the text
+// back.
+struct CycleProblem {
+  std::string pddl;
+  planning::Problem model;
+};
+
 class ProblemWriter {
  public:
   ProblemWriter(planning::Domain domain, std::vector<std::string> objects);
@@ -38,7 +48,7 @@ class ProblemWriter {
   static Expected<ProblemWriter> FromDomainFile(
       const std::string& domain_file, std::vector<std::string> objects);
 
-  // The problem text. :init holds every positive literal of `state` whose
+  // The problem. :init holds every positive literal of `state` whose
   // name and arity are a domain predicate and whose arguments are all
   // objects or domain constants (others are not facts of the planning
   // model and are left out), in the order given, duplicates dropped.
@@ -46,16 +56,19 @@ class ProblemWriter {
   // negative ("~at(home)" becomes (not (at home))). A goal whose predicate
   // or arity is not in the domain, or whose argument is not an object or
   // constant, is a kSemantic error naming the goal.
+  Expected<CycleProblem> Build(const std::vector<std::string>& state,
+                               const std::vector<std::string>& goals) const;
+  // Build()'s text.
   Expected<std::string> Write(const std::vector<std::string>& state,
                               const std::vector<std::string>& goals) const;
 
-  // Checks `plan` against the domain and `problem_pddl`, a text Write()
+  // Checks `plan` against the domain and `problem`, a model Build()
   // returned, with planning::ValidatePlan: every step's action is one of
   // the domain, its arguments objects of the problem of the right types,
   // its precondition holds when it starts, and the goal holds after the
   // last step. kSemantic with the validator's reason (the step and what
   // does not hold) otherwise; a planner's output is not trusted.
-  Expected<void> CheckPlan(const std::string& problem_pddl,
+  Expected<void> CheckPlan(const planning::Problem& problem,
                            const planning::Plan& plan) const;
 
   const DomainSignature& domain() const { return domain_; }

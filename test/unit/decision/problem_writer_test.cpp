@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "nmr_deliberation/decision/mission.h"
+#include "nmr_deliberation/planning/validator.h"
 
 namespace nmr_deliberation::decision {
 namespace {
@@ -93,6 +94,90 @@ TEST(ProblemWriterTest, GoalsOutsideTheDomainAreErrorsNamingThem) {
             std::string::npos)
       << object.error().message;
   EXPECT_FALSE(writer.Write({}, {"at(X)"}).ok());
+}
+
+// The model Build() returns is the problem the parser reads from its text.
+void ExpectModelIsText(const CycleProblem& built,
+                       const planning::Domain& domain) {
+  auto parsed = planning::ParseProblem(built.pddl, "problem.pddl", domain);
+  ASSERT_TRUE(parsed.ok()) << parsed.error().message << "\n" << built.pddl;
+  const planning::Problem& model = built.model;
+  EXPECT_EQ(model.name, parsed->name);
+  EXPECT_EQ(model.domain_name, parsed->domain_name);
+  ASSERT_EQ(model.objects.size(), parsed->objects.size());
+  for (size_t i = 0; i < model.objects.size(); ++i) {
+    EXPECT_EQ(model.objects[i].name, parsed->objects[i].name);
+    EXPECT_EQ(model.objects[i].types, parsed->objects[i].types);
+  }
+  ASSERT_EQ(model.init.size(), parsed->init.size());
+  for (size_t i = 0; i < model.init.size(); ++i) {
+    EXPECT_EQ(model.init[i].predicate, parsed->init[i].predicate);
+    EXPECT_EQ(model.init[i].args, parsed->init[i].args);
+  }
+  EXPECT_EQ(planning::ToPddl(model.goal), planning::ToPddl(parsed->goal));
+}
+
+TEST(ProblemWriterTest, TheModelIsWhatTheTextReads) {
+  auto small = planning::ParseDomain(kDomain, "small.pddl");
+  ASSERT_TRUE(small.ok()) << small.error().message;
+  // An object in upper case: the reader folds it, and so does the model.
+  const ProblemWriter writer(*small, {"home", "a", "B"});
+  auto built = writer.Build({"at(a)", "on_surface", "transect_done(home,'B')",
+                             "at(a)", "at(nowhere)"},
+                            {"transect_done(a,'B')", "~at(a)"});
+  ASSERT_TRUE(built.ok()) << built.error().message;
+  ExpectModelIsText(*built, *small);
+  EXPECT_EQ(built->model.init.back().args,
+            (std::vector<std::string>{"home", "b"}));
+
+  auto untyped = planning::ParseDomain(
+      "(define (domain plain) (:predicates (done ?x)))", "plain.pddl");
+  ASSERT_TRUE(untyped.ok()) << untyped.error().message;
+  auto plain =
+      ProblemWriter(*untyped, {"p", "q"}).Build({"done(p)"}, {"done(q)"});
+  ASSERT_TRUE(plain.ok()) << plain.error().message;
+  ExpectModelIsText(*plain, *untyped);
+
+  const std::string domain_file =
+      std::string(NMR_SOURCE_DIR) + "/pddl/auv_domain.pddl";
+  auto auv = planning::ParseDomainFile(domain_file);
+  ASSERT_TRUE(auv.ok()) << auv.error().message;
+  auto mission = LoadMission(std::string(NMR_SOURCE_DIR) +
+                             "/config/missions/two_transects.yaml");
+  ASSERT_TRUE(mission.ok()) << mission.error().message;
+  auto shipped =
+      ProblemWriter(*auv, mission->Objects())
+          .Build({"at(home)", "on_surface", "localized",
+                  "transect(t1_start,t1_end)", "transect(t2_start,t2_end)"},
+                 {"transect_done(t1_start,t1_end)",
+                  "transect_done(t2_start,t2_end)", "at(home)"});
+  ASSERT_TRUE(shipped.ok()) << shipped.error().message;
+  ExpectModelIsText(*shipped, *auv);
+}
+
+TEST(ProblemWriterTest, PlansAreCheckedAgainstTheModel) {
+  const ProblemWriter writer = SmallWriter();
+  auto built = writer.Build({"at(home)"}, {"at(b)"});
+  ASSERT_TRUE(built.ok()) << built.error().message;
+  planning::Plan good{{{"go", {"home", "a"}}, {"go", {"a", "b"}}}};
+  EXPECT_TRUE(writer.CheckPlan(built->model, good).ok());
+  planning::Plan teleport{{{"teleport", {"home", "b"}}}};
+  auto unknown = writer.CheckPlan(built->model, teleport);
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.error().code, ErrorCode::kSemantic);
+  EXPECT_EQ(unknown.error().message,
+            "step 0 (teleport home b): no action 'teleport' in the domain");
+  planning::Plan atlantis{{{"go", {"home", "atlantis"}}}};
+  auto object = writer.CheckPlan(built->model, atlantis);
+  ASSERT_FALSE(object.ok());
+  EXPECT_EQ(object.error().message,
+            "step 0 (go home atlantis): no object 'atlantis'");
+  planning::Plan short_plan{{{"go", {"home", "a"}}}};
+  auto goal = writer.CheckPlan(built->model, short_plan);
+  ASSERT_FALSE(goal.ok());
+  EXPECT_NE(goal.error().message.find("goal not satisfied: (at b)"),
+            std::string::npos)
+      << goal.error().message;
 }
 
 TEST(ProblemWriterTest, TheShippedDomainAndMission) {
