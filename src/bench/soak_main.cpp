@@ -5,6 +5,7 @@
 //   nmr_soak --ffplan PATH [--cycles N] [--warmup N] [--sample-every N]
 //       [--max-growth-kb K] [--mission FILE] [--rules-dir DIR]
 //       [--nmr-dir DIR] [--domain FILE] [--seed S] [--out FILE]
+//       [--plan-every-cycle]
 //
 // Wiring as src/node/decision_node.cpp (engine, theory, mission, problem
 // writer, ffplan_serve kept running, the Deliberator), without ROS. Each
@@ -16,7 +17,18 @@
 // SUCCESS 1 to 5 cycles later for the skills whose success the theory
 // does not remember (move_to, dive, surface, camera_on, camera_off); the
 // others run until the next trigger interrupts them. So the mission never
-// ends and most cycles call the planner.
+// ends and most cycles call the planner: not those whose first extension
+// holds a do_safe (water ingress, a failed temperature sensor, a critical
+// battery, a go_boat running on), about a third of them.
+//
+// --plan-every-cycle: every cycle calls the planner. The skill layer
+// switches only the faults the theory plans around (a failed camera, lost
+// localisation, lost GPS fix), keeps the battery between 60 and 100 % and
+// the vehicle away from home once it left, so that no safety action
+// preempts the planner and some goal is always left, and stops the skills
+// that do not end (INTERRUPTED 1 to 5 cycles after their trigger), so that
+// triggers go on; positions and readings change as before. Exit 1 if a
+// cycle did not call the planner.
 //
 // Every --sample-every cycles a line: cycle, RSS of this process and of the
 // planner server (kB), cycle wall time over the window (mean, p99, max;
@@ -68,13 +80,14 @@ struct Args {
   long sample_every = 1000;
   long max_growth_kb = 4096;
   unsigned seed = 1;
+  bool plan_every_cycle = false;
 };
 
 void Usage(std::ostream& out) {
   out << "usage: nmr_soak --ffplan PATH [--cycles N] [--warmup N] "
          "[--sample-every N] [--max-growth-kb K] [--mission FILE] "
          "[--rules-dir DIR] [--nmr-dir DIR] [--domain FILE] [--seed S] "
-         "[--out FILE]\n";
+         "[--out FILE] [--plan-every-cycle]\n";
 }
 
 std::optional<Args> ParseArgs(int argc, char** argv) {
@@ -91,6 +104,10 @@ std::optional<Args> ParseArgs(int argc, char** argv) {
     if (flag == "-h" || flag == "--help") {
       Usage(std::cout);
       std::exit(0);
+    }
+    if (flag == "--plan-every-cycle") {
+      args.plan_every_cycle = true;
+      continue;
     }
     if (i + 1 >= argc) {
       std::cerr << "nmr_soak: " << flag << " needs a value\n";
@@ -148,8 +165,19 @@ long RssKb(const std::string& pid) {
 // The skill layer's side: a vehicle that wanders and fails at random.
 class RandomSkillLayer {
  public:
-  RandomSkillLayer(std::vector<std::string> waypoints, unsigned seed)
-      : waypoints_(std::move(waypoints)), random_(seed) {}
+  // `safe`: no fault that makes the theory order a safety action.
+  RandomSkillLayer(std::vector<std::string> waypoints, unsigned seed,
+                   bool safe)
+      : waypoints_(std::move(waypoints)), random_(seed), safe_(safe) {
+    // Every goal holds once the goals left are at(home) and on_surface (a
+    // transect given up) and the vehicle is home on the surface: there is
+    // nothing to plan. The safe vehicle leaves home and does not return.
+    if (safe_ && waypoints_.size() > 1) {
+      waypoints_.erase(
+          std::remove(waypoints_.begin(), waypoints_.end(), "home"),
+          waypoints_.end());
+    }
+  }
 
   // Publishes one period's resources, data and statuses at time `now`.
   void Publish(decision::Seconds now, decision::ObservationStore& store) {
@@ -157,13 +185,15 @@ class RandomSkillLayer {
       place_ = Chance(0.3) ? "in_transit" : Pick(waypoints_);
     }
     if (Chance(0.1)) underwater_ = !underwater_;
-    Toggle(water_, 0.01, 0.3);
-    Toggle(temperature_failed_, 0.01, 0.3);
+    if (!safe_) {
+      Toggle(water_, 0.01, 0.3);
+      Toggle(temperature_failed_, 0.01, 0.3);
+    }
     Toggle(camera_failed_, 0.02, 0.2);
     Toggle(imprecise_, 0.03, 0.2);
     Toggle(gps_lost_, 0.03, 0.2);
     battery_ -= 0.05;
-    if (battery_ < 20.0 || Chance(0.002)) battery_ = 100.0;
+    if (battery_ < (safe_ ? 60.0 : 20.0) || Chance(0.002)) battery_ = 100.0;
 
     store.UpdateResource("place", place_, now);
     store.UpdateResource("vertical_mode",
@@ -207,6 +237,13 @@ class RandomSkillLayer {
       if (skill == "camera_on") camera_on_ = true;
       if (skill == "camera_off") camera_on_ = false;
       running_.reset();
+    } else if (running_ && safe_ && --remaining_ <= 0) {
+      // Without safety actions no trigger would interrupt the others: they
+      // stop by themselves (as an operator would stop them), and the node
+      // sends them again.
+      store.UpdateSkillStatus(running_->first, running_->second,
+                              decision::SkillState::kInterrupted, "stopped");
+      running_.reset();
     }
   }
 
@@ -241,6 +278,7 @@ class RandomSkillLayer {
 
   std::vector<std::string> waypoints_;
   std::mt19937 random_;
+  bool safe_ = false;
   std::string place_ = "home";
   bool underwater_ = false;
   bool water_ = false;
@@ -300,7 +338,9 @@ int Run(const Args& args) {
   options.rules_hash = theory->hash;
   decision::Deliberator deliberator(options, *mission, *writer, **engine,
                                     planner, clock);
-  RandomSkillLayer skill_layer(mission->Objects(), args.seed);
+  RandomSkillLayer skill_layer(mission->Objects(), args.seed,
+                               args.plan_every_cycle);
+  long unplanned = 0;  // cycles that did not call the planner
 
   std::ofstream file;
   if (!args.out.empty()) {
@@ -327,7 +367,15 @@ int Run(const Args& args) {
     window.total_ms.push_back(d.total_ms);
     ++window.outcomes[d.outcome];
     last_summary = Summary(d);
-    if (d.planning_ms > 0.0) ++window.planned;
+    if (d.planning_ms > 0.0) {
+      ++window.planned;
+    } else {
+      ++unplanned;
+      if (args.plan_every_cycle && unplanned <= 5) {
+        std::cerr << "nmr_soak: cycle " << cycle
+                  << " did not call the planner: " << Summary(d) << "\n";
+      }
+    }
 
     if (cycle % args.sample_every == 0 || cycle == args.warmup) {
       const pid_t server = planner.session().server_pid();
@@ -378,9 +426,16 @@ int Run(const Args& args) {
             << base->planner_rss_kb << " kB, peak " << planner_peak
             << " kB: growth " << planner_growth << " kB; bound "
             << args.max_growth_kb << " kB\n";
+  std::cerr << "nmr_soak: " << args.cycles - unplanned
+            << " cycles called the planner, " << unplanned << " did not\n";
   if (growth > args.max_growth_kb || planner_growth > args.max_growth_kb) {
     std::cerr << "nmr_soak: FAIL: resident memory grew beyond the bound "
                  "after warm-up\n";
+    return 1;
+  }
+  if (args.plan_every_cycle && unplanned > 0) {
+    std::cerr << "nmr_soak: FAIL: --plan-every-cycle, but " << unplanned
+              << " cycles did not call the planner\n";
     return 1;
   }
   std::cerr << "nmr_soak: PASS\n";
