@@ -48,10 +48,14 @@ if(CATKIN_ENABLE_TESTING AND TARGET decision_node AND TARGET auv_sim_node)
   # The live theory during a mission: reload, refusal, what-if.
   add_rostest(test/rostest/live_theory.test
     DEPENDENCIES decision_node auv_sim_node nmr_eval)
+  # The clock stopping and going back under the node: the simulator paused
+  # and restarted mid-mission.
+  add_rostest(test/rostest/clock_faults.test
+    DEPENDENCIES decision_node auv_sim_node)
 
   # ctest -L rostest runs the scenarios alone.
   foreach(scenario ${nmr_first_scenario} ${nmr_mission_scenarios}
-          test/rostest/live_theory.test)
+          test/rostest/live_theory.test test/rostest/clock_faults.test)
     string(REPLACE "/" "_" nmr_test_name ${scenario})
     set_tests_properties(_ctest_${PROJECT_NAME}_rostest_${nmr_test_name}
       PROPERTIES LABELS rostest)

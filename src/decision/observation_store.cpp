@@ -108,7 +108,11 @@ void ObservationStore::ClockWentBack() {
   data_.clear();
   for (auto& [id, execution] : executions_) {
     execution.triggered_at = -std::numeric_limits<Seconds>::infinity();
-    // Not waited for any more, nor given up by a cycle.
+    // A skill running in the old timeline does not run in the new one (a
+    // restarted skill layer runs nothing, and says nothing of it): its
+    // status is forgotten, so that the skill decided next is triggered
+    // again. Not waited for any more, nor given up by a cycle.
+    if (execution.state == SkillState::kRunning) execution.state.reset();
     if (!execution.state) execution.given_up = true;
   }
 }

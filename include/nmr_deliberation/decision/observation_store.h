@@ -117,7 +117,9 @@ class ObservationStore {
   // Drops every resource and datum (HasReceived() is false until the skill
   // layer speaks again) and the send time of every trigger (none is
   // pending any more: one without a status counts as given up, without a
-  // fallback). was/2, succeeded/1, failed/1 and the ids stay.
+  // fallback), and forgets that a skill was running (a restarted skill
+  // layer runs none: the skill decided next is a new trigger). was/2,
+  // succeeded/1, failed/1 and the ids stay.
   void ClockWentBack();
 
   // The W_obs literals at time `now`, in a fixed order: resource(R,S) and

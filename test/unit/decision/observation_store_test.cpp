@@ -130,6 +130,28 @@ TEST(ObservationStoreTest, ClockGoingBackDropsTheOldTimeline) {
   EXPECT_TRUE(Has(store.Literals(5.0, 3.0), "resource(gps,not_captured)"));
 }
 
+// The restarted simulator runs nothing: a skill RUNNING in the old
+// timeline is no longer taken as running (the node kept "continue" on it
+// for ever), while what succeeded stays.
+TEST(ObservationStoreTest, ClockGoingBackForgetsTheRunningSkill) {
+  ObservationStore store;
+  const SkillCall move{"move_to", {"home", "t1_start"}};
+  store.RecordTrigger(1, SkillCall{"camera_on", {}}, 3590.0);
+  store.UpdateSkillStatus(1, SkillCall{"camera_on", {}}, SkillState::kSuccess,
+                          "");
+  store.RecordTrigger(2, move, 3600.0);
+  store.UpdateSkillStatus(2, move, SkillState::kRunning, "");
+  ASSERT_TRUE(Has(store.Literals(3600.0, 3.0),
+                  "skill(move_to(home,t1_start),running)"));
+  store.ClockWentBack();
+  ASSERT_TRUE(store.LatestSkill().has_value());
+  EXPECT_FALSE(store.LatestSkill()->state.has_value());
+  EXPECT_TRUE(store.LatestSkill()->given_up);
+  EXPECT_EQ(store.Literals(1.0, 3.0),
+            (std::vector<std::string>{"succeeded(camera_on)"}));
+  EXPECT_EQ(store.NextTriggerId(), 3u);
+}
+
 // Only the latest 8 triggers are kept: a late status of an older one is
 // told apart from one of an id never sent, and both are ignored.
 TEST(ObservationStoreTest, KeepsTheLatestTriggersOnly) {
