@@ -372,7 +372,11 @@ void DecisionNode::OnResources(const ResourceStates::ConstPtr& msg) {
     observations_arrived_ = true;
     const auto refused =
         AddToStore(*msg, ros::Time::now(), deliberator_.observations());
-    for (const RefusedResource& resource : refused) {
+    if (!refused.ok()) {
+      WarnInvalidText("resources", refused.error());
+      return;
+    }
+    for (const RefusedResource& resource : *refused) {
       if (resource.use == decision::ResourceUse::kUnknownName) {
         if (warned_names_.insert(resource.name).second) {
           ROS_WARN_STREAM("resource '"
@@ -396,7 +400,9 @@ void DecisionNode::OnResources(const ResourceStates::ConstPtr& msg) {
 void DecisionNode::OnData(const DataValues::ConstPtr& msg) {
   try {
     observations_arrived_ = true;
-    AddToStore(*msg, ros::Time::now(), deliberator_.observations());
+    const auto stored =
+        AddToStore(*msg, ros::Time::now(), deliberator_.observations());
+    if (!stored.ok()) WarnInvalidText("data", stored.error());
   } catch (const std::exception& e) {
     ROS_ERROR_STREAM("data message dropped: " << e.what());
   }
@@ -405,7 +411,12 @@ void DecisionNode::OnData(const DataValues::ConstPtr& msg) {
 void DecisionNode::OnStatus(const SkillStatus::ConstPtr& msg) {
   try {
     observations_arrived_ = true;
-    const auto use = AddToStore(*msg, deliberator_.observations());
+    const auto stored = AddToStore(*msg, deliberator_.observations());
+    if (!stored.ok()) {
+      WarnInvalidText("status", stored.error());
+      return;
+    }
+    const std::optional<decision::StatusUse>& use = *stored;
     if (!use) {
       ++unknown_status_values_;
       ROS_WARN_STREAM_THROTTLE(
@@ -434,6 +445,16 @@ void DecisionNode::OnStatus(const SkillStatus::ConstPtr& msg) {
   } catch (const std::exception& e) {
     ROS_ERROR_STREAM("skill status dropped: " << e.what());
   }
+}
+
+void DecisionNode::WarnInvalidText(const char* topic, const Error& error) {
+  ++invalid_text_messages_;
+  ROS_WARN_STREAM_THROTTLE(
+      10.0, "skill_layer/" << topic << " message dropped, not one of its "
+                           << "entries stored: " << error.message << " ("
+                           << invalid_text_messages_
+                           << " such messages so far; at most one warning "
+                              "in 10 s)");
 }
 
 bool DecisionNode::OnGetExtension(GetExtension::Request&,

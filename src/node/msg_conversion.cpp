@@ -1,14 +1,39 @@
 #include "nmr_deliberation/node/msg_conversion.h"
 
+#include "nmr_deliberation/common/utf8.h"
+
 namespace nmr_deliberation::node {
+namespace {
+
+// kInvalidArgument "FIELD: not UTF-8 text (...)" unless `text` is UTF-8.
+Expected<void> CheckText(const std::string& text, const std::string& field) {
+  if (const auto offset = InvalidUtf8Offset(text)) {
+    return Unexpected(ErrorCode::kInvalidArgument,
+                      field + ": " + DescribeInvalidUtf8(text, *offset));
+  }
+  return {};
+}
+
+std::string Indexed(const char* list, std::size_t i, const char* field) {
+  return std::string(list) + "[" + std::to_string(i) + "]." + field;
+}
+
+}  // namespace
 
 double StampOf(const std_msgs::Header& header, const ros::Time& received) {
   return header.stamp.isZero() ? received.toSec() : header.stamp.toSec();
 }
 
-std::vector<RefusedResource> AddToStore(const ResourceStates& msg,
-                                        const ros::Time& received,
-                                        decision::ObservationStore& store) {
+Expected<std::vector<RefusedResource>> AddToStore(
+    const ResourceStates& msg, const ros::Time& received,
+    decision::ObservationStore& store) {
+  for (std::size_t i = 0; i < msg.resources.size(); ++i) {
+    for (auto [field, text] : {std::pair{"name", &msg.resources[i].name},
+                               std::pair{"state", &msg.resources[i].state}}) {
+      auto ok = CheckText(*text, Indexed("resources", i, field));
+      if (!ok.ok()) return Unexpected(ok.error());
+    }
+  }
   const double stamp = StampOf(msg.header, received);
   std::vector<RefusedResource> refused;
   for (const auto& resource : msg.resources) {
@@ -21,12 +46,17 @@ std::vector<RefusedResource> AddToStore(const ResourceStates& msg,
   return refused;
 }
 
-void AddToStore(const DataValues& msg, const ros::Time& received,
-                decision::ObservationStore& store) {
+Expected<void> AddToStore(const DataValues& msg, const ros::Time& received,
+                          decision::ObservationStore& store) {
+  for (std::size_t i = 0; i < msg.data.size(); ++i) {
+    auto ok = CheckText(msg.data[i].name, Indexed("data", i, "name"));
+    if (!ok.ok()) return ok;
+  }
   const double stamp = StampOf(msg.header, received);
   for (const auto& datum : msg.data) {
     store.UpdateDatum(datum.name, datum.values, stamp);
   }
+  return {};
 }
 
 std::optional<decision::SkillState> ToSkillState(std::uint8_t status) {
@@ -44,12 +74,22 @@ std::optional<decision::SkillState> ToSkillState(std::uint8_t status) {
   }
 }
 
-std::optional<decision::StatusUse> AddToStore(
+Expected<std::optional<decision::StatusUse>> AddToStore(
     const SkillStatus& msg, decision::ObservationStore& store) {
+  if (auto ok = CheckText(msg.skill, "skill"); !ok.ok()) {
+    return Unexpected(ok.error());
+  }
+  for (std::size_t i = 0; i < msg.args.size(); ++i) {
+    auto ok = CheckText(msg.args[i], "args[" + std::to_string(i) + "]");
+    if (!ok.ok()) return Unexpected(ok.error());
+  }
+  if (auto ok = CheckText(msg.reason, "reason"); !ok.ok()) {
+    return Unexpected(ok.error());
+  }
   const auto state = ToSkillState(msg.status);
-  if (!state) return std::nullopt;
-  return store.UpdateSkillStatus(
-      msg.id, decision::SkillCall{msg.skill, msg.args}, *state, msg.reason);
+  if (!state) return std::optional<decision::StatusUse>();
+  return std::optional<decision::StatusUse>(store.UpdateSkillStatus(
+      msg.id, decision::SkillCall{msg.skill, msg.args}, *state, msg.reason));
 }
 
 BlockedDefault ToMsg(const reasoning::BlockedDefault& blocked) {

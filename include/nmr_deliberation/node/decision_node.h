@@ -64,6 +64,9 @@ class DecisionNode {
   void OnResources(const ResourceStates::ConstPtr& msg);
   void OnData(const DataValues::ConstPtr& msg);
   void OnStatus(const SkillStatus::ConstPtr& msg);
+  // A skill_layer/`topic` message with a field that is not UTF-8, dropped:
+  // a throttled warning naming the field.
+  void WarnInvalidText(const char* topic, const Error& error);
   bool OnGetExtension(GetExtension::Request& request,
                       GetExtension::Response& response);
   bool OnExplain(Explain::Request& request, Explain::Response& response);
@@ -131,6 +134,7 @@ class DecisionNode {
   // Statuses ignored so far, for the throttled warnings.
   std::uint64_t foreign_statuses_ = 0;
   std::uint64_t unknown_status_values_ = 0;
+  std::uint64_t invalid_text_messages_ = 0;
   // A cycle has run since the start or the latest ~reset.
   bool cycled_ = false;
   ros::Time extensions_checked_;

@@ -15,6 +15,7 @@
 #include "nmr_deliberation/ResourceStates.h"
 #include "nmr_deliberation/SkillStatus.h"
 #include "nmr_deliberation/SkillTrigger.h"
+#include "nmr_deliberation/common/expected.h"
 #include "nmr_deliberation/decision/decision.h"
 #include "nmr_deliberation/decision/observation_store.h"
 
@@ -24,6 +25,13 @@ namespace nmr_deliberation::node {
 // when the publisher left it zero.
 double StampOf(const std_msgs::Header& header, const ros::Time& received);
 
+// A skill-layer message with a string field that is not UTF-8 text is
+// stored not at all (not one of its entries): SWI-Prolog reads a stray byte
+// as a Latin-1 character, and W_obs holding it could not be set in any
+// cycle while it stayed in the store. The AddToStore()s below return then
+// kInvalidArgument naming the field, e.g. "data[1].name: not UTF-8 text
+// (byte 0xff at column 3)".
+
 // A resource the store did not take as it was (ObservationStore::
 // UpdateResource()).
 struct RefusedResource {
@@ -32,15 +40,15 @@ struct RefusedResource {
   decision::ResourceUse use;
 };
 // The resources the store refused, in message order.
-std::vector<RefusedResource> AddToStore(const ResourceStates& msg,
-                                        const ros::Time& received,
-                                        decision::ObservationStore& store);
-void AddToStore(const DataValues& msg, const ros::Time& received,
-                decision::ObservationStore& store);
+Expected<std::vector<RefusedResource>> AddToStore(
+    const ResourceStates& msg, const ros::Time& received,
+    decision::ObservationStore& store);
+Expected<void> AddToStore(const DataValues& msg, const ros::Time& received,
+                          decision::ObservationStore& store);
 // What the store did with it (ObservationStore::UpdateSkillStatus());
 // nullopt, and nothing stored, for a status value outside SkillStatus's
 // constants.
-std::optional<decision::StatusUse> AddToStore(
+Expected<std::optional<decision::StatusUse>> AddToStore(
     const SkillStatus& msg, decision::ObservationStore& store);
 
 std::optional<decision::SkillState> ToSkillState(std::uint8_t status);

@@ -16,13 +16,13 @@ TEST(MsgConversionTest, ResourcesAndDataUseTheHeaderStampOrTheReceiptTime) {
   gps.name = "gps";
   gps.state = "captured";
   resources.resources.push_back(gps);
-  AddToStore(resources, ros::Time(50.0), store);
+  ASSERT_TRUE(AddToStore(resources, ros::Time(50.0), store).ok());
   DataValues data;  // stamp left zero: the receipt time counts
   DataValue battery;
   battery.name = "battery";
   battery.values = {75.0};
   data.data.push_back(battery);
-  AddToStore(data, ros::Time(12.0), store);
+  ASSERT_TRUE(AddToStore(data, ros::Time(12.0), store).ok());
   EXPECT_EQ(
       store.Literals(12.5, 3.0),
       (std::vector<std::string>{"resource(gps,captured)", "data(battery,75.0)",
@@ -41,22 +41,86 @@ TEST(MsgConversionTest, SkillStatuses) {
   status.status = SkillStatus::FAILURE;
   status.reason = "motors failed";
   // A status of a trigger this node never sent is not stored.
-  EXPECT_EQ(AddToStore(status, store), decision::StatusUse::kNotSent);
+  EXPECT_EQ(*AddToStore(status, store), decision::StatusUse::kNotSent);
   EXPECT_FALSE(store.LatestSkill().has_value());
   store.RecordTrigger(3, decision::SkillCall{"move_to", {"home", "t1_start"}},
                       1.0);
-  EXPECT_EQ(AddToStore(status, store), decision::StatusUse::kStored);
+  EXPECT_EQ(*AddToStore(status, store), decision::StatusUse::kStored);
   ASSERT_TRUE(store.LatestSkill().has_value());
   EXPECT_EQ(store.LatestSkill()->reason, "motors failed");
   EXPECT_EQ(store.LatestSkill()->state, decision::SkillState::kFailure);
   status.id = 4;
   status.status = 0;  // not a SkillStatus constant
-  EXPECT_FALSE(AddToStore(status, store).has_value());
+  EXPECT_FALSE(AddToStore(status, store)->has_value());
   EXPECT_EQ(store.LatestSkill()->id, 3u);
   EXPECT_EQ(ToSkillState(SkillStatus::RUNNING), decision::SkillState::kRunning);
   EXPECT_EQ(ToSkillState(SkillStatus::SUCCESS), decision::SkillState::kSuccess);
   EXPECT_EQ(ToSkillState(SkillStatus::INTERRUPTED),
             decision::SkillState::kInterrupted);
+}
+
+// A stray byte in any string field: the whole message is dropped, naming
+// the field, and W_obs stays what it was (SWI-Prolog could not be given it).
+TEST(MsgConversionTest, MessagesWithTextThatIsNotUtf8AreNotStored) {
+  decision::ObservationStore store;
+  DataValues data;
+  data.header.stamp = ros::Time(1.0);
+  DataValue battery;
+  battery.name = "battery";
+  battery.values = {75.0};
+  DataValue corrupt;
+  corrupt.name =
+      "dep\xff"
+      "t";
+  corrupt.values = {2.0};
+  data.data = {battery, corrupt};
+  auto data_use = AddToStore(data, ros::Time(1.0), store);
+  ASSERT_FALSE(data_use.ok());
+  EXPECT_EQ(data_use.error().code, ErrorCode::kInvalidArgument);
+  EXPECT_EQ(data_use.error().message,
+            "data[1].name: not UTF-8 text (byte 0xff at column 4)");
+
+  ResourceStates resources;
+  resources.header.stamp = ros::Time(1.0);
+  ResourceState gps;
+  gps.name = "gps";
+  gps.state = "captured";
+  ResourceState place;
+  place.name = "place";
+  place.state = "h\xc3ome";  // a lead byte without its continuation
+  resources.resources = {gps, place};
+  auto resource_use = AddToStore(resources, ros::Time(1.0), store);
+  ASSERT_FALSE(resource_use.ok());
+  EXPECT_EQ(resource_use.error().message,
+            "resources[1].state: not UTF-8 text (byte 0xc3 at column 2)");
+  EXPECT_TRUE(store.Literals(1.0, 3.0).empty());
+  EXPECT_FALSE(store.HasReceived());
+
+  store.RecordTrigger(3, decision::SkillCall{"move_to", {"home", "t1_start"}},
+                      1.0);
+  SkillStatus status;
+  status.id = 3;
+  status.skill = "move_to";
+  status.args = {"home", "t1_start"};
+  status.status = SkillStatus::FAILURE;
+  status.reason = "motor \xe2\x28 failed";
+  auto status_use = AddToStore(status, store);
+  ASSERT_FALSE(status_use.ok());
+  EXPECT_EQ(status_use.error().message,
+            "reason: not UTF-8 text (byte 0xe2 at column 7)");
+  status.reason = "";
+  status.args[1] = "t1\x80";
+  status_use = AddToStore(status, store);
+  ASSERT_FALSE(status_use.ok());
+  EXPECT_EQ(status_use.error().message,
+            "args[1]: not UTF-8 text (byte 0x80 at column 3)");
+  ASSERT_TRUE(store.LatestSkill().has_value());
+  EXPECT_FALSE(store.LatestSkill()->state.has_value());
+
+  // UTF-8 beyond ASCII is text like any other.
+  battery.name = "batter\xc3\xa9";
+  data.data = {battery};
+  EXPECT_TRUE(AddToStore(data, ros::Time(1.0), store).ok());
 }
 
 TEST(MsgConversionTest, DecisionAndTrigger) {
@@ -153,7 +217,9 @@ TEST(ParametersTest, TheContractNamesTheResourcesTheStoreAccepts) {
     msg.resources.push_back(resource);
   }
   msg.header.stamp = ros::Time(1.0);
-  const auto refused = AddToStore(msg, ros::Time(1.0), store);
+  const auto stored = AddToStore(msg, ros::Time(1.0), store);
+  ASSERT_TRUE(stored.ok()) << stored.error().message;
+  const std::vector<RefusedResource>& refused = *stored;
   ASSERT_EQ(refused.size(), 4u);
   EXPECT_EQ(refused[0].name, "sonar");
   EXPECT_EQ(refused[0].use, decision::ResourceUse::kUnknownName);
