@@ -166,8 +166,7 @@ long RssKb(const std::string& pid) {
 class RandomSkillLayer {
  public:
   // `safe`: no fault that makes the theory order a safety action.
-  RandomSkillLayer(std::vector<std::string> waypoints, unsigned seed,
-                   bool safe)
+  RandomSkillLayer(std::vector<std::string> waypoints, unsigned seed, bool safe)
       : waypoints_(std::move(waypoints)), random_(seed), safe_(safe) {
     // Every goal holds once the goals left are at(home) and on_surface (a
     // transect given up) and the vehicle is home on the surface: there is
