@@ -59,6 +59,13 @@ max_observation_age: 3.0
 # Default: 3.0. Must be > 0.
 status_timeout: 3.0
 
+# Both waits of status_timeout also last at least this long in wall time:
+# at time scale 20, 3 s of simulated time is 0.15 s, less than a loaded
+# machine may take to run the skill layer and deliver its status, and a
+# trigger whose status was merely late was sent again. Unit: s (wall).
+# Default: 1.0. Must be >= 0 (0: ROS time alone counts).
+status_timeout_wall: 1.0
+
 # The skill-layer contract (config/contract/*.yaml): the resources and the
 # states the node accepts. A resource it does not list is ignored (no
 # resource/2, no was/2; WARN once per name); a state it does not list for a

@@ -31,6 +31,7 @@
   <arg name="reload_check_cycles" default=""/>
   <arg name="reload_timeout" default=""/>
   <arg name="status_timeout" default=""/>
+  <arg name="status_timeout_wall" default=""/>
   <arg name="contract" default=""/>
   <arg name="output" default="screen"/>
   <!-- the machine (a <machine> tag of the including file) to run on; empty: this one -->
@@ -58,6 +59,7 @@
     <param if="$(eval reload_check_cycles != '')" name="reload_check_cycles" value="$(arg reload_check_cycles)" type="int"/>
     <param if="$(eval reload_timeout != '')" name="reload_timeout" value="$(arg reload_timeout)" type="double"/>
     <param if="$(eval status_timeout != '')" name="status_timeout" value="$(arg status_timeout)" type="double"/>
+    <param if="$(eval status_timeout_wall != '')" name="status_timeout_wall" value="$(arg status_timeout_wall)" type="double"/>
     <param if="$(eval contract != '')" name="contract" value="$(arg contract)" type="str"/>
   </node>
 </launch>

@@ -46,6 +46,7 @@
   <arg name="reload_check_cycles" default=""/>
   <arg name="reload_timeout" default=""/>
   <arg name="status_timeout" default=""/>
+  <arg name="status_timeout_wall" default=""/>
   <arg name="contract" default=""/>
   <arg name="monitor" default="false"/>
   <arg name="monitor_time_limit" default="900"/>
@@ -91,6 +92,7 @@
     <arg name="reload_check_cycles" value="$(arg reload_check_cycles)"/>
     <arg name="reload_timeout" value="$(arg reload_timeout)"/>
     <arg name="status_timeout" value="$(arg status_timeout)"/>
+    <arg name="status_timeout_wall" value="$(arg status_timeout_wall)"/>
     <arg name="contract" value="$(arg contract)"/>
     <arg name="output" value="$(arg output)"/>
   </include>

@@ -117,12 +117,16 @@ Expected<reasoning::ExtensionResult> Deliberator::Observe(
 }
 
 Decision Deliberator::Cycle(Seconds now) {
+  // Read before the cycle's stage timings start: the wall time of the
+  // status timeout's bound.
+  cycle_wall_ms_ = clock_.NowMs();
   // A trigger sent twice without a status is given up before W_obs is
   // written, so that W_obs no longer says it runs.
   std::string given_up;
   if (const auto latest = store_.LatestSkill();
       latest && !latest->state && !latest->given_up && latest->resent_at &&
-      now - *latest->resent_at > options_.status_timeout) {
+      now - *latest->resent_at > options_.status_timeout &&
+      WallWaitOver(latest->id)) {
     store_.GiveUp(latest->id);
     given_up = "trigger " + std::to_string(latest->id) + " (" +
                latest->call.ToTerm() + ") got no status within " +
@@ -464,14 +468,19 @@ void Deliberator::TrackRunningSkill(Seconds now,
                                 : std::string(" as the latest skill"));
       decision.outcome = outcome::kContinue;
       if (pending && !latest->resent_at &&
-          now - latest->triggered_at > options_.status_timeout) {
+          now - latest->triggered_at > options_.status_timeout &&
+          WallWaitOver(latest->id)) {
         // The trigger or its statuses may have been lost: once more, with
         // the same id, which a skill layer that has it takes for a repeat.
         decision.trigger_id = latest->id;
         decision.unacknowledged = "resent";
         decision.reason += ", sent again: no status within " +
                            FormatNumber(options_.status_timeout) + " s";
-        if (record) store_.RecordResent(latest->id, now);
+        if (record) {
+          store_.RecordResent(latest->id, now);
+          wall_sent_id_ = latest->id;
+          wall_sent_ms_ = cycle_wall_ms_;
+        }
       }
       return;
     }
@@ -479,10 +488,18 @@ void Deliberator::TrackRunningSkill(Seconds now,
   if (!record) return;
   decision.trigger_id = store_.NextTriggerId();
   store_.RecordTrigger(decision.trigger_id, call, now);
+  wall_sent_id_ = decision.trigger_id;
+  wall_sent_ms_ = cycle_wall_ms_;
+}
+
+bool Deliberator::WallWaitOver(std::uint64_t id) const {
+  return id != wall_sent_id_ ||
+         cycle_wall_ms_ - wall_sent_ms_ >= options_.status_timeout_wall * 1e3;
 }
 
 void Deliberator::Reset() {
   store_.Reset();
+  wall_sent_id_ = 0;
   mission_complete_ = false;
   last_observations_.clear();
 }

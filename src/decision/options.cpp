@@ -99,6 +99,7 @@ const std::vector<std::string>& ParameterNames() {
                                                  "planner_mode",
                                                  "max_observation_age",
                                                  "status_timeout",
+                                                 "status_timeout_wall",
                                                  "contract",
                                                  "trace_file",
                                                  "diagnostics_window",
@@ -175,6 +176,11 @@ Expected<void> Options::Validate() const {
   if (auto ok = Positive("status_timeout", status_timeout_s, "seconds"); !ok) {
     return ok;
   }
+  if (!std::isfinite(status_timeout_wall_s) || status_timeout_wall_s < 0.0) {
+    return Invalid("status_timeout_wall",
+                   "must be a number of seconds >= 0, got " +
+                       Number(status_timeout_wall_s));
+  }
   if (!contract.empty()) {
     if (auto ok = IsFile("contract", contract); !ok) return ok;
   }
@@ -237,14 +243,15 @@ Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
   for (const auto& [name, value] : parameters) {
     if (name == "rate" || name == "planner_timeout" ||
         name == "max_observation_age" || name == "status_timeout" ||
-        name == "trace_max_size" || name == "clock_timeout" ||
-        name == "reload_timeout") {
+        name == "status_timeout_wall" || name == "trace_max_size" ||
+        name == "clock_timeout" || name == "reload_timeout") {
       auto number = AsDouble(name, value);
       if (!number.ok()) return Unexpected(number.error());
       (name == "rate"                  ? options.rate_hz
        : name == "planner_timeout"     ? options.planner_timeout_s
        : name == "max_observation_age" ? options.max_observation_age_s
        : name == "status_timeout"      ? options.status_timeout_s
+       : name == "status_timeout_wall" ? options.status_timeout_wall_s
        : name == "trace_max_size"      ? options.trace_max_mb
        : name == "clock_timeout"       ? options.clock_timeout_s
                                        : options.reload_timeout_s) = *number;

@@ -933,6 +933,7 @@ int RunDecisionNode() {
   decision::DeliberatorOptions cycle_options;
   cycle_options.max_observation_age = options->max_observation_age_s;
   cycle_options.status_timeout = options->status_timeout_s;
+  cycle_options.status_timeout_wall = options->status_timeout_wall_s;
   cycle_options.rules_hash = theory->hash;
   decision::Deliberator deliberator(cycle_options, *mission, *writer, **engine,
                                     *planner, clock);

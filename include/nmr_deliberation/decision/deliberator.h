@@ -29,8 +29,13 @@ struct DeliberatorOptions {
   // Resources and data older than this are absent from W_obs (seconds).
   Seconds max_observation_age = 3.0;
   // A trigger with no status this long after it was sent is sent once
-  // more; with none this long after that, it is given up (seconds).
+  // more; with none this long after that, it is given up (seconds of ROS
+  // time), provided status_timeout_wall of wall time (the cycle's Clock)
+  // passed as well: at a high time scale, status_timeout of simulated time
+  // is a fraction of a second, less than a loaded machine may take to
+  // deliver a status.
   Seconds status_timeout = 3.0;
+  Seconds status_timeout_wall = 1.0;
   // Hash of the loaded rule files, copied into every Decision.
   std::string rules_hash;
 };
@@ -104,10 +109,11 @@ class Deliberator {
   // or the same after a failure or an interruption) is a new trigger, with
   // an id larger than every id seen.
   //
-  // A trigger without any status status_timeout after it was sent is sent
-  // once more, same id (unacknowledged "resent"; the skill layer ignores a
-  // repeated id, so a running skill goes on). Without a status
-  // status_timeout after that, it is given up (unacknowledged "given_up"):
+  // A trigger without any status status_timeout after it was sent (and
+  // status_timeout_wall of wall time) is sent once more, same id
+  // (unacknowledged "resent"; the skill layer ignores a repeated id, so a
+  // running skill goes on). Without a status as long after that, it is
+  // given up (unacknowledged "given_up"):
   // W_obs no longer says it runs and, unless the first extension holds a
   // do_safe, the cycle is the fallback no_skill_status.
   Decision Cycle(Seconds now);
@@ -225,6 +231,15 @@ class Deliberator {
   ObservationPoll poll_;
   // True while Cycle decides (SolveWatching watches then only).
   bool watching_ = false;
+  // True once status_timeout_wall of wall time passed between the cycle
+  // that sent trigger `id` (or sent it again) and this one, or when this
+  // object did not send it.
+  bool WallWaitOver(std::uint64_t id) const;
+  // When the latest Cycle() began (clock_, ms), and the latest trigger sent
+  // or sent again with when its cycle began.
+  double cycle_wall_ms_ = 0.0;
+  std::uint64_t wall_sent_id_ = 0;
+  double wall_sent_ms_ = 0.0;
   // A planner call whose answer a safety action made moot.
   std::future<Expected<planning::Plan>> abandoned_;
 };

@@ -24,6 +24,7 @@ struct Options {
   double planner_timeout_s = 1.0;         // ~planner_timeout
   double max_observation_age_s = 3.0;     // ~max_observation_age
   double status_timeout_s = 3.0;          // ~status_timeout
+  double status_timeout_wall_s = 1.0;     // ~status_timeout_wall
   std::string trace_file;                 // ~trace_file; empty: none
   // ~contract: the skill-layer contract whose resources and states the node
   // accepts; empty: every resource and state.

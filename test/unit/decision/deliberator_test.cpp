@@ -123,8 +123,11 @@ class DeliberatorTest : public ::testing::Test {
     planner_.plan = PlanOf({{"go", {"boat", "home"}}, {"rest", {}}});
   }
   // A cycle over the mission home-boat, with this fixture's planner and
-  // clock.
-  std::unique_ptr<Deliberator> MakeDeliberator() {
+  // clock. The fake clock's wall time advances by milliseconds while the
+  // tests' ROS time advances by seconds: the wall bound of the status
+  // timeout is 0 but where a test tries it.
+  std::unique_ptr<Deliberator> MakeDeliberator(
+      Seconds status_timeout_wall = 0.0) {
     auto mission = ParseMission(
         "name: t\nwaypoints:\n  home: [0, 0, 0]\n  boat: [30, 40, 0]\n",
         "t.yaml");
@@ -133,6 +136,7 @@ class DeliberatorTest : public ::testing::Test {
     EXPECT_TRUE(domain.ok()) << domain.error().message;
     DeliberatorOptions options;
     options.max_observation_age = 3.0;
+    options.status_timeout_wall = status_timeout_wall;
     options.rules_hash = "h";
     return std::make_unique<Deliberator>(
         options, *mission, ProblemWriter(*domain, mission->Objects()),
@@ -412,6 +416,39 @@ TEST_F(DeliberatorTest, ATriggerWithoutStatusIsSentOnceMoreThenGivenUp) {
   EXPECT_EQ(d.outcome, outcome::kPlan);
   EXPECT_EQ(d.trigger_id, 3u);
   EXPECT_EQ(d.unacknowledged, "");
+}
+
+TEST_F(DeliberatorTest, TheStatusTimeoutLastsItsWallTimeToo) {
+  // At time scale 20, the 3 s of status_timeout pass in 0.15 s of wall
+  // time: a status merely late on a loaded machine is waited for until
+  // status_timeout_wall (1 s) of wall time passed as well.
+  deliberator_ = MakeDeliberator(1.0);
+  Observe(10.0, "boat");
+  ASSERT_EQ(deliberator_->Cycle(10.0).trigger_id, 1u);
+  clock_.Advance(50.0);
+  Observe(14.0, "boat");
+  Decision d = deliberator_->Cycle(14.0);
+  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.trigger_id, 0u);
+  EXPECT_EQ(d.unacknowledged, "");
+  EXPECT_TRUE(Has(d.observations, "skill(go(boat,home),running)"));
+  clock_.Advance(1000.0);
+  Observe(14.2, "boat");
+  d = deliberator_->Cycle(14.2);
+  EXPECT_EQ(d.trigger_id, 1u);
+  EXPECT_EQ(d.unacknowledged, "resent");
+  // Given up the same way: 3 s of ROS time and 1 s of wall time after the
+  // resend.
+  clock_.Advance(100.0);
+  Observe(18.0, "boat");
+  d = deliberator_->Cycle(18.0);
+  EXPECT_EQ(d.outcome, outcome::kContinue);
+  EXPECT_EQ(d.unacknowledged, "");
+  clock_.Advance(1000.0);
+  Observe(18.2, "boat");
+  d = deliberator_->Cycle(18.2);
+  EXPECT_EQ(d.unacknowledged, "given_up");
+  EXPECT_EQ(d.fallback_cause, "no_skill_status");
 }
 
 TEST_F(DeliberatorTest, AStatusAfterTheResendEndsTheWait) {

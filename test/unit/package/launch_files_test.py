@@ -78,7 +78,7 @@ class LaunchFilesTest(unittest.TestCase):
                     "mission.launch" else name
                 value = "7.5" if name in ("rate", "planner_timeout",
                                         "max_observation_age",
-                                        "status_timeout",
+                                        "status_timeout", "status_timeout_wall",
                                         "trace_max_size", "clock_timeout",
                                         ) else "/x/y"
                 if name in ("diagnostics_window", "reload_check_cycles",
