@@ -117,8 +117,8 @@ Expected<reasoning::ExtensionResult> Deliberator::Observe(
 }
 
 Decision Deliberator::Cycle(Seconds now) {
-  // Read before the cycle's stage timings start: the wall time of the
-  // status timeout's bound.
+  // The cycle's first clock reading: its start (Run), and the wall time of
+  // the status timeout's bound.
   cycle_wall_ms_ = clock_.NowMs();
   // A trigger sent twice without a status is given up before W_obs is
   // written, so that W_obs no longer says it runs.
@@ -135,7 +135,7 @@ Decision Deliberator::Cycle(Seconds now) {
   }
   return Run(++cycle_, now, store_.Literals(now, options_.max_observation_age),
              store_.HasFresh(now, options_.max_observation_age),
-             store_.LatestSkill(), true, given_up);
+             store_.LatestSkill(), true, given_up, cycle_wall_ms_);
 }
 
 Decision Deliberator::Replay(std::uint64_t cycle, Seconds now,
@@ -165,18 +165,19 @@ Decision Deliberator::Replay(std::uint64_t cycle, Seconds now,
       latest = execution;
     }
   }
-  return Run(cycle, now, observations, fresh, latest, false, "");
+  return Run(cycle, now, observations, fresh, latest, false, "",
+             clock_.NowMs());
 }
 
 Decision Deliberator::Run(std::uint64_t cycle, Seconds now,
                           std::vector<std::string> observations, bool fresh,
                           const std::optional<SkillExecution>& latest,
-                          bool record, const std::string& given_up) {
+                          bool record, const std::string& given_up,
+                          double start) {
   Decision decision;
   decision.cycle = cycle;
   decision.stamp = now;
   decision.rules_hash = options_.rules_hash;
-  const double start = clock_.NowMs();
 
   if (!given_up.empty()) decision.unacknowledged = "given_up";
   last_observations_ = std::move(observations);

@@ -202,11 +202,12 @@ class Deliberator {
   void Fallback(FailureCause cause, const std::string& why, Decision& decision);
   // A cycle from `observations` (the store's part of W_obs), `fresh` (any
   // resource or datum fresh), the latest skill and the trigger Cycle gave
-  // up on (`given_up`, empty if none); Cycle and Replay.
+  // up on (`given_up`, empty if none); Cycle and Replay. `start`: the
+  // clock's reading when the cycle began, the first of its stage timings.
   Decision Run(std::uint64_t cycle, Seconds now,
                std::vector<std::string> observations, bool fresh,
                const std::optional<SkillExecution>& latest, bool record,
-               const std::string& given_up);
+               const std::string& given_up, double start);
   // Outcome continue when the action repeats `latest` while it runs, after
   // it succeeded or while it has no status yet; else, with `record`, a new
   // trigger in the store.
