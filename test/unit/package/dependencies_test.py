@@ -42,7 +42,8 @@ CMAKE_USES = {"Eigen3": "Eigen3::", "yaml-cpp": "yaml-cpp)",
 PYTHON_KEYS = {"rospy": "rospy", "rosgraph": "rosgraph", "roslib": "roslib",
                "rostest": "rostest", "roslaunch": "roslaunch",
                "matplotlib": "python3-matplotlib", "rosbag": "rosbag",
-               "std_msgs": "std_msgs"}
+               "std_msgs": "std_msgs", "rosgraph_msgs": "rosgraph_msgs",
+               "diagnostic_msgs": "diagnostic_msgs"}
 # Programs a test runs (package.xml key -> the test that runs it): test
 # dependencies that no CMake call names.
 TEST_PROGRAMS = {"clingo": "test/unit/reasoning/asp_differential_test.py"}
