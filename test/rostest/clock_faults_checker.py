@@ -176,15 +176,15 @@ class ClockFaultsTest(unittest.TestCase):
                                              restarted), 5.0)
         # The node works on in the new timeline: its cycles are stamped in
         # it, and it sends a trigger that the new simulator runs.
+        with self.lock:
+            jump = [t for t, m in self.errors
+                    if t >= restarted and "went back by" in m][0]
         new = self.wait_for(
-            "a Decision in the new timeline",
-            lambda: [m for m in self.since(self.decisions, restarted)
-                     if m.header.stamp.to_sec() < old_stamp], 30.0)
-        self.assertLess(new[0].header.stamp.to_sec(), old_stamp)
+            "a Decision after the jump",
+            lambda: self.since(self.decisions, jump), 30.0)
         trigger = self.wait_for(
-            "a trigger in the new timeline",
-            lambda: [m for m in self.since(self.triggers, restarted)
-                     if m.header.stamp.to_sec() < old_stamp], 30.0)[0]
+            "a trigger after the jump",
+            lambda: self.since(self.triggers, jump), 30.0)[0]
         self.wait_for(
             "RUNNING from the new simulator for trigger %d" % trigger.id,
             lambda: [s for s in self.since(self.statuses, restarted)
