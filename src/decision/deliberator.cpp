@@ -94,12 +94,16 @@ Expected<reasoning::ExtensionResult> Deliberator::Observe(
 }
 
 Decision Deliberator::Cycle(Seconds now) {
+  // The cycle's first clock reading: its start (Run), and the wall time of
+  // the status timeout's bound.
+  cycle_wall_ms_ = clock_.NowMs();
   // A trigger sent twice without a status is given up before W_obs is
   // written, so that W_obs no longer says it runs.
   std::string given_up;
   if (const auto latest = store_.LatestSkill();
       latest && !latest->state && !latest->given_up && latest->resent_at &&
-      now - *latest->resent_at > options_.status_timeout) {
+      now - *latest->resent_at > options_.status_timeout &&
+      WallWaitOver(latest->id)) {
     store_.GiveUp(latest->id);
     given_up = "trigger " + std::to_string(latest->id) + " (" +
                latest->call.ToTerm() + ") got no status within " +
@@ -108,7 +112,7 @@ Decision Deliberator::Cycle(Seconds now) {
   }
   return Run(++cycle_, now, store_.Literals(now, options_.max_observation_age),
              store_.HasFresh(now, options_.max_observation_age),
-             store_.LatestSkill(), true, given_up);
+             store_.LatestSkill(), true, given_up, cycle_wall_ms_);
 }
 
 Decision Deliberator::Replay(std::uint64_t cycle, Seconds now,
@@ -138,18 +142,19 @@ Decision Deliberator::Replay(std::uint64_t cycle, Seconds now,
       latest = execution;
     }
   }
-  return Run(cycle, now, observations, fresh, latest, false, "");
+  return Run(cycle, now, observations, fresh, latest, false, "",
+             clock_.NowMs());
 }
 
 Decision Deliberator::Run(std::uint64_t cycle, Seconds now,
                           std::vector<std::string> observations, bool fresh,
                           const std::optional<SkillExecution>& latest,
-                          bool record, const std::string& given_up) {
+                          bool record, const std::string& given_up,
+                          double start) {
   Decision decision;
   decision.cycle = cycle;
   decision.stamp = now;
   decision.rules_hash = options_.rules_hash;
-  const double start = clock_.NowMs();
 
   if (!given_up.empty()) decision.unacknowledged = "given_up";
   last_observations_ = std::move(observations);
@@ -305,14 +310,14 @@ void Deliberator::Decide(const reasoning::Extension& extension,
   }
 
   const double planning_start = clock_.NowMs();
-  auto problem = problem_writer_.Write(state, decision.goals);
+  auto problem = problem_writer_.Build(state, decision.goals);
   if (!problem.ok()) {
     decision.planning_ms = clock_.NowMs() - planning_start;
     Fallback(FailureCause::kPlannerFailed,
              "no PDDL problem: " + problem.error().message, decision);
     return;
   }
-  auto answer = SolveWatching(*problem, decision);
+  auto answer = SolveWatching(problem->pddl, decision);
   if (!answer) {
     // A safety action arrived while the planner ran: `decision` is it.
     decision.planning_ms = clock_.NowMs() - planning_start;
@@ -323,7 +328,7 @@ void Deliberator::Decide(const reasoning::Extension& extension,
   // planner_command other than the package's ffplan may answer anything.
   Expected<void> valid;
   if (plan.ok() && !plan->steps.empty()) {
-    valid = problem_writer_.CheckPlan(*problem, *plan);
+    valid = problem_writer_.CheckPlan(problem->model, *plan);
   }
   decision.planning_ms = clock_.NowMs() - planning_start;
   if (!plan.ok()) {
@@ -444,14 +449,19 @@ void Deliberator::TrackRunningSkill(Seconds now,
                                 : std::string(" as the latest skill"));
       decision.outcome = Outcome::kContinue;
       if (pending && !latest->resent_at &&
-          now - latest->triggered_at > options_.status_timeout) {
+          now - latest->triggered_at > options_.status_timeout &&
+          WallWaitOver(latest->id)) {
         // The trigger or its statuses may have been lost: once more, with
         // the same id, which a skill layer that has it takes for a repeat.
         decision.trigger_id = latest->id;
         decision.unacknowledged = "resent";
         decision.reason += ", sent again: no status within " +
                            FormatNumber(options_.status_timeout) + " s";
-        if (record) store_.RecordResent(latest->id, now);
+        if (record) {
+          store_.RecordResent(latest->id, now);
+          wall_sent_id_ = latest->id;
+          wall_sent_ms_ = cycle_wall_ms_;
+        }
       }
       return;
     }
@@ -459,10 +469,18 @@ void Deliberator::TrackRunningSkill(Seconds now,
   if (!record) return;
   decision.trigger_id = store_.NextTriggerId();
   store_.RecordTrigger(decision.trigger_id, call, now);
+  wall_sent_id_ = decision.trigger_id;
+  wall_sent_ms_ = cycle_wall_ms_;
+}
+
+bool Deliberator::WallWaitOver(std::uint64_t id) const {
+  return id != wall_sent_id_ ||
+         cycle_wall_ms_ - wall_sent_ms_ >= options_.status_timeout_wall * 1e3;
 }
 
 void Deliberator::Reset() {
   store_.Reset();
+  wall_sent_id_ = 0;
   mission_complete_ = false;
   last_observations_.clear();
 }
