@@ -19,7 +19,7 @@ target_include_directories(nmr_decision PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(nmr_decision
-  PUBLIC nmr_common nmr_reasoning nmr_planning nmr_planner_client
+  PUBLIC nmr_common nmr_contract nmr_reasoning nmr_planning nmr_planner_client
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 nmr_target_defaults(nmr_decision)
 set_target_properties(nmr_decision PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -2,7 +2,6 @@
 
 add_library(nmr_sim
   src/sim/auv_simulator.cpp
-  src/sim/mission.cpp
   src/sim/resources.cpp
   src/sim/scenario.cpp
   src/sim/skill.cpp
@@ -20,8 +19,8 @@ target_include_directories(nmr_sim
     ${CMAKE_CURRENT_SOURCE_DIR}/src/contract
 )
 target_link_libraries(nmr_sim
-  PUBLIC nmr_common Eigen3::Eigen
-  PRIVATE nmr_contract yaml-cpp
+  PUBLIC nmr_common nmr_contract Eigen3::Eigen
+  PRIVATE yaml-cpp
 )
 nmr_target_defaults(nmr_sim)
 set_target_properties(nmr_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,5 +1,6 @@
-// Mission, vehicle and scenario files: errors name the file, the line and
-// the field; every shipped file loads.
+// Vehicle and scenario files (the mission file: test/unit/contract/
+// mission_test.cpp): errors name the file, the line and the field; every
+// shipped file loads.
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -32,57 +33,6 @@ transects:
 
 std::string ErrorOf(const Expected<Scenario>& result) {
   return result.ok() ? "" : result.error().message;
-}
-
-TEST(MissionFileTest, ParsesWaypointsAndTransects) {
-  auto mission = ParseMission(kMission, "small.yaml");
-  ASSERT_TRUE(mission.ok()) << mission.error().message;
-  EXPECT_EQ(mission->name, "small");
-  ASSERT_EQ(mission->waypoints.size(), 4u);
-  EXPECT_EQ(mission->waypoints[3].name, "b");
-  EXPECT_DOUBLE_EQ(mission->waypoints[3].position.y(), 30.0);
-  EXPECT_TRUE(mission->IsTransect("a", "b"));
-  EXPECT_FALSE(mission->IsTransect("b", "a"));
-}
-
-TEST(MissionFileTest, ErrorsNameFileLineAndField) {
-  auto bad_point = ParseMission(
-      "name: m\nwaypoints:\n  home: [0, 0, 0]\n  boat: [1, 2]\n", "m.yaml");
-  ASSERT_FALSE(bad_point.ok());
-  EXPECT_EQ(bad_point.error().message,
-            "m.yaml:4: waypoints.boat: expected [x, y, z], three numbers in "
-            "metres");
-
-  auto no_boat =
-      ParseMission("name: m\nwaypoints:\n  home: [0, 0, 0]\n", "m.yaml");
-  ASSERT_FALSE(no_boat.ok());
-  EXPECT_NE(no_boat.error().message.find("missing the 'boat' waypoint"),
-            std::string::npos);
-
-  auto bad_transect = ParseMission(
-      "name: m\nwaypoints:\n  home: [0, 0, 0]\n  boat: [9, 0, 0]\n"
-      "transects:\n  - [home, reef]\n",
-      "m.yaml");
-  ASSERT_FALSE(bad_transect.ok());
-  EXPECT_EQ(bad_transect.error().message,
-            "m.yaml:6: transects[0]: 'reef' is not a waypoint");
-
-  auto unknown_key =
-      ParseMission(std::string(kMission) + "speed: 3\n", "m.yaml");
-  ASSERT_FALSE(unknown_key.ok());
-  EXPECT_NE(unknown_key.error().message.find("m.yaml:9: speed: unknown key"),
-            std::string::npos);
-
-  auto syntax = ParseMission("name: [unclosed\n", "m.yaml");
-  ASSERT_FALSE(syntax.ok());
-  EXPECT_EQ(syntax.error().code, ErrorCode::kSyntax);
-  EXPECT_EQ(syntax.error().message.rfind("m.yaml:", 0), 0u);
-
-  auto missing = LoadMission("/nonexistent/mission.yaml");
-  ASSERT_FALSE(missing.ok());
-  EXPECT_EQ(missing.error().code, ErrorCode::kIo);
-  EXPECT_NE(missing.error().message.find("/nonexistent/mission.yaml"),
-            std::string::npos);
 }
 
 TEST(VehicleFileTest, EveryParameterIsRequiredAndChecked) {
