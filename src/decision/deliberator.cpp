@@ -97,6 +97,16 @@ Deliberator::Deliberator(DeliberatorOptions options, Mission mission,
       planner_(planner),
       clock_(clock) {}
 
+void Deliberator::Began(Stage stage) {
+  if (stage_observer_ != nullptr) stage_observer_->StageBegan(stage);
+}
+
+double Deliberator::Ended(Stage stage, double start_ms) {
+  const double wall_ms = clock_.NowMs() - start_ms;
+  if (stage_observer_ != nullptr) stage_observer_->StageEnded(stage, wall_ms);
+  return wall_ms;
+}
+
 Expected<reasoning::ExtensionResult> Deliberator::Evaluate(
     const std::vector<std::string>& extra, Decision& decision) {
   auto result = engine_.ComputeExtensionWith(extra);
@@ -173,11 +183,13 @@ Decision Deliberator::Run(std::uint64_t cycle, Seconds now,
   decision.stamp = now;
   decision.rules_hash = options_.rules_hash;
   const double start = clock_.NowMs();
+  Began(Stage::kTotal);
+  Began(Stage::kExtension);
 
   if (!given_up.empty()) decision.unacknowledged = "given_up";
   last_observations_ = std::move(observations);
   auto first = Observe(last_observations_, decision);
-  decision.extension_ms = clock_.NowMs() - start;
+  decision.extension_ms = Ended(Stage::kExtension, start);
   decision.observations = last_observations_;
   decision.observations.insert(decision.observations.end(),
                                mission_facts_.begin(), mission_facts_.end());
@@ -191,7 +203,7 @@ Decision Deliberator::Run(std::uint64_t cycle, Seconds now,
   decision.mission_complete_news = complete && !mission_complete_;
   mission_complete_ = complete;
   TrackRunningSkill(now, latest, record, decision);
-  decision.total_ms = clock_.NowMs() - start;
+  decision.total_ms = Ended(Stage::kTotal, start);
   last_ = decision;
   return decision;
 }
@@ -325,9 +337,10 @@ void Deliberator::Decide(const reasoning::Extension& extension,
   }
 
   const double planning_start = clock_.NowMs();
+  Began(Stage::kPlanning);
   auto problem = problem_writer_.Write(state, decision.goals);
   if (!problem.ok()) {
-    decision.planning_ms = clock_.NowMs() - planning_start;
+    decision.planning_ms = Ended(Stage::kPlanning, planning_start);
     Fallback(FailureCause::kPlannerFailed,
              "no PDDL problem: " + problem.error().message, decision);
     return;
@@ -335,7 +348,7 @@ void Deliberator::Decide(const reasoning::Extension& extension,
   auto answer = SolveWatching(*problem, decision);
   if (!answer) {
     // A safety action arrived while the planner ran: `decision` is it.
-    decision.planning_ms = clock_.NowMs() - planning_start;
+    decision.planning_ms = Ended(Stage::kPlanning, planning_start);
     return;
   }
   Expected<planning::Plan>& plan = *answer;
@@ -345,7 +358,7 @@ void Deliberator::Decide(const reasoning::Extension& extension,
   if (plan.ok() && !plan->steps.empty()) {
     valid = problem_writer_.CheckPlan(*problem, *plan);
   }
-  decision.planning_ms = clock_.NowMs() - planning_start;
+  decision.planning_ms = Ended(Stage::kPlanning, planning_start);
   if (!plan.ok()) {
     FailureCause cause = FailureCause::kPlannerFailed;
     if (plan.error().code == ErrorCode::kTimeout) {
@@ -377,8 +390,9 @@ void Deliberator::Decide(const reasoning::Extension& extension,
   const planning::PlanStep& step = plan->steps.front();
   const std::string a0 = FormatCompound(step.action, step.args);
   const double verify_start = clock_.NowMs();
+  Began(Stage::kVerification);
   auto verified = Evaluate({"next_action(" + a0 + ")"}, decision);
-  decision.verification_ms = clock_.NowMs() - verify_start;
+  decision.verification_ms = Ended(Stage::kVerification, verify_start);
   std::string why;
   if (!verified.ok()) {
     why = "verifying " + a0 + " failed: " + ToString(verified.error());
@@ -413,8 +427,9 @@ void Deliberator::Fallback(FailureCause cause, const std::string& why,
   decision.outcome = outcome::kFallback;
   decision.fallback_cause = cause_name;
   const double start = clock_.NowMs();
+  Began(Stage::kFallback);
   auto result = Evaluate({"decision_failure(" + cause_name + ")"}, decision);
-  decision.fallback_ms = clock_.NowMs() - start;
+  decision.fallback_ms = Ended(Stage::kFallback, start);
   std::string none;
   if (!result.ok()) {
     none = "the reasoning engine failed: " + ToString(result.error());

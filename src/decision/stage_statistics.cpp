@@ -9,6 +9,38 @@
 
 namespace nmr_deliberation::decision {
 
+std::string_view StageName(Stage stage) {
+  switch (stage) {
+    case Stage::kExtension:
+      return "extension";
+    case Stage::kPlanning:
+      return "planning";
+    case Stage::kVerification:
+      return "verification";
+    case Stage::kFallback:
+      return "fallback";
+    case Stage::kTotal:
+      return "total";
+  }
+  return "total";
+}
+
+double StageMs(const Decision& decision, Stage stage) {
+  switch (stage) {
+    case Stage::kExtension:
+      return decision.extension_ms;
+    case Stage::kPlanning:
+      return decision.planning_ms;
+    case Stage::kVerification:
+      return decision.verification_ms;
+    case Stage::kFallback:
+      return decision.fallback_ms;
+    case Stage::kTotal:
+      return decision.total_ms;
+  }
+  return decision.total_ms;
+}
+
 StageStatistics::StageStatistics(std::size_t window) : window_(window) {
   if (window_ == 0) {
     std::fprintf(stderr, "StageStatistics: the window must hold a value\n");

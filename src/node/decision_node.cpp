@@ -25,17 +25,6 @@
 namespace nmr_deliberation::node {
 namespace {
 
-constexpr const char* kStages[] = {"extension", "planning", "verification",
-                                   "fallback", "total"};
-
-double StageValue(const decision::Decision& d, const std::string& stage) {
-  if (stage == "extension") return d.extension_ms;
-  if (stage == "planning") return d.planning_ms;
-  if (stage == "verification") return d.verification_ms;
-  if (stage == "fallback") return d.fallback_ms;
-  return d.total_ms;
-}
-
 // How often the node looks for a second extension (ROS time): one
 // ComputeAllExtensions(1), a few milliseconds for rules/auv.
 const ros::Duration kExtensionsCheckPeriod(10.0);
@@ -90,7 +79,7 @@ DecisionNode::DecisionNode(ros::NodeHandle& node, ros::NodeHandle& private_node,
       node_name_(ros::this_node::getName()),
       health_(1.0 / options.rate_hz, options.fallback_error_cycles),
       clock_watch_(options.clock_timeout_s) {
-  for (const char* stage : kStages) {
+  for (const decision::Stage stage : decision::kStages) {
     stages_.emplace(stage, decision::StageStatistics(static_cast<std::size_t>(
                                options_.diagnostics_window)));
   }
@@ -350,15 +339,15 @@ void DecisionNode::PublishDiagnostics(const decision::Decision& decision,
   add("fallback cycles in a row", std::to_string(health_.fallback_streak()));
   add("missed periods before this cycle", std::to_string(missed_periods));
   add("missed periods since start", std::to_string(health_.missed_periods()));
-  for (const char* stage : kStages) {
+  for (const decision::Stage stage : decision::kStages) {
     decision::StageStatistics& stats = stages_.at(stage);
-    stats.Add(StageValue(decision, stage));
-    const std::string name(stage);
+    stats.Add(decision::StageMs(decision, stage));
+    const std::string name(decision::StageName(stage));
     add(name + " last ms", Fixed(stats.last()));
     add(name + " mean ms", Fixed(stats.Mean()));
     add(name + " p99 ms", Fixed(stats.P99()));
   }
-  add("window cycles", std::to_string(stages_.at("total").count()));
+  add("window cycles", std::to_string(stages_.at(decision::Stage::kTotal).count()));
   add("inferences", std::to_string(decision.inferences));
   add("extensions", extensions_note_);
   diagnostic_msgs::DiagnosticArray array;

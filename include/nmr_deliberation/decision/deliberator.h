@@ -21,6 +21,7 @@
 #include "nmr_deliberation/decision/observation_store.h"
 #include "nmr_deliberation/decision/planner.h"
 #include "nmr_deliberation/decision/problem_writer.h"
+#include "nmr_deliberation/decision/stage_statistics.h"
 #include "nmr_deliberation/reasoning/engine.h"
 
 namespace nmr_deliberation::decision {
@@ -126,6 +127,10 @@ class Deliberator {
   // planner runs on the calling thread.
   void SetObservationPoll(ObservationPoll poll) { poll_ = std::move(poll); }
 
+  // Tells `observer` (nullptr: nobody; it must outlive its use) where each
+  // stage of every later cycle, replay and what-if begins and ends.
+  void SetStageObserver(StageObserver* observer) { stage_observer_ = observer; }
+
   // Forgets the observations, the executions and the mission's completion,
   // for a new mission with the same theory; the next trigger id is still
   // larger than every id seen.
@@ -171,6 +176,11 @@ class Deliberator {
   Expected<bool> SeveralExtensions();
 
  private:
+  // The stage observer's calls: Began after the clock reading that starts
+  // `stage`; Ended reads the clock and returns the stage's span from
+  // `start_ms`.
+  void Began(Stage stage);
+  double Ended(Stage stage, double start_ms);
   // The engine's static facts are the mission's, set at the first cycle;
   // its observations are the store's, set at each cycle.
   Expected<reasoning::ExtensionResult> Observe(
@@ -223,6 +233,7 @@ class Deliberator {
   std::vector<std::string> last_observations_;
   std::optional<Decision> last_;
   ObservationPoll poll_;
+  StageObserver* stage_observer_ = nullptr;
   // True while Cycle decides (SolveWatching watches then only).
   bool watching_ = false;
   // A planner call whose answer a safety action made moot.

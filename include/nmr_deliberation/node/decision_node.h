@@ -116,7 +116,7 @@ class DecisionNode {
   decision::Deliberator& deliberator_;
   std::optional<decision::TraceWriter> trace_;
   std::string node_name_;
-  std::map<std::string, decision::StageStatistics> stages_;
+  std::map<decision::Stage, decision::StageStatistics> stages_;
   decision::HealthMonitor health_;
   decision::ClockWatch clock_watch_;
   // ROS time of the latest cycle; unset before one and after a pause.

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <memory>
 #include <mutex>
 
@@ -162,6 +163,58 @@ class DeliberatorTest : public ::testing::Test {
 
 bool Has(const std::vector<std::string>& items, const std::string& item) {
   return std::find(items.begin(), items.end(), item) != items.end();
+}
+
+// Writes down what the Deliberator tells about its stages.
+class StageRecorder : public StageObserver {
+ public:
+  void StageBegan(Stage stage) override {
+    events.push_back("began " + std::string(StageName(stage)));
+  }
+  void StageEnded(Stage stage, double wall_ms) override {
+    events.push_back("ended " + std::string(StageName(stage)));
+    ended_ms[static_cast<std::size_t>(stage)] = wall_ms;
+  }
+  std::vector<std::string> events;
+  double ended_ms[std::size(kStages)] = {};
+};
+
+// Each stage is told where it begins and ends, nested in the cycle, with
+// the span the Decision records; none for a stage that did not run.
+TEST_F(DeliberatorTest, StagesAreReportedAsTheyRun) {
+  StageRecorder recorder;
+  deliberator_->SetStageObserver(&recorder);
+  Observe(10.0, "boat");
+  const Decision planned = deliberator_->Cycle(10.5);
+  ASSERT_EQ(planned.outcome, outcome::kPlan);
+  EXPECT_EQ(recorder.events,
+            (std::vector<std::string>{
+                "began total", "began extension", "ended extension",
+                "began planning", "ended planning", "began verification",
+                "ended verification", "ended total"}));
+  for (const Stage stage : kStages) {
+    EXPECT_EQ(recorder.ended_ms[static_cast<std::size_t>(stage)],
+              StageMs(planned, stage))
+        << StageName(stage);
+  }
+
+  recorder = StageRecorder();
+  planner_.errors.push_back(Error{ErrorCode::kTimeout, "killed"});
+  Observe(11.0, "boat");
+  const Decision fallback = deliberator_->Cycle(11.5);
+  ASSERT_EQ(fallback.outcome, outcome::kFallback);
+  EXPECT_EQ(recorder.events,
+            (std::vector<std::string>{
+                "began total", "began extension", "ended extension",
+                "began planning", "ended planning", "began fallback",
+                "ended fallback", "ended total"}));
+  EXPECT_EQ(recorder.ended_ms[static_cast<std::size_t>(Stage::kFallback)],
+            fallback.fallback_ms);
+
+  deliberator_->SetStageObserver(nullptr);
+  recorder = StageRecorder();
+  deliberator_->Cycle(12.0);
+  EXPECT_TRUE(recorder.events.empty());
 }
 
 TEST_F(DeliberatorTest, PlanStepVerifiedAndTriggered) {
