@@ -2,6 +2,7 @@
 add_library(nmr_decision
   src/decision/clock.cpp
   src/decision/decision.cpp
+  src/decision/deliberation.cpp
   src/decision/health.cpp
   src/decision/deliberator.cpp
   src/decision/live_theory.cpp
@@ -68,6 +69,13 @@ if(CATKIN_ENABLE_TESTING AND TARGET ffplan)
   target_compile_definitions(decision_auv_cycle_test PRIVATE
     NMR_FFPLAN="$<TARGET_FILE:ffplan>")
   add_dependencies(decision_auv_cycle_test ffplan)
+  # The node's cycle as CreateDeliberation builds it.
+  nmr_add_gtest(decision_deliberation_test
+    SOURCES test/unit/decision/deliberation_test.cpp
+    LIBRARIES nmr_decision)
+  target_compile_definitions(decision_deliberation_test PRIVATE
+    NMR_FFPLAN="$<TARGET_FILE:ffplan>")
+  add_dependencies(decision_deliberation_test ffplan)
 endif()
 
 # The fuzzer of the observation store and its literals, read by the engine

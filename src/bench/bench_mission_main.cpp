@@ -2,14 +2,15 @@
 // one CSV row per cycle (a benchmark, not a test).
 //
 //   nmr_bench_mission --mission FILE [--scenario FILE] [--vehicle FILE]
-//       [--rules-dir DIR] [--nmr-dir DIR] [--domain FILE] --ffplan PATH
-//       [--point NAME] [--max-cycles N] [--after-complete N]
+//       [--rules-dir DIR] [--nmr-dir DIR] [--domain FILE] [--contract FILE]
+//       --ffplan PATH [--point NAME] [--max-cycles N] [--after-complete N]
 //       [--planner-timeout S] [--planner-mode session|process] [--out FILE]
 //
-// Wiring as src/node/decision_node.cpp: engine, theory, mission, problem
-// writer, the planner `ffplan -o {domain} -f {problem}` chosen as the node
-// chooses it (~planner_mode: by default ffplan_serve kept running, with
-// `process` a fresh ffplan per cycle), the Deliberator. The simulated AUV
+// The cycle is the node's, built by decision::CreateDeliberation from the
+// node's options (the node's defaults, the planner command
+// `ffplan -o {domain} -f {problem}` and ~planner_mode as given: by default
+// ffplan_serve kept running, with `process` a fresh ffplan per cycle). The
+// simulated AUV
 // (nmr_sim, in-process) advances by 0.05 s steps as auv_sim_node does; its
 // statuses go to the store at every step, its resources and data every 0.2 s,
 // both stamped with simulated time; the Deliberator cycles every 1 s of
@@ -21,17 +22,20 @@
 // planning_ms, verification_ms, fallback_ms, total_ms (the Decision's wall
 // times), extension_cpu_ms, planning_cpu_ms (this process plus the reaped
 // planner), verification_cpu_ms, total_cpu_ms, planner_child_cpu_ms,
-// inferences. A CPU column is empty when the cycle has no such stage. A
+// inferences. The CPU times are sampled where the Deliberator says a stage
+// begins and ends (decision::StageObserver). A CPU column is empty when the
+// cycle has no such stage. A
 // planner kept running is not reaped per cycle: in session mode
 // planner_child_cpu_ms is 0 and planning_cpu_ms counts this process only.
 #include <sys/resource.h>
 #include <time.h>
 
-#include <chrono>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -40,14 +44,10 @@
 #include <utility>
 #include <vector>
 
-#include "nmr_deliberation/decision/clock.h"
-#include "nmr_deliberation/decision/deliberator.h"
-#include "nmr_deliberation/decision/mission.h"
+#include "nmr_deliberation/decision/deliberation.h"
 #include "nmr_deliberation/decision/options.h"
-#include "nmr_deliberation/decision/planner.h"
-#include "nmr_deliberation/decision/problem_writer.h"
 #include "nmr_deliberation/decision/session_planner.h"
-#include "nmr_deliberation/reasoning/engine.h"
+#include "nmr_deliberation/decision/stage_statistics.h"
 #include "nmr_deliberation/sim/auv_simulator.h"
 #include "nmr_deliberation/sim/mission.h"
 #include "nmr_deliberation/sim/scenario.h"
@@ -83,51 +83,44 @@ double ChildrenCpuMs() {
   return ms(usage.ru_utime) + ms(usage.ru_stime);
 }
 
-// The steady clock the node uses; each reading also samples this process's
-// CPU time, so that a stage's CPU time is the difference between the two
-// readings that bound its wall time.
-class SamplingClock : public decision::Clock {
+// The CPU time of each stage of a cycle, sampled where the Deliberator says
+// the stage begins and ends: this process's, and that of the children it
+// reaped meanwhile (a planner run per cycle).
+class StageCpu : public decision::StageObserver {
  public:
-  struct Sample {
-    double wall_ms;
-    double cpu_ms;
+  struct Span {
+    bool ran = false;
+    double cpu_ms = 0.0;        // this process
+    double child_cpu_ms = 0.0;  // the reaped children
   };
-  double NowMs() override {
-    const double wall = steady_.NowMs();
-    samples_.push_back({wall, ProcessCpuMs()});
-    return wall;
-  }
-  std::vector<Sample> Take() { return std::exchange(samples_, {}); }
 
- private:
-  decision::SteadyClock steady_;
-  std::vector<Sample> samples_;
-};
-
-// The node's planner, with the CPU time of the call (this process) and of
-// the planner processes it reaped.
-class MeasuredPlanner : public decision::Planner {
- public:
-  explicit MeasuredPlanner(decision::Planner& inner) : inner_(inner) {}
-  Expected<planning::Plan> Solve(const std::string& problem_pddl) override {
-    const double children = ChildrenCpuMs();
-    auto plan = inner_.Solve(problem_pddl);
-    child_cpu_ms_ += ChildrenCpuMs() - children;
-    ++calls_;
-    return plan;
+  void StageBegan(decision::Stage stage) override {
+    Sample& begin = begun_[Index(stage)];
+    begin.cpu_ms = ProcessCpuMs();
+    begin.child_cpu_ms = ChildrenCpuMs();
   }
-  // Child CPU and call count since the last Take.
-  std::pair<double, int> Take() {
-    auto result = std::make_pair(child_cpu_ms_, calls_);
-    child_cpu_ms_ = 0.0;
-    calls_ = 0;
-    return result;
+  void StageEnded(decision::Stage stage, double /*wall_ms*/) override {
+    const double cpu = ProcessCpuMs();
+    const double child = ChildrenCpuMs();
+    const Sample& begin = begun_[Index(stage)];
+    spans_[Index(stage)] = {true, cpu - begin.cpu_ms,
+                            child - begin.child_cpu_ms};
+  }
+  // The spans of the stages that ran since the last Take.
+  std::array<Span, std::size(decision::kStages)> Take() {
+    return std::exchange(spans_, {});
+  }
+  static std::size_t Index(decision::Stage stage) {
+    return static_cast<std::size_t>(stage);
   }
 
  private:
-  decision::Planner& inner_;
-  double child_cpu_ms_ = 0.0;
-  int calls_ = 0;
+  struct Sample {
+    double cpu_ms = 0.0;
+    double child_cpu_ms = 0.0;
+  };
+  std::array<Sample, std::size(decision::kStages)> begun_{};
+  std::array<Span, std::size(decision::kStages)> spans_{};
 };
 
 struct Args {
@@ -137,6 +130,7 @@ struct Args {
   std::string rules_dir;
   std::string nmr_dir;
   std::string domain;
+  std::string contract;
   std::string ffplan;
   std::string point = "mission";
   std::string out;
@@ -149,7 +143,7 @@ struct Args {
 void Usage(std::ostream& out) {
   out << "usage: nmr_bench_mission --mission FILE --ffplan PATH "
          "[--scenario FILE] [--vehicle FILE] [--rules-dir DIR] [--nmr-dir "
-         "DIR] [--domain FILE] [--point NAME] [--max-cycles N] "
+         "DIR] [--domain FILE] [--contract FILE] [--point NAME] [--max-cycles N] "
          "[--after-complete N] [--planner-timeout S] [--planner-mode "
          "session|process] [--out FILE]\n";
 }
@@ -162,6 +156,7 @@ std::optional<Args> ParseArgs(int argc, char** argv) {
   args.rules_dir = source + "/rules/auv";
   args.nmr_dir = source + "/rules/nmr";
   args.domain = source + "/pddl/auv_domain.pddl";
+  args.contract = source + "/config/contract/auv.yaml";
 #endif
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
@@ -186,6 +181,8 @@ std::optional<Args> ParseArgs(int argc, char** argv) {
       args.nmr_dir = value;
     } else if (flag == "--domain") {
       args.domain = value;
+    } else if (flag == "--contract") {
+      args.contract = value;
     } else if (flag == "--ffplan") {
       args.ffplan = value;
     } else if (flag == "--point") {
@@ -285,21 +282,31 @@ int Fail(const std::string& what) {
 }
 
 int Run(const Args& args) {
-  auto engine =
-      reasoning::Engine::Create(reasoning::EngineOptions{args.nmr_dir});
-  if (!engine.ok()) return Fail("engine: " + ToString(engine.error()));
-  auto files = decision::RuleFiles(args.rules_dir);
-  if (!files.ok()) return Fail("rules: " + files.error().message);
-  auto theory = (*engine)->LoadTheory(*files);
-  if (!theory.ok()) return Fail("theory: " + ToString(theory.error()));
-  auto mission = decision::LoadMission(args.mission);
-  if (!mission.ok()) return Fail(mission.error().message);
-  auto writer =
-      decision::ProblemWriter::FromDomainFile(args.domain, mission->Objects());
-  if (!writer.ok()) return Fail(writer.error().message);
+  // The node's options with this run's files and planner.
+  decision::Options options = decision::DefaultOptions("");
+  options.rules_dir = args.rules_dir;
+  options.nmr_dir = args.nmr_dir;
+  options.domain = args.domain;
+  options.mission = args.mission;
+  options.contract = args.contract;
+  options.planner_timeout_s = args.planner_timeout_s;
+  options.planner_argv =
+      decision::SplitCommand(options.planner_command, args.ffplan);
+  if (auto valid = options.Validate(); !valid) {
+    return Fail(valid.error().message);
+  }
+  auto mode = decision::ResolvePlannerMode(args.planner_mode,
+                                           options.planner_argv, args.ffplan);
+  if (!mode.ok()) return Fail(mode.error().message);
+  options.planner_mode = *mode;
+  std::cerr << "nmr_bench_mission: planner mode " << *mode << "\n";
+  // No reload during a run: the live theory's checks are not needed.
+  auto built = decision::CreateDeliberation(options, {});
+  if (!built.ok()) return Fail(built.error().message);
+  decision::Deliberator& deliberator = *(*built)->deliberator;
+  StageCpu stage_cpu;
+  deliberator.SetStageObserver(&stage_cpu);
 
-  auto sim_mission = sim::LoadMission(args.mission);
-  if (!sim_mission) return Fail(ToString(sim_mission.error()));
   auto vehicle = sim::LoadVehicleConfig(args.vehicle);
   if (!vehicle) return Fail(ToString(vehicle.error()));
   sim::Scenario scenario;
@@ -308,27 +315,9 @@ int Run(const Args& args) {
     if (!loaded) return Fail(ToString(loaded.error()));
     scenario = std::move(loaded).value();
   }
-  auto simulator = sim::AuvSimulator::Create(std::move(sim_mission).value(),
-                                             *vehicle, std::move(scenario));
+  auto simulator = sim::AuvSimulator::Create(deliberator.mission(), *vehicle,
+                                             std::move(scenario));
   if (!simulator) return Fail(ToString(simulator.error()));
-
-  const std::vector<std::string> planner_argv = {args.ffplan, "-o", "{domain}",
-                                                 "-f", "{problem}"};
-  auto mode = decision::ResolvePlannerMode(args.planner_mode, planner_argv,
-                                           args.ffplan);
-  if (!mode.ok()) return Fail(mode.error().message);
-  std::cerr << "nmr_bench_mission: planner mode " << *mode << "\n";
-  const std::unique_ptr<decision::Planner> node_planner = decision::MakePlanner(
-      *mode, planner_argv, args.domain,
-      std::chrono::milliseconds(
-          static_cast<long>(std::llround(args.planner_timeout_s * 1000))));
-  MeasuredPlanner planner(*node_planner);
-  SamplingClock clock;
-  decision::DeliberatorOptions cycle_options;
-  cycle_options.max_observation_age = 3.0;
-  cycle_options.rules_hash = theory->hash;
-  decision::Deliberator deliberator(cycle_options, *mission, *writer, **engine,
-                                    planner, clock);
 
   std::ofstream file;
   if (!args.out.empty()) {
@@ -351,49 +340,39 @@ int Run(const Args& args) {
       StepAndFeed(*simulator, deliberator.observations(), next_publish,
                   was_silent);
     }
-    clock.Take();
-    planner.Take();
-    const double children_before = ChildrenCpuMs();
+    stage_cpu.Take();
     const decision::Decision d = deliberator.Cycle(simulator->time());
-    const double children = ChildrenCpuMs() - children_before;
-    const std::vector<SamplingClock::Sample> samples = clock.Take();
-    const auto [planner_child, planner_calls] = planner.Take();
+    const auto spans = stage_cpu.Take();
     if (d.trigger_id != 0) {
       simulator->Trigger(sim::SkillCall{d.trigger_id, d.action, d.action_args});
     }
 
-    // The stages' clock readings, in the order Deliberator::Cycle takes them:
-    // start, after the extension, [planning start, end], [verification
-    // start, end] or [fallback start, end], end of cycle. A stage's CPU time
-    // is kept only when its two readings reproduce its wall time exactly.
-    auto span = [&](std::size_t a, std::size_t b, double wall) {
-      if (b >= samples.size() ||
-          samples[b].wall_ms - samples[a].wall_ms != wall) {
-        return nan;
-      }
-      return samples[b].cpu_ms - samples[a].cpu_ms;
+    auto span = [&](decision::Stage stage) -> const StageCpu::Span& {
+      return spans[StageCpu::Index(stage)];
     };
-    const std::size_t n = samples.size();
-    double extension_cpu = span(0, 1, d.extension_ms);
-    double total_cpu = n >= 2 ? span(0, n - 1, d.total_ms) + children : nan;
-    double planning_cpu = nan;
-    double verification_cpu = nan;
-    if (planner_calls > 0) {
-      planning_cpu = span(2, 3, d.planning_ms) + planner_child;
-      // Verification ran when the planner returned a plan.
-      if (d.verification_ms > 0.0) {
-        verification_cpu = span(4, 5, d.verification_ms);
-      }
-    }
+    const double extension_cpu = span(decision::Stage::kExtension).ran
+                                     ? span(decision::Stage::kExtension).cpu_ms
+                                     : nan;
+    const StageCpu::Span& total = span(decision::Stage::kTotal);
+    const double total_cpu =
+        total.ran ? total.cpu_ms + total.child_cpu_ms : nan;
+    const StageCpu::Span& planning = span(decision::Stage::kPlanning);
+    const bool planned = planning.ran;
+    const double planner_child = planning.child_cpu_ms;
+    const double planning_cpu =
+        planned ? planning.cpu_ms + planning.child_cpu_ms : nan;
+    const StageCpu::Span& verification = span(decision::Stage::kVerification);
+    const double verification_cpu =
+        planned && verification.ran ? verification.cpu_ms : nan;
     out << Csv(args.point) << ',' << d.cycle << ',' << Number(d.stamp) << ','
         << d.outcome << ',' << Csv(decision::ActionTerm(d)) << ','
         << Number(d.extension_ms) << ','
-        << (planner_calls > 0 ? Number(d.planning_ms) : "") << ','
+        << (planned ? Number(d.planning_ms) : "") << ','
         << (std::isfinite(verification_cpu) ? Number(d.verification_ms) : "")
         << ',' << Number(d.fallback_ms) << ',' << Number(d.total_ms) << ','
         << Number(extension_cpu) << ',' << Number(planning_cpu) << ','
         << Number(verification_cpu) << ',' << Number(total_cpu) << ','
-        << (planner_calls > 0 ? Number(planner_child) : "") << ','
+        << (planned ? Number(planner_child) : "") << ','
         << d.inferences << '\n';
 
     if (d.outcome == decision::outcome::kMissionComplete) {

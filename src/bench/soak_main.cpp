@@ -6,8 +6,10 @@
 //       [--max-growth-kb K] [--mission FILE] [--rules-dir DIR]
 //       [--nmr-dir DIR] [--domain FILE] [--seed S] [--out FILE]
 //
-// Wiring as src/node/decision_node.cpp (engine, theory, mission, problem
-// writer, ffplan_serve kept running, the Deliberator), without ROS. Each
+// The cycle is the node's, built by decision::CreateDeliberation from the
+// node's options (its defaults, the planner command
+// `ffplan -o {domain} -f {problem}` in session mode: ffplan_serve kept
+// running), without ROS. Each
 // cycle is one simulated second. A pseudo-random skill layer (seeded, so a
 // run repeats) moves the vehicle among the mission's waypoints and up and
 // down, switches faults on and off (water ingress, a failed temperature
@@ -44,14 +46,9 @@
 #include <utility>
 #include <vector>
 
-#include "nmr_deliberation/decision/clock.h"
-#include "nmr_deliberation/decision/deliberator.h"
-#include "nmr_deliberation/decision/mission.h"
+#include "nmr_deliberation/decision/deliberation.h"
 #include "nmr_deliberation/decision/options.h"
-#include "nmr_deliberation/decision/planner.h"
-#include "nmr_deliberation/decision/problem_writer.h"
 #include "nmr_deliberation/decision/session_planner.h"
-#include "nmr_deliberation/reasoning/engine.h"
 
 namespace nmr_deliberation::bench {
 namespace {
@@ -273,34 +270,36 @@ int Fail(const std::string& what) {
 }
 
 int Run(const Args& args) {
-  auto engine =
-      reasoning::Engine::Create(reasoning::EngineOptions{args.nmr_dir});
-  if (!engine.ok()) return Fail("engine: " + ToString(engine.error()));
-  auto files = decision::RuleFiles(args.rules_dir);
-  if (!files.ok()) return Fail("rules: " + files.error().message);
-  auto theory = (*engine)->LoadTheory(*files);
-  if (!theory.ok()) return Fail("theory: " + ToString(theory.error()));
-  auto mission = decision::LoadMission(args.mission);
-  if (!mission.ok()) return Fail(mission.error().message);
-  auto writer =
-      decision::ProblemWriter::FromDomainFile(args.domain, mission->Objects());
-  if (!writer.ok()) return Fail(writer.error().message);
   const bool verbose = std::getenv("NMR_SOAK_VERBOSE") != nullptr;
-  const std::vector<std::string> planner_argv = {args.ffplan, "-o", "{domain}",
-                                                 "-f", "{problem}"};
-  auto mode =
-      decision::ResolvePlannerMode("session", planner_argv, args.ffplan);
+  // The node's options with this run's files, in session mode.
+#ifdef NMR_SOURCE_DIR
+  decision::Options options = decision::DefaultOptions(NMR_SOURCE_DIR);
+#else
+  decision::Options options = decision::DefaultOptions("");
+#endif
+  options.rules_dir = args.rules_dir;
+  options.nmr_dir = args.nmr_dir;
+  options.domain = args.domain;
+  options.mission = args.mission;
+  options.planner_argv =
+      decision::SplitCommand(options.planner_command, args.ffplan);
+  if (auto valid = options.Validate(); !valid) {
+    return Fail(valid.error().message);
+  }
+  auto mode = decision::ResolvePlannerMode("session", options.planner_argv,
+                                           args.ffplan);
   if (!mode.ok()) return Fail(mode.error().message);
-  decision::SessionPlanner planner(
-      {decision::FfplanServePath(args.ffplan)},
-      std::vector<std::string>(planner_argv.begin() + 1, planner_argv.end()),
-      args.domain, std::chrono::milliseconds(1000));
-  decision::SteadyClock clock;
-  decision::DeliberatorOptions options;
-  options.rules_hash = theory->hash;
-  decision::Deliberator deliberator(options, *mission, *writer, **engine,
-                                    planner, clock);
-  RandomSkillLayer skill_layer(mission->Objects(), args.seed);
+  options.planner_mode = *mode;
+  // No reload during a run: the live theory's checks are not needed.
+  auto built = decision::CreateDeliberation(options, {});
+  if (!built.ok()) return Fail(built.error().message);
+  decision::Deliberator& deliberator = *(*built)->deliberator;
+  // Session mode: the planner is ffplan_serve's client, whose server's
+  // memory is sampled too.
+  const auto* planner =
+      dynamic_cast<const decision::SessionPlanner*>((*built)->planner.get());
+  if (planner == nullptr) return Fail("the planner is not a session");
+  RandomSkillLayer skill_layer(deliberator.mission().Objects(), args.seed);
 
   std::ofstream file;
   if (!args.out.empty()) {
@@ -330,7 +329,7 @@ int Run(const Args& args) {
     if (d.planning_ms > 0.0) ++window.planned;
 
     if (cycle % args.sample_every == 0 || cycle == args.warmup) {
-      const pid_t server = planner.session().server_pid();
+      const pid_t server = planner->session().server_pid();
       Sample sample{cycle, RssKb("self"),
                     server > 0 ? RssKb(std::to_string(server)) : -1};
       samples.push_back(sample);

@@ -215,6 +215,31 @@ Expected<void> Options::Validate() const {
   return {};
 }
 
+Options DefaultOptions(const std::string& package_dir) {
+  Options options;
+  if (!package_dir.empty()) {
+    options.rules_dir = package_dir + "/rules/auv";
+    options.nmr_dir = package_dir + "/rules/nmr";
+    options.domain = package_dir + "/pddl/auv_domain.pddl";
+    options.mission = package_dir + "/config/missions/two_transects.yaml";
+    options.contract = package_dir + "/config/contract/auv.yaml";
+  }
+  options.planner_command = "ffplan -o {domain} -f {problem}";
+  return options;
+}
+
+std::string PackageExecutable(const std::string& name,
+                              const std::string& built) {
+  std::error_code error;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    const auto next_to_us = self.parent_path() / name;
+    if (::access(next_to_us.c_str(), X_OK) == 0) return next_to_us.string();
+  }
+  if (!built.empty() && ::access(built.c_str(), X_OK) == 0) return built;
+  return name;
+}
+
 Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
                                         const Options& defaults,
                                         const std::string& ffplan_path) {

@@ -14,10 +14,8 @@
 #include <utility>
 
 #include "nmr_deliberation/SkillTrigger.h"
+#include "nmr_deliberation/decision/deliberation.h"
 #include "nmr_deliberation/decision/mission.h"
-#include "nmr_deliberation/decision/planner.h"
-#include "nmr_deliberation/decision/problem_writer.h"
-#include "nmr_deliberation/decision/session_planner.h"
 #include "nmr_deliberation/node/msg_conversion.h"
 #include "nmr_deliberation/node/parameters.h"
 #include "nmr_deliberation/reasoning/engine.h"
@@ -831,92 +829,27 @@ int RunDecisionNode() {
     ROS_ERROR_STREAM("bad configuration: " << options.error().message);
     return 1;
   }
-  auto engine =
-      reasoning::Engine::Create(reasoning::EngineOptions{options->nmr_dir});
-  if (!engine.ok()) {
-    ROS_ERROR_STREAM("~nmr_dir: the reasoning engine does not start: "
-                     << ToString(engine.error()));
+  auto built = decision::CreateDeliberation(
+      *options, decision::DeliberationTools{NmrEvalPath(), NmrLintPath()});
+  if (!built.ok()) {
+    ROS_ERROR_STREAM(built.error().message);
     return 1;
   }
-  // The theory in force is always a private copy of the folder's files, so
-  // that a rollback can return to it whatever happens to the files.
-  decision::LiveTheory live(decision::LiveTheoryOptions{
-      NmrEvalPath(), options->nmr_dir, NmrLintPath(), options->contract,
-      options->domain,
-      std::chrono::milliseconds(
-          static_cast<long>(std::llround(options->reload_timeout_s * 1000)))});
-  auto snapshot = live.Snapshot(options->rules_dir);
-  if (!snapshot.ok()) {
-    ROS_ERROR_STREAM("~rules_dir: " << snapshot.error().message);
-    return 1;
-  }
-  auto theory = live.Install(**engine, std::move(snapshot).value());
-  if (!theory.ok()) {
-    ROS_ERROR_STREAM(
-        "~rules_dir: the theory does not load: " << ToString(theory.error()));
-    return 1;
-  }
-  auto mission = decision::LoadMission(options->mission);
-  if (!mission.ok()) {
-    ROS_ERROR_STREAM("~mission: " << mission.error().message);
-    return 1;
-  }
-  auto writer = decision::ProblemWriter::FromDomainFile(options->domain,
-                                                        mission->Objects());
-  if (!writer.ok()) {
-    ROS_ERROR_STREAM("~domain: " << writer.error().message);
-    return 1;
-  }
-  auto known = LoadKnownResources(options->contract, mission->Objects());
-  if (!known.ok()) {
-    ROS_ERROR_STREAM("~contract: " << known.error().message);
-    return 1;
-  }
-  std::optional<decision::TraceWriter> trace;
-  if (!options->trace_file.empty()) {
-    decision::TraceSettings recorded;
-    recorded.rules_dir = options->rules_dir;
-    recorded.domain = options->domain;
-    recorded.mission = options->mission;
-    recorded.planner_command = options->planner_command;
-    recorded.planner_mode = options->planner_mode;
-    recorded.planner_timeout_s = options->planner_timeout_s;
-    recorded.max_observation_age_s = options->max_observation_age_s;
-    auto opened = decision::TraceWriter::Open(
-        options->trace_file, recorded,
-        static_cast<std::uint64_t>(std::llround(options->trace_max_mb * 1e6)));
-    if (!opened.ok()) {
-      ROS_ERROR_STREAM("~trace_file: " << opened.error().message);
-      return 1;
-    }
-    trace = std::move(opened).value();
-  }
-  // "session": ffplan_serve kept running, one problem per cycle; "process":
-  // a process per cycle (options->planner_mode, resolved and checked).
-  const std::unique_ptr<decision::Planner> planner = decision::MakePlanner(
-      options->planner_mode, options->planner_argv, options->domain,
-      std::chrono::milliseconds(
-          static_cast<long>(std::llround(options->planner_timeout_s * 1000))));
-  decision::SteadyClock clock;
-  decision::DeliberatorOptions cycle_options;
-  cycle_options.max_observation_age = options->max_observation_age_s;
-  cycle_options.status_timeout = options->status_timeout_s;
-  cycle_options.rules_hash = theory->hash;
-  decision::Deliberator deliberator(cycle_options, *mission, *writer, **engine,
-                                    *planner, clock);
-  deliberator.observations().SetKnownResources(std::move(known).value());
+  decision::Deliberation& deliberation = **built;
+  const reasoning::TheoryInfo& theory = deliberation.theory;
+  const decision::Mission& mission = deliberation.deliberator->mission();
 
   std::string command;
   for (const auto& word : options->planner_argv) {
     command += (command.empty() ? "" : " ") + word;
   }
   ROS_INFO_STREAM("theory: "
-                  << theory->files.size() << " files, " << theory->defaults
-                  << " defaults, " << theory->w_rules << " W rules, hash "
-                  << theory->hash << " (" << options->rules_dir << ")");
-  ROS_INFO_STREAM("mission " << mission->name << ": "
-                             << mission->waypoints.size() << " waypoints, "
-                             << mission->transects.size() << " transects");
+                  << theory.files.size() << " files, " << theory.defaults
+                  << " defaults, " << theory.w_rules << " W rules, hash "
+                  << theory.hash << " (" << options->rules_dir << ")");
+  ROS_INFO_STREAM("mission " << mission.name << ": "
+                             << mission.waypoints.size() << " waypoints, "
+                             << mission.transects.size() << " transects");
   ROS_INFO_STREAM("planner: " << command << " (" << options->planner_mode
                               << " mode, timeout " << options->planner_timeout_s
                               << " s); cycle at " << options->rate_hz << " Hz");
@@ -924,9 +857,11 @@ int RunDecisionNode() {
                   << (options->contract.empty()
                           ? std::string("none, every resource accepted")
                           : options->contract));
-  DecisionNode decision_node(node, private_node, *options, deliberator,
-                             std::move(trace));
-  decision_node.ServeLiveTheory(private_node, **engine, live);
+  DecisionNode decision_node(node, private_node, *options,
+                             *deliberation.deliberator,
+                             std::move(deliberation.trace));
+  decision_node.ServeLiveTheory(private_node, *deliberation.engine,
+                                *deliberation.live);
   ros::spin();
   return 0;
 }

@@ -9,7 +9,6 @@
 #include <ros/package.h>
 
 #include <xmlrpcpp/XmlRpcValue.h>
-#include "nmr_deliberation/contract/contract.h"
 
 namespace nmr_deliberation::node {
 namespace {
@@ -35,59 +34,28 @@ decision::ParameterValue FromXmlRpc(XmlRpc::XmlRpcValue& value) {
 
 }  // namespace
 
-namespace {
-
-// The package's executable `name`: next to this one, else where the build
-// put it (`built`, may be empty), else `name` to look up on PATH.
-std::string PackageExecutable(const std::string& name,
-                              const std::string& built) {
-  std::error_code error;
-  const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
-  if (!error) {
-    const auto next_to_us = self.parent_path() / name;
-    if (::access(next_to_us.c_str(), X_OK) == 0) return next_to_us.string();
-  }
-  if (!built.empty() && ::access(built.c_str(), X_OK) == 0) return built;
-  return name;
-}
-
-}  // namespace
-
 std::string FfplanPath() {
 #ifdef NMR_FFPLAN_PATH
-  return PackageExecutable("ffplan", NMR_FFPLAN_PATH);
+  return decision::PackageExecutable("ffplan", NMR_FFPLAN_PATH);
 #else
-  return PackageExecutable("ffplan", "");
+  return decision::PackageExecutable("ffplan", "");
 #endif
 }
 
 std::string NmrEvalPath() {
 #ifdef NMR_EVAL_PATH
-  return PackageExecutable("nmr_eval", NMR_EVAL_PATH);
+  return decision::PackageExecutable("nmr_eval", NMR_EVAL_PATH);
 #else
-  return PackageExecutable("nmr_eval", "");
+  return decision::PackageExecutable("nmr_eval", "");
 #endif
 }
 
 std::string NmrLintPath() {
 #ifdef NMR_LINT_PATH
-  return PackageExecutable("nmr_lint", NMR_LINT_PATH);
+  return decision::PackageExecutable("nmr_lint", NMR_LINT_PATH);
 #else
-  return PackageExecutable("nmr_lint", "");
+  return decision::PackageExecutable("nmr_lint", "");
 #endif
-}
-
-decision::Options DefaultOptions(const std::string& package_dir) {
-  decision::Options options;
-  if (!package_dir.empty()) {
-    options.rules_dir = package_dir + "/rules/auv";
-    options.nmr_dir = package_dir + "/rules/nmr";
-    options.domain = package_dir + "/pddl/auv_domain.pddl";
-    options.mission = package_dir + "/config/missions/two_transects.yaml";
-    options.contract = package_dir + "/config/contract/auv.yaml";
-  }
-  options.planner_command = "ffplan -o {domain} -f {problem}";
-  return options;
 }
 
 Expected<decision::Options> LoadOptions(const ros::NodeHandle& private_node) {
@@ -113,30 +81,13 @@ Expected<decision::Options> LoadOptions(const ros::NodeHandle& private_node) {
   }
   const std::string package_dir = ros::package::getPath("nmr_deliberation");
   auto options = decision::OptionsFromParameters(
-      parameters, DefaultOptions(package_dir), FfplanPath());
+      parameters, decision::DefaultOptions(package_dir), FfplanPath());
   if (!options) {
     return Unexpected(options.error().code,
                       options.error().message +
                           ParameterServerHint(private_node.getNamespace()));
   }
   return options;
-}
-
-Expected<decision::KnownResources> LoadKnownResources(
-    const std::string& contract_file,
-    const std::vector<std::string>& waypoints) {
-  decision::KnownResources known;
-  if (contract_file.empty()) return known;
-  auto contract = contract::LoadContract(contract_file);
-  if (!contract.ok()) return Unexpected(contract.error());
-  for (const contract::Resource& resource : contract->resources) {
-    std::set<std::string>& states = known.states[resource.name];
-    states.insert(resource.states.begin(), resource.states.end());
-    if (resource.waypoints)
-      states.insert(decision::KnownResources::kAnyWaypoint);
-  }
-  known.waypoints.insert(waypoints.begin(), waypoints.end());
-  return known;
 }
 
 }  // namespace nmr_deliberation::node

@@ -56,6 +56,18 @@ using ParameterValue = std::variant<bool, int, double, std::string, OtherValue>;
 // Private parameter name (without "~") -> value.
 using ParameterMap = std::map<std::string, ParameterValue>;
 
+// Defaults from the package's folder: rules/auv, rules/nmr,
+// pddl/auv_domain.pddl, config/missions/two_transects.yaml,
+// config/contract/auv.yaml, and the planner command
+// "ffplan -o {domain} -f {problem}".
+Options DefaultOptions(const std::string& package_dir);
+
+// The package's executable `name`: next to this one (the devel or install
+// space), else where the build put it (`built`, may be empty), else `name`
+// to look up on PATH.
+std::string PackageExecutable(const std::string& name,
+                              const std::string& built);
+
 // The names OptionsFromParameters accepts.
 const std::vector<std::string>& ParameterNames();
 

@@ -10,7 +10,6 @@
 #include <ros/node_handle.h>
 
 #include "nmr_deliberation/common/expected.h"
-#include "nmr_deliberation/decision/observation_store.h"
 #include "nmr_deliberation/decision/options.h"
 
 namespace nmr_deliberation::node {
@@ -23,24 +22,10 @@ std::string FfplanPath();
 std::string NmrEvalPath();
 std::string NmrLintPath();
 
-// Defaults from the package's folder: rules/auv, rules/nmr,
-// pddl/auv_domain.pddl, config/missions/two_transects.yaml,
-// config/contract/auv.yaml, and the planner command
-// "ffplan -o {domain} -f {problem}".
-decision::Options DefaultOptions(const std::string& package_dir);
-
 // Every private parameter of `private_node` (a nested one counts as its
 // top-level name), converted and checked. Errors name the parameter, and
 // end with ParameterServerHint.
 Expected<decision::Options> LoadOptions(const ros::NodeHandle& private_node);
-
-// The resources of the contract file (~contract) and their states, a
-// resource that takes waypoint names taking those of `waypoints`; ""
-// accepts every resource and state (an empty KnownResources). A contract
-// that does not load is the loader's error (file, line, field).
-Expected<decision::KnownResources> LoadKnownResources(
-    const std::string& contract_file,
-    const std::vector<std::string>& waypoints);
 
 // What to add to an error about a private parameter of the node whose
 // private namespace is `private_namespace` (e.g. "/auv1/decision_node"):

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "nmr_deliberation/decision/deliberation.h"
 #include "nmr_deliberation/node/parameters.h"
 
 namespace nmr_deliberation::node {
@@ -109,7 +110,7 @@ TEST(MsgConversionTest, TheCoreOutcomesAreTheMessageConstants) {
 }
 
 TEST(ParametersTest, ThePackageDefaultsAndTheShippedConfigAreValid) {
-  const decision::Options defaults = DefaultOptions(NMR_SOURCE_DIR);
+  const decision::Options defaults = decision::DefaultOptions(NMR_SOURCE_DIR);
   EXPECT_EQ(defaults.rules_dir, NMR_SOURCE_DIR "/rules/auv");
   EXPECT_EQ(defaults.planner_command, "ffplan -o {domain} -f {problem}");
   // config/decision_node.yaml's values, as rosparam loads them.
@@ -132,7 +133,7 @@ TEST(ParametersTest, ThePackageDefaultsAndTheShippedConfigAreValid) {
 }
 
 TEST(ParametersTest, TheContractNamesTheResourcesTheStoreAccepts) {
-  auto known = LoadKnownResources(NMR_SOURCE_DIR "/config/contract/auv.yaml",
+  auto known = decision::LoadKnownResources(NMR_SOURCE_DIR "/config/contract/auv.yaml",
                                   {"home", "t1_start"});
   ASSERT_TRUE(known.ok()) << known.error().message;
   EXPECT_EQ(known->states.size(), 11u);
@@ -167,10 +168,10 @@ TEST(ParametersTest, TheContractNamesTheResourcesTheStoreAccepts) {
       (std::vector<std::string>{"resource(gps,captured)", "was(gps,captured)",
                                 "was(place,t1_start)"}));
 
-  auto none = LoadKnownResources("", {});
+  auto none = decision::LoadKnownResources("", {});
   ASSERT_TRUE(none.ok());
   EXPECT_TRUE(none->states.empty());
-  auto missing = LoadKnownResources("/nonexistent/auv.yaml", {});
+  auto missing = decision::LoadKnownResources("/nonexistent/auv.yaml", {});
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error().message.find("/nonexistent/auv.yaml"),
             std::string::npos)
