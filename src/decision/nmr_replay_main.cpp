@@ -1,13 +1,12 @@
 // nmr_replay: runs the cycles of a decision trace again with other rule
 // files and prints the decisions that change (doc/replay.md).
-#include <unistd.h>
-
 #include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "eval_options.h"
+#include "nmr_deliberation/decision/options.h"
 #include "replay.h"
 
 int main(int argc, char** argv) {
@@ -31,14 +30,10 @@ int main(int argc, char** argv) {
                                 {}, "/proc/self/exe", NMR_DEFAULT_NMR_DIR))
           .parent_path()
           .parent_path();
-  // The ffplan installed or built next to this executable.
-  std::error_code error;
-  const auto next_to_us =
-      std::filesystem::read_symlink("/proc/self/exe", error).parent_path() /
-      "ffplan";
-  const std::string ffplan = !error && ::access(next_to_us.c_str(), X_OK) == 0
-                                 ? next_to_us.string()
-                                 : NMR_DEFAULT_FFPLAN;
+  // The ffplan installed or built next to this executable, as the node
+  // finds it.
+  const std::string ffplan =
+      decision::PackageExecutable("ffplan", NMR_DEFAULT_FFPLAN);
   return decision::RunReplay(*options, (package / "rules" / "nmr").string(),
                              (package / "rules" / "auv").string(),
                              (package / "pddl" / "auv_domain.pddl").string(),
