@@ -129,6 +129,9 @@ if(CATKIN_ENABLE_TESTING)
   nmr_add_gtest(common_expected_test SANITIZE
     SOURCES test/unit/common/expected_test.cpp
     LIBRARIES nmr_common)
+  nmr_add_gtest(common_private_dir_test SANITIZE
+    SOURCES test/unit/common/private_dir_test.cpp
+    LIBRARIES nmr_common)
   # Every relative link of README.md and doc/ names a file and heading
   # that exist.
   add_test(NAME docs_links_test

@@ -10,10 +10,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <system_error>
 #include <utility>
 
+#include "nmr_deliberation/common/private_dir.h"
 #include "nmr_deliberation/decision/options.h"
 #include "nmr_deliberation/planning/planner_client.h"
 
@@ -32,33 +34,6 @@ constexpr int kLintWarnings = 1;
 constexpr int kLintErrors = 2;
 constexpr int kLintLoadError = 4;
 
-// A folder made by mkdtemp, removed with what it holds when the last owner
-// goes.
-class PrivateFolder {
- public:
-  static Expected<std::shared_ptr<PrivateFolder>> Create() {
-    std::error_code error;
-    fs::path base = fs::temp_directory_path(error);
-    if (error) base = "/tmp";
-    std::string pattern = (base / "nmr_rules.XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) {
-      return Unexpected(ErrorCode::kIo,
-                        "cannot make a private folder under " + base.string());
-    }
-    return std::shared_ptr<PrivateFolder>(new PrivateFolder(pattern));
-  }
-  ~PrivateFolder() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  PrivateFolder(const PrivateFolder&) = delete;
-  PrivateFolder& operator=(const PrivateFolder&) = delete;
-  const fs::path& path() const { return path_; }
-
- private:
-  explicit PrivateFolder(fs::path path) : path_(std::move(path)) {}
-  fs::path path_;
-};
 
 Expected<std::string> ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -132,9 +107,12 @@ Expected<RuleSnapshot> LiveTheory::Snapshot(const std::string& dir) const {
   if (sources->empty()) {
     return Unexpected(ErrorCode::kIo, dir + ": no .pl file in the folder");
   }
-  Expected<std::shared_ptr<PrivateFolder>> folder = PrivateFolder::Create();
-  if (!folder) return Unexpected(folder.error());
-  const fs::path rules = (*folder)->path() / "rules";
+  // Removed with what it holds when the last copy of the snapshot goes.
+  Expected<PrivateDir> made = PrivateDir::Create("nmr_rules");
+  if (!made) return Unexpected(made.error());
+  const auto folder =
+      std::make_shared<const PrivateDir>(std::move(made).value());
+  const fs::path rules = folder->path() / "rules";
   std::error_code error;
   fs::create_directory(rules, error);
   if (error) {
@@ -142,8 +120,8 @@ Expected<RuleSnapshot> LiveTheory::Snapshot(const std::string& dir) const {
   }
   RuleSnapshot snapshot;
   snapshot.source_dir = dir;
-  snapshot.root = (*folder)->path().string();
-  snapshot.keep = *folder;
+  snapshot.root = folder->path().string();
+  snapshot.keep = folder;
   for (const std::string& source : *sources) {
     Expected<std::string> text = ReadFile(source);
     if (!text) return Unexpected(text.error());

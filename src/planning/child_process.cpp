@@ -65,26 +65,6 @@ void UniqueFd::Reset(int fd) {
   fd_ = fd;
 }
 
-Expected<PrivateDir> PrivateDir::Create() {
-  std::error_code ec;
-  fs::path base = fs::temp_directory_path(ec);
-  if (ec) base = "/tmp";
-  std::string templ = (base / "nmr_planner.XXXXXX").string();
-  if (::mkdtemp(templ.data()) == nullptr) {
-    const int err = errno;
-    return Unexpected(ErrorCode::kIo, "cannot create a private folder " +
-                                          templ + ": " + ErrnoText(err));
-  }
-  return PrivateDir(templ);
-}
-
-PrivateDir::~PrivateDir() {
-  if (!path_.empty()) {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-}
-
 Child::~Child() {
   if (!reaped_) {
     KillGroup();

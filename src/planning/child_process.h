@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "nmr_deliberation/common/expected.h"
+#include "nmr_deliberation/common/private_dir.h"
 
 namespace nmr_deliberation::planning::internal {
 
@@ -53,23 +54,8 @@ class UniqueFd {
   int fd_ = -1;
 };
 
-// A folder made by mkdtemp under $TMPDIR (or /tmp), removed with everything
-// in it on destruction.
-class PrivateDir {
- public:
-  static Expected<PrivateDir> Create();
-  PrivateDir(PrivateDir&& other) noexcept
-      : path_(std::exchange(other.path_, std::filesystem::path())) {}
-  PrivateDir& operator=(PrivateDir&&) = delete;
-  PrivateDir(const PrivateDir&) = delete;
-  PrivateDir& operator=(const PrivateDir&) = delete;
-  ~PrivateDir();
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  explicit PrivateDir(std::filesystem::path path) : path_(std::move(path)) {}
-  std::filesystem::path path_;
-};
+// The private folder of each planner call (common/private_dir.h).
+using nmr_deliberation::PrivateDir;
 
 // Owns a spawned child that leads its own process group: unless Reap() ran,
 // the destructor kills the group and reaps the child.

@@ -401,7 +401,7 @@ Expected<Plan> RunPlanner(const std::vector<std::string>& command,
                                           "' does not exist or is not a file");
   }
 
-  Expected<PrivateDir> dir = PrivateDir::Create();
+  Expected<PrivateDir> dir = PrivateDir::Create("nmr_planner");
   if (!dir) return Unexpected(dir.error());
   const fs::path problem = dir->path() / "problem.pddl";
   {

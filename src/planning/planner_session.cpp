@@ -302,7 +302,7 @@ Expected<Plan> PlannerSession::Solve(const std::string& domain_file,
                                           "' does not exist or is not a file");
   }
   if (!folder_) {
-    Expected<internal::PrivateDir> dir = internal::PrivateDir::Create();
+    Expected<internal::PrivateDir> dir = internal::PrivateDir::Create("nmr_planner");
     if (!dir) return Unexpected(dir.error());
     folder_ = std::make_unique<Folder>(Folder{std::move(*dir)});
   }
