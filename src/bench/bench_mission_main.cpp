@@ -46,7 +46,6 @@
 
 #include "nmr_deliberation/decision/deliberation.h"
 #include "nmr_deliberation/decision/options.h"
-#include "nmr_deliberation/decision/session_planner.h"
 #include "nmr_deliberation/decision/stage_statistics.h"
 #include "nmr_deliberation/sim/auv_simulator.h"
 #include "nmr_deliberation/sim/mission.h"
@@ -290,16 +289,12 @@ int Run(const Args& args) {
   options.mission = args.mission;
   options.contract = args.contract;
   options.planner_timeout_s = args.planner_timeout_s;
-  options.planner_argv =
-      decision::SplitCommand(options.planner_command, args.ffplan);
-  if (auto valid = options.Validate(); !valid) {
-    return Fail(valid.error().message);
-  }
-  auto mode = decision::ResolvePlannerMode(args.planner_mode,
-                                           options.planner_argv, args.ffplan);
-  if (!mode.ok()) return Fail(mode.error().message);
-  options.planner_mode = *mode;
-  std::cerr << "nmr_bench_mission: planner mode " << *mode << "\n";
+  options.planner_mode = args.planner_mode;
+  auto completed = decision::CompleteOptions(std::move(options), args.ffplan);
+  if (!completed.ok()) return Fail(completed.error().message);
+  options = std::move(completed).value();
+  std::cerr << "nmr_bench_mission: planner mode " << options.planner_mode
+            << "\n";
   // No reload during a run: the live theory's checks are not needed.
   auto built = decision::CreateDeliberation(options, {});
   if (!built.ok()) return Fail(built.error().message);

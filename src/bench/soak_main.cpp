@@ -281,15 +281,10 @@ int Run(const Args& args) {
   options.nmr_dir = args.nmr_dir;
   options.domain = args.domain;
   options.mission = args.mission;
-  options.planner_argv =
-      decision::SplitCommand(options.planner_command, args.ffplan);
-  if (auto valid = options.Validate(); !valid) {
-    return Fail(valid.error().message);
-  }
-  auto mode = decision::ResolvePlannerMode("session", options.planner_argv,
-                                           args.ffplan);
-  if (!mode.ok()) return Fail(mode.error().message);
-  options.planner_mode = *mode;
+  options.planner_mode = "session";
+  auto completed = decision::CompleteOptions(std::move(options), args.ffplan);
+  if (!completed.ok()) return Fail(completed.error().message);
+  options = std::move(completed).value();
   // No reload during a run: the live theory's checks are not needed.
   auto built = decision::CreateDeliberation(options, {});
   if (!built.ok()) return Fail(built.error().message);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <sstream>
 #include <system_error>
+#include <utility>
 
 #include "nmr_deliberation/decision/session_planner.h"
 
@@ -299,6 +300,11 @@ Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
       if (name == "contract") options.contract = *text;
     }
   }
+  return CompleteOptions(std::move(options), ffplan_path);
+}
+
+Expected<Options> CompleteOptions(Options options,
+                                  const std::string& ffplan_path) {
   options.planner_argv = SplitCommand(options.planner_command, ffplan_path);
   if (auto valid = options.Validate(); !valid) return Unexpected(valid.error());
   auto mode = ResolvePlannerMode(options.planner_mode, options.planner_argv,

@@ -84,6 +84,13 @@ Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
                                         const Options& defaults,
                                         const std::string& ffplan_path);
 
+// `options` with planner_argv split from planner_command (SplitCommand),
+// validated (Options::Validate) and planner_mode resolved
+// (ResolvePlannerMode): what OptionsFromParameters does once the parameters
+// are applied, for a caller that fills the options itself (a benchmark).
+Expected<Options> CompleteOptions(Options options,
+                                  const std::string& ffplan_path);
+
 // The .pl files of `dir`, sorted by file name; kIo if it is no folder.
 Expected<std::vector<std::string>> RuleFiles(const std::string& dir);
 

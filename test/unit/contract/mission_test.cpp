@@ -23,16 +23,6 @@ transects:
   - [a, b]
 )";
 
-constexpr const char* kMission = R"(name: small
-waypoints:
-  home: [0, 0, 0]
-  boat: [10, 0, 0]
-  a: [20, 0, 0]
-  b: [20, 30, 0]
-transects:
-  - [a, b]
-)";
-
 Error ErrorOf(const std::string& yaml) {
   auto mission = ParseMission(yaml, "m.yaml");
   EXPECT_FALSE(mission.ok());
@@ -54,17 +44,14 @@ TEST(MissionTest, ObjectsAndFacts) {
                 "waypoint_at(boat,10.0,0.0,0.0)"}));
 }
 
-TEST(MissionTest, ParsesWaypointsAndTransects) {
-  auto mission = ParseMission(kMission, "small.yaml");
+TEST(MissionTest, FindsWaypointsAndTransects) {
+  auto mission = ParseMission(kSmall, "m.yaml");
   ASSERT_TRUE(mission.ok()) << mission.error().message;
-  EXPECT_EQ(mission->name, "small");
-  ASSERT_EQ(mission->waypoints.size(), 4u);
-  EXPECT_EQ(mission->waypoints[3].name, "b");
-  EXPECT_DOUBLE_EQ(mission->waypoints[3].position.y(), 30.0);
+  EXPECT_EQ(mission->FindWaypoint("boat"), &mission->waypoints[3]);
+  EXPECT_EQ(mission->FindWaypoint("reef"), nullptr);
+  EXPECT_DOUBLE_EQ(mission->waypoints[2].position.z(), 12.0);
   EXPECT_TRUE(mission->IsTransect("a", "b"));
   EXPECT_FALSE(mission->IsTransect("b", "a"));
-  EXPECT_EQ(mission->FindWaypoint("boat"), &mission->waypoints[1]);
-  EXPECT_EQ(mission->FindWaypoint("reef"), nullptr);
 }
 
 TEST(MissionTest, CoordinatesRoundToOneDecimal) {
@@ -132,8 +119,6 @@ TEST(MissionTest, ErrorsNameFileLineAndField) {
   EXPECT_EQ(e.message,
             "m.yaml:4: speed: unknown key (expected one of: name, waypoints, "
             "transects)");
-  e = ErrorOf(std::string(kMission) + "speed: 3\n");
-  EXPECT_NE(e.message.find("m.yaml:9: speed: unknown key"), std::string::npos);
   e = ErrorOf("name: x\nwaypoints: [unclosed\n");
   EXPECT_EQ(e.code, ErrorCode::kSyntax);
   EXPECT_EQ(e.message.rfind("m.yaml:", 0), 0u) << e.message;

@@ -7,18 +7,9 @@
 namespace nmr_deliberation::decision {
 namespace {
 
-const std::string kSmall = R"(name: small
-waypoints:
-  home: [0, 0, 0]
-  a: [3.0, 4.0, 0.0]
-  b: [3.0, 4.0, 12.0]
-  boat: [10, 0, 0]
-transects:
-  - [a, b]
-)";
-
 TEST(MissionTest, FromItsFactsTheSameMissionComesBack) {
-  auto mission = ParseMission(kSmall, "m.yaml");
+  auto mission =
+      LoadMission(NMR_SOURCE_DIR "/config/missions/two_transects.yaml");
   ASSERT_TRUE(mission.ok()) << mission.error().message;
   std::vector<std::string> w_obs = {"resource(gps,captured)"};
   for (const auto& fact : mission->Facts()) w_obs.push_back(fact);

@@ -35,6 +35,22 @@ std::string ErrorOf(const Expected<Scenario>& result) {
   return result.ok() ? "" : result.error().message;
 }
 
+TEST(MissionFileTest, ParsesWaypointsAndTransects) {
+  auto mission = ParseMission(kMission, "small.yaml");
+  ASSERT_TRUE(mission.ok()) << mission.error().message;
+  EXPECT_EQ(mission->name, "small");
+  ASSERT_EQ(mission->waypoints.size(), 4u);
+  EXPECT_EQ(mission->waypoints[3].name, "b");
+  EXPECT_DOUBLE_EQ(mission->waypoints[3].position.y(), 30.0);
+  EXPECT_TRUE(mission->IsTransect("a", "b"));
+  EXPECT_FALSE(mission->IsTransect("b", "a"));
+  auto unknown_key =
+      ParseMission(std::string(kMission) + "speed: 3\n", "m.yaml");
+  ASSERT_FALSE(unknown_key.ok());
+  EXPECT_NE(unknown_key.error().message.find("m.yaml:9: speed: unknown key"),
+            std::string::npos);
+}
+
 TEST(VehicleFileTest, EveryParameterIsRequiredAndChecked) {
   auto shipped = LoadVehicleConfig((kConfig / "auv_sim.yaml").string());
   ASSERT_TRUE(shipped.ok()) << shipped.error().message;
