@@ -63,12 +63,6 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(decision_deliberator_test nmr_eval nmr_lint)
 endif()
 if(CATKIN_ENABLE_TESTING AND TARGET ffplan)
-  nmr_add_gtest(decision_auv_cycle_test
-    SOURCES test/unit/decision/deliberator_auv_test.cpp
-    LIBRARIES nmr_decision)
-  target_compile_definitions(decision_auv_cycle_test PRIVATE
-    NMR_FFPLAN="$<TARGET_FILE:ffplan>")
-  add_dependencies(decision_auv_cycle_test ffplan)
   # The node's cycle as CreateDeliberation builds it.
   nmr_add_gtest(decision_deliberation_test
     SOURCES test/unit/decision/deliberation_test.cpp

@@ -44,6 +44,7 @@
 #include <utility>
 #include <vector>
 
+#include "nmr_deliberation/common/arguments.h"
 #include "nmr_deliberation/decision/deliberation.h"
 #include "nmr_deliberation/decision/options.h"
 #include "nmr_deliberation/decision/stage_statistics.h"
@@ -157,49 +158,31 @@ std::optional<Args> ParseArgs(int argc, char** argv) {
   args.domain = source + "/pddl/auv_domain.pddl";
   args.contract = source + "/config/contract/auv.yaml";
 #endif
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "-h" || flag == "--help") {
-      Usage(std::cout);
-      std::exit(0);
-    }
-    if (i + 1 >= argc) {
-      std::cerr << "nmr_bench_mission: " << flag << " needs a value\n";
-      return std::nullopt;
-    }
-    const std::string value = argv[++i];
-    if (flag == "--mission") {
-      args.mission = value;
-    } else if (flag == "--scenario") {
-      args.scenario = value;
-    } else if (flag == "--vehicle") {
-      args.vehicle = value;
-    } else if (flag == "--rules-dir") {
-      args.rules_dir = value;
-    } else if (flag == "--nmr-dir") {
-      args.nmr_dir = value;
-    } else if (flag == "--domain") {
-      args.domain = value;
-    } else if (flag == "--contract") {
-      args.contract = value;
-    } else if (flag == "--ffplan") {
-      args.ffplan = value;
-    } else if (flag == "--point") {
-      args.point = value;
-    } else if (flag == "--out") {
-      args.out = value;
-    } else if (flag == "--max-cycles") {
-      args.max_cycles = std::atoi(value.c_str());
-    } else if (flag == "--after-complete") {
-      args.after_complete = std::atoi(value.c_str());
-    } else if (flag == "--planner-timeout") {
-      args.planner_timeout_s = std::atof(value.c_str());
-    } else if (flag == "--planner-mode") {
-      args.planner_mode = value;
-    } else {
-      std::cerr << "nmr_bench_mission: unknown option " << flag << "\n";
-      return std::nullopt;
-    }
+  bool help = false;
+  auto parsed = ArgumentParser()
+                    .Flag("--help", &help, "-h")
+                    .Value("--mission", &args.mission)
+                    .Value("--scenario", &args.scenario)
+                    .Value("--vehicle", &args.vehicle)
+                    .Value("--rules-dir", &args.rules_dir)
+                    .Value("--nmr-dir", &args.nmr_dir)
+                    .Value("--domain", &args.domain)
+                    .Value("--contract", &args.contract)
+                    .Value("--ffplan", &args.ffplan)
+                    .Value("--point", &args.point)
+                    .Value("--out", &args.out)
+                    .Integer("--max-cycles", &args.max_cycles)
+                    .Integer("--after-complete", &args.after_complete)
+                    .Number("--planner-timeout", &args.planner_timeout_s)
+                    .Value("--planner-mode", &args.planner_mode)
+                    .ParseOptionsOnly(argc, argv);
+  if (help) {
+    Usage(std::cout);
+    std::exit(0);
+  }
+  if (!parsed) {
+    std::cerr << "nmr_bench_mission: " << parsed.error().message << "\n";
+    return std::nullopt;
   }
   if (args.mission.empty() || args.ffplan.empty() || args.max_cycles < 1 ||
       args.after_complete < 1 || !(args.planner_timeout_s > 0.0)) {
@@ -289,12 +272,12 @@ int Run(const Args& args) {
   options.mission = args.mission;
   options.contract = args.contract;
   options.planner_timeout_s = args.planner_timeout_s;
-  options.planner_mode = args.planner_mode;
-  auto completed = decision::CompleteOptions(std::move(options), args.ffplan);
+  auto completed = decision::CompleteOptions(std::move(options),
+                                            args.planner_mode, args.ffplan);
   if (!completed.ok()) return Fail(completed.error().message);
   options = std::move(completed).value();
-  std::cerr << "nmr_bench_mission: planner mode " << options.planner_mode
-            << "\n";
+  std::cerr << "nmr_bench_mission: planner mode "
+            << decision::PlannerModeName(options.planner_mode) << "\n";
   // No reload during a run: the live theory's checks are not needed.
   auto built = decision::CreateDeliberation(options, {});
   if (!built.ok()) return Fail(built.error().message);
@@ -360,8 +343,8 @@ int Run(const Args& args) {
     const double verification_cpu =
         planned && verification.ran ? verification.cpu_ms : nan;
     out << Csv(args.point) << ',' << d.cycle << ',' << Number(d.stamp) << ','
-        << d.outcome << ',' << Csv(decision::ActionTerm(d)) << ','
-        << Number(d.extension_ms) << ','
+        << decision::OutcomeName(d.outcome) << ','
+        << Csv(decision::ActionTerm(d)) << ',' << Number(d.extension_ms) << ','
         << (planned ? Number(d.planning_ms) : "") << ','
         << (std::isfinite(verification_cpu) ? Number(d.verification_ms) : "")
         << ',' << Number(d.fallback_ms) << ',' << Number(d.total_ms) << ','
@@ -370,7 +353,7 @@ int Run(const Args& args) {
         << (planned ? Number(planner_child) : "") << ','
         << d.inferences << '\n';
 
-    if (d.outcome == decision::outcome::kMissionComplete) {
+    if (d.outcome == decision::Outcome::kMissionComplete) {
       if (++complete_cycles >= args.after_complete) break;
     }
   }

@@ -64,7 +64,7 @@ Expected<std::unique_ptr<Deliberation>> CreateDeliberation(
     recorded.domain = options.domain;
     recorded.mission = options.mission;
     recorded.planner_command = options.planner_command;
-    recorded.planner_mode = options.planner_mode;
+    recorded.planner_mode = PlannerModeName(options.planner_mode);
     recorded.planner_timeout_s = options.planner_timeout_s;
     recorded.max_observation_age_s = options.max_observation_age_s;
     auto opened = TraceWriter::Open(

@@ -1,5 +1,6 @@
 // nmr_replay: runs the cycles of a decision trace again with other rule
 // files and prints the decisions that change (doc/replay.md).
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -9,7 +10,9 @@
 #include "nmr_deliberation/decision/options.h"
 #include "replay.h"
 
-int main(int argc, char** argv) {
+// An exception that escapes (out of memory, say) is reported, not left to
+// std::terminate.
+int main(int argc, char** argv) try {
   namespace decision = nmr_deliberation::decision;
   using decision::ReplayExit;
   const std::vector<std::string> args(argv + 1, argv + argc);
@@ -38,4 +41,7 @@ int main(int argc, char** argv) {
                              (package / "rules" / "auv").string(),
                              (package / "pddl" / "auv_domain.pddl").string(),
                              ffplan, std::cout, std::cerr);
+} catch (const std::exception& e) {
+  std::cerr << "nmr_replay: internal error: " << e.what() << "\n";
+  return static_cast<int>(nmr_deliberation::decision::ReplayExit::kFailed);
 }

@@ -241,6 +241,8 @@ std::string PackageExecutable(const std::string& name,
   return name;
 }
 
+// Cognitive complexity 98: one check per parameter of the decision node.
+// NOLINTNEXTLINE(readability-function-cognitive-complexity)
 Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
                                         const Options& defaults,
                                         const std::string& ffplan_path) {
@@ -260,6 +262,7 @@ Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
   }
 
   Options options = defaults;
+  std::string planner_mode;  // "": ResolvePlannerMode's default
   for (const auto& [name, value] : parameters) {
     if (name == "rate" || name == "planner_timeout" ||
         name == "max_observation_age" || name == "status_timeout" ||
@@ -295,20 +298,21 @@ Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
       if (name == "domain") options.domain = *text;
       if (name == "mission") options.mission = *text;
       if (name == "planner_command") options.planner_command = *text;
-      if (name == "planner_mode") options.planner_mode = *text;
+      if (name == "planner_mode") planner_mode = *text;
       if (name == "trace_file") options.trace_file = *text;
       if (name == "contract") options.contract = *text;
     }
   }
-  return CompleteOptions(std::move(options), ffplan_path);
+  return CompleteOptions(std::move(options), planner_mode, ffplan_path);
 }
 
 Expected<Options> CompleteOptions(Options options,
+                                  const std::string& planner_mode,
                                   const std::string& ffplan_path) {
   options.planner_argv = SplitCommand(options.planner_command, ffplan_path);
   if (auto valid = options.Validate(); !valid) return Unexpected(valid.error());
-  auto mode = ResolvePlannerMode(options.planner_mode, options.planner_argv,
-                                 ffplan_path);
+  auto mode =
+      ResolvePlannerMode(planner_mode, options.planner_argv, ffplan_path);
   if (!mode.ok()) return Unexpected(mode.error());
   options.planner_mode = *mode;
   return options;

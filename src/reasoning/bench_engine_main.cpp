@@ -35,6 +35,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -44,6 +45,7 @@
 
 #include "bench_theories.h"
 #include "eval_options.h"
+#include "nmr_deliberation/common/arguments.h"
 #include "nmr_deliberation/reasoning/engine.h"
 
 namespace {
@@ -269,30 +271,32 @@ bool MeasureInChild(const Job& job, const std::string& nmr_dir, double seconds,
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   std::string nmr_dir = NMR_SOURCE_DIR "/rules/nmr";
   double seconds = 2.0;
   int pause_ms = 0;
   std::vector<int> sizes = {100, 1000, 2500, 5000, 10000};
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--nmr-dir" && i + 1 < argc) {
-      nmr_dir = argv[++i];
-    } else if (arg == "--seconds" && i + 1 < argc) {
-      seconds = std::atof(argv[++i]);
-    } else if (arg == "--pause-ms" && i + 1 < argc) {
-      pause_ms = std::atoi(argv[++i]);
-    } else if (arg == "--sizes" && i + 1 < argc) {
-      sizes.clear();
-      std::stringstream list(argv[++i]);
-      for (std::string item; std::getline(list, item, ',');) {
-        sizes.push_back(std::atoi(item.c_str()));
-      }
-    } else {
-      std::cerr << "usage: nmr_bench_engine [--nmr-dir DIR] [--seconds S] "
-                   "[--sizes N,N,...] [--pause-ms P]\n";
-      return 1;
-    }
+  auto parsed =
+      nmr_deliberation::ArgumentParser()
+          .Value("--nmr-dir", &nmr_dir)
+          .Number("--seconds", &seconds)
+          .Integer("--pause-ms", &pause_ms)
+          .Value("--sizes",
+                 [&sizes](const std::string& list)
+                     -> nmr_deliberation::Expected<void> {
+                   sizes.clear();
+                   std::stringstream items(list);
+                   for (std::string item; std::getline(items, item, ',');) {
+                     sizes.push_back(std::atoi(item.c_str()));
+                   }
+                   return {};
+                 })
+          .ParseOptionsOnly(argc, argv);
+  if (!parsed) {
+    std::cerr << "nmr_bench_engine: " << parsed.error().message
+              << "\nusage: nmr_bench_engine [--nmr-dir DIR] [--seconds S] "
+                 "[--sizes N,N,...] [--pause-ms P]\n";
+    return 1;
   }
   std::string folder_pattern =
       (fs::temp_directory_path() / "nmr_bench_engine.XXXXXX").string();
@@ -368,4 +372,7 @@ int main(int argc, char** argv) {
   std::error_code ec;
   fs::remove_all(scratch, ec);
   return status;
+} catch (const std::exception& e) {
+  std::cerr << "nmr_bench_engine: internal error: " << e.what() << "\n";
+  return 4;
 }

@@ -18,7 +18,7 @@ Options PackageOptions() {
   options.planner_argv = SplitCommand(options.planner_command, NMR_FFPLAN);
   auto mode = ResolvePlannerMode("process", options.planner_argv, NMR_FFPLAN);
   EXPECT_TRUE(mode.ok()) << mode.error().message;
-  options.planner_mode = mode.ok() ? *mode : "";
+  options.planner_mode = mode.ok() ? *mode : PlannerMode::kProcess;
   return options;
 }
 
@@ -48,7 +48,7 @@ TEST(DeliberationTest, ThePackageDefaultsBuildTheNodesCycle) {
   const Decision decision = d.deliberator->Cycle(1.5);
   EXPECT_EQ(decision.cycle, 1u);
   EXPECT_EQ(decision.rules_hash, d.theory.hash);
-  EXPECT_FALSE(decision.outcome.empty());
+  EXPECT_FALSE(decision.reason.empty());
 }
 
 TEST(DeliberationTest, APartThatDoesNotLoadIsNamedByItsParameter) {
