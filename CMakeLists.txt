@@ -136,6 +136,9 @@ if(CATKIN_ENABLE_TESTING)
   nmr_add_gtest(common_expected_test SANITIZE
     SOURCES test/unit/common/expected_test.cpp
     LIBRARIES nmr_common)
+  nmr_add_gtest(common_private_dir_test SANITIZE
+    SOURCES test/unit/common/private_dir_test.cpp
+    LIBRARIES nmr_common)
   nmr_add_gtest(common_arguments_test SANITIZE
     SOURCES test/unit/common/arguments_test.cpp
     LIBRARIES nmr_common)

@@ -5,6 +5,7 @@
 add_library(nmr_decision
   src/decision/clock.cpp
   src/decision/decision.cpp
+  src/decision/deliberation.cpp
   src/decision/health.cpp
   src/decision/deliberator.cpp
   src/decision/live_theory.cpp
@@ -23,7 +24,7 @@ target_include_directories(nmr_decision PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(nmr_decision
-  PUBLIC nmr_common nmr_reasoning nmr_pddl nmr_planner_client
+  PUBLIC nmr_common nmr_contract nmr_reasoning nmr_pddl nmr_planner_client
          nmr_planner_session
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 nmr_target_defaults(nmr_decision)
@@ -73,6 +74,15 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(decision_deliberator_test PRIVATE
     NMR_EVAL="$<TARGET_FILE:nmr_eval>" NMR_LINT="$<TARGET_FILE:nmr_lint>")
   add_dependencies(decision_deliberator_test nmr_eval nmr_lint)
+endif()
+if(CATKIN_ENABLE_TESTING AND TARGET ffplan)
+  # The node's cycle as CreateDeliberation builds it.
+  nmr_add_gtest(decision_deliberation_test
+    SOURCES test/unit/decision/deliberation_test.cpp
+    LIBRARIES nmr_decision)
+  target_compile_definitions(decision_deliberation_test PRIVATE
+    NMR_FFPLAN="$<TARGET_FILE:ffplan>")
+  add_dependencies(decision_deliberation_test ffplan)
 endif()
 
 # The fuzzer of the observation store and its literals, read by the engine

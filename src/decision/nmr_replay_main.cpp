@@ -1,7 +1,5 @@
 // nmr_replay: runs the cycles of a decision trace again with other rule
 // files and prints the decisions that change (doc/replay.md).
-#include <unistd.h>
-
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -9,6 +7,7 @@
 #include <vector>
 
 #include "eval_options.h"
+#include "nmr_deliberation/decision/options.h"
 #include "replay.h"
 
 // An exception that escapes (out of memory, say) is reported, not left to
@@ -34,14 +33,10 @@ int main(int argc, char** argv) try {
                                 {}, "/proc/self/exe", NMR_DEFAULT_NMR_DIR))
           .parent_path()
           .parent_path();
-  // The ffplan installed or built next to this executable.
-  std::error_code error;
-  const auto next_to_us =
-      std::filesystem::read_symlink("/proc/self/exe", error).parent_path() /
-      "ffplan";
-  const std::string ffplan = !error && ::access(next_to_us.c_str(), X_OK) == 0
-                                 ? next_to_us.string()
-                                 : NMR_DEFAULT_FFPLAN;
+  // The ffplan installed or built next to this executable, as the node
+  // finds it.
+  const std::string ffplan =
+      decision::PackageExecutable("ffplan", NMR_DEFAULT_FFPLAN);
   return decision::RunReplay(*options, (package / "rules" / "nmr").string(),
                              (package / "rules" / "auv").string(),
                              (package / "pddl" / "auv_domain.pddl").string(),

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <sstream>
 #include <system_error>
+#include <utility>
 
 #include "nmr_deliberation/decision/session_planner.h"
 
@@ -221,6 +222,31 @@ Expected<void> Options::Validate() const {
   return {};
 }
 
+Options DefaultOptions(const std::string& package_dir) {
+  Options options;
+  if (!package_dir.empty()) {
+    options.rules_dir = package_dir + "/rules/auv";
+    options.nmr_dir = package_dir + "/rules/nmr";
+    options.domain = package_dir + "/pddl/auv_domain.pddl";
+    options.mission = package_dir + "/config/missions/two_transects.yaml";
+    options.contract = package_dir + "/config/contract/auv.yaml";
+  }
+  options.planner_command = "ffplan -o {domain} -f {problem}";
+  return options;
+}
+
+std::string PackageExecutable(const std::string& name,
+                              const std::string& built) {
+  std::error_code error;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    const auto next_to_us = self.parent_path() / name;
+    if (::access(next_to_us.c_str(), X_OK) == 0) return next_to_us.string();
+  }
+  if (!built.empty() && ::access(built.c_str(), X_OK) == 0) return built;
+  return name;
+}
+
 // Cognitive complexity 98: one check per parameter of the decision node.
 // NOLINTNEXTLINE(readability-function-cognitive-complexity)
 Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
@@ -284,6 +310,12 @@ Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
       if (name == "contract") options.contract = *text;
     }
   }
+  return CompleteOptions(std::move(options), planner_mode, ffplan_path);
+}
+
+Expected<Options> CompleteOptions(Options options,
+                                  const std::string& planner_mode,
+                                  const std::string& ffplan_path) {
   options.planner_argv = SplitCommand(options.planner_command, ffplan_path);
   if (auto valid = options.Validate(); !valid) return Unexpected(valid.error());
   auto mode =

@@ -14,10 +14,8 @@
 #include <utility>
 
 #include "nmr_deliberation/SkillTrigger.h"
+#include "nmr_deliberation/decision/deliberation.h"
 #include "nmr_deliberation/decision/mission.h"
-#include "nmr_deliberation/decision/planner.h"
-#include "nmr_deliberation/decision/problem_writer.h"
-#include "nmr_deliberation/decision/session_planner.h"
 #include "nmr_deliberation/node/msg_conversion.h"
 #include "nmr_deliberation/node/parameters.h"
 #include "nmr_deliberation/node/service_answer.h"
@@ -25,17 +23,6 @@
 
 namespace nmr_deliberation::node {
 namespace {
-
-constexpr const char* kStages[] = {"extension", "planning", "verification",
-                                   "fallback", "total"};
-
-double StageValue(const decision::Decision& d, const std::string& stage) {
-  if (stage == "extension") return d.extension_ms;
-  if (stage == "planning") return d.planning_ms;
-  if (stage == "verification") return d.verification_ms;
-  if (stage == "fallback") return d.fallback_ms;
-  return d.total_ms;
-}
 
 // How often the node compares the extensions (ROS time): one
 // ComputeAllExtensions(kExtensionsCompared), a few milliseconds for
@@ -113,7 +100,7 @@ DecisionNode::DecisionNode(ros::NodeHandle& node, ros::NodeHandle& private_node,
       node_name_(ros::this_node::getName()),
       health_(1.0 / options.rate_hz, options.fallback_error_cycles),
       clock_watch_(options.clock_timeout_s) {
-  for (const char* stage : kStages) {
+  for (const decision::Stage stage : decision::kStages) {
     stages_.emplace(stage, decision::StageStatistics(static_cast<std::size_t>(
                                options_.diagnostics_window)));
   }
@@ -367,15 +354,15 @@ void DecisionNode::PublishDiagnostics(const decision::Decision& decision,
   add("fallback cycles in a row", std::to_string(health_.fallback_streak()));
   add("missed periods before this cycle", std::to_string(missed_periods));
   add("missed periods since start", std::to_string(health_.missed_periods()));
-  for (const char* stage : kStages) {
+  for (const decision::Stage stage : decision::kStages) {
     decision::StageStatistics& stats = stages_.at(stage);
-    stats.Add(StageValue(decision, stage));
-    const std::string name(stage);
+    stats.Add(decision::StageMs(decision, stage));
+    const std::string name(decision::StageName(stage));
     add(name + " last ms", Fixed(stats.last()));
     add(name + " mean ms", Fixed(stats.Mean()));
     add(name + " p99 ms", Fixed(stats.P99()));
   }
-  add("window cycles", std::to_string(stages_.at("total").count()));
+  add("window cycles", std::to_string(stages_.at(decision::Stage::kTotal).count()));
   add("inferences", std::to_string(decision.inferences));
   add("extensions", extensions_note_);
   diagnostic_msgs::DiagnosticArray array;
@@ -795,93 +782,27 @@ int RunDecisionNode() {
     ROS_ERROR_STREAM("bad configuration: " << options.error().message);
     return 1;
   }
-  auto engine =
-      reasoning::Engine::Create(reasoning::EngineOptions{options->nmr_dir});
-  if (!engine.ok()) {
-    ROS_ERROR_STREAM("~nmr_dir: the reasoning engine does not start: "
-                     << ToString(engine.error()));
+  auto built = decision::CreateDeliberation(
+      *options, decision::DeliberationTools{NmrEvalPath(), NmrLintPath()});
+  if (!built.ok()) {
+    ROS_ERROR_STREAM(built.error().message);
     return 1;
   }
-  // The theory in force is always a private copy of the folder's files, so
-  // that a rollback can return to it whatever happens to the files.
-  decision::LiveTheory live(decision::LiveTheoryOptions{
-      NmrEvalPath(), options->nmr_dir, NmrLintPath(), options->contract,
-      options->domain,
-      std::chrono::milliseconds(
-          static_cast<long>(std::llround(options->reload_timeout_s * 1000)))});
-  auto snapshot = live.Snapshot(options->rules_dir);
-  if (!snapshot.ok()) {
-    ROS_ERROR_STREAM("~rules_dir: " << snapshot.error().message);
-    return 1;
-  }
-  auto theory = live.Install(**engine, std::move(snapshot).value());
-  if (!theory.ok()) {
-    ROS_ERROR_STREAM(
-        "~rules_dir: the theory does not load: " << ToString(theory.error()));
-    return 1;
-  }
-  auto mission = decision::LoadMission(options->mission);
-  if (!mission.ok()) {
-    ROS_ERROR_STREAM("~mission: " << mission.error().message);
-    return 1;
-  }
-  auto writer = decision::ProblemWriter::FromDomainFile(options->domain,
-                                                        mission->Objects());
-  if (!writer.ok()) {
-    ROS_ERROR_STREAM("~domain: " << writer.error().message);
-    return 1;
-  }
-  auto known = LoadKnownResources(options->contract, mission->Objects());
-  if (!known.ok()) {
-    ROS_ERROR_STREAM("~contract: " << known.error().message);
-    return 1;
-  }
-  std::optional<decision::TraceWriter> trace;
-  if (!options->trace_file.empty()) {
-    decision::TraceSettings recorded;
-    recorded.rules_dir = options->rules_dir;
-    recorded.domain = options->domain;
-    recorded.mission = options->mission;
-    recorded.planner_command = options->planner_command;
-    recorded.planner_mode = decision::PlannerModeName(options->planner_mode);
-    recorded.planner_timeout_s = options->planner_timeout_s;
-    recorded.max_observation_age_s = options->max_observation_age_s;
-    auto opened = decision::TraceWriter::Open(
-        options->trace_file, recorded,
-        static_cast<std::uint64_t>(std::llround(options->trace_max_mb * 1e6)));
-    if (!opened.ok()) {
-      ROS_ERROR_STREAM("~trace_file: " << opened.error().message);
-      return 1;
-    }
-    trace = std::move(opened).value();
-  }
-  // "session": ffplan_serve kept running, one problem per cycle; "process":
-  // a process per cycle (options->planner_mode, resolved and checked).
-  const std::unique_ptr<decision::Planner> planner = decision::MakePlanner(
-      options->planner_mode, options->planner_argv, options->domain,
-      std::chrono::milliseconds(
-          static_cast<long>(std::llround(options->planner_timeout_s * 1000))));
-  decision::SteadyClock clock;
-  decision::DeliberatorOptions cycle_options;
-  cycle_options.max_observation_age = options->max_observation_age_s;
-  cycle_options.status_timeout = options->status_timeout_s;
-  cycle_options.status_timeout_wall = options->status_timeout_wall_s;
-  cycle_options.rules_hash = theory->hash;
-  decision::Deliberator deliberator(cycle_options, *mission, *writer, **engine,
-                                    *planner, clock);
-  deliberator.observations().SetKnownResources(std::move(known).value());
+  decision::Deliberation& deliberation = **built;
+  const reasoning::TheoryInfo& theory = deliberation.theory;
+  const decision::Mission& mission = deliberation.deliberator->mission();
 
   std::string command;
   for (const auto& word : options->planner_argv) {
     command += (command.empty() ? "" : " ") + word;
   }
   ROS_INFO_STREAM("theory: "
-                  << theory->files.size() << " files, " << theory->defaults
-                  << " defaults, " << theory->w_rules << " W rules, hash "
-                  << theory->hash << " (" << options->rules_dir << ")");
-  ROS_INFO_STREAM("mission " << mission->name << ": "
-                             << mission->waypoints.size() << " waypoints, "
-                             << mission->transects.size() << " transects");
+                  << theory.files.size() << " files, " << theory.defaults
+                  << " defaults, " << theory.w_rules << " W rules, hash "
+                  << theory.hash << " (" << options->rules_dir << ")");
+  ROS_INFO_STREAM("mission " << mission.name << ": "
+                             << mission.waypoints.size() << " waypoints, "
+                             << mission.transects.size() << " transects");
   ROS_INFO_STREAM("planner: "
                   << command << " ("
                   << decision::PlannerModeName(options->planner_mode)
@@ -891,9 +812,11 @@ int RunDecisionNode() {
                   << (options->contract.empty()
                           ? std::string("none, every resource accepted")
                           : options->contract));
-  DecisionNode decision_node(node, private_node, *options, deliberator,
-                             std::move(trace));
-  decision_node.ServeLiveTheory(private_node, **engine, live);
+  DecisionNode decision_node(node, private_node, *options,
+                             *deliberation.deliberator,
+                             std::move(deliberation.trace));
+  decision_node.ServeLiveTheory(private_node, *deliberation.engine,
+                                *deliberation.live);
   ros::spin();
   return 0;
 }

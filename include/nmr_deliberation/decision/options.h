@@ -58,6 +58,18 @@ using ParameterValue = std::variant<bool, int, double, std::string, OtherValue>;
 // Private parameter name (without "~") -> value.
 using ParameterMap = std::map<std::string, ParameterValue>;
 
+// Defaults from the package's folder: rules/auv, rules/nmr,
+// pddl/auv_domain.pddl, config/missions/two_transects.yaml,
+// config/contract/auv.yaml, and the planner command
+// "ffplan -o {domain} -f {problem}".
+Options DefaultOptions(const std::string& package_dir);
+
+// The package's executable `name`: next to this one (the devel or install
+// space), else where the build put it (`built`, may be empty), else `name`
+// to look up on PATH.
+std::string PackageExecutable(const std::string& name,
+                              const std::string& built);
+
 // The names OptionsFromParameters accepts.
 const std::vector<std::string>& ParameterNames();
 
@@ -73,6 +85,15 @@ std::vector<std::string> SplitCommand(const std::string& command,
 Expected<Options> OptionsFromParameters(const ParameterMap& parameters,
                                         const Options& defaults,
                                         const std::string& ffplan_path);
+
+// `options` with planner_argv split from planner_command (SplitCommand),
+// validated (Options::Validate) and planner_mode resolved from the
+// ~planner_mode text `planner_mode` (ResolvePlannerMode): what
+// OptionsFromParameters does once the parameters are applied, for a caller
+// that fills the options itself (a benchmark).
+Expected<Options> CompleteOptions(Options options,
+                                  const std::string& planner_mode,
+                                  const std::string& ffplan_path);
 
 // The .pl files of `dir`, sorted by file name; kIo if it is no folder.
 Expected<std::vector<std::string>> RuleFiles(const std::string& dir);
