@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "nmr_deliberation/decision/mission.h"
+#include "nmr_deliberation/planning/pddl_writer.h"
 #include "nmr_deliberation/planning/validator.h"
 
 namespace nmr_deliberation::decision {
