@@ -20,7 +20,8 @@ The space is a list of slots, each a term:
 
 Every slot may also be absent (a stale observation).  A property is a W
 rule of the rule language read from the properties file: in every case
-where its body holds in the priority extension, its head holds too (for
+where its body holds in the priority extension (with the option
+all_extensions(true): in every extension), its head holds too (for
 the head `false`, the body never holds).  The property `allow(inconsistency)`
 with a body allows the cases where that body holds in the observations
 to be inconsistent.  The built-in checks are: at most one do_safe in an
@@ -80,6 +81,10 @@ check_theory(Files, PropertyFile, Space0, Options, Report) :-
     read_theory(Files, Rules0, _),
     maplist(rule_r, Rules0, Rules),
     nb_setval(nmr_check_rules, Rules),
+    (   memberchk(all_extensions(true), Options)
+    ->  nb_setval(nmr_check_extensions, all)
+    ;   nb_setval(nmr_check_extensions, priority)
+    ),
     read_properties(PropertyFile, Properties, Allowances),
     static_literals(Static),
     possible_closure(Rules, Static, Space, all),
@@ -813,10 +818,12 @@ evaluate_case(Static, OK-Obs, Cycle, Kind, Allowances, MaxCx) :-
     ),
     closure_state(Static, OK-Obs, Extra, R),
     (   R = ok(S0)
-    ->  priority_extension(S0, S),
-        state_literals(S, Lits),
-        release(S),
-        violations(Kind, Lits, Offending)
+    ->  nb_getval(nmr_check_extensions, Mode),
+        case_extensions(Mode, S0, LitLists),
+        findall(Off, ( member(Lits, LitLists),
+                       violations(Kind, Lits, Offs),
+                       member(Off, Offs) ), Offending0),
+        sort(Offending0, Offending)
     ;   release(R),
         R = conflict(L, _, CL, _, _),
         (   Kind == consistency,
@@ -834,6 +841,29 @@ evaluate_case(Static, OK-Obs, Cycle, Kind, Allowances, MaxCx) :-
     ;   C = C0
     ),
     nb_setval(nmr_check_counts, counts(E, V, C)).
+
+%   case_extensions(+Mode, +State0, -LiteralLists): the literals of the
+%   priority extension above State0 (Mode priority), or of every extension
+%   (Mode all, nmr_check --all-extensions); State0 is released.  A case
+%   with more than max_case_extensions/1 extensions is an error, not a
+%   case half checked.
+
+case_extensions(priority, S0, [Lits]) :-
+    priority_extension(S0, S),
+    state_literals(S, Lits),
+    release(S).
+case_extensions(all, S0, LitLists) :-
+    max_case_extensions(Max),
+    all_extensions(S0, Max, found(States, More)),
+    maplist(state_literals, States, LitLists),
+    release(S0),
+    (   More == true
+    ->  format(string(Msg), "a case has more than ~D extensions: --all-extensions cannot check every one", [Max]),
+        throw(nmr_error(resource, Msg))
+    ;   true
+    ).
+
+max_case_extensions(10000).
 
 allowed_inconsistency(Allowances, Obs, Extra) :-
     static_literals(Static),

@@ -661,6 +661,13 @@ class Engine::Impl {
         !PL_cons_list(args + 3, option2, args + 3)) {
       return Malformed("check");
     }
+    term_t option3 = PL_new_term_ref();
+    functor_t all = PL_new_functor(PL_new_atom("all_extensions"), 1);
+    if (!PL_unify_term(option3, PL_FUNCTOR, all, PL_ATOM,
+                       PL_new_atom(options.all_extensions ? "true" : "false")) ||
+        !PL_cons_list(args + 3, option3, args + 3)) {
+      return Malformed("check");
+    }
     term_t reply = 0;
     if (Expected<void> ok = Call("nmr_engine", "api_check", 5, args, &reply);
         !ok) {

@@ -112,6 +112,9 @@ struct CheckOptions {
   // A property with more cases left after pruning is not decided.
   std::uint64_t max_cases = 2'000'000;
   std::size_t max_counterexamples = 3;  // kept per property
+  // Every extension of a case must satisfy a property, not only the
+  // priority one (nmr_check --all-extensions).
+  bool all_extensions = false;
 };
 
 struct Counterexample {

@@ -124,6 +124,28 @@ class NmrCheckTest(unittest.TestCase):
         self.assertGreater(by_label["p_fix_alone"]["pruned"], 0)
         self.assertEqual(by_label["at_most_one_do_safe"]["verdict"], "holds")
 
+    def test_all_extensions_sees_the_other_choice(self):
+        # Two defaults that block each other when both resources are
+        # captured: the priority order (file order) applies d_fix, the
+        # other extension ~fix.
+        rules = self.write(
+            "d_fix :: resource(gps, captured) :> fix.\n"
+            "d_nofix :: resource(usbl, captured) :> ~fix.\n")
+        properties = self.write(
+            "p_fix :: resource(gps, captured), resource(usbl, captured)"
+            " -> fix.\n")
+        code, out, err = check(rules=[rules], properties=properties)
+        self.assertIn(code, (0, 1), err)
+        self.assertEqual(results(out)["p_fix"]["verdict"], "holds")
+        code, out, err = check("--all-extensions", rules=[rules],
+                               properties=properties)
+        self.assertEqual(code, 1, err)
+        p_fix = results(out)["p_fix"]
+        self.assertEqual(p_fix["verdict"], "fails")
+        first = p_fix["counterexamples"][0]["observations"]
+        self.assertIn("resource(gps,captured)", first)
+        self.assertIn("resource(usbl,captured)", first)
+
     def test_a_property_that_is_not_a_rule(self):
         rules = self.write("s :: resource(gps, captured) -> do_safe(hold).\n")
         properties = self.write("p :: true -> ok.\nhold_always.\n")
