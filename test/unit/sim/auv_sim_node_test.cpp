@@ -88,7 +88,8 @@ TEST(AuvSimOptionsTest, ShippedTemplateHoldsTheDefaults) {
 }
 
 TEST(AuvSimOptionsTest, RefusesUnknownWrongTypedAndOutOfRange) {
-  auto error_of = [](const std::string& name, XmlRpc::XmlRpcValue value) {
+  auto error_of = [](const std::string& name,
+                     const XmlRpc::XmlRpcValue& value) {
     Parameters parameters;
     parameters[name] = value;
     auto options = AuvSimOptionsFromParameters(parameters, "/pkg");
