@@ -285,7 +285,7 @@ std::string WriteTemp(const std::string& name, const std::string& text) {
   std::string pattern =
       std::string(tmp != nullptr ? tmp : "/tmp") + "/ffplan_test.XXXXXX";
   if (mkdtemp(pattern.data()) == nullptr) return "";
-  const std::string path = pattern + "/" + name;
+  std::string path = pattern + "/" + name;
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (f == nullptr) return "";
   std::fwrite(text.data(), 1, text.size(), f);

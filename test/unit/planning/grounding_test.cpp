@@ -38,6 +38,7 @@ Loaded Load(const std::string& domain, const std::string& problem) {
 
 std::vector<std::string> Names(const Task& task, const std::vector<int>& a) {
   std::vector<std::string> out;
+  out.reserve(a.size());
   for (int i : a) out.push_back(task.ActionName(i));
   return out;
 }
