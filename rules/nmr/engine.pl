@@ -28,26 +28,12 @@ literal_atom/2 in extensions).
 :- use_module(extension).
 :- use_module(lint).
 :- use_module(check).
+:- use_module(engine_state).
 
-%   given(Which, Texts, Literals): the static facts (Which = static) and
-%   the observations (Which = observed) in force, as the texts the caller
-%   gave and as literals, held in the global variable nmr_given_Which
-%   (nb_getval/2 hands them out without copying them).  The flags
-%   nmr_static_key and nmr_observed_key number their versions: the store
-%   keeps their closure (nmr_extension, closure_state/4) while the number
-%   stays the same.
-
-given(Which, Texts, Literals) :-
-    given_variable(Which, Var),
-    (   nb_current(Var, given(Texts0, Literals0))
-    ->  Texts = Texts0,
-        Literals = Literals0
-    ;   Texts = [],
-        Literals = []
-    ).
-
-given_variable(static, nmr_given_static).
-given_variable(observed, nmr_given_observed).
+%   The static facts and the observations in force are kept by
+%   nmr_engine_state (given/3, set_given/3), with keys numbering their
+%   versions (given_key/2): the store keeps their closure (nmr_extension,
+%   closure_state/4) while the key stays the same.
 
 %!  api_load(+Files:list, -Reply) is det.
 %
@@ -64,7 +50,7 @@ api_load(Files0, Reply) :-
 %   Reply is ok(N) or error(Code, Msg); on error they are unchanged.
 
 api_set_static_facts(Texts, Reply) :-
-    set_given(static, nmr_static_key, Texts, Reply).
+    replace_given(static, Texts, Reply).
 
 %!  api_set_observations(+Texts:list, -Reply) is det.
 %
@@ -74,24 +60,29 @@ api_set_static_facts(Texts, Reply) :-
 %   parsed again.
 
 api_set_observations(Texts, Reply) :-
-    set_given(observed, nmr_observed_key, Texts, Reply).
+    replace_given(observed, Texts, Reply).
 
-set_given(Which, Flag, Texts, Reply) :-
+%!  replace_given(+Which, +Texts:list, -Reply) is det.
+%
+%   api_set_static_facts/2 (Which = static) and api_set_observations/2
+%   (Which = observed).
+
+replace_given(Which, Texts, Reply) :-
     (   given(Which, Texts0, _),
         Texts0 == Texts
     ->  length(Texts, N),
         Reply = ok(N)
     ;   catch(( maplist(observation_literal, Texts, Lits),
-                given_variable(Which, Var),
-                nb_setval(Var, given(Texts, Lits)),
-                flag(Flag, K, K + 1),
+                set_given(Which, Texts, Lits),
                 length(Lits, N),
                 Reply = ok(N)
               ), E, given_error(E, Texts, Reply))
     ).
 
-%   given_error(+Error, +Texts, -Reply): a resource error is that of the
-%   literals as a whole, not of one of them.
+%!  given_error(+Error, +Texts:list, -Reply) is det.
+%
+%   A resource error is that of the literals as a whole, not of one of
+%   them.
 
 given_error(error(resource_error(What), _), Texts, error(resource, Msg)) :-
     !,
@@ -101,49 +92,52 @@ given_error(error(resource_error(What), _), Texts, error(resource, Msg)) :-
 given_error(E, _, Reply) :-
     error_reply(E, Reply).
 
-%   observation_literal(+Text, -Literal): parse_literal/2, remembering the
-%   texts seen lately (observations change little from one cycle to the
-%   next).
-
-:- dynamic parsed/2.
+%!  observation_literal(+Text, -Literal) is det.
+%
+%   parse_literal/2, remembering the texts seen lately (observations
+%   change little from one cycle to the next).
 
 observation_literal(Text, Literal) :-
     atom_string(Key, Text),
-    (   parsed(Key, Literal0)
+    (   parsed_literal(Key, Literal0)
     ->  Literal = Literal0
     ;   parse_literal(Text, Literal),
         remember_parsed(Key, Literal)
     ).
 
-%   remember_parsed(+Key, +Literal): a literal with a number in it (a
-%   datum's value: a position, a battery level) seldom comes back, and one
-%   such text a cycle filled the cache with entries of about 1 kB each
-%   (25 MB over the first 20,000, one long run's growth): it is not
-%   remembered.  What is remembered is the vocabulary of resource states,
-%   skills and goals, a few hundred texts; past 2,000 the cache starts
-%   afresh.
+%!  remember_parsed(+Key:atom, +Literal) is det.
+%
+%   A literal with a number in it (a datum's value: a position, a battery
+%   level) seldom comes back, and one such text a cycle filled the cache
+%   with entries of about 1 kB each (25 MB over the first 20,000, one long
+%   run's growth): it is not remembered.  What is remembered is the
+%   vocabulary of resource states, skills and goals, a few hundred texts;
+%   past max_parsed/1 (2,000) the cache starts afresh.
 
 remember_parsed(_, Literal) :-
     sub_term(X, Literal),
     number(X),
     !.
 remember_parsed(Key, Literal) :-
-    flag(nmr_parsed, N, N + 1),
-    (   N >= 2000
-    ->  retractall(parsed(_, _)),
-        flag(nmr_parsed, _, 1)
-    ;   true
-    ),
-    assertz(parsed(Key, Literal)).
+    max_parsed(Max),
+    remember_parsed_literal(Key, Literal, Max).
 
-%   closure(+ExtraTexts, -Result): closure_state/4 of the static facts,
-%   the observations and the literals of ExtraTexts.
+%!  max_parsed(-Max) is det.
+%
+%   The most observation texts remembered parsed.
+
+max_parsed(2000).
+
+%!  closure(+ExtraTexts:list, -Result) is det.
+%
+%   closure_state/4 of the static facts, the observations and the
+%   literals of ExtraTexts.
 
 closure(ExtraTexts, Result) :-
     given(static, _, Static),
-    flag(nmr_static_key, SK, SK),
+    given_key(static, SK),
     given(observed, _, Observed),
-    flag(nmr_observed_key, OK, OK),
+    given_key(observed, OK),
     maplist(observation_literal, ExtraTexts, Extra),
     closure_state(SK-Static, OK-Observed, Extra, Result).
 
@@ -162,6 +156,10 @@ api_extension(ExtraTexts, Serial, Limit, Reply) :-
     measured(Limit, extension_reply(ExtraTexts, Serial, Result), Result,
              Reply).
 
+%!  extension_reply(+ExtraTexts:list, +StaticSerial, -Result) is det.
+%
+%   The Result of api_extension/4, before it is measured.
+
 extension_reply(ExtraTexts, Serial, with(Static, Result)) :-
     closure(ExtraTexts, R),
     (   R = ok(S0)
@@ -173,9 +171,11 @@ extension_reply(ExtraTexts, Serial, with(Static, Result)) :-
     ),
     static_reply(Serial, Static).
 
-%   static_reply(+Serial, -Static): `same` when the static level in force
-%   is numbered Serial, else static(Serial1, Texts) with its number and
-%   its literals, in derivation order, which every extension begins with.
+%!  static_reply(+Serial, -Static).
+%
+%   `same` when the static level in force is numbered Serial, else
+%   static(Serial1, Texts) with its number and its literals, in derivation
+%   order, which every extension begins with.
 
 static_reply(Serial, Static) :-
     static_part(Serial, Part),
@@ -197,6 +197,10 @@ api_all_extensions(Max, _, _, error(invalid_argument, Msg)) :-
 api_all_extensions(Max, Serial, Limit, Reply) :-
     measured(Limit, all_reply(Max, Serial, Result), Result, Reply).
 
+%!  all_reply(+Max, +StaticSerial, -Result) is det.
+%
+%   The Result of api_all_extensions/4, before it is measured.
+
 all_reply(Max, Serial, with(Static, Result)) :-
     closure([], R),
     (   R = ok(S0)
@@ -216,6 +220,12 @@ all_reply(Max, Serial, with(Static, Result)) :-
 
 api_explain(Text, Limit, Reply) :-
     measured(Limit, explain_reply(Text, Result), Result, Reply).
+
+%!  explain_reply(+Text, -Result) is det.
+%
+%   The Result of api_explain/3, before it is measured; throws
+%   nmr_error(invalid_argument, Msg) when Text is not in the priority
+%   extension or W_obs is inconsistent.
 
 explain_reply(Text, Result) :-
     parse_literal(Text, L),
@@ -265,6 +275,11 @@ api_check(Files0, PropertyFile0, Texts, Options, Reply) :-
               maplist(check_result_term, Report0, Report) ),
             Report, Reply).
 
+%!  check_result_term(+Result, -Term) is det.
+%
+%   A result of check_theory/5 as api_check/5 replies it: counts as
+%   floats, counterexamples as texts.
+
 check_result_term(result(Label, File, Line, counts(T, C, P, E), Verdict0),
                   result(Label, File, Line, counts(TF, CF, PF, E), Verdict)) :-
     TF is float(T), CF is float(C), PF is float(P),
@@ -273,6 +288,10 @@ check_result_term(result(Label, File, Line, counts(T, C, P, E), Verdict0),
         Verdict = fails(N, Cxs)
     ;   Verdict = Verdict0
     ).
+
+%!  counterexample_term(+Cx, -Term) is det.
+%
+%   A counterexample with its literals as texts.
 
 counterexample_term(cx(Obs, Extra, Offending), cx(TO, TE, TF)) :-
     maplist(literal_text, Obs, TO),
@@ -284,8 +303,10 @@ counterexample_term(cx(Obs, Extra, Offending), cx(TO, TE, TF)) :-
 api_set_stack_limit(Bytes) :-
     catch(set_prolog_flag(stack_limit, Bytes), _, true).
 
-%   extension_term(+State, -Term): the reply for State, each list in one
-%   pass over the state's own (kept most recent first).
+%!  extension_term(+State, -Term).
+%
+%   The reply for State, each list in one pass over the state's own (kept
+%   most recent first).
 
 extension_term(S, extension(Texts, Applied, Blocked)) :-
     state_recent(S, K, Recent),
@@ -295,14 +316,29 @@ extension_term(S, extension(Texts, Applied, Blocked)) :-
     state_blocked(S, Bs),
     maplist(blocked_text, Bs, Blocked).
 
+%!  applied_texts_reversed(+Recent, +Acc, -Applied) is det.
+%
+%   The applied instances Recent (most recent first) in order, their
+%   consequents as atoms, followed by Acc.
+
 applied_texts_reversed([], Applied, Applied).
 applied_texts_reversed([app(Label, C)|As], Acc, Applied) :-
     literal_atom(C, T),
     applied_texts_reversed(As, [app(Label, T)|Acc], Applied).
 
+%!  blocked_text(+Blk, -Term) is det.
+%
+%   A blocked instance with its literals as atoms.
+
 blocked_text(blk(Label, C, BL, BR), blk(Label, T, BT, BR)) :-
     literal_atom(C, T),
     literal_atom(BL, BT).
+
+%!  conflict_term(+Conflict, -Term) is det.
+%
+%   The reply for an inconsistent W_obs: inconsistent(Pos, Neg), the
+%   derivations of the positive and the negative literal of the conflict
+%   (Neg = none for `false`).
 
 conflict_term(conflict(L, ByL, CL, ByCL, _), inconsistent(P, N)) :-
     !,
@@ -318,6 +354,10 @@ conflict_term(conflict(L, ByL, CL, ByCL, _), inconsistent(P, N)) :-
         )
     ).
 
+%!  derivation_term(+Derivation, -Term) is det.
+%
+%   A derivation with its literals as texts.
+
 derivation_term(d(L, Label, Kind, Ds), d(T, Label, Kind, Ts)) :-
     literal_text(L, T),
     (   Ds == cut
@@ -325,8 +365,10 @@ derivation_term(d(L, Label, Kind, Ds), d(T, Label, Kind, Ts)) :-
     ;   maplist(derivation_term, Ds, Ts)
     ).
 
-%   measured(+Limit, +Goal, +Result, -Reply): runs Goal once under the
-%   inference limit, mapping every exception to an error reply.
+%!  measured(+Limit, +Goal, +Result, -Reply).
+%
+%   Runs Goal once under the inference limit, mapping every exception to an
+%   error reply.
 
 measured(Limit, Goal, Result, Reply) :-
     statistics(inferences, I0),
@@ -341,6 +383,11 @@ measured(Limit, Goal, Result, Reply) :-
     ;   Reply = ok(Result, Inferences)
     ).
 
+%!  guarded(:Goal, +Value, -Reply) is det.
+%
+%   Reply is ok(Value) after Goal succeeds once, else the error reply of
+%   the exception it raised.
+
 guarded(Goal, Value, Reply) :-
     catch(( once(Goal), Reply = ok(Value) ), E, error_reply(E, Reply)).
 
@@ -349,8 +396,4 @@ error_reply(error(resource_error(What), _), error(resource, Msg)) :-
     !,
     format(string(Msg), "Prolog ran out of a resource (~w): does the theory derive without end?", [What]).
 error_reply(E, error(prolog, Msg)) :-
-    catch(message_text(E, Msg), _, format(string(Msg), "~q", [E])).
-
-message_text(E, Msg) :-
-    '$messages':translate_message(E, Lines, []),
-    with_output_to(string(Msg), print_message_lines(current_output, '', Lines)).
+    catch(message_to_string(E, Msg), _, format(string(Msg), "~q", [E])).

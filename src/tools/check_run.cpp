@@ -14,6 +14,7 @@
 #include "nmr_deliberation/common/arguments.h"
 #include "nmr_deliberation/contract/contract.h"
 #include "nmr_deliberation/decision/mission.h"
+#include "nmr_deliberation/reasoning/derivation_text.h"
 #include "nmr_deliberation/reasoning/engine.h"
 
 namespace nmr_deliberation::tools {
