@@ -293,7 +293,7 @@ int Run(const Args& args) {
     scenario = std::move(loaded).value();
   }
   auto simulator = sim::AuvSimulator::Create(std::move(sim_mission).value(),
-                                             *vehicle, std::move(scenario));
+                                             *vehicle, scenario);
   if (!simulator) return Fail(ToString(simulator.error()));
 
   const std::vector<std::string> planner_argv = {args.ffplan, "-o", "{domain}",

@@ -37,7 +37,7 @@ Unexpected UsageError(const std::string& message) {
 }
 
 std::string OutcomeText(const Decision& decision) {
-  const std::string outcome = OutcomeName(decision.outcome);
+  std::string outcome = OutcomeName(decision.outcome);
   if (decision.fallback_cause.empty()) return outcome;
   return outcome + "(" + decision.fallback_cause + ")";
 }

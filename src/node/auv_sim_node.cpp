@@ -190,7 +190,7 @@ Expected<sim::AuvSimulator> BuildSimulator(const AuvSimNodeOptions& options) {
     scenario = std::move(loaded).value();
   }
   return sim::AuvSimulator::Create(std::move(mission).value(), *vehicle,
-                                   std::move(scenario));
+                                   scenario);
 }
 
 ResourceStates ToResourceStatesMsg(

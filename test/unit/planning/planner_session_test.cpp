@@ -154,6 +154,7 @@ TEST(FfplanServeTest, AnswersEachRequestAsAFreshFfplanAndExitsAtEndOfFile) {
   TempDir dir;
   std::string requests;
   std::vector<std::vector<std::string>> all_args;
+  all_args.reserve(kProblems.size());
   for (const std::string& name : kProblems) {
     all_args.push_back(
         {"-o", kDomain.string(), "-f", (kData / (name + ".pddl")).string()});
