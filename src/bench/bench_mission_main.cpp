@@ -293,8 +293,8 @@ int Run(const Args& args) {
     if (!loaded) return Fail(ToString(loaded.error()));
     scenario = std::move(loaded).value();
   }
-  auto simulator = sim::AuvSimulator::Create(deliberator.mission(), *vehicle,
-                                             std::move(scenario));
+  auto simulator =
+      sim::AuvSimulator::Create(deliberator.mission(), *vehicle, scenario);
   if (!simulator) return Fail(ToString(simulator.error()));
 
   std::ofstream file;

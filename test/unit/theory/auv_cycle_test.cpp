@@ -496,8 +496,9 @@ TEST_F(AuvDeliberatorTest, AnotherPlannersInvalidPlanIsAPlannerFailure) {
       {"MOVE_TO HOME ATLANTIS", "no object 'atlantis'"}};
   for (const auto& [step, why] : answers) {
     decision::ProcessPlanner fake(
-        {NMR_SOURCE_DIR "/test/data/fake_planners/prints_given_plan.sh", step,
-         "-o", "{domain}", "-f", "{problem}"},
+        {std::string(NMR_SOURCE_DIR) +
+             "/test/data/fake_planners/prints_given_plan.sh",
+         step, "-o", "{domain}", "-f", "{problem}"},
         kDomainFile, std::chrono::milliseconds(5000));
     auto deliberator = MakeDeliberator(fake);
     for (double t = 1.0; t <= 3.0; t += 1.0) {
