@@ -20,8 +20,7 @@ The space is a list of slots, each a term:
 
 Every slot may also be absent (a stale observation).  A property is a W
 rule of the rule language read from the properties file: in every case
-where its body holds in the priority extension (with the option
-all_extensions(true): in every extension), its head holds too (for
+where its body holds in the priority extension, its head holds too (for
 the head `false`, the body never holds).  The property `allow(inconsistency)`
 with a body allows the cases where that body holds in the observations
 to be inconsistent.  The built-in checks are: at most one do_safe in an
@@ -79,19 +78,27 @@ To keep the space small, for each property:
 check_theory(Files, PropertyFile, Space0, Options, Report) :-
     maplist(space_slot, Space0, Space),
     read_theory(Files, Rules0, _),
-    maplist(rule_r, Rules0, Rules),
-    nb_setval(nmr_check_rules, Rules),
-    (   memberchk(all_extensions(true), Options)
-    ->  nb_setval(nmr_check_extensions, all)
-    ;   nb_setval(nmr_check_extensions, priority)
-    ),
+    maplist(rule_r, Rules0, Rules1),
+    nb_setval(nmr_check_rules, Rules1),
     read_properties(PropertyFile, Properties, Allowances),
     static_literals(Static),
+    % The properties take part in the possible closure as rules of their
+    % own kind: their comparisons with numbers are thresholds too.
+    findall(r(property, L, F, Ln, B, false),
+            member(p(L, F, Ln, user(B, _)), Properties), PropertyRules),
+    append(Rules1, PropertyRules, Rules),
     possible_closure(Rules, Static, Space, all),
     builtin_properties(Rules, Space, Builtins),
     append(Properties, Builtins, All),
-    maplist(check_one(Rules, Static, Space, Allowances, Options), All,
-            Report),
+    space_size(Space, Total),
+    nb_setval(nmr_check_total, Total),
+    option_value(Options, all_extensions, false, AllExt),
+    nb_setval(nmr_check_all_extensions, AllExt),
+    retractall(reach_memo(_, _)),
+    (   option_value(Options, brute_force, false, true)
+    ->  brute_force(Static, Space, Allowances, Options, All, Report)
+    ;   decide_all(Rules, Static, Space, Allowances, Options, All, Report)
+    ),
     cleanup.
 
 %   The caller writes a number slot as number(Id, Functor, FixedArgs,
@@ -112,7 +119,9 @@ cleanup :-
     retractall(poss(_)),
     retractall(inst(_, _, _, _)),
     retractall(threshold(_, _)),
-    retractall(req(_, _)).
+    retractall(req(_, _)),
+    retractall(reach_memo(_, _)),
+    retractall(closure_cache(_, _)).
 
 %   --- the properties file ---------------------------------------------
 
@@ -155,16 +164,25 @@ possible_closure(Rules, Static, Space, Fixed) :-
     saturate(Rules).
 
 slot_seed(one(Id, Ls), Fixed, L) :-
-    (   Fixed = (Id=V)
+    (   fixed_value(Fixed, Id, V)
     ->  V \== absent, L = V
     ;   member(L, Ls)
     ).
 slot_seed(any(Id, L), Fixed, L) :-
-    Fixed \== (Id=absent).
+    \+ fixed_value(Fixed, Id, absent).
 slot_seed(number(Id, Form, Vars, _, _), Fixed, L) :-
-    Fixed \== (Id=absent),
+    \+ fixed_value(Fixed, Id, absent),
     copy_term(Form-Vars, L-Vs),
     number_placeholders(Vs, Id, 1).
+
+%   fixed_value(+Fixed, +Id, -V): slot Id is fixed to V (`all`, Id=V or a
+%   list of them).
+
+fixed_value(Id=V, Id, V) :- !.
+fixed_value(Fixed, Id, V) :-
+    is_list(Fixed),
+    memberchk(Id=V0, Fixed),
+    V = V0.
 
 number_placeholders([], _, _).
 number_placeholders(['$n'(Id, I)|Vs], Id, I) :-
@@ -256,6 +274,9 @@ property_atoms(user(Body, Head), Atoms) :-
 property_atoms(at_most_one, Atoms) :-
     findall(A, ( possible_instance(do_safe(X)), A = do_safe(X) ), As),
     sort(As, Atoms).
+property_atoms(fallback(C), Atoms) :-
+    findall(A, ( possible_instance(do_safe(X)), A = do_safe(X) ), As0),
+    sort([decision_failure(C)|As0], Atoms).
 property_atoms(fallback, Atoms) :-
     findall(A, ( possible_instance(do_safe(X)), A = do_safe(X) ), As0),
     findall(A, ( possible_instance(decision_failure(X)),
@@ -263,7 +284,11 @@ property_atoms(fallback, Atoms) :-
     append(As0, As1, As),
     sort(As, Atoms).
 property_atoms(consistency, Atoms) :-
-    findall(A, ( poss(L), L \= ~(_), poss(~L), A = L ), As),
+    findall(A, ( poss(L), L \= ~(_), poss(~L), A = L ), As0),
+    % A constraint (a W rule whose head is false) that may apply.
+    findall(A, ( inst(_, w, false, Lits), member(L, Lits), atom_of(L, A) ),
+            As1),
+    append(As0, As1, As),
     sort(As, Atoms).
 
 possible_instance(L) :-
@@ -289,8 +314,6 @@ atom_of(A, A).
 %   applied when it is tried: those blockers get the limit J.
 
 cone(Kind, Atoms, Cone) :-
-    default_indexes,
-    availability,
     empty_assoc(E),
     no_limit(Inf),
     findall(A-Inf, member(A, Atoms), Items),
@@ -303,54 +326,56 @@ cone_walk([A-Lim|As], Kind, Seen, Cone) :-
     (   get_assoc(A, Seen, L0), L0 >= Lim
     ->  cone_walk(As, Kind, Seen, Cone)
     ;   put_assoc(A, Seen, Lim, Seen1),
-        findall(Item, ( head_instance(A, Kind, Label, IKind, Lits),
-                        cone_item(Label, IKind, Lits, A, Lim, Item) ), Items),
+        findall(Item, ( head_instance(A, Kind, Label, IKind, H, Lits),
+                        cone_item(Label, IKind, Lits, H, Lim, Item) ), Items),
         append(Items, As, Next),
         cone_walk(Next, Kind, Seen1, Cone)
     ).
 
 cone_item(_, w, Lits, _, Lim, B-Lim) :-
     member(L, Lits), atom_of(L, B).
-cone_item(Label, default, Lits, A, Lim, Item) :-
+cone_item(Label, default, Lits, H, Lim, Item) :-
     default_index(Label, J),
     J < Lim,
     (   member(L, Lits), atom_of(L, B), Item = B-Lim
-    ;   (   waits_from_start(Lits, J)
+    ;   (   \+ nb_getval(nmr_check_cone_mode, all_extensions),
+            waits_from_start(Lits, J)
         ->  BL = J
         ;   no_limit(BL)
         ),
-        forward_closure(A, Fs),
+        forward_closure(H, Fs),
         member(B, Fs),
         Item = B-BL
     ).
 
-head_instance(A, Kind, Label, IKind, Lits) :-
+head_instance(A, Kind, Label, IKind, H, Lits) :-
     ( H = A ; H = ~(A) ),
     inst(Label, IKind, H, Lits),
     ( Kind == consistency -> IKind == w ; true ).
 
-%   forward_closure(+A, -Atoms): what A or ~A derives by W rules, directly
-%   or not (the consistency check of a default's consequent C is
-%   Cl(E + C), a closure under the W rules alone).
+%   forward_closure(+C, -Atoms): the atoms whose derivations can make the
+%   consequent C inconsistent: those of the literals C derives by W rules,
+%   directly or not (the consistency check of a default's consequent is
+%   Cl(E + C), a closure under the W rules alone, and it fails when the
+%   complement of one of them is in E), and the other premises of a
+%   constraint (a W rule whose head is false) that one of them meets.
 
-forward_closure(A, Atoms) :-
-    forward_walk([A], [], Atoms).
+forward_closure(C, Atoms) :-
+    forward_walk([C], [], Lits),
+    findall(A, ( member(L, Lits), atom_of(L, A)
+               ; inst(_, w, false, Body), member(L, Lits),
+                 memberchk(L, Body), member(P, Body), atom_of(P, A) ), As),
+    sort(As, Atoms).
 
 forward_walk([], Seen, Seen).
-forward_walk([A|As], Seen, Atoms) :-
-    (   memberchk(A, Seen)
-    ->  forward_walk(As, Seen, Atoms)
-    ;   findall(B, forward_atom(A, B), Bs),
-        append(Bs, As, Next),
-        forward_walk(Next, [A|Seen], Atoms)
+forward_walk([L|Ls], Seen, Lits) :-
+    (   memberchk(L, Seen)
+    ->  forward_walk(Ls, Seen, Lits)
+    ;   findall(H, ( inst(_, w, H, Body), H \== false, memberchk(L, Body) ),
+                Hs),
+        append(Hs, Ls, Next),
+        forward_walk(Next, [L|Seen], Lits)
     ).
-
-forward_atom(A, B) :-
-    ( L = A ; L = ~(A) ),
-    inst(_, w, H, Lits),
-    H \== false,
-    memberchk(L, Lits),
-    atom_of(H, B).
 
 %   default_index(Label, J): the position of each default in the theory.
 
@@ -482,47 +507,411 @@ merge_any_(Cone, PA, Slot, Acc-Sigs, Acc1-Sigs1) :-
 
 %   --- one property ----------------------------------------------------
 
-check_one(Rules, Static, Space, Allowances, Options,
-          p(Label, File, Line, Kind), result(Label, File, Line, Counts, Verdict)) :-
-    space_size(Space, Total),
-    (   entailed(Rules, Static, Space, Kind)
-    ->  % Proved for every case: the cone is not even needed.
-        Counts = counts(Total, Total, Total, 0),
-        Verdict = holds
-    ;   property_atoms(Kind, Atoms),
-        cone(Kind, Atoms, Cone),
-        merge_any(Cone, Atoms, Space, Space1),
-        maplist(slot_values(Cone, Atoms), Space1, Values0),
-        product_of(Values0, ConeCount),
-        required_literals(Kind, Required),
-        maplist(required_slot(Required, Cone, Atoms), Space1, Values0,
-                Values),
-        pairs_keys_values(SlotValues, Space1, Values),
-        product_of(Values, Evaluate),
-        Pruned is ConeCount - Evaluate,
-        option_value(Options, max_cases, 1000000, Max),
+%   decide_all(+Rules, +Static, +Space, +Allowances, +Options, +Props,
+%   -Report): the properties the W rules entail hold for every case; the
+%   others are decided one branch at a time, a branch being one value of
+%   the slot `cycle` (what the cycle adds, or nothing).  The possible
+%   closure of each branch is computed once, with that value fixed, and
+%   serves every property: the thresholds, the cone and the classes of a
+%   branch are those of its own closure (a next_action(A) brings only the
+%   energy thresholds of A's travel, not those of every skill).
+
+decide_all(Rules, Static, Space, Allowances, Options, Props, Report) :-
+    nb_getval(nmr_check_total, Total),
+    partition([p(_, _, _, Kind)]>>entailed(Rules, Static, Space, Kind),
+              Props, Proved, Open),
+    (   select(one(cycle, Cycle), Space, ObsSpace)
+    ->  true
+    ;   Cycle = [],
+        ObsSpace = Space
+    ),
+    nb_setval(nmr_check_cycle, Cycle),
+    reach_cone(Rules, Static, Space, Cycle, Reach),
+    % The fallback check is one property per cause: each then needs the
+    % branch of its own decision_failure literal only.
+    foldl(split_fallback(Cycle), Open, [], Open1r),
+    reverse(Open1r, Open1),
+    findall(Label-b(0, 0, 0, [], []), member(p(Label, _, _, _), Open1),
+            Acc0),
+    list_to_assoc(Acc0, A0),
+    foldl(decide_branch(Rules, Static, Space, ObsSpace, Reach, Allowances,
+                        Options, Open1), [absent|Cycle], A0, A1),
+    merge_fallback(A1, A),
+    maplist(property_report(Total, Proved, A, Options), Props, Report).
+
+split_fallback(Cycle, P, Acc0, Acc) :-
+    (   P = p(fallback, F, L, fallback)
+    ->  findall(p(fallback-C, F, L, fallback(C)),
+                member(decision_failure(C), Cycle), Ps),
+        reverse(Ps, RPs),
+        append(RPs, Acc0, Acc)
+    ;   Acc = [P|Acc0]
+    ).
+
+merge_fallback(A0, A) :-
+    assoc_to_list(A0, Pairs),
+    partition([K-_]>>(K = fallback-_), Pairs, Fs, Others),
+    (   Fs == []
+    ->  A = A0
+    ;   foldl([_-b(C, E, V, X, U), b(C0, E0, V0, X0, U0),
+               b(C1, E1, V1, X1, U1)]>>( C1 is C0 + C, E1 is E0 + E,
+                                        V1 is V0 + V, append(X, X0, X1),
+                                        append(U, U0, U1) ),
+              Fs, b(0, 0, 0, [], []), Merged),
+        list_to_assoc([fallback-Merged|Others], A)
+    ).
+
+property_report(Total, Proved, _, _, p(Label, File, Line, _),
+                result(Label, File, Line, counts(Total, Total, Total, 0),
+                       holds)) :-
+    memberchk(p(Label, File, Line, _), Proved),
+    !.
+property_report(Total, _, A, _, p(Label, File, Line, _),
+                result(Label, File, Line, counts(Total, Cone, Pruned, E),
+                       Verdict)) :-
+    get_assoc(Label, A, b(Cone, E, V, Cxs0, Undecided)),
+    Pruned is max(0, Cone - E),
+    reverse(Cxs0, Cxs),
+    (   V > 0
+    ->  Verdict = fails(V, Cxs)
+    ;   Undecided \== []
+    ->  reverse(Undecided, Ws),
+        atomic_list_concat(Ws, '; ', Why),
+        Verdict = undecided(Why)
+    ;   Verdict = holds
+    ).
+
+%   reach_cone(+Rules, +Static, +Space, +Cycle, -Reach): the cone of every
+%   do_safe literal when the cycle adds nothing.  The cycle adds its
+%   literal only when that extension orders no do_safe (reachable/3), so a
+%   case of a branch other than `absent` depends on these slots too.
+
+reach_cone(_, _, _, [], Empty) :-
+    !,
+    empty_assoc(Empty).
+reach_cone(Rules, Static, Space, _, Reach) :-
+    possible_closure(Rules, Static, Space, cycle=absent),
+    closure_tables,
+    property_atoms(at_most_one, Atoms),
+    nb_setval(nmr_check_cone_mode, priority),
+    cone(at_most_one, Atoms, Reach).
+
+closure_tables :-
+    default_indexes,
+    availability,
+    compute_requirements.
+
+decide_branch(Rules, Static, Space, ObsSpace, Reach, Allowances, Options,
+              Open, C, A0, A) :-
+    use_closure(Rules, Static, Space, [cycle=C]),
+    (   nb_getval(nmr_check_all_extensions, true)
+    ->  nb_setval(nmr_check_cone_mode, all_extensions)
+    ;   nb_setval(nmr_check_cone_mode, priority)
+    ),
+    foldl(property_branch(Rules, Static, Space, ObsSpace, Reach, Allowances,
+                          Options, C),
+          Open, A0, A),
+    retractall(closure_cache(_, _)).
+
+%   property_branch(..., +C, +Property, +A0, -A): the cases of the branch
+%   C for one property.  A branch whose literal is outside the property's
+%   cone is settled by the branch `absent`: each of its cases derives the
+%   property's literals as the same case without the cycle's literal.
+
+property_branch(Rules, Static, Space, ObsSpace, Reach, Allowances, Options,
+                C, p(Label, _, _, Kind), A0, A) :-
+    get_assoc(Label, A0, b(Cone0, E0, V0, Cx0, U0)),
+    property_atoms(Kind, Atoms),
+    cone(Kind, Atoms, Cone1),
+    required_literals(Kind, Required),
+    (   Kind = fallback(FC),
+        C \== decision_failure(FC)
+    ->  A = A0
+    ;   C \== absent,
+        \+ in_cone(Cone1, C)
+    ->  A = A0
+    ;   \+ cycle_allowed(Required, C)
+    ->  A = A0
+    ;   nb_setval(nmr_check_counts, counts(E0, V0, Cx0)),
+        nb_setval(nmr_check_more, U0),
+        nb_setval(nmr_check_cone_count, Cone0),
+        (   Kind == consistency
+        ->  % Cl(W_obs) is closed under the W rules alone: a literal only
+            % a default derives is not in it.
+            include([r(K, _, _, _, _, _)]>>(K \== default), Rules, Rules1),
+            Fixed = [w_only, cycle=C],
+            use_closure(Rules1, Static, Space, Fixed)
+        ;   Rules1 = Rules,
+            Fixed = [cycle=C]
+        ),
+        Ctx = ctx(Rules1, Static, Space, ObsSpace, Reach, Allowances, Options),
+        decide_node(Ctx, C, Fixed, Kind),
+        use_closure(Rules, Static, Space, [cycle=C]),
+        nb_getval(nmr_check_counts, counts(E, V, Cx)),
+        nb_getval(nmr_check_more, U),
+        nb_getval(nmr_check_cone_count, Cone2),
+        put_assoc(Label, A0, b(Cone2, E, V, Cx, U), A)
+    ).
+
+%   decide_node(+Ctx, +C, +Fixed, +Kind): the cases of the subspace where
+%   the slots of Fixed have their values, with the possible closure of
+%   that subspace in force.  When more than split_bound/1 cases are left,
+%   the slot of most classes is fixed to each of its classes in turn, each
+%   with its own possible closure, cone and classes (fixing the place
+%   leaves only the travels that start there, and so on); else the cases
+%   are evaluated.
+
+decide_node(Ctx, C, Fixed, Kind) :-
+    Ctx = ctx(Rules, Static, Space, ObsSpace, Reach, Allowances, Options),
+    property_atoms(Kind, Atoms),
+    cone(Kind, Atoms, Cone1),
+    (   C == absent
+    ->  Cone = Cone1
+    ;   union_cone(Cone1, Reach, Cone)
+    ),
+    required_literals(Kind, Required),
+    merge_any(Cone, Atoms, ObsSpace, Space1),
+    maplist(slot_values(Cone, Atoms), Space1, Values0),
+    maplist(required_slot(Required, Cone, Atoms), Space1, Values0, Values1),
+    maplist(fixed_slot(Fixed, Required), Space1, Values0, Values00),
+    maplist(fixed_slot(Fixed, Required), Space1, Values1, Values),
+    product_of(Values00, ConeCount),
+    pairs_keys_values(SlotValues, Space1, Values),
+    product_of(Values, Evaluate),
+    split_bound(Split),
+    option_value(Options, max_cases, 2000000, Max),
+    (   Evaluate > Split,
+        split_slot(SlotValues, Fixed, Id, Vs)
+    ->  forall(member(V, Vs),
+               ( Fixed1 = [Id=V|Fixed],
+                 use_closure(Rules, Static, Space, Fixed1),
+                 decide_node(Ctx, C, Fixed1, Kind) )),
+        use_closure(Rules, Static, Space, Fixed)
+    ;   nb_getval(nmr_check_cone_count, N0),
+        N is N0 + ConeCount,
+        nb_setval(nmr_check_cone_count, N),
         (   Evaluate > Max
-        ->  Counts = counts(Total, ConeCount, Pruned, Tried),
-            largest_slots(SlotValues, Largest),
-            option_value(Options, max_counterexamples, 3, MaxCx),
-            evaluate(one_at_a_time, SlotValues, Static, Kind, Allowances,
-                     MaxCx, Tried, Violations, Cxs),
-            (   Violations > 0
-            ->  Verdict = fails(Violations, Cxs)
-            ;   format(string(Why), "~D cases left after pruning, above the bound of ~D (--max-cases); the largest slots: ~w; no counterexample in ~D cases varying one slot at a time",
-                       [Evaluate, Max, Largest, Tried]),
-                Verdict = undecided(Why)
-            )
+        ->  largest_slots(SlotValues, Largest),
+            format(atom(W), "~w: ~D cases left after pruning, above the bound of ~D (--max-cases); the largest slots: ~w",
+                   [Fixed, Evaluate, Max, Largest]),
+            nb_getval(nmr_check_more, U0),
+            nb_setval(nmr_check_more, [W|U0])
         ;   option_value(Options, max_counterexamples, 3, MaxCx),
-            evaluate(SlotValues, Static, Kind, Allowances, MaxCx, Evaluated,
-                     Violations, Cxs),
-            Counts = counts(Total, ConeCount, Pruned, Evaluated),
-            (   Violations =:= 0
-            ->  Verdict = holds
-            ;   Verdict = fails(Violations, Cxs)
-            )
+            evaluate_branch(C, SlotValues, Reach, Static, Kind, Allowances,
+                            MaxCx)
         )
     ).
+
+split_bound(20000).
+
+%   fixed_slot(+Fixed, +Required, +Slot, +Values0, -Values): a slot of
+%   Fixed takes its value only (none when a required literal excludes it).
+
+fixed_slot(Fixed, Required, Slot, Values0, Values) :-
+    slot_id(Slot, Id),
+    (   fixed_value(Fixed, Id, V)
+    ->  (   slot_literal(Slot, L), memberchk(L, Required), L \== V
+        ->  Values = []
+        ;   Values = [V]
+        )
+    ;   Values = Values0
+    ).
+
+%   split_slot(+SlotValues, +Fixed, -Id, -Values): the slot not yet fixed
+%   with the most values (at least two), not a number.
+
+split_slot(SlotValues, Fixed, Id, Vs) :-
+    findall(N-(Id0-Vs0), ( member(Slot-Vs0, SlotValues),
+                           Slot \= number(_, _, _, _, _),
+                           slot_id(Slot, Id0),
+                           \+ fixed_value(Fixed, Id0, _),
+                           length(Vs0, N), N > 1 ), Pairs),
+    Pairs \== [],
+    keysort(Pairs, Sorted),
+    last(Sorted, _-(Id-Vs)).
+
+%   use_closure(+Rules, +Static, +Space, +Fixed): the possible closure of
+%   the subspace Fixed in force, with its tables, computed once and kept.
+
+:- dynamic closure_cache/2.
+
+use_closure(Rules, Static, Space, Fixed) :-
+    msort(Fixed, Key),
+    (   closure_cache(Key, snap(P, I, T, N, R, S))
+    ->  retractall(poss(_)), retractall(inst(_, _, _, _)),
+        retractall(threshold(_, _)), retractall(needs(_, _)),
+        retractall(req(_, _)),
+        forall(member(X, P), assertz(poss(X))),
+        forall(member(inst(A1, A2, A3, A4), I), assertz(inst(A1, A2, A3, A4))),
+        forall(member(threshold(A1, A2), T), assertz(threshold(A1, A2))),
+        forall(member(needs(A1, A2), N), assertz(needs(A1, A2))),
+        forall(member(req(A1, A2), R), assertz(req(A1, A2))),
+        nb_setval(nmr_check_seeds, S)
+    ;   possible_closure(Rules, Static, Space, Fixed),
+        closure_tables,
+        findall(X, poss(X), P),
+        findall(inst(A1, A2, A3, A4), inst(A1, A2, A3, A4), I),
+        findall(threshold(A1, A2), threshold(A1, A2), T),
+        findall(needs(A1, A2), needs(A1, A2), N),
+        findall(req(A1, A2), req(A1, A2), R),
+        nb_getval(nmr_check_seeds, S),
+        assertz(closure_cache(Key, snap(P, I, T, N, R, S)))
+    ).
+
+%   cycle_allowed(+Required, +C): the literals every derivation of the
+%   property's premises uses leave C possible.
+
+cycle_allowed(Required, C) :-
+    include(cycle_literal, Required, Mine),
+    (   Mine == []
+    ->  true
+    ;   Mine == [C]
+    ).
+
+cycle_literal(L) :-
+    nb_getval(nmr_check_cycle, Cycle),
+    memberchk(L, Cycle).
+
+union_cone(Cone, Reach, Union) :-
+    assoc_to_list(Reach, Pairs),
+    foldl([K-V, U0, U]>>(   get_assoc(K, U0, V0)
+                        ->  V1 is max(V0, V), put_assoc(K, U0, V1, U)
+                        ;   put_assoc(K, U0, V, U)
+                        ), Pairs, Cone, Union).
+
+%   evaluate_branch(+C, +SlotValues, +Reach, ...): every combination of
+%   the slot values with C.  For C other than `absent`, the slots of the
+%   cone of the do_safe literals (Reach) come first: a combination of
+%   theirs whose extension orders a do_safe is not reached by the cycle,
+%   and none of the cases below it is evaluated.
+
+evaluate_branch(absent, SlotValues, _, Static, Kind, Allowances, MaxCx) :-
+    !,
+    pairs_values(SlotValues, ValueLists),
+    given_key(static, SK),
+    forall(maplist(member, Values, ValueLists),
+           ( exclude(==(absent), Values, Obs),
+             next_given_key(observed, OK),
+             evaluate_case(SK-Static, OK-Obs, absent, Kind, Allowances,
+                           MaxCx) )).
+evaluate_branch(decision_failure(inconsistent_observations), SlotValues, _,
+                Static, Kind, Allowances, MaxCx) :-
+    !,
+    % W_obs is the mission's facts only: the case with every slot absent.
+    (   forall(member(_-Vs, SlotValues), memberchk(absent, Vs))
+    ->  given_key(static, SK),
+        next_given_key(observed, OK),
+        evaluate_case(SK-Static, OK-[],
+                      decision_failure(inconsistent_observations), Kind,
+                      Allowances, MaxCx)
+    ;   true
+    ).
+evaluate_branch(C, SlotValues, Reach, Static, Kind, Allowances, MaxCx) :-
+    partition([S-_]>>slot_in_cone(Reach, S), SlotValues, Outer, Inner),
+    pairs_values(Outer, OuterLists),
+    pairs_values(Inner, InnerLists),
+    given_key(static, SK),
+    forall(( maplist(member, OV, OuterLists),
+             exclude(==(absent), OV, OObs),
+             reachable_memo(SK-Static, OObs) ),
+           forall(( maplist(member, IV, InnerLists),
+                    exclude(==(absent), IV, IObs) ),
+                  ( append(OObs, IObs, Obs),
+                    next_given_key(observed, OK),
+                    evaluate_case(SK-Static, OK-Obs, C, Kind, Allowances,
+                                  MaxCx) ))).
+
+slot_in_cone(Cone, one(_, Ls)) :- member(L, Ls), in_cone(Cone, L), !.
+slot_in_cone(Cone, any(_, L)) :- in_cone(Cone, L).
+slot_in_cone(Cone, number(Id, Form, Vars, _, _)) :-
+    copy_term(Form-Vars, L-Vs),
+    number_placeholders(Vs, Id, 1),
+    in_cone(Cone, L).
+
+%   reachable_memo(+Static, +Obs): the priority extension of Obs, without
+%   any literal of the cycle, orders no do_safe (Obs holds only slots of
+%   the cone of the do_safe literals, so that it is the same for every
+%   branch and every property).
+
+:- dynamic reach_memo/2.
+
+reachable_memo(Static, Obs) :-
+    msort(Obs, Key),
+    (   reach_memo(Key, R)
+    ->  true
+    ;   next_given_key(observed, OK),
+        (   orders_no_do_safe(Static, OK-Obs)
+        ->  R = true
+        ;   R = false
+        ),
+        assertz(reach_memo(Key, R))
+    ),
+    R == true.
+
+%   brute_force(+Static, +Space, +Allowances, +Options, +Props, -Report):
+%   every case of the space, each value of each slot on its own (the
+%   numbers at the thresholds of the whole space and between them), the
+%   cycle's literal only where the node adds it, each case evaluated once
+%   for every property: no proof, no cone, no class.  The reference the
+%   decision above is tested against, for small spaces.
+
+brute_force(Static, Space, Allowances, Options, Props, Report) :-
+    nb_getval(nmr_check_total, Total),
+    option_value(Options, max_cases, 2000000, Max),
+    option_value(Options, max_counterexamples, 3, MaxCx),
+    (   Total > Max
+    ->  format(atom(Why), "~D cases, above the bound of ~D (--max-cases)",
+               [Total, Max]),
+        findall(result(L, F, Ln, counts(Total, Total, 0, 0), undecided(Why)),
+                member(p(L, F, Ln, _), Props), Report)
+    ;   (   select(one(cycle, Cycle), Space, ObsSpace)
+        ->  true
+        ;   Cycle = [],
+            ObsSpace = Space
+        ),
+        maplist(all_values, ObsSpace, ValueLists),
+        findall(counts(0, 0, []), member(_, Props), Counts0),
+        nb_setval(nmr_check_brute, Counts0),
+        nb_setval(nmr_check_more, []),
+        given_key(static, SK),
+        forall(maplist(member, Values, ValueLists),
+               ( exclude(==(absent), Values, Obs),
+                 next_given_key(observed, OK),
+                 forall(( member(C, [absent|Cycle]),
+                          reachable(C, SK-Static, OK-Obs) ),
+                        ( case_outcome(SK-Static, OK-Obs, C, Extra, Out),
+                          nb_getval(nmr_check_brute, Cs0),
+                          maplist([p(_, _, _, Kind), K0, K]>>(
+                                      offending(Kind, Out, Allowances, Obs,
+                                                Extra, Off),
+                                      count_case(K0, Off, Obs, Extra, MaxCx,
+                                                 K)),
+                                  Props, Cs0, Cs),
+                          nb_setval(nmr_check_brute, Cs) )) )),
+        nb_getval(nmr_check_brute, Counts),
+        nb_getval(nmr_check_more, U),
+        maplist(brute_result(Total, U), Props, Counts, Report)
+    ).
+
+brute_result(Total, U, p(L, F, Ln, _), counts(E, V, Cxs0),
+             result(L, F, Ln, counts(Total, Total, 0, E), Verdict)) :-
+    reverse(Cxs0, Cxs),
+    (   V > 0
+    ->  Verdict = fails(V, Cxs)
+    ;   U \== []
+    ->  atomic_list_concat(U, '; ', Why),
+        Verdict = undecided(Why)
+    ;   Verdict = holds
+    ).
+
+all_values(one(_, Ls), [absent|Ls]).
+all_values(any(_, L), [absent, L]).
+all_values(number(Id, Form, Vars, Min, Max), [absent|Forms]) :-
+    copy_term(Form-Vars, _-Vs),
+    number_placeholders(Vs, Id, 1),
+    maplist(component_points(Min, Max), Vs, Points),
+    findall(Form1, ( copy_term(Form-Vars, Form1-Vs1),
+                     maplist(member, Vs1, Points) ), Forms).
 
 largest_slots(SlotValues, Text) :-
     findall(N-Id, ( member(Slot-Vs, SlotValues), length(Vs, N), N > 1,
@@ -649,7 +1038,6 @@ has_frozen(T) :-
 :- dynamic req/2.
 
 required_literals(Kind, Required) :-
-    compute_requirements,
     premises(Kind, Alternatives),
     (   Alternatives == []
     ->  Required = []
@@ -662,6 +1050,7 @@ premises(user(Body, _), Alts) :-
                     findall(L, member(lit(L), Body), Lits) ), Alts0),
     sort(Alts0, Alts).
 premises(at_most_one, []).
+premises(fallback(C), [[decision_failure(C)]]).
 premises(fallback, Alts) :-
     findall([decision_failure(C)], poss(decision_failure(C)), Alts).
 premises(consistency, []).
@@ -741,44 +1130,6 @@ slot_id(number(Id, _, _, _, _), Id).
 
 %   --- evaluation --------------------------------------------------------
 
-%   evaluate(+SlotValues, +Static, +Kind, +Allowances, +MaxCx, -Evaluated,
-%   -Violations, -Counterexamples): every combination, the slot `cycle`
-%   (if any) innermost.
-
-evaluate(SlotValues, Static, Kind, Allowances, MaxCx, Evaluated, Violations,
-         Cxs) :-
-    evaluate(all, SlotValues, Static, Kind, Allowances, MaxCx, Evaluated,
-             Violations, Cxs).
-
-%   evaluate(+Which, ...): Which is `all` (every combination) or
-%   `one_at_a_time` (the first value of every slot, and each other value
-%   of one slot with the first of the others: the search for a
-%   counterexample in a space too large to evaluate).
-
-evaluate(Which, SlotValues, Static, Kind, Allowances, MaxCx, Evaluated,
-         Violations, Cxs) :-
-    partition([S-_]>>slot_id(S, cycle), SlotValues, CycleSV, ObsSV),
-    (   CycleSV = [_-CycleValues]
-    ->  true
-    ;   CycleValues = [absent]
-    ),
-    pairs_values(ObsSV, ObsValues),
-    nb_setval(nmr_check_counts, counts(0, 0, [])),
-    given_key(static, SK),
-    forall(combination(Which, ObsValues, Obs0),
-           ( exclude(==(absent), Obs0, Obs),
-             next_given_key(observed, OK),
-             forall(( member(C, CycleValues),
-                      reachable(C, SK-Static, OK-Obs) ),
-                    evaluate_case(SK-Static, OK-Obs, C, Kind, Allowances,
-                                  MaxCx))
-           )),
-    nb_getval(nmr_check_counts, counts(Evaluated, Violations, Cxs0)),
-    reverse(Cxs0, Cxs),
-    % The observation level kept is the check's last case: the next
-    % request of the caller sets its own observations.
-    next_given_key(observed, _).
-
 %   reachable(+Cycle, +Static, +Observed): the cycle adds a literal only
 %   when the extension without it orders no do_safe (a do_safe is executed
 %   at once, without planning); decision_failure(inconsistent_observations)
@@ -789,6 +1140,9 @@ reachable(decision_failure(inconsistent_observations), _, _-Obs) :-
     !,
     Obs == [].
 reachable(_, Static, Observed) :-
+    orders_no_do_safe(Static, Observed).
+
+orders_no_do_safe(Static, Observed) :-
     closure_state(Static, Observed, [], R),
     (   R = ok(S0)
     ->  priority_extension(S0, S),
@@ -799,71 +1153,79 @@ reachable(_, Static, Observed) :-
         fail
     ).
 
-combination(all, ValueLists, Values) :-
-    maplist(member, Values, ValueLists).
-combination(one_at_a_time, ValueLists, Values) :-
-    maplist([[V|_], V]>>true, ValueLists, Base),
-    (   Values = Base
-    ;   nth0(I, ValueLists, [_|Others]),
-        member(V, Others),
-        length(Before, I),
-        append(Before, [_|After], Base),
-        append(Before, [V|After], Values)
-    ).
-
 evaluate_case(Static, OK-Obs, Cycle, Kind, Allowances, MaxCx) :-
+    case_outcome(Static, OK-Obs, Cycle, Extra, Outcome),
+    offending(Kind, Outcome, Allowances, Obs, Extra, Offending),
+    nb_getval(nmr_check_counts, Counts0),
+    count_case(Counts0, Offending, Obs, Extra, MaxCx, Counts),
+    nb_setval(nmr_check_counts, Counts).
+
+%   case_outcome(+Static, +Observed, +Cycle, -Extra, -Outcome): Outcome is
+%   ext(LitSets), the literals of the extensions considered, or
+%   conflict(L, CL) when Cl(W_obs) is inconsistent.
+
+case_outcome(Static, OK-Obs, Cycle, Extra, Outcome) :-
     (   Cycle == absent
     ->  Extra = []
     ;   Extra = [Cycle]
     ),
     closure_state(Static, OK-Obs, Extra, R),
     (   R = ok(S0)
-    ->  nb_getval(nmr_check_extensions, Mode),
-        case_extensions(Mode, S0, LitLists),
-        findall(Off, ( member(Lits, LitLists),
-                       violations(Kind, Lits, Offs),
-                       member(Off, Offs) ), Offending0),
-        sort(Offending0, Offending)
+    ->  case_extensions(S0, LitSets),
+        Outcome = ext(LitSets)
     ;   release(R),
         R = conflict(L, _, CL, _, _),
-        (   Kind == consistency,
-            \+ allowed_inconsistency(Allowances, Obs, Extra)
-        ->  ( CL == none -> Offending = [[L]] ; Offending = [[L, CL]] )
-        ;   Offending = []
-        )
-    ),
-    nb_getval(nmr_check_counts, counts(E0, V0, C0)),
+        Outcome = conflict(L, CL)
+    ).
+
+offending(Kind, ext(LitSets), _, _, _, Offending) :-
+    foldl([Lits, O0, O]>>( violations(Kind, Lits, O1),
+                           append(O0, O1, O) ), LitSets, [], Offending0),
+    sort(Offending0, Offending).
+offending(Kind, conflict(L, CL), Allowances, Obs, Extra, Offending) :-
+    (   Kind == consistency,
+        \+ allowed_inconsistency(Allowances, Obs, Extra)
+    ->  ( CL == none -> Offending = [[L]] ; Offending = [[L, CL]] )
+    ;   Offending = []
+    ).
+
+count_case(counts(E0, V0, C0), Offending, Obs, Extra, MaxCx,
+           counts(E, V, C)) :-
     E is E0 + 1,
     length(Offending, NV),
     V is V0 + NV,
     (   Offending = [First|_], length(C0, NC), NC < MaxCx
     ->  C = [cx(Obs, Extra, First)|C0]
     ;   C = C0
-    ),
-    nb_setval(nmr_check_counts, counts(E, V, C)).
-
-%   case_extensions(+Mode, +State0, -LiteralLists): the literals of the
-%   priority extension above State0 (Mode priority), or of every extension
-%   (Mode all, nmr_check --all-extensions); State0 is released.  A case
-%   with more than max_case_extensions/1 extensions is an error, not a
-%   case half checked.
-
-case_extensions(priority, S0, [Lits]) :-
-    priority_extension(S0, S),
-    state_literals(S, Lits),
-    release(S).
-case_extensions(all, S0, LitLists) :-
-    max_case_extensions(Max),
-    all_extensions(S0, Max, found(States, More)),
-    maplist(state_literals, States, LitLists),
-    release(S0),
-    (   More == true
-    ->  format(string(Msg), "a case has more than ~D extensions: --all-extensions cannot check every one", [Max]),
-        throw(nmr_error(resource, Msg))
-    ;   true
     ).
 
-max_case_extensions(10000).
+%   case_extensions(+S0, -LitSets): the literals of the priority extension
+%   of Cl(W_obs) = S0, or of each of its extensions with the option
+%   all_extensions(true).  A case with more than max_extensions/1
+%   extensions leaves the property undecided.
+
+case_extensions(S0, LitSets) :-
+    (   nb_getval(nmr_check_all_extensions, true)
+    ->  max_extensions(Max),
+        all_extensions(S0, Max, found(States, More)),
+        maplist(state_literals, States, LitSets),
+        release(S0),
+        (   More == true
+        ->  nb_getval(nmr_check_more, U0),
+            format(atom(W), "a case has more than ~D extensions", [Max]),
+            (   memberchk(W, U0)
+            ->  true
+            ;   nb_setval(nmr_check_more, [W|U0])
+            )
+        ;   true
+        )
+    ;   priority_extension(S0, S),
+        state_literals(S, Lits),
+        release(S),
+        LitSets = [Lits]
+    ).
+
+max_extensions(1000).
 
 allowed_inconsistency(Allowances, Obs, Extra) :-
     static_literals(Static),
@@ -884,6 +1246,12 @@ violations(at_most_one, Lits, Offending) :-
     findall(do_safe(A), member(do_safe(A), Lits), Safe),
     (   Safe = [_, _|_]
     ->  Offending = [Safe]
+    ;   Offending = []
+    ).
+violations(fallback(C), Lits, Offending) :-
+    (   memberchk(decision_failure(C), Lits),
+        \+ member(do_safe(_), Lits)
+    ->  Offending = [[decision_failure(C)]]
     ;   Offending = []
     ).
 violations(fallback, Lits, Offending) :-

@@ -661,12 +661,16 @@ class Engine::Impl {
         !PL_cons_list(args + 3, option2, args + 3)) {
       return Malformed("check");
     }
-    term_t option3 = PL_new_term_ref();
-    functor_t all = PL_new_functor(PL_new_atom("all_extensions"), 1);
-    if (!PL_unify_term(option3, PL_FUNCTOR, all, PL_ATOM,
-                       PL_new_atom(options.all_extensions ? "true" : "false")) ||
-        !PL_cons_list(args + 3, option3, args + 3)) {
-      return Malformed("check");
+    for (auto [flag, name] :
+         {std::pair{options.all_extensions, "all_extensions"},
+          std::pair{options.brute_force, "brute_force"}}) {
+      if (!flag) continue;
+      term_t on = PL_new_term_ref();
+      functor_t f = PL_new_functor(PL_new_atom(name), 1);
+      if (!PL_unify_term(on, PL_FUNCTOR, f, PL_ATOM, PL_new_atom("true")) ||
+          !PL_cons_list(args + 3, on, args + 3)) {
+        return Malformed("check");
+      }
     }
     term_t reply = 0;
     if (Expected<void> ok = Call("nmr_engine", "api_check", 5, args, &reply);

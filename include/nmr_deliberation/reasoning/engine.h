@@ -112,9 +112,12 @@ struct CheckOptions {
   // A property with more cases left after pruning is not decided.
   std::uint64_t max_cases = 2'000'000;
   std::size_t max_counterexamples = 3;  // kept per property
-  // Every extension of a case must satisfy a property, not only the
-  // priority one (nmr_check --all-extensions).
+  // The properties must hold in every extension of a case, not only in
+  // the priority one.
   bool all_extensions = false;
+  // Every case of the space evaluated, without proof, cone or classes:
+  // the reference the pruned decision is tested against (small spaces).
+  bool brute_force = false;
 };
 
 struct Counterexample {

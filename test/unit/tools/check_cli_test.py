@@ -25,6 +25,12 @@ ENTAILED = ["p_never_georeferenced", "p_no_transect_unlocalized",
             "p_temp_surface", "p_water", "p_camera", "p_transect_failed",
             "p_energy", "p_stopped", "p_done", "p_dive_elsewhere"]
 
+# The bounds on the cases of one property in the tests over the whole AUV
+# contract: the built-in checks keep 10^8 cases and more, which no test
+# can evaluate; p_water on a broken s_water keeps about 7,600.
+CI_MAX_CASES = "2000"
+BROKEN_MAX_CASES = "20000"
+
 
 def path(*parts):
     return os.path.join(SOURCE, *parts)
@@ -35,12 +41,13 @@ def auv_rules(folder=None):
                                          "[0-9]*.pl")))
 
 
-def check(*args, rules=None, properties=None, contract=None):
+def check(*args, rules=None, properties=None, contract=None, mission=None):
     command = [NMR_CHECK, "--json",
                "--contract", contract or path("config", "contract", "auv.yaml"),
                "--properties", properties or path("rules", "auv", "properties",
                                                   "safety.pl"),
-               "--mission", path("config", "missions", "two_transects.yaml"),
+               "--mission", mission or path("config", "missions",
+                                            "two_transects.yaml"),
                *args, *(rules if rules is not None else auv_rules())]
     done = subprocess.run(command, capture_output=True, text=True, timeout=900)
     return done.returncode, done.stdout, done.stderr
@@ -60,14 +67,98 @@ class NmrCheckTest(unittest.TestCase):
         return handle.name
 
     def test_shipped_properties_do_not_fail(self):
-        code, out, err = check()
-        # 0: all hold; 2: none fails, some undecided over the whole space.
+        # The whole shipped file is not decided in a test's time yet
+        # (doc/rule_designers.md): a property whose cases after pruning
+        # exceed CI_MAX_CASES is undecided (exit 2); none may fail, and
+        # the properties the W rules entail are proved without a case.
+        code, out, err = check("--max-cases", CI_MAX_CASES)
         self.assertIn(code, (0, 2), err)
         by_label = results(out)
+        self.assertEqual(len(by_label), 21)
         for label in ENTAILED:
             self.assertEqual(by_label[label]["verdict"], "holds", label)
+            self.assertEqual(by_label[label]["evaluated"], 0, label)
         for label, result in by_label.items():
-            self.assertNotEqual(result["verdict"], "fails", label)
+            self.assertIn(result["verdict"], ("holds", "undecided"), label)
+
+    def test_pruned_and_brute_force_agree(self):
+        """The proof, the cones, the classes, the branches of the cycle's
+        literal and the reachability pruning decide as evaluating every
+        case does, over small_contract.yaml, on theories where some
+        properties hold and some fail, in the priority extension and in
+        every extension."""
+        data = path("test", "data", "check")
+        theory = os.path.join(data, "safety.pl")
+        with open(theory) as handle:
+            text = handle.read()
+        broken_text = text.replace(
+            "d_shut   :: sensor_failed :> do_safe(shut_down).",
+            "d_shut   :: sensor_failed, on_surface :> do_safe(shut_down).")
+        self.assertNotEqual(broken_text, text)
+        broken = self.write(broken_text)
+        choice = self.write(
+            "d_alarm :: resource(sensor, failure) :> alarm.\n"
+            "d_quiet :: resource(mode, surface) :> ~alarm.\n"
+            "s_alarm :: alarm -> do_safe(surface).\n"
+            "o_low   :: data(battery, B), B < 30 -> low.\n"
+            "d_hold  :: low :> do_safe(hold).\n"
+            "s_prec  :: do_safe(surface) -> ~do_safe(hold).\n"
+            "v_next  :: next_action(A) :> do_safe(A).\n"
+            "c_deep  :: resource(mode, underwater), next_action(dive) -> false.\n")
+        choice_properties = self.write(
+            "p_alarm :: resource(sensor, failure) -> do_safe(surface).\n"
+            "p_low   :: low, ~alarm -> do_safe(hold).\n"
+            "p_dive  :: next_action(dive) -> do_safe(dive).\n")
+        properties = os.path.join(data, "safety_properties.pl")
+        seen = set()
+        for rules, props in ((theory, properties), (broken, properties),
+                             (choice, choice_properties)):
+            for mode in ([], ["--all-extensions"]):
+                verdicts = []
+                for method in ([], ["--brute-force"]):
+                    code, out, err = check(
+                        *mode, *method, rules=[rules], properties=props,
+                        contract=os.path.join(data, "small_contract.yaml"),
+                        mission=os.path.join(data, "small_mission.yaml"))
+                    self.assertIn(code, (0, 1), err)
+                    verdicts.append({label: r["verdict"] for label, r
+                                     in results(out).items()})
+                self.assertEqual(verdicts[0], verdicts[1],
+                                 "%s %s" % (rules, mode))
+                seen.update(verdicts[0].values())
+                if rules == theory and not mode:
+                    self.assertEqual(verdicts[0], {
+                        "p_shut": "holds", "p_surf": "fails",
+                        "p_no_dive": "holds", "p_dive_60": "fails",
+                        "p_hold": "fails", "p_failed": "holds",
+                        "p_step": "fails", "p_band": "fails",
+                        "at_most_one_do_safe": "holds", "fallback": "holds",
+                        "consistency": "holds"})
+                if rules == broken:
+                    self.assertEqual(verdicts[0]["p_shut"], "fails")
+        self.assertEqual(seen, {"holds", "fails"})
+
+    def test_all_extensions_sees_the_other_choice(self):
+        rules = self.write(
+            "d_alarm :: resource(sensor, failure) :> alarm.\n"
+            "d_quiet :: resource(mode, surface) :> ~alarm.\n"
+            "s_alarm :: alarm -> do_safe(surface).\n"
+            "f_hold  :: decision_failure(C) :> do_safe(hold).\n"
+            "s_prec  :: do_safe(surface) -> ~do_safe(hold).\n")
+        properties = self.write(
+            "p_alarm :: resource(sensor, failure) -> do_safe(surface).\n")
+        data = path("test", "data", "check")
+        args = dict(rules=[rules], properties=properties,
+                    contract=os.path.join(data, "small_contract.yaml"),
+                    mission=os.path.join(data, "small_mission.yaml"))
+        code, out, err = check(**args)
+        self.assertEqual(code, 0, err)
+        code, out, err = check("--all-extensions", **args)
+        self.assertEqual(code, 1, err)
+        alarm = results(out)["p_alarm"]
+        self.assertEqual(alarm["verdict"], "fails")
+        self.assertIn("resource(mode,surface)",
+                      alarm["counterexamples"][0]["observations"])
 
     def test_broken_safety_rule_gives_a_counterexample(self):
         folder = tempfile.mkdtemp()
@@ -85,8 +176,14 @@ class NmrCheckTest(unittest.TestCase):
             handle.write(broken)
         cx_dir = tempfile.mkdtemp()
         self.addCleanup(shutil.rmtree, cx_dir)
+        # p_water alone: the other properties do not read s_water's
+        # conclusion differently, and the run stays short.
+        properties = self.write(
+            "p_water :: resource(water_ingress, detected) -> "
+            "do_safe(shut_down).\n")
         code, out, err = check("--counterexamples", cx_dir,
-                               rules=auv_rules(folder))
+                               "--max-cases", BROKEN_MAX_CASES,
+                               rules=auv_rules(folder), properties=properties)
         self.assertEqual(code, 1, err)
         water = results(out)["p_water"]
         self.assertEqual(water["verdict"], "fails")
