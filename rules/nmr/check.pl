@@ -46,9 +46,15 @@ To keep the space small, for each property:
      the midpoints between them and its bounds;
   4. the pruning: a value of a slot with which the property's body is not
      in the possible closure (that slot fixed to it) is never tried;
-  5. the remaining cases are evaluated, the slot `cycle` innermost: the
-     closure of the observations is kept while only what the cycle adds
-     changes (nmr_extension keeps it as a level).
+  5. the bounds: the subspace is split one slot at a time, and each part
+     is settled without evaluating a case when two bounds on the priority
+     extensions of all its cases decide the property (the literals every
+     case derives, the literals some case may derive; the section
+     "bounds" below), or when the cycle adds its literal to none of its
+     cases;
+  6. the parts left open with at most 16 cases are evaluated, the slot
+     `cycle` innermost: the closure of the observations is kept while
+     only what the cycle adds changes (nmr_extension keeps it as a level).
 */
 
 :- use_module(library(lists)).
@@ -57,12 +63,13 @@ To keep the space small, for each property:
 :- use_module(library(ordsets)).
 :- use_module(library(assoc)).
 :- use_module(library(aggregate)).
+:- use_module(library(heaps)).
 :- use_module(syntax).
 :- use_module(loader).
 :- use_module(extension).
 :- use_module(engine_state).
 
-:- dynamic poss/1, inst/4, threshold/2.
+:- dynamic poss/1, inst/4, inst_cmps/4, threshold/2.
 
 %!  check_theory(+TheoryFiles, +PropertyFile, +Space, +Options, -Report)
 %!      is det.
@@ -118,6 +125,8 @@ rule_r(rule(Kind, Label, File, Line, Body, Head),
 cleanup :-
     retractall(poss(_)),
     retractall(inst(_, _, _, _)),
+    retractall(inst_cmps(_, _, _, _)),
+    retractall(forward_memo(_, _)),
     retractall(threshold(_, _)),
     retractall(req(_, _)),
     retractall(reach_memo(_, _)),
@@ -156,6 +165,8 @@ static_literals(Static) :-
 possible_closure(Rules, Static, Space, Fixed) :-
     retractall(poss(_)),
     retractall(inst(_, _, _, _)),
+    retractall(inst_cmps(_, _, _, _)),
+    retractall(forward_memo(_, _)),
     retractall(threshold(_, _)),
     forall(member(L, Static), add_poss(L)),
     findall(L, ( member(Slot, Space), slot_seed(Slot, Fixed, L) ), Seeds),
@@ -211,6 +222,13 @@ record_instance(Label, Kind, Head, Body) :-
     (   inst(Label, Kind, Head, Lits)
     ->  true
     ;   assertz(inst(Label, Kind, Head, Lits)),
+        % The comparisons over numbers, for the bounds of a subspace
+        % where the numbers are known.
+        findall(G, ( member(cmp(G), Body), has_placeholder(G) ), Cmps),
+        (   Cmps == []
+        ->  true
+        ;   assertz(inst_cmps(Label, Head, Lits, Cmps))
+        ),
         (   Head == false
         ->  true
         ;   add_poss(Head)
@@ -271,6 +289,7 @@ property_atoms(user(Body, Head), Atoms) :-
                  possible_instance(L),
                  atom_of(L, A) ), As),
     sort(As, Atoms).
+property_atoms(do_safe_pair(X, Y), [X, Y]).
 property_atoms(at_most_one, Atoms) :-
     findall(A, ( possible_instance(do_safe(X)), A = do_safe(X) ), As),
     sort(As, Atoms).
@@ -361,6 +380,16 @@ head_instance(A, Kind, Label, IKind, H, Lits) :-
 %   constraint (a W rule whose head is false) that one of them meets.
 
 forward_closure(C, Atoms) :-
+    (   forward_memo(C, Atoms0)
+    ->  Atoms = Atoms0
+    ;   forward_closure_(C, Atoms0),
+        assertz(forward_memo(C, Atoms0)),
+        Atoms = Atoms0
+    ).
+
+:- dynamic forward_memo/2.
+
+forward_closure_(C, Atoms) :-
     forward_walk([C], [], Lits),
     findall(A, ( member(L, Lits), atom_of(L, A)
                ; inst(_, w, false, Body), member(L, Lits),
@@ -603,14 +632,19 @@ closure_tables :-
 
 decide_branch(Rules, Static, Space, ObsSpace, Reach, Allowances, Options,
               Open, C, A0, A) :-
+    nb_setval(nmr_check_branch, C),
     use_closure(Rules, Static, Space, [cycle=C]),
+    bounds_prepare(B),
+    nb_setval(nmr_check_bounds, B),
     (   nb_getval(nmr_check_all_extensions, true)
     ->  nb_setval(nmr_check_cone_mode, all_extensions)
     ;   nb_setval(nmr_check_cone_mode, priority)
     ),
+    retractall(unreached_memo(_, _)),
     foldl(property_branch(Rules, Static, Space, ObsSpace, Reach, Allowances,
                           Options, C),
           Open, A0, A),
+    retractall(unreached_memo(_, _)),
     retractall(closure_cache(_, _)).
 
 %   property_branch(..., +C, +Property, +A0, -A): the cases of the branch
@@ -645,7 +679,7 @@ property_branch(Rules, Static, Space, ObsSpace, Reach, Allowances, Options,
             Fixed = [cycle=C]
         ),
         Ctx = ctx(Rules1, Static, Space, ObsSpace, Reach, Allowances, Options),
-        decide_node(Ctx, C, Fixed, Kind),
+        settle_branch(Ctx, C, Fixed, Kind),
         use_closure(Rules, Static, Space, [cycle=C]),
         nb_getval(nmr_check_counts, counts(E, V, Cx)),
         nb_getval(nmr_check_more, U),
@@ -662,7 +696,33 @@ property_branch(Rules, Static, Space, ObsSpace, Reach, Allowances, Options,
 %   are evaluated.
 
 decide_node(Ctx, C, Fixed, Kind) :-
-    Ctx = ctx(Rules, Static, Space, ObsSpace, Reach, Allowances, Options),
+    node_values(Ctx, C, Fixed, Kind, SlotValues, ConeCount, Evaluate),
+    Ctx = ctx(Rules, Static, Space, _, Reach, Allowances, Options),
+    split_bound(Split),
+    option_value(Options, max_cases, 2000000, Max),
+    (   Evaluate > Split,
+        split_slot(SlotValues, Fixed, Id, Vs)
+    ->  forall(member(V, Vs),
+               ( Fixed1 = [Id=V|Fixed],
+                 use_closure(Rules, Static, Space, Fixed1),
+                 decide_node(Ctx, C, Fixed1, Kind) )),
+        use_closure(Rules, Static, Space, Fixed)
+    ;   add_cone_count(ConeCount),
+        (   Evaluate > Max
+        ->  undecided_node(Fixed, SlotValues, Evaluate, Max)
+        ;   option_value(Options, max_counterexamples, 3, MaxCx),
+            evaluate_branch(C, SlotValues, Reach, Static, Kind, Allowances,
+                            MaxCx)
+        )
+    ).
+
+%   node_values(+Ctx, +C, +Fixed, +Kind, -SlotValues, -ConeCount,
+%   -Evaluate): the values of each slot to try in the subspace Fixed (the
+%   possible closure of that subspace in force), the number of its cases
+%   in the cone, and the number left after the required literals.
+
+node_values(Ctx, C, Fixed, Kind, SlotValues, ConeCount, Evaluate) :-
+    Ctx = ctx(_, _, _, ObsSpace, Reach, _, _),
     property_atoms(Kind, Atoms),
     cone(Kind, Atoms, Cone1),
     (   C == absent
@@ -677,29 +737,185 @@ decide_node(Ctx, C, Fixed, Kind) :-
     maplist(fixed_slot(Fixed, Required), Space1, Values1, Values),
     product_of(Values00, ConeCount),
     pairs_keys_values(SlotValues, Space1, Values),
-    product_of(Values, Evaluate),
-    split_bound(Split),
+    product_of(Values, Evaluate).
+
+add_cone_count(N) :-
+    nb_getval(nmr_check_cone_count, N0),
+    N1 is N0 + N,
+    nb_setval(nmr_check_cone_count, N1).
+
+undecided_node(Where, SlotValues, Evaluate, Max) :-
+    largest_slots(SlotValues, Largest),
+    format(atom(W), "~w: ~D cases left after pruning, above the bound of ~D (--max-cases); the largest slots: ~w",
+           [Where, Evaluate, Max, Largest]),
+    nb_getval(nmr_check_more, U0),
+    nb_setval(nmr_check_more, [W|U0]).
+
+%   settle_branch(+Ctx, +C, +Fixed, +Kind): the cases of the branch C,
+%   split one slot at a time while the bounds (below) leave the subspace
+%   open: a settled subspace is not evaluated, one of at most 16 cases is.
+%   The slot split next is the one nearest the literals that left it open
+%   (see nearest_slot/3).  "At most one do_safe" is one check per pair of
+%   do_safe literals.  With --all-extensions, and for
+%   decision_failure(inconsistent_observations) (one case), the cases are
+%   decided by decide_node/4 alone.
+
+settle_branch(Ctx, C, Fixed, Kind) :-
+    (   nb_getval(nmr_check_all_extensions, true)
+    ;   C == decision_failure(inconsistent_observations)
+    ),
+    !,
+    decide_node(Ctx, C, Fixed, Kind).
+settle_branch(Ctx, C, Fixed, at_most_one) :-
+    !,
+    % One check per pair of do_safe literals that may hold together: each
+    % has the cone of its two literals only.
+    nb_getval(nmr_check_bounds, bd(_, _, _, _, _, Safe, _, _)),
+    nb_setval(nmr_check_nodes, 0),
+    catch(forall(( append(_, [X|Rest], Safe), member(Y, Rest) ),
+                 settle_cases(Ctx, C, Fixed, do_safe_pair(X, Y))),
+          nmr_check_budget(Nodes, Kind),
+          budget_undecided(C, Kind, Nodes)).
+settle_branch(Ctx, C, Fixed, Kind) :-
+    nb_setval(nmr_check_nodes, 0),
+    catch(settle_cases(Ctx, C, Fixed, Kind),
+          nmr_check_budget(Nodes, _),
+          budget_undecided(C, Kind, Nodes)).
+
+%   settle_cases(+Ctx, +C, +Fixed, +Kind): the cases of the subspace
+%   Fixed in the branch C.
+
+settle_cases(Ctx, C, Fixed, Kind) :-
+    node_values(Ctx, C, Fixed, Kind, SlotValues, ConeCount, _),
+    add_cone_count(ConeCount),
+    nb_getval(nmr_check_bounds, BF),
+    (   Kind == consistency
+    ->  bounds_prepare(B)            % the W rules only, in force
+    ;   B = BF
+    ),
+    required_literals(Kind, Required),
+    settle_tree(t(Ctx, B, BF, Required, C, Kind), SlotValues).
+
+%   The parts one property may split into in one branch (all its pairs
+%   for at_most_one): a hundredth of --max-cases (each is tried with its
+%   bounds, as costly as a few cases).  Over it, the property is undecided
+%   in that branch.
+
+node_budget(Options, Budget) :-
     option_value(Options, max_cases, 2000000, Max),
-    (   Evaluate > Split,
-        split_slot(SlotValues, Fixed, Id, Vs)
-    ->  forall(member(V, Vs),
-               ( Fixed1 = [Id=V|Fixed],
-                 use_closure(Rules, Static, Space, Fixed1),
-                 decide_node(Ctx, C, Fixed1, Kind) )),
-        use_closure(Rules, Static, Space, Fixed)
-    ;   nb_getval(nmr_check_cone_count, N0),
-        N is N0 + ConeCount,
-        nb_setval(nmr_check_cone_count, N),
-        (   Evaluate > Max
-        ->  largest_slots(SlotValues, Largest),
-            format(atom(W), "~w: ~D cases left after pruning, above the bound of ~D (--max-cases); the largest slots: ~w",
-                   [Fixed, Evaluate, Max, Largest]),
-            nb_getval(nmr_check_more, U0),
-            nb_setval(nmr_check_more, [W|U0])
-        ;   option_value(Options, max_counterexamples, 3, MaxCx),
-            evaluate_branch(C, SlotValues, Reach, Static, Kind, Allowances,
-                            MaxCx)
+    Budget is max(50, Max // 100).
+
+count_node(Options, Kind) :-
+    nb_getval(nmr_check_nodes, N0),
+    N is N0 + 1,
+    nb_setval(nmr_check_nodes, N),
+    node_budget(Options, Budget),
+    (   N > Budget
+    ->  throw(nmr_check_budget(Budget, Kind))
+    ;   true
+    ).
+
+budget_undecided(C, Kind, Budget) :-
+    (   Kind = do_safe_pair(X, Y)
+    ->  format(atom(W), "~w, the pair ~w and ~w: more than ~D subspaces split in the branch, above a hundredth of --max-cases",
+               [C, X, Y, Budget])
+    ;   format(atom(W), "~w: more than ~D subspaces split, above a hundredth of --max-cases",
+               [C, Budget])
+    ),
+    nb_getval(nmr_check_more, U0),
+    nb_setval(nmr_check_more, [W|U0]).
+
+settle_tree(T, SlotValues) :-
+    T = t(Ctx, B, BF, Required, C, Kind),
+    Ctx = ctx(_, _, _, _, _, _, Options0),
+    count_node(Options0, Kind),
+    product_of_values(SlotValues, N),
+    (   N =:= 0
+    ->  Verdict = settled
+    ;   settled(B, BF, Kind, C, SlotValues, Required, Verdict)
+    ),
+    (   Verdict == settled
+    ->  true
+    ;   N > 16,
+        Verdict = open(Focus),
+        atom_depths(Focus, Depth),
+        nearest_slot(SlotValues, Depth, Slot)
+    ->  forall(narrowed(SlotValues, Slot, SlotValues1),
+               settle_tree(T, SlotValues1))
+    ;   Ctx = ctx(_, Static, _, _, ReachCone, Allowances, Options),
+        option_value(Options, max_cases, 2000000, Max),
+        option_value(Options, max_counterexamples, 3, MaxCx),
+        (   N > Max
+        ->  undecided_node(C, SlotValues, N, Max)
+        ;   evaluate_branch(C, SlotValues, ReachCone, Static, Kind,
+                            Allowances, MaxCx)
         )
+    ).
+
+product_of_values(SlotValues, N) :-
+    pairs_values(SlotValues, Lists),
+    product_of(Lists, N).
+
+narrowed(SlotValues, Slot, SlotValues1) :-
+    memberchk(Slot-Vs, SlotValues),
+    member(V, Vs),
+    narrow_slot(SlotValues, Slot, V, SlotValues1).
+
+narrow_slot([], _, _, []).
+narrow_slot([S-Vs0|T0], Slot, V, [S-Vs|T]) :-
+    (   S == Slot -> Vs = [V] ; Vs = Vs0 ),
+    narrow_slot(T0, Slot, V, T).
+
+%   nearest_slot(+SlotValues, +Depth, -Slot): of the slots with two values
+%   or more, the one whose literals reach the focus in the fewest rule
+%   steps (four more for a slot of more than eight values), then the one
+%   of fewest values.
+
+nearest_slot(SlotValues, Depth, Slot) :-
+    findall(K-N-S, ( member(S-Vs, SlotValues),
+                     length(Vs, N), N > 1,
+                     slot_depth(S, Vs, Depth, D),
+                     % A slot of many values is split late: each of its
+                     % values repeats the whole subtree below.
+                     (   N > 8 -> K is D + 4 ; K = D ) ), Cands),
+    Cands \== [],
+    msort(Cands, [_-_-Slot|_]).
+
+slot_depth(S, Vs, Depth, D) :-
+    findall(D0, ( member(V, Vs), V \== absent,
+                  value_literal(S, V, L), atom_of(L, A),
+                  get_assoc(A, Depth, D0) ), Ds),
+    (   Ds == [] -> D = 1000000 ; min_list(Ds, D) ).
+
+value_literal(one(_, _), V, V).
+value_literal(any(_, L), _, L).
+value_literal(number(Id, Form, Vars, _, _), _, L) :-
+    copy_term(Form-Vars, L-Ps),
+    number_placeholders(Ps, Id, 1).
+
+%   atom_depths(+Atoms, -Depth): the number of rule steps from each atom
+%   the property's atoms depend on to them (backwards over the rule
+%   instances of the possible closure in force).
+
+atom_depths(Atoms, Depth) :-
+    empty_assoc(E),
+    findall(A-0, member(A, Atoms), Q),
+    depth_walk(Q, [], E, Depth).
+
+depth_walk([], [], D, D) :- !.
+depth_walk([], Next, D0, D) :-
+    !,
+    reverse(Next, Q),
+    depth_walk(Q, [], D0, D).
+depth_walk([A-N|Q], Next0, D0, D) :-
+    (   get_assoc(A, D0, _)
+    ->  depth_walk(Q, Next0, D0, D)
+    ;   put_assoc(A, D0, N, D1),
+        N1 is N + 1,
+        findall(P-N1, ( ( H = A ; H = ~(A) ), inst(_, _, H, Lits),
+                        member(L, Lits), atom_of(L, P) ), Ps),
+        append(Ps, Next0, Next1),
+        depth_walk(Q, Next1, D1, D)
     ).
 
 split_bound(20000).
@@ -737,12 +953,15 @@ split_slot(SlotValues, Fixed, Id, Vs) :-
 
 use_closure(Rules, Static, Space, Fixed) :-
     msort(Fixed, Key),
-    (   closure_cache(Key, snap(P, I, T, N, R, S))
+    (   closure_cache(Key, snap(P, I, T, N, R, S, IC))
     ->  retractall(poss(_)), retractall(inst(_, _, _, _)),
+        retractall(inst_cmps(_, _, _, _)), retractall(forward_memo(_, _)),
         retractall(threshold(_, _)), retractall(needs(_, _)),
         retractall(req(_, _)),
         forall(member(X, P), assertz(poss(X))),
         forall(member(inst(A1, A2, A3, A4), I), assertz(inst(A1, A2, A3, A4))),
+        forall(member(inst_cmps(A1, A2, A3, A4), IC),
+               assertz(inst_cmps(A1, A2, A3, A4))),
         forall(member(threshold(A1, A2), T), assertz(threshold(A1, A2))),
         forall(member(needs(A1, A2), N), assertz(needs(A1, A2))),
         forall(member(req(A1, A2), R), assertz(req(A1, A2))),
@@ -751,11 +970,12 @@ use_closure(Rules, Static, Space, Fixed) :-
         closure_tables,
         findall(X, poss(X), P),
         findall(inst(A1, A2, A3, A4), inst(A1, A2, A3, A4), I),
+        findall(inst_cmps(A1, A2, A3, A4), inst_cmps(A1, A2, A3, A4), IC),
         findall(threshold(A1, A2), threshold(A1, A2), T),
         findall(needs(A1, A2), needs(A1, A2), N),
         findall(req(A1, A2), req(A1, A2), R),
         nb_getval(nmr_check_seeds, S),
-        assertz(closure_cache(Key, snap(P, I, T, N, R, S)))
+        assertz(closure_cache(Key, snap(P, I, T, N, R, S, IC)))
     ).
 
 %   cycle_allowed(+Required, +C): the literals every derivation of the
@@ -807,7 +1027,7 @@ evaluate_branch(decision_failure(inconsistent_observations), SlotValues, _,
     ;   true
     ).
 evaluate_branch(C, SlotValues, Reach, Static, Kind, Allowances, MaxCx) :-
-    partition([S-_]>>slot_in_cone(Reach, S), SlotValues, Outer, Inner),
+    partition(slot_value_in_cone(Reach), SlotValues, Outer, Inner),
     pairs_values(Outer, OuterLists),
     pairs_values(Inner, InnerLists),
     given_key(static, SK),
@@ -820,6 +1040,9 @@ evaluate_branch(C, SlotValues, Reach, Static, Kind, Allowances, MaxCx) :-
                     next_given_key(observed, OK),
                     evaluate_case(SK-Static, OK-Obs, C, Kind, Allowances,
                                   MaxCx) ))).
+
+slot_value_in_cone(Cone, S-_) :-
+    slot_in_cone(Cone, S).
 
 slot_in_cone(Cone, one(_, Ls)) :- member(L, Ls), in_cone(Cone, L), !.
 slot_in_cone(Cone, any(_, L)) :- in_cone(Cone, L).
@@ -847,6 +1070,584 @@ reachable_memo(Static, Obs) :-
         assertz(reach_memo(Key, R))
     ),
     R == true.
+
+%   --- bounds: what every case of a subspace derives, or may --------------
+
+%   A subspace (each slot left to a list of its values) is settled when
+%   two bounds of its priority extensions decide the property for all of
+%   its cases at once, no case evaluated:
+%
+%     - the possible literals, each with its rank: the least, over its
+%       derivations from the subspace's possible slot literals, of the
+%       largest default index the derivation uses (0: W rules only).  An
+%       instance of a default whose consequent's complement is certain
+%       never applies, and derives nothing;
+%     - the certain literals: the closure under the W rules of the static
+%       facts, the slot literals every case has and those every case the
+%       property is about has (its required literals), then of the
+%       consequents of the default instances that apply in every case.  An
+%       instance applies in every case when its prerequisite is certain
+%       without any default of a larger index (so it waits from before any
+%       such default is tried, and is tried first) and nothing possible
+%       with the defaults up to its own index can contradict what its
+%       consequent derives by W rules.  Numbers are never certain: an
+%       instance over a datum only ever is possible.
+%
+%   Both are computed alternately until the certain literals stay the
+%   same; each round keeps them sound, since a default instance left out of
+%   the possible literals is one that cannot apply.  For a branch other
+%   than `absent`, the certain literals without the cycle's literal decide
+%   whether the cycle adds it at all: a certain do_safe there means it
+%   never does.
+
+%   bounds_prepare(-B): the rule instances of the possible closure in
+%   force, numbered: B = bd(Instances, PremiseIndex, NoPremise, Defaults,
+%   Counts, Safe, NumberIndex, Known), Defaults ordered by index, Counts
+%   the number of distinct premises of each instance, Safe the do_safe
+%   literals they conclude, NumberIndex the instances over each number
+%   slot, Known the state of those whose numbers are known (with_numbers/3).
+
+bounds_prepare(bd(Arr, PIdx, NoPrem, Defaults, Counts, Safe, PhIdx, E)) :-
+    findall(i(K, J, H, Ps, St),
+            ( inst(Label, K, H, Lits),
+              K \== property,          % a property's own instance
+              ( K == default -> default_index(Label, J) ; J = 0 ),
+              sort(Lits, Ps),
+              instance_status(Label, H, Lits, St) ),
+            Is),
+    Arr =.. [is|Is],
+    numbered(Is, 1, Numbered),
+    findall(P-Id, ( member(Id-i(_, _, _, Ps, _), Numbered), member(P, Ps) ),
+            Pairs0),
+    keysort(Pairs0, Pairs),
+    group_pairs_by_key(Pairs, Groups),
+    list_to_assoc(Groups, PIdx),
+    findall(Id, member(Id-i(_, _, _, [], _), Numbered), NoPrem),
+    findall(J-Id, member(Id-i(default, J, _, _, _), Numbered), Ds0),
+    keysort(Ds0, Ds),
+    pairs_values(Ds, Defaults),
+    findall(C, ( member(_-i(_, _, _, Ps, _), Numbered), length(Ps, C) ),
+            Counts),
+    findall(do_safe(A), member(i(_, _, do_safe(A), _, _), Is), Safe0),
+    sort(Safe0, Safe),
+    findall(S-Id, ( member(Id-i(_, _, _, _, ph(Ss, _)), Numbered),
+                    member(S, Ss) ), PhPairs0),
+    keysort(PhPairs0, PhPairs),
+    group_pairs_by_key(PhPairs, PhGroups),
+    list_to_assoc(PhGroups, PhIdx),
+    empty_assoc(E).
+
+%   instance_status(+Label, +Head, +Lits, -Status): `sure` for an instance
+%   free of numbers; ph(SlotIds, Comparisons) for one over the numbers of
+%   those slots, sure or impossible once they are known; `unknown` for
+%   one over a number computed from them.
+
+instance_status(Label, H, Lits, St) :-
+    (   inst_cmps(Label, H, Lits, Cmps) -> true ; Cmps = [] ),
+    findall(Id, sub_term('$n'(Id, _), H-Lits-Cmps), Ids0),
+    sort(Ids0, Ids),
+    (   Ids == []
+    ->  St = sure
+    ;   memberchk(unknown, Ids)
+    ->  St = unknown
+    ;   St = ph(Ids, Cmps)
+    ).
+
+%   with_numbers(+B0, +Subst, -B): B0 where the numbers of Subst
+%   (SlotId-Numbers pairs) are known: each instance over them only is
+%   sure or impossible (dead).
+
+with_numbers(B, [], B) :- !.
+with_numbers(B0, Subst, B) :-
+    B0 = bd(Arr, PIdx, NoPrem, Defaults, Counts, Safe, PhIdx, _),
+    findall(Id, ( member(S-_, Subst), get_assoc(S, PhIdx, Ids),
+                  member(Id, Ids) ), Touched0),
+    sort(Touched0, Touched),
+    findall(Id-State, ( member(Id, Touched),
+                        arg(Id, Arr, i(_, _, _, _, ph(Ss, Cmps))),
+                        forall(member(S, Ss), memberchk(S-_, Subst)),
+                        known_state(Cmps, Subst, State) ), Over0),
+    list_to_assoc(Over0, Over),
+    B = bd(Arr, PIdx, NoPrem, Defaults, Counts, Safe, PhIdx, Over).
+
+known_state(Cmps, Subst, State) :-
+    replace_numbers(Cmps, Subst, Gs),
+    (   forall(member(G, Gs), catch(G, _, fail))
+    ->  State = sure
+    ;   State = dead
+    ).
+
+replace_numbers(T0, Subst, T) :-
+    (   T0 = '$n'(Id, I), memberchk(Id-Ns, Subst)
+    ->  nth1(I, Ns, T)
+    ;   compound(T0)
+    ->  T0 =.. [F|As0],
+        maplist([A0, A]>>replace_numbers(A0, Subst, A), As0, As),
+        T =.. [F|As]
+    ;   T = T0
+    ).
+
+%   state(+B, +Id, -State): sure, possible or dead in the subspace.
+
+state(bd(Arr, _, _, _, _, _, _, Over), Id, State) :-
+    arg(Id, Arr, i(_, _, _, _, St)),
+    (   St == sure
+    ->  State = sure
+    ;   get_assoc(Id, Over, State0)
+    ->  State = State0
+    ;   State = possible
+    ).
+
+numbered([], _, []).
+numbered([X|Xs], N, [N-X|Ys]) :-
+    N1 is N + 1,
+    numbered(Xs, N1, Ys).
+
+premise_users(PIdx, L, Ids) :-
+    (   get_assoc(L, PIdx, Ids0)
+    ->  Ids = Ids0
+    ;   Ids = []
+    ).
+
+%   bounds(+B, +Possible, +Certain, -Sure, -Rank): the certain literals
+%   (an assoc) and the possible ones with their rank (an assoc).
+
+bounds(B, Possible, Certain, Sure, Rank) :-
+    list_to_assoc([], E),
+    w_close(B, Certain, E, Sure0),
+    append(Certain, Possible, Seeds),
+    bounds_rounds(4, B, Seeds, Certain, Sure0, Sure, Rank).
+
+bounds_rounds(N, B, Seeds, Certain, Sure0, Sure, Rank) :-
+    ranks(B, Seeds, Sure0, Rank0),
+    certain_sweep(B, Certain, Rank0, Sure1),
+    assoc_size(Sure0, N0),
+    assoc_size(Sure1, N1),
+    (   ( N1 =:= N0 ; N =< 1 )
+    ->  Sure = Sure1,
+        ranks(B, Seeds, Sure1, Rank)
+    ;   N2 is N - 1,
+        bounds_rounds(N2, B, Seeds, Certain, Sure1, Sure, Rank)
+    ).
+
+assoc_size(A, N) :-
+    assoc_to_keys(A, Ks),
+    length(Ks, N).
+
+%   ranks(+B, +Seeds, +Sure, -Rank): the least largest default index over
+%   the derivations of each possible literal (Dijkstra's order: a literal
+%   is final when taken from the heap with the smallest rank).
+
+ranks(B, Seeds, Sure, Rank) :-
+    B = bd(Arr, _, NoPrem, _, Counts, _, _, _),
+    Left =.. [c|Counts],
+    findall(0-L, member(L, Seeds), P0),
+    findall(J-H, ( member(Id, NoPrem), arg(Id, Arr, i(K, J, H, _, _)),
+                   \+ excluded(K, H, Sure), \+ state(B, Id, dead) ), P1),
+    append(P0, P1, Ps),
+    list_to_heap(Ps, Heap),
+    empty_assoc(R0),
+    rank_loop(Heap, B, Left, Sure, R0, Rank).
+
+excluded(default, H, Sure) :-
+    complement(H, C),
+    get_assoc(C, Sure, _).
+
+rank_loop(Heap0, B, Left, Sure, R0, Rank) :-
+    (   get_from_heap(Heap0, R, L, Heap1)
+    ->  (   get_assoc(L, R0, _)
+        ->  rank_loop(Heap1, B, Left, Sure, R0, Rank)
+        ;   put_assoc(L, R0, R, R1),
+            B = bd(Arr, PIdx, _, _, _, _, _, _),
+            premise_users(PIdx, L, Ids),
+            foldl(rank_fire(B, Arr, Left, Sure, R), Ids, Heap1, Heap2),
+            rank_loop(Heap2, B, Left, Sure, R1, Rank)
+        )
+    ;   Rank = R0
+    ).
+
+rank_fire(B, Arr, Left, Sure, R, Id, H0, H) :-
+    arg(Id, Left, N0),
+    N is N0 - 1,
+    nb_setarg(Id, Left, N),
+    (   N =:= 0,
+        arg(Id, Arr, i(K, J, Hd, _, _)),
+        \+ excluded(K, Hd, Sure),
+        \+ state(B, Id, dead)
+    ->  R1 is max(R, J),
+        add_to_heap(H0, R1, Hd, H)
+    ;   H = H0
+    ).
+
+%   w_close(+B, +Lits, +Set0, -Set): Set0 with Lits, closed under the W
+%   rule instances that are sure in the subspace.
+
+w_close(B, Lits, Set0, Set) :-
+    B = bd(Arr, _, NoPrem, _, _, _, _, _),
+    (   get_assoc('$facts', Set0, _)
+    ->  Start = Lits
+    ;   findall(H, ( member(Id, NoPrem), arg(Id, Arr, i(w, _, H, _, sure)) ),
+                Facts),
+        append(Lits, Facts, Start)
+    ),
+    put_assoc('$facts', Set0, true, Set1),
+    w_agenda(Start, B, Set1, Set).
+
+w_agenda([], _, Set, Set).
+w_agenda([L|Ls], B, Set0, Set) :-
+    (   get_assoc(L, Set0, _)
+    ->  w_agenda(Ls, B, Set0, Set)
+    ;   put_assoc(L, Set0, true, Set1),
+        B = bd(Arr, PIdx, _, _, _, _, _, _),
+        premise_users(PIdx, L, Ids),
+        findall(H, ( member(Id, Ids),
+                     arg(Id, Arr, i(w, _, H, Ps, _)),
+                     state(B, Id, sure),
+                     \+ get_assoc(H, Set1, _),
+                     forall(member(P, Ps), get_assoc(P, Set1, _)) ), New),
+        append(New, Ls, Next),
+        w_agenda(Next, B, Set1, Set)
+    ).
+
+%   certain_sweep(+B, +Certain, +Rank, -Sure): the certain literals, the
+%   default instances taken in the order of their index.
+
+certain_sweep(B, Certain, Rank, Sure) :-
+    empty_assoc(E),
+    w_close(B, Certain, E, Sure0),
+    B = bd(Arr, _, _, Defaults, _, _, _, _),
+    foldl(sweep_default(B, Arr, Rank), Defaults, Sure0, Sure).
+
+sweep_default(B, Arr, Rank, Id, S0, S) :-
+    arg(Id, Arr, i(default, J, H, Ps, _)),
+    (   state(B, Id, sure),
+        \+ get_assoc(H, S0, _),
+        complement(H, CH),
+        \+ get_assoc(CH, S0, _),
+        forall(member(P, Ps), get_assoc(P, S0, _)),
+        \+ may_contradict(B, H, rank(Rank, J))
+    ->  w_close(B, [H], S0, S)
+    ;   S = S0
+    ).
+
+%   may_contradict(+B, +Lits, +Present): what Lits derive by W rules, with
+%   the literals Present (rank(Rank, J): possible with the defaults up to
+%   index J; set(S): those of S), can meet a complement or a constraint.
+
+may_contradict(B, Lits0, Present) :-
+    (   is_list(Lits0) -> Lits = Lits0 ; Lits = [Lits0] ),
+    empty_assoc(E),
+    contradiction_walk(Lits, B, Present, E).
+
+present(rank(Rank, J), L) :-
+    get_assoc(L, Rank, R),
+    R =< J.
+present(set(S), L) :-
+    get_assoc(L, S, _).
+
+contradiction_walk([L|Ls], B, Present, Fwd0) :-
+    (   get_assoc(L, Fwd0, _)
+    ->  contradiction_walk(Ls, B, Present, Fwd0)
+    ;   (   L == false
+        ->  true
+        ;   complement(L, CL),
+            ( get_assoc(CL, Fwd0, _) ; present(Present, CL) )
+        ->  true
+        ;   put_assoc(L, Fwd0, true, Fwd1),
+            B = bd(Arr, PIdx, _, _, _, _, _, _),
+            premise_users(PIdx, L, Ids),
+            findall(H, ( member(Id, Ids),
+                         arg(Id, Arr, i(w, _, H, Ps, _)),
+                         \+ state(B, Id, dead),
+                         forall(member(P, Ps),
+                                ( get_assoc(P, Fwd1, _)
+                                ; present(Present, P) )) ), New),
+            append(New, Ls, Next),
+            contradiction_walk(Next, B, Present, Fwd1)
+        )
+    ).
+
+%   --- settling a subspace ---------------------------------------------
+
+%   node_seeds(+SlotValues, -Possible, -Certain): the slot literals some
+%   case of the subspace has, and those every case has (a datum's literal
+%   with its number placeholders: its comparisons are never certain).
+
+node_seeds(SlotValues, Possible, Certain) :-
+    node_seeds(SlotValues, Possible, Certain, _).
+
+node_seeds(SlotValues, Possible, Certain, Subst) :-
+    foldl(slot_seeds, SlotValues, []-[], Possible-Certain),
+    findall(Id-Ns, ( member(number(Id, Form, Vars, _, _)-[V], SlotValues),
+                     V \== absent,
+                     copy_term(Form-Vars, V-Ns) ), Subst).
+
+slot_seeds(one(_, _)-Vs, P0-C0, P-C) :-
+    exclude(==(absent), Vs, Ls),
+    append(Ls, P0, P),
+    (   Vs = [V], V \== absent -> C = [V|C0] ; C = C0 ).
+slot_seeds(any(_, L)-Vs, P0-C0, P-C) :-
+    (   memberchk(L, Vs) -> P = [L|P0] ; P = P0 ),
+    (   Vs == [L] -> C = [L|C0] ; C = C0 ).
+slot_seeds(number(Id, Form, Vars, _, _)-Vs, P0-C0, P-C) :-
+    (   member(V, Vs), V \== absent
+    ->  copy_term(Form-Vars, L-Ps),
+        number_placeholders(Ps, Id, 1),
+        P = [L|P0],
+        (   Vs = [_] -> C = [L|C0] ; C = C0 )
+    ;   P = P0,
+        C = C0
+    ).
+
+%   settled(+B, +BF, +Kind, +C, +SlotValues, +Required, -Verdict):
+%   Verdict is `settled` when every case of the subspace satisfies the
+%   property in the branch C, or the cycle adds C to none of them;
+%   otherwise open(Focus), Focus the atoms whose values left it open (the
+%   slot split next is the one nearest them).  B holds the rule instances
+%   the property is decided over, BF those of every rule (for the do_safe
+%   literals without C; B has the W rules only for the consistency check).
+
+settled(B0, BF0, Kind, C, SlotValues, Required, Verdict) :-
+    node_seeds(SlotValues, Possible, Certain0, Subst),
+    with_numbers(B0, Subst, B),
+    with_numbers(BF0, Subst, BF),
+    static_literals(Static),
+    % A literal of the cycle is certain only with C (E1), never without.
+    exclude(number_or_cycle, Required, Req),
+    append([Static, Certain0, Req], Certain1),
+    sort(Certain1, Certain),
+    (   C == absent
+    ->  bounds(B, Possible, Certain, Sure, Rank),
+        kind_verdict(Kind, B, Sure, Rank, Verdict)
+    ;   unreached(BF, Possible, Certain, Subst)
+    ->  Verdict = settled
+    ;   bounds(B, Possible, [C|Certain], Sure, Rank),
+        kind_verdict(Kind, B, Sure, Rank, Verdict0),
+        (   Verdict0 = open([])         % the property's own literals
+        ->  BF = bd(_, _, _, _, _, Safe, _, _),   % are settled: what the
+            Verdict = open(Safe)                  % cycle reaches is not
+        ;   Verdict = Verdict0
+        )
+    ).
+
+number_or_cycle(L) :-
+    (   has_placeholder(L)
+    ->  true
+    ;   cycle_literal(L)
+    ).
+
+%   unreached(+BF, +Possible, +Certain, +Subst): the extension without the
+%   cycle's literal orders a do_safe in every case of the subspace (kept
+%   for the branch: the properties meet the same subspaces).
+
+:- dynamic unreached_memo/2.
+
+unreached(BF, Possible, Certain, Subst) :-
+    variant_sha1(Possible-Certain-Subst, Key),
+    (   unreached_memo(Key, R)
+    ->  true
+    ;   bounds(BF, Possible, Certain, Sure0, Rank0),
+        (   some_do_safe(BF, Sure0, Rank0) -> R = true ; R = false ),
+        assertz(unreached_memo(Key, R))
+    ),
+    R == true.
+
+%   some_do_safe(+B, +Sure, +Rank): every case of the subspace orders a
+%   do_safe, maybe not always the same: a certain do_safe literal, or a
+%   default instance concluding a do_safe whose prerequisite is certain
+%   (so it is tried in every case) and which only a do_safe can block:
+%   each literal that could block it is a do_safe, or derived only by rule
+%   instances that have a do_safe premise.
+
+some_do_safe(B, Sure, _) :-
+    certain_do_safe(B, Sure),
+    !.
+some_do_safe(B, Sure, Rank) :-
+    B = bd(Arr, _, _, Defaults, _, _, _, _),
+    member(Id, Defaults),
+    arg(Id, Arr, i(default, _, H, Ps, _)),
+    H = do_safe(_),
+    state(B, Id, sure),
+    forall(member(P, Ps), get_assoc(P, Sure, _)),
+    only_do_safe_blocks(B, H, Rank),
+    !.
+
+safe_implying(_, do_safe(_), _) :- !.
+safe_implying(B, L, Rank) :-
+    B = bd(Arr, _, _, _, _, _, _, _),
+    findall(Id, head_instance_id(B, L, Id), Ids),
+    Ids \== [],
+    forall(( member(Id, Ids), \+ state(B, Id, dead),
+             arg(Id, Arr, i(_, _, _, Ps, _)),
+             forall(member(P, Ps), get_assoc(P, Rank, _)) ),
+           memberchk(do_safe(_), Ps)),
+    \+ slot_seed_literal(L).
+
+head_instance_id(bd(Arr, _, _, _, _, _, _, _), L, Id) :-
+    functor(Arr, _, N),
+    between(1, N, Id),
+    arg(Id, Arr, i(_, _, H, _, _)),
+    H == L.
+
+slot_seed_literal(L) :-
+    nb_getval(nmr_check_seeds, Seeds),
+    memberchk(L, Seeds).
+
+%   forward_set(+B, +L, +Rank, -Fwd): what L derives by W rules with the
+%   possible literals.
+
+forward_set(B, L, Rank, Fwd) :-
+    empty_assoc(E),
+    forward_agenda([L], B, Rank, E, Fwd).
+
+forward_agenda([], _, _, Fwd, Fwd).
+forward_agenda([L|Ls], B, Rank, Fwd0, Fwd) :-
+    (   get_assoc(L, Fwd0, _)
+    ->  forward_agenda(Ls, B, Rank, Fwd0, Fwd)
+    ;   put_assoc(L, Fwd0, true, Fwd1),
+        B = bd(Arr, PIdx, _, _, _, _, _, _),
+        premise_users(PIdx, L, Ids),
+        findall(H, ( member(Id, Ids),
+                     arg(Id, Arr, i(w, _, H, Ps, _)),
+                     \+ state(B, Id, dead),
+                     forall(member(P, Ps),
+                            ( get_assoc(P, Fwd1, _) ; get_assoc(P, Rank, _) )) ),
+                New),
+        append(New, Ls, Next),
+        forward_agenda(Next, B, Rank, Fwd1, Fwd)
+    ).
+
+certain_do_safe(bd(_, _, _, _, _, Safe, _, _), Sure) :-
+    member(L, Safe),
+    get_assoc(L, Sure, _),
+    !.
+
+may_hold_(Sure, Rank, L) :-
+    may_hold(L, Sure, Rank).
+
+may_hold(L, Sure, Rank) :-
+    get_assoc(L, Rank, _),
+    complement(L, CL),
+    \+ get_assoc(CL, Sure, _).
+
+%   kind_verdict(+Kind, +B, +Sure, +Rank, -Verdict): settled, or
+%   open(Focus).  For a property: every instance of the body that may hold
+%   has a literal that cannot, or a certain head; the focus is the body's
+%   literals that may hold without being certain, or (all certain) the
+%   head.
+
+kind_verdict(user(Body, Head), _, Sure, Rank, Verdict) :-
+    findall(Open, ( possible_body(Body),
+                    \+ ( member(lit(L), Body), \+ may_hold(L, Sure, Rank) ),
+                    \+ ( Head \== false, ground(Head), get_assoc(Head, Sure, _) ),
+                    open_literals(Body, Head, Sure, Open) ), Opens),
+    (   Opens == []
+    ->  Verdict = settled
+    ;   append(Opens, Focus0),
+        sort(Focus0, Focus),
+        Verdict = open(Focus)
+    ).
+kind_verdict(at_most_one, B, Sure, Rank, Verdict) :-
+    B = bd(_, _, _, _, _, Safe0, _, _),
+    include(may_hold_(Sure, Rank), Safe0, Safe),
+    findall(X-Y, ( append(_, [X|Rest], Safe), member(Y, Rest),
+                   \+ exclusive(B, X, Y, Sure, Rank) ), Pairs),
+    (   Pairs == []
+    ->  Verdict = settled
+    ;   pairs_keys_values(Pairs, Xs, Ys),
+        append(Xs, Ys, Focus0),
+        exclude([L]>>get_assoc(L, Sure, _), Focus0, Focus1),
+        sort(Focus1, Focus),
+        Verdict = open(Focus)
+    ).
+kind_verdict(do_safe_pair(X, Y), B, Sure, Rank, Verdict) :-
+    (   (   \+ may_hold(X, Sure, Rank)
+        ;   \+ may_hold(Y, Sure, Rank)
+        ;   exclusive(B, X, Y, Sure, Rank)
+        )
+    ->  Verdict = settled
+    ;   exclude([L]>>get_assoc(L, Sure, _), [X, Y], Focus),
+        Verdict = open(Focus)
+    ).
+kind_verdict(fallback(_), B, Sure, Rank, Verdict) :-
+    (   some_do_safe(B, Sure, Rank)
+    ->  Verdict = settled
+    ;   B = bd(_, _, _, _, _, Safe, _, _),
+        Verdict = open(Safe)
+    ).
+kind_verdict(consistency, _, _, Rank, Verdict) :-
+    findall(A, ( gen_assoc(A, Rank, _), A \= ~(_), get_assoc(~A, Rank, _) ),
+            Pairs),
+    (   get_assoc(false, Rank, _)
+    ->  Verdict = open([false|Pairs])
+    ;   Pairs == []
+    ->  Verdict = settled
+    ;   Verdict = open(Pairs)
+    ).
+
+%   exclusive(+B, +X, +Y, +Sure, +Rank): no case has both X and Y: the W
+%   rules derive a contradiction from them with the certain literals, or
+%   with the premises of any two rule instances that may derive them.
+
+exclusive(B, X, Y, Sure, _) :-
+    may_contradict(B, [X, Y], set(Sure)),
+    !.
+exclusive(B, X, Y, Sure, Rank) :-
+    alternatives(B, X, Rank, AltsX),
+    alternatives(B, Y, Rank, AltsY),
+    forall(( member(Px, AltsX), member(Py, AltsY) ),
+           ( append([[X, Y], Px, Py], Lits),
+             may_contradict(B, Lits, set(Sure)) )).
+
+%   alternatives(+B, +L, +Rank, -Alts): the premises of each rule instance
+%   that may derive L ([[]] for a slot literal: it may be observed).
+
+alternatives(B, L, Rank, Alts) :-
+    (   slot_seed_literal(L)
+    ->  Alts = [[]]
+    ;   findall(Ps, ( deriving_premises(B, L, Rank, Id, Ps),
+                      \+ forces_do_safe_first(B, Id, Rank) ), Alts)
+    ).
+
+%   forces_do_safe_first(+B, +Id, +Rank): in a branch the cycle adds,
+%   instance Id cannot apply in a case it reaches: it is a default
+%   concluding a do_safe whose prerequisite holds without the cycle's
+%   literal (observations and static facts only), and only a do_safe can
+%   block it (some_do_safe/3), so the extension without the literal orders
+%   a do_safe and the cycle adds nothing.
+
+forces_do_safe_first(B, Id, Rank) :-
+    nb_getval(nmr_check_branch, C),
+    C \== absent,
+    B = bd(Arr, _, _, _, _, _, _, _),
+    arg(Id, Arr, i(default, _, H, Ps, _)),
+    H = do_safe(_),
+    state(B, Id, sure),
+    static_literals(Static),
+    forall(member(P, Ps), ( slot_seed_literal(P) ; memberchk(P, Static) )),
+    only_do_safe_blocks(B, H, Rank).
+
+only_do_safe_blocks(B, H, Rank) :-
+    forward_set(B, H, Rank, Fwd),
+    \+ get_assoc(false, Fwd, _),
+    forall(( gen_assoc(X, Fwd, _), complement(X, Bl), get_assoc(Bl, Rank, _) ),
+           safe_implying(B, Bl, Rank)).
+
+deriving_premises(B, L, Rank, Id, Ps) :-
+    head_instance_id(B, L, Id),
+    \+ state(B, Id, dead),
+    B = bd(Arr, _, _, _, _, _, _, _),
+    arg(Id, Arr, i(_, _, _, Ps, _)),
+    forall(member(P, Ps), get_assoc(P, Rank, _)).
+
+open_literals(Body, Head, Sure, Open) :-
+    findall(A, ( member(lit(L), Body), \+ get_assoc(L, Sure, _),
+                 atom_of(L, A) ), Open0),
+    (   Open0 == [], Head \== false
+    ->  atom_of(Head, H),
+        Open = [H]
+    ;   Open = Open0
+    ).
 
 %   brute_force(+Static, +Space, +Allowances, +Options, +Props, -Report):
 %   every case of the space, each value of each slot on its own (the
@@ -1050,6 +1851,7 @@ premises(user(Body, _), Alts) :-
                     findall(L, member(lit(L), Body), Lits) ), Alts0),
     sort(Alts0, Alts).
 premises(at_most_one, []).
+premises(do_safe_pair(_, _), []).
 premises(fallback(C), [[decision_failure(C)]]).
 premises(fallback, Alts) :-
     findall([decision_failure(C)], poss(decision_failure(C)), Alts).
@@ -1248,6 +2050,12 @@ violations(at_most_one, Lits, Offending) :-
     ->  Offending = [Safe]
     ;   Offending = []
     ).
+violations(do_safe_pair(X, Y), Lits, Offending) :-
+    (   memberchk(X, Lits), memberchk(Y, Lits)
+    ->  findall(do_safe(A), member(do_safe(A), Lits), Safe),
+        Offending = [Safe]
+    ;   Offending = []
+    ).
 violations(fallback(C), Lits, Offending) :-
     (   memberchk(decision_failure(C), Lits),
         \+ member(do_safe(_), Lits)
@@ -1263,6 +2071,18 @@ violations(fallback, Lits, Offending) :-
 violations(consistency, _, []).
 
 body_holds(Body, Lits) :-
-    partition([X]>>(X = lit(_)), Body, Ls, Cs),
-    maplist([lit(L)]>>member(L, Lits), Ls),
-    maplist([cmp(G)]>>catch(G, _, fail), Cs).
+    partition(is_lit, Body, Ls, Cs),
+    body_lits_hold(Ls, Lits),
+    cmps_hold(Cs).
+
+is_lit(lit(_)).
+
+cmps_hold([]).
+cmps_hold([cmp(G)|Cs]) :-
+    catch(G, _, fail),
+    cmps_hold(Cs).
+
+body_lits_hold([], _).
+body_lits_hold([lit(L)|Ls], Lits) :-
+    member(L, Lits),
+    body_lits_hold(Ls, Lits).

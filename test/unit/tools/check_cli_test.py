@@ -109,10 +109,46 @@ class NmrCheckTest(unittest.TestCase):
             "p_alarm :: resource(sensor, failure) -> do_safe(surface).\n"
             "p_low   :: low, ~alarm -> do_safe(hold).\n"
             "p_dive  :: next_action(dive) -> do_safe(dive).\n")
+        # The order of the defaults decides: a prerequisite one default
+        # concludes, a default whose prerequisite waits for a later one,
+        # two that block each other, numbers in a prerequisite.
+        order = self.write(
+            "d_a     :: resource(sensor, failure) :> a.\n"
+            "d_b     :: a :> do_safe(shut_down).\n"
+            "d_first :: late :> do_safe(surface).\n"
+            "d_c     :: resource(mode, surface) :> ~a.\n"
+            "d_low   :: data(battery, B), B < 40 :> low.\n"
+            "d_hold  :: low, ~a :> do_safe(hold).\n"
+            "d_late  :: resource(sensor, failure) :> late.\n"
+            "d_quiet :: resource(mode, underwater), low :> ~do_safe(shut_down).\n"
+            "s_prec  :: do_safe(shut_down) -> ~do_safe(surface).\n"
+            "s_prec2 :: do_safe(surface) -> ~do_safe(hold).\n"
+            "v_next  :: next_action(A) :> do_safe(A).\n"
+            "v_fail  :: next_action(A), failed(A) -> ~do_safe(A).\n")
+        order_properties = self.write(
+            "p_shut   :: resource(sensor, failure) -> do_safe(shut_down).\n"
+            "p_surf   :: late -> do_safe(surface).\n"
+            "p_nosurf :: resource(sensor, failure) -> ~do_safe(surface).\n"
+            "p_hold   :: low, resource(mode, surface) -> do_safe(hold).\n"
+            "p_hold2  :: low, ~a -> do_safe(hold).\n"
+            "p_dive   :: next_action(dive), data(battery, B), B > 50"
+            " -> do_safe(dive).\n")
+        # A safety default whose prerequisite holds, blocked by an earlier
+        # default that is no do_safe: the cycle does add its literal.
+        blocked = self.write(
+            "d_blk  :: resource(mode, surface) :> ~do_safe(surface).\n"
+            "d_safe :: resource(sensor, failure) :> do_safe(surface).\n"
+            "v_next :: next_action(A) :> do_safe(A).\n")
+        blocked_properties = self.write(
+            "p_never :: next_action(dive), resource(sensor, failure)"
+            " -> false.\n"
+            "p_dive  :: next_action(dive) -> do_safe(dive).\n")
         properties = os.path.join(data, "safety_properties.pl")
         seen = set()
         for rules, props in ((theory, properties), (broken, properties),
-                             (choice, choice_properties)):
+                             (choice, choice_properties),
+                             (order, order_properties),
+                             (blocked, blocked_properties)):
             for mode in ([], ["--all-extensions"]):
                 verdicts = []
                 for method in ([], ["--brute-force"]):
@@ -136,6 +172,14 @@ class NmrCheckTest(unittest.TestCase):
                         "consistency": "holds"})
                 if rules == broken:
                     self.assertEqual(verdicts[0]["p_shut"], "fails")
+                if rules == blocked and not mode:
+                    self.assertEqual(verdicts[0]["p_never"], "fails")
+                if rules == order and not mode:
+                    self.assertEqual(
+                        {k: verdicts[0][k] for k in
+                         ("p_shut", "p_surf", "p_nosurf", "p_hold2")},
+                        {"p_shut": "holds", "p_surf": "fails",
+                         "p_nosurf": "holds", "p_hold2": "holds"})
         self.assertEqual(seen, {"holds", "fails"})
 
     def test_all_extensions_sees_the_other_choice(self):
@@ -221,7 +265,7 @@ class NmrCheckTest(unittest.TestCase):
         self.assertGreater(by_label["p_fix_alone"]["pruned"], 0)
         self.assertEqual(by_label["at_most_one_do_safe"]["verdict"], "holds")
 
-    def test_all_extensions_sees_the_other_choice(self):
+    def test_all_extensions_sees_the_order_of_files(self):
         # Two defaults that block each other when both resources are
         # captured: the priority order (file order) applies d_fix, the
         # other extension ~fix.
