@@ -4,7 +4,6 @@
 #include <utility>
 
 #include "nmr_deliberation/decision/term.h"
-#include "nmr_deliberation/planning/validator.h"
 
 namespace nmr_deliberation::decision {
 namespace {
@@ -88,8 +87,8 @@ DomainSignature SignatureOf(const planning::Domain& domain) {
 
 ProblemWriter::ProblemWriter(planning::Domain domain,
                              std::vector<std::string> objects)
-    : model_(std::make_shared<const planning::Domain>(std::move(domain))),
-      domain_(SignatureOf(*model_)),
+    : validator_(std::make_shared<const planning::Domain>(std::move(domain))),
+      domain_(SignatureOf(validator_.domain())),
       objects_(std::move(objects)) {
   names_.insert(objects_.begin(), objects_.end());
   names_.insert(domain_.constants.begin(), domain_.constants.end());
@@ -185,8 +184,7 @@ Expected<std::string> ProblemWriter::Write(
 
 Expected<void> ProblemWriter::CheckPlan(const planning::Problem& problem,
                                         const planning::Plan& plan) const {
-  const planning::PlanCheck check =
-      planning::ValidatePlan(*model_, problem, plan.steps);
+  const planning::PlanCheck check = validator_.Check(problem, plan.steps);
   if (!check.valid) return Unexpected(ErrorCode::kSemantic, check.message);
   return {};
 }

@@ -13,6 +13,7 @@
 #include "nmr_deliberation/common/expected.h"
 #include "nmr_deliberation/planning/pddl.h"
 #include "nmr_deliberation/planning/planner_client.h"
+#include "nmr_deliberation/planning/validator.h"
 
 namespace nmr_deliberation::decision {
 
@@ -63,7 +64,8 @@ class ProblemWriter {
                               const std::vector<std::string>& goals) const;
 
   // Checks `plan` against the domain and `problem`, a model Build()
-  // returned, with planning::ValidatePlan: every step's action is one of
+  // returned, with the domain's planning::PlanValidator (prepared once,
+  // when the writer is made): every step's action is one of
   // the domain, its arguments objects of the problem of the right types,
   // its precondition holds when it starts, and the goal holds after the
   // last step. kSemantic with the validator's reason (the step and what
@@ -74,8 +76,8 @@ class ProblemWriter {
   const DomainSignature& domain() const { return domain_; }
 
  private:
-  // Shared by the copies: the parsed domain does not change.
-  std::shared_ptr<const planning::Domain> model_;
+  // The parsed domain, and its validator; shared by the copies.
+  planning::PlanValidator validator_;
   DomainSignature domain_;
   std::vector<std::string> objects_;
   std::set<std::string> names_;  // objects and constants

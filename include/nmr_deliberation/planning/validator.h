@@ -9,6 +9,7 @@
 #define NMR_DELIBERATION_PLANNING_VALIDATOR_H_
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,6 +38,30 @@ struct ValidationLimits {
   size_t max_effect_atoms = 10'000'000;
 };
 
+// The validator of one domain, for checking many plans against it (a
+// planner's answer every cycle): what depends on the domain alone (names
+// and predicates as integers, the closure of every type under its parents,
+// the actions' preconditions and effects over variable slots) is prepared
+// once, here; a check then prepares only the problem (its objects, initial
+// state and goal) and runs the plan on a set of integer facts. Copies share
+// the prepared domain.
+class PlanValidator {
+ public:
+  explicit PlanValidator(std::shared_ptr<const Domain> domain);
+
+  PlanCheck Check(const Problem& problem, const std::vector<PlanStep>& plan,
+                  const ValidationLimits& limits = {}) const;
+
+  const Domain& domain() const { return *domain_; }
+
+  struct Tables;  // the prepared domain (validator.cpp)
+
+ private:
+  std::shared_ptr<const Domain> domain_;
+  std::shared_ptr<const Tables> tables_;
+};
+
+// PlanValidator(domain).Check(problem, plan, limits), for one plan.
 PlanCheck ValidatePlan(const Domain& domain, const Problem& problem,
                        const std::vector<PlanStep>& plan,
                        const ValidationLimits& limits = {});

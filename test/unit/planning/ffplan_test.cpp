@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -118,6 +119,125 @@ TEST(ValidatorTest, EvaluatesAdlSemantics) {
   // (imply (not (connected r1 r3)) (connected r3 r1)) is false.
   plan = ParsePlan("(go r1 r3)\n", "p");
   EXPECT_EQ(ValidatePlan(*d, *p, *plan).failed_step, 0);
+}
+
+// A diamond (e is a d, d is a b and a c, both are an a) and a chain of 70
+// types (more types than one 64-bit word of the validator's type sets).
+TEST(ValidatorTest, ChecksTypesThroughADiamondAndADeepHierarchy) {
+  std::string chain = "t0 - object";
+  for (int i = 1; i <= 70; ++i) {
+    chain += " t" + std::to_string(i) + " - t" + std::to_string(i - 1);
+  }
+  auto d = ParseDomain(
+      "(define (domain types) (:requirements :typing)\n"
+      " (:types a - object b c - a d - (either b c) e - d other " +
+          chain +
+          ")\n"
+          " (:predicates (used ?x - object))\n"
+          " (:action use :parameters (?x - a) :effect (used ?x))\n"
+          " (:action pick :parameters (?y - c) :effect (used ?y))\n"
+          " (:action top :parameters (?t - t0) :effect (used ?t))\n"
+          " (:action bottom :parameters (?t - t70) :effect (used ?t)))",
+      "types.pddl");
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  auto p = ParseProblem(
+      "(define (problem p) (:domain types)\n"
+      " (:objects o1 - e o2 - b o3 - other deep - t70 shallow - t0)\n"
+      " (:goal (and (forall (?v - d) (used ?v))"
+      " (exists (?w - c) (used ?w)))))",
+      "p.pddl", *d);
+  ASSERT_TRUE(p.ok()) << p.error().message;
+  auto check = [&](const std::string& plan) {
+    auto steps = ParsePlan(plan, "plan");
+    EXPECT_TRUE(steps.ok());
+    return ValidatePlan(*d, *p, *steps);
+  };
+  EXPECT_TRUE(check("(use o1)").valid);
+  EXPECT_TRUE(check("(pick o1)").valid);
+  EXPECT_TRUE(check("(use o2)\n(pick o1)\n(top deep)\n(bottom deep)").valid);
+  EXPECT_EQ(check("(pick o2)").message,
+            "step 0 (pick o2) (line 1): object 'o2' is not of the type of "
+            "parameter ?y");
+  EXPECT_EQ(check("(use o3)").message,
+            "step 0 (use o3) (line 1): object 'o3' is not of the type of "
+            "parameter ?x");
+  EXPECT_EQ(check("(bottom shallow)").message,
+            "step 0 (bottom shallow) (line 1): object 'shallow' is not of "
+            "the type of parameter ?t");
+  EXPECT_EQ(check("(top o1)").message,
+            "step 0 (top o1) (line 1): object 'o1' is not of the type of "
+            "parameter ?t");
+  // o2 is an a but not a d: the forall holds without it.
+  EXPECT_EQ(check("(use o2)").message,
+            "after the last step (1 steps): goal not satisfied: (used o1)");
+}
+
+// The same plans over a state of a few facts among 8^4 possible ones and
+// among 40^4 (the validator's bitset, then its set of tuples).
+TEST(ValidatorTest, SameVerdictsOnFewAndOnManyPossibleFacts) {
+  auto d = ParseDomain(
+      "(define (domain quad) (:requirements :negative-preconditions)\n"
+      " (:predicates (p ?a ?b ?c ?d))\n"
+      " (:action set :parameters (?a ?b ?c ?d)\n"
+      "  :precondition (not (p ?a ?b ?c ?d)) :effect (p ?a ?b ?c ?d))\n"
+      " (:action unset :parameters (?a ?b ?c ?d)\n"
+      "  :precondition (p ?a ?b ?c ?d) :effect (not (p ?a ?b ?c ?d))))",
+      "quad.pddl");
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  for (int objects : {8, 40}) {
+    SCOPED_TRACE(objects);
+    std::string names;
+    for (int i = 1; i <= objects; ++i) names += " o" + std::to_string(i);
+    auto p =
+        ParseProblem("(define (problem q) (:domain quad) (:objects" + names +
+                         ") (:init (p o8 o7 o6 o5))\n"
+                         " (:goal (and (p o1 o2 o3 o4) (p o4 o3 o2 o1)"
+                         " (not (p o8 o7 o6 o5)))))",
+                     "q.pddl", *d);
+    ASSERT_TRUE(p.ok()) << p.error().message;
+    auto check = [&](const std::string& plan) {
+      auto steps = ParsePlan(plan, "plan");
+      EXPECT_TRUE(steps.ok());
+      return ValidatePlan(*d, *p, *steps);
+    };
+    EXPECT_TRUE(check("(set o1 o2 o3 o4)\n(set o4 o3 o2 o1)\n"
+                      "(unset o8 o7 o6 o5)")
+                    .valid);
+    EXPECT_EQ(check("(set o1 o2 o3 o4)\n(set o1 o2 o3 o4)").message,
+              "step 1 (set o1 o2 o3 o4) (line 2): precondition not "
+              "satisfied: (not (p o1 o2 o3 o4))");
+    EXPECT_EQ(check("(unset o5 o6 o7 o8)").message,
+              "step 0 (unset o5 o6 o7 o8) (line 1): precondition not "
+              "satisfied: (p o5 o6 o7 o8)");
+    EXPECT_EQ(check("(set o1 o2 o3 o4)\n(set o4 o3 o2 o1)").message,
+              "after the last step (2 steps): goal not satisfied: (not (p o8 "
+              "o7 o6 o5))");
+  }
+}
+
+// One validator checks many problems of its domain; a problem's objects,
+// state and goal do not leak into the next check.
+TEST(ValidatorTest, APreparedDomainChecksProblemAfterProblem) {
+  auto d = ParseDomainFile(kData + "line/domain.pddl");
+  ASSERT_TRUE(d.ok());
+  auto p = ParseProblemFile(kData + "line/walk.pddl", *d);
+  ASSERT_TRUE(p.ok());
+  const PlanValidator validator(std::make_shared<const Domain>(*d));
+  auto plan = ParsePlan("(move p0 p1)\n(move p1 p2)\n(move p2 p3)\n", "plan");
+  ASSERT_TRUE(plan.ok());
+  const PlanCheck first = validator.Check(*p, *plan);
+  EXPECT_TRUE(first.valid) << first.message;
+  Problem other = *p;
+  other.init.clear();
+  other.objects.pop_back();  // island
+  const PlanCheck second = validator.Check(other, *plan);
+  EXPECT_EQ(second.message,
+            "step 0 (move p0 p1) (line 1): precondition not satisfied: (at "
+            "p0)");
+  EXPECT_EQ(
+      validator.Check(other, *ParsePlan("(plant island)", "plan")).message,
+      "step 0 (plant island) (line 1): no object 'island'");
+  EXPECT_TRUE(validator.Check(*p, *plan).valid);
 }
 
 TEST(FfplanTest, PrintsAPlanAsFfDoes) {
