@@ -1,6 +1,8 @@
 #include "nmr_deliberation/decision/problem_writer.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cstddef>
 #include <utility>
 
 #include "nmr_deliberation/decision/term.h"
@@ -42,6 +44,23 @@ Expected<planning::GroundAtom> ToGroundAtom(
     out.args.push_back(arg.name);
   }
   return out;
+}
+
+// False when `literal` is certainly no atom of `domain`: its text starts
+// with an unquoted name (a lower-case letter, then letters, digits and '_',
+// as ParseLiteral reads it) that is no predicate of the domain. Most literals
+// of a state are not (was/2, goals' reasons, negations of other literals);
+// this spares parsing them.
+bool MayBeDomainAtom(const std::string& literal,
+                     const DomainSignature& domain) {
+  if (literal.empty() || literal[0] < 'a' || literal[0] > 'z') return true;
+  size_t end = 1;
+  while (end < literal.size() &&
+         (std::isalnum(static_cast<unsigned char>(literal[end])) != 0 ||
+          literal[end] == '_')) {
+    ++end;
+  }
+  return domain.predicates.count(literal.substr(0, end)) > 0;
 }
 
 // "(pred a b)".
@@ -125,6 +144,7 @@ Expected<CycleProblem> ProblemWriter::Build(
   text += ")\n  (:init";
   std::vector<planning::GroundAtom> init;
   for (const auto& literal_text : state) {
+    if (!MayBeDomainAtom(literal_text, domain_)) continue;
     auto literal = ParseLiteral(literal_text);
     if (!literal.ok() || literal->negated) continue;
     auto atom = ToGroundAtom(literal->atom, domain_, names_);

@@ -65,6 +65,23 @@ TEST(ProblemWriterTest, ExactProblemText) {
   EXPECT_TRUE(problem.ok()) << problem.error().message;
 }
 
+// A literal whose text does not start with a predicate's name may still be
+// one of its atoms ('at'(b), a leading blank); a name that only starts like
+// a predicate is not.
+TEST(ProblemWriterTest, InitHoldsTheDomainAtomsHoweverSpelled) {
+  const ProblemWriter writer = SmallWriter();
+  auto problem = writer.Build({"'at'(b)", " on_surface", "at_b", "atx(a)",
+                               "on_surface2", "transect_done(a,b)x"},
+                              {"at(home)"});
+  ASSERT_TRUE(problem.ok()) << problem.error().message;
+  EXPECT_NE(problem->pddl.find("  (:init\n    (at b)\n    (on_surface))\n"),
+            std::string::npos)
+      << problem->pddl;
+  ASSERT_EQ(problem->model.init.size(), 2u);
+  EXPECT_EQ(problem->model.init[0].predicate, "at");
+  EXPECT_EQ(problem->model.init[1].predicate, "on_surface");
+}
+
 TEST(ProblemWriterTest, UntypedDomainsGetUntypedObjects) {
   auto domain = planning::ParseDomain(
       "(define (domain plain) (:predicates (done)))", "plain.pddl");
