@@ -58,100 +58,89 @@ struct TextHash {
   }
 };
 
-// Names, types and predicates as integers. A check's table extends the
-// domain's (`base`) with what the problem adds: ids below the base's counts
-// are the base's.
-class Symbols {
+// (name id, arity) of a predicate.
+struct PredicateHash {
+  size_t operator()(const std::pair<int, size_t>& key) const {
+    return std::hash<size_t>()(static_cast<size_t>(key.first) * 31 +
+                               key.second);
+  }
+};
+
+// Keys as the integers 0, 1, ...; a table over a `base` table extends it,
+// ids below the base's size being the base's.
+template <typename Key, typename Hash>
+class Interned {
  public:
-  explicit Symbols(const Symbols* base = nullptr) : base_(base) {
-    if (base != nullptr) {
-      first_name_ = base->names();
-      first_type_ = base->types();
-      first_predicate_ = base->predicates();
-    }
-  }
+  explicit Interned(const Interned* base)
+      : base_(base), first_(base == nullptr ? 0 : base->size()) {}
 
-  void ReserveNames(size_t count) {
-    names_.reserve(count);
-    texts_.reserve(count);
+  int size() const { return first_ + static_cast<int>(keys_.size()); }
+  void Reserve(size_t count) {
+    ids_.reserve(count);
+    keys_.reserve(count);
   }
-
-  int names() const { return first_name_ + static_cast<int>(texts_.size()); }
-  int types() const { return first_type_ + static_cast<int>(types_.size()); }
-  int predicates() const {
-    return first_predicate_ + static_cast<int>(arities_.size());
-  }
-
   // -1 when unknown.
-  int FindName(const std::string& name) const {
+  int Find(const Key& key) const {
     if (base_ != nullptr) {
-      const int id = base_->FindName(name);
+      const int id = base_->Find(key);
       if (id >= 0) return id;
     }
-    auto it = names_.find(name);
-    return it == names_.end() ? -1 : it->second;
+    auto it = ids_.find(key);
+    return it == ids_.end() ? -1 : it->second;
   }
-  int Name(const std::string& name) {
-    const int id = FindName(name);
+  int Add(const Key& key) {
+    const int id = Find(key);
     if (id >= 0) return id;
-    names_.emplace(name, names());
-    texts_.push_back(name);
-    return names() - 1;
+    ids_.emplace(key, size());
+    keys_.push_back(key);
+    return size() - 1;
   }
-  const std::string& NameText(int id) const {
-    if (id < first_name_) return base_->NameText(id);
-    return texts_[static_cast<size_t>(id - first_name_)];
-  }
-
-  int FindType(const std::string& type) const {
-    if (base_ != nullptr) {
-      const int id = base_->FindType(type);
-      if (id >= 0) return id;
-    }
-    auto it = types_.find(type);
-    return it == types_.end() ? -1 : it->second;
-  }
-  int Type(const std::string& type) {
-    const int id = FindType(type);
-    if (id >= 0) return id;
-    types_.emplace(type, types());
-    return types() - 1;
-  }
-
-  int FindPredicate(const std::string& name, size_t arity) const {
-    if (base_ != nullptr) {
-      const int id = base_->FindPredicate(name, arity);
-      if (id >= 0) return id;
-    }
-    auto it = predicates_.find(name);
-    if (it == predicates_.end()) return -1;
-    for (int id : it->second) {
-      if (Arity(id) == arity) return id;
-    }
-    return -1;
-  }
-  int Predicate(const std::string& name, size_t arity) {
-    const int id = FindPredicate(name, arity);
-    if (id >= 0) return id;
-    predicates_[name].push_back(predicates());
-    arities_.push_back(arity);
-    return predicates() - 1;
-  }
-  size_t Arity(int predicate) const {
-    if (predicate < first_predicate_) return base_->Arity(predicate);
-    return arities_[static_cast<size_t>(predicate - first_predicate_)];
+  const Key& key(int id) const {
+    if (id < first_) return base_->key(id);
+    return keys_[static_cast<size_t>(id - first_)];
   }
 
  private:
-  const Symbols* base_;
-  int first_name_ = 0;
-  int first_type_ = 0;
-  int first_predicate_ = 0;
-  std::unordered_map<std::string, int, TextHash> names_;
-  std::vector<std::string> texts_;
-  std::unordered_map<std::string, int, TextHash> types_;
-  std::unordered_map<std::string, std::vector<int>, TextHash> predicates_;
-  std::vector<size_t> arities_;
+  const Interned* base_;
+  int first_;
+  std::unordered_map<Key, int, Hash> ids_;
+  std::vector<Key> keys_;
+};
+
+// Names, types and predicates as integers. A check's table extends the
+// domain's (`base`) with what the problem adds.
+class Symbols {
+ public:
+  explicit Symbols(const Symbols* base = nullptr)
+      : names_(base == nullptr ? nullptr : &base->names_),
+        types_(base == nullptr ? nullptr : &base->types_),
+        predicate_names_(base == nullptr ? nullptr : &base->predicate_names_),
+        predicates_(base == nullptr ? nullptr : &base->predicates_) {}
+
+  void ReserveNames(size_t count) { names_.Reserve(count); }
+  int names() const { return names_.size(); }
+  int types() const { return types_.size(); }
+  int predicates() const { return predicates_.size(); }
+
+  // The Find... functions return -1 for what is not known.
+  int FindName(const std::string& name) const { return names_.Find(name); }
+  int Name(const std::string& name) { return names_.Add(name); }
+  const std::string& NameText(int id) const { return names_.key(id); }
+  int FindType(const std::string& type) const { return types_.Find(type); }
+  int Type(const std::string& type) { return types_.Add(type); }
+  // A name with another arity is another predicate.
+  int Predicate(const std::string& name, size_t arity) {
+    return predicates_.Add({predicate_names_.Add(name), arity});
+  }
+  size_t Arity(int predicate) const {
+    return predicates_.key(predicate).second;
+  }
+
+ private:
+  Interned<std::string, TextHash> names_;
+  Interned<std::string, TextHash> types_;
+  Interned<std::string, TextHash> predicate_names_;
+  Interned<std::pair<int, size_t>, PredicateHash> predicates_;
 };
 
 // A term: a variable's slot, or a name.
@@ -216,18 +205,7 @@ class Preparer {
     PreparedFormula out;
     out.kind = f.kind;
     out.source = &f;
-    for (const planning::Term& t : f.terms) out.args.push_back(Term(t, *scope));
-    if (f.kind == FormulaKind::kAtom) {
-      out.predicate = symbols_->Predicate(f.predicate, f.terms.size());
-    }
-    for (const TypedName& v : f.variables) {
-      out.variables.push_back(Types(v.types));
-      scope->push_back(v.name);
-    }
-    for (const Formula& c : f.children) {
-      out.children.push_back(Prepare(c, scope));
-    }
-    scope->resize(scope->size() - f.variables.size());
+    PrepareParts(f, f.kind == FormulaKind::kAtom, scope, &out);
     return out;
   }
 
@@ -235,24 +213,37 @@ class Preparer {
                          std::vector<std::string_view>* scope) {
     PreparedEffect out;
     out.kind = e.kind;
-    for (const planning::Term& t : e.terms) out.args.push_back(Term(t, *scope));
-    if (e.kind == EffectKind::kAdd || e.kind == EffectKind::kDelete) {
-      out.predicate = symbols_->Predicate(e.predicate, e.terms.size());
-    }
-    if (e.kind == EffectKind::kWhen)
+    if (e.kind == EffectKind::kWhen) {
       out.condition = Prepare(e.condition, scope);
-    for (const TypedName& v : e.variables) {
-      out.variables.push_back(Types(v.types));
-      scope->push_back(v.name);
     }
-    for (const Effect& c : e.children) {
-      out.children.push_back(Prepare(c, scope));
-    }
-    scope->resize(scope->size() - e.variables.size());
+    PrepareParts(e, e.kind == EffectKind::kAdd || e.kind == EffectKind::kDelete,
+                 scope, &out);
     return out;
   }
 
  private:
+  // What formulas and effects have alike: terms, the predicate of an atom,
+  // quantified variables, and the parts, in the scope of those variables.
+  template <typename Source, typename Prepared>
+  void PrepareParts(const Source& source, bool atom,
+                    std::vector<std::string_view>* scope, Prepared* out) {
+    for (const planning::Term& t : source.terms) {
+      out->args.push_back(Term(t, *scope));
+    }
+    if (atom) {
+      out->predicate =
+          symbols_->Predicate(source.predicate, source.terms.size());
+    }
+    for (const TypedName& v : source.variables) {
+      out->variables.push_back(Types(v.types));
+      scope->push_back(v.name);
+    }
+    for (const auto& part : source.children) {
+      out->children.push_back(Prepare(part, scope));
+    }
+    scope->resize(scope->size() - source.variables.size());
+  }
+
   Symbols* symbols_;
 };
 

@@ -121,6 +121,15 @@ TEST(ValidatorTest, EvaluatesAdlSemantics) {
   EXPECT_EQ(ValidatePlan(*d, *p, *plan).failed_step, 0);
 }
 
+// ValidatePlan on the plan of `text`, one "(action arg ...)" a line.
+PlanCheck ValidatePlanText(const Domain& domain, const Problem& problem,
+                           const std::string& text) {
+  auto steps = ParsePlan(text, "plan");
+  EXPECT_TRUE(steps.ok()) << steps.error().message;
+  if (!steps.ok()) return {};
+  return ValidatePlan(domain, problem, *steps);
+}
+
 // A diamond (e is a d, d is a b and a c, both are an a) and a chain of 70
 // types (more types than one 64-bit word of the validator's type sets).
 TEST(ValidatorTest, ChecksTypesThroughADiamondAndADeepHierarchy) {
@@ -148,9 +157,7 @@ TEST(ValidatorTest, ChecksTypesThroughADiamondAndADeepHierarchy) {
       "p.pddl", *d);
   ASSERT_TRUE(p.ok()) << p.error().message;
   auto check = [&](const std::string& plan) {
-    auto steps = ParsePlan(plan, "plan");
-    EXPECT_TRUE(steps.ok());
-    return ValidatePlan(*d, *p, *steps);
+    return ValidatePlanText(*d, *p, plan);
   };
   EXPECT_TRUE(check("(use o1)").valid);
   EXPECT_TRUE(check("(pick o1)").valid);
@@ -196,9 +203,7 @@ TEST(ValidatorTest, SameVerdictsOnFewAndOnManyPossibleFacts) {
                      "q.pddl", *d);
     ASSERT_TRUE(p.ok()) << p.error().message;
     auto check = [&](const std::string& plan) {
-      auto steps = ParsePlan(plan, "plan");
-      EXPECT_TRUE(steps.ok());
-      return ValidatePlan(*d, *p, *steps);
+      return ValidatePlanText(*d, *p, plan);
     };
     EXPECT_TRUE(check("(set o1 o2 o3 o4)\n(set o4 o3 o2 o1)\n"
                       "(unset o8 o7 o6 o5)")
