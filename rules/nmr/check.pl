@@ -75,7 +75,9 @@ To keep the space small, for each property:
 %!      is det.
 %
 %   Options: max_cases(N) (a property whose cases after pruning exceed N
-%   is not decided), max_counterexamples(N) (kept per property).  Report
+%   is not decided), max_counterexamples(N) (kept per property),
+%   all_extensions(true), brute_force(true), no_builtins(true) (the
+%   property file's properties only).  Report
 %   is a list of result(Label, File, Line, Counts, Verdict) with Counts =
 %   counts(Space, Cone, Pruned, Evaluated) and Verdict one of holds,
 %   undecided(Why), fails(Violations, Counterexamples), each
@@ -95,7 +97,10 @@ check_theory(Files, PropertyFile, Space0, Options, Report) :-
             member(p(L, F, Ln, user(B, _)), Properties), PropertyRules),
     append(Rules1, PropertyRules, Rules),
     possible_closure(Rules, Static, Space, all),
-    builtin_properties(Rules, Space, Builtins),
+    (   option_value(Options, no_builtins, false, true)
+    ->  Builtins = []
+    ;   builtin_properties(Rules, Space, Builtins)
+    ),
     append(Properties, Builtins, All),
     space_size(Space, Total),
     nb_setval(nmr_check_total, Total),
@@ -1344,6 +1349,22 @@ present(rank(Rank, J), L) :-
     R =< J.
 present(set(S), L) :-
     get_assoc(L, S, _).
+present(all(Rank), L) :-
+    get_assoc(L, Rank, _).
+
+%   fired_w_heads(+B, +L, +Derived, +Present, -Heads): the heads of the W
+%   rule instances with the premise L, not impossible in the subspace,
+%   whose premises are all in Derived or Present.
+
+fired_w_heads(B, L, Derived, Present, Heads) :-
+    B = bd(Arr, PIdx, _, _, _, _, _, _),
+    premise_users(PIdx, L, Ids),
+    findall(H, ( member(Id, Ids),
+                 arg(Id, Arr, i(w, _, H, Ps, _)),
+                 \+ state(B, Id, dead),
+                 forall(member(P, Ps),
+                        ( get_assoc(P, Derived, _) ; present(Present, P) )) ),
+            Heads).
 
 contradiction_walk([L|Ls], B, Present, Fwd0) :-
     (   get_assoc(L, Fwd0, _)
@@ -1354,14 +1375,7 @@ contradiction_walk([L|Ls], B, Present, Fwd0) :-
             ( get_assoc(CL, Fwd0, _) ; present(Present, CL) )
         ->  true
         ;   put_assoc(L, Fwd0, true, Fwd1),
-            B = bd(Arr, PIdx, _, _, _, _, _, _),
-            premise_users(PIdx, L, Ids),
-            findall(H, ( member(Id, Ids),
-                         arg(Id, Arr, i(w, _, H, Ps, _)),
-                         \+ state(B, Id, dead),
-                         forall(member(P, Ps),
-                                ( get_assoc(P, Fwd1, _)
-                                ; present(Present, P) )) ), New),
+            fired_w_heads(B, L, Fwd1, Present, New),
             append(New, Ls, Next),
             contradiction_walk(Next, B, Present, Fwd1)
         )
@@ -1505,14 +1519,7 @@ forward_agenda([L|Ls], B, Rank, Fwd0, Fwd) :-
     (   get_assoc(L, Fwd0, _)
     ->  forward_agenda(Ls, B, Rank, Fwd0, Fwd)
     ;   put_assoc(L, Fwd0, true, Fwd1),
-        B = bd(Arr, PIdx, _, _, _, _, _, _),
-        premise_users(PIdx, L, Ids),
-        findall(H, ( member(Id, Ids),
-                     arg(Id, Arr, i(w, _, H, Ps, _)),
-                     \+ state(B, Id, dead),
-                     forall(member(P, Ps),
-                            ( get_assoc(P, Fwd1, _) ; get_assoc(P, Rank, _) )) ),
-                New),
+        fired_w_heads(B, L, Fwd1, all(Rank), New),
         append(New, Ls, Next),
         forward_agenda(Next, B, Rank, Fwd1, Fwd)
     ).

@@ -663,7 +663,8 @@ class Engine::Impl {
     }
     for (auto [flag, name] :
          {std::pair{options.all_extensions, "all_extensions"},
-          std::pair{options.brute_force, "brute_force"}}) {
+          std::pair{options.brute_force, "brute_force"},
+          std::pair{options.no_builtins, "no_builtins"}}) {
       if (!flag) continue;
       term_t on = PL_new_term_ref();
       functor_t f = PL_new_functor(PL_new_atom(name), 1);

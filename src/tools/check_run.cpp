@@ -38,12 +38,14 @@ struct Options {
 constexpr const char* kUsage =
     "usage: nmr_check [--json] --contract FILE --properties FILE "
     "--mission FILE\n"
-    "                 [--all-extensions] [--brute-force] [--max-cases N]\n"
-    "                 [--counterexamples DIR] [--nmr-dir DIR] RULEFILE...\n"
+    "                 [--all-extensions] [--brute-force] [--no-builtins]\n"
+    "                 [--max-cases N] [--counterexamples DIR] [--nmr-dir DIR]\n"
+    "                 RULEFILE...\n"
     "Decides each property (Label :: Body -> Head) and the built-in checks\n"
     "over every observation the skill layer can send, in the priority\n"
     "extension (--all-extensions: in every extension). --brute-force\n"
-    "evaluates every case, without pruning (small spaces only).\n"
+    "evaluates every case, without pruning (small spaces only);\n"
+    "--no-builtins decides the file's properties only.\n"
     "exit: 0 all hold, 1 one fails, 2 one is undecided, 3 bad command line,\n"
     "      4 a file does not load, 5 the engine failed\n";
 
@@ -54,6 +56,7 @@ Expected<Options> ParseArguments(const std::vector<std::string>& args) {
           .Flag("--json", &options.json)
           .Flag("--all-extensions", &options.check.all_extensions)
           .Flag("--brute-force", &options.check.brute_force)
+          .Flag("--no-builtins", &options.check.no_builtins)
           .Flag("--help", &options.help, "-h")
           .Value("--contract", &options.contract)
           .Value("--properties", &options.properties)

@@ -118,6 +118,9 @@ struct CheckOptions {
   // Every case of the space evaluated, without proof, cone or classes:
   // the reference the pruned decision is tested against (small spaces).
   bool brute_force = false;
+  // The properties of the file only, without the built-in checks (at most
+  // one do_safe, a fallback, consistent observations).
+  bool no_builtins = false;
 };
 
 struct Counterexample {

@@ -220,15 +220,17 @@ class NmrCheckTest(unittest.TestCase):
             handle.write(broken)
         cx_dir = tempfile.mkdtemp()
         self.addCleanup(shutil.rmtree, cx_dir)
-        # p_water alone: the other properties do not read s_water's
-        # conclusion differently, and the run stays short.
+        # p_water alone, without the built-in checks: the other properties
+        # do not read s_water's conclusion differently, and the run stays
+        # short.
         properties = self.write(
             "p_water :: resource(water_ingress, detected) -> "
             "do_safe(shut_down).\n")
-        code, out, err = check("--counterexamples", cx_dir,
+        code, out, err = check("--counterexamples", cx_dir, "--no-builtins",
                                "--max-cases", BROKEN_MAX_CASES,
                                rules=auv_rules(folder), properties=properties)
         self.assertEqual(code, 1, err)
+        self.assertEqual(list(results(out)), ["p_water"])
         water = results(out)["p_water"]
         self.assertEqual(water["verdict"], "fails")
         first = water["counterexamples"][0]
@@ -245,7 +247,7 @@ class NmrCheckTest(unittest.TestCase):
         self.assertIn("  water_ingress\n", done.stdout)
         self.assertNotIn("  do_safe(shut_down)\n", done.stdout)
 
-    def test_small_theory_is_decided_case_by_case(self):
+    def test_small_theory_is_decided(self):
         rules = self.write(
             "d_fix :: resource(gps, captured) :> fix.\n"
             "w_lost :: resource(usbl, captured) -> ~fix.\n"
@@ -260,8 +262,11 @@ class NmrCheckTest(unittest.TestCase):
         self.assertEqual(by_label["p_fix"]["verdict"], "fails")
         self.assertIn("resource(usbl,captured)",
                       by_label["p_fix"]["counterexamples"][0]["observations"])
+        self.assertGreater(by_label["p_fix"]["evaluated"], 0)
+        # With the USBL not captured, d_fix applies in every case: the
+        # bounds settle the property without evaluating one.
         self.assertEqual(by_label["p_fix_alone"]["verdict"], "holds")
-        self.assertGreater(by_label["p_fix_alone"]["evaluated"], 0)
+        self.assertEqual(by_label["p_fix_alone"]["evaluated"], 0)
         self.assertGreater(by_label["p_fix_alone"]["pruned"], 0)
         self.assertEqual(by_label["at_most_one_do_safe"]["verdict"], "holds")
 
