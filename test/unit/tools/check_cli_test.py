@@ -25,11 +25,16 @@ ENTAILED = ["p_never_georeferenced", "p_no_transect_unlocalized",
             "p_temp_surface", "p_water", "p_camera", "p_transect_failed",
             "p_energy", "p_stopped", "p_done", "p_dive_elsewhere"]
 
-# The bounds on the cases of one property in the tests over the whole AUV
-# contract: the built-in checks keep 10^8 cases and more, which no test
-# can evaluate; p_water on a broken s_water keeps about 7,600.
-CI_MAX_CASES = "2000"
-BROKEN_MAX_CASES = "20000"
+# The bound on the cases of one property in the tests over the whole AUV
+# contract (and on its parts in one branch: a hundredth of it). At 20,000
+# every property of the shipped file and the fallback check are decided;
+# at_most_one_do_safe and consistency are left undecided in a few
+# branches (doc/rule_designers.md).
+CI_MAX_CASES = "20000"
+BROKEN_MAX_CASES = "2000"
+# The properties whose head a default concludes: decided by the bounds.
+BY_BOUNDS = ["p_pressure", "p_leak", "p_motors_surface", "p_motors_stop",
+             "p_critical_surface"]
 
 
 def path(*parts):
@@ -66,11 +71,10 @@ class NmrCheckTest(unittest.TestCase):
         self.addCleanup(os.remove, handle.name)
         return handle.name
 
-    def test_shipped_properties_do_not_fail(self):
-        # The whole shipped file is not decided in a test's time yet
-        # (doc/rule_designers.md): a property whose cases after pruning
-        # exceed CI_MAX_CASES is undecided (exit 2); none may fail, and
-        # the properties the W rules entail are proved without a case.
+    def test_shipped_properties_hold(self):
+        # Every property of the shipped file holds, those the W rules
+        # entail proved without a case; the fallback check holds; the two
+        # other built-in checks may be undecided (exit 2), none may fail.
         code, out, err = check("--max-cases", CI_MAX_CASES)
         self.assertIn(code, (0, 2), err)
         by_label = results(out)
@@ -78,8 +82,11 @@ class NmrCheckTest(unittest.TestCase):
         for label in ENTAILED:
             self.assertEqual(by_label[label]["verdict"], "holds", label)
             self.assertEqual(by_label[label]["evaluated"], 0, label)
-        for label, result in by_label.items():
-            self.assertIn(result["verdict"], ("holds", "undecided"), label)
+        for label in BY_BOUNDS + ["fallback"]:
+            self.assertEqual(by_label[label]["verdict"], "holds", label)
+        for label in ("at_most_one_do_safe", "consistency"):
+            self.assertIn(by_label[label]["verdict"], ("holds", "undecided"),
+                          label)
 
     def test_pruned_and_brute_force_agree(self):
         """The proof, the cones, the classes, the branches of the cycle's
