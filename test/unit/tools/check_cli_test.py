@@ -25,6 +25,17 @@ ENTAILED = ["p_never_georeferenced", "p_no_transect_unlocalized",
             "p_temp_surface", "p_water", "p_camera", "p_transect_failed",
             "p_energy", "p_stopped", "p_done", "p_dive_elsewhere"]
 
+# The bound on the cases of one property in the tests over the whole AUV
+# contract (and on its parts in one branch: a hundredth of it). At 20,000
+# every property of the shipped file and the fallback check are decided;
+# at_most_one_do_safe and consistency are left undecided in a few
+# branches (doc/rule_designers.md).
+CI_MAX_CASES = "20000"
+BROKEN_MAX_CASES = "2000"
+# The properties whose head a default concludes: decided by the bounds.
+BY_BOUNDS = ["p_pressure", "p_leak", "p_motors_surface", "p_motors_stop",
+             "p_critical_surface"]
+
 
 def path(*parts):
     return os.path.join(SOURCE, *parts)
@@ -35,12 +46,13 @@ def auv_rules(folder=None):
                                          "[0-9]*.pl")))
 
 
-def check(*args, rules=None, properties=None, contract=None):
+def check(*args, rules=None, properties=None, contract=None, mission=None):
     command = [NMR_CHECK, "--json",
                "--contract", contract or path("config", "contract", "auv.yaml"),
                "--properties", properties or path("rules", "auv", "properties",
                                                   "safety.pl"),
-               "--mission", path("config", "missions", "two_transects.yaml"),
+               "--mission", mission or path("config", "missions",
+                                            "two_transects.yaml"),
                *args, *(rules if rules is not None else auv_rules())]
     done = subprocess.run(command, capture_output=True, text=True, timeout=900)
     return done.returncode, done.stdout, done.stderr
@@ -59,15 +71,145 @@ class NmrCheckTest(unittest.TestCase):
         self.addCleanup(os.remove, handle.name)
         return handle.name
 
-    def test_shipped_properties_do_not_fail(self):
-        code, out, err = check()
-        # 0: all hold; 2: none fails, some undecided over the whole space.
+    def test_shipped_properties_hold(self):
+        # Every property of the shipped file holds, those the W rules
+        # entail proved without a case; the fallback check holds; the two
+        # other built-in checks may be undecided (exit 2), none may fail.
+        code, out, err = check("--max-cases", CI_MAX_CASES)
         self.assertIn(code, (0, 2), err)
         by_label = results(out)
+        self.assertEqual(len(by_label), 21)
         for label in ENTAILED:
             self.assertEqual(by_label[label]["verdict"], "holds", label)
-        for label, result in by_label.items():
-            self.assertNotEqual(result["verdict"], "fails", label)
+            self.assertEqual(by_label[label]["evaluated"], 0, label)
+        for label in BY_BOUNDS + ["fallback"]:
+            self.assertEqual(by_label[label]["verdict"], "holds", label)
+        for label in ("at_most_one_do_safe", "consistency"):
+            self.assertIn(by_label[label]["verdict"], ("holds", "undecided"),
+                          label)
+
+    def test_pruned_and_brute_force_agree(self):
+        """The proof, the cones, the classes, the branches of the cycle's
+        literal and the reachability pruning decide as evaluating every
+        case does, over small_contract.yaml, on theories where some
+        properties hold and some fail, in the priority extension and in
+        every extension."""
+        data = path("test", "data", "check")
+        theory = os.path.join(data, "safety.pl")
+        with open(theory) as handle:
+            text = handle.read()
+        broken_text = text.replace(
+            "d_shut   :: sensor_failed :> do_safe(shut_down).",
+            "d_shut   :: sensor_failed, on_surface :> do_safe(shut_down).")
+        self.assertNotEqual(broken_text, text)
+        broken = self.write(broken_text)
+        choice = self.write(
+            "d_alarm :: resource(sensor, failure) :> alarm.\n"
+            "d_quiet :: resource(mode, surface) :> ~alarm.\n"
+            "s_alarm :: alarm -> do_safe(surface).\n"
+            "o_low   :: data(battery, B), B < 30 -> low.\n"
+            "d_hold  :: low :> do_safe(hold).\n"
+            "s_prec  :: do_safe(surface) -> ~do_safe(hold).\n"
+            "v_next  :: next_action(A) :> do_safe(A).\n"
+            "c_deep  :: resource(mode, underwater), next_action(dive) -> false.\n")
+        choice_properties = self.write(
+            "p_alarm :: resource(sensor, failure) -> do_safe(surface).\n"
+            "p_low   :: low, ~alarm -> do_safe(hold).\n"
+            "p_dive  :: next_action(dive) -> do_safe(dive).\n")
+        # The order of the defaults decides: a prerequisite one default
+        # concludes, a default whose prerequisite waits for a later one,
+        # two that block each other, numbers in a prerequisite.
+        order = self.write(
+            "d_a     :: resource(sensor, failure) :> a.\n"
+            "d_b     :: a :> do_safe(shut_down).\n"
+            "d_first :: late :> do_safe(surface).\n"
+            "d_c     :: resource(mode, surface) :> ~a.\n"
+            "d_low   :: data(battery, B), B < 40 :> low.\n"
+            "d_hold  :: low, ~a :> do_safe(hold).\n"
+            "d_late  :: resource(sensor, failure) :> late.\n"
+            "d_quiet :: resource(mode, underwater), low :> ~do_safe(shut_down).\n"
+            "s_prec  :: do_safe(shut_down) -> ~do_safe(surface).\n"
+            "s_prec2 :: do_safe(surface) -> ~do_safe(hold).\n"
+            "v_next  :: next_action(A) :> do_safe(A).\n"
+            "v_fail  :: next_action(A), failed(A) -> ~do_safe(A).\n")
+        order_properties = self.write(
+            "p_shut   :: resource(sensor, failure) -> do_safe(shut_down).\n"
+            "p_surf   :: late -> do_safe(surface).\n"
+            "p_nosurf :: resource(sensor, failure) -> ~do_safe(surface).\n"
+            "p_hold   :: low, resource(mode, surface) -> do_safe(hold).\n"
+            "p_hold2  :: low, ~a -> do_safe(hold).\n"
+            "p_dive   :: next_action(dive), data(battery, B), B > 50"
+            " -> do_safe(dive).\n")
+        # A safety default whose prerequisite holds, blocked by an earlier
+        # default that is no do_safe: the cycle does add its literal.
+        blocked = self.write(
+            "d_blk  :: resource(mode, surface) :> ~do_safe(surface).\n"
+            "d_safe :: resource(sensor, failure) :> do_safe(surface).\n"
+            "v_next :: next_action(A) :> do_safe(A).\n")
+        blocked_properties = self.write(
+            "p_never :: next_action(dive), resource(sensor, failure)"
+            " -> false.\n"
+            "p_dive  :: next_action(dive) -> do_safe(dive).\n")
+        properties = os.path.join(data, "safety_properties.pl")
+        seen = set()
+        for rules, props in ((theory, properties), (broken, properties),
+                             (choice, choice_properties),
+                             (order, order_properties),
+                             (blocked, blocked_properties)):
+            for mode in ([], ["--all-extensions"]):
+                verdicts = []
+                for method in ([], ["--brute-force"]):
+                    code, out, err = check(
+                        *mode, *method, rules=[rules], properties=props,
+                        contract=os.path.join(data, "small_contract.yaml"),
+                        mission=os.path.join(data, "small_mission.yaml"))
+                    self.assertIn(code, (0, 1), err)
+                    verdicts.append({label: r["verdict"] for label, r
+                                     in results(out).items()})
+                self.assertEqual(verdicts[0], verdicts[1],
+                                 "%s %s" % (rules, mode))
+                seen.update(verdicts[0].values())
+                if rules == theory and not mode:
+                    self.assertEqual(verdicts[0], {
+                        "p_shut": "holds", "p_surf": "fails",
+                        "p_no_dive": "holds", "p_dive_60": "fails",
+                        "p_hold": "fails", "p_failed": "holds",
+                        "p_step": "fails", "p_band": "fails",
+                        "at_most_one_do_safe": "holds", "fallback": "holds",
+                        "consistency": "holds"})
+                if rules == broken:
+                    self.assertEqual(verdicts[0]["p_shut"], "fails")
+                if rules == blocked and not mode:
+                    self.assertEqual(verdicts[0]["p_never"], "fails")
+                if rules == order and not mode:
+                    self.assertEqual(
+                        {k: verdicts[0][k] for k in
+                         ("p_shut", "p_surf", "p_nosurf", "p_hold2")},
+                        {"p_shut": "holds", "p_surf": "fails",
+                         "p_nosurf": "holds", "p_hold2": "holds"})
+        self.assertEqual(seen, {"holds", "fails"})
+
+    def test_all_extensions_sees_the_other_choice(self):
+        rules = self.write(
+            "d_alarm :: resource(sensor, failure) :> alarm.\n"
+            "d_quiet :: resource(mode, surface) :> ~alarm.\n"
+            "s_alarm :: alarm -> do_safe(surface).\n"
+            "f_hold  :: decision_failure(C) :> do_safe(hold).\n"
+            "s_prec  :: do_safe(surface) -> ~do_safe(hold).\n")
+        properties = self.write(
+            "p_alarm :: resource(sensor, failure) -> do_safe(surface).\n")
+        data = path("test", "data", "check")
+        args = dict(rules=[rules], properties=properties,
+                    contract=os.path.join(data, "small_contract.yaml"),
+                    mission=os.path.join(data, "small_mission.yaml"))
+        code, out, err = check(**args)
+        self.assertEqual(code, 0, err)
+        code, out, err = check("--all-extensions", **args)
+        self.assertEqual(code, 1, err)
+        alarm = results(out)["p_alarm"]
+        self.assertEqual(alarm["verdict"], "fails")
+        self.assertIn("resource(mode,surface)",
+                      alarm["counterexamples"][0]["observations"])
 
     def test_broken_safety_rule_gives_a_counterexample(self):
         folder = tempfile.mkdtemp()
@@ -85,9 +227,17 @@ class NmrCheckTest(unittest.TestCase):
             handle.write(broken)
         cx_dir = tempfile.mkdtemp()
         self.addCleanup(shutil.rmtree, cx_dir)
-        code, out, err = check("--counterexamples", cx_dir,
-                               rules=auv_rules(folder))
+        # p_water alone, without the built-in checks: the other properties
+        # do not read s_water's conclusion differently, and the run stays
+        # short.
+        properties = self.write(
+            "p_water :: resource(water_ingress, detected) -> "
+            "do_safe(shut_down).\n")
+        code, out, err = check("--counterexamples", cx_dir, "--no-builtins",
+                               "--max-cases", BROKEN_MAX_CASES,
+                               rules=auv_rules(folder), properties=properties)
         self.assertEqual(code, 1, err)
+        self.assertEqual(list(results(out)), ["p_water"])
         water = results(out)["p_water"]
         self.assertEqual(water["verdict"], "fails")
         first = water["counterexamples"][0]
@@ -104,7 +254,7 @@ class NmrCheckTest(unittest.TestCase):
         self.assertIn("  water_ingress\n", done.stdout)
         self.assertNotIn("  do_safe(shut_down)\n", done.stdout)
 
-    def test_small_theory_is_decided_case_by_case(self):
+    def test_small_theory_is_decided(self):
         rules = self.write(
             "d_fix :: resource(gps, captured) :> fix.\n"
             "w_lost :: resource(usbl, captured) -> ~fix.\n"
@@ -119,12 +269,15 @@ class NmrCheckTest(unittest.TestCase):
         self.assertEqual(by_label["p_fix"]["verdict"], "fails")
         self.assertIn("resource(usbl,captured)",
                       by_label["p_fix"]["counterexamples"][0]["observations"])
+        self.assertGreater(by_label["p_fix"]["evaluated"], 0)
+        # With the USBL not captured, d_fix applies in every case: the
+        # bounds settle the property without evaluating one.
         self.assertEqual(by_label["p_fix_alone"]["verdict"], "holds")
-        self.assertGreater(by_label["p_fix_alone"]["evaluated"], 0)
+        self.assertEqual(by_label["p_fix_alone"]["evaluated"], 0)
         self.assertGreater(by_label["p_fix_alone"]["pruned"], 0)
         self.assertEqual(by_label["at_most_one_do_safe"]["verdict"], "holds")
 
-    def test_all_extensions_sees_the_other_choice(self):
+    def test_all_extensions_sees_the_order_of_files(self):
         # Two defaults that block each other when both resources are
         # captured: the priority order (file order) applies d_fix, the
         # other extension ~fix.
