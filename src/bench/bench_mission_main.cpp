@@ -35,8 +35,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <iterator>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -142,10 +142,10 @@ struct Args {
 
 void Usage(std::ostream& out) {
   out << "usage: nmr_bench_mission --mission FILE --ffplan PATH "
-         "[--scenario FILE] [--vehicle FILE] [--rules-dir DIR] [--nmr-dir "
-         "DIR] [--domain FILE] [--contract FILE] [--point NAME] [--max-cycles N] "
-         "[--after-complete N] [--planner-timeout S] [--planner-mode "
-         "session|process] [--out FILE]\n";
+         "[--scenario FILE] [--vehicle FILE] [--rules-dir DIR] "
+         "[--nmr-dir DIR] [--domain FILE] [--contract FILE] [--point NAME] "
+         "[--max-cycles N] [--after-complete N] [--planner-timeout S] "
+         "[--planner-mode session|process] [--out FILE]\n";
 }
 
 std::optional<Args> ParseArgs(int argc, char** argv) {
@@ -273,7 +273,7 @@ int Run(const Args& args) {
   options.contract = args.contract;
   options.planner_timeout_s = args.planner_timeout_s;
   auto completed = decision::CompleteOptions(std::move(options),
-                                            args.planner_mode, args.ffplan);
+                                             args.planner_mode, args.ffplan);
   if (!completed.ok()) return Fail(completed.error().message);
   options = std::move(completed).value();
   std::cerr << "nmr_bench_mission: planner mode "
@@ -350,8 +350,8 @@ int Run(const Args& args) {
         << ',' << Number(d.fallback_ms) << ',' << Number(d.total_ms) << ','
         << Number(extension_cpu) << ',' << Number(planning_cpu) << ','
         << Number(verification_cpu) << ',' << Number(total_cpu) << ','
-        << (planned ? Number(planner_child) : "") << ','
-        << d.inferences << '\n';
+        << (planned ? Number(planner_child) : "") << ',' << d.inferences
+        << '\n';
 
     if (d.outcome == decision::Outcome::kMissionComplete) {
       if (++complete_cycles >= args.after_complete) break;

@@ -46,9 +46,9 @@ Expected<std::unique_ptr<Deliberation>> CreateDeliberation(
   auto theory =
       built->live->Install(*built->engine, std::move(snapshot).value());
   if (!theory.ok()) {
-    return Unexpected(theory.error().code,
-                      "~rules_dir: the theory does not load: " +
-                          ToString(theory.error()));
+    return Unexpected(
+        theory.error().code,
+        "~rules_dir: the theory does not load: " + ToString(theory.error()));
   }
   built->theory = std::move(theory).value();
   auto mission = LoadMission(options.mission);

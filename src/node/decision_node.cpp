@@ -362,7 +362,8 @@ void DecisionNode::PublishDiagnostics(const decision::Decision& decision,
     add(name + " mean ms", Fixed(stats.Mean()));
     add(name + " p99 ms", Fixed(stats.P99()));
   }
-  add("window cycles", std::to_string(stages_.at(decision::Stage::kTotal).count()));
+  add("window cycles",
+      std::to_string(stages_.at(decision::Stage::kTotal).count()));
   add("inferences", std::to_string(decision.inferences));
   add("extensions", extensions_note_);
   diagnostic_msgs::DiagnosticArray array;
@@ -800,9 +801,9 @@ int RunDecisionNode() {
                   << theory.files.size() << " files, " << theory.defaults
                   << " defaults, " << theory.w_rules << " W rules, hash "
                   << theory.hash << " (" << options->rules_dir << ")");
-  ROS_INFO_STREAM("mission " << mission.name << ": "
-                             << mission.waypoints.size() << " waypoints, "
-                             << mission.transects.size() << " transects");
+  ROS_INFO_STREAM("mission " << mission.name << ": " << mission.waypoints.size()
+                             << " waypoints, " << mission.transects.size()
+                             << " transects");
   ROS_INFO_STREAM("planner: "
                   << command << " ("
                   << decision::PlannerModeName(options->planner_mode)

@@ -41,9 +41,9 @@ TEST(DeliberationTest, ThePackageDefaultsBuildTheNodesCycle) {
   // The contract's resources only.
   EXPECT_EQ(d.deliberator->observations().UpdateResource("sonar", "on", 1.0),
             ResourceUse::kUnknownName);
-  EXPECT_EQ(d.deliberator->observations().UpdateResource("gps", "captured",
-                                                         1.0),
-            ResourceUse::kStored);
+  EXPECT_EQ(
+      d.deliberator->observations().UpdateResource("gps", "captured", 1.0),
+      ResourceUse::kStored);
   // It decides: nothing but one resource is known, the rules speak.
   const Decision decision = d.deliberator->Cycle(1.5);
   EXPECT_EQ(decision.cycle, 1u);
@@ -54,7 +54,8 @@ TEST(DeliberationTest, ThePackageDefaultsBuildTheNodesCycle) {
 TEST(DeliberationTest, APartThatDoesNotLoadIsNamedByItsParameter) {
   Options options = PackageOptions();
   options.mission = "/nonexistent/m.yaml";
-  EXPECT_EQ(ErrorOf(options), "~mission: /nonexistent/m.yaml: cannot open file");
+  EXPECT_EQ(ErrorOf(options),
+            "~mission: /nonexistent/m.yaml: cannot open file");
 
   options = PackageOptions();
   options.rules_dir = "/nonexistent";
@@ -72,8 +73,8 @@ TEST(DeliberationTest, APartThatDoesNotLoadIsNamedByItsParameter) {
   options = PackageOptions();
   options.nmr_dir = "/nonexistent";
   EXPECT_EQ(ErrorOf(options).rfind("~nmr_dir: the reasoning engine does not "
-                                    "start",
-                                    0),
+                                   "start",
+                                   0),
             0u)
       << ErrorOf(options);
 }

@@ -192,10 +192,10 @@ TEST_F(DeliberatorTest, StagesAreReportedAsTheyRun) {
   const Decision planned = deliberator_->Cycle(10.5);
   ASSERT_EQ(planned.outcome, Outcome::kPlan);
   EXPECT_EQ(recorder.events,
-            (std::vector<std::string>{
-                "began total", "began extension", "ended extension",
-                "began planning", "ended planning", "began verification",
-                "ended verification", "ended total"}));
+            (std::vector<std::string>{"began total", "began extension",
+                                      "ended extension", "began planning",
+                                      "ended planning", "began verification",
+                                      "ended verification", "ended total"}));
   for (const Stage stage : kStages) {
     EXPECT_EQ(recorder.ended_ms[static_cast<std::size_t>(stage)],
               StageMs(planned, stage))
@@ -208,10 +208,10 @@ TEST_F(DeliberatorTest, StagesAreReportedAsTheyRun) {
   const Decision fallback = deliberator_->Cycle(11.5);
   ASSERT_EQ(fallback.outcome, Outcome::kFallback);
   EXPECT_EQ(recorder.events,
-            (std::vector<std::string>{
-                "began total", "began extension", "ended extension",
-                "began planning", "ended planning", "began fallback",
-                "ended fallback", "ended total"}));
+            (std::vector<std::string>{"began total", "began extension",
+                                      "ended extension", "began planning",
+                                      "ended planning", "began fallback",
+                                      "ended fallback", "ended total"}));
   EXPECT_EQ(recorder.ended_ms[static_cast<std::size_t>(Stage::kFallback)],
             fallback.fallback_ms);
 

@@ -204,8 +204,8 @@ TEST(ParametersTest, ThePackageDefaultsAndTheShippedConfigAreValid) {
 }
 
 TEST(ParametersTest, TheContractNamesTheResourcesTheStoreAccepts) {
-  auto known = decision::LoadKnownResources(NMR_SOURCE_DIR "/config/contract/auv.yaml",
-                                  {"home", "t1_start"});
+  auto known = decision::LoadKnownResources(
+      NMR_SOURCE_DIR "/config/contract/auv.yaml", {"home", "t1_start"});
   ASSERT_TRUE(known.ok()) << known.error().message;
   EXPECT_EQ(known->states.size(), 11u);
   decision::ObservationStore store;
