@@ -775,7 +775,7 @@ settle_branch(Ctx, C, Fixed, at_most_one) :-
     !,
     % One check per pair of do_safe literals that may hold together: each
     % has the cone of its two literals only.
-    nb_getval(nmr_check_bounds, bd(_, _, _, _, _, Safe, _, _)),
+    nb_getval(nmr_check_bounds, bd(_, _, _, _, _, Safe, _, _, _)),
     nb_setval(nmr_check_nodes, 0),
     catch(forall(( append(_, [X|Rest], Safe), member(Y, Rest) ),
                  settle_cases(Ctx, C, Fixed, do_safe_pair(X, Y))),
@@ -1107,12 +1107,14 @@ reachable_memo(Static, Obs) :-
 
 %   bounds_prepare(-B): the rule instances of the possible closure in
 %   force, numbered: B = bd(Instances, PremiseIndex, NoPremise, Defaults,
-%   Counts, Safe, NumberIndex, Known), Defaults ordered by index, Counts
-%   the number of distinct premises of each instance, Safe the do_safe
-%   literals they conclude, NumberIndex the instances over each number
-%   slot, Known the state of those whose numbers are known (with_numbers/3).
+%   Counts, Safe, NumberIndex, HeadIndex, Known), Defaults ordered by
+%   index, Counts the number of distinct premises of each instance, Safe
+%   the do_safe literals they conclude, NumberIndex the instances over
+%   each number slot, HeadIndex the instances of each head, Known the
+%   state of those whose numbers are known (with_numbers/3).
 
-bounds_prepare(bd(Arr, PIdx, NoPrem, Defaults, Counts, Safe, PhIdx, E)) :-
+bounds_prepare(bd(Arr, PIdx, NoPrem, Defaults, Counts, Safe, PhIdx, HIdx,
+                  E)) :-
     findall(i(K, J, H, Ps, St),
             ( inst(Label, K, H, Lits),
               K \== property,          % a property's own instance
@@ -1123,10 +1125,10 @@ bounds_prepare(bd(Arr, PIdx, NoPrem, Defaults, Counts, Safe, PhIdx, E)) :-
     Arr =.. [is|Is],
     numbered(Is, 1, Numbered),
     findall(P-Id, ( member(Id-i(_, _, _, Ps, _), Numbered), member(P, Ps) ),
-            Pairs0),
-    keysort(Pairs0, Pairs),
-    group_pairs_by_key(Pairs, Groups),
-    list_to_assoc(Groups, PIdx),
+            PremisePairs),
+    ids_by_key(PremisePairs, PIdx),
+    findall(H-Id, member(Id-i(_, _, H, _, _), Numbered), HeadPairs),
+    ids_by_key(HeadPairs, HIdx),
     findall(Id, member(Id-i(_, _, _, [], _), Numbered), NoPrem),
     findall(J-Id, member(Id-i(default, J, _, _, _), Numbered), Ds0),
     keysort(Ds0, Ds),
@@ -1136,11 +1138,17 @@ bounds_prepare(bd(Arr, PIdx, NoPrem, Defaults, Counts, Safe, PhIdx, E)) :-
     findall(do_safe(A), member(i(_, _, do_safe(A), _, _), Is), Safe0),
     sort(Safe0, Safe),
     findall(S-Id, ( member(Id-i(_, _, _, _, ph(Ss, _)), Numbered),
-                    member(S, Ss) ), PhPairs0),
-    keysort(PhPairs0, PhPairs),
-    group_pairs_by_key(PhPairs, PhGroups),
-    list_to_assoc(PhGroups, PhIdx),
+                    member(S, Ss) ), PhPairs),
+    ids_by_key(PhPairs, PhIdx),
     empty_assoc(E).
+
+%   ids_by_key(+Pairs, -Index): an assoc of each key of the Key-Id pairs
+%   to its ids.
+
+ids_by_key(Pairs0, Index) :-
+    keysort(Pairs0, Pairs),
+    group_pairs_by_key(Pairs, Groups),
+    list_to_assoc(Groups, Index).
 
 %   instance_status(+Label, +Head, +Lits, -Status): `sure` for an instance
 %   free of numbers; ph(SlotIds, Comparisons) for one over the numbers of
@@ -1164,7 +1172,7 @@ instance_status(Label, H, Lits, St) :-
 
 with_numbers(B, [], B) :- !.
 with_numbers(B0, Subst, B) :-
-    B0 = bd(Arr, PIdx, NoPrem, Defaults, Counts, Safe, PhIdx, _),
+    B0 = bd(Arr, PIdx, NoPrem, Defaults, Counts, Safe, PhIdx, HIdx, _),
     findall(Id, ( member(S-_, Subst), get_assoc(S, PhIdx, Ids),
                   member(Id, Ids) ), Touched0),
     sort(Touched0, Touched),
@@ -1173,7 +1181,7 @@ with_numbers(B0, Subst, B) :-
                         forall(member(S, Ss), memberchk(S-_, Subst)),
                         known_state(Cmps, Subst, State) ), Over0),
     list_to_assoc(Over0, Over),
-    B = bd(Arr, PIdx, NoPrem, Defaults, Counts, Safe, PhIdx, Over).
+    B = bd(Arr, PIdx, NoPrem, Defaults, Counts, Safe, PhIdx, HIdx, Over).
 
 known_state(Cmps, Subst, State) :-
     replace_numbers(Cmps, Subst, Gs),
@@ -1194,7 +1202,7 @@ replace_numbers(T0, Subst, T) :-
 
 %   state(+B, +Id, -State): sure, possible or dead in the subspace.
 
-state(bd(Arr, _, _, _, _, _, _, Over), Id, State) :-
+state(bd(Arr, _, _, _, _, _, _, _, Over), Id, State) :-
     arg(Id, Arr, i(_, _, _, _, St)),
     (   St == sure
     ->  State = sure
@@ -1244,7 +1252,7 @@ assoc_size(A, N) :-
 %   is final when taken from the heap with the smallest rank).
 
 ranks(B, Seeds, Sure, Rank) :-
-    B = bd(Arr, _, NoPrem, _, Counts, _, _, _),
+    B = bd(Arr, _, NoPrem, _, Counts, _, _, _, _),
     Left =.. [c|Counts],
     findall(0-L, member(L, Seeds), P0),
     findall(J-H, ( member(Id, NoPrem), arg(Id, Arr, i(K, J, H, _, _)),
@@ -1263,7 +1271,7 @@ rank_loop(Heap0, B, Left, Sure, R0, Rank) :-
     ->  (   get_assoc(L, R0, _)
         ->  rank_loop(Heap1, B, Left, Sure, R0, Rank)
         ;   put_assoc(L, R0, R, R1),
-            B = bd(Arr, PIdx, _, _, _, _, _, _),
+            B = bd(Arr, PIdx, _, _, _, _, _, _, _),
             premise_users(PIdx, L, Ids),
             foldl(rank_fire(B, Arr, Left, Sure, R), Ids, Heap1, Heap2),
             rank_loop(Heap2, B, Left, Sure, R1, Rank)
@@ -1288,7 +1296,7 @@ rank_fire(B, Arr, Left, Sure, R, Id, H0, H) :-
 %   rule instances that are sure in the subspace.
 
 w_close(B, Lits, Set0, Set) :-
-    B = bd(Arr, _, NoPrem, _, _, _, _, _),
+    B = bd(Arr, _, NoPrem, _, _, _, _, _, _),
     (   get_assoc('$facts', Set0, _)
     ->  Start = Lits
     ;   findall(H, ( member(Id, NoPrem), arg(Id, Arr, i(w, _, H, _, sure)) ),
@@ -1303,7 +1311,7 @@ w_agenda([L|Ls], B, Set0, Set) :-
     (   get_assoc(L, Set0, _)
     ->  w_agenda(Ls, B, Set0, Set)
     ;   put_assoc(L, Set0, true, Set1),
-        B = bd(Arr, PIdx, _, _, _, _, _, _),
+        B = bd(Arr, PIdx, _, _, _, _, _, _, _),
         premise_users(PIdx, L, Ids),
         findall(H, ( member(Id, Ids),
                      arg(Id, Arr, i(w, _, H, Ps, _)),
@@ -1320,7 +1328,7 @@ w_agenda([L|Ls], B, Set0, Set) :-
 certain_sweep(B, Certain, Rank, Sure) :-
     empty_assoc(E),
     w_close(B, Certain, E, Sure0),
-    B = bd(Arr, _, _, Defaults, _, _, _, _),
+    B = bd(Arr, _, _, Defaults, _, _, _, _, _),
     foldl(sweep_default(B, Arr, Rank), Defaults, Sure0, Sure).
 
 sweep_default(B, Arr, Rank, Id, S0, S) :-
@@ -1357,7 +1365,7 @@ present(all(Rank), L) :-
 %   whose premises are all in Derived or Present.
 
 fired_w_heads(B, L, Derived, Present, Heads) :-
-    B = bd(Arr, PIdx, _, _, _, _, _, _),
+    B = bd(Arr, PIdx, _, _, _, _, _, _, _),
     premise_users(PIdx, L, Ids),
     findall(H, ( member(Id, Ids),
                  arg(Id, Arr, i(w, _, H, Ps, _)),
@@ -1424,7 +1432,10 @@ slot_seeds(number(Id, Form, Vars, _, _)-Vs, P0-C0, P-C) :-
 settled(B0, BF0, Kind, C, SlotValues, Required, Verdict) :-
     node_seeds(SlotValues, Possible, Certain0, Subst),
     with_numbers(B0, Subst, B),
-    with_numbers(BF0, Subst, BF),
+    (   B0 == BF0                       % all but the consistency check
+    ->  BF = B
+    ;   with_numbers(BF0, Subst, BF)
+    ),
     static_literals(Static),
     % A literal of the cycle is certain only with C (E1), never without.
     exclude(number_or_cycle, Required, Req),
@@ -1438,7 +1449,7 @@ settled(B0, BF0, Kind, C, SlotValues, Required, Verdict) :-
     ;   bounds(B, Possible, [C|Certain], Sure, Rank),
         kind_verdict(Kind, B, Sure, Rank, Verdict0),
         (   Verdict0 = open([])         % the property's own literals
-        ->  BF = bd(_, _, _, _, _, Safe, _, _),   % are settled: what the
+        ->  BF = bd(_, _, _, _, _, Safe, _, _, _),   % are settled: what the
             Verdict = open(Safe)                  % cycle reaches is not
         ;   Verdict = Verdict0
         )
@@ -1477,7 +1488,7 @@ some_do_safe(B, Sure, _) :-
     certain_do_safe(B, Sure),
     !.
 some_do_safe(B, Sure, Rank) :-
-    B = bd(Arr, _, _, Defaults, _, _, _, _),
+    B = bd(Arr, _, _, Defaults, _, _, _, _, _),
     member(Id, Defaults),
     arg(Id, Arr, i(default, _, H, Ps, _)),
     H = do_safe(_),
@@ -1488,7 +1499,7 @@ some_do_safe(B, Sure, Rank) :-
 
 safe_implying(_, do_safe(_), _) :- !.
 safe_implying(B, L, Rank) :-
-    B = bd(Arr, _, _, _, _, _, _, _),
+    B = bd(Arr, _, _, _, _, _, _, _, _),
     findall(Id, head_instance_id(B, L, Id), Ids),
     Ids \== [],
     forall(( member(Id, Ids), \+ state(B, Id, dead),
@@ -1497,11 +1508,9 @@ safe_implying(B, L, Rank) :-
            memberchk(do_safe(_), Ps)),
     \+ slot_seed_literal(L).
 
-head_instance_id(bd(Arr, _, _, _, _, _, _, _), L, Id) :-
-    functor(Arr, _, N),
-    between(1, N, Id),
-    arg(Id, Arr, i(_, _, H, _, _)),
-    H == L.
+head_instance_id(bd(_, _, _, _, _, _, _, HIdx, _), L, Id) :-
+    get_assoc(L, HIdx, Ids),
+    member(Id, Ids).
 
 slot_seed_literal(L) :-
     nb_getval(nmr_check_seeds, Seeds),
@@ -1524,7 +1533,7 @@ forward_agenda([L|Ls], B, Rank, Fwd0, Fwd) :-
         forward_agenda(Next, B, Rank, Fwd1, Fwd)
     ).
 
-certain_do_safe(bd(_, _, _, _, _, Safe, _, _), Sure) :-
+certain_do_safe(bd(_, _, _, _, _, Safe, _, _, _), Sure) :-
     member(L, Safe),
     get_assoc(L, Sure, _),
     !.
@@ -1555,7 +1564,7 @@ kind_verdict(user(Body, Head), _, Sure, Rank, Verdict) :-
         Verdict = open(Focus)
     ).
 kind_verdict(at_most_one, B, Sure, Rank, Verdict) :-
-    B = bd(_, _, _, _, _, Safe0, _, _),
+    B = bd(_, _, _, _, _, Safe0, _, _, _),
     include(may_hold_(Sure, Rank), Safe0, Safe),
     findall(X-Y, ( append(_, [X|Rest], Safe), member(Y, Rest),
                    \+ exclusive(B, X, Y, Sure, Rank) ), Pairs),
@@ -1579,7 +1588,7 @@ kind_verdict(do_safe_pair(X, Y), B, Sure, Rank, Verdict) :-
 kind_verdict(fallback(_), B, Sure, Rank, Verdict) :-
     (   some_do_safe(B, Sure, Rank)
     ->  Verdict = settled
-    ;   B = bd(_, _, _, _, _, Safe, _, _),
+    ;   B = bd(_, _, _, _, _, Safe, _, _, _),
         Verdict = open(Safe)
     ).
 kind_verdict(consistency, _, _, Rank, Verdict) :-
@@ -1626,7 +1635,7 @@ alternatives(B, L, Rank, Alts) :-
 forces_do_safe_first(B, Id, Rank) :-
     nb_getval(nmr_check_branch, C),
     C \== absent,
-    B = bd(Arr, _, _, _, _, _, _, _),
+    B = bd(Arr, _, _, _, _, _, _, _, _),
     arg(Id, Arr, i(default, _, H, Ps, _)),
     H = do_safe(_),
     state(B, Id, sure),
@@ -1643,7 +1652,7 @@ only_do_safe_blocks(B, H, Rank) :-
 deriving_premises(B, L, Rank, Id, Ps) :-
     head_instance_id(B, L, Id),
     \+ state(B, Id, dead),
-    B = bd(Arr, _, _, _, _, _, _, _),
+    B = bd(Arr, _, _, _, _, _, _, _, _),
     arg(Id, Arr, i(_, _, _, Ps, _)),
     forall(member(P, Ps), get_assoc(P, Rank, _)).
 
