@@ -86,6 +86,7 @@ To keep the space small, for each property:
 
 check_theory(Files, PropertyFile, Space0, Options, Report) :-
     maplist(space_slot, Space0, Space),
+    slot_index(Space),
     read_theory(Files, Rules0, _),
     maplist(rule_r, Rules0, Rules1),
     nb_setval(nmr_check_rules, Rules1),
@@ -123,6 +124,14 @@ space_slot(number(Id, F, Fixed, Size, Min, Max),
     append(Fixed, Vars, Args),
     Form =.. [F|Args].
 space_slot(Slot, Slot).
+
+%   slot_index(+Space): the slots of the literals of one-slots (two of them
+%   never hold together), as nmr_check_slot_of.
+
+slot_index(Space) :-
+    findall(L-Id, ( member(one(Id, Ls), Space), member(L, Ls) ), Pairs),
+    ids_by_key(Pairs, Index),
+    nb_setval(nmr_check_slot_of, Index).
 
 rule_r(rule(Kind, Label, File, Line, Body, Head),
        r(Kind, Label, File, Line, Body, Head)).
@@ -650,6 +659,8 @@ decide_branch(Rules, Static, Space, ObsSpace, Reach, Allowances, Options,
                           Options, C),
           Open, A0, A),
     retractall(unreached_memo(_, _)),
+    retractall(independent_memo(_, _)),
+    retractall(implied_memo(_, _)),
     retractall(closure_cache(_, _)).
 
 %   property_branch(..., +C, +Property, +A0, -A): the cases of the branch
@@ -958,6 +969,7 @@ split_slot(SlotValues, Fixed, Id, Vs) :-
 
 use_closure(Rules, Static, Space, Fixed) :-
     msort(Fixed, Key),
+    nb_setval(nmr_check_closure_key, Key),
     (   closure_cache(Key, snap(P, I, T, N, R, S, IC))
     ->  retractall(poss(_)), retractall(inst(_, _, _, _)),
         retractall(inst_cmps(_, _, _, _)), retractall(forward_memo(_, _)),
@@ -1441,17 +1453,22 @@ settled(B0, BF0, Kind, C, SlotValues, Required, Verdict) :-
     exclude(number_or_cycle, Required, Req),
     append([Static, Certain0, Req], Certain1),
     sort(Certain1, Certain),
+    part_points(SlotValues, Points),
+    nb_setval(nmr_check_part_points, Points),
     (   C == absent
     ->  bounds(B, Possible, Certain, Sure, Rank),
         kind_verdict(Kind, B, Sure, Rank, Verdict)
-    ;   unreached(BF, Possible, Certain, Subst)
-    ->  Verdict = settled
-    ;   bounds(B, Possible, [C|Certain], Sure, Rank),
-        kind_verdict(Kind, B, Sure, Rank, Verdict0),
-        (   Verdict0 = open([])         % the property's own literals
-        ->  BF = bd(_, _, _, _, _, Safe, _, _, _),   % are settled: what the
-            Verdict = open(Safe)                  % cycle reaches is not
-        ;   Verdict = Verdict0
+    ;   without_cycle(BF, Possible, Certain, Subst, Unreached, Rank0),
+        (   Unreached == true
+        ->  Verdict = settled
+        ;   nb_setval(nmr_check_e0_rank, Rank0),
+            bounds(B, Possible, [C|Certain], Sure, Rank),
+            kind_verdict(Kind, B, Sure, Rank, Verdict0),
+            (   Verdict0 = open([])     % the property's own literals are
+            ->  BF = bd(_, _, _, _, _, Safe, _, _, _),  % settled: what the
+                Verdict = open(Safe)                 % cycle reaches is not
+            ;   Verdict = Verdict0
+            )
         )
     ).
 
@@ -1461,21 +1478,31 @@ number_or_cycle(L) :-
     ;   cycle_literal(L)
     ).
 
-%   unreached(+BF, +Possible, +Certain, +Subst): the extension without the
-%   cycle's literal orders a do_safe in every case of the subspace (kept
-%   for the branch: the properties meet the same subspaces).
+%   part_points(+SlotValues, -Points): the numbers each number slot of the
+%   subspace may take (SlotId-[Numbers, ...]).
+
+part_points(SlotValues, Points) :-
+    findall(Id-Nss, ( member(number(Id, Form, Vars, _, _)-Vs, SlotValues),
+                      findall(Ns, ( member(V, Vs), V \== absent,
+                                    copy_term(Form-Vars, V-Ns) ), Nss) ),
+            Points).
+
+%   without_cycle(+BF, +Possible, +Certain, +Subst, -Unreached, -Rank0):
+%   the extension without the cycle's literal, in the subspace: Unreached
+%   is true when it orders a do_safe in every case (the cycle adds its
+%   literal to none), and Rank0 holds its possible literals.  Both are kept
+%   for the branch: the properties meet the same subspaces.
 
 :- dynamic unreached_memo/2.
 
-unreached(BF, Possible, Certain, Subst) :-
+without_cycle(BF, Possible, Certain, Subst, R, Rank0) :-
     variant_sha1(Possible-Certain-Subst, Key),
-    (   unreached_memo(Key, R)
+    (   unreached_memo(Key, R-Rank0)
     ->  true
     ;   bounds(BF, Possible, Certain, Sure0, Rank0),
         (   some_do_safe(BF, Sure0, Rank0) -> R = true ; R = false ),
-        assertz(unreached_memo(Key, R))
-    ),
-    R == true.
+        assertz(unreached_memo(Key, R-Rank0))
+    ).
 
 %   some_do_safe(+B, +Sure, +Rank): every case of the subspace orders a
 %   do_safe, maybe not always the same: a certain do_safe literal, or a
@@ -1591,8 +1618,9 @@ kind_verdict(fallback(_), B, Sure, Rank, Verdict) :-
     ;   B = bd(_, _, _, _, _, Safe, _, _, _),
         Verdict = open(Safe)
     ).
-kind_verdict(consistency, _, _, Rank, Verdict) :-
-    findall(A, ( gen_assoc(A, Rank, _), A \= ~(_), get_assoc(~A, Rank, _) ),
+kind_verdict(consistency, B, _, Rank, Verdict) :-
+    findall(A, ( gen_assoc(A, Rank, _), A \= ~(_), get_assoc(~A, Rank, _),
+                 \+ derivations_exclusive(observations, B, A, ~A, Rank, 2) ),
             Pairs),
     (   get_assoc(false, Rank, _)
     ->  Verdict = open([false|Pairs])
@@ -1601,47 +1629,350 @@ kind_verdict(consistency, _, _, Rank, Verdict) :-
     ;   Verdict = open(Pairs)
     ).
 
-%   exclusive(+B, +X, +Y, +Sure, +Rank): no case has both X and Y: the W
-%   rules derive a contradiction from them with the certain literals, or
-%   with the premises of any two rule instances that may derive them.
+%   exclusive(+B, +X, +Y, +Sure, +Rank): no case the cycle reaches has
+%   both X and Y in its extension: the W rules derive a contradiction from
+%   them with the certain literals, or their derivations exclude each
+%   other (derivations_exclusive/6).
 
 exclusive(B, X, Y, Sure, _) :-
     may_contradict(B, [X, Y], set(Sure)),
     !.
 exclusive(B, X, Y, Sure, Rank) :-
-    alternatives(B, X, Rank, AltsX),
-    alternatives(B, Y, Rank, AltsY),
-    forall(( member(Px, AltsX), member(Py, AltsY) ),
-           ( append([[X, Y], Px, Py], Lits),
-             may_contradict(B, Lits, set(Sure)) )).
+    derivations_exclusive(extension(Sure), B, X, Y, Rank, 2).
 
-%   alternatives(+B, +L, +Rank, -Alts): the premises of each rule instance
-%   that may derive L ([[]] for a slot literal: it may be observed).
+%   derivations_exclusive(+Where, +B, +X, +Y, +Rank, +Depth): no case the
+%   cycle reaches derives both X and Y.  Each literal of a case has a
+%   derivation from the case's slot literals, so it is enough that every
+%   derivation of X excludes every derivation of Y.  Two literals exclude
+%   each other when the slot values each needs (implied_exclusive/2) meet
+%   two values of one slot; or, at Depth > 0, when for every rule instance
+%   that may derive X (X itself, for a slot literal) and every one for Y:
+%
+%     - both are over the same numbers and no number of the subspace
+%       meets the comparisons of both;
+%     - in an extension (Where = extension(Sure)), the W rules derive a
+%       contradiction from the two literals and the premises of both;
+%     - a premise of one and a premise of the other exclude each other at
+%       Depth - 1.
+%
+%   Where = observations is the consistency check: Cl(W_obs) may be
+%   inconsistent, so no contradiction is used.  A derivation that puts
+%   the case out of the cycle's reach (unreaching/3) is left out.
 
-alternatives(B, L, Rank, Alts) :-
+derivations_exclusive(_, _, X, Y, _, _) :-
+    implied_exclusive(X, Y),
+    !.
+derivations_exclusive(Where, B, X, Y, Rank, D) :-
+    D > 0,
+    D1 is D - 1,
+    literal_derivations(B, X, Rank, Dx),
+    literal_derivations(B, Y, Rank, Dy),
+    forall(( member(A, Dx), member(C, Dy) ),
+           derivation_pair_exclusive(Where, B, X-A, Y-C, Rank, D1)).
+
+derivation_pair_exclusive(_, B, _-d(Ia, _), _-d(Ic, _), _, _) :-
+    numbers_exclusive(B, Ia, Ic),
+    !.
+derivation_pair_exclusive(extension(Sure), B, X-A, Y-C, _, _) :-
+    derivation_premises(A, Pa),
+    derivation_premises(C, Pc),
+    append([[X, Y], Pa, Pc], Lits),
+    may_contradict(B, Lits, set(Sure)),
+    !.
+derivation_pair_exclusive(Where, B, _-A, _-C, Rank, D) :-
+    \+ ( A = leaf(_), C = leaf(_) ),  % two slot literals: tried above
+    derivation_premises(A, Pa),
+    derivation_premises(C, Pc),
+    member(P, Pa),
+    member(Q, Pc),
+    P \== Q,
+    derivations_exclusive(Where, B, P, Q, Rank, D),
+    !.
+
+derivation_premises(leaf(L), [L]).
+derivation_premises(d(_, Ps), Ps).
+
+%   literal_derivations(+B, +L, +Rank, -Ds): leaf(L) for a slot literal,
+%   and d(Id, Premises) for each rule instance that may derive L in the
+%   subspace, unless it is unreaching.
+
+literal_derivations(B, L, Rank, Ds) :-
+    findall(d(Id, Ps), ( deriving_premises(B, L, Rank, Id, Ps),
+                         \+ unreaching(B, Id, Rank) ), Ds0),
     (   slot_seed_literal(L)
-    ->  Alts = [[]]
-    ;   findall(Ps, ( deriving_premises(B, L, Rank, Id, Ps),
-                      \+ forces_do_safe_first(B, Id, Rank) ), Alts)
+    ->  Ds = [leaf(L)|Ds0]
+    ;   Ds = Ds0
     ).
 
-%   forces_do_safe_first(+B, +Id, +Rank): in a branch the cycle adds,
-%   instance Id cannot apply in a case it reaches: it is a default
-%   concluding a do_safe whose prerequisite holds without the cycle's
-%   literal (observations and static facts only), and only a do_safe can
-%   block it (some_do_safe/3), so the extension without the literal orders
-%   a do_safe and the cycle adds nothing.
+%   implied_exclusive(+X, +Y): X and Y never hold together: what every
+%   derivation of X needs and what every one of Y needs hold two values of
+%   one slot (or one of them has no derivation).
 
-forces_do_safe_first(B, Id, Rank) :-
+implied_exclusive(X, Y) :-
+    implied_needs(X, Ix),
+    implied_needs(Y, Iy),
+    (   ( Ix == top ; Iy == top )
+    ->  true
+    ;   nb_getval(nmr_check_slot_of, SlotOf),
+        member(Vx, Ix),
+        get_assoc(Vx, SlotOf, Sx),
+        member(Vy, Iy),
+        Vy \== Vx,
+        get_assoc(Vy, SlotOf, Sy),
+        member(S, Sx),
+        memberchk(S, Sy)
+    ),
+    !.
+
+%   implied_needs(+L, -Needs): the one-slot values every derivation of L
+%   needs in the closure in force (an ordered set; top when nothing
+%   derives L), kept for the closure.  The values are the greatest
+%   solution of: a literal needs what all of its sources need; an observed
+%   slot literal needs itself (a value of a one-slot) or nothing, a static
+%   fact nothing, a rule instance what its premises need together.  Any
+%   solution is sound: by induction on a derivation, a literal that holds
+%   has every value it needs.  The rule instances of the whole branch are
+%   a superset of those of a subspace, so the values hold in every
+%   subspace.  They are solved for the literals L depends on, when first
+%   asked.
+
+:- dynamic implied_memo/2.
+
+implied_needs(L, Needs) :-
+    nb_getval(nmr_check_closure_key, Key),
+    (   implied_memo(Key-L, Needs0)
+    ->  true
+    ;   implied_solve(Key, L),
+        implied_memo(Key-L, Needs0)
+    ),
+    Needs = Needs0.
+
+implied_solve(Key, Root) :-
+    static_literals(Static),
+    nb_getval(nmr_check_seeds, Seeds),
+    nb_getval(nmr_check_slot_of, SlotOf),
+    implied_walk([Root], Key, Static, Seeds, SlotOf, [], Groups0),
+    msort(Groups0, Groups),
+    list_to_assoc(Groups, Sources),
+    findall(P-L, ( member(L-Ss, Groups), member(premises(Ps), Ss),
+                   member(P, Ps) ), UserPairs0),
+    sort(UserPairs0, UserPairs),
+    ids_by_key(UserPairs, Users),
+    % The literals solved before are known; the new ones start at top.
+    findall(P-N, ( member(_-P, UserPairs), \+ get_assoc(P, Sources, _),
+                   implied_memo(Key-P, N) ), Known0),
+    sort(Known0, Known),
+    findall(L-top, member(L-_, Groups), Tops),
+    append(Known, Tops, Start0),
+    sort(Start0, Start),
+    list_to_assoc(Start, Index0),
+    pairs_keys(Groups, Agenda),
+    implied_agenda(Agenda, Sources, Users, Index0, Index),
+    forall(member(L-_, Groups),
+           ( get_assoc(L, Index, N), assertz(implied_memo(Key-L, N)) )).
+
+%   implied_walk(+Agenda, +Key, +Static, +Seeds, +SlotOf, +Seen, -Groups):
+%   the sources of each literal L depends on that is not solved yet.
+
+implied_walk([], _, _, _, _, _, []).
+implied_walk([L|Ls], Key, Static, Seeds, SlotOf, Seen, Groups) :-
+    (   ( memberchk(L, Seen) ; implied_memo(Key-L, _) )
+    ->  implied_walk(Ls, Key, Static, Seeds, SlotOf, Seen, Groups)
+    ;   findall(Src, literal_source(L, Static, Seeds, SlotOf, Src), Ss),
+        findall(P, ( member(premises(Ps), Ss), member(P, Ps) ), Ps0),
+        append(Ps0, Ls, Next),
+        Groups = [L-Ss|Groups1],
+        implied_walk(Next, Key, Static, Seeds, SlotOf, [L|Seen], Groups1)
+    ).
+
+implied_of(Index, L, I) :-
+    (   get_assoc(L, Index, I0)
+    ->  I = I0
+    ;   I = top                         % nothing derives it
+    ).
+
+literal_source(L, Static, _, _, fixed([])) :-
+    memberchk(L, Static).
+literal_source(L, Static, Seeds, SlotOf, fixed(Needs)) :-
+    \+ memberchk(L, Static),
+    memberchk(L, Seeds),
+    (   get_assoc(L, SlotOf, _)
+    ->  Needs = [L]
+    ;   Needs = []
+    ).
+literal_source(L, _, _, _, premises(Lits)) :-
+    L \== false,
+    inst(_, K, L, Lits),
+    K \== property.
+
+%   implied_agenda(+Agenda, +Sources, +Users, +Index0, -Index): each
+%   literal of Agenda recomputed from its sources, in rounds: the users of
+%   those that changed are the next round.
+
+implied_agenda([], _, _, Index, Index) :-
+    !.
+implied_agenda(Agenda, Sources, Users, Index0, Index) :-
+    foldl(implied_update(Sources, Users), Agenda, Index0-[], Index1-Next0),
+    sort(Next0, Next),
+    implied_agenda(Next, Sources, Users, Index1, Index).
+
+implied_update(Sources, Users, L, Index0-Next0, Index-Next) :-
+    get_assoc(L, Sources, Ss),
+    foldl(source_needs(Index0), Ss, top, Needs),
+    get_assoc(L, Index0, Before),
+    (   Needs == Before
+    ->  Index = Index0,
+        Next = Next0
+    ;   put_assoc(L, Index0, Needs, Index),
+        (   get_assoc(L, Users, Us) -> true ; Us = [] ),
+        append(Us, Next0, Next)
+    ).
+
+source_needs(_, fixed(S), Acc, Needs) :-
+    !,
+    meet_needs(Acc, S, Needs).
+source_needs(Old, premises(Lits), Acc, Needs) :-
+    foldl([P, U0, U]>>( implied_of(Old, P, IP),
+                        (   ( U0 == top ; IP == top )
+                        ->  U = top
+                        ;   ord_union(U0, IP, U)
+                        ) ),
+          Lits, [], Union),
+    meet_needs(Acc, Union, Needs).
+
+meet_needs(top, S, S) :- !.
+meet_needs(S, top, S) :- !.
+meet_needs(A, B, S) :-
+    ord_intersection(A, B, S).
+
+%   numbers_exclusive(+B, +Ia, +Ic): instances Ia and Ic are over numbers
+%   and no numbers the subspace gives their slots meet the comparisons of
+%   both.
+
+numbers_exclusive(B, Ia, Ic) :-
+    B = bd(Arr, _, _, _, _, _, _, _, _),
+    arg(Ia, Arr, i(_, _, _, _, ph(Sa, Ca))),
+    arg(Ic, Arr, i(_, _, _, _, ph(Sc, Cc))),
+    ord_union(Sa, Sc, Ss),
+    nb_getval(nmr_check_part_points, Points),
+    \+ ( maplist(slot_point(Points), Ss, Subst),
+         known_state(Ca, Subst, sure),
+         known_state(Cc, Subst, sure) ).
+
+slot_point(Points, S, S-Ns) :-
+    memberchk(S-Nss, Points),
+    member(Ns, Nss).
+
+%   unreaching(+B, +Id, +Rank): in a branch the cycle adds, instance Id
+%   holds in no case it reaches: it has a do_safe premise that the cycle's
+%   literal cannot change (its cone holds no literal of the cycle, so it
+%   is in the extension without that literal too), or it forces a do_safe
+%   first (forces_do_safe_first/3).
+
+unreaching(B, Id, Rank) :-
     nb_getval(nmr_check_branch, C),
     C \== absent,
     B = bd(Arr, _, _, _, _, _, _, _, _),
-    arg(Id, Arr, i(default, _, H, Ps, _)),
+    arg(Id, Arr, i(_, _, _, Ps, _)),
+    (   member(P, Ps),
+        P = do_safe(_),
+        e0_stable(P)
+    ->  true
+    ;   forces_do_safe_first(B, Id, Rank)
+    ).
+
+%   cycle_independent(+L): the cone of L in the closure in force holds no
+%   literal of the cycle: L is in an extension (or Cl(W_obs) for the W
+%   rules only) with the cycle's literal exactly when it is in the one
+%   without.
+
+:- dynamic independent_memo/2.
+
+cycle_independent(L) :-
+    nb_getval(nmr_check_closure_key, Key),
+    (   independent_memo(Key-L, R)
+    ->  true
+    ;   (   memberchk(w_only, Key) -> Kind = consistency ; Kind = all ),
+        atom_of(L, A),
+        cone(Kind, [A], Cone),
+        nb_getval(nmr_check_cycle, Cycle),
+        (   member(C, Cycle), in_cone(Cone, C) -> R = false ; R = true ),
+        assertz(independent_memo(Key-L, R))
+    ),
+    R == true.
+
+%   forces_do_safe_first(+B, +Id, +Rank): in a branch the cycle adds,
+%   instance Id cannot apply in a case it reaches: it concludes a do_safe,
+%   each of its premises that holds with the cycle's literal holds without
+%   it too (e0_stable/1), and it is a W rule, or a default that only a
+%   do_safe can block in the extension without the literal (its possible
+%   literals, nmr_check_e0_rank).  So that extension orders a do_safe and
+%   the cycle adds nothing.
+
+forces_do_safe_first(B, Id, _) :-
+    nb_getval(nmr_check_branch, C),
+    C \== absent,
+    B = bd(Arr, _, _, _, _, _, _, _, _),
+    arg(Id, Arr, i(K, _, H, Ps, _)),
     H = do_safe(_),
     state(B, Id, sure),
+    forall(member(P, Ps), e0_stable(P)),
+    (   K == w
+    ->  true
+    ;   nb_getval(nmr_check_e0_rank, Rank0),
+        only_do_safe_blocks(B, H, Rank0)
+    ).
+
+%   e0_stable(+L): in a branch the cycle adds, L holds in a case's
+%   extension with the cycle's literal only if it holds in the one
+%   without: a static fact, an observation, a literal only W rules derive
+%   from those (w_from_observations/1), or one whose cone holds no literal
+%   of the cycle.
+
+e0_stable(L) :-
+    (   static_literals(Static),
+        memberchk(L, Static)
+    ->  true
+    ;   cycle_literal(L)
+    ->  fail
+    ;   w_from_observations(L)
+    ->  true
+    ;   cycle_independent(L)
+    ).
+
+%   w_from_observations(+L): every rule instance of the closure in force
+%   that derives L is a W rule whose premises are so too, down to
+%   observations and static facts, none a literal of the cycle: L is in
+%   Cl(W_obs) without the cycle's literal whenever it is in a case's
+%   extension (and Cl(W_obs) is in every extension).  A cycle of
+%   derivations counts as none.
+
+w_from_observations(L) :-
     static_literals(Static),
-    forall(member(P, Ps), ( slot_seed_literal(P) ; memberchk(P, Static) )),
-    only_do_safe_blocks(B, H, Rank).
+    w_from_observations(L, Static, []).
+
+w_from_observations(L, Static, Path) :-
+    nb_getval(nmr_check_closure_key, Key),
+    (   independent_memo(w(Key, L), R)
+    ->  true
+    ;   (   w_free(L, Static, Path) -> R = true ; R = false ),
+        % A false found through a cycle is kept too: it is only weaker.
+        assertz(independent_memo(w(Key, L), R))
+    ),
+    R == true.
+
+w_free(L, Static, Path) :-
+    (   memberchk(L, Static)
+    ->  true
+    ;   cycle_literal(L)
+    ->  fail
+    ;   memberchk(L, Path)
+    ->  fail
+    ;   forall(( inst(_, K, L, Lits), K \== property ),
+               ( K == w,
+                 forall(member(P, Lits),
+                        w_from_observations(P, Static, [L|Path])) ))
+    ).
 
 only_do_safe_blocks(B, H, Rank) :-
     forward_set(B, H, Rank, Fwd),
