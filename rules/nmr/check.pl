@@ -1358,6 +1358,9 @@ sweep_default(B, Arr, Rank, Id, S0, S) :-
 %   may_contradict(+B, +Lits, +Present): what Lits derive by W rules, with
 %   the literals Present (rank(Rank, J): possible with the defaults up to
 %   index J; set(S): those of S), can meet a complement or a constraint.
+%   With set(S) it is a proof that they do (exclusive/5): only the rule
+%   instances sure in the subspace fire, not those over numbers that may
+%   not meet their comparisons.
 
 may_contradict(B, Lits0, Present) :-
     (   is_list(Lits0) -> Lits = Lits0 ; Lits = [Lits0] ),
@@ -1373,15 +1376,19 @@ present(all(Rank), L) :-
     get_assoc(L, Rank, _).
 
 %   fired_w_heads(+B, +L, +Derived, +Present, -Heads): the heads of the W
-%   rule instances with the premise L, not impossible in the subspace,
-%   whose premises are all in Derived or Present.
+%   rule instances with the premise L, not impossible in the subspace (sure
+%   in it, for Present = set(_)), whose premises are all in Derived or
+%   Present.
 
 fired_w_heads(B, L, Derived, Present, Heads) :-
     B = bd(Arr, PIdx, _, _, _, _, _, _, _),
     premise_users(PIdx, L, Ids),
     findall(H, ( member(Id, Ids),
                  arg(Id, Arr, i(w, _, H, Ps, _)),
-                 \+ state(B, Id, dead),
+                 (   Present = set(_)
+                 ->  state(B, Id, sure)
+                 ;   \+ state(B, Id, dead)
+                 ),
                  forall(member(P, Ps),
                         ( get_assoc(P, Derived, _) ; present(Present, P) )) ),
             Heads).
@@ -1521,19 +1528,40 @@ some_do_safe(B, Sure, Rank) :-
     H = do_safe(_),
     state(B, Id, sure),
     forall(member(P, Ps), get_assoc(P, Sure, _)),
-    only_do_safe_blocks(B, H, Rank),
+    only_do_safe_blocks(B, H, Ps, Rank),
     !.
 
-safe_implying(_, do_safe(_), _) :- !.
-safe_implying(B, L, Rank) :-
+%   safe_implying(+B, +L, +Given, +Rank): L holds in no case where the
+%   literals Given hold unless a do_safe does: L is a do_safe, or each rule
+%   instance that may derive L has a do_safe premise or a premise that
+%   cannot hold with Given (its complement is one of them, or they exclude
+%   each other: implied_exclusive/2).
+
+safe_implying(_, do_safe(_), _, _) :- !.
+safe_implying(B, L, Given, Rank) :-
     B = bd(Arr, _, _, _, _, _, _, _, _),
     findall(Id, head_instance_id(B, L, Id), Ids),
     Ids \== [],
     forall(( member(Id, Ids), \+ state(B, Id, dead),
              arg(Id, Arr, i(_, _, _, Ps, _)),
-             forall(member(P, Ps), get_assoc(P, Rank, _)) ),
+             forall(member(P, Ps), get_assoc(P, Rank, _)),
+             \+ premises_clash(Ps, Given) ),
            memberchk(do_safe(_), Ps)),
     \+ slot_seed_literal(L).
+
+premises_clash(Ps, Given) :-
+    member(P, Ps),
+    (   complement(P, CP),
+        memberchk(CP, Given)
+    ->  true
+    ;   % What derivations need is known for an extension only when
+        % every rule is in force (not the W rules of the consistency check).
+        nb_getval(nmr_check_closure_key, Key),
+        \+ memberchk(w_only, Key),
+        member(G, Given),
+        implied_exclusive(P, G)
+    ),
+    !.
 
 head_instance_id(bd(_, _, _, _, _, _, _, HIdx, _), L, Id) :-
     get_assoc(L, HIdx, Ids),
@@ -1759,7 +1787,7 @@ implied_solve(Key, Root) :-
     sort(UserPairs0, UserPairs),
     ids_by_key(UserPairs, Users),
     % The literals solved before are known; the new ones start at top.
-    findall(P-N, ( member(_-P, UserPairs), \+ get_assoc(P, Sources, _),
+    findall(P-N, ( member(P-_, UserPairs), \+ get_assoc(P, Sources, _),
                    implied_memo(Key-P, N) ), Known0),
     sort(Known0, Known),
     findall(L-top, member(L-_, Groups), Tops),
@@ -1920,7 +1948,7 @@ forces_do_safe_first(B, Id, _) :-
     (   K == w
     ->  true
     ;   nb_getval(nmr_check_e0_rank, Rank0),
-        only_do_safe_blocks(B, H, Rank0)
+        only_do_safe_blocks(B, H, Ps, Rank0)
     ).
 
 %   e0_stable(+L): in a branch the cycle adds, L holds in a case's
@@ -1974,11 +2002,16 @@ w_free(L, Static, Path) :-
                         w_from_observations(P, Static, [L|Path])) ))
     ).
 
-only_do_safe_blocks(B, H, Rank) :-
+%   only_do_safe_blocks(+B, +H, +Ps, +Rank): a default instance with the
+%   premises Ps and the consequent H, its premises holding, can be blocked
+%   by a do_safe only: each possible literal that contradicts what H
+%   derives by W rules is safe_implying/4 given Ps.
+
+only_do_safe_blocks(B, H, Ps, Rank) :-
     forward_set(B, H, Rank, Fwd),
     \+ get_assoc(false, Fwd, _),
     forall(( gen_assoc(X, Fwd, _), complement(X, Bl), get_assoc(Bl, Rank, _) ),
-           safe_implying(B, Bl, Rank)).
+           safe_implying(B, Bl, Ps, Rank)).
 
 deriving_premises(B, L, Rank, Id, Ps) :-
     head_instance_id(B, L, Id),

@@ -25,12 +25,9 @@ ENTAILED = ["p_never_georeferenced", "p_no_transect_unlocalized",
             "p_temp_surface", "p_water", "p_camera", "p_transect_failed",
             "p_energy", "p_stopped", "p_done", "p_dive_elsewhere"]
 
-# The bound on the cases of one property in the tests over the whole AUV
-# contract (and on its parts in one branch: a hundredth of it). At 20,000
-# every property of the shipped file and the fallback check are decided;
-# at_most_one_do_safe and consistency are left undecided in a few
-# branches (doc/rule_designers.md).
-CI_MAX_CASES = "20000"
+# The bound on the cases of one property for the copy of the theory with
+# a broken safety rule (and on its parts in one branch: a hundredth of
+# it): enough to find the counterexample.
 BROKEN_MAX_CASES = "2000"
 # The properties whose head a default concludes: decided by the bounds.
 BY_BOUNDS = ["p_pressure", "p_leak", "p_motors_surface", "p_motors_stop",
@@ -72,21 +69,19 @@ class NmrCheckTest(unittest.TestCase):
         return handle.name
 
     def test_shipped_properties_hold(self):
-        # Every property of the shipped file holds, those the W rules
-        # entail proved without a case; the fallback check holds; the two
-        # other built-in checks may be undecided (exit 2), none may fail.
-        code, out, err = check("--max-cases", CI_MAX_CASES)
-        self.assertIn(code, (0, 2), err)
+        # The command at the top of the shipped property file: every
+        # property and every built-in check holds, those the W rules entail
+        # proved without a case.
+        code, out, err = check()
+        self.assertEqual(code, 0, err)
         by_label = results(out)
         self.assertEqual(len(by_label), 21)
         for label in ENTAILED:
             self.assertEqual(by_label[label]["verdict"], "holds", label)
             self.assertEqual(by_label[label]["evaluated"], 0, label)
-        for label in BY_BOUNDS + ["fallback"]:
+        for label in BY_BOUNDS + ["at_most_one_do_safe", "fallback",
+                                  "consistency"]:
             self.assertEqual(by_label[label]["verdict"], "holds", label)
-        for label in ("at_most_one_do_safe", "consistency"):
-            self.assertIn(by_label[label]["verdict"], ("holds", "undecided"),
-                          label)
 
     def test_pruned_and_brute_force_agree(self):
         """The proof, the cones, the classes, the branches of the cycle's
@@ -150,12 +145,68 @@ class NmrCheckTest(unittest.TestCase):
             "p_never :: next_action(dive), resource(sensor, failure)"
             " -> false.\n"
             "p_dive  :: next_action(dive) -> do_safe(dive).\n")
+        # Literals that exclude each other by the structure of the space:
+        # two values of one slot (directly or through the literals they
+        # derive), comparisons over one number; a do_safe ordered first
+        # from premises the cycle's literal cannot change (a W rule over
+        # an observation, a default over one a default concludes), and
+        # one that needs the cycle's literal, which is not ordered first.
+        exclusive_text = (
+            "o_up    :: resource(mode, surface) -> up.\n"
+            "o_down  :: resource(mode, underwater) -> ~up.\n"
+            "o_top   :: up -> top_side.\n"
+            "o_deep  :: resource(mode, underwater) -> deep.\n"
+            "w_ok    :: deep -> deep_ok.\n"
+            "w_nok   :: top_side -> ~deep_ok.\n"
+            "o_hi    :: data(battery, B), B >= 50 -> charged.\n"
+            "o_lo    :: data(battery, B), B < 50 -> ~charged.\n"
+            "o_fail  :: resource(sensor, failure) -> sensor_failed.\n"
+            "s_shut  :: sensor_failed, deep -> do_safe(shut_down).\n"
+            "d_calm  :: true :> ~alarm.\n"
+            "o_alarm :: sensor_failed, up -> alarm.\n"
+            "d_surf  :: up, ~alarm, ~charged :> do_safe(surface).\n"
+            "s_prec  :: do_safe(shut_down) -> ~do_safe(surface).\n"
+            "d_cyc   :: next_action(dive), charged :> do_safe(surface).\n"
+            "v_next  :: next_action(A) :> do_safe(A).\n"
+            "v_fail  :: next_action(A), failed(A) -> ~do_safe(A).\n")
+        exclusive = self.write(exclusive_text)
+        # The same with thresholds that overlap: Cl(W_obs) is inconsistent
+        # for a battery between 50 and 60.
+        overlap = self.write(exclusive_text.replace(
+            "B < 50 -> ~charged", "B < 60 -> ~charged"))
+        exclusive_properties = self.write(
+            "p_shut :: sensor_failed, deep -> do_safe(shut_down).\n"
+            "p_surf :: up, ~charged, ~alarm -> do_safe(surface).\n"
+            "p_dive :: next_action(dive) -> do_safe(dive).\n"
+            "p_none :: next_action(dive), resource(sensor, failure),"
+            " resource(mode, underwater) -> false.\n"
+            "p_cyc  :: next_action(dive), charged -> ~do_safe(surface).\n")
+        # A safety default blocked only by a rule whose premise contradicts
+        # its own is ordered first; blocked by one that may hold with it,
+        # it is not.
+        clash = self.write(
+            "o_s1   :: resource(sensor, failure) -> s1.\n"
+            "o_up   :: resource(mode, surface) -> up.\n"
+            "o_low  :: data(battery, B), B < 30 -> low.\n"
+            "d_calm :: true :> ~s1.\n"
+            "d_sh   :: s1 :> do_safe(shut_down).\n"
+            "b_no   :: ~s1 -> ~do_safe(shut_down).\n"
+            "b_yes  :: up, low -> ~do_safe(shut_down).\n"
+            "v_next :: next_action(A) :> do_safe(A).\n")
+        clash_properties = self.write(
+            "p_reach      :: next_action(dive), resource(sensor, failure),"
+            " resource(mode, surface) -> false.\n"
+            "p_reach_deep :: next_action(dive), resource(sensor, failure),"
+            " resource(mode, underwater) -> false.\n")
         properties = os.path.join(data, "safety_properties.pl")
         seen = set()
         for rules, props in ((theory, properties), (broken, properties),
                              (choice, choice_properties),
                              (order, order_properties),
-                             (blocked, blocked_properties)):
+                             (blocked, blocked_properties),
+                             (exclusive, exclusive_properties),
+                             (overlap, exclusive_properties),
+                             (clash, clash_properties)):
             for mode in ([], ["--all-extensions"]):
                 verdicts = []
                 for method in ([], ["--brute-force"]):
@@ -181,6 +232,16 @@ class NmrCheckTest(unittest.TestCase):
                     self.assertEqual(verdicts[0]["p_shut"], "fails")
                 if rules == blocked and not mode:
                     self.assertEqual(verdicts[0]["p_never"], "fails")
+                if rules in (exclusive, overlap) and not mode:
+                    self.assertEqual(verdicts[0]["at_most_one_do_safe"],
+                                     "fails")
+                    self.assertEqual(verdicts[0]["consistency"],
+                                     "holds" if rules == exclusive
+                                     else "fails")
+                if rules == clash and not mode:
+                    self.assertEqual(
+                        (verdicts[0]["p_reach"], verdicts[0]["p_reach_deep"]),
+                        ("fails", "holds"))
                 if rules == order and not mode:
                     self.assertEqual(
                         {k: verdicts[0][k] for k in
