@@ -144,7 +144,11 @@ cleanup :-
     retractall(threshold(_, _)),
     retractall(req(_, _)),
     retractall(reach_memo(_, _)),
-    retractall(closure_cache(_, _)).
+    retractall(unreached_memo(_, _)),
+    retractall(independent_memo(_, _)),
+    retractall(implied_memo(_, _)),
+    retractall(closure_cache(_, _)),
+    nb_setval(nmr_check_closure_key, none).
 
 %   --- the properties file ---------------------------------------------
 
@@ -177,6 +181,9 @@ static_literals(Static) :-
 %   none of its literals).
 
 possible_closure(Rules, Static, Space, Fixed) :-
+    % A closure of its own, until use_closure/4 names the one in force.
+    flag(nmr_check_closures, N, N + 1),
+    nb_setval(nmr_check_closure_key, computed(N)),
     retractall(poss(_)),
     retractall(inst(_, _, _, _)),
     retractall(inst_cmps(_, _, _, _)),
@@ -478,13 +485,26 @@ signature(Cone, PropAtoms, L, Sig) :-
     atom_of(L, A),
     (   memberchk(A, PropAtoms)
     ->  Sig = [self(L)]
-    ;   findall(Label-H-Others,
-                ( inst(Label, _, H, Lits),
-                  select(L0, Lits, Others), L0 == L,
-                  ( H == false -> true ; in_cone(Cone, H) ) ),
+    ;   premise_uses(L, Uses),
+        include([_-H-_]>>( H == false -> true ; in_cone(Cone, H) ), Uses,
                 Sig0),
         sort(Sig0, Sig)
     ).
+
+%   premise_uses(+L, -Uses): Label-Head-OtherPremises for each rule
+%   instance of the closure in force with the premise L, from an index
+%   built once for the closure.
+
+premise_uses(L, Uses) :-
+    nb_getval(nmr_check_closure_key, Key),
+    (   nb_current(nmr_check_premise_uses, Key-Index)
+    ->  true
+    ;   findall(L0-(Label-H-Others),
+                ( inst(Label, _, H, Lits), select(L0, Lits, Others) ), Pairs),
+        ids_by_key(Pairs, Index),
+        nb_setval(nmr_check_premise_uses, Key-Index)
+    ),
+    (   get_assoc(L, Index, Uses0) -> Uses = Uses0 ; Uses = [] ).
 
 %   slot_values(+Cone, +PropAtoms, +Slot, -Values): the values of a slot
 %   to try: `absent` first, then one value per class; [absent] for a slot
@@ -969,7 +989,13 @@ split_slot(SlotValues, Fixed, Id, Vs) :-
 
 use_closure(Rules, Static, Space, Fixed) :-
     msort(Fixed, Key),
-    nb_setval(nmr_check_closure_key, Key),
+    (   nb_current(nmr_check_closure_key, Key)
+    ->  true                            % already in force
+    ;   use_closure_(Rules, Static, Space, Fixed, Key),
+        nb_setval(nmr_check_closure_key, Key)
+    ).
+
+use_closure_(Rules, Static, Space, Fixed, Key) :-
     (   closure_cache(Key, snap(P, I, T, N, R, S, IC))
     ->  retractall(poss(_)), retractall(inst(_, _, _, _)),
         retractall(inst_cmps(_, _, _, _)), retractall(forward_memo(_, _)),
@@ -1468,6 +1494,9 @@ settled(B0, BF0, Kind, C, SlotValues, Required, Verdict) :-
     ;   without_cycle(BF, Possible, Certain, Subst, Unreached, Rank0),
         (   Unreached == true
         ->  Verdict = settled
+        ;   Kind = user(Body, _),
+            body_orders_do_safe(BF, Body, Rank0)
+        ->  Verdict = settled
         ;   nb_setval(nmr_check_e0_rank, Rank0),
             bounds(B, Possible, [C|Certain], Sure, Rank),
             kind_verdict(Kind, B, Sure, Rank, Verdict0),
@@ -1478,6 +1507,29 @@ settled(B0, BF0, Kind, C, SlotValues, Required, Verdict) :-
             )
         )
     ).
+
+%   body_orders_do_safe(+BF, +Body, +Rank0): in a branch the cycle adds,
+%   no case it reaches has the body of a property: every possible instance
+%   of the body holds the premises of a rule instance that orders a do_safe
+%   in the extension without the cycle's literal.  Each premise holds
+%   there too (e0_stable/1), and the instance is a W rule or a default
+%   that only a do_safe can block there, the body given (Rank0: the
+%   possible literals of that extension).
+
+body_orders_do_safe(B, Body, Rank0) :-
+    B = bd(Arr, _, _, _, _, Safe, _, _, _),
+    forall(possible_body(Body),
+           ( findall(L, member(lit(L), Body), Lits),
+             member(S, Safe),
+             head_instance_id(B, S, Id),
+             arg(Id, Arr, i(K, _, S, Ps, _)),
+             state(B, Id, sure),
+             forall(member(P, Ps), memberchk(P, Lits)),
+             forall(member(P, Ps), e0_stable(P)),
+             (   K == w
+             ->  true
+             ;   only_do_safe_blocks(B, S, Lits, Rank0)
+             ) )).
 
 number_or_cycle(L) :-
     (   has_placeholder(L)

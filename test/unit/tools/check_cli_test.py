@@ -182,11 +182,12 @@ class NmrCheckTest(unittest.TestCase):
             " resource(mode, underwater) -> false.\n"
             "p_cyc  :: next_action(dive), charged -> ~do_safe(surface).\n")
         # A safety default blocked only by a rule whose premise contradicts
-        # its own is ordered first; blocked by one that may hold with it,
-        # it is not.
+        # its own (or the property's body) is ordered first; blocked by one
+        # that may hold with it, it is not.
         clash = self.write(
             "o_s1   :: resource(sensor, failure) -> s1.\n"
             "o_up   :: resource(mode, surface) -> up.\n"
+            "o_down :: resource(mode, underwater) -> ~up.\n"
             "o_low  :: data(battery, B), B < 30 -> low.\n"
             "d_calm :: true :> ~s1.\n"
             "d_sh   :: s1 :> do_safe(shut_down).\n"
@@ -197,7 +198,9 @@ class NmrCheckTest(unittest.TestCase):
             "p_reach      :: next_action(dive), resource(sensor, failure),"
             " resource(mode, surface) -> false.\n"
             "p_reach_deep :: next_action(dive), resource(sensor, failure),"
-            " resource(mode, underwater) -> false.\n")
+            " resource(mode, underwater) -> false.\n"
+            "p_body       :: next_action(dive), s1 -> false.\n"
+            "p_body_deep  :: next_action(dive), s1, ~up -> false.\n")
         properties = os.path.join(data, "safety_properties.pl")
         seen = set()
         for rules, props in ((theory, properties), (broken, properties),
@@ -240,8 +243,9 @@ class NmrCheckTest(unittest.TestCase):
                                      else "fails")
                 if rules == clash and not mode:
                     self.assertEqual(
-                        (verdicts[0]["p_reach"], verdicts[0]["p_reach_deep"]),
-                        ("fails", "holds"))
+                        [verdicts[0][p] for p in ("p_reach", "p_reach_deep",
+                                                  "p_body", "p_body_deep")],
+                        ["fails", "holds", "fails", "holds"])
                 if rules == order and not mode:
                     self.assertEqual(
                         {k: verdicts[0][k] for k in
