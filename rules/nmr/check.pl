@@ -145,6 +145,7 @@ cleanup :-
     retractall(req(_, _)),
     retractall(reach_memo(_, _)),
     retractall(unreached_memo(_, _)),
+    retractall(with_cycle_memo(_, _)),
     retractall(independent_memo(_, _)),
     retractall(implied_memo(_, _)),
     retractall(closure_cache(_, _)),
@@ -679,6 +680,7 @@ decide_branch(Rules, Static, Space, ObsSpace, Reach, Allowances, Options,
                           Options, C),
           Open, A0, A),
     retractall(unreached_memo(_, _)),
+    retractall(with_cycle_memo(_, _)),
     retractall(independent_memo(_, _)),
     retractall(implied_memo(_, _)),
     retractall(closure_cache(_, _)).
@@ -822,8 +824,11 @@ settle_branch(Ctx, C, Fixed, Kind) :-
 %   Fixed in the branch C.
 
 settle_cases(Ctx, C, Fixed, Kind) :-
-    node_values(Ctx, C, Fixed, Kind, SlotValues, ConeCount, _),
+    node_values(Ctx, C, Fixed, Kind, SlotValues0, ConeCount, _),
     add_cone_count(ConeCount),
+    % A slot left absent adds no literal and no case: the parts are
+    % settled and split over the others only.
+    exclude(absent_only, SlotValues0, SlotValues),
     nb_getval(nmr_check_bounds, BF),
     (   Kind == consistency
     ->  bounds_prepare(B)            % the W rules only, in force
@@ -1498,7 +1503,7 @@ settled(B0, BF0, Kind, C, SlotValues, Required, Verdict) :-
             body_orders_do_safe(BF, Body, Rank0)
         ->  Verdict = settled
         ;   nb_setval(nmr_check_e0_rank, Rank0),
-            bounds(B, Possible, [C|Certain], Sure, Rank),
+            with_cycle(B, C, Possible, Certain, Subst, Sure, Rank),
             kind_verdict(Kind, B, Sure, Rank, Verdict0),
             (   Verdict0 = open([])     % the property's own literals are
             ->  BF = bd(_, _, _, _, _, Safe, _, _, _),  % settled: what the
@@ -1506,6 +1511,23 @@ settled(B0, BF0, Kind, C, SlotValues, Required, Verdict) :-
             ;   Verdict = Verdict0
             )
         )
+    ).
+
+%   with_cycle(+B, +C, +Possible, +Certain, +Subst, -Sure, -Rank): the
+%   bounds of the extensions with the cycle's literal C in the subspace,
+%   kept for the branch and the closure in force (the properties and the
+%   pairs of do_safe literals meet the same subspaces).
+
+:- dynamic with_cycle_memo/2.
+
+with_cycle(B, C, Possible, Certain, Subst, Sure, Rank) :-
+    nb_getval(nmr_check_closure_key, Closure),
+    variant_sha1(Closure-Possible-Certain-Subst, Key),
+    (   with_cycle_memo(Key, Sure0-Rank0)
+    ->  Sure = Sure0,
+        Rank = Rank0
+    ;   bounds(B, Possible, [C|Certain], Sure, Rank),
+        assertz(with_cycle_memo(Key, Sure-Rank))
     ).
 
 %   body_orders_do_safe(+BF, +Body, +Rank0): in a branch the cycle adds,
@@ -2178,7 +2200,13 @@ slot_count(number(Id, Form, Vars, Min, Max), N) :-
     N is M + 1.
 
 product_of(Lists, N) :-
-    foldl([L, A0, A]>>( length(L, K), A is A0 * K ), Lists, 1, N).
+    foldl(times_length, Lists, 1, N).
+
+times_length(L, A0, A) :-
+    length(L, K),
+    A is A0 * K.
+
+absent_only(_-[absent]).
 
 %   --- proof without evaluation: the W rules entail the property --------
 
