@@ -51,7 +51,10 @@ To keep the space small, for each property:
      extensions of all its cases decide the property (the literals every
      case derives, the literals some case may derive; the section
      "bounds" below), or when the cycle adds its literal to none of its
-     cases;
+     cases; two literals no case has together (their derivations exclude
+     each other: two values of one slot, comparisons no number meets
+     together, a contradiction) settle a pair of do_safe literals and a
+     literal with its complement in the consistency check;
   6. the parts left open with at most 16 cases are evaluated, the slot
      `cycle` innermost: the closure of the observations is kept while
      only what the cycle adds changes (nmr_extension keeps it as a level).
