@@ -1538,22 +1538,22 @@ with_cycle(B, C, Possible, Certain, Subst, Sure, Rank) :-
 %   of the body holds the premises of a rule instance that orders a do_safe
 %   in the extension without the cycle's literal.  Each premise holds
 %   there too (e0_stable/1), and the instance is a W rule or a default
-%   that only a do_safe can block there, the body given (Rank0: the
-%   possible literals of that extension).
+%   that only a do_safe can block there (Rank0: the possible literals of
+%   that extension), given the literals of the body that hold there too.
 
 body_orders_do_safe(B, Body, Rank0) :-
     B = bd(Arr, _, _, _, _, Safe, _, _, _),
     forall(possible_body(Body),
            ( findall(L, member(lit(L), Body), Lits),
+             include(e0_stable, Lits, Stable),
              member(S, Safe),
              head_instance_id(B, S, Id),
              arg(Id, Arr, i(K, _, S, Ps, _)),
              state(B, Id, sure),
-             forall(member(P, Ps), memberchk(P, Lits)),
-             forall(member(P, Ps), e0_stable(P)),
+             forall(member(P, Ps), memberchk(P, Stable)),
              (   K == w
              ->  true
-             ;   only_do_safe_blocks(B, S, Lits, Rank0)
+             ;   only_do_safe_blocks(B, S, Stable, Rank0)
              ) )).
 
 number_or_cycle(L) :-

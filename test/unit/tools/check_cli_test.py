@@ -201,6 +201,18 @@ class NmrCheckTest(unittest.TestCase):
             " resource(mode, underwater) -> false.\n"
             "p_body       :: next_action(dive), s1 -> false.\n"
             "p_body_deep  :: next_action(dive), s1, ~up -> false.\n")
+        # A body literal that only the cycle's literal derives (g) does not
+        # hold without it: there ~g blocks the shutdown, so the cycle adds
+        # its literal and both do_safe literals follow.
+        unstable = self.write(
+            "o_s1   :: resource(sensor, failure) -> s1.\n"
+            "c_g    :: next_action(dive) -> g.\n"
+            "d_ng   :: true :> ~g.\n"
+            "b_ng   :: ~g -> ~do_safe(shut_down).\n"
+            "d_sh   :: s1 :> do_safe(shut_down).\n"
+            "v_next :: next_action(A) :> do_safe(A).\n")
+        unstable_properties = self.write(
+            "p_g :: next_action(dive), s1, g -> false.\n")
         properties = os.path.join(data, "safety_properties.pl")
         seen = set()
         for rules, props in ((theory, properties), (broken, properties),
@@ -209,7 +221,8 @@ class NmrCheckTest(unittest.TestCase):
                              (blocked, blocked_properties),
                              (exclusive, exclusive_properties),
                              (overlap, exclusive_properties),
-                             (clash, clash_properties)):
+                             (clash, clash_properties),
+                             (unstable, unstable_properties)):
             for mode in ([], ["--all-extensions"]):
                 verdicts = []
                 for method in ([], ["--brute-force"]):
@@ -246,6 +259,8 @@ class NmrCheckTest(unittest.TestCase):
                         [verdicts[0][p] for p in ("p_reach", "p_reach_deep",
                                                   "p_body", "p_body_deep")],
                         ["fails", "holds", "fails", "holds"])
+                if rules == unstable and not mode:
+                    self.assertEqual(verdicts[0]["p_g"], "fails")
                 if rules == order and not mode:
                     self.assertEqual(
                         {k: verdicts[0][k] for k in
