@@ -88,6 +88,7 @@ To keep the space small, for each property:
 %   nmr_error(Code, Message) for a property file with an error.
 
 check_theory(Files, PropertyFile, Space0, Options, Report) :-
+    cleanup,                            % nothing kept from an earlier call
     maplist(space_slot, Space0, Space),
     slot_index(Space),
     read_theory(Files, Rules0, _),
@@ -152,7 +153,8 @@ cleanup :-
     retractall(independent_memo(_, _)),
     retractall(implied_memo(_, _)),
     retractall(closure_cache(_, _)),
-    nb_setval(nmr_check_closure_key, none).
+    nb_setval(nmr_check_closure_key, none),
+    nb_setval(nmr_check_premise_uses, none).
 
 %   --- the properties file ---------------------------------------------
 
