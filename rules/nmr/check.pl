@@ -1446,12 +1446,10 @@ contradiction_walk([L|Ls], B, Present, Fwd0) :-
 
 %   --- settling a subspace ---------------------------------------------
 
-%   node_seeds(+SlotValues, -Possible, -Certain): the slot literals some
-%   case of the subspace has, and those every case has (a datum's literal
-%   with its number placeholders: its comparisons are never certain).
-
-node_seeds(SlotValues, Possible, Certain) :-
-    node_seeds(SlotValues, Possible, Certain, _).
+%   node_seeds(+SlotValues, -Possible, -Certain, -Subst): the slot literals
+%   some case of the subspace has, and those every case has (a datum's
+%   literal with its number placeholders: its comparisons are never
+%   certain); Subst the numbers of the number slots fixed to one value.
 
 node_seeds(SlotValues, Possible, Certain, Subst) :-
     foldl(slot_seeds, SlotValues, []-[], Possible-Certain),
@@ -1805,7 +1803,7 @@ derivation_premises(d(_, Ps), Ps).
 
 literal_derivations(B, L, Rank, Ds) :-
     findall(d(Id, Ps), ( deriving_premises(B, L, Rank, Id, Ps),
-                         \+ unreaching(B, Id, Rank) ), Ds0),
+                         \+ unreaching(B, Id) ), Ds0),
     (   slot_seed_literal(L)
     ->  Ds = [leaf(L)|Ds0]
     ;   Ds = Ds0
@@ -1970,13 +1968,12 @@ slot_point(Points, S, S-Ns) :-
     memberchk(S-Nss, Points),
     member(Ns, Nss).
 
-%   unreaching(+B, +Id, +Rank): in a branch the cycle adds, instance Id
-%   holds in no case it reaches: it has a do_safe premise that the cycle's
-%   literal cannot change (its cone holds no literal of the cycle, so it
-%   is in the extension without that literal too), or it forces a do_safe
-%   first (forces_do_safe_first/3).
+%   unreaching(+B, +Id): in a branch the cycle adds, instance Id holds in
+%   no case it reaches: it has a do_safe premise that the cycle's literal
+%   cannot change (e0_stable/1, so it is in the extension without that
+%   literal too), or it forces a do_safe first (forces_do_safe_first/2).
 
-unreaching(B, Id, Rank) :-
+unreaching(B, Id) :-
     nb_getval(nmr_check_branch, C),
     C \== absent,
     B = bd(Arr, _, _, _, _, _, _, _, _),
@@ -1985,7 +1982,7 @@ unreaching(B, Id, Rank) :-
         P = do_safe(_),
         e0_stable(P)
     ->  true
-    ;   forces_do_safe_first(B, Id, Rank)
+    ;   forces_do_safe_first(B, Id)
     ).
 
 %   cycle_independent(+L): the cone of L in the closure in force holds no
@@ -2008,17 +2005,15 @@ cycle_independent(L) :-
     ),
     R == true.
 
-%   forces_do_safe_first(+B, +Id, +Rank): in a branch the cycle adds,
-%   instance Id cannot apply in a case it reaches: it concludes a do_safe,
-%   each of its premises that holds with the cycle's literal holds without
-%   it too (e0_stable/1), and it is a W rule, or a default that only a
-%   do_safe can block in the extension without the literal (its possible
-%   literals, nmr_check_e0_rank).  So that extension orders a do_safe and
-%   the cycle adds nothing.
+%   forces_do_safe_first(+B, +Id): in a branch the cycle adds (asked by
+%   unreaching/2), instance Id cannot apply in a case it reaches: it
+%   concludes a do_safe, each of its premises that holds with the cycle's
+%   literal holds without it too (e0_stable/1), and it is a W rule, or a
+%   default that only a do_safe can block in the extension without the
+%   literal (its possible literals, nmr_check_e0_rank).  So that extension
+%   orders a do_safe and the cycle adds nothing.
 
-forces_do_safe_first(B, Id, _) :-
-    nb_getval(nmr_check_branch, C),
-    C \== absent,
+forces_do_safe_first(B, Id) :-
     B = bd(Arr, _, _, _, _, _, _, _, _),
     arg(Id, Arr, i(K, _, H, Ps, _)),
     H = do_safe(_),
@@ -2037,15 +2032,10 @@ forces_do_safe_first(B, Id, _) :-
 %   of the cycle.
 
 e0_stable(L) :-
-    (   static_literals(Static),
-        memberchk(L, Static)
+    (   w_from_observations(L)          % static facts and observations too
     ->  true
-    ;   cycle_literal(L)
-    ->  fail
-    ;   w_from_observations(L)
-    ->  true
-    ;   cycle_independent(L)
-    ).
+    ;   cycle_independent(L)            % never a literal of the cycle: its
+    ).                                  % cone holds it
 
 %   w_from_observations(+L): every rule instance of the closure in force
 %   that derives L is a W rule whose premises are so too, down to

@@ -68,6 +68,15 @@ class NmrCheckTest(unittest.TestCase):
         self.addCleanup(os.remove, handle.name)
         return handle.name
 
+    def replaced(self, path, old, new):
+        """The text of path with the line old replaced by new (it must be
+        there)."""
+        with open(path) as handle:
+            text = handle.read()
+        changed = text.replace(old, new)
+        self.assertNotEqual(changed, text)
+        return changed
+
     def test_shipped_properties_hold(self):
         # The command at the top of the shipped property file: every
         # property and every built-in check holds, those the W rules entail
@@ -91,13 +100,9 @@ class NmrCheckTest(unittest.TestCase):
         every extension."""
         data = path("test", "data", "check")
         theory = os.path.join(data, "safety.pl")
-        with open(theory) as handle:
-            text = handle.read()
-        broken_text = text.replace(
-            "d_shut   :: sensor_failed :> do_safe(shut_down).",
-            "d_shut   :: sensor_failed, on_surface :> do_safe(shut_down).")
-        self.assertNotEqual(broken_text, text)
-        broken = self.write(broken_text)
+        broken = self.write(self.replaced(
+            theory, "d_shut   :: sensor_failed :> do_safe(shut_down).",
+            "d_shut   :: sensor_failed, on_surface :> do_safe(shut_down)."))
         choice = self.write(
             "d_alarm :: resource(sensor, failure) :> alarm.\n"
             "d_quiet :: resource(mode, surface) :> ~alarm.\n"
@@ -297,12 +302,9 @@ class NmrCheckTest(unittest.TestCase):
         for rule_file in auv_rules():
             shutil.copy(rule_file, folder)
         safety = os.path.join(folder, "30_safety.pl")
-        with open(safety) as handle:
-            text = handle.read()
-        broken = text.replace(
-            "s_water   :: water_ingress -> do_safe(shut_down).",
+        broken = self.replaced(
+            safety, "s_water   :: water_ingress -> do_safe(shut_down).",
             "s_water   :: water_ingress, on_surface -> do_safe(shut_down).")
-        self.assertNotEqual(broken, text)
         with open(safety, "w") as handle:
             handle.write(broken)
         cx_dir = tempfile.mkdtemp()
